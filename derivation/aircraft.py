@@ -21,7 +21,34 @@ Main-rotor coupling:
   torque reaction about the shaft (derivation.powerplant).
 - Out of ground effect (ground effect is in the rotor model, derivation.rotor, and the rotor
   calculator; it needs a terrain height that the aircraft model does not have yet).
+
+Variants (VARIANTS) are other right-hand sides emitted from the same stages: rotor speed held at
+Omega_0, quasi-steady flapping, and lead-lag. The lag variant, aircraft_rhs_lag (layout
+AIRCRAFT_STATE_LAG = AIRCRAFT_STATE + LAG_STATE; Padfield Sec. 3.2.1's flap plus lag option):
+- The multiblade lag equations zeta'' + C zeta' + K zeta = f (' = d/dpsi) are derivation.lag's,
+  with zeta' = zeta_dot / Omega, the hub's yaw acceleration about the shaft r_bar_h_p (from the
+  body accelerations in hub axes, like p_bar_h_p and q_bar_h_p) and Omega_p = Omega_dot / Omega^2.
+  d/dt = Omega d/dpsi gives zeta_ddot = Omega^2 (zeta'' + Omega_p zeta') for each multiblade
+  coordinate, used exactly here (unlike the flap, where the Omega_dot beta' term is dropped as of
+  second order): it costs nothing and keeps the lag equation's second-order terms in Omega_p.
+- Coupling through the drivetrain: the blades are bodies of their own, so the shaft keeps
+  I_R - N_b I_beta and is driven through the lag restraints, (I_R - N_b I_beta) Omega_dot =
+  Q_e - Q_zeta - g_T Q_T with Q_zeta = lag.lag_hub_torque, instead of receiving the aerodynamic
+  torque Q_R (derivation.powerplant; the aircraft files' I_R = 1.15 N_b I_beta leaves 15 % on the
+  shaft). The aerodynamic torque reaches the shaft through the collective lag; in steady lag the
+  two formulations agree (the steady-lag torque balance of tests/test_lag.py). Omega_dot depends on
+  the states only (Q_zeta on the lag states and rates), so there is no algebraic loop. The
+  airframe still receives the reaction of Q_e - g_T Q_T, as in the base model.
+- Departures: the lag changes no other load. The in-plane hub forces of cyclic lag (the whirl of
+  the rotor's centre of mass, which needs the blade's first mass moment, not in the data) are left
+  out, as is the hub's in-plane acceleration in the lag equation (derivation.lag); at the order
+  kept the lag does not change the aerodynamic loads or the flap equations (derivation.lag). The
+  cyclic lag is therefore forced by the flap, the body and the rotor speed but does not act back;
+  the collective lag acts back through the shaft torque only. The outputs (aircraft_outputs,
+  aircraft_loads) are the base model's.
 """
+
+from dataclasses import dataclass, field
 
 import sympy as sp
 
@@ -32,6 +59,7 @@ from derivation import (
     empennage,
     fuselage,
     inflow,
+    lag,
     powerplant,
     rotor,
     tail_rotor,
@@ -42,6 +70,7 @@ from derivation.layouts import (
     AIRCRAFT_OUTPUT,
     AIRCRAFT_STATE,
     CONTROL,
+    LAG_STATE,
     PARAMETER,
 )
 
@@ -185,6 +214,7 @@ STAGES = (
     accelerations,
     hub_accelerations,
 )
+assert STAGES[-1] is hub_accelerations  # variants replace or drop the last stage
 
 
 def state_derivative():
@@ -226,21 +256,76 @@ def _quasi_steady_flap_stages():
     return (matrices, solution)
 
 
+# --- The lag variant (the module docstring; derivation.lag, Padfield Sec. 3.2.1 flap plus lag).
+_L = {v.symbol: v.sym for v in LAG_STATE}
+_LAG_RATE_STATES = tuple(_L[n] for n in ("zeta_0_dot", "zeta_1c_dot", "zeta_1s_dot"))
+Omega_dot = sp.Symbol("Omega_dot", real=True)  # d Omega / dt [rad/s^2], a named stage
+# zeta' = zeta_dot / Omega (d/dt = Omega d/dpsi), and the torque the lag restraints transmit.
+lag_kinematics = (
+    *zip(lag.LAG_RATES, (x / Omega for x in _LAG_RATE_STATES), strict=True),
+    (powerplant.Q_zeta, lag.lag_hub_torque),
+)
+# The hub's yaw acceleration about the shaft over Omega^2 (as p_bar_h_p, q_bar_h_p), and the
+# rotor speed's rate from the states through the lag restraints (derivation.powerplant).
+lag_hub_accelerations = (
+    *hub_accelerations,
+    (lag.r_bar_h_p, _hub_angular_acceleration[2] / Omega**2),
+    (Omega_dot, powerplant.shaft_acceleration_with_lag),
+    (lag.Omega_p, Omega_dot / Omega**2),
+)
+
+
+def _lag_rows():
+    """State-derivative rows of the lag variant, by state symbol: the lag states and rates and
+    the rotor speed's rate."""
+    zeta, zeta_p = sp.Matrix(lag.LAG_STATES), sp.Matrix(lag.LAG_RATES)
+    zeta_pp = lag.lag_forcing - lag.lag_damping * zeta_p - lag.lag_stiffness * zeta
+    zeta_pp = _rotor(zeta_pp).xreplace(lag.GROUPS)
+    # d/dt (Omega zeta') = Omega^2 zeta'' + Omega_dot zeta', per multiblade coordinate.
+    zeta_ddot = Omega**2 * (zeta_pp + lag.Omega_p * zeta_p)
+    return {
+        **dict(zip(lag.LAG_STATES, _LAG_RATE_STATES, strict=True)),
+        **dict(zip(_LAG_RATE_STATES, zeta_ddot, strict=True)),
+        Omega: Omega_dot,
+    }
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One emitted right-hand side: its state layout (a name in derivation.layouts), a summary,
+    substitutions applied to every stage and row, stages inserted after the kinematics, the stage
+    that closes the stages (the hub's angular accelerations; empty: none) and state-derivative
+    rows that replace or extend the base model's, by state symbol."""
+
+    layout: str
+    summary: str
+    substitutions: dict = field(default_factory=dict)
+    after_kinematics: tuple = ()
+    accelerations: tuple = hub_accelerations
+    rows: dict = field(default_factory=dict)
+
+
 _FLAP_RATE_STATES = tuple(_S[n] for n in ("beta_0_dot", "beta_1c_dot", "beta_1s_dot"))
 VARIANTS = {
-    # name: (state layout, summary, substitutions, stages inserted after the kinematics)
-    "aircraft_rhs": ("AIRCRAFT_STATE", "dynamic flap, governed rotor speed", {}, ()),
-    "aircraft_rhs_fixed_speed": (
+    "aircraft_rhs": Variant("AIRCRAFT_STATE", "dynamic flap, governed rotor speed"),
+    "aircraft_rhs_fixed_speed": Variant(
         "AIRCRAFT_STATE_FIXED_SPEED",
         "dynamic flap, rotor speed held at Omega_0 (the transmission supplies the rotors' torque)",
-        {Omega: _P["Omega_0"], powerplant.Q_e: Q_R + powerplant.g_T * Q_T},
-        (),
+        substitutions={Omega: _P["Omega_0"], powerplant.Q_e: Q_R + powerplant.g_T * Q_T},
     ),
-    "aircraft_rhs_quasi_steady_flap": (
+    "aircraft_rhs_quasi_steady_flap": Variant(
         "AIRCRAFT_STATE_QUASI_STEADY_FLAP",
         "quasi-steady flap, governed rotor speed",
-        dict.fromkeys(_FLAP_RATE_STATES, 0),
-        _quasi_steady_flap_stages(),
+        substitutions=dict.fromkeys(_FLAP_RATE_STATES, 0),
+        after_kinematics=_quasi_steady_flap_stages(),
+        accelerations=(),  # the hub's angular acceleration is not used
+    ),
+    "aircraft_rhs_lag": Variant(
+        "AIRCRAFT_STATE_LAG",
+        "dynamic flap and lag, governed rotor speed (the shaft driven through the lag restraints)",
+        after_kinematics=(lag_kinematics,),
+        accelerations=lag_hub_accelerations,
+        rows=_lag_rows(),
     ),
 }
 
@@ -249,16 +334,18 @@ def variant(name):
     """(state layout, stages, state derivative) of one variant."""
     from derivation import layouts
 
-    layout_name, _, substitutions, extra = VARIANTS[name]
-    layout = getattr(layouts, layout_name)
+    spec = VARIANTS[name]
+    layout = getattr(layouts, spec.layout)
     rows = dict(zip((v.sym for v in AIRCRAFT_STATE), state_derivative(), strict=True))
-    stages = [kinematics, *extra, *STAGES[1:]]
-    if extra:  # quasi-steady flap: the hub's angular acceleration is not used
-        stages.remove(hub_accelerations)
+    rows |= spec.rows
+    stages = [kinematics, *spec.after_kinematics, *STAGES[1:-1]]
+    if spec.accelerations:
+        stages.append(spec.accelerations)
     stages = tuple(
-        tuple((name_, expr.xreplace(substitutions)) for name_, expr in group) for group in stages
+        tuple((name_, expr.xreplace(spec.substitutions)) for name_, expr in group)
+        for group in stages
     )
-    x_dot = sp.Matrix([rows[v.sym].xreplace(substitutions) for v in layout])
+    x_dot = sp.Matrix([rows[v.sym].xreplace(spec.substitutions) for v in layout])
     return layout, stages, x_dot
 
 
@@ -298,7 +385,8 @@ def functions():
     u = Arg.array("demand", CONTROL, "blade-pitch demands (layouts.CONTROL)")
     params = Arg.array("params", PARAMETER, "parameter vector (layouts.PARAMETER)")
     right_hand_sides = []
-    for name, (layout_name, summary, _, _) in VARIANTS.items():
+    for name, spec in VARIANTS.items():
+        layout_name, summary = spec.layout, spec.summary
         layout, stages, x_dot = variant(name)
         right_hand_sides.append(
             Function(

@@ -70,6 +70,16 @@ DRIVETRAIN_STATE = (
     Var("Q_e", "engine_torque", "N*m", "engine torque referred to the main-rotor shaft"),
     Var("x_gov", "governor_integral", "rad", "time integral of the rotor-speed error"),
 )
+# Padfield Sec. 3.2.1 (flap plus lag option): main-rotor lead-lag in multiblade coordinates, hub
+# axes, zeta positive lagging (against the rotation; derivation/lag.py); rates are d/dt.
+LAG_STATE = (
+    Var("zeta_0", "collective_lag", "rad", "main-rotor multiblade collective lag"),
+    Var("zeta_1c", "longitudinal_lag", "rad", "cos(psi) lag, hub axes"),
+    Var("zeta_1s", "lateral_lag", "rad", "sin(psi) lag, hub axes"),
+    Var("zeta_0_dot", "collective_lag_rate", "rad/s", "d zeta_0 / dt"),
+    Var("zeta_1c_dot", "longitudinal_lag_rate", "rad/s", "d zeta_1c / dt"),
+    Var("zeta_1s_dot", "lateral_lag_rate", "rad/s", "d zeta_1s / dt"),
+)
 ACTUATOR_STATE = (
     Var("theta_0", "collective_pitch", "rad", "main-rotor collective blade pitch"),
     Var("theta_1s", "longitudinal_cyclic", "rad", "main-rotor sin(psi) cyclic pitch, hub axes"),
@@ -289,9 +299,11 @@ TRIM_CONDITION = (
 
 # The whole aircraft (Padfield Sec. 3.3): rigid body, flap, inflow, drivetrain, actuators.
 AIRCRAFT_STATE = STATE + FLAP_STATE + INFLOW_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
-# Variants (derivation.aircraft.VARIANTS): rotor speed held at Omega_0; quasi-steady flapping.
+# Variants (derivation.aircraft.VARIANTS): rotor speed held at Omega_0; quasi-steady flapping;
+# dynamic lag (appended, so that the first entries are AIRCRAFT_STATE's).
 AIRCRAFT_STATE_FIXED_SPEED = STATE + FLAP_STATE + INFLOW_STATE + ACTUATOR_STATE
 AIRCRAFT_STATE_QUASI_STEADY_FLAP = STATE + INFLOW_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
+AIRCRAFT_STATE_LAG = AIRCRAFT_STATE + LAG_STATE
 
 # Padfield Sec. 4.2: the trim unknowns, and the states whose derivatives the trim sets to zero.
 _DEMAND = tuple(Var(v.symbol, v.name + "_demand", v.unit, v.meaning) for v in CONTROL)
@@ -306,6 +318,7 @@ LAYOUTS = {
     "AIRCRAFT_STATE": AIRCRAFT_STATE,
     "AIRCRAFT_STATE_FIXED_SPEED": AIRCRAFT_STATE_FIXED_SPEED,
     "AIRCRAFT_STATE_QUASI_STEADY_FLAP": AIRCRAFT_STATE_QUASI_STEADY_FLAP,
+    "AIRCRAFT_STATE_LAG": AIRCRAFT_STATE_LAG,
     "PILOT_CONTROL": PILOT_CONTROL,
     "AIRCRAFT_OUTPUT": AIRCRAFT_OUTPUT,
     "TRIM_CONDITION": TRIM_CONDITION,

@@ -13,6 +13,14 @@
   damping ratio zeta_gov, so K_I = I_R omega_gov^2 and K_P = 2 zeta_gov omega_gov I_R.
 - The airframe receives the reaction of the torque the transmission delivers to the main rotor,
   Q_e - g_T Q_T, about the main-rotor shaft (all drivetrain inertia lumped on that shaft).
+- With the lead-lag degree of freedom (derivation.lag; the variant aircraft_rhs_lag of
+  derivation.aircraft) the main-rotor blades are bodies of their own, each of inertia I_beta about
+  the shaft: the shaft (hub, transmission, tail rotor and engine) keeps I_R - N_b I_beta and
+  receives, instead of the aerodynamic torque Q_R, the torque Q_zeta that the lag restraints
+  transmit to the blades (lag.lag_hub_torque, in the sense of C_Q):
+  (I_R - N_b I_beta) dOmega/dt = Q_e - Q_zeta - g_T Q_T. In steady lag Q_zeta = Q_R + N_b I_beta
+  dOmega/dt (and the hub's yaw term), and the sum of the shaft's and the blades' equations is the
+  rigid-rotor equation above. It needs I_R > N_b I_beta (the aircraft files: I_R = 1.15 N_b I_beta).
 """
 
 import sympy as sp
@@ -23,6 +31,7 @@ _P = {v.symbol: v.sym for v in PARAMETER}
 Omega, Q_e, x_gov = (v.sym for v in DRIVETRAIN_STATE)
 I_R, tau_e, omega_gov, zeta_gov = (_P[n] for n in ("I_R", "tau_e", "omega_gov", "zeta_gov"))
 Omega_0, g_T = _P["Omega_0"], _P["g_T"]
+N_b, I_beta = _P["N_b"], _P["I_beta"]
 Q_R, Q_T = sp.symbols("Q_R Q_T", real=True)  # aerodynamic torques [N m], from the rotors
 
 K_I = I_R * omega_gov**2
@@ -37,3 +46,9 @@ drivetrain_rates = sp.Matrix(
 )
 shaft_torque_on_airframe = Q_e - g_T * Q_T
 power_required = Omega * (Q_R + g_T * Q_T)  # W
+
+# Padfield Sec. 3.2.4's rotor-speed equation with lead-lag (the docstring's last item): the shaft
+# without the blades, driven through the lag restraints. Q_zeta [N m] is lag.lag_hub_torque.
+Q_zeta = sp.Symbol("Q_zeta", real=True)
+shaft_inertia_with_lag = I_R - N_b * I_beta
+shaft_acceleration_with_lag = (Q_e - Q_zeta - g_T * Q_T) / shaft_inertia_with_lag

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: dcfaf77b1750f8d5a32112c8ec34ec8df09ca0e8b278cca6799b74a6c2c0b2a7
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "dcfaf77b1750f8d5a32112c8ec34ec8df09ca0e8b278cca6799b74a6c2c0b2a7"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
@@ -20,6 +20,7 @@ OPERATION_COUNTS = {
     'aircraft_rhs': 2334,
     'aircraft_rhs_fixed_speed': 2315,
     'aircraft_rhs_quasi_steady_flap': 2352,
+    'aircraft_rhs_lag': 3597,
     'aircraft_jacobian': 9472,
     'aircraft_outputs': 1921,
     'aircraft_loads': 1951,
@@ -2045,6 +2046,810 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     x_dot[20] = tmp362*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
     x_dot[21] = tmp362*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
     x_dot[22] = tmp362*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
+
+
+@njit(cache=True, fastmath=True)
+def aircraft_rhs_lag(state, demand, params, x_dot):
+    """State derivative of the whole Level 1 aircraft: dynamic flap and lag, governed rotor speed (the shaft driven through the lag restraints).
+
+    Reference: Padfield Sec. 3.3 (assembled from Secs. 3.2.1-3.2.5 and 3A)
+
+    Args:
+        state: (35,) float64; aircraft state (layouts.AIRCRAFT_STATE_LAG). Elements read:
+            [0] u [m/s]: cg velocity along body x (forward)
+            [1] v [m/s]: cg velocity along body y (starboard)
+            [2] w [m/s]: cg velocity along body z (down)
+            [3] p [rad/s]: body angular velocity about x
+            [4] q [rad/s]: body angular velocity about y
+            [5] r [rad/s]: body angular velocity about z
+            [6] Phi [rad]: Euler roll angle (third rotation, about body x)
+            [7] Theta [rad]: Euler pitch angle (second rotation)
+            [8] Psi [rad]: Euler yaw angle (first rotation, about Earth z)
+            [11] z_E [m]: cg position along Earth z (down)
+            [12] beta_0 [rad]: main-rotor multiblade coning
+            [13] beta_1c [rad]: cos(psi) flap, hub axes (+: disc forward)
+            [14] beta_1s [rad]: sin(psi) flap, hub axes
+            [15] beta_0_dot [rad/s]: d beta_0 / dt
+            [16] beta_1c_dot [rad/s]: d beta_1c / dt
+            [17] beta_1s_dot [rad/s]: d beta_1s / dt
+            [18] lambda_0 [1]: main-rotor uniform induced inflow over Omega R
+            [19] lambda_1s [1]: main-rotor sin(psi) inflow gradient over Omega R
+            [20] lambda_1c [1]: main-rotor cos(psi) inflow gradient
+            [21] lambda_0T [1]: tail-rotor uniform inflow over Omega_T R_T
+            [22] Omega [rad/s]: main-rotor angular speed
+            [23] Q_e [N*m]: engine torque referred to the main-rotor shaft
+            [24] x_gov [rad]: time integral of the rotor-speed error
+            [25] theta_0 [rad]: main-rotor collective blade pitch
+            [26] theta_1s [rad]: main-rotor sin(psi) cyclic pitch, hub axes
+            [27] theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
+            [28] theta_0T [rad]: tail-rotor collective blade pitch
+            [29] zeta_0 [rad]: main-rotor multiblade collective lag
+            [30] zeta_1c [rad]: cos(psi) lag, hub axes
+            [31] zeta_1s [rad]: sin(psi) lag, hub axes
+            [32] zeta_0_dot [rad/s]: d zeta_0 / dt
+            [33] zeta_1c_dot [rad/s]: d zeta_1c / dt
+            [34] zeta_1s_dot [rad/s]: d zeta_1s / dt
+        demand: (4,) float64; blade-pitch demands (layouts.CONTROL). Elements read:
+            [0] theta_0_d [rad]: main-rotor collective blade-pitch demand
+            [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
+            [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
+            [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
+        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [0] M_a [kg]: aircraft mass
+            [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
+            [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
+            [3] I_zz [kg*m^2]: moment of inertia about body z through the cg
+            [4] I_xz [kg*m^2]: product of inertia: integral of x z dm
+            [5] g [m/s^2]: acceleration due to gravity
+            [6] R [m]: main-rotor radius
+            [7] Omega_0 [rad/s]: nominal (governed) main-rotor speed
+            [8] N_b [1]: number of main-rotor blades
+            [9] c [m]: main-rotor blade chord
+            [10] a_0 [1/rad]: main-rotor blade lift-curve slope
+            [11] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
+            [12] delta_0 [1]: blade profile-drag coefficient at zero thrust
+            [13] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
+            [14] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
+            [15] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [17] h_R [m]: height of the hub above the cg, along body -z
+            [18] x_cg [m]: distance of the cg forward of the hub, along body x
+            [19] gamma_s [rad]: forward tilt of the shaft from body -z
+            [20] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [21] V_ref_f [m/s]: airspeed of the fuselage data
+            [22] rho_ref_f [kg/m^3]: density of the fuselage data
+            [23] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [24] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [25] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [36] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [37] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [44] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [45] x_fp [m]: plan-area cross-flow force, x from cg
+            [46] x_fs [m]: side-area cross-flow force, x from cg
+            [47] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [93] S_tp [m^2]: horizontal tailplane area
+            [94] a_tp [1/rad]: tailplane lift-curve slope
+            [95] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [96] alpha_0tp [rad]: tailplane incidence to body x
+            [97] l_tp [m]: distance of the tailplane aft of the cg
+            [98] h_tp [m]: height of the tailplane above the cg
+            [99] C_Ntp [1]: tailplane normal force at 90 deg
+            [100] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [101] S_fn [m^2]: vertical fin area
+            [102] a_fn [1/rad]: fin lift-curve slope
+            [103] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [104] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [105] l_fn [m]: distance of the fin aft of the cg
+            [106] h_fn [m]: height of the fin's centre of pressure above the cg
+            [107] C_Nfn [1]: fin normal force at 90 deg
+            [108] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+            [109] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+            [110] R_T [m]: tail-rotor radius
+            [111] g_T [1]: tail-rotor speed over main-rotor speed
+            [112] N_bT [1]: number of tail-rotor blades
+            [113] c_T [m]: tail-rotor blade chord
+            [114] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [115] delta_0T [1]: tail-rotor profile-drag coefficient
+            [116] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [117] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [118] h_T [m]: height of the tail-rotor hub above the cg
+            [119] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [120] I_R [kg*m^2]: rotors, transmission and engine about the shaft
+            [121] tau_e [s]: lag of engine torque behind its demand
+            [122] omega_gov [rad/s]: natural frequency of the speed loop
+            [123] zeta_gov [1]: damping ratio of the speed loop
+            [125] tau_act [s]: first-order blade-pitch actuator lag
+            [126] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [127] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [128] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+        x_dot: (35,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_LAG
+
+    Operations after cse: 3597
+    """
+    u = state[0]  # forward_velocity [m/s]
+    v = state[1]  # lateral_velocity [m/s]
+    w = state[2]  # vertical_velocity [m/s]
+    p = state[3]  # roll_rate [rad/s]
+    q = state[4]  # pitch_rate [rad/s]
+    r = state[5]  # yaw_rate [rad/s]
+    Phi = state[6]  # roll_attitude [rad]
+    Theta = state[7]  # pitch_attitude [rad]
+    Psi = state[8]  # heading [rad]
+    z_E = state[11]  # down_position [m]
+    beta_0 = state[12]  # coning [rad]
+    beta_1c = state[13]  # longitudinal_flapping [rad]
+    beta_1s = state[14]  # lateral_flapping [rad]
+    beta_0_dot = state[15]  # coning_rate [rad/s]
+    beta_1c_dot = state[16]  # longitudinal_flapping_rate [rad/s]
+    beta_1s_dot = state[17]  # lateral_flapping_rate [rad/s]
+    lambda_0 = state[18]  # uniform_inflow [1]
+    lambda_1s = state[19]  # lateral_inflow [1]
+    lambda_1c = state[20]  # longitudinal_inflow [1]
+    lambda_0T = state[21]  # tail_rotor_inflow [1]
+    Omega = state[22]  # rotor_speed [rad/s]
+    Q_e = state[23]  # engine_torque [N*m]
+    x_gov = state[24]  # governor_integral [rad]
+    theta_0 = state[25]  # collective_pitch [rad]
+    theta_1s = state[26]  # longitudinal_cyclic [rad]
+    theta_1c = state[27]  # lateral_cyclic [rad]
+    theta_0T = state[28]  # tail_rotor_collective [rad]
+    zeta_0 = state[29]  # collective_lag [rad]
+    zeta_1c = state[30]  # longitudinal_lag [rad]
+    zeta_1s = state[31]  # lateral_lag [rad]
+    zeta_0_dot = state[32]  # collective_lag_rate [rad/s]
+    zeta_1c_dot = state[33]  # longitudinal_lag_rate [rad/s]
+    zeta_1s_dot = state[34]  # lateral_lag_rate [rad/s]
+    theta_0_d = demand[0]  # collective_pitch [rad]
+    theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
+    theta_1c_d = demand[2]  # lateral_cyclic [rad]
+    theta_0T_d = demand[3]  # tail_rotor_collective [rad]
+    M_a = params[0]  # mass [kg]
+    I_xx = params[1]  # roll_inertia [kg*m^2]
+    I_yy = params[2]  # pitch_inertia [kg*m^2]
+    I_zz = params[3]  # yaw_inertia [kg*m^2]
+    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
+    g = params[5]  # gravity [m/s^2]
+    R = params[6]  # rotor_radius [m]
+    Omega_0 = params[7]  # nominal_rotor_speed [rad/s]
+    N_b = params[8]  # blade_count [1]
+    c = params[9]  # blade_chord [m]
+    a_0 = params[10]  # lift_curve_slope [1/rad]
+    theta_tw = params[11]  # blade_twist [rad]
+    delta_0 = params[12]  # profile_drag [1]
+    delta_2 = params[13]  # profile_drag_thrust_factor [1]
+    I_beta = params[14]  # blade_flap_inertia [kg*m^2]
+    K_beta = params[15]  # hub_stiffness [N*m/rad]
+    h_R = params[17]  # hub_height [m]
+    x_cg = params[18]  # cg_forward_of_hub [m]
+    gamma_s = params[19]  # shaft_tilt [rad]
+    s_Omega = params[20]  # rotation_sense [1]
+    V_ref_f = params[21]  # fuselage_reference_speed [m/s]
+    rho_ref_f = params[22]  # fuselage_reference_density [kg/m^3]
+    X_f0 = params[23]  # fuselage_x_force_c0 [N]
+    X_f1 = params[24]  # fuselage_x_force_c1 [N/rad]
+    X_f2 = params[25]  # fuselage_x_force_c2 [N/rad^2]
+    X_f3 = params[26]  # fuselage_x_force_c3 [N/rad^3]
+    Z_f0 = params[27]  # fuselage_z_force_c0 [N]
+    Z_f1 = params[28]  # fuselage_z_force_c1 [N/rad]
+    Z_f2 = params[29]  # fuselage_z_force_c2 [N/rad^2]
+    Z_f3 = params[30]  # fuselage_z_force_c3 [N/rad^3]
+    M_f0 = params[31]  # fuselage_pitching_moment_c0 [N*m]
+    M_f1 = params[32]  # fuselage_pitching_moment_c1 [N*m/rad]
+    M_f2 = params[33]  # fuselage_pitching_moment_c2 [N*m/rad^2]
+    M_f3 = params[34]  # fuselage_pitching_moment_c3 [N*m/rad^3]
+    Y_f0 = params[35]  # fuselage_y_force_c0 [N]
+    Y_f1 = params[36]  # fuselage_y_force_c1 [N/rad]
+    Y_f2 = params[37]  # fuselage_y_force_c2 [N/rad^2]
+    Y_f3 = params[38]  # fuselage_y_force_c3 [N/rad^3]
+    N_f0 = params[39]  # fuselage_yawing_moment_c0 [N*m]
+    N_f1 = params[40]  # fuselage_yawing_moment_c1 [N*m/rad]
+    N_f2 = params[41]  # fuselage_yawing_moment_c2 [N*m/rad^2]
+    N_f3 = params[42]  # fuselage_yawing_moment_c3 [N*m/rad^3]
+    Z_f90 = params[43]  # fuselage_vertical_drag [N]
+    Y_f90 = params[44]  # fuselage_side_drag [N]
+    x_fp = params[45]  # fuselage_plan_centre_forward [m]
+    x_fs = params[46]  # fuselage_side_centre_forward [m]
+    k_f = params[47]  # fuselage_downwash_factor [1]
+    S_tp = params[93]  # tailplane_area [m^2]
+    a_tp = params[94]  # tailplane_lift_curve_slope [1/rad]
+    c_tp3 = params[95]  # tailplane_lift_cubic [1/rad^2]
+    alpha_0tp = params[96]  # tailplane_incidence [rad]
+    l_tp = params[97]  # tailplane_arm [m]
+    h_tp = params[98]  # tailplane_height [m]
+    C_Ntp = params[99]  # tailplane_flat_plate_coefficient [1]
+    k_tp = params[100]  # tailplane_downwash_factor [1]
+    S_fn = params[101]  # fin_area [m^2]
+    a_fn = params[102]  # fin_lift_curve_slope [1/rad]
+    c_fn3 = params[103]  # fin_lift_cubic [1/rad^2]
+    beta_0fn = params[104]  # fin_incidence [rad]
+    l_fn = params[105]  # fin_arm [m]
+    h_fn = params[106]  # fin_height [m]
+    C_Nfn = params[107]  # fin_flat_plate_coefficient [1]
+    K_zeta = params[108]  # lag_stiffness [N*m/rad]
+    C_zeta = params[109]  # lag_damping [N*m*s/rad]
+    R_T = params[110]  # tail_rotor_radius [m]
+    g_T = params[111]  # tail_rotor_gear_ratio [1]
+    N_bT = params[112]  # tail_rotor_blade_count [1]
+    c_T = params[113]  # tail_rotor_chord [m]
+    a_0T = params[114]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_0T = params[115]  # tail_rotor_profile_drag [1]
+    delta_2T = params[116]  # tail_rotor_profile_drag_thrust_factor [1]
+    l_T = params[117]  # tail_rotor_arm [m]
+    h_T = params[118]  # tail_rotor_height [m]
+    k_fin = params[119]  # fin_blockage [1]
+    I_R = params[120]  # drivetrain_inertia [kg*m^2]
+    tau_e = params[121]  # engine_time_constant [s]
+    omega_gov = params[122]  # governor_bandwidth [rad/s]
+    zeta_gov = params[123]  # governor_damping_ratio [1]
+    tau_act = params[125]  # actuator_time_constant [s]
+    K_p_sas = params[126]  # roll_rate_feedback [s]
+    K_q_sas = params[127]  # pitch_rate_feedback [s]
+    K_r_sas = params[128]  # yaw_rate_feedback [s]
+    tmp0 = -u
+    tmp1 = -h_R*q - tmp0
+    tmp2 = math.cos(gamma_s)
+    tmp3 = q*x_cg + w
+    tmp4 = math.sin(gamma_s)
+    tmp5 = 1.0/(Omega)
+    tmp6 = tmp5/R
+    tmp7 = tmp5/(R_T*g_T)
+    tmp8 = s_Omega*tmp7
+    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
+    mu_x = tmp6*(tmp1*tmp2 + tmp3*tmp4)
+    mu_y = tmp6*(h_R*p - r*x_cg + v)
+    mu_z = tmp6*(-tmp1*tmp4 + tmp2*tmp3)
+    p_bar_h = tmp5*(p*tmp2 + r*tmp4)
+    q_bar_h = q*tmp5
+    r_bar_h = tmp5*(-p*tmp4 + r*tmp2)
+    beta_0_p = beta_0_dot*tmp5
+    beta_1c_p = beta_1c_dot*tmp5
+    beta_1s_p = beta_1s_dot*tmp5
+    mu_xT = tmp7*(-h_T*q - tmp0)
+    mu_yT = tmp8*(l_T*q + w)
+    mu_zT = -tmp8*(h_T*p - l_T*r + v)
+    tmp9 = 1.0/(Omega)
+    zeta_0_p = tmp9*zeta_0_dot
+    zeta_1c_p = tmp9*zeta_1c_dot
+    zeta_1s_p = tmp9*zeta_1s_dot
+    Q_zeta = C_zeta*N_b*Omega*zeta_0_p + K_zeta*N_b*zeta_0
+    tmp10 = 1.0/(math.pi)
+    tmp11 = (1.0/4.0)*tmp10
+    tmp12 = N_b*a_0*c/R
+    tmp13 = tmp11*tmp12
+    tmp14 = tmp10*tmp12
+    tmp15 = (1.0/6.0)*tmp14
+    tmp16 = (1.0/8.0)*tmp14
+    tmp17 = theta_tw*tmp16
+    tmp18 = mu_x*tmp16
+    tmp19 = (mu_x*mu_x)
+    tmp20 = theta_0*tmp13
+    tmp21 = (mu_y*mu_y)
+    tmp22 = mu_y*s_Omega
+    tmp23 = tmp16*tmp22
+    tmp24 = N_bT*a_0T*c_T/R_T
+    tmp25 = tmp11*tmp24
+    tmp26 = theta_0T*tmp25
+    C_T = -beta_0_p*tmp15 - beta_1c_p*tmp23 - beta_1s_p*tmp18 - lambda_0*tmp13 - lambda_1c*tmp23 - lambda_1s*tmp18 + mu_x*theta_1s*tmp13 + mu_z*tmp13 + p_bar_h*s_Omega*tmp18 + q_bar_h*tmp23 + theta_0*tmp15 + theta_1c*tmp13*tmp22 + tmp17*tmp19 + tmp17*tmp21 + tmp17 + tmp19*tmp20 + tmp20*tmp21
+    C_TT = -lambda_0T*tmp25 + (mu_xT*mu_xT)*tmp26 + (mu_yT*mu_yT)*tmp26 + mu_zT*tmp25 + (1.0/6.0)*theta_0T*tmp10*tmp24
+    delta = (C_T*C_T)*delta_2 + delta_0
+    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
+    tmp27 = 1.0/(math.pi)
+    tmp28 = (1.0/16.0)*tmp27
+    tmp29 = 1.0/(R)
+    tmp30 = c*tmp29
+    tmp31 = N_b*tmp30
+    tmp32 = a_0*tmp31
+    tmp33 = p_bar_h*tmp32
+    tmp34 = tmp28*tmp33
+    tmp35 = beta_0*mu_y
+    tmp36 = tmp27*tmp32
+    tmp37 = (1.0/12.0)*tmp36
+    tmp38 = tmp35*tmp37
+    tmp39 = N_b*beta_1c
+    tmp40 = a_0*tmp30
+    tmp41 = tmp28*tmp40
+    tmp42 = tmp39*tmp41
+    tmp43 = tmp28*tmp32
+    tmp44 = s_Omega*theta_1s*tmp43
+    tmp45 = (mu_x*mu_x)
+    tmp46 = (1.0/6.0)*theta_0
+    tmp47 = tmp36*tmp46
+    tmp48 = mu_x*s_Omega
+    tmp49 = (1.0/8.0)*tmp27
+    tmp50 = tmp32*tmp49
+    tmp51 = mu_x*tmp50
+    tmp52 = s_Omega*tmp51
+    tmp53 = N_b*beta_1s
+    tmp54 = mu_x*mu_y
+    tmp55 = theta_1c*tmp43
+    tmp56 = (mu_y*mu_y)
+    tmp57 = (1.0/32.0)*tmp56
+    tmp58 = tmp27*tmp40
+    tmp59 = tmp39*tmp58
+    tmp60 = s_Omega*tmp59
+    tmp61 = theta_1s*tmp36
+    tmp62 = s_Omega*tmp61
+    tmp63 = (3.0/32.0)*tmp45
+    tmp64 = q_bar_h*tmp43
+    tmp65 = tmp53*tmp58
+    tmp66 = tmp57*tmp65
+    tmp67 = theta_1c*tmp36
+    tmp68 = (1.0/32.0)*tmp45
+    tmp69 = (3.0/32.0)*tmp56
+    tmp70 = mu_y*s_Omega
+    tmp71 = mu_y*tmp50
+    tmp72 = s_Omega*tmp71
+    tmp73 = mu_z*tmp72
+    tmp74 = (1.0/4.0)*tmp27
+    tmp75 = delta*tmp31*tmp74
+    tmp76 = (3.0/8.0)*tmp59
+    tmp77 = tmp32*tmp74
+    tmp78 = lambda_0*tmp77
+    tmp79 = beta_0_p*tmp36
+    tmp80 = (1.0/6.0)*tmp79
+    tmp81 = tmp39*tmp40
+    tmp82 = tmp49*tmp81
+    tmp83 = theta_tw*tmp82
+    tmp84 = theta_1s*tmp50
+    tmp85 = mu_z*tmp84
+    tmp86 = beta_0*tmp37
+    tmp87 = tmp74*tmp81
+    tmp88 = mu_z*tmp77
+    tmp89 = (beta_0*beta_0)
+    tmp90 = (beta_1c*beta_1c)
+    tmp91 = (1.0/12.0)*beta_0
+    tmp92 = beta_0_p*tmp37
+    tmp93 = theta_0*tmp37
+    tmp94 = theta_tw*tmp43
+    tmp95 = p_bar_h*tmp65
+    tmp96 = (7.0/32.0)*mu_y
+    tmp97 = beta_0*tmp56
+    tmp98 = (1.0/2.0)*tmp65
+    tmp99 = theta_1c*tmp77
+    tmp100 = theta_0*tmp87
+    tmp101 = mu_x*theta_0
+    tmp102 = tmp33*tmp74
+    tmp103 = mu_x*theta_1s
+    tmp104 = theta_tw*tmp51
+    tmp105 = tmp27*tmp33
+    tmp106 = s_Omega*tmp105
+    tmp107 = (1.0/12.0)*theta_0
+    tmp108 = s_Omega*theta_tw
+    tmp109 = (1.0/32.0)*mu_x
+    tmp110 = tmp109*tmp59
+    tmp111 = tmp109*tmp65
+    tmp112 = tmp109*tmp67
+    tmp113 = mu_y*theta_1c
+    tmp114 = lambda_0*s_Omega
+    tmp115 = (1.0/6.0)*beta_0_p
+    tmp116 = beta_0_p*theta_0
+    tmp117 = theta_tw*tmp92
+    tmp118 = beta_1s_p*tmp61
+    tmp119 = (3.0/32.0)*mu_x
+    tmp120 = lambda_1s*tmp61
+    tmp121 = (5.0/32.0)*tmp60
+    tmp122 = s_Omega*tmp35
+    tmp123 = mu_z*tmp36
+    tmp124 = (3.0/4.0)*tmp123
+    tmp125 = (3.0/8.0)*tmp122
+    tmp126 = tmp105*tmp48
+    tmp127 = tmp35*tmp77
+    tmp128 = s_Omega*tmp53
+    tmp129 = tmp40*tmp49
+    tmp130 = tmp128*tmp129
+    tmp131 = (1.0/32.0)*mu_y
+    tmp132 = tmp48*tmp59
+    tmp133 = beta_1c_p*mu_y
+    tmp134 = (1.0/32.0)*tmp62
+    tmp135 = (1.0/32.0)*tmp67
+    tmp136 = tmp135*tmp70
+    tmp137 = lambda_1c*mu_y
+    tmp138 = tmp128*tmp58
+    tmp139 = tmp138*tmp96
+    tmp140 = tmp128*tmp40*tmp74
+    tmp141 = theta_0*tmp140
+    tmp142 = theta_tw*tmp130
+    tmp143 = (beta_1s*beta_1s)
+    tmp144 = s_Omega*tmp88
+    tmp145 = q_bar_h*s_Omega
+    tmp146 = tmp129*tmp53
+    tmp147 = s_Omega*tmp93
+    tmp148 = tmp131*tmp59
+    tmp149 = (1.0/32.0)*tmp65
+    tmp150 = (3.0/32.0)*tmp67
+    tmp151 = mu_x*tmp35
+    tmp152 = beta_0*tmp48
+    tmp153 = s_Omega*theta_1s
+    tmp154 = tmp109*tmp62
+    tmp155 = tmp135*tmp48
+    tmp156 = beta_0*tmp36
+    tmp157 = tmp50*tmp89
+    tmp158 = tmp36*tmp90
+    tmp159 = tmp143*tmp36
+    tmp160 = (1.0/6.0)*mu_x
+    tmp161 = tmp156*tmp160
+    tmp162 = (1.0/6.0)*tmp35
+    tmp163 = (1.0/2.0)*K_beta
+    tmp164 = N_bT*c_T/R_T
+    tmp165 = delta_T*tmp164*tmp49
+    tmp166 = a_0T*tmp164
+    tmp167 = tmp166*tmp74
+    tmp168 = mu_zT*tmp166*tmp27
+    tmp169 = (1.0/6.0)*theta_0T
+    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp27*tmp29 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp27*tmp29*tmp45 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp27*tmp29 - mu_z*tmp52 - s_Omega*tmp42 - theta_tw*tmp52 - tmp34 - tmp38 - tmp41*tmp53*tmp54 - tmp44 - tmp47*tmp48 - tmp54*tmp55 - tmp57*tmp60 - tmp57*tmp62 - tmp62*tmp63
+    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp27*tmp29 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp27*tmp29 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp27*tmp29*tmp45 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp27*tmp29 - theta_tw*tmp72 - tmp44*tmp54 - tmp47*tmp70 - tmp55 - tmp64 - tmp66 - tmp67*tmp68 - tmp67*tmp69 - tmp73
+    C_H = beta_0_p*tmp87 - beta_1c_p*tmp111 + beta_1c_p*tmp112 + beta_1c_p*tmp86 - beta_1s*tmp70*tmp82 - beta_1s_p*tmp110 + beta_1s_p*tmp136 + beta_1s_p*tmp139 - beta_1s_p*tmp78 - beta_1s_p*tmp80 + beta_1s_p*tmp88 + beta_1s_p*tmp93 + beta_1s_p*tmp94 + lambda_0*tmp104 + lambda_0*tmp76 + lambda_0*tmp84 - lambda_1c*tmp111 + lambda_1c*tmp112 + lambda_1c*tmp86 - lambda_1s*tmp110 + lambda_1s*tmp136 + lambda_1s*tmp139 - lambda_1s*tmp78 - lambda_1s*tmp80 + lambda_1s*tmp88 + lambda_1s*tmp93 + lambda_1s*tmp94 + mu_x*tmp117 + mu_x*tmp75 - mu_y*q_bar_h*tmp121 - mu_y*theta_1s*tmp130 - mu_z*s_Omega*tmp102 - mu_z*tmp104 - mu_z*tmp76 + (1.0/32.0)*p_bar_h*tmp132 + q_bar_h*tmp111 - q_bar_h*tmp112 - q_bar_h*tmp131*tmp62 - q_bar_h*tmp86 - theta_0*tmp125*tmp36 - theta_1c*tmp70*tmp87 - theta_1c*tmp86 - 3.0/32.0*theta_1s*tmp126 - theta_1s*tmp127*tmp48 + theta_1s*tmp92 - tmp100*tmp56 + tmp101*tmp78 - tmp101*tmp88 + tmp102*tmp114 - tmp103*tmp82 - 1.0/32.0*tmp105*tmp113 - tmp106*tmp107 + tmp106*tmp115 - tmp108*tmp127 - tmp108*tmp34 + (3.0/4.0)*tmp114*tmp35*tmp36 + tmp116*tmp51 + tmp118*tmp119 + tmp119*tmp120 + tmp121*tmp133 + tmp121*tmp137 - tmp122*tmp124 + tmp125*tmp79 + (1.0/2.0)*tmp132*tmp35 + tmp133*tmp134 + tmp134*tmp137 - tmp141*tmp54 - tmp142*tmp54 - tmp46*tmp59 + tmp51*tmp89 + tmp51*tmp90 - tmp56*tmp83 + tmp65*tmp91 - tmp83 - tmp85 - tmp95*tmp96 - tmp97*tmp98 - tmp97*tmp99
+    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp27*tmp29 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp27*tmp29*tmp45 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp27*tmp29 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp27*tmp29 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp27*tmp29 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp27*tmp29 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp27*tmp29 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp27*tmp29 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp27*tmp29 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp27*tmp29 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp27*tmp29 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp27*tmp29 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp27*tmp29 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp27*tmp29 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp27*tmp29 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp27*tmp29 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp27*tmp29 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp27*tmp29 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp27*tmp29 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp27*tmp29 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp27*tmp29 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp27*tmp29 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp27*tmp29 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp27*tmp29 - beta_0*tmp153*tmp45*tmp77 - beta_1c_p*tmp108*tmp43 - beta_1c_p*tmp144 - beta_1c_p*tmp147 - beta_1c_p*tmp154 - beta_1s_p*tmp148 - beta_1s_p*tmp155 - lambda_0*theta_tw*tmp71 - lambda_1c*tmp108*tmp43 - lambda_1c*tmp144 - lambda_1c*tmp147 - lambda_1c*tmp154 - lambda_1s*tmp148 - lambda_1s*tmp155 - 5.0/32.0*mu_x*tmp95 - mu_y*theta_0*tmp78 - mu_y*tmp117 - mu_y*tmp75 - 3.0/8.0*mu_z*tmp138 - 7.0/32.0*q_bar_h*tmp132 - s_Omega*theta_1c*tmp92 - s_Omega*theta_1s*tmp86 - 3.0/8.0*theta_0*tmp156*tmp48 - theta_1c*tmp114*tmp50 - theta_1c*tmp48*tmp82 - theta_tw*tmp152*tmp77 - tmp100*tmp54 - tmp103*tmp140 - tmp105*tmp91 - tmp113*tmp146 - tmp116*tmp71 - tmp118*tmp131 - tmp120*tmp131 - tmp124*tmp152 - tmp133*tmp149 - tmp133*tmp150 - tmp137*tmp149 - tmp137*tmp150 - tmp138*tmp46 - tmp141*tmp45 - tmp142*tmp45 - tmp142 - tmp143*tmp71 - tmp145*tmp78 - tmp145*tmp80 - tmp151*tmp98 - tmp151*tmp99 - tmp54*tmp83 - tmp60*tmp91 - tmp71*tmp89
+    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp27*tmp29 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp27*tmp29 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp27*tmp29 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp27*tmp29 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp27*tmp29 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp27*tmp29 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp27*tmp29 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp27*tmp29 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp27*tmp29 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp27*tmp29 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp27*tmp29*tmp45 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp27*tmp29 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp27*tmp29 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp27*tmp29*tmp45 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp27*tmp29 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp27*tmp29 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp27*tmp29 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp27*tmp29 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp27*tmp29 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp27*tmp29 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp27*tmp29 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp27*tmp29 + (1.0/8.0)*N_b*c*delta*tmp27*tmp29*tmp45 + (1.0/8.0)*N_b*c*delta*tmp27*tmp29*tmp56 + (1.0/8.0)*N_b*c*delta*tmp27*tmp29 - beta_0*tmp160*tmp65 - (beta_0_p*beta_0_p)*tmp50 - (beta_1c_p*beta_1c_p)*tmp43 - beta_1c_p*lambda_1c*tmp50 - beta_1c_p*tmp146 - beta_1c_p*tmp161 - (beta_1s_p*beta_1s_p)*tmp43 - beta_1s_p*lambda_1s*tmp50 - (lambda_0*lambda_0)*tmp77 - lambda_0*mu_x*tmp87 - 1.0/3.0*lambda_0*tmp79 - (lambda_1c*lambda_1c)*tmp43 - lambda_1c*tmp146 - lambda_1c*tmp161 - (lambda_1s*lambda_1s)*tmp43 - mu_x*tmp115*tmp59 - mu_x*tmp85 - mu_y*mu_z*tmp140 - (mu_z*mu_z)*tmp77 - mu_z*theta_tw*tmp50 - (p_bar_h*p_bar_h)*tmp43 - p_bar_h*s_Omega*tmp82 - (q_bar_h*q_bar_h)*tmp43 - q_bar_h*tmp70*tmp93 - theta_1c*tmp64 - theta_1c*tmp66 - theta_1c*tmp73 - theta_1s*tmp128*tmp41*tmp54 - theta_1s*tmp42 - theta_1s*tmp57*tmp59 - theta_tw*tmp34*tmp48 - theta_tw*tmp64*tmp70 - tmp105*tmp162 - tmp107*tmp126 - tmp123*tmp46 - tmp143*tmp43 - tmp153*tmp34 - tmp153*tmp38 - tmp157*tmp45 - tmp157*tmp56 - tmp158*tmp57 - tmp158*tmp63 - tmp159*tmp68 - tmp159*tmp69 - tmp162*tmp60 - tmp43*tmp90
+    L_h = -tmp128*tmp163
+    M_h = -tmp163*tmp39
+    C_QT = -(lambda_0T*lambda_0T)*tmp167 + lambda_0T*tmp166*tmp169*tmp27 + (1.0/2.0)*lambda_0T*tmp168 + (mu_xT*mu_xT)*tmp165 + (mu_yT*mu_yT)*tmp165 - (mu_zT*mu_zT)*tmp167 + tmp165 - tmp168*tmp169
+    tmp170 = math.pi*(Omega*Omega)*rho
+    Q_R = C_Q*R**5.0*tmp170
+    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp170
+    tmp171 = math.sin(gamma_s)
+    tmp172 = lambda_0 - mu_z
+    tmp173 = tmp172**8.0
+    tmp174 = Omega*R*lambda_0*tmp173
+    tmp175 = tmp171*tmp174
+    tmp176 = math.cos(gamma_s)
+    tmp177 = h_R*tmp176 - tmp171*x_cg
+    tmp178 = 1.0/(R)
+    tmp179 = mu_x*tmp178
+    tmp180 = tmp172*tmp178
+    tmp181 = (mu_y*mu_y)/(R*R)
+    tmp182 = tmp173 + 1.0e-40
+    tmp183 = k_f/(tmp182 + (((tmp177*tmp177)*tmp181 + ((tmp177*tmp179 + tmp180*(h_R*tmp171 + tmp176*x_cg))*(tmp177*tmp179 + tmp180*(h_R*tmp171 + tmp176*x_cg))))*((tmp177*tmp177)*tmp181 + ((tmp177*tmp179 + tmp180*(h_R*tmp171 + tmp176*x_cg))*(tmp177*tmp179 + tmp180*(h_R*tmp171 + tmp176*x_cg))))*((tmp177*tmp177)*tmp181 + ((tmp177*tmp179 + tmp180*(h_R*tmp171 + tmp176*x_cg))*(tmp177*tmp179 + tmp180*(h_R*tmp171 + tmp176*x_cg))))*((tmp177*tmp177)*tmp181 + ((tmp177*tmp179 + tmp180*(h_R*tmp171 + tmp176*x_cg))*(tmp177*tmp179 + tmp180*(h_R*tmp171 + tmp176*x_cg))))))
+    tmp184 = tmp175*tmp183 + u
+    tmp185 = tmp184*abs(tmp184)
+    tmp186 = X_f0*tmp185
+    tmp187 = (v*v)
+    tmp188 = tmp174*tmp176
+    tmp189 = tmp183*tmp188 - w
+    tmp190 = -tmp189
+    tmp191 = (tmp184*tmp184) + (tmp190*tmp190)
+    tmp192 = tmp187 + tmp191
+    tmp193 = math.sqrt(tmp191 + math.exp(-tmp191))
+    tmp194 = 0.76604444311897801*tmp193
+    tmp195 = math.atan2(tmp190, ((tmp184) if (tmp184 > tmp194) else (tmp194)))
+    tmp196 = (tmp195*tmp195)
+    tmp197 = (tmp195*tmp195*tmp195)
+    tmp198 = tmp184/tmp193
+    tmp199 = 5.7587704831436314*tmp198 - 4.411474127809771
+    tmp200 = tmp192 + math.exp(-tmp192)
+    tmp201 = tmp187/tmp200
+    tmp202 = 1.3949308436346985 - 3.3761185149839424*tmp201
+    tmp203 = ((1.0) if (tmp198 >= 0.93969262078590843) else (0.0) if (tmp198 <= 0.76604444311897801) else ((tmp199*tmp199*tmp199)*(-86.38155724715447*tmp198 + 6.0*(tmp199*tmp199) + 76.172111917146566)))*((1.0) if (tmp201 <= 0.11697777844051097) else (0.0) if (tmp201 >= 0.41317591116653473) else ((tmp202*tmp202*tmp202)*(50.641777724759135*tmp201 + 6.0*(tmp202*tmp202) - 10.923962654520478)))
+    tmp204 = rho/((V_ref_f*V_ref_f)*rho_ref_f)
+    tmp205 = v/math.sqrt(tmp200)
+    tmp206 = math.asin(((-0.64278760968653925) if (tmp205 < -0.64278760968653925) else (0.64278760968653925) if (tmp205 > 0.64278760968653925) else (tmp205)))
+    tmp207 = (tmp206*tmp206)
+    tmp208 = (tmp206*tmp206*tmp206)
+    tmp209 = tmp184*v
+    tmp210 = Y_f90*v*abs(v)
+    tmp211 = Y_f0*tmp185 + Y_f1*tmp209 - tmp210
+    tmp212 = tmp184*tmp190
+    tmp213 = Z_f90*tmp190*abs(tmp189)
+    tmp214 = Z_f0*tmp185 + Z_f1*tmp212 - tmp213
+    tmp215 = M_f0*tmp185 + M_f1*tmp212 + tmp213*x_fp
+    tmp216 = N_f0*tmp185 + N_f1*tmp209 - tmp210*x_fs
+    tmp217 = h_R - h_tp
+    tmp218 = -l_tp + x_cg
+    tmp219 = -tmp171*tmp218 + tmp176*tmp217
+    tmp220 = k_tp/(tmp182 + ((tmp181*(tmp219*tmp219) + ((tmp179*tmp219 + tmp180*(tmp171*tmp217 + tmp176*tmp218))*(tmp179*tmp219 + tmp180*(tmp171*tmp217 + tmp176*tmp218))))*(tmp181*(tmp219*tmp219) + ((tmp179*tmp219 + tmp180*(tmp171*tmp217 + tmp176*tmp218))*(tmp179*tmp219 + tmp180*(tmp171*tmp217 + tmp176*tmp218))))*(tmp181*(tmp219*tmp219) + ((tmp179*tmp219 + tmp180*(tmp171*tmp217 + tmp176*tmp218))*(tmp179*tmp219 + tmp180*(tmp171*tmp217 + tmp176*tmp218))))*(tmp181*(tmp219*tmp219) + ((tmp179*tmp219 + tmp180*(tmp171*tmp217 + tmp176*tmp218))*(tmp179*tmp219 + tmp180*(tmp171*tmp217 + tmp176*tmp218))))))
+    tmp221 = -h_tp*q + tmp175*tmp220 + u
+    tmp222 = l_tp*q - tmp188*tmp220 + w
+    tmp223 = math.sin(alpha_0tp)
+    tmp224 = math.cos(alpha_0tp)
+    tmp225 = tmp221*tmp223 + tmp222*tmp224
+    tmp226 = tmp221*tmp224 - tmp222*tmp223
+    tmp227 = (tmp225*tmp225) + (tmp226*tmp226)
+    tmp228 = math.sqrt(tmp227 + math.exp(-tmp227))
+    tmp229 = 0.76604444311897801*tmp228
+    tmp230 = math.atan2(tmp225, ((tmp226) if (tmp226 > tmp229) else (tmp229)))
+    tmp231 = 1.0/(tmp228)
+    tmp232 = C_Ntp*tmp225*tmp231
+    tmp233 = tmp226*tmp231
+    tmp234 = 5.7587704831436314*tmp233 - 4.411474127809771
+    tmp235 = (1.0/2.0)*rho
+    tmp236 = S_tp*tmp235*((tmp221*tmp221) + (tmp222*tmp222))*(tmp232 + (a_tp*(c_tp3*(tmp230*tmp230*tmp230) + tmp230) - tmp232)*((1.0) if (tmp233 >= 0.93969262078590843) else (0.0) if (tmp233 <= 0.76604444311897801) else ((tmp234*tmp234*tmp234)*(-86.38155724715447*tmp233 + 6.0*(tmp234*tmp234) + 76.172111917146566))))
+    tmp237 = -h_fn*q + u
+    tmp238 = h_fn*p - l_fn*r + v
+    tmp239 = math.sin(beta_0fn)
+    tmp240 = math.cos(beta_0fn)
+    tmp241 = tmp237*tmp239 + tmp238*tmp240
+    tmp242 = tmp237*tmp240 - tmp238*tmp239
+    tmp243 = (tmp241*tmp241) + (tmp242*tmp242)
+    tmp244 = math.sqrt(tmp243 + math.exp(-tmp243))
+    tmp245 = 0.76604444311897801*tmp244
+    tmp246 = math.atan2(tmp241, ((tmp242) if (tmp242 > tmp245) else (tmp245)))
+    tmp247 = 1.0/(tmp244)
+    tmp248 = C_Nfn*tmp241*tmp247
+    tmp249 = tmp242*tmp247
+    tmp250 = 5.7587704831436314*tmp249 - 4.411474127809771
+    tmp251 = S_fn*tmp235*((tmp237*tmp237) + (tmp238*tmp238))*(tmp248 + (a_fn*(c_fn3*(tmp246*tmp246*tmp246) + tmp246) - tmp248)*((1.0) if (tmp249 >= 0.93969262078590843) else (0.0) if (tmp249 <= 0.76604444311897801) else ((tmp250*tmp250*tmp250)*(-86.38155724715447*tmp249 + 6.0*(tmp250*tmp250) + 76.172111917146566))))
+    X_fuselage = tmp204*(tmp186 + tmp203*(-tmp186 + tmp192*(X_f0 + X_f1*tmp195 + X_f2*tmp196 + X_f3*tmp197)))
+    Y_fuselage = tmp204*(tmp203*(tmp192*(Y_f0 + Y_f1*tmp206 + Y_f2*tmp207 + Y_f3*tmp208) - tmp211) + tmp211)
+    Z_fuselage = tmp204*(tmp203*(tmp192*(Z_f0 + Z_f1*tmp195 + Z_f2*tmp196 + Z_f3*tmp197) - tmp214) + tmp214)
+    L_fuselage = 0.0
+    M_fuselage = tmp204*(tmp203*(tmp192*(M_f0 + M_f1*tmp195 + M_f2*tmp196 + M_f3*tmp197) - tmp215) + tmp215)
+    N_fuselage = tmp204*(tmp203*(tmp192*(N_f0 + N_f1*tmp206 + N_f2*tmp207 + N_f3*tmp208) - tmp216) + tmp216)
+    X_tailplane = 0.0
+    Y_tailplane = 0.0
+    Z_tailplane = -tmp236
+    L_tailplane = 0.0
+    M_tailplane = -l_tp*tmp236
+    N_tailplane = 0.0
+    X_fin = 0.0
+    Y_fin = -tmp251
+    Z_fin = 0.0
+    L_fin = -h_fn*tmp251
+    M_fin = 0.0
+    N_fin = l_fn*tmp251
+    tmp252 = math.sin(gamma_s)
+    tmp253 = (R*R*R*R)
+    tmp254 = (Omega*Omega)
+    tmp255 = math.pi*rho*tmp254
+    tmp256 = tmp253*tmp255
+    tmp257 = tmp252*tmp256
+    tmp258 = math.cos(gamma_s)
+    tmp259 = tmp256*tmp258
+    tmp260 = C_H*tmp259
+    tmp261 = C_Y*tmp256
+    tmp262 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp255*(1.0 - k_fin)
+    tmp263 = C_H*tmp257
+    tmp264 = C_T*tmp259
+    tmp265 = s_Omega*(-Q_T*g_T + Q_e)
+    X = C_T*tmp257 + X_fin + X_fuselage + X_tailplane - tmp260
+    Y = Y_fin + Y_fuselage + Y_tailplane + tmp261 + tmp262
+    Z = Z_fin + Z_fuselage + Z_tailplane - tmp263 - tmp264
+    L = L_fin + L_fuselage + L_h*tmp258 + L_tailplane + h_R*tmp261 + h_T*tmp262 - tmp252*tmp265
+    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp252*tmp253*tmp254 - tmp260) + x_cg*(-tmp263 - tmp264)
+    N = L_h*tmp252 + N_fin + N_fuselage + N_tailplane - l_T*tmp262 + tmp258*tmp265 - tmp261*x_cg
+    tmp266 = 1.0/(M_a)
+    tmp267 = g*math.cos(Theta)
+    tmp268 = (I_xz*I_xz)
+    tmp269 = 1.0/((I_xx*I_zz - tmp268))
+    tmp270 = q*r
+    tmp271 = p*q
+    tmp272 = I_xz*tmp271
+    tmp273 = I_yy*tmp270
+    tmp274 = I_xz*tmp270
+    u_dot = X*tmp266 - g*math.sin(Theta) - q*w + r*v
+    v_dot = Y*tmp266 + p*w - r*u + tmp267*math.sin(Phi)
+    w_dot = Z*tmp266 - p*v + q*u + tmp267*math.cos(Phi)
+    p_dot = tmp269*(I_xx*tmp272 + I_xz*N - I_yy*tmp272 - (I_zz*I_zz)*tmp270 + I_zz*L + I_zz*tmp272 + I_zz*tmp273 - tmp268*tmp270)
+    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
+    r_dot = tmp269*((I_xx*I_xx)*tmp271 - I_xx*I_yy*tmp271 + I_xx*N - I_xx*tmp274 + I_xz*L + I_xz*tmp273 - I_zz*tmp274 + tmp268*tmp271)
+    tmp275 = 1.0/(Omega*Omega)
+    tmp276 = math.cos(gamma_s)
+    tmp277 = math.sin(gamma_s)
+    p_bar_h_p = tmp275*(p_dot*tmp276 + r_dot*tmp277)
+    q_bar_h_p = q_dot*tmp275
+    r_bar_h_p = tmp275*(-p_dot*tmp277 + r_dot*tmp276)
+    Omega_dot = (-Q_T*g_T + Q_e - Q_zeta)/(I_R - I_beta*N_b)
+    Omega_p = Omega_dot/(Omega*Omega)
+    tmp278 = math.tan(Theta)
+    tmp279 = math.sin(Phi)
+    tmp280 = q*tmp279
+    tmp281 = math.cos(Phi)
+    tmp282 = r*tmp281
+    tmp283 = math.cos(Theta)
+    tmp284 = 1.0/(tmp283)
+    tmp285 = math.sin(Psi)
+    tmp286 = math.sin(Theta)
+    tmp287 = math.cos(Psi)
+    tmp288 = tmp279*tmp287
+    tmp289 = tmp279*tmp285
+    tmp290 = tmp281*tmp287
+    tmp291 = tmp283*u
+    tmp292 = (Omega*Omega)
+    tmp293 = 1.0/(I_beta)
+    tmp294 = 1.0/(tmp292)
+    tmp295 = tmp293*tmp294
+    tmp296 = K_beta*tmp295
+    tmp297 = (R*R*R*R)
+    tmp298 = c*rho*tmp293*tmp297
+    tmp299 = a_0*tmp298
+    tmp300 = (1.0/6.0)*tmp299
+    tmp301 = lambda_0*tmp300
+    tmp302 = (1.0/8.0)*a_0*tmp298
+    tmp303 = beta_0_p*tmp302
+    tmp304 = mu_z*tmp300
+    tmp305 = theta_0*tmp302
+    tmp306 = theta_tw*tmp299
+    tmp307 = (1.0/10.0)*tmp306
+    tmp308 = beta_1s_p*tmp299
+    tmp309 = (1.0/12.0)*mu_x
+    tmp310 = tmp308*tmp309
+    tmp311 = lambda_1s*tmp299
+    tmp312 = tmp309*tmp311
+    tmp313 = mu_x*tmp300
+    tmp314 = (mu_x*mu_x)
+    tmp315 = (mu_y*mu_y)
+    tmp316 = (1.0/12.0)*tmp306
+    tmp317 = (1.0/12.0)*tmp299
+    tmp318 = mu_y*s_Omega
+    tmp319 = beta_1c_p*tmp317*tmp318
+    tmp320 = tmp317*tmp318
+    tmp321 = lambda_1c*tmp320
+    tmp322 = tmp300*tmp318
+    tmp323 = p_bar_h*s_Omega
+    tmp324 = tmp299*tmp309
+    tmp325 = q_bar_h*tmp320
+    tmp326 = 2.0*beta_1s_p
+    tmp327 = mu_x*tmp318
+    tmp328 = tmp302*tmp327
+    tmp329 = (1.0/16.0)*tmp299
+    tmp330 = tmp315*tmp329
+    tmp331 = tmp314*tmp329
+    tmp332 = 2.0*tmp323
+    tmp333 = beta_1c_p*tmp302
+    tmp334 = lambda_1c*tmp302
+    tmp335 = q_bar_h*tmp302
+    tmp336 = theta_1c*tmp302
+    tmp337 = beta_0*tmp313
+    tmp338 = (3.0/16.0)*tmp299
+    tmp339 = theta_1c*tmp315
+    tmp340 = (1.0/4.0)*tmp299
+    tmp341 = lambda_0*tmp318
+    tmp342 = tmp340*tmp341
+    tmp343 = beta_0_p*tmp322
+    tmp344 = theta_0*tmp299
+    tmp345 = (1.0/3.0)*tmp318
+    tmp346 = mu_z*tmp340
+    tmp347 = tmp318*tmp346
+    tmp348 = (1.0/4.0)*tmp306
+    tmp349 = theta_1s*tmp302
+    tmp350 = tmp327*tmp349
+    tmp351 = 2.0*q_bar_h
+    tmp352 = 2.0*beta_1c_p
+    tmp353 = p_bar_h_p*s_Omega
+    tmp354 = beta_1s_p*tmp302
+    tmp355 = lambda_0*mu_x
+    tmp356 = tmp340*tmp355
+    tmp357 = beta_0_p*tmp313
+    tmp358 = (1.0/3.0)*mu_x
+    tmp359 = mu_x*tmp346
+    tmp360 = tmp302*tmp323
+    tmp361 = theta_1s*tmp330
+    tmp362 = beta_0*tmp322
+    tmp363 = tmp327*tmp336
+    tmp364 = lambda_0 - mu_z
+    tmp365 = math.sqrt(tmp314 + tmp315 + (tmp364*tmp364) + 1.0/1000000000000000000000000.0)
+    tmp366 = abs(tmp364)
+    tmp367 = tmp365 + tmp366
+    tmp368 = 1.0/(tmp367*tmp367)
+    tmp369 = tmp314*tmp368
+    tmp370 = tmp315*tmp368
+    tmp371 = tmp369 + tmp370
+    tmp372 = 4096.0*tmp369
+    tmp373 = (math.pi*math.pi)
+    tmp374 = 225.0*tmp373
+    tmp375 = tmp369*tmp374 - tmp372 + 4096.0
+    tmp376 = 4096.0*tmp370
+    tmp377 = tmp370*tmp374 - tmp376
+    tmp378 = 1.0/((tmp375 + tmp377))
+    tmp379 = tmp365*tmp378
+    tmp380 = lambda_1c*mu_x
+    tmp381 = 960.0*math.pi/tmp367
+    tmp382 = tmp379*tmp381
+    tmp383 = math.pi*Omega
+    tmp384 = (3.0/8.0)*tmp383
+    tmp385 = tmp378*(lambda_0*tmp366/tmp365 + tmp365)
+    tmp386 = (1.0/2.0)*tmp385/(tmp371 + 1.0)
+    tmp387 = lambda_1s*tmp386
+    tmp388 = tmp381*tmp385
+    tmp389 = lambda_1c*tmp386
+    tmp390 = tmp327*tmp368*(225.0*tmp373 - 8192.0)
+    tmp391 = (45.0/16.0)*tmp383
+    tmp392 = -Omega + Omega_0
+    tmp393 = 1.0/(tau_act)
+    tmp394 = beta_1c*beta_1c_p
+    tmp395 = beta_1s*beta_1s_p
+    tmp396 = C_zeta*tmp293/Omega + Omega_p
+    tmp397 = 2.0*beta_0
+    tmp398 = (beta_1c*beta_1c)
+    tmp399 = (beta_1s*beta_1s)
+    tmp400 = lambda_0*tmp299
+    tmp401 = theta_tw*tmp302
+    tmp402 = (beta_0*beta_0)*tmp302
+    tmp403 = theta_1s*tmp329
+    tmp404 = (1.0/32.0)*tmp299
+    tmp405 = tmp315*tmp404
+    tmp406 = (3.0/32.0)*tmp299
+    tmp407 = beta_0*tmp300
+    tmp408 = mu_y*p_bar_h
+    tmp409 = mu_x*tmp349
+    tmp410 = beta_1c*theta_1s
+    tmp411 = beta_0*theta_1s
+    tmp412 = q_bar_h*tmp318
+    tmp413 = (1.0/16.0)*tmp306
+    tmp414 = K_zeta*tmp293*tmp294 - 1.0
+    tmp415 = 2.0*beta_0_p
+    tmp416 = (1.0/3.0)*tmp400
+    tmp417 = (1.0/3.0)*mu_z*tmp299
+    tmp418 = beta_0_p*tmp340
+    tmp419 = beta_1s*tmp305
+    tmp420 = beta_0*tmp299
+    tmp421 = (1.0/2.0)*mu_z*tmp420
+    tmp422 = (3.0/8.0)*tmp420
+    tmp423 = mu_x*tmp340
+    tmp424 = beta_1c*beta_1s
+    tmp425 = beta_0*tmp302
+    tmp426 = beta_1c*tmp315
+    tmp427 = beta_1s*theta_0
+    tmp428 = beta_1s*tmp315
+    tmp429 = (1.0/24.0)*tmp306
+    tmp430 = (1.0/24.0)*mu_x
+    tmp431 = theta_1s*tmp299
+    tmp432 = tmp430*tmp431
+    tmp433 = (1.0/24.0)*tmp431
+    tmp434 = beta_1c*q_bar_h
+    tmp435 = beta_0*tmp401
+    tmp436 = beta_1s*tmp314
+    tmp437 = theta_1c*tmp430
+    tmp438 = theta_tw*tmp318
+    tmp439 = theta_1c*tmp318
+    tmp440 = tmp299*tmp437
+    tmp441 = tmp308*tmp318
+    tmp442 = (1.0/12.0)*beta_1c
+    tmp443 = tmp311*tmp318
+    tmp444 = (1.0/24.0)*theta_1s
+    tmp445 = beta_1s*tmp340
+    tmp446 = beta_1c*tmp305
+    tmp447 = tmp306*tmp309*tmp318
+    tmp448 = (1.0/3.0)*lambda_0
+    x_dot[0] = u_dot  # u_dot
+    x_dot[1] = v_dot  # v_dot
+    x_dot[2] = w_dot  # w_dot
+    x_dot[3] = p_dot  # p_dot
+    x_dot[4] = q_dot  # q_dot
+    x_dot[5] = r_dot  # r_dot
+    x_dot[6] = p + tmp278*tmp280 + tmp278*tmp282  # Phi_dot
+    x_dot[7] = q*tmp281 - r*tmp279  # Theta_dot
+    x_dot[8] = tmp280*tmp284 + tmp282*tmp284  # Psi_dot
+    x_dot[9] = tmp287*tmp291 + v*(-tmp281*tmp285 + tmp286*tmp288) + w*(tmp286*tmp290 + tmp289)  # x_E_dot
+    x_dot[10] = tmp285*tmp291 + v*(tmp286*tmp289 + tmp290) + w*(tmp281*tmp285*tmp286 - tmp288)  # y_E_dot
+    x_dot[11] = tmp279*tmp283*v + tmp281*tmp283*w - tmp286*u  # z_E_dot
+    x_dot[12] = beta_0_dot  # beta_0_dot
+    x_dot[13] = beta_1c_dot  # beta_1c_dot
+    x_dot[14] = beta_1s_dot  # beta_1s_dot
+    x_dot[15] = tmp292*(-beta_0*(tmp296 + 1.0) + theta_1c*tmp322 + theta_1s*tmp313 - tmp301 - tmp303 + tmp304 + tmp305*tmp314 + tmp305*tmp315 + tmp305 + tmp307 - tmp310 - tmp312 + tmp314*tmp316 + tmp315*tmp316 - tmp319 - tmp321 + tmp323*tmp324 + tmp325)  # beta_0_dot_dot
+    x_dot[16] = tmp292*(-beta_1c*(tmp296 + tmp328) - beta_1s*(tmp302 - tmp330 + tmp331) + q_bar_h_p + theta_1c*tmp331 + tmp318*tmp348 - tmp326 + tmp332 - tmp333 - tmp334 + tmp335 + tmp336 - tmp337 + tmp338*tmp339 - tmp342 - tmp343 + tmp344*tmp345 + tmp347 + tmp350)  # beta_1c_dot_dot
+    x_dot[17] = tmp292*(-beta_1c*((1.0/16.0)*a_0*c*rho*tmp293*tmp297*tmp314 - tmp302 - tmp330) - beta_1s*(tmp296 - tmp328) - lambda_1s*tmp302 + mu_x*tmp348 + theta_1s*tmp314*tmp338 + tmp344*tmp358 + tmp349 - tmp351 + tmp352 + tmp353 - tmp354 - tmp356 - tmp357 + tmp359 + tmp360 + tmp361 + tmp362 + tmp363)  # beta_1s_dot_dot
+    x_dot[18] = tmp384*(C_T + 8192.0*lambda_0*tmp379*(tmp371 - 1.0) + lambda_1s*tmp318*tmp382 - tmp380*tmp382)  # lambda_0_dot
+    x_dot[19] = -tmp391*(C_L_aero*s_Omega + tmp341*tmp388 + tmp387*(tmp375 + tmp376) + tmp389*tmp390)  # lambda_1s_dot
+    x_dot[20] = -tmp391*(C_M_aero - tmp355*tmp388 + tmp387*tmp390 + tmp389*(tmp372 + tmp377 + 4096.0))  # lambda_1c_dot
+    x_dot[21] = g_T*tmp384*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[22] = Omega_dot  # Omega_dot
+    x_dot[23] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp392*zeta_gov - Q_e)/tau_e  # Q_e_dot
+    x_dot[24] = tmp392  # x_gov_dot
+    x_dot[25] = tmp393*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[26] = tmp393*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[27] = tmp393*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[28] = tmp393*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[29] = zeta_0_dot  # zeta_0_dot
+    x_dot[30] = zeta_1c_dot  # zeta_1c_dot
+    x_dot[31] = zeta_1s_dot  # zeta_1s_dot
+    x_dot[32] = tmp292*(-K_zeta*tmp295*zeta_0 + Omega_p*zeta_0_p + Omega_p + (1.0/6.0)*a_0*beta_0*beta_1s_p*c*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/6.0)*a_0*beta_0*c*lambda_1s*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/6.0)*a_0*beta_0*c*mu_x*q_bar_h*rho*tmp293*tmp297 + (1.0/12.0)*a_0*beta_0*c*mu_x*rho*theta_1c*tmp293*tmp297 + (1.0/6.0)*a_0*beta_0_p*beta_1s*c*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/12.0)*a_0*beta_0_p*c*mu_x*rho*theta_1s*tmp293*tmp297 + (1.0/12.0)*a_0*beta_0_p*c*mu_y*rho*s_Omega*theta_1c*tmp293*tmp297 + (1.0/3.0)*a_0*beta_0_p*c*mu_z*rho*tmp293*tmp297 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_0*tmp293*tmp297 + (1.0/10.0)*a_0*beta_0_p*c*rho*theta_tw*tmp293*tmp297 + (1.0/8.0)*a_0*beta_1c*beta_1s*c*mu_x*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/8.0)*a_0*beta_1c*beta_1s_p*c*rho*tmp293*tmp297 + (1.0/8.0)*a_0*beta_1c*c*lambda_1s*rho*tmp293*tmp297 + (1.0/16.0)*a_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*theta_1c*tmp293*tmp297 + (1.0/4.0)*a_0*beta_1c*c*mu_x*mu_z*rho*tmp293*tmp297 + (1.0/32.0)*a_0*beta_1c*c*rho*theta_1s*tmp293*tmp297*tmp314 + (1.0/12.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_0*tmp293*tmp297 + (1.0/16.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_tw*tmp293*tmp297 + (1.0/8.0)*a_0*beta_1c_p*c*q_bar_h*rho*tmp293*tmp297 + (1.0/16.0)*a_0*beta_1c_p*c*rho*theta_1c*tmp293*tmp297 + (1.0/4.0)*a_0*beta_1s*c*lambda_0*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/8.0)*a_0*beta_1s*c*q_bar_h*rho*tmp293*tmp297 + (1.0/32.0)*a_0*beta_1s*c*rho*theta_1c*tmp293*tmp297*tmp314 + (1.0/16.0)*a_0*beta_1s*c*rho*theta_1c*tmp293*tmp297 + (1.0/12.0)*a_0*beta_1s_p*c*mu_x*rho*theta_0*tmp293*tmp297 + (1.0/16.0)*a_0*beta_1s_p*c*mu_x*rho*theta_tw*tmp293*tmp297 + (1.0/8.0)*a_0*beta_1s_p*c*p_bar_h*rho*s_Omega*tmp293*tmp297 + (1.0/16.0)*a_0*beta_1s_p*c*rho*theta_1s*tmp293*tmp297 + (1.0/8.0)*a_0*c*lambda_0*mu_x*rho*theta_1s*tmp293*tmp297 + (1.0/8.0)*a_0*c*lambda_0*mu_y*rho*s_Omega*theta_1c*tmp293*tmp297 + (1.0/2.0)*a_0*c*lambda_0*mu_z*rho*tmp293*tmp297 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_0*tmp293*tmp297 + (1.0/8.0)*a_0*c*lambda_0*rho*theta_tw*tmp293*tmp297 + (1.0/12.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_0*tmp293*tmp297 + (1.0/16.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_tw*tmp293*tmp297 + (1.0/8.0)*a_0*c*lambda_1c*q_bar_h*rho*tmp293*tmp297 + (1.0/16.0)*a_0*c*lambda_1c*rho*theta_1c*tmp293*tmp297 + (1.0/12.0)*a_0*c*lambda_1s*mu_x*rho*theta_0*tmp293*tmp297 + (1.0/16.0)*a_0*c*lambda_1s*mu_x*rho*theta_tw*tmp293*tmp297 + (1.0/8.0)*a_0*c*lambda_1s*p_bar_h*rho*s_Omega*tmp293*tmp297 + (1.0/16.0)*a_0*c*lambda_1s*rho*theta_1s*tmp293*tmp297 - (beta_0_p*beta_0_p)*tmp302 - beta_0_p*tmp397 - 1.0/3.0*beta_0_p*tmp400 + (1.0/2.0)*beta_1c*p_bar_h_p*s_Omega + beta_1c*q_bar_h - beta_1c*tmp356 - beta_1c*tmp357 - beta_1c*tmp360 - beta_1c*tmp362 - beta_1c*tmp403 - (beta_1c_p*beta_1c_p)*tmp329 + beta_1c_p*p_bar_h*s_Omega - beta_1c_p*tmp337 + beta_1s*p_bar_h*s_Omega - 1.0/2.0*beta_1s*q_bar_h_p - beta_1s*tmp327*tmp403 - beta_1s*tmp333 - beta_1s*tmp334 - beta_1s*tmp337 - beta_1s*tmp339*tmp404 - beta_1s*tmp347 - (beta_1s_p*beta_1s_p)*tmp329 - beta_1s_p*q_bar_h + (1.0/8.0)*c*delta*rho*tmp293*tmp297*tmp314 + (1.0/8.0)*c*delta*rho*tmp293*tmp297*tmp315 + (1.0/8.0)*c*delta*rho*tmp293*tmp297 - (lambda_0*lambda_0)*tmp340 - (lambda_1c*lambda_1c)*tmp329 - lambda_1c*tmp333 - (lambda_1s*lambda_1s)*tmp329 - lambda_1s*tmp354 - mu_x*tmp323*tmp413 - (mu_z*mu_z)*tmp340 - mu_z*tmp318*tmp336 - mu_z*tmp401 - mu_z*tmp409 - (p_bar_h*p_bar_h)*tmp329 - (q_bar_h*q_bar_h)*tmp329 - q_bar_h*theta_1c*tmp329 - r_bar_h_p*s_Omega - theta_0*tmp304 - tmp309*tmp323*tmp344 - tmp314*tmp398*tmp406 - tmp314*tmp399*tmp404 - tmp314*tmp402 - tmp315*tmp399*tmp406 - tmp315*tmp402 - tmp320*tmp411 - tmp323*tmp403 - tmp329*tmp398 - tmp329*tmp399 - 1.0/12.0*tmp344*tmp412 - tmp380*tmp407 - tmp394 - tmp395 - tmp396*zeta_0_p - tmp398*tmp405 - tmp405*tmp410 - tmp407*tmp408 - tmp412*tmp413)  # zeta_0_dot_dot
+    x_dot[33] = tmp292*(Omega_p*zeta_1c_p + beta_0*tmp327*tmp445 - beta_0*tmp352 + beta_0*tmp353 - beta_0*tmp361 + beta_0*tmp363 + beta_0_p*tmp332 - beta_0_p*tmp358*tmp420 + beta_1c*theta_1c*tmp324 - beta_1c*tmp314*tmp422 - beta_1c*tmp317*tmp408 - beta_1c*tmp340*tmp380 - beta_1c*tmp415 + beta_1c*tmp447 + beta_1c_p*tmp305 + beta_1c_p*tmp307 - beta_1c_p*tmp416 + beta_1c_p*tmp417 - beta_1c_p*tmp418 + beta_1c_p*tmp432 + beta_1s*theta_1c*tmp320 + beta_1s*theta_1s*tmp324 + beta_1s*tmp307 - beta_1s*tmp312 + beta_1s*tmp319 + beta_1s*tmp321 + beta_1s*tmp323*tmp324 - beta_1s*tmp325 - beta_1s*tmp397 - beta_1s*tmp416 + beta_1s*tmp417 - beta_1s*tmp418 + delta*tmp298*tmp345 + lambda_1c*tmp305 + lambda_1c*tmp307 - lambda_1c*tmp416 + lambda_1c*tmp417 - lambda_1c*tmp418 + mu_x*tmp421 + mu_x*tmp435 - q_bar_h*tmp305 - q_bar_h*tmp307 + q_bar_h*tmp416 - q_bar_h*tmp417 + q_bar_h*tmp418 - q_bar_h*tmp432 + theta_0*tmp337 + theta_0*tmp342 + theta_0*tmp343 - theta_0*tmp347 + theta_1c*tmp301 + theta_1c*tmp303 - theta_1c*tmp304 + tmp301*tmp438 + tmp303*tmp438 - tmp304*tmp438 + tmp308*tmp437 + tmp311*tmp437 - tmp313*tmp424 - tmp320*tmp398 + tmp320*tmp399 - tmp320*tmp410 - tmp323*tmp440 - tmp324*tmp395 + tmp327*tmp446 - tmp330*tmp427 + tmp331*tmp411 + tmp331*tmp427 + tmp333*tmp439 + tmp334*tmp439 - tmp335*tmp439 - 1.0/2.0*tmp355*tmp420 + tmp380*tmp433 - tmp394*tmp423 - tmp396*zeta_1c_p - tmp396*zeta_1s - tmp408*tmp433 - tmp414*zeta_1c + tmp419 + tmp423*tmp434 - tmp425*tmp426 - tmp428*tmp429 + tmp429*tmp436 + tmp441*tmp442 + tmp441*tmp444 + tmp442*tmp443 + tmp443*tmp444 - 2.0*zeta_1s_p)  # zeta_1c_dot_dot
+    x_dot[34] = tmp292*(Omega_p*zeta_1s_p + (1.0/3.0)*a_0*beta_0*beta_0_p*c*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/4.0)*a_0*beta_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/2.0)*a_0*beta_0*c*lambda_0*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/16.0)*a_0*beta_0*c*rho*theta_1c*tmp293*tmp297*tmp314 + (1.0/4.0)*a_0*beta_0_p*beta_1c*c*rho*tmp293*tmp297 + (1.0/6.0)*a_0*beta_0_p*c*mu_x*rho*theta_0*tmp293*tmp297 + (1.0/8.0)*a_0*beta_0_p*c*mu_x*rho*theta_tw*tmp293*tmp297 + (1.0/4.0)*a_0*beta_0_p*c*p_bar_h*rho*s_Omega*tmp293*tmp297 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_1s*tmp293*tmp297 + (1.0/12.0)*a_0*beta_1c*beta_1c_p*c*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/3.0)*a_0*beta_1c*c*lambda_0*rho*tmp293*tmp297 + (1.0/12.0)*a_0*beta_1c*c*lambda_1c*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/12.0)*a_0*beta_1c*c*mu_x*p_bar_h*rho*s_Omega*tmp293*tmp297 + (1.0/16.0)*a_0*beta_1c*c*rho*theta_0*tmp293*tmp297*tmp314 + (1.0/24.0)*a_0*beta_1c*c*rho*theta_tw*tmp293*tmp297*tmp314 + (1.0/24.0)*a_0*beta_1c_p*c*mu_x*rho*theta_1c*tmp293*tmp297 + (1.0/24.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_1s*tmp293*tmp297 + (1.0/4.0)*a_0*beta_1s*beta_1s_p*c*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/4.0)*a_0*beta_1s*c*lambda_1s*mu_y*rho*s_Omega*tmp293*tmp297 + (1.0/12.0)*a_0*beta_1s*c*mu_x*q_bar_h*rho*tmp293*tmp297 + (1.0/12.0)*a_0*beta_1s*c*mu_x*rho*theta_1c*tmp293*tmp297 + (1.0/8.0)*a_0*beta_1s_p*c*mu_x*rho*theta_1s*tmp293*tmp297 + (1.0/24.0)*a_0*beta_1s_p*c*mu_y*rho*s_Omega*theta_1c*tmp293*tmp297 + (1.0/3.0)*a_0*beta_1s_p*c*mu_z*rho*tmp293*tmp297 + (1.0/8.0)*a_0*beta_1s_p*c*rho*theta_0*tmp293*tmp297 + (1.0/10.0)*a_0*beta_1s_p*c*rho*theta_tw*tmp293*tmp297 + (1.0/4.0)*a_0*c*lambda_0*mu_x*rho*theta_0*tmp293*tmp297 + (1.0/6.0)*a_0*c*lambda_0*mu_x*rho*theta_tw*tmp293*tmp297 + (1.0/3.0)*a_0*c*lambda_0*p_bar_h*rho*s_Omega*tmp293*tmp297 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_1s*tmp293*tmp297 + (1.0/24.0)*a_0*c*lambda_1c*mu_x*rho*theta_1c*tmp293*tmp297 + (1.0/24.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_1s*tmp293*tmp297 + (1.0/8.0)*a_0*c*lambda_1s*mu_x*rho*theta_1s*tmp293*tmp297 + (1.0/24.0)*a_0*c*lambda_1s*mu_y*rho*s_Omega*theta_1c*tmp293*tmp297 + (1.0/3.0)*a_0*c*lambda_1s*mu_z*rho*tmp293*tmp297 + (1.0/8.0)*a_0*c*lambda_1s*rho*theta_0*tmp293*tmp297 + (1.0/10.0)*a_0*c*lambda_1s*rho*theta_tw*tmp293*tmp297 + (1.0/12.0)*a_0*c*mu_x*rho*tmp293*tmp297*tmp398 + 2.0*beta_0*beta_1c - beta_0*q_bar_h_p - beta_0*theta_1c*tmp330 - beta_0*tmp326 - beta_0*tmp350 - beta_0_p*tmp351 - beta_1c*theta_0*tmp330 - beta_1c*theta_1c*tmp320 - beta_1c*tmp307 - beta_1c*tmp310 - beta_1c*tmp312 - beta_1c*tmp417 - beta_1c_p*beta_1s*tmp324 - beta_1s*theta_1s*tmp320 - beta_1s*tmp317*tmp380 - beta_1s*tmp415 - beta_1s*tmp447 - beta_1s_p*tmp418 + (1.0/3.0)*c*delta*mu_x*rho*tmp293*tmp297 - lambda_1s*tmp418 - mu_x*theta_tw*tmp304 - q_bar_h*tmp440 - theta_0*tmp359 - theta_0*tmp362 - 1.0/24.0*theta_1c*tmp299*tmp408 - theta_1s*tmp304 - tmp305*tmp323 - tmp307*tmp323 - tmp308*tmp448 - tmp311*tmp448 - tmp318*tmp421 - tmp318*tmp435 - tmp320*tmp434 - tmp322*tmp424 - tmp323*tmp409 - tmp323*tmp417 - tmp324*tmp399 - tmp324*tmp410 - tmp327*tmp419 + tmp396*zeta_1c - tmp396*zeta_1s_p - tmp408*tmp445 - tmp412*tmp433 - tmp414*zeta_1s - tmp422*tmp428 - tmp425*tmp436 - tmp426*tmp429 - tmp446 + 2.0*zeta_1c_p)  # zeta_1s_dot_dot
 
 
 @njit(cache=True, fastmath=True)

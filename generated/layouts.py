@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: dcfaf77b1750f8d5a32112c8ec34ec8df09ca0e8b278cca6799b74a6c2c0b2a7
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "dcfaf77b1750f8d5a32112c8ec34ec8df09ca0e8b278cca6799b74a6c2c0b2a7"
 
 # state layout
 N_STATE = 12
@@ -1648,6 +1648,229 @@ AIRCRAFT_STATE_QUASI_STEADY_FLAP_MEANINGS = (
     'tail-rotor collective blade pitch',
 )
 AIRCRAFT_STATE_QUASI_STEADY_FLAP_DEFAULTS = (
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+)
+
+# aircraft_state_lag layout
+N_AIRCRAFT_STATE_LAG = 35
+AIRCRAFT_STATE_LAG_FORWARD_VELOCITY = 0  # u [m/s]: cg velocity along body x (forward)
+AIRCRAFT_STATE_LAG_LATERAL_VELOCITY = 1  # v [m/s]: cg velocity along body y (starboard)
+AIRCRAFT_STATE_LAG_VERTICAL_VELOCITY = 2  # w [m/s]: cg velocity along body z (down)
+AIRCRAFT_STATE_LAG_ROLL_RATE = 3  # p [rad/s]: body angular velocity about x
+AIRCRAFT_STATE_LAG_PITCH_RATE = 4  # q [rad/s]: body angular velocity about y
+AIRCRAFT_STATE_LAG_YAW_RATE = 5  # r [rad/s]: body angular velocity about z
+AIRCRAFT_STATE_LAG_ROLL_ATTITUDE = 6  # Phi [rad]: Euler roll angle (third rotation, about body x)
+AIRCRAFT_STATE_LAG_PITCH_ATTITUDE = 7  # Theta [rad]: Euler pitch angle (second rotation)
+AIRCRAFT_STATE_LAG_HEADING = 8  # Psi [rad]: Euler yaw angle (first rotation, about Earth z)
+AIRCRAFT_STATE_LAG_NORTH_POSITION = 9  # x_E [m]: cg position along Earth x (north)
+AIRCRAFT_STATE_LAG_EAST_POSITION = 10  # y_E [m]: cg position along Earth y (east)
+AIRCRAFT_STATE_LAG_DOWN_POSITION = 11  # z_E [m]: cg position along Earth z (down)
+AIRCRAFT_STATE_LAG_CONING = 12  # beta_0 [rad]: main-rotor multiblade coning
+AIRCRAFT_STATE_LAG_LONGITUDINAL_FLAPPING = 13  # beta_1c [rad]: cos(psi) flap, hub axes (+: disc forward)
+AIRCRAFT_STATE_LAG_LATERAL_FLAPPING = 14  # beta_1s [rad]: sin(psi) flap, hub axes
+AIRCRAFT_STATE_LAG_CONING_RATE = 15  # beta_0_dot [rad/s]: d beta_0 / dt
+AIRCRAFT_STATE_LAG_LONGITUDINAL_FLAPPING_RATE = 16  # beta_1c_dot [rad/s]: d beta_1c / dt
+AIRCRAFT_STATE_LAG_LATERAL_FLAPPING_RATE = 17  # beta_1s_dot [rad/s]: d beta_1s / dt
+AIRCRAFT_STATE_LAG_UNIFORM_INFLOW = 18  # lambda_0 [1]: main-rotor uniform induced inflow over Omega R
+AIRCRAFT_STATE_LAG_LATERAL_INFLOW = 19  # lambda_1s [1]: main-rotor sin(psi) inflow gradient over Omega R
+AIRCRAFT_STATE_LAG_LONGITUDINAL_INFLOW = 20  # lambda_1c [1]: main-rotor cos(psi) inflow gradient
+AIRCRAFT_STATE_LAG_TAIL_ROTOR_INFLOW = 21  # lambda_0T [1]: tail-rotor uniform inflow over Omega_T R_T
+AIRCRAFT_STATE_LAG_ROTOR_SPEED = 22  # Omega [rad/s]: main-rotor angular speed
+AIRCRAFT_STATE_LAG_ENGINE_TORQUE = 23  # Q_e [N*m]: engine torque referred to the main-rotor shaft
+AIRCRAFT_STATE_LAG_GOVERNOR_INTEGRAL = 24  # x_gov [rad]: time integral of the rotor-speed error
+AIRCRAFT_STATE_LAG_COLLECTIVE_PITCH = 25  # theta_0 [rad]: main-rotor collective blade pitch
+AIRCRAFT_STATE_LAG_LONGITUDINAL_CYCLIC = 26  # theta_1s [rad]: main-rotor sin(psi) cyclic pitch, hub axes
+AIRCRAFT_STATE_LAG_LATERAL_CYCLIC = 27  # theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
+AIRCRAFT_STATE_LAG_TAIL_ROTOR_COLLECTIVE = 28  # theta_0T [rad]: tail-rotor collective blade pitch
+AIRCRAFT_STATE_LAG_COLLECTIVE_LAG = 29  # zeta_0 [rad]: main-rotor multiblade collective lag
+AIRCRAFT_STATE_LAG_LONGITUDINAL_LAG = 30  # zeta_1c [rad]: cos(psi) lag, hub axes
+AIRCRAFT_STATE_LAG_LATERAL_LAG = 31  # zeta_1s [rad]: sin(psi) lag, hub axes
+AIRCRAFT_STATE_LAG_COLLECTIVE_LAG_RATE = 32  # zeta_0_dot [rad/s]: d zeta_0 / dt
+AIRCRAFT_STATE_LAG_LONGITUDINAL_LAG_RATE = 33  # zeta_1c_dot [rad/s]: d zeta_1c / dt
+AIRCRAFT_STATE_LAG_LATERAL_LAG_RATE = 34  # zeta_1s_dot [rad/s]: d zeta_1s / dt
+AIRCRAFT_STATE_LAG_SYMBOLS = (
+    'u',
+    'v',
+    'w',
+    'p',
+    'q',
+    'r',
+    'Phi',
+    'Theta',
+    'Psi',
+    'x_E',
+    'y_E',
+    'z_E',
+    'beta_0',
+    'beta_1c',
+    'beta_1s',
+    'beta_0_dot',
+    'beta_1c_dot',
+    'beta_1s_dot',
+    'lambda_0',
+    'lambda_1s',
+    'lambda_1c',
+    'lambda_0T',
+    'Omega',
+    'Q_e',
+    'x_gov',
+    'theta_0',
+    'theta_1s',
+    'theta_1c',
+    'theta_0T',
+    'zeta_0',
+    'zeta_1c',
+    'zeta_1s',
+    'zeta_0_dot',
+    'zeta_1c_dot',
+    'zeta_1s_dot',
+)
+AIRCRAFT_STATE_LAG_NAMES = (
+    'forward_velocity',
+    'lateral_velocity',
+    'vertical_velocity',
+    'roll_rate',
+    'pitch_rate',
+    'yaw_rate',
+    'roll_attitude',
+    'pitch_attitude',
+    'heading',
+    'north_position',
+    'east_position',
+    'down_position',
+    'coning',
+    'longitudinal_flapping',
+    'lateral_flapping',
+    'coning_rate',
+    'longitudinal_flapping_rate',
+    'lateral_flapping_rate',
+    'uniform_inflow',
+    'lateral_inflow',
+    'longitudinal_inflow',
+    'tail_rotor_inflow',
+    'rotor_speed',
+    'engine_torque',
+    'governor_integral',
+    'collective_pitch',
+    'longitudinal_cyclic',
+    'lateral_cyclic',
+    'tail_rotor_collective',
+    'collective_lag',
+    'longitudinal_lag',
+    'lateral_lag',
+    'collective_lag_rate',
+    'longitudinal_lag_rate',
+    'lateral_lag_rate',
+)
+AIRCRAFT_STATE_LAG_UNITS = (
+    'm/s',
+    'm/s',
+    'm/s',
+    'rad/s',
+    'rad/s',
+    'rad/s',
+    'rad',
+    'rad',
+    'rad',
+    'm',
+    'm',
+    'm',
+    'rad',
+    'rad',
+    'rad',
+    'rad/s',
+    'rad/s',
+    'rad/s',
+    '1',
+    '1',
+    '1',
+    '1',
+    'rad/s',
+    'N*m',
+    'rad',
+    'rad',
+    'rad',
+    'rad',
+    'rad',
+    'rad',
+    'rad',
+    'rad',
+    'rad/s',
+    'rad/s',
+    'rad/s',
+)
+AIRCRAFT_STATE_LAG_MEANINGS = (
+    'cg velocity along body x (forward)',
+    'cg velocity along body y (starboard)',
+    'cg velocity along body z (down)',
+    'body angular velocity about x',
+    'body angular velocity about y',
+    'body angular velocity about z',
+    'Euler roll angle (third rotation, about body x)',
+    'Euler pitch angle (second rotation)',
+    'Euler yaw angle (first rotation, about Earth z)',
+    'cg position along Earth x (north)',
+    'cg position along Earth y (east)',
+    'cg position along Earth z (down)',
+    'main-rotor multiblade coning',
+    'cos(psi) flap, hub axes (+: disc forward)',
+    'sin(psi) flap, hub axes',
+    'd beta_0 / dt',
+    'd beta_1c / dt',
+    'd beta_1s / dt',
+    'main-rotor uniform induced inflow over Omega R',
+    'main-rotor sin(psi) inflow gradient over Omega R',
+    'main-rotor cos(psi) inflow gradient',
+    'tail-rotor uniform inflow over Omega_T R_T',
+    'main-rotor angular speed',
+    'engine torque referred to the main-rotor shaft',
+    'time integral of the rotor-speed error',
+    'main-rotor collective blade pitch',
+    'main-rotor sin(psi) cyclic pitch, hub axes',
+    'main-rotor cos(psi) cyclic pitch, hub axes',
+    'tail-rotor collective blade pitch',
+    'main-rotor multiblade collective lag',
+    'cos(psi) lag, hub axes',
+    'sin(psi) lag, hub axes',
+    'd zeta_0 / dt',
+    'd zeta_1c / dt',
+    'd zeta_1s / dt',
+)
+AIRCRAFT_STATE_LAG_DEFAULTS = (
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
     None,
     None,
     None,

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module trim)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: dcfaf77b1750f8d5a32112c8ec34ec8df09ca0e8b278cca6799b74a6c2c0b2a7
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "dcfaf77b1750f8d5a32112c8ec34ec8df09ca0e8b278cca6799b74a6c2c0b2a7"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
