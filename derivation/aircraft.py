@@ -34,11 +34,17 @@ AIRCRAFT_STATE_LAG = AIRCRAFT_STATE + LAG_STATE; Padfield Sec. 3.2.1's flap plus
 - Coupling through the drivetrain: the blades are bodies of their own, so the shaft keeps
   I_R - N_b I_beta and is driven through the lag restraints, (I_R - N_b I_beta) Omega_dot =
   Q_e - Q_zeta - g_T Q_T with Q_zeta = lag.lag_hub_torque, instead of receiving the aerodynamic
-  torque Q_R (derivation.powerplant; the aircraft files' I_R = 1.15 N_b I_beta leaves 15 % on the
-  shaft). The aerodynamic torque reaches the shaft through the collective lag; in steady lag the
-  two formulations agree (the steady-lag torque balance of tests/test_lag.py). Omega_dot depends on
-  the states only (Q_zeta on the lag states and rates), so there is no algebraic loop. The
-  airframe still receives the reaction of Q_e - g_T Q_T, as in the base model.
+  torque Q_R (derivation.powerplant; the aircraft files' I_R = 1.15 N_b I_beta leaves
+  0.15 N_b I_beta on the shaft). The aerodynamic torque reaches the shaft through the collective
+  lag; in steady lag, without yaw acceleration of the hub, the two formulations agree (the
+  steady-lag torque balance of tests/test_lag.py). Omega_dot depends on the states only (Q_zeta
+  on the lag states and rates), so there is no algebraic loop. The airframe still receives the
+  reaction of Q_e - g_T Q_T, as in the base model. As in the base model the shaft's equation
+  has no term in the hub's yaw acceleration, whereas the blades' lag equations have it
+  (derivation.lag: the blades turn at Omega - s_Omega r_hub): in steady lag the sum of the
+  shaft's and the blades' equations is I_R Omega_dot = Q_e - Q_R - g_T Q_T + N_b I_beta s_Omega
+  dr_hub/dt, the base model's plus the blades' share of the hub's yaw acceleration, a
+  difference that is stated, not removed.
 - Departures: the lag changes no other load. The in-plane hub forces of cyclic lag (the whirl of
   the rotor's centre of mass, which needs the blade's first mass moment, not in the data) are left
   out, as is the hub's in-plane acceleration in the lag equation (derivation.lag); at the order
