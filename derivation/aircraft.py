@@ -36,9 +36,12 @@ AIRCRAFT_STATE_LAG = AIRCRAFT_STATE + LAG_STATE; Padfield Sec. 3.2.1's flap plus
   Q_e - Q_zeta - g_T Q_T with Q_zeta = lag.lag_hub_torque, instead of receiving the aerodynamic
   torque Q_R (derivation.powerplant; the aircraft files' I_R = 1.15 N_b I_beta leaves
   0.15 N_b I_beta on the shaft). The aerodynamic torque reaches the shaft through the collective
-  lag; in steady lag, without yaw acceleration of the hub, the two formulations agree (the
-  steady-lag torque balance of tests/test_lag.py). Omega_dot depends on the states only (Q_zeta
-  on the lag states and rates), so there is no algebraic loop. The airframe still receives the
+  lag; in steady lag the two formulations agree (the steady-lag torque balance of
+  tests/test_lag.py) but for the blades' inertial torques about the shaft that the base model
+  leaves out and derivation.lag's second-order equation keeps: the hub's yaw acceleration (below)
+  and the Coriolis torques of the flapping (flap rates; a tilted disc in hub roll and pitch).
+  Omega_dot depends on the states only (Q_zeta on the lag states and rates), so there is no
+  algebraic loop. The airframe still receives the
   reaction of Q_e - g_T Q_T, as in the base model. As in the base model the shaft's equation
   has no term in the hub's yaw acceleration, whereas the blades' lag equations have it
   (derivation.lag: the blades turn at Omega - s_Omega r_hub): in steady lag the sum of the

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module axes)
-# Derivation sources sha256: 782aed2451c0773e6082aaf36464ac3539fd44d4b377df16f37b08a544cf2c8b
+# Derivation sources sha256: 1c078de80a7da5bc5dbdeeeba608adeb73dcb81c9cf3db33fde4c68e4eaa824f
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "782aed2451c0773e6082aaf36464ac3539fd44d4b377df16f37b08a544cf2c8b"
+DERIVATION_SHA256 = "1c078de80a7da5bc5dbdeeeba608adeb73dcb81c9cf3db33fde4c68e4eaa824f"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
