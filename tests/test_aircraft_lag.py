@@ -18,9 +18,7 @@ LAG_AIRCRAFT = Layout("AIRCRAFT_STATE_LAG")
 N_BASE = len(AIRCRAFT_STATE)
 LAG = ("collective_lag", "longitudinal_lag", "lateral_lag")
 LAG_RATES = tuple(name + "_rate" for name in LAG)
-LAG_INDEX = [LAG_AIRCRAFT.index[n] for n in (*LAG, *LAG_RATES)]
 CYCLIC_INDEX = [LAG_AIRCRAFT.index[n] for n in (*LAG[1:], *LAG_RATES[1:])]
-COLLECTIVE_INDEX = [LAG_AIRCRAFT.index[n] for n in (LAG[0], LAG_RATES[0])]
 SPEED = LAG_AIRCRAFT.index["rotor_speed"]
 AIRCRAFT = {name: load_aircraft(name) for name in ("bo105", "lynx", "puma")}
 
@@ -226,7 +224,7 @@ def test_hover_cyclic_lag_modes_are_the_closed_form_non_rotating_modes(name):
     x, demand = _hover(aircraft)
     params = aircraft.params
     x_dot = _rhs_lag(x, demand, params)
-    assert np.max(np.abs(x_dot[: N_BASE - 1])) < 1e-6  # the trim, with the lag settled
+    assert np.max(np.abs(x_dot)) < 1e-6  # the trim, with the lag settled
     omega = x[SPEED]
     jac = _jacobian(lambda y: _rhs_lag(y, demand, params), x)
     others = [i for i in range(len(x)) if i not in CYCLIC_INDEX]
