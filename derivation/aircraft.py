@@ -19,8 +19,11 @@ Main-rotor coupling:
   beta_ddot = Omega^2 beta'' (the Omega_dot beta' term is of second order, as in derivation.rotor).
 - The airframe receives the main-rotor force and the spring hub moments, and the drivetrain's
   torque reaction about the shaft (derivation.powerplant).
-- Out of ground effect (ground effect is in the rotor model, derivation.rotor, and the rotor
-  calculator; it needs a terrain height that the aircraft model does not have yet).
+- Ground effect on the main rotor (Padfield Sec. 3.2.1, Eq. 3.218: the Cheeseman-Bennett factor
+  of derivation.rotor on the thrust driving the uniform inflow) from the hub's height above the
+  ground, h = -z_E(hub) - h_G. Below h = R/2 the factor's source formula is meaningless (it
+  reaches 0 at h = R/4); R/h is held at 2 there (departure: a floor, stated). The default ground
+  elevation is far below (no ground effect). The tail rotor is taken out of ground effect.
 """
 
 import sympy as sp
@@ -60,11 +63,20 @@ def _rotor(expr):
     return expr.xreplace(_groups)
 
 
-# --- Stage 1: air density, hub kinematics in hub axes, tail-rotor kinematics.
+# --- Stage 1: air density, hub kinematics in hub axes, hub height, tail-rotor kinematics.
 _hub_velocity = bk.hub_velocity_hub
 _hub_rates = bk.body_rates_hub
+_hub_height = -(_S["z_E"] + (axes.earth_R_body * bk.hub_position_body)[2]) - _P["h_G"]
+GROUND_EFFECT_FLOOR = sp.Rational(1, 2)  # h / R below which R / h is held (Eq. 3.218 fails)
 kinematics = (
     (rotor.rho, atmosphere.density),
+    (
+        rotor.R_over_h,
+        sp.Piecewise(
+            (1 / GROUND_EFFECT_FLOOR, _hub_height < GROUND_EFFECT_FLOOR * R),
+            (R / _hub_height, True),
+        ),
+    ),
     (rotor.mu_x, _hub_velocity[0] / (Omega * R)),
     (rotor.mu_y, _hub_velocity[1] / (Omega * R)),
     (rotor.mu_z, _hub_velocity[2] / (Omega * R)),
@@ -77,10 +89,12 @@ kinematics = (
     *tail_rotor.kinematics,
 )
 
-# --- Stage 2: rotor coefficients.
+# --- Stage 2: the tail rotor's quasi-steady flapping with delta_3 (derivation.tail_rotor), then
+# the rotor coefficients.
+tail_flap = tail_rotor.flap_system
+tail_flap_solution = tail_rotor.flap_solution
 C_T, C_H, C_Y, C_Q = sp.symbols("C_T C_H C_Y C_Q", real=True)
 L_h, M_h, C_QT = sp.symbols("L_h M_h C_QT", real=True)
-_out_of_ground_effect = {rotor.R_over_h: 0}
 coefficients = (
     (C_T, _rotor(rotor.C_T)),
     (tail_rotor.C_TT, tail_rotor.thrust_coefficient),
@@ -117,7 +131,7 @@ main_rotor_moment = bk.body_R_hub * _main_moment_hub + bk.hub_position_body.cros
 # Fuselage (Padfield Sec. 3.2.2) and empennage (Sec. 3.2.3): loads about the cg in body axes,
 # named stages (derivation.fuselage, derivation.empennage).
 _airframe_models = {
-    "fuselage": fuselage.loads,
+    "fuselage": fuselage.loads_of_the_aircraft,
     "tailplane": empennage.tailplane_loads,
     "fin": empennage.fin_loads,
 }
@@ -165,17 +179,20 @@ flap_rates = sp.Matrix(
 
 def _inflow_rates():
     """d/dt of (lambda_0, lambda_1s, lambda_1c, lambda_0T): Pitt-Peters dynamic inflow of the main
-    rotor and the uniform row of the tail rotor (derivation.inflow), out of ground effect."""
+    rotor, in ground effect at R_over_h (a stage), and the uniform row of the tail rotor
+    (derivation.inflow), out of ground effect."""
     main = Omega * inflow.inflow_rates_given(C_T, C_L_aero, C_M_aero)
     tail = tail_rotor.Omega_T * inflow.uniform_inflow_rate(
         tail_rotor.C_TT, tail_rotor.mu_sq_T, tail_rotor.mu_zT, tail_rotor.lambda_0T, 0
     )
-    return sp.Matrix([*main, tail]).xreplace(_out_of_ground_effect)
+    return sp.Matrix([*main, tail])
 
 
 rigid_body_rates = sp.Matrix([*_body_dots, *axes.rigid_body_rates[6:]])
 STAGES = (
     kinematics,
+    tail_flap,
+    tail_flap_solution,
     coefficients,
     coefficients_2,
     coefficients_3,
@@ -185,6 +202,8 @@ STAGES = (
     accelerations,
     hub_accelerations,
 )
+
+LOAD_STAGES = STAGES[: STAGES.index(loads) + 1]  # what the outputs and the loads need
 
 
 def state_derivative():
@@ -200,15 +219,7 @@ def state_derivative():
 
 
 # --- Variants: sub-models switched by emitting a different right-hand side, not by branches.
-def _cramer(matrix, rhs):
-    """Solution of a 3x3 linear system by Cramer's rule (its entries are named stages)."""
-    det = matrix.det()
-    columns = []
-    for k in range(3):
-        replaced = matrix.copy()
-        replaced[:, k] = rhs
-        columns.append(replaced.det() / det)
-    return columns
+_cramer = rotor.cramer
 
 
 def _quasi_steady_flap_stages():
@@ -277,6 +288,7 @@ def outputs():
         "Q_R": Q_R,
         "T_tr": tail_rotor.thrust,
         "Q_T": Q_T,
+        **{s.name: s for s in tail_rotor.FLAP_STATES},
         "P_req": powerplant.power_required,
         "P_avail": _P["P_max"],
         "n_z": -axes.Z / (_P["M_a"] * _P["g"]),
@@ -350,7 +362,7 @@ def functions():
                     labels=tuple(v.symbol for v in AIRCRAFT_OUTPUT),
                 ),
             ),
-            stages=STAGES[:7],
+            stages=LOAD_STAGES,
         ),
         Function(
             "aircraft_loads",
@@ -369,6 +381,6 @@ def functions():
                     "summed (X, Y, Z, L, M, N)",
                 ),
             ),
-            stages=STAGES[:7],
+            stages=LOAD_STAGES,
         ),
     )

@@ -12,7 +12,8 @@ Model (docs/conventions.md, "Fuselage"):
   alpha_f and Y, N the data in beta_f, at V_ref and rho_ref, scaled by (rho / rho_ref)
   (V_f / V_ref)^2. The data are cubic polynomials (Padfield Tables 4B.1, 4B.3) or, in the second
   form, tables at alpha, beta = -20, -15, ..., 20 deg, interpolated linearly (extrapolated
-  linearly from the end intervals). The rolling moment is zero (no data).
+  linearly from the end intervals). The rolling moment is zero (no data). The aircraft file's
+  fuselage_data_form (s_ft) chooses the form used in the assembled aircraft.
 - Large angles (beyond 40 deg; hover, sideways and rearward flight): each body-axis component
   of the relative wind acts on its own projected area (viscous cross-flow, after Allen and
   Perkins, NACA TR 1048) with the data's zero-angle loads and slopes kept, so that for velocity
@@ -138,6 +139,9 @@ def fuselage_loads(data, zero_and_slope):
 # The contract: (X, Y, Z [N], L, M, N [N m]) in body axes about the cg.
 loads = fuselage_loads(polynomial, _zero_and_slope_polynomial)
 loads_tabulated = fuselage_loads(tabulated, _zero_and_slope_tabulated)
+# The aircraft's form, chosen by its data (s_ft is 0 or 1, checked on load): a product, not a
+# branch, so that one emitted model serves both forms.
+loads_of_the_aircraft = loads + _p["s_ft"] * (loads_tabulated - loads)
 flow_quantities = sp.Matrix(
     [
         u_f,

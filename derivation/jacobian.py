@@ -47,6 +47,9 @@ def staged_jacobian(stages, outputs, variables):
         derivative_group = []
         for name, expr in group:
             entries = {}
+            if isinstance(expr, sp.logic.boolalg.Boolean):
+                derivatives[name] = entries  # a condition (cse may name one): piecewise constant
+                continue
             for k, value in _total_derivative(expr, index, derivatives).items():
                 symbol = sp.Symbol(f"d_{name.name}__{variables[k].name}", real=True)
                 derivative_group.append((symbol, value))

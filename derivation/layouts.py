@@ -84,6 +84,13 @@ PARAMETER = (
     Var("I_zz", "yaw_inertia", "kg*m^2", "moment of inertia about body z through the cg"),
     Var("I_xz", "roll_yaw_product_of_inertia", "kg*m^2", "product of inertia: integral of x z dm"),
     Var("g", "gravity", "m/s^2", "acceleration due to gravity", default=9.80665),
+    Var(
+        "h_G",
+        "ground_elevation",
+        "m",
+        "height of the ground above the datum, for ground effect (default: far below, none)",
+        default=-1.0e6,
+    ),
     Var("R", "rotor_radius", "m", "main-rotor radius"),
     Var("Omega_0", "nominal_rotor_speed", "rad/s", "nominal (governed) main-rotor speed"),
     Var("N_b", "blade_count", "1", "number of main-rotor blades"),
@@ -130,6 +137,13 @@ PARAMETER = (
     Var("x_fp", "fuselage_plan_centre_forward", "m", "plan-area cross-flow force, x from cg"),
     Var("x_fs", "fuselage_side_centre_forward", "m", "side-area cross-flow force, x from cg"),
     Var("k_f", "fuselage_downwash_factor", "1", "downwash at the fuselage / lambda_0 Omega R"),
+    Var(
+        "s_ft",
+        "fuselage_data_form",
+        "1",
+        "0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)",
+        0.0,
+    ),
     *(  # the tabulated form (fuselage_loads_tabulated); zero unless the aircraft file has them
         Var(
             f"{load}_ft{'m' if deg < 0 else 'p'}{abs(deg):02d}",
@@ -182,6 +196,10 @@ PARAMETER = (
     Var("l_T", "tail_rotor_arm", "m", "distance of the tail-rotor hub aft of the cg"),
     Var("h_T", "tail_rotor_height", "m", "height of the tail-rotor hub above the cg"),
     Var("k_fin", "fin_blockage", "1", "fraction of tail-rotor thrust lost to fin blockage"),
+    Var("I_betaT", "tail_rotor_flap_inertia", "kg*m^2", "tail-rotor blade flap moment of inertia"),
+    Var(
+        "delta_3T", "tail_rotor_delta_3", "rad", "pitch-flap coupling angle, -tan(delta_3) per flap"
+    ),
     # Padfield Sec. 3.2.4: drivetrain, engine and governor.
     Var("I_R", "drivetrain_inertia", "kg*m^2", "rotors, transmission and engine about the shaft"),
     Var("tau_e", "engine_time_constant", "s", "lag of engine torque behind its demand"),
@@ -274,6 +292,9 @@ AIRCRAFT_OUTPUT = (
     Var("Q_R", "main_rotor_torque", "N*m", "main-rotor aerodynamic torque"),
     Var("T_tr", "tail_rotor_thrust", "N", "tail-rotor thrust on the airframe (after blockage)"),
     Var("Q_T", "tail_rotor_torque", "N*m", "tail-rotor aerodynamic torque"),
+    Var("beta_0T", "tail_rotor_coning", "rad", "tail-rotor quasi-steady coning"),
+    Var("beta_1cT", "tail_rotor_cosine_flapping", "rad", "tail-rotor cos(psi_T) flapping"),
+    Var("beta_1sT", "tail_rotor_sine_flapping", "rad", "tail-rotor sin(psi_T) flapping"),
     Var("P_req", "power_required", "W", "shaft power of both rotors"),
     Var("P_avail", "power_available", "W", "engine power available"),
     Var("n_z", "load_factor", "1", "normal load factor, -Z / (M_a g)"),

@@ -242,6 +242,18 @@ ground_effect = 1 - (R_over_h / 4) ** 2 * lambda_0**2 / (lambda_0**2 + mu_sq)
 inflow_residual = 2 * lambda_0 * _wake_speed - ground_effect * C_T
 
 
+def cramer(matrix, rhs):
+    """Solution of a 3x3 linear system by Cramer's rule (for emission, where the entries are named
+    stages: a few dozen operations, no pivoting branches)."""
+    det = matrix.det()
+    columns = []
+    for k in range(3):
+        replaced = matrix.copy()
+        replaced[:, k] = rhs
+        columns.append(replaced.det() / det)
+    return columns
+
+
 def _with_groups(expr):
     """Replace the derived groups by their definitions (for emission)."""
     expr = expr.subs(delta, DELTA)

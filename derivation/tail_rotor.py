@@ -1,5 +1,6 @@
 """Padfield Sec. 3.2.2: the tail rotor, as the Level 1 rotor of derivation.rotor with the tail
-rotor's data, no cyclic pitch and no twist.
+rotor's data, no applied cyclic pitch, no twist, and quasi-steady flapping with delta_3
+pitch-flap coupling.
 
 Geometry and conventions:
 - The hub is at (-l_T, 0, -h_T) from the cg in body axes. Its thrust points along +s_Omega y_body
@@ -7,9 +8,20 @@ Geometry and conventions:
   torque reaction. Tail-rotor hub axes: x_T = x_body, z_T = -s_Omega y_body (thrust along -z_T,
   "up the shaft"), y_T = s_Omega z_body. No cant.
 - Inputs to the rotor expressions: the hub velocity in those axes over Omega_T R_T, with
-  Omega_T = g_T Omega; the hub rates over Omega_T are neglected (they are of the order of the
-  body rates over 230 rad/s), and so are the tail rotor's flapping and its delta_3 pitch-flap
-  coupling, which acts only through flapping (departure: Padfield's tail rotor includes delta_3).
+  Omega_T = g_T Omega; the hub rates and accelerations over Omega_T are neglected (they are of
+  the order of the body rates over 230 rad/s).
+- Flapping (Padfield Sec. 3.2.2: the tail rotor's delta_3 reduces its flapping and its thrust
+  sensitivity): blades hinged at the centre with no spring (lambda_beta^2 = 1), Lock number
+  gamma_T = rho c_T a_0T R_T^4 / I_betaT, flapping quasi-steady (the tail rotor's flap modes are
+  some 230 rad/s fast). The delta_3 hinge gives the blade pitch -tan(delta_3) beta when it flaps
+  up by beta, so in multiblade coordinates theta_0 = theta_0T - k_3 beta_0T,
+  theta_1c = -k_3 beta_1cT, theta_1s = -k_3 beta_1sT, k_3 = tan(delta_3). The flap equations of
+  derivation.rotor with those pitches are linear in the flapping: K_T beta_T = f_T, solved by
+  Cramer's rule; thrust and torque are the rotor's, at that flapping and those pitches.
+  Departure: the multiblade form assumes three or more blades; a two-bladed teetering tail rotor
+  (Bo105) has no free coning, and is modelled as if its coning were free.
+- The thrust of an axisymmetric rotor with no applied cyclic depends on the in-plane velocity
+  only through mu^2, so the tail rotor's sense of rotation does not enter (tests check this).
 - Profile drag delta_T = delta_0T + delta_2T C_T^2. Fin blockage removes the fraction k_fin of the
   thrust (Padfield Sec. 3.2.2: the fin in the tail-rotor wake carries a force opposing the thrust).
 - Thrust and torque only: the tail rotor's in-plane H and Y forces (second order) and the reaction
@@ -27,6 +39,7 @@ R_T, g_T, N_bT, c_T, a_0T = (_P[n] for n in ("R_T", "g_T", "N_bT", "c_T", "a_0T"
 delta_0T, delta_2T, l_T, h_T, k_fin = (
     _P[n] for n in ("delta_0T", "delta_2T", "l_T", "h_T", "k_fin")
 )
+I_betaT, delta_3T = _P["I_betaT"], _P["delta_3T"]
 s_Omega = _P["s_Omega"]
 u, v, w, p, q, r = (sym(STATE, n) for n in ("u", "v", "w", "p", "q", "r"))
 lambda_0T = sym(INFLOW_STATE, "lambda_0T")
@@ -46,29 +59,50 @@ kinematics = (
     (mu_zT, _hub_velocity[2] / (Omega_T * R_T)),
 )
 
+beta_0T, beta_1cT, beta_1sT = sp.symbols("beta_0T beta_1cT beta_1sT", real=True)
+FLAP_STATES = (beta_0T, beta_1cT, beta_1sT)
+k_3 = sp.tan(delta_3T)
+pitch = (  # blade pitch in multiblade coordinates with the delta_3 feedback
+    (rotor.theta_0, theta_0T - k_3 * beta_0T),
+    (rotor.theta_1c, -k_3 * beta_1cT),
+    (rotor.theta_1s, -k_3 * beta_1sT),
+)
 _as_tail = {
     rotor.mu_x: mu_xT,
     rotor.mu_y: mu_yT,
     rotor.mu_z: mu_zT,
     rotor.lambda_0: lambda_0T,
-    rotor.theta_0: theta_0T,
     rotor.a_0: a_0T,
     rotor.s: N_bT * c_T / (sp.pi * R_T),
+    rotor.gamma: rho * c_T * a_0T * R_T**4 / I_betaT,
+    rotor.lambda_beta_sq: 1,
     rotor.delta: delta_T,
+    **dict(zip(rotor.FLAP_STATES, FLAP_STATES, strict=True)),
+    **dict(pitch),
 }
-_rigid_untwisted = {
+_quasi_steady_untwisted = {
     x: 0
     for x in (
         rotor.lambda_1c, rotor.lambda_1s, rotor.p_bar_h, rotor.q_bar_h, rotor.r_bar_h,
-        rotor.theta_1s, rotor.theta_1c, rotor.theta_tw, *rotor.FLAP_STATES, *rotor.FLAP_RATES,
+        rotor.p_bar_h_p, rotor.q_bar_h_p, rotor.theta_tw, *rotor.FLAP_RATES,
     )
 }  # fmt: skip
 
 
 def _tail(expr):
-    return sp.expand(expr.subs(_rigid_untwisted).xreplace(_as_tail))
+    return sp.expand(expr.subs(_quasi_steady_untwisted).xreplace(_as_tail))
 
 
+# Quasi-steady flapping K_T beta_T = f_T (derivation.rotor's flap equations, no rates).
+_flap_residual = _tail(rotor.flap_stiffness * sp.Matrix(rotor.FLAP_STATES) - rotor.flap_forcing)
+flap_matrix = _flap_residual.jacobian(FLAP_STATES)
+flap_forcing = -_flap_residual.subs(dict.fromkeys(FLAP_STATES, 0))
+assert not any(e.has(*FLAP_STATES) for e in flap_matrix), "linear in the tail-rotor flapping"
+K_T = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"K_T{i}{j}", real=True))
+f_T = sp.Matrix(3, 1, lambda i, _: sp.Symbol(f"f_T{i}", real=True))
+flap_system = tuple((K_T[i, j], flap_matrix[i, j]) for i in range(3) for j in range(3))
+flap_system += tuple((f_T[i], flap_forcing[i]) for i in range(3))
+flap_solution = tuple(zip(FLAP_STATES, rotor.cramer(K_T, f_T), strict=True))
 thrust_coefficient = _tail(rotor.C_T)
 torque_coefficient = _tail(rotor.C_Q)
 profile_drag = delta_0T + delta_2T * C_TT**2

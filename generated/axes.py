@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module axes)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: 530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
@@ -158,7 +158,7 @@ def rigid_body_derivatives(state, loads, params, out):
             [3] L [N*m]: external moment about body x through the cg
             [4] M [N*m]: external moment about body y through the cg
             [5] N [N*m]: external moment about body z through the cg
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg

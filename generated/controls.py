@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module controls)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: 530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
@@ -35,16 +35,16 @@ def blade_pitch_from_pilot(pilot, params, out):
             [1] eta_1s [1]: -1: fully aft, +1: fully forward
             [2] eta_1c [1]: -1: fully left, +1: fully right
             [3] eta_p [1]: -1: full left pedal, +1: full right pedal
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [20] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [129] theta_0_min [rad]: theta_0 with the lever fully down
-            [130] theta_0_range [rad]: theta_0 travel, lever down to up
-            [131] theta_1s_range [rad]: |theta_1s| at full stick travel
-            [132] theta_1c_range [rad]: |theta_1c| at full stick travel
-            [133] theta_0T_mid [rad]: theta_0T, pedals centred
-            [134] theta_0T_range [rad]: |theta_0T - mid| at full pedal
-            [135] k_c1s [rad]: theta_1s per unit collective lever
-            [136] k_cT [rad]: theta_0T per unit collective lever
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [133] theta_0_min [rad]: theta_0 with the lever fully down
+            [134] theta_0_range [rad]: theta_0 travel, lever down to up
+            [135] theta_1s_range [rad]: |theta_1s| at full stick travel
+            [136] theta_1c_range [rad]: |theta_1c| at full stick travel
+            [137] theta_0T_mid [rad]: theta_0T, pedals centred
+            [138] theta_0T_range [rad]: |theta_0T - mid| at full pedal
+            [139] k_c1s [rad]: theta_1s per unit collective lever
+            [140] k_cT [rad]: theta_0T per unit collective lever
         out: (4,) float64, written: blade-pitch demands, layouts.CONTROL [rad]
 
     Operations after cse: 13
@@ -53,15 +53,15 @@ def blade_pitch_from_pilot(pilot, params, out):
     eta_1s = pilot[1]  # longitudinal_stick [1]
     eta_1c = pilot[2]  # lateral_stick [1]
     eta_p = pilot[3]  # pedals [1]
-    s_Omega = params[20]  # rotation_sense [1]
-    theta_0_min = params[129]  # collective_pitch_lever_down [rad]
-    theta_0_range = params[130]  # collective_pitch_range [rad]
-    theta_1s_range = params[131]  # longitudinal_cyclic_range [rad]
-    theta_1c_range = params[132]  # lateral_cyclic_range [rad]
-    theta_0T_mid = params[133]  # tail_rotor_collective_pedals_centred [rad]
-    theta_0T_range = params[134]  # pedal_range [rad]
-    k_c1s = params[135]  # collective_to_longitudinal_mixing [rad]
-    k_cT = params[136]  # collective_to_tail_rotor_mixing [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    theta_0_min = params[133]  # collective_pitch_lever_down [rad]
+    theta_0_range = params[134]  # collective_pitch_range [rad]
+    theta_1s_range = params[135]  # longitudinal_cyclic_range [rad]
+    theta_1c_range = params[136]  # lateral_cyclic_range [rad]
+    theta_0T_mid = params[137]  # tail_rotor_collective_pedals_centred [rad]
+    theta_0T_range = params[138]  # pedal_range [rad]
+    k_c1s = params[139]  # collective_to_longitudinal_mixing [rad]
+    k_cT = params[140]  # collective_to_tail_rotor_mixing [rad]
     out[0] = eta_c*theta_0_range + theta_0_min
     out[1] = -eta_1s*theta_1s_range + eta_c*k_c1s
     out[2] = -eta_1c*s_Omega*theta_1c_range
@@ -80,16 +80,16 @@ def pilot_from_blade_pitch(demand, params, out):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [20] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [129] theta_0_min [rad]: theta_0 with the lever fully down
-            [130] theta_0_range [rad]: theta_0 travel, lever down to up
-            [131] theta_1s_range [rad]: |theta_1s| at full stick travel
-            [132] theta_1c_range [rad]: |theta_1c| at full stick travel
-            [133] theta_0T_mid [rad]: theta_0T, pedals centred
-            [134] theta_0T_range [rad]: |theta_0T - mid| at full pedal
-            [135] k_c1s [rad]: theta_1s per unit collective lever
-            [136] k_cT [rad]: theta_0T per unit collective lever
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [133] theta_0_min [rad]: theta_0 with the lever fully down
+            [134] theta_0_range [rad]: theta_0 travel, lever down to up
+            [135] theta_1s_range [rad]: |theta_1s| at full stick travel
+            [136] theta_1c_range [rad]: |theta_1c| at full stick travel
+            [137] theta_0T_mid [rad]: theta_0T, pedals centred
+            [138] theta_0T_range [rad]: |theta_0T - mid| at full pedal
+            [139] k_c1s [rad]: theta_1s per unit collective lever
+            [140] k_cT [rad]: theta_0T per unit collective lever
         out: (4,) float64, written: pilot controls, layouts.PILOT_CONTROL
 
     Operations after cse: 24
@@ -98,15 +98,15 @@ def pilot_from_blade_pitch(demand, params, out):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    s_Omega = params[20]  # rotation_sense [1]
-    theta_0_min = params[129]  # collective_pitch_lever_down [rad]
-    theta_0_range = params[130]  # collective_pitch_range [rad]
-    theta_1s_range = params[131]  # longitudinal_cyclic_range [rad]
-    theta_1c_range = params[132]  # lateral_cyclic_range [rad]
-    theta_0T_mid = params[133]  # tail_rotor_collective_pedals_centred [rad]
-    theta_0T_range = params[134]  # pedal_range [rad]
-    k_c1s = params[135]  # collective_to_longitudinal_mixing [rad]
-    k_cT = params[136]  # collective_to_tail_rotor_mixing [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    theta_0_min = params[133]  # collective_pitch_lever_down [rad]
+    theta_0_range = params[134]  # collective_pitch_range [rad]
+    theta_1s_range = params[135]  # longitudinal_cyclic_range [rad]
+    theta_1c_range = params[136]  # lateral_cyclic_range [rad]
+    theta_0T_mid = params[137]  # tail_rotor_collective_pedals_centred [rad]
+    theta_0T_range = params[138]  # pedal_range [rad]
+    k_c1s = params[139]  # collective_to_longitudinal_mixing [rad]
+    k_cT = params[140]  # collective_to_tail_rotor_mixing [rad]
     tmp0 = 1.0/(theta_0_range)
     tmp1 = 1.0/(s_Omega)
     out[0] = tmp0*(theta_0_d - theta_0_min)

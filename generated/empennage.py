@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module empennage)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: 530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
@@ -44,26 +44,26 @@ def empennage_loads(state, rotor_in, params, tailplane_out, fin_out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [6] R [m]: main-rotor radius
-            [17] h_R [m]: height of the hub above the cg, along body -z
-            [18] x_cg [m]: distance of the cg forward of the hub, along body x
-            [19] gamma_s [rad]: forward tilt of the shaft from body -z
-            [93] S_tp [m^2]: horizontal tailplane area
-            [94] a_tp [1/rad]: tailplane lift-curve slope
-            [95] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [96] alpha_0tp [rad]: tailplane incidence to body x
-            [97] l_tp [m]: distance of the tailplane aft of the cg
-            [98] h_tp [m]: height of the tailplane above the cg
-            [99] C_Ntp [1]: tailplane normal force at 90 deg
-            [100] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [101] S_fn [m^2]: vertical fin area
-            [102] a_fn [1/rad]: fin lift-curve slope
-            [103] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [104] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [105] l_fn [m]: distance of the fin aft of the cg
-            [106] h_fn [m]: height of the fin's centre of pressure above the cg
-            [107] C_Nfn [1]: fin normal force at 90 deg
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [7] R [m]: main-rotor radius
+            [18] h_R [m]: height of the hub above the cg, along body -z
+            [19] x_cg [m]: distance of the cg forward of the hub, along body x
+            [20] gamma_s [rad]: forward tilt of the shaft from body -z
+            [95] S_tp [m^2]: horizontal tailplane area
+            [96] a_tp [1/rad]: tailplane lift-curve slope
+            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [98] alpha_0tp [rad]: tailplane incidence to body x
+            [99] l_tp [m]: distance of the tailplane aft of the cg
+            [100] h_tp [m]: height of the tailplane above the cg
+            [101] C_Ntp [1]: tailplane normal force at 90 deg
+            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [103] S_fn [m^2]: vertical fin area
+            [104] a_fn [1/rad]: fin lift-curve slope
+            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [107] l_fn [m]: distance of the fin aft of the cg
+            [108] h_fn [m]: height of the fin's centre of pressure above the cg
+            [109] C_Nfn [1]: fin normal force at 90 deg
         tailplane_out: (6,) float64, written: tailplane (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
         fin_out: (6,) float64, written: fin (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
 
@@ -81,25 +81,25 @@ def empennage_loads(state, rotor_in, params, tailplane_out, fin_out):
     lambda_0 = rotor_in[3]  # uniform_inflow [1]
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     rho = rotor_in[21]  # air_density [kg/m^3]
-    R = params[6]  # rotor_radius [m]
-    h_R = params[17]  # hub_height [m]
-    x_cg = params[18]  # cg_forward_of_hub [m]
-    gamma_s = params[19]  # shaft_tilt [rad]
-    S_tp = params[93]  # tailplane_area [m^2]
-    a_tp = params[94]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[95]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[96]  # tailplane_incidence [rad]
-    l_tp = params[97]  # tailplane_arm [m]
-    h_tp = params[98]  # tailplane_height [m]
-    C_Ntp = params[99]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[100]  # tailplane_downwash_factor [1]
-    S_fn = params[101]  # fin_area [m^2]
-    a_fn = params[102]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[103]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[104]  # fin_incidence [rad]
-    l_fn = params[105]  # fin_arm [m]
-    h_fn = params[106]  # fin_height [m]
-    C_Nfn = params[107]  # fin_flat_plate_coefficient [1]
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    S_tp = params[95]  # tailplane_area [m^2]
+    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
+    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
+    alpha_0tp = params[98]  # tailplane_incidence [rad]
+    l_tp = params[99]  # tailplane_arm [m]
+    h_tp = params[100]  # tailplane_height [m]
+    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
+    k_tp = params[102]  # tailplane_downwash_factor [1]
+    S_fn = params[103]  # fin_area [m^2]
+    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
+    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
+    beta_0fn = params[106]  # fin_incidence [rad]
+    l_fn = params[107]  # fin_arm [m]
+    h_fn = params[108]  # fin_height [m]
+    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     tmp0 = math.sin(gamma_s)
     tmp1 = lambda_0 - mu_z
     tmp2 = tmp1**8.0
@@ -175,18 +175,18 @@ def empennage_flow(state, rotor_in, params, out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [6] R [m]: main-rotor radius
-            [17] h_R [m]: height of the hub above the cg, along body -z
-            [18] x_cg [m]: distance of the cg forward of the hub, along body x
-            [19] gamma_s [rad]: forward tilt of the shaft from body -z
-            [96] alpha_0tp [rad]: tailplane incidence to body x
-            [97] l_tp [m]: distance of the tailplane aft of the cg
-            [98] h_tp [m]: height of the tailplane above the cg
-            [100] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [104] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [105] l_fn [m]: distance of the fin aft of the cg
-            [106] h_fn [m]: height of the fin's centre of pressure above the cg
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [7] R [m]: main-rotor radius
+            [18] h_R [m]: height of the hub above the cg, along body -z
+            [19] x_cg [m]: distance of the cg forward of the hub, along body x
+            [20] gamma_s [rad]: forward tilt of the shaft from body -z
+            [98] alpha_0tp [rad]: tailplane incidence to body x
+            [99] l_tp [m]: distance of the tailplane aft of the cg
+            [100] h_tp [m]: height of the tailplane above the cg
+            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [107] l_fn [m]: distance of the fin aft of the cg
+            [108] h_fn [m]: height of the fin's centre of pressure above the cg
         out: (6,) float64, written: (alpha_tp, beta_fn [rad], tailplane downwash [m/s], wake immersion, q_tp, q_fn [Pa])
 
     Operations after cse: 60
@@ -203,17 +203,17 @@ def empennage_flow(state, rotor_in, params, out):
     lambda_0 = rotor_in[3]  # uniform_inflow [1]
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     rho = rotor_in[21]  # air_density [kg/m^3]
-    R = params[6]  # rotor_radius [m]
-    h_R = params[17]  # hub_height [m]
-    x_cg = params[18]  # cg_forward_of_hub [m]
-    gamma_s = params[19]  # shaft_tilt [rad]
-    alpha_0tp = params[96]  # tailplane_incidence [rad]
-    l_tp = params[97]  # tailplane_arm [m]
-    h_tp = params[98]  # tailplane_height [m]
-    k_tp = params[100]  # tailplane_downwash_factor [1]
-    beta_0fn = params[104]  # fin_incidence [rad]
-    l_fn = params[105]  # fin_arm [m]
-    h_fn = params[106]  # fin_height [m]
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    alpha_0tp = params[98]  # tailplane_incidence [rad]
+    l_tp = params[99]  # tailplane_arm [m]
+    h_tp = params[100]  # tailplane_height [m]
+    k_tp = params[102]  # tailplane_downwash_factor [1]
+    beta_0fn = params[106]  # fin_incidence [rad]
+    l_fn = params[107]  # fin_arm [m]
+    h_fn = params[108]  # fin_height [m]
     tmp0 = math.cos(gamma_s)
     tmp1 = lambda_0 - mu_z
     tmp2 = tmp1**8.0

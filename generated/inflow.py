@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module inflow)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: 530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
@@ -51,13 +51,13 @@ def aerodynamic_moments(rotor_in, params, out):
             [17] beta_0_p [1]: d beta_0 / d psi
             [18] beta_1c_p [1]: d beta_1c / d psi
             [19] beta_1s_p [1]: d beta_1s / d psi
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [6] R [m]: main-rotor radius
-            [8] N_b [1]: number of main-rotor blades
-            [9] c [m]: main-rotor blade chord
-            [10] a_0 [1/rad]: main-rotor blade lift-curve slope
-            [11] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
-            [20] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [7] R [m]: main-rotor radius
+            [9] N_b [1]: number of main-rotor blades
+            [10] c [m]: main-rotor blade chord
+            [11] a_0 [1/rad]: main-rotor blade lift-curve slope
+            [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
+            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (2,) float64, written: (C_L_aero about hub x, starboard down; C_M_aero about hub y, nose up), over rho (Omega R)^2 pi R^3
 
     Operations after cse: 180
@@ -79,12 +79,12 @@ def aerodynamic_moments(rotor_in, params, out):
     beta_0_p = rotor_in[17]  # coning_rate [1]
     beta_1c_p = rotor_in[18]  # longitudinal_flapping_rate [1]
     beta_1s_p = rotor_in[19]  # lateral_flapping_rate [1]
-    R = params[6]  # rotor_radius [m]
-    N_b = params[8]  # blade_count [1]
-    c = params[9]  # blade_chord [m]
-    a_0 = params[10]  # lift_curve_slope [1/rad]
-    theta_tw = params[11]  # blade_twist [rad]
-    s_Omega = params[20]  # rotation_sense [1]
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    s_Omega = params[21]  # rotation_sense [1]
     tmp0 = 1.0/(math.pi)
     tmp1 = 1.0/(R)
     tmp2 = N_b*a_0*c*tmp0*tmp1
@@ -133,13 +133,13 @@ def inflow_rates(rotor_in, params, out, jacobian):
             [18] beta_1c_p [1]: d beta_1c / d psi
             [19] beta_1s_p [1]: d beta_1s / d psi
             [22] R_over_h [1]: rotor radius over hub height above ground; 0: none
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [6] R [m]: main-rotor radius
-            [8] N_b [1]: number of main-rotor blades
-            [9] c [m]: main-rotor blade chord
-            [10] a_0 [1/rad]: main-rotor blade lift-curve slope
-            [11] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
-            [20] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [7] R [m]: main-rotor radius
+            [9] N_b [1]: number of main-rotor blades
+            [10] c [m]: main-rotor blade chord
+            [11] a_0 [1/rad]: main-rotor blade lift-curve slope
+            [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
+            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (3,) float64, written: d/dpsi (lambda_0, lambda_1s, lambda_1c)
         jacobian: (3, 3) float64, written: d out / d (lambda_0, lambda_1s, lambda_1c)
 
@@ -163,12 +163,12 @@ def inflow_rates(rotor_in, params, out, jacobian):
     beta_1c_p = rotor_in[18]  # longitudinal_flapping_rate [1]
     beta_1s_p = rotor_in[19]  # lateral_flapping_rate [1]
     R_over_h = rotor_in[22]  # radius_over_height [1]
-    R = params[6]  # rotor_radius [m]
-    N_b = params[8]  # blade_count [1]
-    c = params[9]  # blade_chord [m]
-    a_0 = params[10]  # lift_curve_slope [1/rad]
-    theta_tw = params[11]  # blade_twist [rad]
-    s_Omega = params[20]  # rotation_sense [1]
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    s_Omega = params[21]  # rotation_sense [1]
     tmp0 = (mu_x*mu_x)
     tmp1 = (mu_y*mu_y)
     tmp2 = lambda_0 - mu_z
@@ -397,15 +397,15 @@ def quasi_steady_residual(rotor_in, params, residual, jacobian):
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
             [22] R_over_h [1]: rotor radius over hub height above ground; 0: none
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [6] R [m]: main-rotor radius
-            [8] N_b [1]: number of main-rotor blades
-            [9] c [m]: main-rotor blade chord
-            [10] a_0 [1/rad]: main-rotor blade lift-curve slope
-            [11] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
-            [14] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [15] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [20] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [7] R [m]: main-rotor radius
+            [9] N_b [1]: number of main-rotor blades
+            [10] c [m]: main-rotor blade chord
+            [11] a_0 [1/rad]: main-rotor blade lift-curve slope
+            [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
+            [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
+            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         residual: (6,) float64, written: (flap equations x 3, L^-1 lambda - forcing x 3)
         jacobian: (6, 6) float64, written: d residual / d (beta_0, beta_1c, beta_1s, lambda_0, lambda_1s, lambda_1c)
 
@@ -430,14 +430,14 @@ def quasi_steady_residual(rotor_in, params, residual, jacobian):
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     rho = rotor_in[21]  # air_density [kg/m^3]
     R_over_h = rotor_in[22]  # radius_over_height [1]
-    R = params[6]  # rotor_radius [m]
-    N_b = params[8]  # blade_count [1]
-    c = params[9]  # blade_chord [m]
-    a_0 = params[10]  # lift_curve_slope [1/rad]
-    theta_tw = params[11]  # blade_twist [rad]
-    I_beta = params[14]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[15]  # hub_stiffness [N*m/rad]
-    s_Omega = params[20]  # rotation_sense [1]
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
+    K_beta = params[16]  # hub_stiffness [N*m/rad]
+    s_Omega = params[21]  # rotation_sense [1]
     tmp0 = 1.0/(I_beta)
     tmp1 = K_beta*tmp0/(Omega*Omega)
     tmp2 = tmp1 + 1.0

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module lag)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: 530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
@@ -33,18 +33,18 @@ def lag_groups(rotor_in, params, out):
     Args:
         rotor_in: (31,) float64; rotor inputs in hub axes. Elements read:
             [20] Omega [rad/s]: rotor angular speed
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [14] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [108] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
-            [109] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
+            [110] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+            [111] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
         out: (2,) float64, written: (nu_zeta^2, c_zeta)
 
     Operations after cse: 6
     """
     Omega = rotor_in[20]  # rotor_speed [rad/s]
-    I_beta = params[14]  # blade_flap_inertia [kg*m^2]
-    K_zeta = params[108]  # lag_stiffness [N*m/rad]
-    C_zeta = params[109]  # lag_damping [N*m*s/rad]
+    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
+    K_zeta = params[110]  # lag_stiffness [N*m/rad]
+    C_zeta = params[111]  # lag_damping [N*m*s/rad]
     tmp0 = 1.0/(I_beta)
     out[0] = K_zeta*tmp0/(Omega*Omega)
     out[1] = C_zeta*tmp0/Omega
@@ -81,18 +81,18 @@ def lag_equations(rotor_in, params, damping, stiffness, forcing):
             [21] rho [kg/m^3]: air density
             [29] Omega_p [1]: Omega' / Omega = (d Omega / dt) / Omega^2
             [30] r_bar_h_p [1]: hub yaw acceleration about the shaft / Omega^2
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [6] R [m]: main-rotor radius
-            [8] N_b [1]: number of main-rotor blades
-            [9] c [m]: main-rotor blade chord
-            [10] a_0 [1/rad]: main-rotor blade lift-curve slope
-            [11] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
-            [12] delta_0 [1]: blade profile-drag coefficient at zero thrust
-            [13] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
-            [14] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [20] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [108] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
-            [109] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [7] R [m]: main-rotor radius
+            [9] N_b [1]: number of main-rotor blades
+            [10] c [m]: main-rotor blade chord
+            [11] a_0 [1/rad]: main-rotor blade lift-curve slope
+            [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
+            [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
+            [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
+            [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
+            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [110] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+            [111] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
         damping: (3, 3) float64, written: C
         stiffness: (3, 3) float64, written: K
         forcing: (3,) float64, written: f
@@ -122,17 +122,17 @@ def lag_equations(rotor_in, params, damping, stiffness, forcing):
     rho = rotor_in[21]  # air_density [kg/m^3]
     Omega_p = rotor_in[29]  # rotor_acceleration_ratio [1]
     r_bar_h_p = rotor_in[30]  # yaw_acceleration_ratio [1]
-    R = params[6]  # rotor_radius [m]
-    N_b = params[8]  # blade_count [1]
-    c = params[9]  # blade_chord [m]
-    a_0 = params[10]  # lift_curve_slope [1/rad]
-    theta_tw = params[11]  # blade_twist [rad]
-    delta_0 = params[12]  # profile_drag [1]
-    delta_2 = params[13]  # profile_drag_thrust_factor [1]
-    I_beta = params[14]  # blade_flap_inertia [kg*m^2]
-    s_Omega = params[20]  # rotation_sense [1]
-    K_zeta = params[108]  # lag_stiffness [N*m/rad]
-    C_zeta = params[109]  # lag_damping [N*m*s/rad]
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    delta_0 = params[13]  # profile_drag [1]
+    delta_2 = params[14]  # profile_drag_thrust_factor [1]
+    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
+    s_Omega = params[21]  # rotation_sense [1]
+    K_zeta = params[110]  # lag_stiffness [N*m/rad]
+    C_zeta = params[111]  # lag_damping [N*m*s/rad]
     tmp0 = 1.0/(I_beta)
     tmp1 = C_zeta*tmp0/Omega + Omega_p
     tmp2 = 1.0/(Omega*Omega)
@@ -287,10 +287,10 @@ def lag_hub_torque(rotor_in, params, out):
             [20] Omega [rad/s]: rotor angular speed
             [23] zeta_0 [rad]: multiblade collective lag
             [26] zeta_0_p [1]: d zeta_0 / d psi
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [8] N_b [1]: number of main-rotor blades
-            [108] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
-            [109] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [9] N_b [1]: number of main-rotor blades
+            [110] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+            [111] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
         out: (1,) float64, written: (Q_zeta,) [N m], the sense of C_Q
 
     Operations after cse: 6
@@ -298,7 +298,7 @@ def lag_hub_torque(rotor_in, params, out):
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     zeta_0 = rotor_in[23]  # collective_lag [rad]
     zeta_0_p = rotor_in[26]  # collective_lag_rate [1]
-    N_b = params[8]  # blade_count [1]
-    K_zeta = params[108]  # lag_stiffness [N*m/rad]
-    C_zeta = params[109]  # lag_damping [N*m*s/rad]
+    N_b = params[9]  # blade_count [1]
+    K_zeta = params[110]  # lag_stiffness [N*m/rad]
+    C_zeta = params[111]  # lag_damping [N*m*s/rad]
     out[0] = C_zeta*N_b*Omega*zeta_0_p + K_zeta*N_b*zeta_0

@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: 530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738"
 
 # state layout
 N_STATE = 12
@@ -133,144 +133,148 @@ CONTROL_DEFAULTS = (
 )
 
 # parameter layout
-N_PARAMETER = 137
+N_PARAMETER = 141
 PARAMETER_MASS = 0  # M_a [kg]: aircraft mass
 PARAMETER_ROLL_INERTIA = 1  # I_xx [kg*m^2]: moment of inertia about body x through the cg
 PARAMETER_PITCH_INERTIA = 2  # I_yy [kg*m^2]: moment of inertia about body y through the cg
 PARAMETER_YAW_INERTIA = 3  # I_zz [kg*m^2]: moment of inertia about body z through the cg
 PARAMETER_ROLL_YAW_PRODUCT_OF_INERTIA = 4  # I_xz [kg*m^2]: product of inertia: integral of x z dm
 PARAMETER_GRAVITY = 5  # g [m/s^2]: acceleration due to gravity
-PARAMETER_ROTOR_RADIUS = 6  # R [m]: main-rotor radius
-PARAMETER_NOMINAL_ROTOR_SPEED = 7  # Omega_0 [rad/s]: nominal (governed) main-rotor speed
-PARAMETER_BLADE_COUNT = 8  # N_b [1]: number of main-rotor blades
-PARAMETER_BLADE_CHORD = 9  # c [m]: main-rotor blade chord
-PARAMETER_LIFT_CURVE_SLOPE = 10  # a_0 [1/rad]: main-rotor blade lift-curve slope
-PARAMETER_BLADE_TWIST = 11  # theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
-PARAMETER_PROFILE_DRAG = 12  # delta_0 [1]: blade profile-drag coefficient at zero thrust
-PARAMETER_PROFILE_DRAG_THRUST_FACTOR = 13  # delta_2 [1]: delta = delta_0 + delta_2 C_T^2
-PARAMETER_BLADE_FLAP_INERTIA = 14  # I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-PARAMETER_HUB_STIFFNESS = 15  # K_beta [N*m/rad]: centre-spring flap stiffness per blade
-PARAMETER_HINGE_OFFSET = 16  # e [m]: flap-hinge offset from the shaft axis (0: centre spring)
-PARAMETER_HUB_HEIGHT = 17  # h_R [m]: height of the hub above the cg, along body -z
-PARAMETER_CG_FORWARD_OF_HUB = 18  # x_cg [m]: distance of the cg forward of the hub, along body x
-PARAMETER_SHAFT_TILT = 19  # gamma_s [rad]: forward tilt of the shaft from body -z
-PARAMETER_ROTATION_SENSE = 20  # s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-PARAMETER_FUSELAGE_REFERENCE_SPEED = 21  # V_ref_f [m/s]: airspeed of the fuselage data
-PARAMETER_FUSELAGE_REFERENCE_DENSITY = 22  # rho_ref_f [kg/m^3]: density of the fuselage data
-PARAMETER_FUSELAGE_X_FORCE_C0 = 23  # X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_X_FORCE_C1 = 24  # X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_X_FORCE_C2 = 25  # X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_X_FORCE_C3 = 26  # X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Z_FORCE_C0 = 27  # Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Z_FORCE_C1 = 28  # Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Z_FORCE_C2 = 29  # Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Z_FORCE_C3 = 30  # Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_C0 = 31  # M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_C1 = 32  # M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_C2 = 33  # M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_C3 = 34  # M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Y_FORCE_C0 = 35  # Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_Y_FORCE_C1 = 36  # Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_Y_FORCE_C2 = 37  # Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_Y_FORCE_C3 = 38  # Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_YAWING_MOMENT_C0 = 39  # N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_YAWING_MOMENT_C1 = 40  # N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_YAWING_MOMENT_C2 = 41  # N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_YAWING_MOMENT_C3 = 42  # N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_VERTICAL_DRAG = 43  # Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-PARAMETER_FUSELAGE_SIDE_DRAG = 44  # Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-PARAMETER_FUSELAGE_PLAN_CENTRE_FORWARD = 45  # x_fp [m]: plan-area cross-flow force, x from cg
-PARAMETER_FUSELAGE_SIDE_CENTRE_FORWARD = 46  # x_fs [m]: side-area cross-flow force, x from cg
-PARAMETER_FUSELAGE_DOWNWASH_FACTOR = 47  # k_f [1]: downwash at the fuselage / lambda_0 Omega R
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_20_DEG = 48  # X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_15_DEG = 49  # X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_10_DEG = 50  # X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_5_DEG = 51  # X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_0_DEG = 52  # X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_5_DEG = 53  # X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_10_DEG = 54  # X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_15_DEG = 55  # X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_20_DEG = 56  # X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_20_DEG = 57  # Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_15_DEG = 58  # Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_10_DEG = 59  # Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_5_DEG = 60  # Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_0_DEG = 61  # Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_5_DEG = 62  # Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_10_DEG = 63  # Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_15_DEG = 64  # Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_20_DEG = 65  # Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_20_DEG = 66  # M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_15_DEG = 67  # M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_10_DEG = 68  # M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_5_DEG = 69  # M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_0_DEG = 70  # M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_5_DEG = 71  # M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_10_DEG = 72  # M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_15_DEG = 73  # M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_20_DEG = 74  # M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_20_DEG = 75  # Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_15_DEG = 76  # Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_10_DEG = 77  # Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_5_DEG = 78  # Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_0_DEG = 79  # Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_5_DEG = 80  # Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_10_DEG = 81  # Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_15_DEG = 82  # Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_20_DEG = 83  # Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_20_DEG = 84  # N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_15_DEG = 85  # N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_10_DEG = 86  # N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_5_DEG = 87  # N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_0_DEG = 88  # N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_5_DEG = 89  # N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_10_DEG = 90  # N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_15_DEG = 91  # N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_20_DEG = 92  # N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_TAILPLANE_AREA = 93  # S_tp [m^2]: horizontal tailplane area
-PARAMETER_TAILPLANE_LIFT_CURVE_SLOPE = 94  # a_tp [1/rad]: tailplane lift-curve slope
-PARAMETER_TAILPLANE_LIFT_CUBIC = 95  # c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-PARAMETER_TAILPLANE_INCIDENCE = 96  # alpha_0tp [rad]: tailplane incidence to body x
-PARAMETER_TAILPLANE_ARM = 97  # l_tp [m]: distance of the tailplane aft of the cg
-PARAMETER_TAILPLANE_HEIGHT = 98  # h_tp [m]: height of the tailplane above the cg
-PARAMETER_TAILPLANE_FLAT_PLATE_COEFFICIENT = 99  # C_Ntp [1]: tailplane normal force at 90 deg
-PARAMETER_TAILPLANE_DOWNWASH_FACTOR = 100  # k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-PARAMETER_FIN_AREA = 101  # S_fn [m^2]: vertical fin area
-PARAMETER_FIN_LIFT_CURVE_SLOPE = 102  # a_fn [1/rad]: fin lift-curve slope
-PARAMETER_FIN_LIFT_CUBIC = 103  # c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-PARAMETER_FIN_INCIDENCE = 104  # beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-PARAMETER_FIN_ARM = 105  # l_fn [m]: distance of the fin aft of the cg
-PARAMETER_FIN_HEIGHT = 106  # h_fn [m]: height of the fin's centre of pressure above the cg
-PARAMETER_FIN_FLAT_PLATE_COEFFICIENT = 107  # C_Nfn [1]: fin normal force at 90 deg
-PARAMETER_LAG_STIFFNESS = 108  # K_zeta [N*m/rad]: centre-spring lag stiffness per blade
-PARAMETER_LAG_DAMPING = 109  # C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
-PARAMETER_TAIL_ROTOR_RADIUS = 110  # R_T [m]: tail-rotor radius
-PARAMETER_TAIL_ROTOR_GEAR_RATIO = 111  # g_T [1]: tail-rotor speed over main-rotor speed
-PARAMETER_TAIL_ROTOR_BLADE_COUNT = 112  # N_bT [1]: number of tail-rotor blades
-PARAMETER_TAIL_ROTOR_CHORD = 113  # c_T [m]: tail-rotor blade chord
-PARAMETER_TAIL_ROTOR_LIFT_CURVE_SLOPE = 114  # a_0T [1/rad]: tail-rotor blade lift-curve slope
-PARAMETER_TAIL_ROTOR_PROFILE_DRAG = 115  # delta_0T [1]: tail-rotor profile-drag coefficient
-PARAMETER_TAIL_ROTOR_PROFILE_DRAG_THRUST_FACTOR = 116  # delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-PARAMETER_TAIL_ROTOR_ARM = 117  # l_T [m]: distance of the tail-rotor hub aft of the cg
-PARAMETER_TAIL_ROTOR_HEIGHT = 118  # h_T [m]: height of the tail-rotor hub above the cg
-PARAMETER_FIN_BLOCKAGE = 119  # k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-PARAMETER_DRIVETRAIN_INERTIA = 120  # I_R [kg*m^2]: rotors, transmission and engine about the shaft
-PARAMETER_ENGINE_TIME_CONSTANT = 121  # tau_e [s]: lag of engine torque behind its demand
-PARAMETER_GOVERNOR_BANDWIDTH = 122  # omega_gov [rad/s]: natural frequency of the speed loop
-PARAMETER_GOVERNOR_DAMPING_RATIO = 123  # zeta_gov [1]: damping ratio of the speed loop
-PARAMETER_ENGINE_POWER_AVAILABLE = 124  # P_max [W]: maximum continuous engine power, all engines
-PARAMETER_ACTUATOR_TIME_CONSTANT = 125  # tau_act [s]: first-order blade-pitch actuator lag
-PARAMETER_ROLL_RATE_FEEDBACK = 126  # K_p_sas [s]: lateral cyclic per roll rate (0: off)
-PARAMETER_PITCH_RATE_FEEDBACK = 127  # K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-PARAMETER_YAW_RATE_FEEDBACK = 128  # K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-PARAMETER_COLLECTIVE_PITCH_LEVER_DOWN = 129  # theta_0_min [rad]: theta_0 with the lever fully down
-PARAMETER_COLLECTIVE_PITCH_RANGE = 130  # theta_0_range [rad]: theta_0 travel, lever down to up
-PARAMETER_LONGITUDINAL_CYCLIC_RANGE = 131  # theta_1s_range [rad]: |theta_1s| at full stick travel
-PARAMETER_LATERAL_CYCLIC_RANGE = 132  # theta_1c_range [rad]: |theta_1c| at full stick travel
-PARAMETER_TAIL_ROTOR_COLLECTIVE_PEDALS_CENTRED = 133  # theta_0T_mid [rad]: theta_0T, pedals centred
-PARAMETER_PEDAL_RANGE = 134  # theta_0T_range [rad]: |theta_0T - mid| at full pedal
-PARAMETER_COLLECTIVE_TO_LONGITUDINAL_MIXING = 135  # k_c1s [rad]: theta_1s per unit collective lever
-PARAMETER_COLLECTIVE_TO_TAIL_ROTOR_MIXING = 136  # k_cT [rad]: theta_0T per unit collective lever
+PARAMETER_GROUND_ELEVATION = 6  # h_G [m]: height of the ground above the datum, for ground effect (default: far below, none)
+PARAMETER_ROTOR_RADIUS = 7  # R [m]: main-rotor radius
+PARAMETER_NOMINAL_ROTOR_SPEED = 8  # Omega_0 [rad/s]: nominal (governed) main-rotor speed
+PARAMETER_BLADE_COUNT = 9  # N_b [1]: number of main-rotor blades
+PARAMETER_BLADE_CHORD = 10  # c [m]: main-rotor blade chord
+PARAMETER_LIFT_CURVE_SLOPE = 11  # a_0 [1/rad]: main-rotor blade lift-curve slope
+PARAMETER_BLADE_TWIST = 12  # theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
+PARAMETER_PROFILE_DRAG = 13  # delta_0 [1]: blade profile-drag coefficient at zero thrust
+PARAMETER_PROFILE_DRAG_THRUST_FACTOR = 14  # delta_2 [1]: delta = delta_0 + delta_2 C_T^2
+PARAMETER_BLADE_FLAP_INERTIA = 15  # I_beta [kg*m^2]: blade flap moment of inertia about the hinge
+PARAMETER_HUB_STIFFNESS = 16  # K_beta [N*m/rad]: centre-spring flap stiffness per blade
+PARAMETER_HINGE_OFFSET = 17  # e [m]: flap-hinge offset from the shaft axis (0: centre spring)
+PARAMETER_HUB_HEIGHT = 18  # h_R [m]: height of the hub above the cg, along body -z
+PARAMETER_CG_FORWARD_OF_HUB = 19  # x_cg [m]: distance of the cg forward of the hub, along body x
+PARAMETER_SHAFT_TILT = 20  # gamma_s [rad]: forward tilt of the shaft from body -z
+PARAMETER_ROTATION_SENSE = 21  # s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+PARAMETER_FUSELAGE_REFERENCE_SPEED = 22  # V_ref_f [m/s]: airspeed of the fuselage data
+PARAMETER_FUSELAGE_REFERENCE_DENSITY = 23  # rho_ref_f [kg/m^3]: density of the fuselage data
+PARAMETER_FUSELAGE_X_FORCE_C0 = 24  # X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_X_FORCE_C1 = 25  # X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_X_FORCE_C2 = 26  # X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_X_FORCE_C3 = 27  # X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Z_FORCE_C0 = 28  # Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Z_FORCE_C1 = 29  # Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Z_FORCE_C2 = 30  # Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Z_FORCE_C3 = 31  # Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_C0 = 32  # M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_C1 = 33  # M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_C2 = 34  # M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_C3 = 35  # M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Y_FORCE_C0 = 36  # Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_Y_FORCE_C1 = 37  # Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_Y_FORCE_C2 = 38  # Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_Y_FORCE_C3 = 39  # Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_YAWING_MOMENT_C0 = 40  # N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_YAWING_MOMENT_C1 = 41  # N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_YAWING_MOMENT_C2 = 42  # N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_YAWING_MOMENT_C3 = 43  # N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_VERTICAL_DRAG = 44  # Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+PARAMETER_FUSELAGE_SIDE_DRAG = 45  # Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+PARAMETER_FUSELAGE_PLAN_CENTRE_FORWARD = 46  # x_fp [m]: plan-area cross-flow force, x from cg
+PARAMETER_FUSELAGE_SIDE_CENTRE_FORWARD = 47  # x_fs [m]: side-area cross-flow force, x from cg
+PARAMETER_FUSELAGE_DOWNWASH_FACTOR = 48  # k_f [1]: downwash at the fuselage / lambda_0 Omega R
+PARAMETER_FUSELAGE_DATA_FORM = 49  # s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_20_DEG = 50  # X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_15_DEG = 51  # X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_10_DEG = 52  # X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_5_DEG = 53  # X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_0_DEG = 54  # X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_5_DEG = 55  # X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_10_DEG = 56  # X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_15_DEG = 57  # X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_20_DEG = 58  # X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_20_DEG = 59  # Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_15_DEG = 60  # Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_10_DEG = 61  # Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_5_DEG = 62  # Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_0_DEG = 63  # Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_5_DEG = 64  # Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_10_DEG = 65  # Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_15_DEG = 66  # Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_20_DEG = 67  # Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_20_DEG = 68  # M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_15_DEG = 69  # M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_10_DEG = 70  # M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_5_DEG = 71  # M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_0_DEG = 72  # M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_5_DEG = 73  # M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_10_DEG = 74  # M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_15_DEG = 75  # M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_20_DEG = 76  # M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_20_DEG = 77  # Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_15_DEG = 78  # Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_10_DEG = 79  # Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_5_DEG = 80  # Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_0_DEG = 81  # Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_5_DEG = 82  # Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_10_DEG = 83  # Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_15_DEG = 84  # Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_20_DEG = 85  # Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_20_DEG = 86  # N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_15_DEG = 87  # N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_10_DEG = 88  # N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_5_DEG = 89  # N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_0_DEG = 90  # N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_5_DEG = 91  # N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_10_DEG = 92  # N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_15_DEG = 93  # N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_20_DEG = 94  # N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_TAILPLANE_AREA = 95  # S_tp [m^2]: horizontal tailplane area
+PARAMETER_TAILPLANE_LIFT_CURVE_SLOPE = 96  # a_tp [1/rad]: tailplane lift-curve slope
+PARAMETER_TAILPLANE_LIFT_CUBIC = 97  # c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+PARAMETER_TAILPLANE_INCIDENCE = 98  # alpha_0tp [rad]: tailplane incidence to body x
+PARAMETER_TAILPLANE_ARM = 99  # l_tp [m]: distance of the tailplane aft of the cg
+PARAMETER_TAILPLANE_HEIGHT = 100  # h_tp [m]: height of the tailplane above the cg
+PARAMETER_TAILPLANE_FLAT_PLATE_COEFFICIENT = 101  # C_Ntp [1]: tailplane normal force at 90 deg
+PARAMETER_TAILPLANE_DOWNWASH_FACTOR = 102  # k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+PARAMETER_FIN_AREA = 103  # S_fn [m^2]: vertical fin area
+PARAMETER_FIN_LIFT_CURVE_SLOPE = 104  # a_fn [1/rad]: fin lift-curve slope
+PARAMETER_FIN_LIFT_CUBIC = 105  # c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+PARAMETER_FIN_INCIDENCE = 106  # beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+PARAMETER_FIN_ARM = 107  # l_fn [m]: distance of the fin aft of the cg
+PARAMETER_FIN_HEIGHT = 108  # h_fn [m]: height of the fin's centre of pressure above the cg
+PARAMETER_FIN_FLAT_PLATE_COEFFICIENT = 109  # C_Nfn [1]: fin normal force at 90 deg
+PARAMETER_LAG_STIFFNESS = 110  # K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+PARAMETER_LAG_DAMPING = 111  # C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+PARAMETER_TAIL_ROTOR_RADIUS = 112  # R_T [m]: tail-rotor radius
+PARAMETER_TAIL_ROTOR_GEAR_RATIO = 113  # g_T [1]: tail-rotor speed over main-rotor speed
+PARAMETER_TAIL_ROTOR_BLADE_COUNT = 114  # N_bT [1]: number of tail-rotor blades
+PARAMETER_TAIL_ROTOR_CHORD = 115  # c_T [m]: tail-rotor blade chord
+PARAMETER_TAIL_ROTOR_LIFT_CURVE_SLOPE = 116  # a_0T [1/rad]: tail-rotor blade lift-curve slope
+PARAMETER_TAIL_ROTOR_PROFILE_DRAG = 117  # delta_0T [1]: tail-rotor profile-drag coefficient
+PARAMETER_TAIL_ROTOR_PROFILE_DRAG_THRUST_FACTOR = 118  # delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+PARAMETER_TAIL_ROTOR_ARM = 119  # l_T [m]: distance of the tail-rotor hub aft of the cg
+PARAMETER_TAIL_ROTOR_HEIGHT = 120  # h_T [m]: height of the tail-rotor hub above the cg
+PARAMETER_FIN_BLOCKAGE = 121  # k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+PARAMETER_TAIL_ROTOR_FLAP_INERTIA = 122  # I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+PARAMETER_TAIL_ROTOR_DELTA_3 = 123  # delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+PARAMETER_DRIVETRAIN_INERTIA = 124  # I_R [kg*m^2]: rotors, transmission and engine about the shaft
+PARAMETER_ENGINE_TIME_CONSTANT = 125  # tau_e [s]: lag of engine torque behind its demand
+PARAMETER_GOVERNOR_BANDWIDTH = 126  # omega_gov [rad/s]: natural frequency of the speed loop
+PARAMETER_GOVERNOR_DAMPING_RATIO = 127  # zeta_gov [1]: damping ratio of the speed loop
+PARAMETER_ENGINE_POWER_AVAILABLE = 128  # P_max [W]: maximum continuous engine power, all engines
+PARAMETER_ACTUATOR_TIME_CONSTANT = 129  # tau_act [s]: first-order blade-pitch actuator lag
+PARAMETER_ROLL_RATE_FEEDBACK = 130  # K_p_sas [s]: lateral cyclic per roll rate (0: off)
+PARAMETER_PITCH_RATE_FEEDBACK = 131  # K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+PARAMETER_YAW_RATE_FEEDBACK = 132  # K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+PARAMETER_COLLECTIVE_PITCH_LEVER_DOWN = 133  # theta_0_min [rad]: theta_0 with the lever fully down
+PARAMETER_COLLECTIVE_PITCH_RANGE = 134  # theta_0_range [rad]: theta_0 travel, lever down to up
+PARAMETER_LONGITUDINAL_CYCLIC_RANGE = 135  # theta_1s_range [rad]: |theta_1s| at full stick travel
+PARAMETER_LATERAL_CYCLIC_RANGE = 136  # theta_1c_range [rad]: |theta_1c| at full stick travel
+PARAMETER_TAIL_ROTOR_COLLECTIVE_PEDALS_CENTRED = 137  # theta_0T_mid [rad]: theta_0T, pedals centred
+PARAMETER_PEDAL_RANGE = 138  # theta_0T_range [rad]: |theta_0T - mid| at full pedal
+PARAMETER_COLLECTIVE_TO_LONGITUDINAL_MIXING = 139  # k_c1s [rad]: theta_1s per unit collective lever
+PARAMETER_COLLECTIVE_TO_TAIL_ROTOR_MIXING = 140  # k_cT [rad]: theta_0T per unit collective lever
 PARAMETER_SYMBOLS = (
     'M_a',
     'I_xx',
@@ -278,6 +282,7 @@ PARAMETER_SYMBOLS = (
     'I_zz',
     'I_xz',
     'g',
+    'h_G',
     'R',
     'Omega_0',
     'N_b',
@@ -320,6 +325,7 @@ PARAMETER_SYMBOLS = (
     'x_fp',
     'x_fs',
     'k_f',
+    's_ft',
     'X_ftm20',
     'X_ftm15',
     'X_ftm10',
@@ -392,6 +398,8 @@ PARAMETER_SYMBOLS = (
     'l_T',
     'h_T',
     'k_fin',
+    'I_betaT',
+    'delta_3T',
     'I_R',
     'tau_e',
     'omega_gov',
@@ -417,6 +425,7 @@ PARAMETER_NAMES = (
     'yaw_inertia',
     'roll_yaw_product_of_inertia',
     'gravity',
+    'ground_elevation',
     'rotor_radius',
     'nominal_rotor_speed',
     'blade_count',
@@ -459,6 +468,7 @@ PARAMETER_NAMES = (
     'fuselage_plan_centre_forward',
     'fuselage_side_centre_forward',
     'fuselage_downwash_factor',
+    'fuselage_data_form',
     'fuselage_x_force_table_at_minus_20_deg',
     'fuselage_x_force_table_at_minus_15_deg',
     'fuselage_x_force_table_at_minus_10_deg',
@@ -531,6 +541,8 @@ PARAMETER_NAMES = (
     'tail_rotor_arm',
     'tail_rotor_height',
     'fin_blockage',
+    'tail_rotor_flap_inertia',
+    'tail_rotor_delta_3',
     'drivetrain_inertia',
     'engine_time_constant',
     'governor_bandwidth',
@@ -556,6 +568,7 @@ PARAMETER_UNITS = (
     'kg*m^2',
     'kg*m^2',
     'm/s^2',
+    'm',
     'm',
     'rad/s',
     '1',
@@ -597,6 +610,7 @@ PARAMETER_UNITS = (
     'N',
     'm',
     'm',
+    '1',
     '1',
     'N',
     'N',
@@ -671,6 +685,8 @@ PARAMETER_UNITS = (
     'm',
     '1',
     'kg*m^2',
+    'rad',
+    'kg*m^2',
     's',
     'rad/s',
     '1',
@@ -695,6 +711,7 @@ PARAMETER_MEANINGS = (
     'moment of inertia about body z through the cg',
     'product of inertia: integral of x z dm',
     'acceleration due to gravity',
+    'height of the ground above the datum, for ground effect (default: far below, none)',
     'main-rotor radius',
     'nominal (governed) main-rotor speed',
     'number of main-rotor blades',
@@ -737,6 +754,7 @@ PARAMETER_MEANINGS = (
     'plan-area cross-flow force, x from cg',
     'side-area cross-flow force, x from cg',
     'downwash at the fuselage / lambda_0 Omega R',
+    "0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)",
     'X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)',
     'X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)',
     'X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)',
@@ -809,6 +827,8 @@ PARAMETER_MEANINGS = (
     'distance of the tail-rotor hub aft of the cg',
     'height of the tail-rotor hub above the cg',
     'fraction of tail-rotor thrust lost to fin blockage',
+    'tail-rotor blade flap moment of inertia',
+    'pitch-flap coupling angle, -tan(delta_3) per flap',
     'rotors, transmission and engine about the shaft',
     'lag of engine torque behind its demand',
     'natural frequency of the speed loop',
@@ -834,6 +854,7 @@ PARAMETER_DEFAULTS = (
     None,
     None,
     9.80665,
+    -1000000.0,
     None,
     None,
     None,
@@ -921,6 +942,9 @@ PARAMETER_DEFAULTS = (
     0.0,
     0.0,
     0.0,
+    0.0,
+    None,
+    None,
     None,
     None,
     None,
@@ -1711,7 +1735,7 @@ PILOT_CONTROL_DEFAULTS = (
 )
 
 # aircraft_output layout
-N_AIRCRAFT_OUTPUT = 15
+N_AIRCRAFT_OUTPUT = 18
 AIRCRAFT_OUTPUT_AIR_DENSITY = 0  # rho [kg/m^3]: ISA density at the flight altitude
 AIRCRAFT_OUTPUT_FORWARD_VELOCITY_RATIO = 1  # mu_x [1]: hub velocity along hub x over Omega R
 AIRCRAFT_OUTPUT_LATERAL_VELOCITY_RATIO = 2  # mu_y [1]: hub velocity along hub y over Omega R
@@ -1724,9 +1748,12 @@ AIRCRAFT_OUTPUT_MAIN_ROTOR_THRUST = 8  # T_mr [N]: main-rotor thrust, up the sha
 AIRCRAFT_OUTPUT_MAIN_ROTOR_TORQUE = 9  # Q_R [N*m]: main-rotor aerodynamic torque
 AIRCRAFT_OUTPUT_TAIL_ROTOR_THRUST = 10  # T_tr [N]: tail-rotor thrust on the airframe (after blockage)
 AIRCRAFT_OUTPUT_TAIL_ROTOR_TORQUE = 11  # Q_T [N*m]: tail-rotor aerodynamic torque
-AIRCRAFT_OUTPUT_POWER_REQUIRED = 12  # P_req [W]: shaft power of both rotors
-AIRCRAFT_OUTPUT_POWER_AVAILABLE = 13  # P_avail [W]: engine power available
-AIRCRAFT_OUTPUT_LOAD_FACTOR = 14  # n_z [1]: normal load factor, -Z / (M_a g)
+AIRCRAFT_OUTPUT_TAIL_ROTOR_CONING = 12  # beta_0T [rad]: tail-rotor quasi-steady coning
+AIRCRAFT_OUTPUT_TAIL_ROTOR_COSINE_FLAPPING = 13  # beta_1cT [rad]: tail-rotor cos(psi_T) flapping
+AIRCRAFT_OUTPUT_TAIL_ROTOR_SINE_FLAPPING = 14  # beta_1sT [rad]: tail-rotor sin(psi_T) flapping
+AIRCRAFT_OUTPUT_POWER_REQUIRED = 15  # P_req [W]: shaft power of both rotors
+AIRCRAFT_OUTPUT_POWER_AVAILABLE = 16  # P_avail [W]: engine power available
+AIRCRAFT_OUTPUT_LOAD_FACTOR = 17  # n_z [1]: normal load factor, -Z / (M_a g)
 AIRCRAFT_OUTPUT_SYMBOLS = (
     'rho',
     'mu_x',
@@ -1740,6 +1767,9 @@ AIRCRAFT_OUTPUT_SYMBOLS = (
     'Q_R',
     'T_tr',
     'Q_T',
+    'beta_0T',
+    'beta_1cT',
+    'beta_1sT',
     'P_req',
     'P_avail',
     'n_z',
@@ -1757,6 +1787,9 @@ AIRCRAFT_OUTPUT_NAMES = (
     'main_rotor_torque',
     'tail_rotor_thrust',
     'tail_rotor_torque',
+    'tail_rotor_coning',
+    'tail_rotor_cosine_flapping',
+    'tail_rotor_sine_flapping',
     'power_required',
     'power_available',
     'load_factor',
@@ -1774,6 +1807,9 @@ AIRCRAFT_OUTPUT_UNITS = (
     'N*m',
     'N',
     'N*m',
+    'rad',
+    'rad',
+    'rad',
     'W',
     'W',
     '1',
@@ -1791,11 +1827,17 @@ AIRCRAFT_OUTPUT_MEANINGS = (
     'main-rotor aerodynamic torque',
     'tail-rotor thrust on the airframe (after blockage)',
     'tail-rotor aerodynamic torque',
+    'tail-rotor quasi-steady coning',
+    'tail-rotor cos(psi_T) flapping',
+    'tail-rotor sin(psi_T) flapping',
     'shaft power of both rotors',
     'engine power available',
     'normal load factor, -Z / (M_a g)',
 )
 AIRCRAFT_OUTPUT_DEFAULTS = (
+    None,
+    None,
+    None,
     None,
     None,
     None,

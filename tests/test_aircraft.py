@@ -99,6 +99,27 @@ BROKEN = [
         "finite number",
     ),
     ('name = "Bo105"', "name = 3", "aircraft.name", "3", "non-empty string"),
+    (
+        "tail_rotor_delta_3 = { value = 45.0",
+        "tail_rotor_delta_3 = { value = 80.0",
+        "parameters.tail_rotor_delta_3",
+        "80.0",
+        "within +/-75 deg",
+    ),
+    (
+        "[parameters]",
+        '[parameters]\nfuselage_data_form = { value = 2, unit = "1", source = "test" }',
+        "parameters.fuselage_data_form",
+        "2.0",
+        "0 (polynomials) or 1 (tables)",
+    ),
+    (
+        "[parameters]",
+        '[parameters]\nfuselage_data_form = { value = 1, unit = "1", source = "test" }',
+        "parameters.fuselage_data_form",
+        "got 1",
+        "table_at",
+    ),
     ("[parameters]", "[parameterz]", "[parameters]", "missing table", ""),
     (
         "tailplane_area = { value = 0.803",

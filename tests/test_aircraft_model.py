@@ -36,12 +36,14 @@ def _params(aircraft, **changes):
 
 
 def _aerodynamics_off(aircraft):
-    """No lift and no drag anywhere: only gravity acts (the rotor keeps turning at Omega_0)."""
+    """No lift and no drag anywhere: only gravity acts (the rotor keeps turning at Omega_0). The
+    tail rotor loses its blades rather than its lift slope: its hinged blades' quasi-steady
+    flapping is held by aerodynamics alone, and is undetermined without it."""
     zero = (
         "lift_curve_slope",
         "profile_drag",
         "profile_drag_thrust_factor",
-        "tail_rotor_lift_curve_slope",
+        "tail_rotor_blade_count",
         "tail_rotor_profile_drag",
         "tail_rotor_profile_drag_thrust_factor",
     )
@@ -406,3 +408,31 @@ def test_quasi_steady_flap_variant_is_the_settled_dynamic_flap(rng):
         aircraft_rhs_quasi_steady_flap(quasi, demand_vector(), params, out)
         expected = [full[AIRCRAFT_STATE.index[name]] for name in QUASI_STEADY_FLAP.names]
         assert out == pytest.approx(expected, rel=1e-8, abs=1e-10)
+
+
+@pytest.mark.parametrize("form", [0.0, 1.0])
+def test_the_fuselage_data_form_chooses_the_polynomials_or_the_tables(form, rng):
+    """The aircraft's fuselage row is derivation.fuselage's polynomial form (form 0) or its
+    tabulated form (form 1), each emitted on its own and tested in test_fuselage."""
+    from heliflight.generated.fuselage import fuselage_loads, fuselage_loads_tabulated
+
+    tables = {n: rng.uniform(-3000, 3000) for n in PARAMETER.names if "_table_at_" in n}
+    aircraft = BO105.with_parameters(fuselage_data_form=form, **tables)
+    for speed, alpha in ((40.0, 0.1), (25.0, -0.25), (60.0, 0.02)):
+        s = AIRCRAFT_STATE.as_dict(
+            _flying_state(
+                forward_velocity=speed * np.cos(alpha),
+                vertical_velocity=speed * np.sin(alpha),
+                lateral_velocity=rng.uniform(-5, 5),
+                uniform_inflow=0.04,
+                tail_rotor_inflow=0.04,
+                collective_pitch=0.2,
+            )
+        )
+        rotor_in, _, _ = _rotor_input_from_state(s, aircraft.params)
+        expected = np.empty(6)
+        own = fuselage_loads_tabulated if form else fuselage_loads
+        rigid = Layout("STATE")
+        own(rigid.vector({n: s[n] for n in rigid.names}), rotor_in, aircraft.params, expected)
+        fuselage = evaluate(aircraft, s, demand_vector()).loads["fuselage"]
+        assert np.array(list(fuselage.values())) == pytest.approx(expected, rel=1e-12, abs=1e-9)

@@ -42,6 +42,7 @@ _POSITIVE = (
     "tail_rotor_blade_count",
     "tail_rotor_chord",
     "tail_rotor_lift_curve_slope",
+    "tail_rotor_flap_inertia",
     "drivetrain_inertia",
     "engine_time_constant",
     "governor_bandwidth",
@@ -197,7 +198,9 @@ def _entry(path, name, unit, raw) -> Entry:
 
 def _check_physical(path, entries) -> None:
     def value(name):
-        return entries[name].value
+        if name in entries:
+            return entries[name].value
+        return PARAMETER.defaults[PARAMETER.index[name]]
 
     for name in _POSITIVE:
         if name in entries and not value(name) > 0:
@@ -224,6 +227,26 @@ def _check_physical(path, entries) -> None:
             path,
             "parameters.fin_blockage",
             f"got {value('fin_blockage')!r}, expected a fraction of the thrust below 1",
+        )
+    if not abs(value("tail_rotor_delta_3")) < math.radians(75.0):
+        _fail(
+            path,
+            "parameters.tail_rotor_delta_3",
+            f"got {math.degrees(value('tail_rotor_delta_3'))!r} deg, "
+            "expected a pitch-flap angle within +/-75 deg",
+        )
+    if value("fuselage_data_form") not in (0.0, 1.0):
+        _fail(
+            path,
+            "parameters.fuselage_data_form",
+            f"got {value('fuselage_data_form')!r}, expected 0 (polynomials) or 1 (tables)",
+        )
+    tables = [n for n in PARAMETER.names if n.startswith("fuselage_") and "_table_at_" in n]
+    if value("fuselage_data_form") == 1.0 and not any(n in entries for n in tables):
+        _fail(
+            path,
+            "parameters.fuselage_data_form",
+            "got 1 (tables), expected the fuselage_*_table_at_* entries in the file",
         )
     if value("rotation_sense") not in (1.0, -1.0):
         _fail(
