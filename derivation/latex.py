@@ -23,6 +23,14 @@ MOTION = (*ax.V_body, *ax.omega_body, bk.Omega_, bk.beta_dot_, *bk.V_dot, *bk.om
 MOTION += (bk.Omega_dot_, bk.beta_ddot_)
 NFP = sp.symbols("beta_1cNFP beta_1sNFP", real=True)
 NAMES = dict(zip(NFP, (r"\beta_{1c,\mathrm{NFP}}", r"\beta_{1s,\mathrm{NFP}}"), strict=True))
+NAMES |= {
+    sp.Symbol(name, real=True): latex
+    for name, latex in (
+        ("I_betaT", r"I_{\beta T}"),
+        ("delta_3T", r"\delta_3"),
+        ("R_over_h", "(R/h)"),
+    )
+}
 
 
 class _Printer(LatexPrinter):
@@ -176,6 +184,7 @@ def equations() -> dict:
     eq.update(rotor_equations())
     eq.update(airframe_equations())
     eq.update(blade_and_lag_equations())
+    eq.update(aircraft_equations())
     return eq
 
 
@@ -388,6 +397,49 @@ def airframe_equations() -> dict:
     return eq
 
 
+def aircraft_equations() -> dict:
+    """Padfield Secs. 3.2.2 (tail rotor), 3.2.4, 3.2.5 and 3.3 (derivation.tail_rotor,
+    .powerplant, .controls, .aircraft)."""
+    from derivation import aircraft as ac
+    from derivation import controls as fcs
+    from derivation import powerplant as pp
+    from derivation import tail_rotor as tr
+
+    hover = {tr.mu_xT: 0, tr.mu_yT: 0, tr.mu_zT: 0}
+    eq = {}
+    eq["tail_kinematics"] = [
+        (col(tr.mu_xT, tr.mu_yT, tr.mu_zT), sp.Matrix([e for _, e in tr.kinematics]))
+    ]
+    eq["tail_pitch"] = [(lhs, rhs) for lhs, rhs in tr.pitch]
+    eq["tail_flap"] = [
+        (r"\mathbf{K}_T", tr.flap_matrix.xreplace(hover).applyfunc(sp.factor)),
+        (r"\mathbf{f}_T", tr.flap_forcing.xreplace(hover).applyfunc(sp.factor)),
+    ]
+    eq["tail_thrust"] = [
+        (tr.C_TT, sp.factor(tr.thrust_coefficient.xreplace(hover))),
+        (sp.Symbol("T_T"), tr.thrust),
+    ]
+    eq["drivetrain"] = [
+        (col(*(sp.Symbol(n + "_dot") for n in ("Omega", "Q_e", "x_gov"))), pp.drivetrain_rates),
+        (sp.Symbol("K_P"), pp.K_P),
+        (sp.Symbol("K_I"), pp.K_I),
+        (sp.Symbol("P_req"), pp.power_required),
+    ]
+    eq["gearing"] = [(col(*fcs.demand), fcs.blade_pitch_from_pilot)]
+    eq["actuators"] = [(col(*(sp.Symbol(v.name + "_dot") for v in fcs.pitch)), fcs.actuator_rates)]
+    eq["main_rotor_loads"] = [
+        (r"\mathbf{F}_{mr}", ac.main_rotor_force),
+        (r"\mathbf{M}_{mr}", ac.main_rotor_moment),
+    ]
+    eq["ground_effect"] = [(ac.rotor.R_over_h, dict(ac.kinematics)[ac.rotor.R_over_h])]
+    _words = [n.replace("_", " ") for n in ac.SUB_MODELS]
+    eq["summed_loads"] = [
+        (r"(X, Y, Z)", " + ".join(rf"\mathbf{{F}}_{{\text{{{n}}}}}" for n in _words)),
+        (r"(L, M, N)", " + ".join(rf"\mathbf{{M}}_{{\text{{{n}}}}}" for n in _words)),
+    ]
+    return eq
+
+
 TEMPLATE = r"""\documentclass[10pt]{article}
 \usepackage[a4paper,margin=18mm]{geometry}
 \usepackage{lmodern}
@@ -525,6 +577,39 @@ Vertical fin at $(-l_{fn}, 0, -h_{fn})$, sidewash neglected:
 @3.2.3 fin
 Normal-force coefficient of either surface:
 @3.2.3 normal_force
+\section{3.2.2 Tail rotor}
+The rotor of Sec.~3.2.1 with the tail rotor's data, no applied cyclic and no twist
+(\texttt{derivation/tail\_rotor.py}); hub at $(-l_T, 0, -h_T)$, thrust along $s_\Omega y$,
+speed $\Omega_T = g_T\Omega$, hub rates neglected. Hub velocity over $\Omega_T R_T$:
+@3.2.2 tail_kinematics
+Blades hinged at the centre ($\lambda_\beta^2 = 1$, Lock number
+$\gamma_T = \rho c_T a_{0T} R_T^4 / I_{\beta T}$), flapping quasi-steady; the $\delta_3$ hinge
+feeds the flapping back into the pitch, $k_3 = \tan\delta_3$:
+@3.2.2 tail_pitch
+$\mathbf{K}_T \boldsymbol{\beta}_T = \mathbf{f}_T$, solved by Cramer's rule;
+\textbf{special case for readability only}: hover (the code keeps $\mu_{xT}, \mu_{yT}, \mu_{zT}$):
+@3.2.2 tail_flap
+Thrust (hover, as above) and its part on the airframe after fin blockage:
+@3.2.2 tail_thrust
+\section{3.2.4 Rotor speed, engine and governor}
+Drivetrain inertia $I_R$ on the main-rotor shaft, engine lag $\tau_e$, proportional-plus-integral
+governor (a stated departure from Padfield's droop governor), gains from the design bandwidth and
+damping:
+@3.2.4 drivetrain
+\section{3.2.5 Flight control system}
+Gearing and mixing from the pilot's controls (fractions of travel) to blade-pitch demands, then
+first-order actuators with optional rate feedback:
+@3.2.5 gearing
+@3.2.5 actuators
+\section{3.3 The assembled equations of motion}
+\texttt{derivation/aircraft.py}: every sub-model delivers its forces and moments at the cg in
+body axes; they are summed in this one place and drive the rigid-body equations of Sec.~3A.1.
+The main rotor's hub-axis loads, transferred through the shaft tilt and the hub offset:
+@3.3 main_rotor_loads
+Ground effect (Cheeseman--Bennett factor on the thrust driving $\lambda_0$) from the hub height
+above a ground elevation $h_G$:
+@3.3 ground_effect
+@3.3 summed_loads
 \subsection*{One blade in the rotating frame; differential coning}
 The flap equation of one blade at azimuth $\psi$ with its own $\beta$
 (\texttt{derivation/blades.py}), $\beta'' + C(\psi)\beta' + K(\psi)\beta = f(\psi)$, in hub-wind
@@ -581,7 +666,7 @@ def document() -> str:
         sec, name = m.group(1), m.group(2)
         return display(eq[name], "Padfield Sec. " + sec.strip()) if sec else eq[name]
 
-    return re.sub(r"^@(3A\.\d |3\.2\.\d )?(\w+)$", fill, TEMPLATE, flags=re.M)
+    return re.sub(r"^@(3A\.\d |3\.2\.\d |3\.3 )?(\w+)$", fill, TEMPLATE, flags=re.M)
 
 
 def main(argv=None) -> int:
