@@ -21,6 +21,44 @@ Main-rotor coupling:
   torque reaction about the shaft (derivation.powerplant).
 - Out of ground effect (ground effect is in the rotor model, derivation.rotor, and the rotor
   calculator; it needs a terrain height that the aircraft model does not have yet).
+
+Static inflow variant (aircraft_rhs_static_inflow, layouts.AIRCRAFT_STATE_STATIC_INFLOW; the
+solution and its residual also from aircraft_static_inflow, layouts.STATIC_INFLOW_OUTPUT):
+- Solved: the main rotor's (lambda_0, lambda_1s, lambda_1c) make the three Pitt-Peters rows of
+  the dynamic model vanish (inflow.inflow_rates_given, out of ground effect, as _inflow_rates),
+  with C_T, C_L_aero, C_M_aero the rotor's own, which depend on the inflow; the tail rotor's
+  lambda_0T makes its uniform momentum row vanish. So both variants trim to the same point. The
+  residual is those rows, d lambda / d psi (dimensionless, the dynamic rows over Omega, Omega_T).
+- The coefficients are exactly affine in the inflow (first-order strip theory; checked when
+  deriving): C = C(0) + sum_i (dC/dlambda_i) lambda_i, the constant slopes as named stages, so a
+  Newton step is small and its Jacobian exact (sympy derivatives of the residual).
+- Padfield's Helisim solves the momentum inflow by Newton-Raphson (Sec. 3.2.1); here the fully
+  coupled Newton on the three main-rotor unknowns (a 3x3 step by Cramer's rule) and a scalar one
+  on the tail rotor's, a fixed number N = STATIC_INFLOW_ITERATIONS of steps unrolled (no branch,
+  no test for convergence in the emitted code).
+- Start: harmonics zero; uniform inflow the axial momentum root
+  l_s = (mu_z + sign(C_0) sqrt(mu_z^2 + 2 |C_0|)) / 2, C_0 the thrust coefficient at zero
+  induced inflow (mu_zT and C_TT for the tail rotor). Why: with no wake skew (axial flight) the
+  uniform row is, up to the factor 3 pi / 8, F(l) = C_0 - k l - 2 l W(l) with
+  W = sqrt(mu^2 + (l - mu_z)^2) and k = -dC_T/dlambda_0 > 0. For C_0 > 0, l_s > max(0, mu_z)
+  and 2 l_s (l_s - mu_z) = C_0, so 2 l_s W(l_s) + k l_s >= C_0: F(l_s) <= 0, the start is on or
+  beyond the root. For l > max(0, mu_z), 2 l W + k l is increasing and convex (second derivative
+  2 (l - mu_z) / W + l mu^2 / W^3 > 0): Newton then decreases monotonically onto the root, the
+  one continuous with hover through climb and descent (in the vortex-ring region it stays above
+  mu_z). C_0 < 0 is the mirror image (l, mu_z, C) -> -(l, mu_z, C). The harmonics are linear in
+  themselves given lambda_0 and are found by the first step. With a skewed wake the uniform row
+  couples to lambda_1c and the argument is not a proof; there the convergence is checked.
+- N = 8: over the envelope of tests/test_aircraft_static_inflow.py (Bo105, Lynx, Puma; hover to
+  mu = 0.4, 15 m/s climb, descent through the vortex-ring region up to 1.5 v_h, negative thrust,
+  sideslip and yaw rate) 3 to 6 steps bring the residual below 1e-12 (largest after 6 steps
+  6e-17, after 8 steps 4e-17); 8 leave a margin of two quadratically convergent steps. Where
+  momentum theory's root becomes multiple (axial descent at about 2 v_h, or a fast climb at low
+  collective, its mirror image) the iteration may not converge: the residual returned by
+  aircraft_static_inflow shows it (heliflight.model.static_inflow raises).
+- Departure from Padfield: his Level 1 static inflow is momentum-theory uniform inflow with a
+  prescribed first-harmonic wake-skew gradient; here it is the steady Pitt-Peters solution (the
+  same model as the dynamic variant), whose harmonics are also forced by the aerodynamic hub
+  moments.
 """
 
 import sympy as sp
@@ -43,6 +81,7 @@ from derivation.layouts import (
     AIRCRAFT_STATE,
     CONTROL,
     PARAMETER,
+    STATIC_INFLOW_OUTPUT,
 )
 
 _S = {v.symbol: v.sym for v in AIRCRAFT_STATE}
@@ -226,14 +265,112 @@ def _quasi_steady_flap_stages():
     return (matrices, solution)
 
 
+# --- Static inflow (Padfield Sec. 3.2.1): the steady state of the same inflow model, solved by a
+# fixed number of Newton-Raphson steps unrolled as named stages (module docstring, "Static
+# inflow variant").
+STATIC_INFLOW_ITERATIONS = 8
+_INFLOW = (*inflow.INFLOW_STATES, tail_rotor.lambda_0T)
+_AFFINE_IN_INFLOW = {  # the coefficients that drive the inflow, and the unknowns they depend on
+    C_T: (_rotor(rotor.C_T), inflow.INFLOW_STATES),
+    C_L_aero: (_rotor(inflow.C_L_aero), inflow.INFLOW_STATES),
+    C_M_aero: (_rotor(inflow.C_M_aero), inflow.INFLOW_STATES),
+    tail_rotor.C_TT: (tail_rotor.thrust_coefficient, (tail_rotor.lambda_0T,)),
+}
+
+
+def _affine_parts():
+    """(stages of each coefficient at zero inflow and its constant slopes, {coefficient: its
+    affine expression in the inflow symbols})."""
+    stages, affine = [], {}
+    for coefficient, (expr, unknowns) in _AFFINE_IN_INFLOW.items():
+        at_zero = sp.Symbol(f"{coefficient.name}_at_0", real=True)
+        stages.append((at_zero, expr.xreplace(dict.fromkeys(unknowns, 0))))
+        value = at_zero
+        for x in unknowns:
+            slope = sp.diff(expr, x)
+            assert all(sp.diff(slope, y) == 0 for y in unknowns), "not affine in the inflow"
+            name = sp.Symbol(f"d{coefficient.name}_d{x.name}", real=True)
+            stages.append((name, slope))
+            value += name * x
+        affine[coefficient] = value
+    return tuple(stages), affine
+
+
+def _static_inflow_residual(affine):
+    """The steady inflow equations, d/dpsi of (lambda_0, lambda_1s, lambda_1c, lambda_0T) (the
+    dynamic rows over Omega, Omega_T), with the coefficients affine in the inflow."""
+    main = inflow.inflow_rates_given(C_T, C_L_aero, C_M_aero)
+    tail = inflow.uniform_inflow_rate(
+        tail_rotor.C_TT, tail_rotor.mu_sq_T, tail_rotor.mu_zT, tail_rotor.lambda_0T, 0
+    )
+    return sp.Matrix([*main, tail]).xreplace(_out_of_ground_effect).xreplace(affine)
+
+
+def _momentum_start(thrust_at_zero, mu_z):
+    """The axial momentum root (mu_z + sign(C_0) sqrt(mu_z^2 + 2 |C_0|)) / 2 (Padfield Sec.
+    3.2.1 with mu = 0 and the thrust held at C_0): on or beyond the root (module docstring)."""
+    return (mu_z + sp.sign(thrust_at_zero) * sp.sqrt(mu_z**2 + 2 * sp.Abs(thrust_at_zero))) / 2
+
+
+def _static_inflow_stages(iterations=STATIC_INFLOW_ITERATIONS):
+    """(stages solving the steady inflow, the residual at the solution): the inflow symbols of
+    the dynamic model become the outputs of the last stage."""
+    coefficient_stages, affine = _affine_parts()
+    residual = _static_inflow_residual(affine)
+    main, tail = list(inflow.INFLOW_STATES), [tail_rotor.lambda_0T]
+    jacobian_main = residual[:3, 0].jacobian(main)
+    jacobian_tail = residual[3, 0].diff(tail_rotor.lambda_0T)
+    assert all(residual[i].diff(x) == 0 for i in range(3) for x in tail)
+    assert all(residual[3].diff(x) == 0 for x in main)
+
+    def iterate(k):
+        return [sp.Symbol(f"{x.name}_it{k}", real=True) for x in _INFLOW]
+
+    at_zero = {c: sp.Symbol(f"{c.name}_at_0", real=True) for c in _AFFINE_IN_INFLOW}
+    start = iterate(0)
+    stages = [
+        coefficient_stages,
+        (
+            (start[0], _momentum_start(at_zero[C_T], rotor.mu_z)),
+            (start[1], sp.S.Zero),
+            (start[2], sp.S.Zero),
+            (start[3], _momentum_start(at_zero[tail_rotor.C_TT], tail_rotor.mu_zT)),
+        ),
+    ]
+    r = sp.Matrix(4, 1, lambda i, _: sp.Symbol(f"r_{i}", real=True))
+    j = sp.Matrix(3, 3, lambda i, m: sp.Symbol(f"J_{i}{m}", real=True))
+    j_tail = sp.Symbol("J_33", real=True)
+    for k in range(iterations):
+        now, new = iterate(k), iterate(k + 1)
+        at = dict(zip(_INFLOW, now, strict=True))
+        rk = r.xreplace({s: sp.Symbol(f"{s.name}_it{k}", real=True) for s in r})
+        names = {s: sp.Symbol(f"{s.name}_it{k}", real=True) for s in (*j, j_tail)}
+        jk, jk_tail = j.xreplace(names), names[j_tail]
+        stages.append(
+            tuple(zip(rk, residual.xreplace(at), strict=True))
+            + tuple(zip(jk, jacobian_main.xreplace(at), strict=True))
+            + ((jk_tail, jacobian_tail.xreplace(at)),)
+        )
+        steps = _cramer(jk, rk[:3, 0])  # Newton-Raphson: J step = r
+        stages.append(
+            tuple((new[i], now[i] - steps[i]) for i in range(3))
+            + ((new[3], now[3] - rk[3] / jk_tail),)
+        )
+    solved = iterate(iterations)
+    stages.append(tuple(zip(_INFLOW, solved, strict=True)))
+    return tuple(stages), residual.xreplace(dict(zip(_INFLOW, solved, strict=True)))
+
+
 _FLAP_RATE_STATES = tuple(_S[n] for n in ("beta_0_dot", "beta_1c_dot", "beta_1s_dot"))
 VARIANTS = {
-    # name: (state layout, summary, substitutions, stages inserted after the kinematics)
-    "aircraft_rhs": ("AIRCRAFT_STATE", "dynamic flap, governed rotor speed", {}, ()),
+    # name: (state layout, summary, substitutions, stages inserted after the kinematics, stages
+    # removed)
+    "aircraft_rhs": ("AIRCRAFT_STATE", "dynamic flap, governed rotor speed", {}, (), ()),
     "aircraft_rhs_fixed_speed": (
         "AIRCRAFT_STATE_FIXED_SPEED",
         "dynamic flap, rotor speed held at Omega_0 (the transmission supplies the rotors' torque)",
         {Omega: _P["Omega_0"], powerplant.Q_e: Q_R + powerplant.g_T * Q_T},
+        (),
         (),
     ),
     "aircraft_rhs_quasi_steady_flap": (
@@ -241,20 +378,29 @@ VARIANTS = {
         "quasi-steady flap, governed rotor speed",
         dict.fromkeys(_FLAP_RATE_STATES, 0),
         _quasi_steady_flap_stages(),
+        (hub_accelerations,),  # not used: the flap solution has no hub angular acceleration
+    ),
+    "aircraft_rhs_static_inflow": (
+        "AIRCRAFT_STATE_STATIC_INFLOW",
+        "dynamic flap, static inflow (steady Pitt-Peters and tail-rotor momentum inflow, "
+        f"{STATIC_INFLOW_ITERATIONS} Newton-Raphson steps), governed rotor speed",
+        {},
+        _static_inflow_stages()[0],
+        (),
     ),
 }
 
 
 def variant(name):
-    """(state layout, stages, state derivative) of one variant."""
+    """(state layout, stages, state derivative) of one variant: the rows of the variant's
+    layout of the full state derivative, with extra stages after the kinematics (their outputs
+    may be symbols that are states of the full model, e.g. the static inflow)."""
     from derivation import layouts
 
-    layout_name, _, substitutions, extra = VARIANTS[name]
+    layout_name, _, substitutions, extra, removed = VARIANTS[name]
     layout = getattr(layouts, layout_name)
     rows = dict(zip((v.sym for v in AIRCRAFT_STATE), state_derivative(), strict=True))
-    stages = [kinematics, *extra, *STAGES[1:]]
-    if extra:  # quasi-steady flap: the hub's angular acceleration is not used
-        stages.remove(hub_accelerations)
+    stages = [kinematics, *extra, *(group for group in STAGES[1:] if group not in removed)]
     stages = tuple(
         tuple((name_, expr.xreplace(substitutions)) for name_, expr in group) for group in stages
     )
@@ -298,7 +444,7 @@ def functions():
     u = Arg.array("demand", CONTROL, "blade-pitch demands (layouts.CONTROL)")
     params = Arg.array("params", PARAMETER, "parameter vector (layouts.PARAMETER)")
     right_hand_sides = []
-    for name, (layout_name, summary, _, _) in VARIANTS.items():
+    for name, (layout_name, summary, *_) in VARIANTS.items():
         layout, stages, x_dot = variant(name)
         right_hand_sides.append(
             Function(
@@ -333,6 +479,34 @@ def functions():
                 Out("B", jacobian[:, n:], "d x_dot / d demand"),
             ),
             stages=jacobian_stages,
+        )
+    )
+    static_layout, _, _ = variant("aircraft_rhs_static_inflow")
+    solve_stages, solve_residual = _static_inflow_stages()
+    right_hand_sides.append(
+        Function(
+            "aircraft_static_inflow",
+            "Static inflow of the aircraft_rhs_static_inflow variant and the residual of its "
+            f"steady equations after the {STATIC_INFLOW_ITERATIONS} Newton-Raphson steps.",
+            "Padfield Sec. 3.2.1 (Newton-Raphson on the inflow); Pitt & Peters (1981) in steady "
+            "state; derivation.aircraft (module docstring, static inflow variant)",
+            (
+                Arg.array(
+                    "state", static_layout, "aircraft state (layouts.AIRCRAFT_STATE_STATIC_INFLOW)"
+                ),
+                u,
+                params,
+            ),
+            (
+                Out(
+                    "out",
+                    sp.Matrix([*_INFLOW, *solve_residual]),
+                    "layouts.STATIC_INFLOW_OUTPUT: the inflow (lambda_0, lambda_1s, lambda_1c, "
+                    "lambda_0T) and the residual d/dpsi of each there (0 when converged)",
+                    labels=tuple(v.symbol for v in STATIC_INFLOW_OUTPUT),
+                ),
+            ),
+            stages=(kinematics, *solve_stages),
         )
     )
     return (

@@ -279,6 +279,18 @@ AIRCRAFT_OUTPUT = (
     Var("n_z", "load_factor", "1", "normal load factor, -Z / (M_a g)"),
 )
 
+# The static inflow of the aircraft_rhs_static_inflow variant and the residual of its steady
+# equations at that inflow (derivation.aircraft: aircraft_static_inflow).
+STATIC_INFLOW_OUTPUT = INFLOW_STATE + tuple(
+    Var(
+        v.symbol + "_residual",
+        v.name + "_residual",
+        "1",
+        f"d {v.symbol} / d psi of the dynamic inflow at the solution (0 when converged)",
+    )
+    for v in INFLOW_STATE
+)
+
 # Padfield Sec. 4.2: a trim condition (airspeed with no wind).
 TRIM_CONDITION = (
     Var("V_f", "airspeed", "m/s", "flight speed"),
@@ -289,9 +301,11 @@ TRIM_CONDITION = (
 
 # The whole aircraft (Padfield Sec. 3.3): rigid body, flap, inflow, drivetrain, actuators.
 AIRCRAFT_STATE = STATE + FLAP_STATE + INFLOW_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
-# Variants (derivation.aircraft.VARIANTS): rotor speed held at Omega_0; quasi-steady flapping.
+# Variants (derivation.aircraft.VARIANTS): rotor speed held at Omega_0; quasi-steady flapping;
+# static inflow (the inflow solved, not integrated).
 AIRCRAFT_STATE_FIXED_SPEED = STATE + FLAP_STATE + INFLOW_STATE + ACTUATOR_STATE
 AIRCRAFT_STATE_QUASI_STEADY_FLAP = STATE + INFLOW_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
+AIRCRAFT_STATE_STATIC_INFLOW = STATE + FLAP_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
 
 # Padfield Sec. 4.2: the trim unknowns, and the states whose derivatives the trim sets to zero.
 _DEMAND = tuple(Var(v.symbol, v.name + "_demand", v.unit, v.meaning) for v in CONTROL)
@@ -306,8 +320,10 @@ LAYOUTS = {
     "AIRCRAFT_STATE": AIRCRAFT_STATE,
     "AIRCRAFT_STATE_FIXED_SPEED": AIRCRAFT_STATE_FIXED_SPEED,
     "AIRCRAFT_STATE_QUASI_STEADY_FLAP": AIRCRAFT_STATE_QUASI_STEADY_FLAP,
+    "AIRCRAFT_STATE_STATIC_INFLOW": AIRCRAFT_STATE_STATIC_INFLOW,
     "PILOT_CONTROL": PILOT_CONTROL,
     "AIRCRAFT_OUTPUT": AIRCRAFT_OUTPUT,
+    "STATIC_INFLOW_OUTPUT": STATIC_INFLOW_OUTPUT,
     "TRIM_CONDITION": TRIM_CONDITION,
     "TRIM_UNKNOWN": TRIM_UNKNOWN,
     "TRIM_EQUATION": TRIM_EQUATION,

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module atmosphere)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: 2f5c82eadbd8d098d7230deb23e42f6926dfd501ee4db85d8d646a00c4246369
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "2f5c82eadbd8d098d7230deb23e42f6926dfd501ee4db85d8d646a00c4246369"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.

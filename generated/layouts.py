@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: 179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702
+# Derivation sources sha256: 2f5c82eadbd8d098d7230deb23e42f6926dfd501ee4db85d8d646a00c4246369
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "179ec2c32557e856b96bdd2abe682a931b420a491f04333f96ea9653bfebc702"
+DERIVATION_SHA256 = "2f5c82eadbd8d098d7230deb23e42f6926dfd501ee4db85d8d646a00c4246369"
 
 # state layout
 N_STATE = 12
@@ -1673,6 +1673,169 @@ AIRCRAFT_STATE_QUASI_STEADY_FLAP_DEFAULTS = (
     None,
 )
 
+# aircraft_state_static_inflow layout
+N_AIRCRAFT_STATE_STATIC_INFLOW = 25
+AIRCRAFT_STATE_STATIC_INFLOW_FORWARD_VELOCITY = 0  # u [m/s]: cg velocity along body x (forward)
+AIRCRAFT_STATE_STATIC_INFLOW_LATERAL_VELOCITY = 1  # v [m/s]: cg velocity along body y (starboard)
+AIRCRAFT_STATE_STATIC_INFLOW_VERTICAL_VELOCITY = 2  # w [m/s]: cg velocity along body z (down)
+AIRCRAFT_STATE_STATIC_INFLOW_ROLL_RATE = 3  # p [rad/s]: body angular velocity about x
+AIRCRAFT_STATE_STATIC_INFLOW_PITCH_RATE = 4  # q [rad/s]: body angular velocity about y
+AIRCRAFT_STATE_STATIC_INFLOW_YAW_RATE = 5  # r [rad/s]: body angular velocity about z
+AIRCRAFT_STATE_STATIC_INFLOW_ROLL_ATTITUDE = 6  # Phi [rad]: Euler roll angle (third rotation, about body x)
+AIRCRAFT_STATE_STATIC_INFLOW_PITCH_ATTITUDE = 7  # Theta [rad]: Euler pitch angle (second rotation)
+AIRCRAFT_STATE_STATIC_INFLOW_HEADING = 8  # Psi [rad]: Euler yaw angle (first rotation, about Earth z)
+AIRCRAFT_STATE_STATIC_INFLOW_NORTH_POSITION = 9  # x_E [m]: cg position along Earth x (north)
+AIRCRAFT_STATE_STATIC_INFLOW_EAST_POSITION = 10  # y_E [m]: cg position along Earth y (east)
+AIRCRAFT_STATE_STATIC_INFLOW_DOWN_POSITION = 11  # z_E [m]: cg position along Earth z (down)
+AIRCRAFT_STATE_STATIC_INFLOW_CONING = 12  # beta_0 [rad]: main-rotor multiblade coning
+AIRCRAFT_STATE_STATIC_INFLOW_LONGITUDINAL_FLAPPING = 13  # beta_1c [rad]: cos(psi) flap, hub axes (+: disc forward)
+AIRCRAFT_STATE_STATIC_INFLOW_LATERAL_FLAPPING = 14  # beta_1s [rad]: sin(psi) flap, hub axes
+AIRCRAFT_STATE_STATIC_INFLOW_CONING_RATE = 15  # beta_0_dot [rad/s]: d beta_0 / dt
+AIRCRAFT_STATE_STATIC_INFLOW_LONGITUDINAL_FLAPPING_RATE = 16  # beta_1c_dot [rad/s]: d beta_1c / dt
+AIRCRAFT_STATE_STATIC_INFLOW_LATERAL_FLAPPING_RATE = 17  # beta_1s_dot [rad/s]: d beta_1s / dt
+AIRCRAFT_STATE_STATIC_INFLOW_ROTOR_SPEED = 18  # Omega [rad/s]: main-rotor angular speed
+AIRCRAFT_STATE_STATIC_INFLOW_ENGINE_TORQUE = 19  # Q_e [N*m]: engine torque referred to the main-rotor shaft
+AIRCRAFT_STATE_STATIC_INFLOW_GOVERNOR_INTEGRAL = 20  # x_gov [rad]: time integral of the rotor-speed error
+AIRCRAFT_STATE_STATIC_INFLOW_COLLECTIVE_PITCH = 21  # theta_0 [rad]: main-rotor collective blade pitch
+AIRCRAFT_STATE_STATIC_INFLOW_LONGITUDINAL_CYCLIC = 22  # theta_1s [rad]: main-rotor sin(psi) cyclic pitch, hub axes
+AIRCRAFT_STATE_STATIC_INFLOW_LATERAL_CYCLIC = 23  # theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
+AIRCRAFT_STATE_STATIC_INFLOW_TAIL_ROTOR_COLLECTIVE = 24  # theta_0T [rad]: tail-rotor collective blade pitch
+AIRCRAFT_STATE_STATIC_INFLOW_SYMBOLS = (
+    'u',
+    'v',
+    'w',
+    'p',
+    'q',
+    'r',
+    'Phi',
+    'Theta',
+    'Psi',
+    'x_E',
+    'y_E',
+    'z_E',
+    'beta_0',
+    'beta_1c',
+    'beta_1s',
+    'beta_0_dot',
+    'beta_1c_dot',
+    'beta_1s_dot',
+    'Omega',
+    'Q_e',
+    'x_gov',
+    'theta_0',
+    'theta_1s',
+    'theta_1c',
+    'theta_0T',
+)
+AIRCRAFT_STATE_STATIC_INFLOW_NAMES = (
+    'forward_velocity',
+    'lateral_velocity',
+    'vertical_velocity',
+    'roll_rate',
+    'pitch_rate',
+    'yaw_rate',
+    'roll_attitude',
+    'pitch_attitude',
+    'heading',
+    'north_position',
+    'east_position',
+    'down_position',
+    'coning',
+    'longitudinal_flapping',
+    'lateral_flapping',
+    'coning_rate',
+    'longitudinal_flapping_rate',
+    'lateral_flapping_rate',
+    'rotor_speed',
+    'engine_torque',
+    'governor_integral',
+    'collective_pitch',
+    'longitudinal_cyclic',
+    'lateral_cyclic',
+    'tail_rotor_collective',
+)
+AIRCRAFT_STATE_STATIC_INFLOW_UNITS = (
+    'm/s',
+    'm/s',
+    'm/s',
+    'rad/s',
+    'rad/s',
+    'rad/s',
+    'rad',
+    'rad',
+    'rad',
+    'm',
+    'm',
+    'm',
+    'rad',
+    'rad',
+    'rad',
+    'rad/s',
+    'rad/s',
+    'rad/s',
+    'rad/s',
+    'N*m',
+    'rad',
+    'rad',
+    'rad',
+    'rad',
+    'rad',
+)
+AIRCRAFT_STATE_STATIC_INFLOW_MEANINGS = (
+    'cg velocity along body x (forward)',
+    'cg velocity along body y (starboard)',
+    'cg velocity along body z (down)',
+    'body angular velocity about x',
+    'body angular velocity about y',
+    'body angular velocity about z',
+    'Euler roll angle (third rotation, about body x)',
+    'Euler pitch angle (second rotation)',
+    'Euler yaw angle (first rotation, about Earth z)',
+    'cg position along Earth x (north)',
+    'cg position along Earth y (east)',
+    'cg position along Earth z (down)',
+    'main-rotor multiblade coning',
+    'cos(psi) flap, hub axes (+: disc forward)',
+    'sin(psi) flap, hub axes',
+    'd beta_0 / dt',
+    'd beta_1c / dt',
+    'd beta_1s / dt',
+    'main-rotor angular speed',
+    'engine torque referred to the main-rotor shaft',
+    'time integral of the rotor-speed error',
+    'main-rotor collective blade pitch',
+    'main-rotor sin(psi) cyclic pitch, hub axes',
+    'main-rotor cos(psi) cyclic pitch, hub axes',
+    'tail-rotor collective blade pitch',
+)
+AIRCRAFT_STATE_STATIC_INFLOW_DEFAULTS = (
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+)
+
 # pilot_control layout
 N_PILOT_CONTROL = 4
 PILOT_CONTROL_COLLECTIVE_LEVER = 0  # eta_c [1]: 0: fully down, 1: fully up
@@ -1803,6 +1966,67 @@ AIRCRAFT_OUTPUT_DEFAULTS = (
     None,
     None,
     None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+)
+
+# static_inflow_output layout
+N_STATIC_INFLOW_OUTPUT = 8
+STATIC_INFLOW_OUTPUT_UNIFORM_INFLOW = 0  # lambda_0 [1]: main-rotor uniform induced inflow over Omega R
+STATIC_INFLOW_OUTPUT_LATERAL_INFLOW = 1  # lambda_1s [1]: main-rotor sin(psi) inflow gradient over Omega R
+STATIC_INFLOW_OUTPUT_LONGITUDINAL_INFLOW = 2  # lambda_1c [1]: main-rotor cos(psi) inflow gradient
+STATIC_INFLOW_OUTPUT_TAIL_ROTOR_INFLOW = 3  # lambda_0T [1]: tail-rotor uniform inflow over Omega_T R_T
+STATIC_INFLOW_OUTPUT_UNIFORM_INFLOW_RESIDUAL = 4  # lambda_0_residual [1]: d lambda_0 / d psi of the dynamic inflow at the solution (0 when converged)
+STATIC_INFLOW_OUTPUT_LATERAL_INFLOW_RESIDUAL = 5  # lambda_1s_residual [1]: d lambda_1s / d psi of the dynamic inflow at the solution (0 when converged)
+STATIC_INFLOW_OUTPUT_LONGITUDINAL_INFLOW_RESIDUAL = 6  # lambda_1c_residual [1]: d lambda_1c / d psi of the dynamic inflow at the solution (0 when converged)
+STATIC_INFLOW_OUTPUT_TAIL_ROTOR_INFLOW_RESIDUAL = 7  # lambda_0T_residual [1]: d lambda_0T / d psi of the dynamic inflow at the solution (0 when converged)
+STATIC_INFLOW_OUTPUT_SYMBOLS = (
+    'lambda_0',
+    'lambda_1s',
+    'lambda_1c',
+    'lambda_0T',
+    'lambda_0_residual',
+    'lambda_1s_residual',
+    'lambda_1c_residual',
+    'lambda_0T_residual',
+)
+STATIC_INFLOW_OUTPUT_NAMES = (
+    'uniform_inflow',
+    'lateral_inflow',
+    'longitudinal_inflow',
+    'tail_rotor_inflow',
+    'uniform_inflow_residual',
+    'lateral_inflow_residual',
+    'longitudinal_inflow_residual',
+    'tail_rotor_inflow_residual',
+)
+STATIC_INFLOW_OUTPUT_UNITS = (
+    '1',
+    '1',
+    '1',
+    '1',
+    '1',
+    '1',
+    '1',
+    '1',
+)
+STATIC_INFLOW_OUTPUT_MEANINGS = (
+    'main-rotor uniform induced inflow over Omega R',
+    'main-rotor sin(psi) inflow gradient over Omega R',
+    'main-rotor cos(psi) inflow gradient',
+    'tail-rotor uniform inflow over Omega_T R_T',
+    'd lambda_0 / d psi of the dynamic inflow at the solution (0 when converged)',
+    'd lambda_1s / d psi of the dynamic inflow at the solution (0 when converged)',
+    'd lambda_1c / d psi of the dynamic inflow at the solution (0 when converged)',
+    'd lambda_0T / d psi of the dynamic inflow at the solution (0 when converged)',
+)
+STATIC_INFLOW_OUTPUT_DEFAULTS = (
     None,
     None,
     None,

@@ -10,11 +10,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from heliflight.generated.aircraft import aircraft_loads, aircraft_outputs, aircraft_rhs
+from heliflight.generated.aircraft import (
+    aircraft_loads,
+    aircraft_outputs,
+    aircraft_rhs,
+    aircraft_static_inflow,
+)
 from heliflight.layout import CONTROL, Layout
 
 AIRCRAFT_STATE = Layout("AIRCRAFT_STATE")
 AIRCRAFT_OUTPUT = Layout("AIRCRAFT_OUTPUT")
+# The static-inflow variant (generated aircraft_rhs_static_inflow) and its solved inflow.
+AIRCRAFT_STATE_STATIC_INFLOW = Layout("AIRCRAFT_STATE_STATIC_INFLOW")
+STATIC_INFLOW_OUTPUT = Layout("STATIC_INFLOW_OUTPUT")
+STATIC_INFLOW_TOLERANCE = 1e-12  # on the largest residual d lambda / d psi
 SUB_MODELS = ("main_rotor", "tail_rotor", "fuselage", "tailplane", "fin")
 LOAD_NAMES = ("X", "Y", "Z", "L", "M", "N")
 
@@ -88,3 +97,21 @@ def evaluate(aircraft, state, demand) -> Evaluation:
         },
         total_load=dict(zip(LOAD_NAMES, map(float, total), strict=True)),
     )
+
+
+def static_inflow(aircraft, state, demand) -> dict:
+    """The inflow that the static-inflow variant solves at a state (AIRCRAFT_STATE_STATIC_INFLOW,
+    dict or vector) and demand, with the residuals of its steady equations, by name
+    (layouts.STATIC_INFLOW_OUTPUT). Raises ModelEvaluationError when the fixed number of Newton
+    steps has not brought every residual below STATIC_INFLOW_TOLERANCE."""
+    x = _as_vector(AIRCRAFT_STATE_STATIC_INFLOW, state)
+    out = np.empty(len(STATIC_INFLOW_OUTPUT))
+    aircraft_static_inflow(x, _as_vector(CONTROL, demand), aircraft.params, out)
+    result = STATIC_INFLOW_OUTPUT.as_dict(out)
+    residuals = [result[n] for n in STATIC_INFLOW_OUTPUT.names if n.endswith("_residual")]
+    if not np.all(np.abs(residuals) <= STATIC_INFLOW_TOLERANCE):  # also catches NaN
+        raise ModelEvaluationError(
+            f"static inflow not converged (residuals {residuals}, tolerance "
+            f"{STATIC_INFLOW_TOLERANCE:g}) at state {AIRCRAFT_STATE_STATIC_INFLOW.as_dict(x)}"
+        )
+    return result
