@@ -100,9 +100,12 @@ flap_forcing = -_flap_residual.subs(dict.fromkeys(FLAP_STATES, 0))
 assert not any(e.has(*FLAP_STATES) for e in flap_matrix), "linear in the tail-rotor flapping"
 K_T = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"K_T{i}{j}", real=True))
 f_T = sp.Matrix(3, 1, lambda i, _: sp.Symbol(f"f_T{i}", real=True))
-flap_system = tuple((K_T[i, j], flap_matrix[i, j]) for i in range(3) for j in range(3))
-flap_system += tuple((f_T[i], flap_forcing[i]) for i in range(3))
+# Stages: K_T does not depend on the inflow, f_T does (linearly).
+flap_matrix_stage = tuple((K_T[i, j], flap_matrix[i, j]) for i in range(3) for j in range(3))
+flap_forcing_stage = tuple((f_T[i], flap_forcing[i]) for i in range(3))
 flap_solution = tuple(zip(FLAP_STATES, rotor.cramer(K_T, f_T), strict=True))
+# The flapping as an expression in K_T (named) and the inflow, for solving the inflow itself.
+flapping_given_matrix = dict(zip(FLAP_STATES, rotor.cramer(K_T, flap_forcing), strict=True))
 thrust_coefficient = _tail(rotor.C_T)
 torque_coefficient = _tail(rotor.C_Q)
 profile_drag = delta_0T + delta_2T * C_TT**2

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module empennage)
-# Derivation sources sha256: 530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738
+# Derivation sources sha256: 3755a715e11adbf7e15f154b9b8eec0e77f137a403fdd39dbface3a38d8932fd
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "530072255bd9e5bfaa3760f980d45d24557a753228f8b0a03b13a03957d93738"
+DERIVATION_SHA256 = "3755a715e11adbf7e15f154b9b8eec0e77f137a403fdd39dbface3a38d8932fd"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
