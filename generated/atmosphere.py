@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module atmosphere)
-# Derivation sources sha256: 1c078de80a7da5bc5dbdeeeba608adeb73dcb81c9cf3db33fde4c68e4eaa824f
+# Derivation sources sha256: f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "1c078de80a7da5bc5dbdeeeba608adeb73dcb81c9cf3db33fde4c68e4eaa824f"
+DERIVATION_SHA256 = "f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module axes)
-# Derivation sources sha256: 1c078de80a7da5bc5dbdeeeba608adeb73dcb81c9cf3db33fde4c68e4eaa824f
+# Derivation sources sha256: f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "1c078de80a7da5bc5dbdeeeba608adeb73dcb81c9cf3db33fde4c68e4eaa824f"
+DERIVATION_SHA256 = "f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
@@ -158,7 +158,7 @@ def rigid_body_derivatives(state, loads, params, out):
             [3] L [N*m]: external moment about body x through the cg
             [4] M [N*m]: external moment about body y through the cg
             [5] N [N*m]: external moment about body z through the cg
-        params: (137,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg

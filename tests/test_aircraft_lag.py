@@ -283,7 +283,7 @@ def test_collective_lag_and_drivetrain_match_a_blade_and_shaft_model_without_aer
         "lift_curve_slope",
         "profile_drag",
         "profile_drag_thrust_factor",
-        "tail_rotor_lift_curve_slope",
+        "tail_rotor_blade_count",  # not its lift slope: its hinged flapping needs aerodynamics
         "tail_rotor_profile_drag",
         "tail_rotor_profile_drag_thrust_factor",
     )
