@@ -622,6 +622,36 @@ def functions():
             stages=(kinematics, tail_flap_matrix, *solve_stages),
         )
     )
+    quasi_layout, _, _ = variant("aircraft_rhs_quasi_steady_flap")
+    quasi_stages = _quasi_steady_flap_stages()
+    right_hand_sides.append(
+        Function(
+            "aircraft_quasi_steady_flap",
+            "Quasi-steady flapping of the aircraft_rhs_quasi_steady_flap variant.",
+            "Padfield Sec. 3.2.1 (quasi-steady flap); derivation.aircraft",
+            (
+                Arg.array(
+                    "state",
+                    quasi_layout,
+                    "aircraft state (layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP)",
+                ),
+                u,
+                params,
+            ),
+            (
+                Out(
+                    "out",
+                    sp.Matrix(rotor.FLAP_STATES),
+                    "(beta_0, beta_1c, beta_1s) [rad], hub axes",
+                    labels=tuple(s.name for s in rotor.FLAP_STATES),
+                ),
+            ),
+            stages=tuple(
+                tuple((n, e.xreplace(dict.fromkeys(_FLAP_RATE_STATES, 0))) for n, e in group)
+                for group in (kinematics, tail_flap_matrix, *quasi_stages)
+            ),
+        )
+    )
     return (
         *right_hand_sides,
         Function(

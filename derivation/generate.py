@@ -61,6 +61,9 @@ def render() -> dict[str, str]:
         doc = module.__doc__.strip().split("\n\n")[0]
         text = emit_module(name, doc, module.functions(), GENERATOR, digest)
         files[name + ".py"] = text
+    from derivation import integrators
+
+    files["integrators.py"] = integrators.render(GENERATOR, digest)
     files["__init__.py"] = _package_init(digest, sorted(files))
     return files
 

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52
+# Derivation sources sha256: 9f29df1be572ad772720fc725bdd18747c9b975a724d1e968e1402eedefb0475
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52"
+DERIVATION_SHA256 = "9f29df1be572ad772720fc725bdd18747c9b975a724d1e968e1402eedefb0475"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
@@ -24,6 +24,7 @@ OPERATION_COUNTS = {
     'aircraft_rhs_static_inflow': 6536,
     'aircraft_jacobian': 13442,
     'aircraft_static_inflow': 3884,
+    'aircraft_quasi_steady_flap': 303,
     'aircraft_outputs': 2592,
     'aircraft_loads': 2622,
 }
@@ -12226,6 +12227,205 @@ def aircraft_static_inflow(state, demand, params, out):
     out[5] = -tmp986*(s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it8 + dC_L_aero_dlambda_1c*lambda_1c_it8 + dC_L_aero_dlambda_1s*lambda_1s_it8) + tmp978*tmp983 + tmp982*(tmp970 + tmp971) + tmp984*tmp985)  # lambda_1s_residual
     out[6] = -tmp986*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it8 + dC_M_aero_dlambda_1c*lambda_1c_it8 + dC_M_aero_dlambda_1s*lambda_1s_it8 - tmp976*tmp983 + tmp982*tmp985 + tmp984*(tmp967 + tmp972 + 4096.0))  # lambda_1c_residual
     out[7] = tmp979*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it8 - 2.0*lambda_0T_it8*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T_it8 - mu_zT)*(lambda_0T_it8 - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_residual
+
+
+@njit(cache=True, fastmath=True)
+def aircraft_quasi_steady_flap(state, demand, params, out):
+    """Quasi-steady flapping of the aircraft_rhs_quasi_steady_flap variant.
+
+    Reference: Padfield Sec. 3.2.1 (quasi-steady flap); derivation.aircraft
+
+    Args:
+        state: (23,) float64; aircraft state (layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP). Elements read:
+            [0] u [m/s]: cg velocity along body x (forward)
+            [1] v [m/s]: cg velocity along body y (starboard)
+            [2] w [m/s]: cg velocity along body z (down)
+            [3] p [rad/s]: body angular velocity about x
+            [4] q [rad/s]: body angular velocity about y
+            [5] r [rad/s]: body angular velocity about z
+            [6] Phi [rad]: Euler roll angle (third rotation, about body x)
+            [7] Theta [rad]: Euler pitch angle (second rotation)
+            [11] z_E [m]: cg position along Earth z (down)
+            [12] lambda_0 [1]: main-rotor uniform induced inflow over Omega R
+            [13] lambda_1s [1]: main-rotor sin(psi) inflow gradient over Omega R
+            [14] lambda_1c [1]: main-rotor cos(psi) inflow gradient
+            [16] Omega [rad/s]: main-rotor angular speed
+            [19] theta_0 [rad]: main-rotor collective blade pitch
+            [20] theta_1s [rad]: main-rotor sin(psi) cyclic pitch, hub axes
+            [21] theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
+        demand: (4,) float64; blade-pitch demands (layouts.CONTROL). Elements read:
+        params: (141,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [6] h_G [m]: height of the ground above the datum, for ground effect (default: far below, none)
+            [7] R [m]: main-rotor radius
+            [10] c [m]: main-rotor blade chord
+            [11] a_0 [1/rad]: main-rotor blade lift-curve slope
+            [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
+            [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
+            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [18] h_R [m]: height of the hub above the cg, along body -z
+            [19] x_cg [m]: distance of the cg forward of the hub, along body x
+            [20] gamma_s [rad]: forward tilt of the shaft from body -z
+            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [112] R_T [m]: tail-rotor radius
+            [113] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] c_T [m]: tail-rotor blade chord
+            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [120] h_T [m]: height of the tail-rotor hub above the cg
+            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+        out: (3,) float64, written: (beta_0, beta_1c, beta_1s) [rad], hub axes
+
+    Operations after cse: 303
+    """
+    u = state[0]  # forward_velocity [m/s]
+    v = state[1]  # lateral_velocity [m/s]
+    w = state[2]  # vertical_velocity [m/s]
+    p = state[3]  # roll_rate [rad/s]
+    q = state[4]  # pitch_rate [rad/s]
+    r = state[5]  # yaw_rate [rad/s]
+    Phi = state[6]  # roll_attitude [rad]
+    Theta = state[7]  # pitch_attitude [rad]
+    z_E = state[11]  # down_position [m]
+    lambda_0 = state[12]  # uniform_inflow [1]
+    lambda_1s = state[13]  # lateral_inflow [1]
+    lambda_1c = state[14]  # longitudinal_inflow [1]
+    Omega = state[16]  # rotor_speed [rad/s]
+    theta_0 = state[19]  # collective_pitch [rad]
+    theta_1s = state[20]  # longitudinal_cyclic [rad]
+    theta_1c = state[21]  # lateral_cyclic [rad]
+    h_G = params[6]  # ground_elevation [m]
+    R = params[7]  # rotor_radius [m]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
+    K_beta = params[16]  # hub_stiffness [N*m/rad]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    g_T = params[113]  # tail_rotor_gear_ratio [1]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    l_T = params[119]  # tail_rotor_arm [m]
+    h_T = params[120]  # tail_rotor_height [m]
+    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
+    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    tmp0 = x_cg*math.sin(Theta)
+    tmp1 = math.cos(Phi)
+    tmp2 = math.cos(Theta)
+    tmp3 = -u
+    tmp4 = -h_R*q - tmp3
+    tmp5 = math.cos(gamma_s)
+    tmp6 = q*x_cg + w
+    tmp7 = math.sin(gamma_s)
+    tmp8 = 1.0/(Omega)
+    tmp9 = tmp8/R
+    tmp10 = tmp8/(R_T*g_T)
+    tmp11 = s_Omega*tmp10
+    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
+    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
+    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
+    mu_y = tmp9*(h_R*p - r*x_cg + v)
+    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
+    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
+    q_bar_h = q*tmp8
+    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
+    beta_0_p = 0.0
+    beta_1c_p = 0.0
+    beta_1s_p = 0.0
+    mu_xT = tmp10*(-h_T*q - tmp3)
+    mu_yT = tmp11*(l_T*q + w)
+    mu_zT = -tmp11*(h_T*p - l_T*r + v)
+    tmp12 = math.tan(delta_3T)
+    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
+    tmp14 = (1.0/8.0)*tmp13
+    tmp15 = tmp12*tmp14
+    tmp16 = (mu_xT*mu_xT)
+    tmp17 = (mu_yT*mu_yT)
+    tmp18 = (1.0/6.0)*tmp13
+    tmp19 = mu_yT*s_Omega
+    tmp20 = tmp18*tmp19
+    tmp21 = mu_xT*tmp18
+    tmp22 = tmp12*tmp13
+    tmp23 = (1.0/3.0)*tmp22
+    tmp24 = (1.0/16.0)*tmp13
+    tmp25 = tmp16*tmp24
+    tmp26 = (3.0/16.0)*tmp22
+    tmp27 = mu_xT*tmp19
+    tmp28 = tmp14*tmp27
+    tmp29 = tmp17*tmp24
+    tmp30 = tmp15*tmp27 + tmp25 - tmp29
+    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
+    K_T01 = tmp12*tmp20
+    K_T02 = tmp12*tmp21
+    K_T10 = tmp19*tmp23 + tmp21
+    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
+    K_T12 = tmp14 + tmp30
+    K_T20 = mu_xT*tmp23 - tmp20
+    K_T21 = -tmp14 + tmp30
+    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
+    tmp31 = 1.0/(I_beta)
+    tmp32 = K_beta*tmp31/(Omega*Omega)
+    tmp33 = (R*R*R*R)
+    tmp34 = a_0*c*rho*tmp31*tmp33
+    tmp35 = (1.0/6.0)*tmp34
+    tmp36 = mu_x*tmp35
+    tmp37 = (1.0/8.0)*tmp34
+    tmp38 = mu_y*s_Omega
+    tmp39 = mu_x*tmp38
+    tmp40 = tmp37*tmp39
+    tmp41 = (mu_y*mu_y)
+    tmp42 = (1.0/16.0)*tmp34
+    tmp43 = tmp41*tmp42
+    tmp44 = (mu_x*mu_x)
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp35*tmp38
+    tmp47 = theta_0*tmp37
+    tmp48 = theta_tw*tmp34
+    tmp49 = mu_x*tmp34
+    tmp50 = (1.0/12.0)*tmp49
+    tmp51 = (1.0/12.0)*tmp48
+    tmp52 = tmp34*tmp38
+    tmp53 = (1.0/12.0)*tmp52
+    tmp54 = p_bar_h*s_Omega
+    tmp55 = theta_1c*tmp37
+    tmp56 = (3.0/16.0)*tmp34
+    tmp57 = (1.0/4.0)*tmp52
+    tmp58 = (1.0/3.0)*theta_0
+    tmp59 = (1.0/4.0)*tmp48
+    tmp60 = theta_1s*tmp37
+    tmp61 = (1.0/4.0)*tmp49
+    K_00 = tmp32 + 1.0
+    K_01 = 0.0
+    K_02 = 0.0
+    K_10 = tmp36
+    K_11 = tmp32 + tmp40
+    K_12 = tmp37 - tmp43 + tmp45
+    K_20 = -tmp46
+    K_21 = (1.0/16.0)*a_0*c*rho*tmp31*tmp33*tmp44 - tmp37 - tmp43
+    K_22 = tmp32 - tmp40
+    f_0 = -lambda_0*tmp35 - lambda_1c*tmp53 - lambda_1s*tmp50 + mu_z*tmp35 + q_bar_h*tmp53 + theta_1c*tmp46 + theta_1s*tmp36 + tmp41*tmp47 + tmp41*tmp51 + tmp44*tmp47 + tmp44*tmp51 + tmp47 + (1.0/10.0)*tmp48 + tmp50*tmp54
+    f_1 = -lambda_0*tmp57 - lambda_1c*tmp37 + mu_z*tmp57 + q_bar_h*tmp37 + theta_1c*tmp41*tmp56 + theta_1c*tmp45 + tmp38*tmp59 + tmp39*tmp60 + tmp52*tmp58 + 2.0*tmp54 + tmp55
+    f_2 = -lambda_0*tmp61 - lambda_1s*tmp37 + mu_x*tmp59 + mu_z*tmp61 - 2.0*q_bar_h + theta_1s*tmp43 + theta_1s*tmp44*tmp56 + tmp37*tmp54 + tmp39*tmp55 + tmp49*tmp58 + tmp60
+    tmp62 = K_11*K_22
+    tmp63 = K_01*K_12
+    tmp64 = K_02*K_21
+    tmp65 = K_12*K_21
+    tmp66 = K_01*K_22
+    tmp67 = K_02*K_11
+    tmp68 = 1.0/((K_00*tmp62 - K_00*tmp65 + K_10*tmp64 - K_10*tmp66 + K_20*tmp63 - K_20*tmp67))
+    tmp69 = K_00*f_2
+    tmp70 = K_20*f_1
+    tmp71 = K_10*f_0
+    beta_0 = tmp68*(f_0*tmp62 - f_0*tmp65 + f_1*tmp64 - f_1*tmp66 + f_2*tmp63 - f_2*tmp67)
+    beta_1c = tmp68*(K_00*K_22*f_1 + K_02*K_10*f_2 - K_02*tmp70 + K_12*K_20*f_0 - K_12*tmp69 - K_22*tmp71)
+    beta_1s = tmp68*(-K_00*K_21*f_1 - K_01*K_10*f_2 + K_01*tmp70 - K_11*K_20*f_0 + K_11*tmp69 + K_21*tmp71)
+    out[0] = beta_0  # beta_0
+    out[1] = beta_1c  # beta_1c
+    out[2] = beta_1s  # beta_1s
 
 
 @njit(cache=True, fastmath=True)

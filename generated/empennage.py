@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module empennage)
-# Derivation sources sha256: f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52
+# Derivation sources sha256: 9f29df1be572ad772720fc725bdd18747c9b975a724d1e968e1402eedefb0475
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52"
+DERIVATION_SHA256 = "9f29df1be572ad772720fc725bdd18747c9b975a724d1e968e1402eedefb0475"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.

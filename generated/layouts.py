@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52
+# Derivation sources sha256: 9f29df1be572ad772720fc725bdd18747c9b975a724d1e968e1402eedefb0475
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "f04504a766a07620badab392e09cefd69f7f28a0aba30892614802772825ae52"
+DERIVATION_SHA256 = "9f29df1be572ad772720fc725bdd18747c9b975a724d1e968e1402eedefb0475"
 
 # state layout
 N_STATE = 12

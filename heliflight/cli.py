@@ -87,6 +87,13 @@ def _flight_commands(commands):
             )
             cmd.add_argument("--duration", type=float, default=10.0, help="length [s]")
             cmd.add_argument("--dt", type=float, default=0.005, help="RK4 step [s]")
+            cmd.add_argument(
+                "--model",
+                default="full",
+                help="full (default) or a variant: fixed_speed, quasi_steady_flap, "
+                "static_inflow, lag (heliflight.simulate.MODELS); it starts from the full "
+                "model's trim",
+            )
             cmd.add_argument("--out", type=Path, default=Path("run.nc"), help="NetCDF file")
             cmd.add_argument("--plot", type=Path, default=None, help="PNG of the response")
             cmd.add_argument("--quiet", action="store_true", help="no progress bar or listing")

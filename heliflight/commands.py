@@ -105,7 +105,7 @@ def simulate_command(args) -> int:
         inputs = [parse(spec) for spec in args.input]
         start = trim(aircraft, args.speed, **_condition(args))
         run = simulate(
-            aircraft, start, inputs, duration=args.duration, dt=args.dt, progress=not args.quiet
+            aircraft, start, inputs, args.duration, args.dt, not args.quiet, model=args.model
         )
     except (AircraftFileError, TrimError, SimulationDiverged, ValueError) as error:
         return _fail("simulate", error)

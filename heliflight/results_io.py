@@ -18,6 +18,7 @@ def save(result: SimulationResult, path, attributes=None):
     def write(tmp):
         with netcdf_file(tmp, "w", version=2) as nc:
             nc.title = "heliflight simulation"
+            nc.model = result.model
             for key, value in (attributes or {}).items():
                 setattr(nc, key, str(value))
             nc.createDimension("time", len(result.time))
@@ -42,6 +43,8 @@ def load(path) -> SimulationResult:
 
     with netcdf_file(path, "r", mmap=False) as nc:
         data = {"time": nc.variables["time"][:].copy()}
+        model = getattr(nc, "model", b"full")
+        data["model"] = model.decode() if isinstance(model, bytes) else str(model)
         for prefix, field, names in _GROUPS:
             data[field] = nc.variables[prefix][:].copy()
             raw = nc.variables[prefix + "_name"][:]

@@ -1,5 +1,7 @@
-"""Time simulation of the whole aircraft (Padfield Ch. 5): fixed-step RK4 inside numba on the
-emitted right-hand side, imported at module level so that the compiled loop is cached.
+"""Time simulation of the whole aircraft (Padfield Ch. 5): fixed-step RK4 inside numba, one
+emitted loop per emitted right-hand side (generated/integrators.py), so that each compiled loop
+is cached. ``model`` chooses the right-hand side (MODELS): the full model or one of its variants
+(fixed rotor speed, quasi-steady flap, static inflow, lead-lag).
 
 A run starts from a trim and superposes pilot inputs (heliflight.inputs) on the trim's
 blade-pitch demands. It stops, and reports where, if the state becomes non-finite or leaves the
@@ -12,17 +14,21 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
+from heliflight.generated import aircraft as _emitted
 from heliflight.generated.aircraft import aircraft_outputs, aircraft_rhs
+from heliflight.generated.integrators import LAYOUTS, RK4, check_state
 from heliflight.inputs import PILOT
-from heliflight.layout import CONTROL
-from heliflight.model import AIRCRAFT_OUTPUT, AIRCRAFT_STATE
+from heliflight.layout import CONTROL, Layout
+from heliflight.model import AIRCRAFT_OUTPUT, AIRCRAFT_STATE, ModelEvaluationError, static_inflow
 
 FLAP_LIMIT = np.radians(30.0)  # beyond this the small-angle rotor model is meaningless
 ROTOR_SPEED_RANGE = (0.5, 1.3)  # fraction of nominal
-_FLAP = np.array(
-    [AIRCRAFT_STATE.index[n] for n in ("coning", "longitudinal_flapping", "lateral_flapping")]
-)
+_FLAP_NAMES = ("coning", "longitudinal_flapping", "lateral_flapping")
+_FLAP = np.array([AIRCRAFT_STATE.index[n] for n in _FLAP_NAMES])
 _OMEGA = AIRCRAFT_STATE.index["rotor_speed"]
+# The model choices: "full" (aircraft_rhs) and the variants by their suffix.
+MODELS = {name.removeprefix("aircraft_rhs_") if name != "aircraft_rhs" else "full": name
+          for name in RK4}  # fmt: skip
 
 
 class SimulationDiverged(ArithmeticError):
@@ -31,8 +37,9 @@ class SimulationDiverged(ArithmeticError):
 
 @dataclass(frozen=True)
 class SimulationResult:
-    """Time histories, SI. ``states`` is (n_times, n_states) in AIRCRAFT_STATE order, ``demands``
-    (n_times, 4) in CONTROL order, ``outputs`` (n_times, n_outputs) in AIRCRAFT_OUTPUT order."""
+    """Time histories, SI. ``states`` is (n_times, n_states) in the order of ``state_names`` (the
+    model's layout; AIRCRAFT_STATE for the full model), ``demands`` (n_times, 4) in CONTROL
+    order, ``outputs`` (n_times, n_outputs) in AIRCRAFT_OUTPUT order."""
 
     time: np.ndarray
     states: np.ndarray = field(repr=False)
@@ -42,57 +49,18 @@ class SimulationResult:
     control_names: tuple = CONTROL.names
     output_names: tuple = AIRCRAFT_OUTPUT.names
 
+    model: str = "full"
+
     def state(self, name: str) -> np.ndarray:
-        return self.states[:, AIRCRAFT_STATE.index[name]]
+        if name not in self.state_names:
+            raise KeyError(f"{name!r} is not a state of the {self.model!r} model")
+        return self.states[:, self.state_names.index(name)]
 
     def output(self, name: str) -> np.ndarray:
         return self.outputs[:, AIRCRAFT_OUTPUT.index[name]]
 
     def demand(self, name: str) -> np.ndarray:
         return self.demands[:, CONTROL.index[name]]
-
-
-@njit(cache=True)
-def _check(x, flap, omega_index, omega_low, omega_high, flap_limit):
-    """-1 if the state is acceptable, else the index of the first offending variable."""
-    for k in range(x.shape[0]):
-        if not np.isfinite(x[k]):
-            return k
-    for k in flap:
-        if abs(x[k]) > flap_limit:
-            return k
-    if not (omega_low < x[omega_index] < omega_high):
-        return omega_index
-    return -1
-
-
-@njit(cache=True)
-def rk4(x0, demands, params, dt, states, flap, omega_index, omega_low, omega_high, flap_limit):
-    """Classical RK4 with demands sampled at every half step (demands has 2 n + 1 rows for n
-    steps); writes states (n + 1 rows). Returns (steps done, offending index or -1)."""
-    n = states.shape[0] - 1
-    size = x0.shape[0]
-    k1, k2, k3, k4 = np.empty(size), np.empty(size), np.empty(size), np.empty(size)
-    stage = np.empty(size)
-    states[0] = x0
-    for i in range(n):
-        x = states[i]
-        aircraft_rhs(x, demands[2 * i], params, k1)
-        for j in range(size):
-            stage[j] = x[j] + 0.5 * dt * k1[j]
-        aircraft_rhs(stage, demands[2 * i + 1], params, k2)
-        for j in range(size):
-            stage[j] = x[j] + 0.5 * dt * k2[j]
-        aircraft_rhs(stage, demands[2 * i + 1], params, k3)
-        for j in range(size):
-            stage[j] = x[j] + dt * k3[j]
-        aircraft_rhs(stage, demands[2 * i + 2], params, k4)
-        for j in range(size):
-            states[i + 1, j] = x[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-        bad = _check(states[i + 1], flap, omega_index, omega_low, omega_high, flap_limit)
-        if bad >= 0:
-            return i + 1, bad
-    return n, -1
 
 
 @njit(cache=True)
@@ -115,8 +83,9 @@ def _gearing(aircraft) -> np.ndarray:
     return np.array(columns).T
 
 
-def _run_in_chunks(x0, demands, params, dt, states, limits, progress):
+def _run_in_chunks(model, x0, demands, params, dt, states, checks, progress):
     """RK4 over the whole run, in chunks of CHUNK_STEPS so that a progress bar can advance."""
+    loop = RK4[MODELS[model]]
     n = states.shape[0] - 1
     bar = None
     if progress:
@@ -127,10 +96,9 @@ def _run_in_chunks(x0, demands, params, dt, states, limits, progress):
     try:
         while start < n:
             stop = min(n, start + CHUNK_STEPS)
-            done, bad = rk4(
-                x, demands[2 * start : 2 * stop + 1], params, dt, states[start : stop + 1],
-                _FLAP, _OMEGA, *limits,
-            )  # fmt: skip
+            done, bad = loop(
+                x, demands[2 * start : 2 * stop + 1], params, dt, states[start : stop + 1], *checks
+            )
             if bad >= 0:
                 return start + done, bad
             if bar is not None:
@@ -145,14 +113,93 @@ def _run_in_chunks(x0, demands, params, dt, states, limits, progress):
 CHUNK_STEPS = 2000
 
 
+def model_layout(model: str) -> Layout:
+    """The state layout of a model (MODELS)."""
+    if model not in MODELS:
+        raise ValueError(f"model: got {model!r}, expected one of {sorted(MODELS)}")
+    return Layout(LAYOUTS[MODELS[model]])
+
+
+def _rhs(model):
+    return getattr(_emitted, MODELS[model])
+
+
+def initial_state(aircraft, model, trim_result, tolerance=1e-10, iterations=20) -> np.ndarray:
+    """The model's state at a trim of the full model: the common entries copied, and the
+    model's own entries (the lag) found by Newton's method (finite-difference Jacobian) so that
+    their derivatives vanish with everything else held."""
+    layout = model_layout(model)
+    base = AIRCRAFT_STATE.as_dict(trim_result.state)
+    x = np.array([base.get(n, 0.0) for n in layout.names])
+    own = [layout.index[n] for n in layout.names if n not in base]
+    if not own:
+        return x
+    rhs, x_dot = _rhs(model), np.empty(len(layout))
+
+    def rows(y):
+        rhs(y, trim_result.demand, aircraft.params, x_dot)
+        return x_dot[own].copy()
+
+    for _ in range(iterations):
+        residual = rows(x)
+        if np.max(np.abs(residual)) < tolerance:
+            return x
+        jacobian = np.empty((len(own), len(own)))
+        for j, k in enumerate(own):
+            step = 1e-7 * max(1.0, abs(x[k]))
+            y = x.copy()
+            y[k] += step
+            jacobian[:, j] = (rows(y) - residual) / step
+        x[own] -= np.linalg.solve(jacobian, residual)
+    names = [layout.names[k] for k in own]
+    raise SimulationDiverged(
+        f"initial state of the {model!r} model: {names} did not settle at the trim "
+        f"(derivatives {dict(zip(names, rows(x), strict=True))})"
+    )
+
+
+def _full_states(aircraft, model, states, demands, dt, trim_result) -> np.ndarray:
+    """AIRCRAFT_STATE rows for the outputs: the model's states, with what it does not carry
+    solved (static inflow, quasi-steady flapping) or held (fixed rotor speed at Omega_0; the
+    engine and governor, which no output depends on, at the trim)."""
+    layout = model_layout(model)
+    if model == "full":
+        return states
+    full = np.tile(trim_result.state, (states.shape[0], 1))
+    for name in layout.names:
+        if name in AIRCRAFT_STATE.index:
+            full[:, AIRCRAFT_STATE.index[name]] = states[:, layout.index[name]]
+    if model == "fixed_speed":
+        full[:, _OMEGA] = aircraft.parameter("nominal_rotor_speed")
+    elif model == "static_inflow":
+        for i, x in enumerate(states):
+            try:
+                solved = static_inflow(aircraft, x, demands[2 * i])
+            except ModelEvaluationError as error:
+                raise SimulationDiverged(f"at t = {i * dt:.4g} s: {error}") from None
+            for name, value in solved.items():
+                if name in AIRCRAFT_STATE.index:  # the inflow, not its residuals
+                    full[i, AIRCRAFT_STATE.index[name]] = value
+    elif model == "quasi_steady_flap":
+        flap = np.empty(3)
+        for i, x in enumerate(states):
+            _emitted.aircraft_quasi_steady_flap(x, demands[2 * i], aircraft.params, flap)
+            full[i, _FLAP] = flap
+            for name in ("coning_rate", "longitudinal_flapping_rate", "lateral_flapping_rate"):
+                full[i, AIRCRAFT_STATE.index[name]] = 0.0
+    return full
+
+
 def simulate(
-    aircraft, initial, inputs=(), duration=10.0, dt=0.005, progress=False
+    aircraft, initial, inputs=(), duration=10.0, dt=0.005, progress=False, model="full"
 ) -> SimulationResult:
-    """Simulate from a trim (heliflight.trim.TrimResult) for ``duration`` s with step ``dt`` s;
-    ``inputs`` are heliflight.inputs.Input objects added to the trim's blade-pitch demands;
-    ``progress`` shows a progress bar on stderr."""
+    """Simulate from a trim (heliflight.trim.TrimResult, of the full model) for ``duration`` s
+    with step ``dt`` s; ``inputs`` are heliflight.inputs.Input objects added to the trim's
+    blade-pitch demands; ``progress`` shows a progress bar on stderr; ``model`` is one of MODELS
+    (its state starts from the trim, heliflight.simulate.initial_state)."""
     if not (dt > 0 and duration > 0 and np.isfinite(dt) and np.isfinite(duration)):
         raise ValueError(f"duration and dt: got {duration!r}, {dt!r}; expected positive values")
+    layout = model_layout(model)
     n = int(round(duration / dt))
     half_times = np.arange(2 * n + 1) * (dt / 2)
     demands = np.tile(initial.demand, (2 * n + 1, 1))
@@ -163,21 +210,25 @@ def simulate(
             demands += np.outer(source.at(half_times), column)
         else:
             demands[:, CONTROL.index[source.channel]] += source.at(half_times)
-    states = np.zeros((n + 1, len(AIRCRAFT_STATE)))
+    states = np.zeros((n + 1, len(layout)))
     omega = aircraft.parameter("nominal_rotor_speed")
-    limits = (ROTOR_SPEED_RANGE[0] * omega, ROTOR_SPEED_RANGE[1] * omega, FLAP_LIMIT)
-    done, bad = _run_in_chunks(
-        initial.state.astype(float), demands, aircraft.params, dt, states, limits, progress
-    )
+    flap = np.array([layout.index[n] for n in _FLAP_NAMES if n in layout.index], dtype=np.int64)
+    checks = (flap, layout.index.get("rotor_speed", -1))
+    checks += (ROTOR_SPEED_RANGE[0] * omega, ROTOR_SPEED_RANGE[1] * omega, FLAP_LIMIT)
+    x0 = initial_state(aircraft, model, initial)
+    done, bad = _run_in_chunks(model, x0, demands, aircraft.params, dt, states, checks, progress)
     if bad >= 0:
-        name = AIRCRAFT_STATE.names[bad]
+        name = layout.names[bad]
         raise SimulationDiverged(
             f"simulation stopped at t = {done * dt:.4g} s: {name} = {states[done, bad]!r} is "
-            f"outside the model's range; state {AIRCRAFT_STATE.as_dict(states[done])}"
+            f"outside the model's range; state {layout.as_dict(states[done])}"
         )
     outputs = np.empty((n + 1, len(AIRCRAFT_OUTPUT)))
-    _outputs(states, demands, aircraft.params, outputs)
-    return SimulationResult(np.arange(n + 1) * dt, states, demands[::2].copy(), outputs)
+    full = _full_states(aircraft, model, states, demands, dt, initial)
+    _outputs(full, demands, aircraft.params, outputs)
+    return SimulationResult(
+        np.arange(n + 1) * dt, states, demands[::2].copy(), outputs, layout.names, model=model
+    )
 
 
 # Dormand-Prince 5(4) coefficients (Dormand and Prince 1980; Hairer, Norsett and Wanner, Solving
@@ -234,7 +285,7 @@ def dopri54(x0, demand, params, t_end, rtol, atol, h0, max_steps, flap, omega_in
             x[:] = x5
             k[0] = k[6]  # first same as last
             steps += 1
-            bad = _check(x, flap, omega_index, limits[0], limits[1], limits[2])
+            bad = check_state(x, flap, omega_index, limits[0], limits[1], limits[2])
             if bad >= 0:
                 return x, steps, bad, t
         h *= min(5.0, max(0.2, 0.9 * (1.0 / max(error, 1e-10)) ** 0.2))

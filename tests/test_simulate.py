@@ -84,15 +84,21 @@ def test_input_shapes():
 def test_results_save_load_round_trip_and_an_interrupted_save_keeps_the_old_file(trimmed, tmp_path):
     from heliflight import results_io
 
-    run = simulate(BO105, trimmed, [parse("step:collective:0.5:1:0.2")], duration=0.5, dt=0.01)
+    step = parse("step:collective:0.5:1:0.2")
+    lag = simulate(BO105, trimmed, [step], duration=0.5, dt=0.01, model="lag")
+    back = results_io.load(results_io.save(lag, tmp_path / "lag.nc"))
+    assert back.model == "lag" and back.state_names == lag.state_names
+    assert np.array_equal(back.state("collective_lag"), lag.state("collective_lag"))
+    run = simulate(BO105, trimmed, [step], duration=0.5, dt=0.01)
     path = results_io.save(run, tmp_path / "run.nc", {"aircraft": "Bo105"})
     back = results_io.load(path)
+    assert back.model == "full"
     assert back.state_names == run.state_names and back.output_names == run.output_names
     assert np.array_equal(back.states, run.states) and np.array_equal(back.time, run.time)
     before = path.read_bytes()
 
     class Broken:  # a result whose outputs fail to arrive: the save is interrupted half-way
-        time, states, demands = run.time, run.states, run.demands
+        time, states, demands, model = run.time, run.states, run.demands, run.model
         state_names, control_names, output_names = (
             run.state_names,
             run.control_names,
@@ -106,7 +112,7 @@ def test_results_save_load_round_trip_and_an_interrupted_save_keeps_the_old_file
     with pytest.raises(KeyboardInterrupt):
         results_io.save(Broken(), path)
     assert path.read_bytes() == before
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.nc"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["lag.nc", "run.nc"]  # no leftovers
 
 
 def test_simulate_command_line(tmp_path, capsys):
@@ -163,3 +169,64 @@ def test_results_convert_to_pandas(trimmed):
     frame = to_pandas(run)
     assert isinstance(frame, pd.DataFrame) and frame.index.name == "time"
     assert frame["state.pitch_rate"].to_numpy() == pytest.approx(run.state("pitch_rate"))
+
+
+# --- Models (heliflight.simulate.MODELS): the full model and its emitted variants.
+MODEL_NAMES = ("full", "fixed_speed", "quasi_steady_flap", "static_inflow", "lag")
+
+
+def _emitted_rhs(model):
+    from heliflight.generated import aircraft as emitted
+    from heliflight.simulate import MODELS
+
+    return getattr(emitted, MODELS[model])
+
+
+def test_the_model_choices_are_the_emitted_variants():
+    from heliflight.simulate import MODELS
+
+    assert sorted(MODELS) == sorted(MODEL_NAMES)
+    with pytest.raises(ValueError, match="model: got 'bogus', expected one of"):
+        simulate(BO105, None, model="bogus")
+
+
+@pytest.mark.parametrize("model", MODEL_NAMES)
+def test_every_model_rests_at_the_trim_and_reports_its_outputs(trimmed, model):
+    """Without inputs each model stays at the full model's trim (the variants share its steady
+    state; the lag starts settled), and its outputs at t = 0 are the trim's."""
+    run = simulate(BO105, trimmed, duration=1.0, dt=0.005, model=model)
+    assert run.model == model and len(run.state_names) == run.states.shape[1]
+    moving = [k for k, n in enumerate(run.state_names) if n.endswith("_position")]  # flying on
+    drift = np.abs(run.states[-1] - run.states[0]) / (np.abs(run.states[0]) + 1.0)
+    drift[moving] = 0.0
+    assert np.max(drift) < 1e-6, dict(zip(run.state_names, drift, strict=True))
+    expected = np.array([trimmed.outputs[n] for n in run.output_names])
+    assert run.outputs[0] == pytest.approx(expected, rel=1e-8, abs=1e-9)
+    if model == "lag":  # the collective lag carries the rotor torque: zeta_0 = Q / (N_b K_zeta)
+        torque = trimmed.outputs["main_rotor_torque"]
+        blades, stiffness = BO105.parameter("blade_count"), BO105.parameter("lag_stiffness")
+        assert run.state("collective_lag")[0] == pytest.approx(torque / (blades * stiffness), 0.02)
+
+
+@pytest.mark.parametrize("model", MODEL_NAMES)
+def test_every_model_integrates_like_solve_ivp_on_its_own_rhs(trimmed, model):
+    """A 1 deg step of longitudinal cyclic from t = 0: RK4 at dt = 1 ms against DOP853 at
+    tight tolerance on the same emitted right-hand side (the oracle)."""
+    from heliflight.simulate import initial_state
+
+    step = parse("step:longitudinal:1.0:2.0:0.0")
+    run = simulate(BO105, trimmed, [step], duration=0.5, dt=0.001, model=model)
+    demand = trimmed.demand.copy()
+    demand[1] += np.radians(1.0)
+    rhs = _emitted_rhs(model)
+
+    def f(_t, x):
+        out = np.empty(len(x))
+        rhs(x, demand, BO105.params, out)
+        return out
+
+    x0 = initial_state(BO105, model, trimmed)
+    oracle = solve_ivp(f, (0, 0.5), x0, method="DOP853", rtol=1e-11, atol=1e-11).y[:, -1]
+    error = np.max(np.abs(run.states[-1] - oracle) / (np.abs(oracle) + 1.0))
+    assert error < 1e-7, error
+    assert np.max(np.abs(run.states[-1] - x0) / (np.abs(x0) + 1.0)) > 1e-3  # it did respond

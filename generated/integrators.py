@@ -1,0 +1,223 @@
+# ==================================================================================================
+# GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
+# `make check-generated` fails when this file and its derivation differ.
+# Generator: derivation/generate.py (derivation module integrators)
+# Derivation sources sha256: 9f29df1be572ad772720fc725bdd18747c9b975a724d1e968e1402eedefb0475
+# sympy 1.14.0
+# ==================================================================================================
+
+"""Fixed-step RK4 loops, one per emitted right-hand side of derivation.aircraft.VARIANTS, written
+into generated/integrators.py.
+
+numba caches a compiled loop only when the right-hand side it calls is a module-level global (a
+jitted function passed as an argument is compiled again in every process; design notes), so each
+variant gets its own loop, emitted from one template. The loop is the classical fourth-order
+Runge-Kutta method (a numerical method, not physics): demands are sampled at every half step,
+and after every step the state is checked (non-finite values, flap angles beyond a limit, rotor
+speed outside a range); the loop stops at the first offending variable and returns its index."""
+
+import numpy as np
+from numba import njit
+
+from .aircraft import (
+    aircraft_rhs,
+    aircraft_rhs_fixed_speed,
+    aircraft_rhs_quasi_steady_flap,
+    aircraft_rhs_lag,
+    aircraft_rhs_static_inflow,
+)
+
+DERIVATION_SHA256 = "9f29df1be572ad772720fc725bdd18747c9b975a724d1e968e1402eedefb0475"
+
+# Right-hand side -> its state layout (derivation.layouts).
+LAYOUTS = {
+    'aircraft_rhs': 'AIRCRAFT_STATE',
+    'aircraft_rhs_fixed_speed': 'AIRCRAFT_STATE_FIXED_SPEED',
+    'aircraft_rhs_quasi_steady_flap': 'AIRCRAFT_STATE_QUASI_STEADY_FLAP',
+    'aircraft_rhs_lag': 'AIRCRAFT_STATE_LAG',
+    'aircraft_rhs_static_inflow': 'AIRCRAFT_STATE_STATIC_INFLOW',
+}
+
+
+@njit(cache=True)
+def check_state(x, flap, omega_index, omega_low, omega_high, flap_limit):
+    """-1 if the state is acceptable, else the index of the first offending variable (flap: the
+    indices of the flap angles, possibly none; omega_index: the rotor speed's, -1 if none)."""
+    for k in range(x.shape[0]):
+        if not np.isfinite(x[k]):
+            return k
+    for k in flap:
+        if abs(x[k]) > flap_limit:
+            return k
+    if omega_index >= 0 and not (omega_low < x[omega_index] < omega_high):
+        return omega_index
+    return -1
+
+
+@njit(cache=True)
+def rk4_aircraft_rhs(
+    x0, demands, params, dt, states, flap, omega_index, omega_low, omega_high, flap_limit
+):
+    """Classical RK4 on aircraft_rhs (dynamic flap, governed rotor speed), layouts.AIRCRAFT_STATE; demands has 2 n + 1 rows
+    (half steps) for n steps; writes states (n + 1 rows). Returns (steps done, offending index or
+    -1)."""
+    n = states.shape[0] - 1
+    size = x0.shape[0]
+    k1, k2, k3, k4 = np.empty(size), np.empty(size), np.empty(size), np.empty(size)
+    stage = np.empty(size)
+    states[0] = x0
+    for i in range(n):
+        x = states[i]
+        aircraft_rhs(x, demands[2 * i], params, k1)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k1[j]
+        aircraft_rhs(stage, demands[2 * i + 1], params, k2)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k2[j]
+        aircraft_rhs(stage, demands[2 * i + 1], params, k3)
+        for j in range(size):
+            stage[j] = x[j] + dt * k3[j]
+        aircraft_rhs(stage, demands[2 * i + 2], params, k4)
+        for j in range(size):
+            states[i + 1, j] = x[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        bad = check_state(states[i + 1], flap, omega_index, omega_low, omega_high, flap_limit)
+        if bad >= 0:
+            return i + 1, bad
+    return n, -1
+
+
+@njit(cache=True)
+def rk4_aircraft_rhs_fixed_speed(
+    x0, demands, params, dt, states, flap, omega_index, omega_low, omega_high, flap_limit
+):
+    """Classical RK4 on aircraft_rhs_fixed_speed (dynamic flap, rotor speed held at Omega_0 (the transmission supplies the rotors' torque)), layouts.AIRCRAFT_STATE_FIXED_SPEED; demands has 2 n + 1 rows
+    (half steps) for n steps; writes states (n + 1 rows). Returns (steps done, offending index or
+    -1)."""
+    n = states.shape[0] - 1
+    size = x0.shape[0]
+    k1, k2, k3, k4 = np.empty(size), np.empty(size), np.empty(size), np.empty(size)
+    stage = np.empty(size)
+    states[0] = x0
+    for i in range(n):
+        x = states[i]
+        aircraft_rhs_fixed_speed(x, demands[2 * i], params, k1)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k1[j]
+        aircraft_rhs_fixed_speed(stage, demands[2 * i + 1], params, k2)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k2[j]
+        aircraft_rhs_fixed_speed(stage, demands[2 * i + 1], params, k3)
+        for j in range(size):
+            stage[j] = x[j] + dt * k3[j]
+        aircraft_rhs_fixed_speed(stage, demands[2 * i + 2], params, k4)
+        for j in range(size):
+            states[i + 1, j] = x[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        bad = check_state(states[i + 1], flap, omega_index, omega_low, omega_high, flap_limit)
+        if bad >= 0:
+            return i + 1, bad
+    return n, -1
+
+
+@njit(cache=True)
+def rk4_aircraft_rhs_quasi_steady_flap(
+    x0, demands, params, dt, states, flap, omega_index, omega_low, omega_high, flap_limit
+):
+    """Classical RK4 on aircraft_rhs_quasi_steady_flap (quasi-steady flap, governed rotor speed), layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP; demands has 2 n + 1 rows
+    (half steps) for n steps; writes states (n + 1 rows). Returns (steps done, offending index or
+    -1)."""
+    n = states.shape[0] - 1
+    size = x0.shape[0]
+    k1, k2, k3, k4 = np.empty(size), np.empty(size), np.empty(size), np.empty(size)
+    stage = np.empty(size)
+    states[0] = x0
+    for i in range(n):
+        x = states[i]
+        aircraft_rhs_quasi_steady_flap(x, demands[2 * i], params, k1)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k1[j]
+        aircraft_rhs_quasi_steady_flap(stage, demands[2 * i + 1], params, k2)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k2[j]
+        aircraft_rhs_quasi_steady_flap(stage, demands[2 * i + 1], params, k3)
+        for j in range(size):
+            stage[j] = x[j] + dt * k3[j]
+        aircraft_rhs_quasi_steady_flap(stage, demands[2 * i + 2], params, k4)
+        for j in range(size):
+            states[i + 1, j] = x[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        bad = check_state(states[i + 1], flap, omega_index, omega_low, omega_high, flap_limit)
+        if bad >= 0:
+            return i + 1, bad
+    return n, -1
+
+
+@njit(cache=True)
+def rk4_aircraft_rhs_lag(
+    x0, demands, params, dt, states, flap, omega_index, omega_low, omega_high, flap_limit
+):
+    """Classical RK4 on aircraft_rhs_lag (dynamic flap and lag, governed rotor speed (the shaft driven through the lag restraints)), layouts.AIRCRAFT_STATE_LAG; demands has 2 n + 1 rows
+    (half steps) for n steps; writes states (n + 1 rows). Returns (steps done, offending index or
+    -1)."""
+    n = states.shape[0] - 1
+    size = x0.shape[0]
+    k1, k2, k3, k4 = np.empty(size), np.empty(size), np.empty(size), np.empty(size)
+    stage = np.empty(size)
+    states[0] = x0
+    for i in range(n):
+        x = states[i]
+        aircraft_rhs_lag(x, demands[2 * i], params, k1)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k1[j]
+        aircraft_rhs_lag(stage, demands[2 * i + 1], params, k2)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k2[j]
+        aircraft_rhs_lag(stage, demands[2 * i + 1], params, k3)
+        for j in range(size):
+            stage[j] = x[j] + dt * k3[j]
+        aircraft_rhs_lag(stage, demands[2 * i + 2], params, k4)
+        for j in range(size):
+            states[i + 1, j] = x[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        bad = check_state(states[i + 1], flap, omega_index, omega_low, omega_high, flap_limit)
+        if bad >= 0:
+            return i + 1, bad
+    return n, -1
+
+
+@njit(cache=True)
+def rk4_aircraft_rhs_static_inflow(
+    x0, demands, params, dt, states, flap, omega_index, omega_low, omega_high, flap_limit
+):
+    """Classical RK4 on aircraft_rhs_static_inflow (dynamic flap, static inflow (steady Pitt-Peters and tail-rotor momentum inflow, 8 Newton-Raphson steps), governed rotor speed), layouts.AIRCRAFT_STATE_STATIC_INFLOW; demands has 2 n + 1 rows
+    (half steps) for n steps; writes states (n + 1 rows). Returns (steps done, offending index or
+    -1)."""
+    n = states.shape[0] - 1
+    size = x0.shape[0]
+    k1, k2, k3, k4 = np.empty(size), np.empty(size), np.empty(size), np.empty(size)
+    stage = np.empty(size)
+    states[0] = x0
+    for i in range(n):
+        x = states[i]
+        aircraft_rhs_static_inflow(x, demands[2 * i], params, k1)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k1[j]
+        aircraft_rhs_static_inflow(stage, demands[2 * i + 1], params, k2)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k2[j]
+        aircraft_rhs_static_inflow(stage, demands[2 * i + 1], params, k3)
+        for j in range(size):
+            stage[j] = x[j] + dt * k3[j]
+        aircraft_rhs_static_inflow(stage, demands[2 * i + 2], params, k4)
+        for j in range(size):
+            states[i + 1, j] = x[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        bad = check_state(states[i + 1], flap, omega_index, omega_low, omega_high, flap_limit)
+        if bad >= 0:
+            return i + 1, bad
+    return n, -1
+
+
+RK4 = {
+    'aircraft_rhs': rk4_aircraft_rhs,
+    'aircraft_rhs_fixed_speed': rk4_aircraft_rhs_fixed_speed,
+    'aircraft_rhs_quasi_steady_flap': rk4_aircraft_rhs_quasi_steady_flap,
+    'aircraft_rhs_lag': rk4_aircraft_rhs_lag,
+    'aircraft_rhs_static_inflow': rk4_aircraft_rhs_static_inflow,
+}
