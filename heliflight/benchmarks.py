@@ -29,13 +29,14 @@ from heliflight.generated.blade_kinematics import blade_element_acceleration, bl
 from heliflight.layout import PARAMETER, STATE
 
 ROOT = Path(__file__).resolve().parents[1]
+_ROLL_RATE, _PITCH_RATE = STATE.index["roll_rate"], STATE.index["pitch_rate"]  # varied in loops
 
 
 @njit(cache=True, fastmath=True)
 def _loop_rigid_body(n, state, loads, params, out):
     total = 0.0
     for i in range(n):
-        state[3] = 1e-6 * i  # vary an input so that nothing is hoisted out of the loop
+        state[_ROLL_RATE] = 1e-6 * i  # vary an input so that nothing is hoisted out of the loop
         rigid_body_derivatives(state, loads, params, out)
         total += out[0]
     return total
@@ -65,7 +66,7 @@ def _loop_acceleration(n, state, state_dot, params, out):
 def _loop_aircraft(n, state, demand, params, out):
     total = 0.0
     for i in range(n):
-        state[4] = 1e-9 * i
+        state[_PITCH_RATE] = 1e-9 * i
         aircraft_rhs(state, demand, params, out)
         total += out[0]
     return total
@@ -75,7 +76,7 @@ def _loop_aircraft(n, state, demand, params, out):
 def _loop_jacobian(n, state, demand, params, out, a, b):
     total = 0.0
     for i in range(n):
-        state[4] = 1e-9 * i
+        state[_PITCH_RATE] = 1e-9 * i
         aircraft_jacobian(state, demand, params, out, a, b)
         total += a[0, 0]
     return total
@@ -211,11 +212,12 @@ def _lambdify_rhs():
 def simulation_speeds(duration=60.0, dt=0.005) -> dict:
     from scipy.integrate import solve_ivp
 
-    from heliflight.simulate import simulate
+    from heliflight.model import AIRCRAFT_STATE
+    from heliflight.simulate import MODELS, simulate
 
     aircraft, trimmed = _bo105_trim()
     start = trimmed.state.copy()
-    start[4] += 0.05  # a pitch-rate disturbance
+    start[AIRCRAFT_STATE.index["pitch_rate"]] += 0.05  # a pitch-rate disturbance
     initial = type(trimmed)(**{**trimmed.__dict__, "state": start})
     simulate(aircraft, initial, duration=0.1, dt=dt)  # compile / load from cache
     began = time.perf_counter()
@@ -239,7 +241,14 @@ def simulation_speeds(duration=60.0, dt=0.005) -> dict:
         args=(trimmed.demand, aircraft.params),
     )  # fmt: skip
     ivp_lambdify = (time.perf_counter() - began) * duration / short
+    by_model = {}  # the variants from the trim, outputs included (heliflight.simulate.MODELS)
+    for model in MODELS:
+        simulate(aircraft, trimmed, duration=0.1, dt=dt, model=model)  # compile / load
+        began = time.perf_counter()
+        simulate(aircraft, trimmed, duration=duration, dt=dt, model=model)
+        by_model[model] = round(duration / (time.perf_counter() - began), 1)
     return {
+        "rk4_times_real_time_by_model": by_model,
         "rk4_dt_s": dt,
         "rk4_60s_run_wall_s": round(rk4, 4),
         "rk4_times_real_time": round(duration / rk4, 1),

@@ -8,6 +8,7 @@ from scipy.integrate import solve_ivp
 from heliflight import load_aircraft
 from heliflight.generated.aircraft import aircraft_rhs
 from heliflight.inputs import Input, parse, series
+from heliflight.layout import CONTROL
 from heliflight.model import AIRCRAFT_STATE
 from heliflight.simulate import SimulationDiverged, simulate
 from heliflight.trim import trim
@@ -54,7 +55,7 @@ def test_a_divergent_run_stops_and_names_the_variable(trimmed):
 def test_a_doublet_returns_to_the_trim_demand(trimmed):
     doublet = parse("doublet:longitudinal:1.0:2.0:0.5")
     run = simulate(BO105, trimmed, [doublet], duration=3.0, dt=0.01)
-    demand = run.demand("longitudinal_cyclic") - trimmed.demand[1]
+    demand = run.demand("longitudinal_cyclic") - trimmed.controls["longitudinal_cyclic"]
     assert np.max(demand) == pytest.approx(np.radians(1.0))
     assert np.min(demand) == pytest.approx(-np.radians(1.0))
     assert demand[-1] == 0.0
@@ -156,9 +157,11 @@ def test_a_pilot_control_input_goes_through_the_gearing(trimmed):
     """A step of 0.1 of forward stick travel lowers theta_1s by 0.1 of the cyclic range."""
     step = parse("step:longitudinal_stick:0.1:1:0.5")
     run = simulate(BO105, trimmed, [step], duration=1.0, dt=0.01)
-    change = run.demand("longitudinal_cyclic")[-1] - trimmed.demand[1]
+    change = run.demand("longitudinal_cyclic")[-1] - trimmed.controls["longitudinal_cyclic"]
     assert change == pytest.approx(-0.1 * BO105.parameter("longitudinal_cyclic_range"), rel=1e-12)
-    assert run.demand("collective_pitch")[-1] == pytest.approx(trimmed.demand[0], abs=1e-15)
+    assert run.demand("collective_pitch")[-1] == pytest.approx(
+        trimmed.controls["collective_pitch"], abs=1e-15
+    )
 
 
 def test_results_convert_to_pandas(trimmed):
@@ -216,8 +219,8 @@ def test_every_model_integrates_like_solve_ivp_on_its_own_rhs(trimmed, model):
 
     step = parse("step:longitudinal:1.0:2.0:0.0")
     run = simulate(BO105, trimmed, [step], duration=0.5, dt=0.001, model=model)
-    demand = trimmed.demand.copy()
-    demand[1] += np.radians(1.0)
+    stepped = trimmed.controls["longitudinal_cyclic"] + np.radians(1.0)
+    demand = CONTROL.vector({**trimmed.controls, "longitudinal_cyclic": stepped})
     rhs = _emitted_rhs(model)
 
     def f(_t, x):
