@@ -1,7 +1,8 @@
 """``make demo``: the main job on a reference aircraft (Bo105 by default). A trim sweep from
 hover to 140 kt, the 8-state derivatives and modes against speed, the comparison with
 Padfield's Helisim tables (shipped in heliflight/reference), and a 10 s response to a
-longitudinal doublet; plots and a Markdown report in the output folder, written atomically."""
+longitudinal doublet with the full model and each of its variants; plots and a Markdown report
+in the output folder, written atomically."""
 
 from pathlib import Path
 
@@ -12,7 +13,7 @@ from heliflight.commands import trim_summary, write_derivative_files
 from heliflight.files import atomic_write, atomic_write_text
 from heliflight.inputs import parse
 from heliflight.linearize import linearize
-from heliflight.simulate import simulate
+from heliflight.simulate import MODELS, simulate
 from heliflight.trim import trim_sweep
 from heliflight.units import KNOT
 from heliflight.validation import comparison_table, load_helisim
@@ -48,7 +49,8 @@ def _plot_trim(out_dir, name, speeds, trims):
     return path
 
 
-def _plot_response(out_dir, name, run, speed):
+def _plot_response(out_dir, name, runs, speed):
+    """The doublet response of every model (heliflight.simulate.MODELS), overlaid."""
     import matplotlib.pyplot as plt
 
     shown = (
@@ -57,14 +59,17 @@ def _plot_response(out_dir, name, run, speed):
         ("pitch_attitude", "state", "deg"),
         ("forward_velocity", "state", "m/s"),
         ("roll_rate", "state", "deg/s"),
-        ("longitudinal_flapping", "state", "deg"),
+        ("vertical_velocity", "state", "m/s"),
     )
     fig, axes = plt.subplots(3, 2, figsize=(11, 8), sharex=True)
     for ax, (key, kind, unit) in zip(axes.flat, shown, strict=True):
-        values = run.demand(key) if kind == "demand" else run.state(key)
-        ax.plot(run.time, np.degrees(values) if unit.startswith("deg") else values)
+        for model, run in runs.items():
+            values = run.demand(key) if kind == "demand" else run.state(key)
+            values = np.degrees(values) if unit.startswith("deg") else values
+            ax.plot(run.time, values, label=model, linewidth=1.0)
         ax.set_title(f"{key} [{unit}]")
         ax.grid(True)
+    axes.flat[1].legend(fontsize="small")
     for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     fig.suptitle(f"{name}: response to a 1 deg longitudinal-cyclic doublet at {speed} kt")
@@ -89,11 +94,10 @@ def run_demo(out_dir=Path("out"), aircraft_name="bo105", speeds=SPEEDS, response
     paths = [_plot_trim(out_dir, aircraft.name, speeds, trims)]
     paths += write_derivative_files(out_dir, aircraft.name, speeds, models)
     start = trims[speeds.index(response_speed)] if response_speed in speeds else trims[-1]
-    run = simulate(
-        aircraft, start, [parse("doublet:longitudinal:1.0:1.0:1.0")], duration=10.0, dt=0.002
-    )
+    doublet = [parse("doublet:longitudinal:1.0:1.0:1.0")]
+    runs = {m: simulate(aircraft, start, doublet, 10.0, 0.002, model=m) for m in MODELS}
     response_kt = start.condition["airspeed"] / KNOT
-    paths.append(_plot_response(out_dir, aircraft.name, run, f"{response_kt:.0f}"))
+    paths.append(_plot_response(out_dir, aircraft.name, runs, f"{response_kt:.0f}"))
     lines = [
         f"# heliflight demo: {aircraft.name}",
         "",
@@ -139,7 +143,8 @@ def run_demo(out_dir=Path("out"), aircraft_name="bo105", speeds=SPEEDS, response
         "## Response",
         "",
         f"A 1 deg longitudinal-cyclic doublet (1 s) from trim at {response_kt:.0f} kt, RK4, "
-        "dt = 2 ms. Angles in the trim table are in degrees.",
+        "dt = 2 ms, with each model: " + ", ".join(MODELS) + " (the full model and its "
+        "emitted variants; heliflight.simulate.MODELS). Angles in the trim table are in degrees.",
         "",
         "![doublet](doublet.png)",
     ]
