@@ -15,11 +15,21 @@ import numpy as np
 from numba import njit
 
 from heliflight.generated import aircraft as _emitted
-from heliflight.generated.aircraft import aircraft_outputs, aircraft_rhs
+from heliflight.generated.aircraft import (
+    aircraft_outputs,
+    aircraft_quasi_steady_flap,
+    aircraft_rhs,
+    aircraft_static_inflow,
+)
 from heliflight.generated.integrators import LAYOUTS, RK4, check_state
 from heliflight.inputs import PILOT
 from heliflight.layout import CONTROL, Layout
-from heliflight.model import AIRCRAFT_OUTPUT, AIRCRAFT_STATE, ModelEvaluationError, static_inflow
+from heliflight.model import (
+    AIRCRAFT_OUTPUT,
+    AIRCRAFT_STATE,
+    STATIC_INFLOW_OUTPUT,
+    STATIC_INFLOW_TOLERANCE,
+)
 
 FLAP_LIMIT = np.radians(30.0)  # beyond this the small-angle rotor model is meaningless
 ROTOR_SPEED_RANGE = (0.5, 1.3)  # fraction of nominal
@@ -172,22 +182,40 @@ def _full_states(aircraft, model, states, demands, dt, trim_result) -> np.ndarra
     if model == "fixed_speed":
         full[:, _OMEGA] = aircraft.parameter("nominal_rotor_speed")
     elif model == "static_inflow":
-        for i, x in enumerate(states):
-            try:
-                solved = static_inflow(aircraft, x, demands[2 * i])
-            except ModelEvaluationError as error:
-                raise SimulationDiverged(f"at t = {i * dt:.4g} s: {error}") from None
-            for name, value in solved.items():
-                if name in AIRCRAFT_STATE.index:  # the inflow, not its residuals
-                    full[i, AIRCRAFT_STATE.index[name]] = value
+        solved = np.empty((states.shape[0], len(STATIC_INFLOW_OUTPUT)))
+        _static_inflow_run(states, demands, aircraft.params, solved)
+        residual = [STATIC_INFLOW_OUTPUT.index[n] for n in STATIC_INFLOW_OUTPUT.names if
+                    n.endswith("_residual")]  # fmt: skip
+        bad = ~(np.max(np.abs(solved[:, residual]), axis=1) <= STATIC_INFLOW_TOLERANCE)
+        if np.any(bad):
+            i = int(np.argmax(bad))
+            raise SimulationDiverged(
+                f"at t = {i * dt:.4g} s the static inflow did not converge (residuals "
+                f"{solved[i, residual]}, tolerance {STATIC_INFLOW_TOLERANCE:g}); state "
+                f"{layout.as_dict(states[i])}"
+            )
+        for name in STATIC_INFLOW_OUTPUT.names:
+            if name in AIRCRAFT_STATE.index:  # the inflow, not its residuals
+                full[:, AIRCRAFT_STATE.index[name]] = solved[:, STATIC_INFLOW_OUTPUT.index[name]]
     elif model == "quasi_steady_flap":
-        flap = np.empty(3)
-        for i, x in enumerate(states):
-            _emitted.aircraft_quasi_steady_flap(x, demands[2 * i], aircraft.params, flap)
-            full[i, _FLAP] = flap
-            for name in ("coning_rate", "longitudinal_flapping_rate", "lateral_flapping_rate"):
-                full[i, AIRCRAFT_STATE.index[name]] = 0.0
+        flap = np.empty((states.shape[0], 3))
+        _quasi_steady_flap_run(states, demands, aircraft.params, flap)
+        full[:, _FLAP] = flap
+        for name in ("coning_rate", "longitudinal_flapping_rate", "lateral_flapping_rate"):
+            full[:, AIRCRAFT_STATE.index[name]] = 0.0
     return full
+
+
+@njit(cache=True)
+def _static_inflow_run(states, demands, params, out):
+    for i in range(states.shape[0]):
+        aircraft_static_inflow(states[i], demands[2 * i], params, out[i])
+
+
+@njit(cache=True)
+def _quasi_steady_flap_run(states, demands, params, out):
+    for i in range(states.shape[0]):
+        aircraft_quasi_steady_flap(states[i], demands[2 * i], params, out[i])
 
 
 def simulate(
