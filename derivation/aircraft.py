@@ -299,9 +299,6 @@ def state_derivative():
 
 
 # --- Variants: sub-models switched by emitting a different right-hand side, not by branches.
-_cramer = rotor.cramer
-
-
 def _quasi_steady_flap_stages():
     """Padfield Sec. 3.2.1's quasi-steady flapping: K x = f with no flap rates and, in this
     variant, no hub angular acceleration (it would couple the flap solution to the body
@@ -313,7 +310,7 @@ def _quasi_steady_flap_stages():
     forcing = _rotor(rotor.flap_forcing).xreplace(still)
     matrices = tuple((k[i, j], stiffness[i, j]) for i in range(3) for j in range(3))
     matrices += tuple((f[i], forcing[i]) for i in range(3))
-    solution = tuple(zip(rotor.FLAP_STATES, _cramer(k, f), strict=True))
+    solution = tuple(zip(rotor.FLAP_STATES, rotor.cramer(k, f), strict=True))
     return (matrices, solution)
 
 
@@ -406,7 +403,7 @@ def _static_inflow_stages(iterations=STATIC_INFLOW_ITERATIONS):
             + tuple(zip(jk, jacobian_main.xreplace(at), strict=True))
             + ((jk_tail, jacobian_tail.xreplace(at)),)
         )
-        steps = _cramer(jk, rk[:3, 0])  # Newton-Raphson: J step = r
+        steps = rotor.cramer(jk, rk[:3, 0])  # Newton-Raphson: J step = r
         stages.append(
             tuple((new[i], now[i] - steps[i]) for i in range(3))
             + ((new[3], now[3] - rk[3] / jk_tail),)
@@ -466,6 +463,7 @@ class Variant:
 
 
 _FLAP_RATE_STATES = tuple(_S[n] for n in ("beta_0_dot", "beta_1c_dot", "beta_1s_dot"))
+_STATIC_INFLOW_STAGES, _STATIC_INFLOW_RESIDUAL = _static_inflow_stages()  # derived once
 VARIANTS = {
     "aircraft_rhs": Variant("AIRCRAFT_STATE", "dynamic flap, governed rotor speed"),
     "aircraft_rhs_fixed_speed": Variant(
@@ -491,7 +489,7 @@ VARIANTS = {
         "AIRCRAFT_STATE_STATIC_INFLOW",
         "dynamic flap, static inflow (steady Pitt-Peters and tail-rotor momentum inflow, "
         f"{STATIC_INFLOW_ITERATIONS} Newton-Raphson steps), governed rotor speed",
-        after_kinematics=_static_inflow_stages()[0],
+        after_kinematics=_STATIC_INFLOW_STAGES,
     ),
 }
 
@@ -595,7 +593,6 @@ def functions():
         )
     )
     static_layout, _, _ = variant("aircraft_rhs_static_inflow")
-    solve_stages, solve_residual = _static_inflow_stages()
     right_hand_sides.append(
         Function(
             "aircraft_static_inflow",
@@ -613,17 +610,20 @@ def functions():
             (
                 Out(
                     "out",
-                    sp.Matrix([*_INFLOW, *solve_residual]),
+                    sp.Matrix([*_INFLOW, *_STATIC_INFLOW_RESIDUAL]),
                     "layouts.STATIC_INFLOW_OUTPUT: the inflow (lambda_0, lambda_1s, lambda_1c, "
                     "lambda_0T) and the residual d/dpsi of each there (0 when converged)",
                     labels=tuple(v.symbol for v in STATIC_INFLOW_OUTPUT),
                 ),
             ),
-            stages=(kinematics, tail_flap_matrix, *solve_stages),
+            stages=(kinematics, tail_flap_matrix, *_STATIC_INFLOW_STAGES),
         )
     )
-    quasi_layout, _, _ = variant("aircraft_rhs_quasi_steady_flap")
-    quasi_stages = _quasi_steady_flap_stages()
+    # The variant's own stages up to its flap solution: kinematics, the tail rotor's flap matrix
+    # and the quasi-steady flap stages (after_kinematics).
+    quasi = "aircraft_rhs_quasi_steady_flap"
+    quasi_layout, quasi_stages, _ = variant(quasi)
+    quasi_stages = quasi_stages[: 2 + len(VARIANTS[quasi].after_kinematics)]
     right_hand_sides.append(
         Function(
             "aircraft_quasi_steady_flap",
@@ -646,10 +646,7 @@ def functions():
                     labels=tuple(s.name for s in rotor.FLAP_STATES),
                 ),
             ),
-            stages=tuple(
-                tuple((n, e.xreplace(dict.fromkeys(_FLAP_RATE_STATES, 0))) for n, e in group)
-                for group in (kinematics, tail_flap_matrix, *quasi_stages)
-            ),
+            stages=quasi_stages,
         )
     )
     return (

@@ -24,6 +24,9 @@ AIRCRAFT_OUTPUT = Layout("AIRCRAFT_OUTPUT")
 AIRCRAFT_STATE_STATIC_INFLOW = Layout("AIRCRAFT_STATE_STATIC_INFLOW")
 STATIC_INFLOW_OUTPUT = Layout("STATIC_INFLOW_OUTPUT")
 STATIC_INFLOW_TOLERANCE = 1e-12  # on the largest residual d lambda / d psi
+STATIC_INFLOW_RESIDUALS = [
+    STATIC_INFLOW_OUTPUT.index[n] for n in STATIC_INFLOW_OUTPUT.names if n.endswith("_residual")
+]
 SUB_MODELS = ("main_rotor", "tail_rotor", "fuselage", "tailplane", "fin")
 LOAD_NAMES = ("X", "Y", "Z", "L", "M", "N")
 
@@ -107,11 +110,15 @@ def static_inflow(aircraft, state, demand) -> dict:
     x = _as_vector(AIRCRAFT_STATE_STATIC_INFLOW, state)
     out = np.empty(len(STATIC_INFLOW_OUTPUT))
     aircraft_static_inflow(x, _as_vector(CONTROL, demand), aircraft.params, out)
-    result = STATIC_INFLOW_OUTPUT.as_dict(out)
-    residuals = [result[n] for n in STATIC_INFLOW_OUTPUT.names if n.endswith("_residual")]
-    if not np.all(np.abs(residuals) <= STATIC_INFLOW_TOLERANCE):  # also catches NaN
+    if static_inflow_unconverged(out):
         raise ModelEvaluationError(
-            f"static inflow not converged (residuals {residuals}, tolerance "
+            f"static inflow not converged (residuals {out[STATIC_INFLOW_RESIDUALS]}, tolerance "
             f"{STATIC_INFLOW_TOLERANCE:g}) at state {AIRCRAFT_STATE_STATIC_INFLOW.as_dict(x)}"
         )
-    return result
+    return STATIC_INFLOW_OUTPUT.as_dict(out)
+
+
+def static_inflow_unconverged(solved):
+    """For rows of aircraft_static_inflow's output (..., len(STATIC_INFLOW_OUTPUT)): True where a
+    residual exceeds STATIC_INFLOW_TOLERANCE or is not a number."""
+    return ~np.all(np.abs(solved[..., STATIC_INFLOW_RESIDUALS]) <= STATIC_INFLOW_TOLERANCE, axis=-1)

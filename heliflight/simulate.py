@@ -28,7 +28,9 @@ from heliflight.model import (
     AIRCRAFT_OUTPUT,
     AIRCRAFT_STATE,
     STATIC_INFLOW_OUTPUT,
+    STATIC_INFLOW_RESIDUALS,
     STATIC_INFLOW_TOLERANCE,
+    static_inflow_unconverged,
 )
 
 FLAP_LIMIT = np.radians(30.0)  # beyond this the small-angle rotor model is meaningless
@@ -184,15 +186,13 @@ def _full_states(aircraft, model, states, demands, dt, trim_result) -> np.ndarra
     elif model == "static_inflow":
         solved = np.empty((states.shape[0], len(STATIC_INFLOW_OUTPUT)))
         _static_inflow_run(states, demands, aircraft.params, solved)
-        residual = [STATIC_INFLOW_OUTPUT.index[n] for n in STATIC_INFLOW_OUTPUT.names if
-                    n.endswith("_residual")]  # fmt: skip
-        bad = ~(np.max(np.abs(solved[:, residual]), axis=1) <= STATIC_INFLOW_TOLERANCE)
+        bad = static_inflow_unconverged(solved)
         if np.any(bad):
             i = int(np.argmax(bad))
             raise SimulationDiverged(
                 f"at t = {i * dt:.4g} s the static inflow did not converge (residuals "
-                f"{solved[i, residual]}, tolerance {STATIC_INFLOW_TOLERANCE:g}); state "
-                f"{layout.as_dict(states[i])}"
+                f"{solved[i, STATIC_INFLOW_RESIDUALS]}, tolerance "
+                f"{STATIC_INFLOW_TOLERANCE:g}); state {layout.as_dict(states[i])}"
             )
         for name in STATIC_INFLOW_OUTPUT.names:
             if name in AIRCRAFT_STATE.index:  # the inflow, not its residuals

@@ -28,10 +28,7 @@ def _value(params, name):
 
 
 def _params(aircraft, **changes):
-    params = aircraft.params.copy()
-    for name, value in changes.items():
-        params[PARAMETER.index[name]] = value
-    return params
+    return aircraft.with_parameters(**changes).params
 
 
 def _rhs_lag(x, demand, params):

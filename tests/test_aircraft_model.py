@@ -29,10 +29,7 @@ RIGID = list(AIRCRAFT_STATE.names[:12])
 
 
 def _params(aircraft, **changes):
-    params = aircraft.params.copy()
-    for name, value in changes.items():
-        params[PARAMETER.index[name]] = value
-    return params
+    return aircraft.with_parameters(**changes).params
 
 
 def _aerodynamics_off(aircraft):
