@@ -64,7 +64,20 @@ solution and its residual also from aircraft_static_inflow, layouts.STATIC_INFLO
   moments.
 
 Variants (VARIANTS) are other right-hand sides emitted from the same stages: rotor speed held at
-Omega_0, quasi-steady flapping, and lead-lag. The lag variant, aircraft_rhs_lag (layout
+Omega_0, quasi-steady flapping, Padfield's reduction, and lead-lag.
+
+Padfield's reduction (aircraft_rhs_padfield, the layout of the quasi-steady flap variant): the
+model behind the 8-state derivatives of Padfield's Helisim tables (Ch. 4, App. 4B), as far as
+they can be inferred (docs/validation.md):
+- flapping quasi-steady with the hub's angular acceleration left out (Padfield's quasi-steady
+  rotor, Sec. 3.2.1: the flap equations' acceleration terms dropped), as in the quasi-steady flap
+  variant;
+- the Pitt-Peters rows forced by the thrust alone (the aerodynamic hub moments C_L_aero,
+  C_M_aero set to zero in the inflow equations only). In steady state Pitt-Peters' L matrix then
+  gives lambda_0 = C_T / (2 V_T), uniform momentum inflow, and the first harmonics of the wake
+  skew, lambda_1c = L_c0 C_T (Padfield's prescribed wake-skew gradient, the L matrix's
+  (15 pi / 64) tan(chi / 2) term), with no moment-driven harmonics. Eliminated quasi-statically in
+  heliflight.linearize these are Padfield's uniform-inflow-plus-skew static inflow. The lag variant, aircraft_rhs_lag (layout
 AIRCRAFT_STATE_LAG = AIRCRAFT_STATE + LAG_STATE; Padfield Sec. 3.2.1's flap plus lag option):
 - The multiblade lag equations zeta'' + C zeta' + K zeta = f (' = d/dpsi) are derivation.lag's,
   with zeta' = zeta_dot / Omega, the hub's yaw acceleration about the shaft r_bar_h_p (from the
@@ -477,6 +490,26 @@ VARIANTS = {
         substitutions=dict.fromkeys(_FLAP_RATE_STATES, 0),
         after_kinematics=_quasi_steady_flap_stages(),
         accelerations=(),  # the hub's angular acceleration is not used
+    ),
+    "aircraft_rhs_padfield": Variant(
+        "AIRCRAFT_STATE_QUASI_STEADY_FLAP",
+        "Padfield's 8-state reduction: quasi-steady flap without the hub's angular acceleration, "
+        "inflow forced by the thrust alone (uniform momentum inflow and the wake-skew harmonic), "
+        "governed rotor speed",
+        substitutions={
+            **dict.fromkeys(_FLAP_RATE_STATES, 0),
+            C_L_aero: 0,
+            C_M_aero: 0,
+            # The rotor sees the body roll and pitch rates, not the yaw rate's component about
+            # the tilted hub x axis (Helisim's L_r, N_r; docs/validation.md).
+            rotor.p_bar_h: (bk.hub_R_body * sp.Matrix([_S["p"], _S["q"], 0]))[0] / Omega,
+            C_H: _rotor(-C_T * rotor.FLAP_STATES[1] + rotor.delta * rotor.s * rotor.mu_x / 4),
+            C_Y: _rotor(
+                -s_Omega * C_T * rotor.FLAP_STATES[2] - rotor.delta * rotor.s * rotor.mu_y / 4
+            ),
+        },
+        after_kinematics=_quasi_steady_flap_stages(),
+        accelerations=(),
     ),
     "aircraft_rhs_lag": Variant(
         "AIRCRAFT_STATE_LAG",

@@ -7,8 +7,9 @@ Conventions (stated, not from the book, which gives no gearing for its three air
   the disc forward (beta_1c = -theta_1s in hover, docs/conventions.md).
 - theta_1c = -s_Omega theta_1c_range eta_1c: right stick tilts the disc to starboard for either
   sense of rotation (beta_1s = theta_1c in hover; beta_1s > 0 is up at psi = 90 deg).
-- theta_0T = theta_0T_mid - s_Omega theta_0T_range eta_p + k_cT eta_c: right pedal yaws the nose
-  to starboard (the tail-rotor thrust points along +s_Omega y_body, derivation/tail_rotor.py).
+- theta_0T = theta_0T_mid - theta_0T_range eta_p + k_cT eta_c: right pedal yaws the nose to
+  starboard (positive theta_0T gives tail-rotor thrust along +y_body for either sense of
+  rotation, Padfield's convention, derivation/tail_rotor.py).
 - Actuators: d theta / dt = (theta_demand + theta_SAS - theta) / tau_act.
 - Rate feedback tilts the disc (or changes tail thrust) against each body rate, with signs from
   the hover flapping response, so that each loop adds damping.
@@ -32,7 +33,7 @@ blade_pitch_from_pilot = sp.Matrix(
         _P["theta_0_min"] + _P["theta_0_range"] * eta_c,
         -_P["theta_1s_range"] * eta_1s + _P["k_c1s"] * eta_c,
         -s_Omega * _P["theta_1c_range"] * eta_1c,
-        _P["theta_0T_mid"] - s_Omega * _P["theta_0T_range"] * eta_p + _P["k_cT"] * eta_c,
+        _P["theta_0T_mid"] - _P["theta_0T_range"] * eta_p + _P["k_cT"] * eta_c,
     ]
 )
 gearing = blade_pitch_from_pilot.jacobian(pilot)
@@ -44,8 +45,8 @@ pilot_from_blade_pitch = sp.Matrix([sp.simplify(_solution[x].subs(s_Omega**2, 1)
 # pitch: a nose-up rate q needs a forward tilt (beta_1c > 0): theta_1s = -K_q q;
 # roll: a starboard-down rate p needs a tilt to port (s_Omega beta_1s > 0):
 #   theta_1c = s_Omega K_p p;
-# yaw: a nose-right rate r needs more thrust along +s_Omega y_body: theta_0T = s_Omega K_r r.
-sas = sp.Matrix([0, -_P["K_q_sas"] * q, s_Omega * _P["K_p_sas"] * p, s_Omega * _P["K_r_sas"] * r])
+# yaw: a nose-right rate r needs more thrust along +y_body: theta_0T = K_r r.
+sas = sp.Matrix([0, -_P["K_q_sas"] * q, s_Omega * _P["K_p_sas"] * p, _P["K_r_sas"] * r])
 actuator_rates = (demand + sas - pitch) / _P["tau_act"]
 
 

@@ -3,10 +3,11 @@ rotor's data, no applied cyclic pitch, no twist, and quasi-steady flapping with 
 pitch-flap coupling.
 
 Geometry and conventions:
-- The hub is at (-l_T, 0, -h_T) from the cg in body axes. Its thrust points along +s_Omega y_body
-  (to starboard when the main rotor turns anticlockwise from above), opposing the main-rotor
-  torque reaction. Tail-rotor hub axes: x_T = x_body, z_T = -s_Omega y_body (thrust along -z_T,
-  "up the shaft"), y_T = s_Omega z_body. No cant.
+- The hub is at (-l_T, 0, -h_T) from the cg in body axes. Positive collective pitch theta_0T
+  gives thrust along +y_body (to starboard) whatever the main rotor's sense of rotation: the
+  convention of Padfield's tables, where Y_th0T > 0 and N_th0T < 0 for all three aircraft, the
+  clockwise Puma included (so the Puma trims with theta_0T < 0). Tail-rotor hub axes:
+  x_T = x_body, z_T = -y_body (thrust along -z_T, "up the shaft"), y_T = z_body. No cant.
 - Inputs to the rotor expressions: the hub velocity in those axes over Omega_T R_T, with
   Omega_T = g_T Omega; the hub rates and accelerations over Omega_T are neglected (they are of
   the order of the body rates over 230 rad/s).
@@ -40,15 +41,14 @@ delta_0T, delta_2T, l_T, h_T, k_fin = (
     _P[n] for n in ("delta_0T", "delta_2T", "l_T", "h_T", "k_fin")
 )
 I_betaT, delta_3T = _P["I_betaT"], _P["delta_3T"]
-s_Omega = _P["s_Omega"]
 u, v, w, p, q, r = (sym(STATE, n) for n in ("u", "v", "w", "p", "q", "r"))
 lambda_0T = sym(INFLOW_STATE, "lambda_0T")
 Omega, rho = rotor.Omega, rotor.rho
 theta_0T = sp.Symbol("theta_0T", real=True)  # the actuator state (layouts.ACTUATOR_STATE)
 
 hub_position_body = sp.Matrix([-l_T, 0, -h_T])
-thrust_direction_body = sp.Matrix([0, s_Omega, 0])
-tail_R_body = sp.Matrix([[1, 0, 0], [0, 0, s_Omega], [0, -s_Omega, 0]])  # rows: x_T, y_T, z_T
+thrust_direction_body = sp.Matrix([0, 1, 0])
+tail_R_body = sp.Matrix([[1, 0, 0], [0, 0, 1], [0, -1, 0]])  # rows: x_T, y_T, z_T
 Omega_T = g_T * Omega
 _hub_velocity = tail_R_body * (sp.Matrix([u, v, w]) + sp.Matrix([p, q, r]).cross(hub_position_body))
 mu_xT, mu_yT, mu_zT = sp.symbols("mu_xT mu_yT mu_zT", real=True)

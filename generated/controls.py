@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module controls)
-# Derivation sources sha256: 65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281
+# Derivation sources sha256: c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,13 +13,13 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281"
+DERIVATION_SHA256 = "c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
 OPERATION_COUNTS = {
-    'blade_pitch_from_pilot': 13,
-    'pilot_from_blade_pitch': 24,
+    'blade_pitch_from_pilot': 12,
+    'pilot_from_blade_pitch': 22,
 }
 
 
@@ -47,7 +47,7 @@ def blade_pitch_from_pilot(pilot, params, out):
             [140] k_cT [rad]: theta_0T per unit collective lever
         out: (4,) float64, written: blade-pitch demands, layouts.CONTROL [rad]
 
-    Operations after cse: 13
+    Operations after cse: 12
     """
     eta_c = pilot[0]  # collective_lever [1]
     eta_1s = pilot[1]  # longitudinal_stick [1]
@@ -65,7 +65,7 @@ def blade_pitch_from_pilot(pilot, params, out):
     out[0] = eta_c*theta_0_range + theta_0_min
     out[1] = -eta_1s*theta_1s_range + eta_c*k_c1s
     out[2] = -eta_1c*s_Omega*theta_1c_range
-    out[3] = eta_c*k_cT - eta_p*s_Omega*theta_0T_range + theta_0T_mid
+    out[3] = eta_c*k_cT - eta_p*theta_0T_range + theta_0T_mid
 
 
 @njit(cache=True, fastmath=True)
@@ -92,7 +92,7 @@ def pilot_from_blade_pitch(demand, params, out):
             [140] k_cT [rad]: theta_0T per unit collective lever
         out: (4,) float64, written: pilot controls, layouts.PILOT_CONTROL
 
-    Operations after cse: 24
+    Operations after cse: 22
     """
     theta_0_d = demand[0]  # collective_pitch [rad]
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
@@ -108,8 +108,7 @@ def pilot_from_blade_pitch(demand, params, out):
     k_c1s = params[139]  # collective_to_longitudinal_mixing [rad]
     k_cT = params[140]  # collective_to_tail_rotor_mixing [rad]
     tmp0 = 1.0/(theta_0_range)
-    tmp1 = 1.0/(s_Omega)
     out[0] = tmp0*(theta_0_d - theta_0_min)
     out[1] = tmp0*(k_c1s*theta_0_d - k_c1s*theta_0_min - theta_0_range*theta_1s_d)/theta_1s_range
-    out[2] = -theta_1c_d*tmp1/theta_1c_range
-    out[3] = tmp0*tmp1*(k_cT*theta_0_d - k_cT*theta_0_min - theta_0T_d*theta_0_range + theta_0T_mid*theta_0_range)/theta_0T_range
+    out[2] = -theta_1c_d/(s_Omega*theta_1c_range)
+    out[3] = tmp0*(k_cT*theta_0_d - k_cT*theta_0_min - theta_0T_d*theta_0_range + theta_0T_mid*theta_0_range)/theta_0T_range

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module fuselage)
-# Derivation sources sha256: 65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281
+# Derivation sources sha256: c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281"
+DERIVATION_SHA256 = "c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module integrators)
-# Derivation sources sha256: 65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281
+# Derivation sources sha256: c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -23,17 +23,19 @@ from .aircraft import (
     aircraft_rhs,
     aircraft_rhs_fixed_speed,
     aircraft_rhs_quasi_steady_flap,
+    aircraft_rhs_padfield,
     aircraft_rhs_lag,
     aircraft_rhs_static_inflow,
 )
 
-DERIVATION_SHA256 = "65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281"
+DERIVATION_SHA256 = "c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8"
 
 # Right-hand side -> its state layout (derivation.layouts).
 LAYOUTS = {
     'aircraft_rhs': 'AIRCRAFT_STATE',
     'aircraft_rhs_fixed_speed': 'AIRCRAFT_STATE_FIXED_SPEED',
     'aircraft_rhs_quasi_steady_flap': 'AIRCRAFT_STATE_QUASI_STEADY_FLAP',
+    'aircraft_rhs_padfield': 'AIRCRAFT_STATE_QUASI_STEADY_FLAP',
     'aircraft_rhs_lag': 'AIRCRAFT_STATE_LAG',
     'aircraft_rhs_static_inflow': 'AIRCRAFT_STATE_STATIC_INFLOW',
 }
@@ -151,6 +153,38 @@ def rk4_aircraft_rhs_quasi_steady_flap(
 
 
 @njit(cache=True)
+def rk4_aircraft_rhs_padfield(
+    x0, demands, params, dt, states, flap, omega_index, omega_low, omega_high, flap_limit
+):
+    """Classical RK4 on aircraft_rhs_padfield (Padfield's 8-state reduction: quasi-steady flap without the hub's angular acceleration, inflow forced by the thrust alone (uniform momentum inflow and the wake-skew harmonic), governed rotor speed), layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP; demands has 2 n + 1 rows
+    (half steps) for n steps; writes states (n + 1 rows). Returns (steps done, offending index or
+    -1)."""
+    n = states.shape[0] - 1
+    size = x0.shape[0]
+    k1, k2, k3, k4 = np.empty(size), np.empty(size), np.empty(size), np.empty(size)
+    stage = np.empty(size)
+    states[0] = x0
+    for i in range(n):
+        x = states[i]
+        aircraft_rhs_padfield(x, demands[2 * i], params, k1)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k1[j]
+        aircraft_rhs_padfield(stage, demands[2 * i + 1], params, k2)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k2[j]
+        aircraft_rhs_padfield(stage, demands[2 * i + 1], params, k3)
+        for j in range(size):
+            stage[j] = x[j] + dt * k3[j]
+        aircraft_rhs_padfield(stage, demands[2 * i + 2], params, k4)
+        for j in range(size):
+            states[i + 1, j] = x[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        bad = check_state(states[i + 1], flap, omega_index, omega_low, omega_high, flap_limit)
+        if bad >= 0:
+            return i + 1, bad
+    return n, -1
+
+
+@njit(cache=True)
 def rk4_aircraft_rhs_lag(
     x0, demands, params, dt, states, flap, omega_index, omega_low, omega_high, flap_limit
 ):
@@ -218,6 +252,7 @@ RK4 = {
     'aircraft_rhs': rk4_aircraft_rhs,
     'aircraft_rhs_fixed_speed': rk4_aircraft_rhs_fixed_speed,
     'aircraft_rhs_quasi_steady_flap': rk4_aircraft_rhs_quasi_steady_flap,
+    'aircraft_rhs_padfield': rk4_aircraft_rhs_padfield,
     'aircraft_rhs_lag': rk4_aircraft_rhs_lag,
     'aircraft_rhs_static_inflow': rk4_aircraft_rhs_static_inflow,
 }

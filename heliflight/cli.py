@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from heliflight import load_aircraft
+from heliflight.reductions import DEFAULT_REDUCTION, REDUCTIONS
 
 
 def rotor(args) -> int:
@@ -73,6 +74,14 @@ def _flight_commands(commands):
     for name, text in helps.items():
         cmd = commands.add_parser(name, help=text)
         cmd.add_argument("aircraft", help="aircraft name or TOML path")
+        if name in ("linearize", "derivatives"):
+            cmd.add_argument(
+                "--reduction",
+                choices=sorted(REDUCTIONS),
+                default=DEFAULT_REDUCTION,
+                help="what the 8-state model assumes of the rotor and inflow: padfield (the "
+                "default, Padfield's 8-state model) or full (heliflight.linearize.REDUCTIONS)",
+            )
         if name == "derivatives":
             cmd.add_argument("--speeds", default="0:140:20", help="START:STOP:STEP [kt]")
             cmd.add_argument("--out", type=Path, default=Path("out"), help="output folder")
@@ -90,8 +99,8 @@ def _flight_commands(commands):
             cmd.add_argument(
                 "--model",
                 default="full",
-                help="full (default) or a variant: fixed_speed, quasi_steady_flap, "
-                "static_inflow, lag (heliflight.simulate.MODELS); it starts from the full "
+                help="full (default) or a variant: fixed_speed, quasi_steady_flap, padfield, "
+                "static_inflow, lag (heliflight.variants.MODELS); it starts from the full "
                 "model's trim",
             )
             cmd.add_argument("--out", type=Path, default=Path("run.nc"), help="NetCDF file")

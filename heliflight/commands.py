@@ -77,7 +77,7 @@ def linearize_command(args) -> int:
     try:
         aircraft = load_aircraft(args.aircraft)
         result = trim(aircraft, args.speed, verbose=args.verbose, **_condition(args))
-        model = linearize(aircraft, result)
+        model = linearize(aircraft, result, reduction=args.reduction)
     except (AircraftFileError, TrimError, ValueError) as error:
         return _fail("linearize", error)
     output = model.as_dict() | {"trim": trim_summary(result)}
@@ -173,7 +173,7 @@ def derivatives_command(args) -> int:
         results = trim_sweep(aircraft, speeds, progress=not args.quiet, **_condition(args))
     except (AircraftFileError, TrimError, ValueError) as error:
         return _fail("derivatives", error)
-    models = [linearize(aircraft, r) for r in results]
+    models = [linearize(aircraft, r, reduction=args.reduction) for r in results]
     paths = write_derivative_files(args.out, aircraft.name, speeds, models)
     if not args.quiet:
         for path in paths:

@@ -11,13 +11,17 @@ are the state derivatives, so force rows are per unit mass, the Ixz coupling is 
 gravity and kinematic terms are included, as in the book's tables.
 """
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
+from heliflight.equilibrium import trim_variant
 from heliflight.generated.aircraft import aircraft_jacobian
 from heliflight.layout import CONTROL
 from heliflight.model import AIRCRAFT_STATE
+from heliflight.modes import HOVER_SPEED, Mode, mode, name_modes  # noqa: F401 (re-exported)
+from heliflight.reductions import DEFAULT_REDUCTION, REDUCTIONS
+from heliflight.variants import RIGID_BODY_STATES, jacobians, model_layout
 
 RIGID_BODY = (
     "forward_velocity",
@@ -30,26 +34,10 @@ RIGID_BODY = (
     "yaw_rate",
 )
 DROPPED = ("heading", "north_position", "east_position", "down_position")
-FAST = tuple(n for n in AIRCRAFT_STATE.names[12:])
 # Padfield's names for the rows (state derivatives) and columns of the 8-state model.
 ROW_NAMES = ("X", "Z", "M", "thdot", "Y", "L", "phidot", "N")
 COLUMN_NAMES = ("u", "w", "q", "theta", "v", "p", "phi", "r")
 CONTROL_NAMES = ("th0", "th1s", "th1c", "th0T")
-LONGITUDINAL = ("forward_velocity", "vertical_velocity", "pitch_rate", "pitch_attitude")
-# Eigenvector components are compared after dividing velocities by this speed [m/s] (rates in
-# rad/s and angles in rad are compared as they are).
-VELOCITY_SCALE = 10.0
-
-
-@dataclass(frozen=True)
-class Mode:
-    name: str
-    eigenvalue: complex  # 1/s
-    damping: float  # damping ratio (1 for a stable real root, -1 for an unstable one)
-    frequency: float  # natural frequency [rad/s]
-    time_to_half_or_double: float  # [s]; half for stable roots, double for unstable ones
-    dominant_state: str
-    longitudinal_share: float  # share of the scaled eigenvector in u, w, q, theta
 
 
 @dataclass(frozen=True)
@@ -67,11 +55,14 @@ class Linearization:
     eigenvalues: np.ndarray = field(repr=False)
     modes: tuple = ()
     derivatives: dict = field(default_factory=dict, repr=False)  # "X_u", "M_th1s", ...
+    reduction: str = "padfield"  # REDUCTIONS
+    trim_attitudes: dict = field(default_factory=dict)  # of the linearised model's trim [rad]
 
     def as_dict(self) -> dict:
         return {
             "states": list(self.states),
             "controls": list(self.controls),
+            "reduction": self.reduction,
             "A": self.A.tolist(),
             "B": self.B.tolist(),
             "eigenvalues": [[float(e.real), float(e.imag)] for e in self.eigenvalues],
@@ -107,110 +98,36 @@ def reduce_quasi_statically(a, b, slow, fast):
     return a[np.ix_(slow, slow)] - coupling[:, :n], b[slow] - coupling[:, n:]
 
 
-HOVER_SPEED = 5.0  # m/s: below it the modes take Padfield's hover names
+def linearize(aircraft, trim_result, reduction=DEFAULT_REDUCTION) -> Linearization:
+    """The linear model about a trim (heliflight.trim.TrimResult of the full model).
 
-
-def _hover_names(modes, a8):
-    """Padfield's hover names. A fast oscillation (1 rad/s or more) is the roll and pitch
-    subsidences coupled; of the two slow ones, the more longitudinal (by eigenvector share) is
-    the longitudinal hover oscillation. Each real root is matched to the nearest of the diagonal
-    terms Z_w, M_q, L_p, N_r (heave, pitch, roll, yaw subsidence), each used once."""
-    diagonal = {
-        "heave subsidence": a8[1, 1],
-        "pitch subsidence": a8[2, 2],
-        "roll subsidence": a8[5, 5],
-        "yaw subsidence": a8[7, 7],
-    }
-    named = {}
-    pairs = sorted(
-        (abs(m.eigenvalue.real - value), k, label)
-        for k, m in enumerate(modes)
-        if abs(m.eigenvalue.imag) <= 1e-9
-        for label, value in diagonal.items()
-    )
-    for _, k, label in pairs:
-        if k not in named and label not in named.values():
-            named[k] = label
-    oscillations = [k for k, m in enumerate(modes) if abs(m.eigenvalue.imag) > 1e-9]
-    for k in oscillations:  # roll and pitch subsidence coupled into an oscillation
-        if abs(modes[k].eigenvalue) >= 1.0:
-            named[k] = "roll-pitch oscillation"
-    oscillations = [k for k in oscillations if k not in named]
-    if len(oscillations) == 2:  # the more longitudinal of the pair is the longitudinal one
-        first, second = sorted(oscillations, key=lambda k: -modes[k].longitudinal_share)
-        named[first], named[second] = "longitudinal hover oscillation", "lateral hover oscillation"
-    return [replace(m, name=named.get(k, m.name)) for k, m in enumerate(modes)]
-
-
-def _mode(eigenvalue, vector) -> Mode:
-    scale = np.array([1 / VELOCITY_SCALE if "velocity" in n else 1.0 for n in RIGID_BODY])
-    weights = np.abs(vector) * scale
-    dominant = RIGID_BODY[int(np.argmax(weights))]
-    longitudinal = sum(w for n, w in zip(RIGID_BODY, weights, strict=True) if n in LONGITUDINAL)
-    lateral = weights.sum() - longitudinal
-    magnitude = abs(eigenvalue)
-    oscillatory = abs(eigenvalue.imag) > 1e-9
-    if oscillatory:
-        if longitudinal >= lateral:
-            name = "phugoid" if magnitude < 1.0 else "pitch-heave oscillation"
-        else:
-            name = "Dutch roll" if magnitude >= 0.5 else "lateral phugoid"
+    ``reduction`` (REDUCTIONS) chooses what the 8-state model assumes of the rotor and inflow:
+    "padfield" (the default: the assumptions behind Padfield's 8-state derivatives, so that the
+    derivatives compare with the book's tables and figures; the variant is trimmed first from
+    the full model's trim) or "full" (the full model's quasi-steady elimination: flap dynamics
+    with the hub's angular acceleration, Pitt-Peters harmonics forced by the hub moments).
+    ``full_A`` and ``full_B`` are the chosen model's, over its states less heading and position.
+    docs/validation.md compares both with Padfield's tables."""
+    if reduction not in REDUCTIONS:
+        raise ValueError(f"reduction: got {reduction!r}, expected one of {sorted(REDUCTIONS)}")
+    if reduction == "full":
+        layout, state = AIRCRAFT_STATE, trim_result.state
+        a, b = full_jacobians(aircraft, state, trim_result.demand)
     else:
-        name = {
-            "vertical_velocity": "heave subsidence",
-            "pitch_rate": "pitch subsidence",
-            "roll_rate": "roll subsidence",
-            "yaw_rate": "yaw subsidence",
-        }.get(dominant, "spiral" if lateral > longitudinal else "speed subsidence")
-    damping = -eigenvalue.real / magnitude if magnitude > 0 else 0.0
-    time = np.log(2) / abs(eigenvalue.real) if eigenvalue.real != 0 else np.inf
-    share = float(longitudinal / weights.sum())
-    return Mode(
-        name, complex(eigenvalue), float(damping), float(magnitude), float(time), dominant, share
-    )
-
-
-HARMONIC_INFLOW = ("lateral_inflow", "longitudinal_inflow")
-
-
-def _distinct_names(modes):
-    """Two real pitch-heave roots (forward flight): the faster is the pitch subsidence, the
-    slower the heave subsidence (Padfield's short-period pair); other repeats are numbered."""
-    pitch_heave = [m for m in modes if m.name in ("heave subsidence", "pitch subsidence")]
-    if len(pitch_heave) == 2 and pitch_heave[0].name == pitch_heave[1].name:
-        fast, slow = sorted(pitch_heave, key=lambda m: -abs(m.eigenvalue))
-        renamed = {id(fast): "pitch subsidence", id(slow): "heave subsidence"}
-        modes = [replace(m, name=renamed.get(id(m), m.name)) for m in modes]
-    seen, named = {}, []
-    for mode in modes:
-        seen[mode.name] = seen.get(mode.name, 0) + 1
-        count = sum(1 for m in modes if m.name == mode.name)
-        named.append(replace(mode, name=f"{mode.name} {seen[mode.name]}") if count > 1 else mode)
-    return tuple(named)
-
-
-def linearize(aircraft, trim_result, harmonic_inflow="eliminate") -> Linearization:
-    """The linear model about a trim (heliflight.trim.TrimResult). ``harmonic_inflow`` is
-    "eliminate" (the first-harmonic inflow follows quasi-statically, like the other fast states)
-    or "truncate" (held at its trim value: uniform dynamic inflow only), a modelling choice that
-    moves the hover damping and cross-coupling (docs/validation.md)."""
-    if harmonic_inflow not in ("eliminate", "truncate"):
-        raise ValueError(
-            f"harmonic_inflow: got {harmonic_inflow!r}, expected 'eliminate' or 'truncate'"
-        )
-    a, b = full_jacobians(aircraft, trim_result.state, trim_result.demand)
-    index = AIRCRAFT_STATE.index
+        settled = trim_variant(aircraft, "padfield", trim_result)
+        layout, state = model_layout("padfield"), settled.state
+        a, b = jacobians(aircraft, "padfield", state, settled.demand)
+        if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+            raise ArithmeticError(f"non-finite Jacobian at state {layout.as_dict(state)}")
+    index = layout.index
     slow = [index[n] for n in RIGID_BODY]
-    held = HARMONIC_INFLOW if harmonic_inflow == "truncate" else ()
-    fast = [index[n] for n in FAST if n not in held]
+    fast = list(range(RIGID_BODY_STATES, len(layout)))
     a8, b8 = reduce_quasi_statically(a, b, slow, fast)
-    kept = [i for i, n in enumerate(AIRCRAFT_STATE.names) if n not in DROPPED]
+    kept = [i for i, n in enumerate(layout.names) if n not in DROPPED]
     eigenvalues, vectors = np.linalg.eig(a8)
     order = np.argsort(-np.abs(eigenvalues))
-    modes = [_mode(eigenvalues[k], vectors[:, k]) for k in order if eigenvalues[k].imag >= 0]
-    if trim_result.condition["airspeed"] < HOVER_SPEED:
-        modes = _hover_names(modes, a8)
-    modes = _distinct_names(modes)
+    modes = [mode(eigenvalues[k], vectors[:, k]) for k in order if eigenvalues[k].imag >= 0]
+    modes = name_modes(modes, trim_result.condition["airspeed"])
     derivatives = {
         f"{row}_{column}": float(a8[i, j])
         for i, row in enumerate(ROW_NAMES)
@@ -225,10 +142,12 @@ def linearize(aircraft, trim_result, harmonic_inflow="eliminate") -> Linearizati
         controls=CONTROL.names,
         A=a8,
         B=b8,
-        full_states=tuple(AIRCRAFT_STATE.names[i] for i in kept),
+        full_states=tuple(layout.names[i] for i in kept),
         full_A=a[np.ix_(kept, kept)],
         full_B=b[kept],
         eigenvalues=eigenvalues[order],
         modes=modes,
         derivatives=derivatives,
+        reduction=reduction,
+        trim_attitudes={n: float(state[index[n]]) for n in ("pitch_attitude", "roll_attitude")},
     )

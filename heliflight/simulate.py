@@ -14,16 +14,15 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
-from heliflight.generated import aircraft as _emitted
 from heliflight.generated.aircraft import (
     aircraft_outputs,
     aircraft_quasi_steady_flap,
     aircraft_rhs,
     aircraft_static_inflow,
 )
-from heliflight.generated.integrators import LAYOUTS, RK4, check_state
+from heliflight.generated.integrators import RK4, check_state
 from heliflight.inputs import PILOT
-from heliflight.layout import CONTROL, Layout
+from heliflight.layout import CONTROL
 from heliflight.model import (
     AIRCRAFT_OUTPUT,
     AIRCRAFT_STATE,
@@ -32,15 +31,13 @@ from heliflight.model import (
     STATIC_INFLOW_TOLERANCE,
     static_inflow_unconverged,
 )
+from heliflight.variants import MODELS, model_layout, model_rhs
 
 FLAP_LIMIT = np.radians(30.0)  # beyond this the small-angle rotor model is meaningless
 ROTOR_SPEED_RANGE = (0.5, 1.3)  # fraction of nominal
 _FLAP_NAMES = ("coning", "longitudinal_flapping", "lateral_flapping")
 _FLAP = np.array([AIRCRAFT_STATE.index[n] for n in _FLAP_NAMES])
 _OMEGA = AIRCRAFT_STATE.index["rotor_speed"]
-# The model choices: "full" (aircraft_rhs) and the variants by their suffix.
-MODELS = {name.removeprefix("aircraft_rhs_") if name != "aircraft_rhs" else "full": name
-          for name in RK4}  # fmt: skip
 
 
 class SimulationDiverged(ArithmeticError):
@@ -125,17 +122,6 @@ def _run_in_chunks(model, x0, demands, params, dt, states, checks, progress):
 CHUNK_STEPS = 2000
 
 
-def model_layout(model: str) -> Layout:
-    """The state layout of a model (MODELS)."""
-    if model not in MODELS:
-        raise ValueError(f"model: got {model!r}, expected one of {sorted(MODELS)}")
-    return Layout(LAYOUTS[MODELS[model]])
-
-
-def _rhs(model):
-    return getattr(_emitted, MODELS[model])
-
-
 def initial_state(aircraft, model, trim_result, tolerance=1e-10, iterations=20) -> np.ndarray:
     """The model's state at a trim of the full model: the common entries copied, and the
     model's own entries (the lag) found by Newton's method (finite-difference Jacobian) so that
@@ -146,7 +132,7 @@ def initial_state(aircraft, model, trim_result, tolerance=1e-10, iterations=20) 
     own = [layout.index[n] for n in layout.names if n not in base]
     if not own:
         return x
-    rhs, x_dot = _rhs(model), np.empty(len(layout))
+    rhs, x_dot = model_rhs(model), np.empty(len(layout))
 
     def rows(y):
         rhs(y, trim_result.demand, aircraft.params, x_dot)
@@ -168,6 +154,22 @@ def initial_state(aircraft, model, trim_result, tolerance=1e-10, iterations=20) 
         f"initial state of the {model!r} model: {names} did not settle at the trim "
         f"(derivatives {dict(zip(names, rows(x), strict=True))})"
     )
+
+
+def starting_point(aircraft, model, trim_result, tolerance=1e-9):
+    """(state, blade-pitch demand) at which a run of ``model`` starts: the given state
+    (initial_state), unless it is a trim of the full model at which ``model`` is not at rest;
+    then the model's own trim found from it (heliflight.equilibrium.trim_variant; e.g. the
+    padfield variant, whose inflow harmonics and flapping differ)."""
+    from heliflight.equilibrium import at_rest, trim_variant
+
+    x0, demand = initial_state(aircraft, model, trim_result), trim_result.demand
+    if model == "full" or at_rest(aircraft, model, x0, demand, tolerance):
+        return x0, demand
+    if not at_rest(aircraft, "full", trim_result.state, demand, tolerance):
+        return x0, demand  # a perturbed start: run from it as given
+    settled = trim_variant(aircraft, model, trim_result)
+    return settled.state, settled.demand
 
 
 def _full_states(aircraft, model, states, demands, dt, trim_result) -> np.ndarray:
@@ -197,7 +199,7 @@ def _full_states(aircraft, model, states, demands, dt, trim_result) -> np.ndarra
         for name in STATIC_INFLOW_OUTPUT.names:
             if name in AIRCRAFT_STATE.index:  # the inflow, not its residuals
                 full[:, AIRCRAFT_STATE.index[name]] = solved[:, STATIC_INFLOW_OUTPUT.index[name]]
-    elif model == "quasi_steady_flap":
+    elif model in ("quasi_steady_flap", "padfield"):  # the same quasi-steady flap stages
         flap = np.empty((states.shape[0], 3))
         _quasi_steady_flap_run(states, demands, aircraft.params, flap)
         full[:, _FLAP] = flap
@@ -230,7 +232,8 @@ def simulate(
     layout = model_layout(model)
     n = int(round(duration / dt))
     half_times = np.arange(2 * n + 1) * (dt / 2)
-    demands = np.tile(initial.demand, (2 * n + 1, 1))
+    x0, start_demand = starting_point(aircraft, model, initial)
+    demands = np.tile(start_demand, (2 * n + 1, 1))
     gearing = _gearing(aircraft)
     for source in inputs:
         if source.on_pilot_control:  # the gearing is linear: d theta = G d eta
@@ -243,7 +246,6 @@ def simulate(
     flap = np.array([layout.index[n] for n in _FLAP_NAMES if n in layout.index], dtype=np.int64)
     checks = (flap, layout.index.get("rotor_speed", -1))
     checks += (ROTOR_SPEED_RANGE[0] * omega, ROTOR_SPEED_RANGE[1] * omega, FLAP_LIMIT)
-    x0 = initial_state(aircraft, model, initial)
     done, bad = _run_in_chunks(model, x0, demands, aircraft.params, dt, states, checks, progress)
     if bad >= 0:
         name = layout.names[bad]

@@ -58,11 +58,11 @@ class TrimResult:
     residual_norm: float  # largest scaled residual
 
 
-def residual_scales(aircraft) -> np.ndarray:
-    """Characteristic rates that make each trim equation dimensionless: g for the translational
-    accelerations, g/R for the angular ones, Omega_0 per rad for flap angles and inflow,
-    Omega_0^2 for flap rates, Omega_0 for the rotor speed and governor, hover torque over the
-    engine lag for the engine torque, 1/tau_act for the actuators."""
+def residual_scale(aircraft, name) -> float:
+    """The characteristic rate that makes the trim equation d/dt ``name`` dimensionless: g for
+    the translational accelerations, g/R for the angular ones, Omega_0 per rad for flap angles
+    and inflow, Omega_0^2 for flap rates, Omega_0 for the rotor speed and governor, hover torque
+    over the engine lag for the engine torque, 1/tau_act for the actuators."""
     g, radius = aircraft.parameter("gravity"), aircraft.parameter("rotor_radius")
     omega = aircraft.parameter("nominal_rotor_speed")
     torque = aircraft.parameter("mass") * g * radius / 10.0
@@ -73,11 +73,14 @@ def residual_scales(aircraft) -> np.ndarray:
         "lateral_flapping_rate": omega**2,
         "engine_torque": torque / aircraft.parameter("engine_time_constant"),
     }  # fmt: skip
-    actuator = 1.0 / aircraft.parameter("actuator_time_constant")
-    actuators = set(TRIM_EQUATION.names[-len(CONTROL) :])
-    return np.array(
-        [by_group.get(n, actuator if n in actuators else omega) for n in TRIM_EQUATION.names]
-    )
+    if name in CONTROL.index:  # the actuators carry the names of the blade pitches
+        return 1.0 / aircraft.parameter("actuator_time_constant")
+    return by_group.get(name, omega)
+
+
+def residual_scales(aircraft) -> np.ndarray:
+    """residual_scale of each TRIM_EQUATION, in order."""
+    return np.array([residual_scale(aircraft, n) for n in TRIM_EQUATION.names])
 
 
 @njit(cache=True)

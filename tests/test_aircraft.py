@@ -100,7 +100,7 @@ BROKEN = [
     ),
     ('name = "Bo105"', "name = 3", "aircraft.name", "3", "non-empty string"),
     (
-        "tail_rotor_delta_3 = { value = 45.0",
+        "tail_rotor_delta_3 = { value = 0.0",
         "tail_rotor_delta_3 = { value = 80.0",
         "parameters.tail_rotor_delta_3",
         "80.0",

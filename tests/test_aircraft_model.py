@@ -216,8 +216,12 @@ def test_summed_loads_are_the_sub_models_transferred_to_the_cg(rng):
 
 def _mirror(x):
     """The mirror image in the aircraft's plane of symmetry: lateral quantities change sign;
-    rotor states, measured in each rotor's own sense of rotation, do not."""
+    main-rotor states, measured in the rotor's own sense of rotation, do not; the tail rotor's
+    pitch and inflow do (positive pitch gives starboard thrust for either sense, Padfield's
+    convention)."""
     flip = (
+        "tail_rotor_inflow",
+        "tail_rotor_collective",
         "lateral_velocity",
         "roll_rate",
         "yaw_rate",
@@ -258,9 +262,10 @@ def test_clockwise_rotor_is_the_mirror_image_of_the_anticlockwise_one(rng):
             lateral_cyclic=0.02,
             tail_rotor_collective=0.1,
         )
+        u_mirrored = u * np.where(np.array(CONTROL.names) == "tail_rotor_collective", -1.0, 1.0)
         direct, mirrored = np.empty(len(x)), np.empty(len(x))
         aircraft_rhs(x, u, anticlockwise, direct)
-        aircraft_rhs(_mirror(x), u, clockwise, mirrored)
+        aircraft_rhs(_mirror(x), u_mirrored, clockwise, mirrored)
         assert mirrored == pytest.approx(_mirror(direct), rel=1e-10, abs=1e-10)
 
 
@@ -281,7 +286,8 @@ def test_control_gearing_round_trips(rng):
 
 def test_control_gearing_directions():
     """Lever up raises collective; forward stick lowers theta_1s (disc forward); right stick and
-    right pedal act to starboard for either sense of rotation."""
+    right pedal act to starboard for either sense of rotation (the right pedal lowers the
+    tail-rotor pitch, whose positive values push the tail to starboard for every aircraft)."""
     for aircraft in (BO105, load_aircraft("puma")):
         sense = aircraft.parameter("rotation_sense")
         neutral, moved = np.empty(4), np.empty(4)
@@ -290,7 +296,7 @@ def test_control_gearing_directions():
             ("collective_lever", "collective_pitch", 1.0),
             ("longitudinal_stick", "longitudinal_cyclic", -1.0),
             ("lateral_stick", "lateral_cyclic", -sense),
-            ("pedals", "tail_rotor_collective", -sense),
+            ("pedals", "tail_rotor_collective", -1.0),
         ):
             blade_pitch_from_pilot(PILOT.vector({name: 0.5}), aircraft.params, moved)
             assert np.sign(moved - neutral)[CONTROL.index[control]] == sign
@@ -330,7 +336,7 @@ def test_every_aircraft_evaluates_by_name_in_hover_and_at_100_kt(name, speed_kt)
         1.225 * (1 - 0.0065 * 300 / 288.15) ** 4.2559, rel=1e-4
     )
     assert result.outputs["power_required"] > 0
-    assert np.sign(result.loads["tail_rotor"]["N"]) == -aircraft.parameter("rotation_sense")
+    assert np.sign(result.loads["tail_rotor"]["N"]) == -1.0  # positive pitch: tail to starboard
 
 
 FIXED_SPEED = Layout("AIRCRAFT_STATE_FIXED_SPEED")

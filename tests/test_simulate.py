@@ -175,7 +175,9 @@ def test_results_convert_to_pandas(trimmed):
 
 
 # --- Models (heliflight.simulate.MODELS): the full model and its emitted variants.
-MODEL_NAMES = ("full", "fixed_speed", "quasi_steady_flap", "static_inflow", "lag")
+MODEL_NAMES = ("full", "fixed_speed", "quasi_steady_flap", "padfield", "static_inflow", "lag")
+# The variants whose steady state is the full model's (padfield's inflow and flap differ).
+AT_FULL_TRIM = tuple(m for m in MODEL_NAMES if m != "padfield")
 
 
 def _emitted_rhs(model):
@@ -193,7 +195,7 @@ def test_the_model_choices_are_the_emitted_variants():
         simulate(BO105, None, model="bogus")
 
 
-@pytest.mark.parametrize("model", MODEL_NAMES)
+@pytest.mark.parametrize("model", AT_FULL_TRIM)
 def test_every_model_rests_at_the_trim_and_reports_its_outputs(trimmed, model):
     """Without inputs each model stays at the full model's trim (the variants share its steady
     state; the lag starts settled), and its outputs at t = 0 are the trim's."""
@@ -211,16 +213,29 @@ def test_every_model_rests_at_the_trim_and_reports_its_outputs(trimmed, model):
         assert run.state("collective_lag")[0] == pytest.approx(torque / (blades * stiffness), 0.02)
 
 
+def test_the_padfield_model_starts_at_its_own_trim_and_rests_there(trimmed):
+    from heliflight.equilibrium import at_rest
+    from heliflight.simulate import initial_state
+
+    assert not at_rest(BO105, "padfield", initial_state(BO105, "padfield", trimmed), trimmed.demand)
+    run = simulate(BO105, trimmed, duration=1.0, dt=0.005, model="padfield")
+    moving = [k for k, n in enumerate(run.state_names) if n.endswith("_position")]
+    drift = np.abs(run.states[-1] - run.states[0]) / (np.abs(run.states[0]) + 1.0)
+    drift[moving] = 0.0
+    assert np.max(drift) < 1e-6, dict(zip(run.state_names, drift, strict=True))
+    assert at_rest(BO105, "padfield", run.states[0], run.demands[0], 1e-9)
+
+
 @pytest.mark.parametrize("model", MODEL_NAMES)
 def test_every_model_integrates_like_solve_ivp_on_its_own_rhs(trimmed, model):
     """A 1 deg step of longitudinal cyclic from t = 0: RK4 at dt = 1 ms against DOP853 at
     tight tolerance on the same emitted right-hand side (the oracle)."""
-    from heliflight.simulate import initial_state
+    from heliflight.simulate import starting_point
 
     step = parse("step:longitudinal:1.0:2.0:0.0")
     run = simulate(BO105, trimmed, [step], duration=0.5, dt=0.001, model=model)
-    stepped = trimmed.controls["longitudinal_cyclic"] + np.radians(1.0)
-    demand = CONTROL.vector({**trimmed.controls, "longitudinal_cyclic": stepped})
+    x0, start = starting_point(BO105, model, trimmed)
+    demand = start + np.radians(1.0) * (np.array(CONTROL.names) == "longitudinal_cyclic")
     rhs = _emitted_rhs(model)
 
     def f(_t, x):
@@ -228,7 +243,6 @@ def test_every_model_integrates_like_solve_ivp_on_its_own_rhs(trimmed, model):
         rhs(x, demand, BO105.params, out)
         return out
 
-    x0 = initial_state(BO105, model, trimmed)
     oracle = solve_ivp(f, (0, 0.5), x0, method="DOP853", rtol=1e-11, atol=1e-11).y[:, -1]
     error = np.max(np.abs(run.states[-1] - oracle) / (np.abs(oracle) + 1.0))
     assert error < 1e-7, error

@@ -70,9 +70,10 @@ def test_delta_3_reduces_the_thrust_sensitivity_to_pitch():
     assert _tail_rotor(with_coupling)[1] < _tail_rotor(without)[1]
 
 
-def _tail_in_hub_axes(sense, u, v, w, speed, radius):
-    """Tail-rotor hub axes (derivation.tail_rotor): x_T = x_b, y_T = s z_b, z_T = -s y_b."""
-    return np.array([u, sense * w, -sense * v]) / (speed * radius)
+def _tail_in_hub_axes(u, v, w, speed, radius):
+    """Tail-rotor hub axes (derivation.tail_rotor): x_T = x_b, y_T = z_b, z_T = -y_b for every
+    aircraft (positive pitch gives thrust along +y_b, Padfield's convention)."""
+    return np.array([u, w, -v]) / (speed * radius)
 
 
 @pytest.mark.parametrize("name", ["bo105", "puma"])
@@ -95,7 +96,7 @@ def test_forward_flight_matches_the_rotor_module_solved_numerically(name, u, v, 
         profile_drag_thrust_factor=p["tail_rotor_profile_drag_thrust_factor"],
     ).params
     k_3 = np.tan(p["tail_rotor_delta_3"])
-    mu = _tail_in_hub_axes(p["rotation_sense"], u, v, w, speed, radius)
+    mu = _tail_in_hub_axes(u, v, w, speed, radius)
     rotor_in = np.zeros(len(ROTOR_INPUT))
     values = dict(
         forward_velocity_ratio=mu[0],

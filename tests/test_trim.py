@@ -154,7 +154,17 @@ def test_trim_and_linearize_command_lines(capsys, tmp_path):
     assert set(json.loads(capsys.readouterr().out)) == TRIM_KEYS
     assert main(["linearize", "bo105", "--speed", "60", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
-    assert set(result) == {"states", "controls", "A", "B", "eigenvalues", "modes", "trim"}
+    assert set(result) == {
+        "states",
+        "controls",
+        "reduction",
+        "A",
+        "B",
+        "eigenvalues",
+        "modes",
+        "trim",
+    }
+    assert result["reduction"] == "padfield"
     assert np.array(result["A"]).shape == (8, 8) and np.array(result["B"]).shape == (8, 4)
     assert main(["derivatives", "bo105", "--speeds", "0:40:40", "--out", str(tmp_path)]) == 0
     assert sorted(p.name for p in tmp_path.iterdir()) == [
@@ -174,5 +184,5 @@ def test_modes_are_named_once_each_and_the_inflow_option_is_checked():
     hover = {m.name for m in linearize(BO105, trim(BO105, 0.0)).modes}
     assert {"longitudinal hover oscillation", "lateral hover oscillation"} <= hover
     assert {"heave subsidence", "yaw subsidence", "roll subsidence"} <= hover
-    with pytest.raises(ValueError, match="harmonic_inflow"):
-        linearize(BO105, trim(BO105, 0.0), harmonic_inflow="ignore")
+    with pytest.raises(ValueError, match="reduction"):
+        linearize(BO105, trim(BO105, 0.0), reduction="ignore")

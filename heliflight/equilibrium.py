@@ -1,0 +1,109 @@
+"""The trim of a variant (a model other than the full one), found from the full model's trim.
+
+The full model trims with its exact emitted Jacobian (heliflight.trim). A variant has the same
+trim condition and unknowns, less the states it drops: the roll and pitch attitudes, its own
+non-rigid-body states (inflow, drivetrain, actuators, ...) and the blade-pitch demands, with the
+body velocities and rates set from the condition (emitted trim_kinematics) and the derivatives
+of the body velocities and rates and of its own states set to zero. Newton's method from the
+full model's trim, with a central-difference Jacobian (heliflight.variants.jacobians), and the
+same scaled tolerance as the full trim.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from heliflight.generated.trim import trim_kinematics
+from heliflight.trim import TOLERANCE, TRIM_CONDITION, TrimError, residual_scale
+from heliflight.variants import RIGID_BODY_STATES, jacobians, model_layout, model_rhs
+
+_ATTITUDES = ("roll_attitude", "pitch_attitude")
+
+
+@dataclass(frozen=True)
+class VariantTrim:
+    """A variant's trim: ``state`` in the variant's layout, ``demand`` in CONTROL order [rad]."""
+
+    model: str
+    state: np.ndarray = field(repr=False)
+    demand: np.ndarray = field(repr=False)
+    states: dict
+    residual_norm: float
+    iterations: int
+
+
+def _set_body(layout, state, condition):
+    body, body_jacobian = np.empty(6), np.empty((6, 2))
+    index = layout.index
+    trim_kinematics(state[index["roll_attitude"]], state[index["pitch_attitude"]], condition,
+                    body, body_jacobian)  # fmt: skip
+    state[:6] = body
+    return body_jacobian
+
+
+def _equations(aircraft, layout):
+    """The rows a trim sets to zero (body accelerations, the model's own states) and their
+    scales (heliflight.trim.residual_scale)."""
+    equations = list(range(6)) + list(range(RIGID_BODY_STATES, len(layout)))
+    return equations, np.array([residual_scale(aircraft, layout.names[k]) for k in equations])
+
+
+def at_rest(aircraft, model, state, demand, tolerance=TOLERANCE) -> bool:
+    """Whether ``model``'s trim equations hold at ``state`` and ``demand`` (scaled residuals)."""
+    layout = model_layout(model)
+    equations, scales = _equations(aircraft, layout)
+    x_dot = np.empty(len(layout))
+    model_rhs(model)(state, demand, aircraft.params, x_dot)
+    return bool(np.max(np.abs(x_dot[equations] / scales)) < tolerance)
+
+
+def trim_variant(aircraft, model, full_trim, max_iterations=20) -> VariantTrim:
+    """The variant ``model``'s trim at the condition of ``full_trim`` (heliflight.trim.TrimResult),
+    starting from it. Raises TrimError if Newton's method does not converge."""
+    layout = model_layout(model)
+    rhs, n = model_rhs(model), len(layout)
+    index = layout.index
+    own = list(range(RIGID_BODY_STATES, n))
+    unknowns = [index[a] for a in _ATTITUDES] + own
+    equations, scales = _equations(aircraft, layout)
+    condition = TRIM_CONDITION.vector(full_trim.condition)
+    state = np.array([full_trim.states.get(name, 0.0) for name in layout.names])
+    demand = full_trim.demand.copy()
+    x_dot = np.empty(n)
+
+    def residual(state, demand):
+        _set_body(layout, state, condition)
+        rhs(state, demand, aircraft.params, x_dot)
+        return x_dot[equations] / scales
+
+    r = residual(state, demand)
+    for iteration in range(max_iterations):
+        norm = float(np.max(np.abs(r)))
+        if norm < TOLERANCE:
+            return VariantTrim(model, state, demand, layout.as_dict(state), norm, iteration)
+        body_jacobian = _set_body(layout, state, condition)
+        a, b = jacobians(aircraft, model, state, demand)
+        # The attitudes act directly and through the body velocities and rates.
+        a_att = a[:, unknowns[:2]] + a[:, :6] @ body_jacobian
+        jacobian = np.hstack([a_att, a[:, own], b])[equations] / scales[:, None]
+        step = np.linalg.solve(jacobian, r)
+        fraction = 1.0
+        for _ in range(12):
+            trial_state, trial_demand = state.copy(), demand.copy()
+            trial_state[unknowns] -= fraction * step[: len(unknowns)]
+            trial_demand -= fraction * step[len(unknowns) :]
+            trial = residual(trial_state, trial_demand)
+            if np.all(np.isfinite(trial)) and np.max(np.abs(trial)) < norm:
+                break
+            fraction /= 2
+        else:
+            break
+        state, demand, r = trial_state, trial_demand, trial
+    worst = layout.names[equations[int(np.argmax(np.abs(r)))]]
+    raise TrimError(
+        f"{aircraft.name}: the {model!r} model's trim did not converge from the full model's "
+        f"(largest scaled residual {np.max(np.abs(r)):.3e} in d/dt {worst}, tolerance "
+        f"{TOLERANCE:g})",
+        dict(zip((layout.names[k] for k in equations), map(float, r), strict=True)),
+        layout.as_dict(state),
+    )

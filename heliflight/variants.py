@@ -1,0 +1,56 @@
+"""The emitted right-hand sides by model name, and what the runtime needs to know of each.
+
+``MODELS`` maps a model name ("full", "padfield", "quasi_steady_flap", ...) to its emitted
+right-hand side in heliflight.generated.aircraft; the state layout of each comes from the
+generator's table (generated/integrators.py LAYOUTS), never from the runtime.
+"""
+
+import numpy as np
+
+from heliflight.generated import aircraft as _emitted
+from heliflight.generated.integrators import LAYOUTS
+from heliflight.layout import Layout
+
+MODELS = {name.removeprefix("aircraft_rhs_") if name != "aircraft_rhs" else "full": name
+          for name in LAYOUTS}  # fmt: skip
+RIGID_BODY_STATES = 12  # u v w p q r phi theta psi x_E y_E z_E lead every layout
+
+
+def model_layout(model: str) -> Layout:
+    """The state layout of a model (MODELS)."""
+    if model not in MODELS:
+        raise ValueError(f"model: got {model!r}, expected one of {sorted(MODELS)}")
+    return Layout(LAYOUTS[MODELS[model]])
+
+
+def model_rhs(model: str):
+    """The emitted right-hand side rhs(state, demand, params, x_dot) of a model."""
+    model_layout(model)
+    return getattr(_emitted, MODELS[model])
+
+
+def jacobians(aircraft, model, state, demand, columns=None, relative_step=1e-6):
+    """A = df/dx[:, columns] and B = df/du of a model by central differences (for the variants,
+    which have no emitted Jacobian; the full model's exact one is linearize.full_jacobians).
+    Steps are relative_step * max(1, |x|): truncation error of order step^2."""
+    layout = model_layout(model)
+    rhs, n = model_rhs(model), len(layout)
+    columns = range(n) if columns is None else columns
+    plus, minus = np.empty(n), np.empty(n)
+
+    def column(vector, k, other):
+        step = relative_step * max(1.0, abs(vector[k]))
+        up, down = vector.copy(), vector.copy()
+        up[k] += step
+        down[k] -= step
+        if other is None:
+            rhs(up, demand, aircraft.params, plus)
+            rhs(down, demand, aircraft.params, minus)
+        else:
+            rhs(state, up, aircraft.params, plus)
+            rhs(state, down, aircraft.params, minus)
+        return (plus - minus) / (2 * step)
+
+    a = np.column_stack([column(state, k, None) for k in columns])
+    b = np.column_stack([column(demand, k, True) for k in range(len(demand))])
+    return a, b
