@@ -68,16 +68,24 @@ Omega_0, quasi-steady flapping, Padfield's reduction, and lead-lag.
 
 Padfield's reduction (aircraft_rhs_padfield, the layout of the quasi-steady flap variant): the
 model behind the 8-state derivatives of Padfield's Helisim tables (Ch. 4, App. 4B), as far as
-they can be inferred (docs/validation.md):
+they can be inferred from them (docs/validation.md, where each assumption's evidence is given):
 - flapping quasi-steady with the hub's angular acceleration left out (Padfield's quasi-steady
   rotor, Sec. 3.2.1: the flap equations' acceleration terms dropped), as in the quasi-steady flap
   variant;
 - the Pitt-Peters rows forced by the thrust alone (the aerodynamic hub moments C_L_aero,
   C_M_aero set to zero in the inflow equations only). In steady state Pitt-Peters' L matrix then
   gives lambda_0 = C_T / (2 V_T), uniform momentum inflow, and the first harmonics of the wake
-  skew, lambda_1c = L_c0 C_T (Padfield's prescribed wake-skew gradient, the L matrix's
-  (15 pi / 64) tan(chi / 2) term), with no moment-driven harmonics. Eliminated quasi-statically in
-  heliflight.linearize these are Padfield's uniform-inflow-plus-skew static inflow. The lag variant, aircraft_rhs_lag (layout
+  skew, lambda_1c = L_c0 C_T (a prescribed wake-skew gradient, the L matrix's
+  (15 pi / 64) tan(chi / 2) term), with no moment-driven harmonics;
+- the rotor's in-plane force is the thrust tilted with the tip-path plane plus the profile-drag
+  H force, C_H = -C_T beta_1c + delta s mu_x / 4, C_Y = -s_Omega C_T beta_1s - delta s mu_y / 4:
+  the induced-drag and coning terms of strip theory (derivation.rotor) are left out;
+- the rotor sees the body roll and pitch rates through the shaft tilt but not the yaw rate's
+  component about the tilted hub x axis (p_h from (p, q, 0)): rigid-body kinematics, kept in the
+  full model, give the hub a roll rate -r sin(gamma_s) in a yaw rate.
+Eliminated quasi-statically in heliflight.linearize this is the 8-state model of the tables.
+
+The lag variant, aircraft_rhs_lag (layout
 AIRCRAFT_STATE_LAG = AIRCRAFT_STATE + LAG_STATE; Padfield Sec. 3.2.1's flap plus lag option):
 - The multiblade lag equations zeta'' + C zeta' + K zeta = f (' = d/dpsi) are derivation.lag's,
   with zeta' = zeta_dot / Omega, the hub's yaw acceleration about the shaft r_bar_h_p (from the
@@ -210,15 +218,23 @@ coefficients_3 = (
 _disc = rotor.rho * (Omega * R) ** 2 * sp.pi * R**2
 Q_R = powerplant.Q_R
 Q_T = powerplant.Q_T
+# The spring hub moments (L_h, M_h) in body axes, named so that a variant can replace them.
+L_hb, M_hb, N_hb = sp.symbols("L_hb M_hb N_hb", real=True)
+_hub_moment_body = bk.body_R_hub * sp.Matrix([L_h, M_h, 0])
 torques = (
     (Q_R, _disc * R * C_Q),
     (Q_T, tail_rotor.torque_scale * C_QT),
+    *zip((L_hb, M_hb, N_hb), _hub_moment_body, strict=True),
 )
 _main_force_hub = _disc * sp.Matrix([-C_H, C_Y, -C_T])
 # Reaction of the shaft torque on the airframe: along +s_Omega z_hub (derivation.powerplant).
-_main_moment_hub = sp.Matrix([L_h, M_h, s_Omega * powerplant.shaft_torque_on_airframe])
+_shaft_torque_hub = sp.Matrix([0, 0, s_Omega * powerplant.shaft_torque_on_airframe])
 main_rotor_force = bk.body_R_hub * _main_force_hub
-main_rotor_moment = bk.body_R_hub * _main_moment_hub + bk.hub_position_body.cross(main_rotor_force)
+main_rotor_moment = (
+    sp.Matrix([L_hb, M_hb, N_hb])
+    + bk.body_R_hub * _shaft_torque_hub
+    + bk.hub_position_body.cross(main_rotor_force)
+)
 # Fuselage (Padfield Sec. 3.2.2) and empennage (Sec. 3.2.3): loads about the cg in body axes,
 # named stages (derivation.fuselage, derivation.empennage).
 _airframe_models = {
@@ -503,6 +519,11 @@ VARIANTS = {
             # The rotor sees the body roll and pitch rates, not the yaw rate's component about
             # the tilted hub x axis (Helisim's L_r, N_r; docs/validation.md).
             rotor.p_bar_h: (bk.hub_R_body * sp.Matrix([_S["p"], _S["q"], 0]))[0] / Omega,
+            # and its spring hub moments act in body axes, without the shaft tilt's yaw
+            # component of the rolling moment (Helisim's N_v in hover, N_p).
+            L_hb: L_h,
+            M_hb: M_h,
+            N_hb: 0,
             C_H: _rotor(-C_T * rotor.FLAP_STATES[1] + rotor.delta * rotor.s * rotor.mu_x / 4),
             C_Y: _rotor(
                 -s_Omega * C_T * rotor.FLAP_STATES[2] - rotor.delta * rotor.s * rotor.mu_y / 4

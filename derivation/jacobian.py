@@ -47,8 +47,10 @@ def staged_jacobian(stages, outputs, variables):
         derivative_group = []
         for name, expr in group:
             entries = {}
-            if isinstance(expr, sp.logic.boolalg.Boolean):
-                derivatives[name] = entries  # a condition (cse may name one): piecewise constant
+            if isinstance(expr, sp.logic.boolalg.Boolean) and not expr.is_Symbol:
+                # A condition (cse may name one): piecewise constant. A bare symbol is Boolean
+                # to sympy too, but as a stage it is an alias, differentiated like any other.
+                derivatives[name] = entries
                 continue
             for k, value in _total_derivative(expr, index, derivatives).items():
                 symbol = sp.Symbol(f"d_{name.name}__{variables[k].name}", real=True)

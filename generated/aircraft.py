@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8
+# Derivation sources sha256: d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,21 +12,21 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8"
+DERIVATION_SHA256 = "d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.
 OPERATION_COUNTS = {
-    'aircraft_rhs': 3014,
-    'aircraft_rhs_fixed_speed': 2995,
-    'aircraft_rhs_quasi_steady_flap': 3032,
-    'aircraft_rhs_padfield': 3071,
-    'aircraft_rhs_lag': 4276,
-    'aircraft_rhs_static_inflow': 6532,
-    'aircraft_jacobian': 13434,
+    'aircraft_rhs': 3016,
+    'aircraft_rhs_fixed_speed': 2997,
+    'aircraft_rhs_quasi_steady_flap': 3034,
+    'aircraft_rhs_padfield': 3072,
+    'aircraft_rhs_lag': 4278,
+    'aircraft_rhs_static_inflow': 6534,
+    'aircraft_jacobian': 13438,
     'aircraft_static_inflow': 3882,
     'aircraft_quasi_steady_flap': 301,
-    'aircraft_outputs': 2589,
+    'aircraft_outputs': 2591,
     'aircraft_loads': 2618,
 }
 
@@ -203,7 +203,7 @@ def aircraft_rhs(state, demand, params, x_dot):
             [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
         x_dot: (29,) float64, written: d x / dt, layouts.AIRCRAFT_STATE
 
-    Operations after cse: 3014
+    Operations after cse: 3016
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -641,6 +641,9 @@ def aircraft_rhs(state, demand, params, x_dot):
     tmp232 = math.pi*(Omega*Omega)*rho
     Q_R = C_Q*R**5.0*tmp232
     Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp232
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
     tmp233 = math.sin(gamma_s)
     tmp234 = lambda_0 - mu_z
     tmp235 = tmp234**8.0
@@ -827,9 +830,9 @@ def aircraft_rhs(state, demand, params, x_dot):
     X = C_T*tmp389 + X_fin + X_fuselage + X_tailplane - tmp392
     Y = Y_fin + Y_fuselage + Y_tailplane + tmp393 + tmp394
     Z = Z_fin + Z_fuselage + Z_tailplane - tmp395 - tmp396
-    L = L_fin + L_fuselage + L_h*tmp390 + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
-    N = L_h*tmp384 + N_fin + N_fuselage + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
+    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
     tmp398 = 1.0/(M_a)
     tmp399 = g*math.cos(Theta)
     tmp400 = (I_xz*I_xz)
@@ -1122,7 +1125,7 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
             [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
         x_dot: (26,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_FIXED_SPEED
 
-    Operations after cse: 2995
+    Operations after cse: 2997
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -1553,6 +1556,9 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
     tmp232 = math.pi*(Omega_0*Omega_0)*rho
     Q_R = C_Q*R**5.0*tmp232
     Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp232
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
     tmp233 = math.sin(gamma_s)
     tmp234 = lambda_0 - mu_z
     tmp235 = tmp234**8.0
@@ -1739,9 +1745,9 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
     X = C_T*tmp389 + X_fin + X_fuselage + X_tailplane - tmp392
     Y = Y_fin + Y_fuselage + Y_tailplane + tmp393 + tmp394
     Z = Z_fin + Z_fuselage + Z_tailplane - tmp395 - tmp396
-    L = L_fin + L_fuselage + L_h*tmp390 + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
-    N = L_h*tmp384 + N_fin + N_fuselage + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
+    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
     tmp398 = 1.0/(M_a)
     tmp399 = g*math.cos(Theta)
     tmp400 = (I_xz*I_xz)
@@ -2030,7 +2036,7 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
             [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
         x_dot: (23,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP
 
-    Operations after cse: 3032
+    Operations after cse: 3034
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -2518,6 +2524,9 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     tmp273 = math.pi*(Omega*Omega)*rho
     Q_R = C_Q*R**5.0*tmp273
     Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp273
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
     tmp274 = math.sin(gamma_s)
     tmp275 = lambda_0 - mu_z
     tmp276 = tmp275**8.0
@@ -2704,9 +2713,9 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     X = C_T*tmp430 + X_fin + X_fuselage + X_tailplane - tmp433
     Y = Y_fin + Y_fuselage + Y_tailplane + tmp434 + tmp435
     Z = Z_fin + Z_fuselage + Z_tailplane - tmp436 - tmp437
-    L = L_fin + L_fuselage + L_h*tmp431 + L_tailplane + h_R*tmp434 + h_T*tmp435 - tmp425*tmp438
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp425*tmp426*tmp427 - tmp433) + x_cg*(-tmp436 - tmp437)
-    N = L_h*tmp425 + N_fin + N_fuselage + N_tailplane - l_T*tmp435 + tmp431*tmp438 - tmp434*x_cg
+    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp434 + h_T*tmp435 - tmp425*tmp438
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp425*tmp426*tmp427 - tmp433) + x_cg*(-tmp436 - tmp437)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp435 + tmp431*tmp438 - tmp434*x_cg
     tmp439 = 1.0/(M_a)
     tmp440 = g*math.cos(Theta)
     tmp441 = (I_xz*I_xz)
@@ -2962,7 +2971,7 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
             [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
         x_dot: (23,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP
 
-    Operations after cse: 3071
+    Operations after cse: 3072
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -3448,6 +3457,9 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
     tmp271 = math.pi*(Omega*Omega)*rho
     Q_R = C_Q*R**5.0*tmp271
     Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp271
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
     tmp272 = math.sin(gamma_s)
     tmp273 = lambda_0 - mu_z
     tmp274 = tmp273**8.0
@@ -3634,9 +3646,9 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
     X = X_fin + X_fuselage + X_tailplane + tmp431
     Y = Y_fin + Y_fuselage + Y_tailplane + tmp432 + tmp433
     Z = Z_fin + Z_fuselage + Z_tailplane - tmp434 - tmp435
-    L = L_fin + L_fuselage + L_h*tmp427 + L_tailplane + h_R*tmp432 + h_T*tmp433 - tmp423*tmp436
+    L = L_fin + L_fuselage + L_h + L_tailplane + h_R*tmp432 + h_T*tmp433 - tmp423*tmp436
     M = M_fin + M_fuselage + M_h + M_tailplane - h_R*tmp431 + x_cg*(-tmp434 - tmp435)
-    N = L_h*tmp423 + N_fin + N_fuselage + N_tailplane - l_T*tmp433 + tmp427*tmp436 - tmp432*x_cg
+    N = N_fin + N_fuselage + N_tailplane - l_T*tmp433 + tmp427*tmp436 - tmp432*x_cg
     tmp437 = 1.0/(M_a)
     tmp438 = g*math.cos(Theta)
     tmp439 = (I_xz*I_xz)
@@ -3906,7 +3918,7 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
             [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
         x_dot: (35,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_LAG
 
-    Operations after cse: 4276
+    Operations after cse: 4278
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -4357,6 +4369,9 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
     tmp233 = math.pi*(Omega*Omega)*rho
     Q_R = C_Q*R**5.0*tmp233
     Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp233
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
     tmp234 = math.sin(gamma_s)
     tmp235 = lambda_0 - mu_z
     tmp236 = tmp235**8.0
@@ -4543,9 +4558,9 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
     X = C_T*tmp390 + X_fin + X_fuselage + X_tailplane - tmp393
     Y = Y_fin + Y_fuselage + Y_tailplane + tmp394 + tmp395
     Z = Z_fin + Z_fuselage + Z_tailplane - tmp396 - tmp397
-    L = L_fin + L_fuselage + L_h*tmp391 + L_tailplane + h_R*tmp394 + h_T*tmp395 - tmp385*tmp398
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp385*tmp386*tmp387 - tmp393) + x_cg*(-tmp396 - tmp397)
-    N = L_h*tmp385 + N_fin + N_fuselage + N_tailplane - l_T*tmp395 + tmp391*tmp398 - tmp394*x_cg
+    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp394 + h_T*tmp395 - tmp385*tmp398
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp385*tmp386*tmp387 - tmp393) + x_cg*(-tmp396 - tmp397)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp395 + tmp391*tmp398 - tmp394*x_cg
     tmp399 = 1.0/(M_a)
     tmp400 = g*math.cos(Theta)
     tmp401 = (I_xz*I_xz)
@@ -4946,7 +4961,7 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
             [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
         x_dot: (25,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_STATIC_INFLOW
 
-    Operations after cse: 6532
+    Operations after cse: 6534
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -6470,6 +6485,9 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
     tmp1156 = math.pi*(Omega*Omega)*rho
     Q_R = C_Q*R**5.0*tmp1156
     Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp1156
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
     tmp1157 = math.sin(gamma_s)
     tmp1158 = lambda_0 - mu_z
     tmp1159 = tmp1158**8.0
@@ -6656,9 +6674,9 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
     X = C_T*tmp1313 + X_fin + X_fuselage + X_tailplane - tmp1316
     Y = Y_fin + Y_fuselage + Y_tailplane + tmp1317 + tmp1318
     Z = Z_fin + Z_fuselage + Z_tailplane - tmp1319 - tmp1320
-    L = L_fin + L_fuselage + L_h*tmp1314 + L_tailplane + h_R*tmp1317 + h_T*tmp1318 - tmp1308*tmp1321
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp1308*tmp1309*tmp1310 - tmp1316) + x_cg*(-tmp1319 - tmp1320)
-    N = L_h*tmp1308 + N_fin + N_fuselage + N_tailplane - l_T*tmp1318 + tmp1314*tmp1321 - tmp1317*x_cg
+    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp1317 + h_T*tmp1318 - tmp1308*tmp1321
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp1308*tmp1309*tmp1310 - tmp1316) + x_cg*(-tmp1319 - tmp1320)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp1318 + tmp1314*tmp1321 - tmp1317*x_cg
     tmp1322 = 1.0/(M_a)
     tmp1323 = g*math.cos(Theta)
     tmp1324 = (I_xz*I_xz)
@@ -6927,7 +6945,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
         A: (29, 29) float64, written: d x_dot / d x
         B: (29, 4) float64, written: d x_dot / d demand
 
-    Operations after cse: 13434
+    Operations after cse: 13438
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -8624,6 +8642,9 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c7_0__Omega = 2.0*math.pi*Omega*rho
     Q_R = C_Q*R**5.0*c7_0
     Q_T = C_QT*R_T**5.0*c7_0*(g_T*g_T)
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
     tmp326 = R**5.0
     tmp327 = c7_0*tmp326
     tmp328 = C_Q*tmp326
@@ -8660,6 +8681,9 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_Q_T__lambda_0T = d_C_QT__lambda_0T*tmp330
     d_Q_T__Omega = d_C_QT__Omega*tmp330 + d_c7_0__Omega*tmp331
     d_Q_T__theta_0T = d_C_QT__theta_0T*tmp330
+    d_L_hb__beta_1s = d_L_h__beta_1s*math.cos(gamma_s)
+    d_M_hb__beta_1c = d_M_h__beta_1c
+    d_N_hb__beta_1s = d_L_h__beta_1s*math.sin(gamma_s)
     c8_0 = math.sin(gamma_s)
     c8_1 = lambda_0 - mu_z
     c8_2 = c8_1**8.0
@@ -10137,9 +10161,9 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     X = C_T*c9_5 + X_fin + X_fuselage + X_tailplane + tmp662
     Y = Y_fin + Y_fuselage + Y_tailplane + c9_10 + c9_9
     Z = Z_fin + Z_fuselage + Z_tailplane - c9_11 - c9_12
-    L = L_fin + L_fuselage + L_h*c9_6 + L_tailplane - c9_0*c9_13 + c9_10*h_T + c9_9*h_R
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*c9_0*c9_1*c9_2*rho + tmp662) + x_cg*(-c9_11 - c9_12)
-    N = L_h*c9_0 + N_fin + N_fuselage + N_tailplane - c9_10*l_T + c9_13*c9_6 - c9_9*x_cg
+    L = L_fin + L_fuselage + L_hb + L_tailplane - c9_0*c9_13 + c9_10*h_T + c9_9*h_R
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*c9_0*c9_1*c9_2*rho + tmp662) + x_cg*(-c9_11 - c9_12)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - c9_10*l_T + c9_13*c9_6 - c9_9*x_cg
     tmp663 = math.pi*c9_0*c9_1*c9_2*h_R
     tmp664 = rho*tmp663
     d_X__u = c9_5*d_C_T__u + d_X_fuselage__u - d_c9_8__u
@@ -10213,7 +10237,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_L__z_E = -c9_0*d_c9_13__z_E + d_L_fin__z_E + d_c9_10__z_E*h_T + d_c9_9__z_E*h_R
     d_L__beta_0 = d_c9_9__beta_0*h_R
     d_L__beta_1c = d_c9_9__beta_1c*h_R
-    d_L__beta_1s = c9_6*d_L_h__beta_1s + d_c9_9__beta_1s*h_R
+    d_L__beta_1s = d_L_hb__beta_1s + d_c9_9__beta_1s*h_R
     d_L__beta_0_dot = d_c9_9__beta_0_dot*h_R
     d_L__beta_1c_dot = d_c9_9__beta_1c_dot*h_R
     d_L__beta_1s_dot = d_c9_9__beta_1s_dot*h_R
@@ -10235,7 +10259,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_M__r = -d_C_T__r*tmp664 + d_M_fuselage__r + d_M_tailplane__r - d_c9_11__r*x_cg - d_c9_12__r*x_cg + d_c9_8__r*h_R
     d_M__z_E = -C_T*d_rho__z_E*tmp663 + d_M_fuselage__z_E + d_M_tailplane__z_E - d_c9_11__z_E*x_cg - d_c9_12__z_E*x_cg + d_c9_8__z_E*h_R
     d_M__beta_0 = -d_c9_11__beta_0*x_cg + d_c9_8__beta_0*h_R
-    d_M__beta_1c = d_M_h__beta_1c - d_c9_11__beta_1c*x_cg + d_c9_8__beta_1c*h_R
+    d_M__beta_1c = d_M_hb__beta_1c - d_c9_11__beta_1c*x_cg + d_c9_8__beta_1c*h_R
     d_M__beta_1s = -d_c9_11__beta_1s*x_cg + d_c9_8__beta_1s*h_R
     d_M__beta_0_dot = -d_C_T__beta_0_dot*tmp664 - d_c9_11__beta_0_dot*x_cg - d_c9_12__beta_0_dot*x_cg + d_c9_8__beta_0_dot*h_R
     d_M__beta_1c_dot = -d_C_T__beta_1c_dot*tmp664 - d_c9_11__beta_1c_dot*x_cg - d_c9_12__beta_1c_dot*x_cg + d_c9_8__beta_1c_dot*h_R
@@ -10256,7 +10280,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_N__z_E = c9_6*d_c9_13__z_E + d_N_fin__z_E + d_N_fuselage__z_E - d_c9_10__z_E*l_T - d_c9_9__z_E*x_cg
     d_N__beta_0 = -d_c9_9__beta_0*x_cg
     d_N__beta_1c = -d_c9_9__beta_1c*x_cg
-    d_N__beta_1s = c9_0*d_L_h__beta_1s - d_c9_9__beta_1s*x_cg
+    d_N__beta_1s = d_N_hb__beta_1s - d_c9_9__beta_1s*x_cg
     d_N__beta_0_dot = -d_c9_9__beta_0_dot*x_cg
     d_N__beta_1c_dot = -d_c9_9__beta_1c_dot*x_cg
     d_N__beta_1s_dot = -d_c9_9__beta_1s_dot*x_cg
@@ -13503,7 +13527,7 @@ def aircraft_outputs(state, demand, params, out):
             [128] P_max [W]: maximum continuous engine power, all engines
         out: (18,) float64, written: layouts.AIRCRAFT_OUTPUT
 
-    Operations after cse: 2589
+    Operations after cse: 2591
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -13922,6 +13946,9 @@ def aircraft_outputs(state, demand, params, out):
     tmp232 = math.pi*(Omega*Omega)*rho
     Q_R = C_Q*R**5.0*tmp232
     Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp232
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
     tmp233 = math.sin(gamma_s)
     tmp234 = lambda_0 - mu_z
     tmp235 = tmp234**8.0
@@ -14108,9 +14135,9 @@ def aircraft_outputs(state, demand, params, out):
     X = C_T*tmp389 + X_fin + X_fuselage + X_tailplane - tmp392
     Y = Y_fin + Y_fuselage + Y_tailplane + tmp393 + tmp394
     Z = Z_fin + Z_fuselage + Z_tailplane - tmp395 - tmp396
-    L = L_fin + L_fuselage + L_h*tmp390 + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
-    N = L_h*tmp384 + N_fin + N_fuselage + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
+    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
     tmp398 = math.pi*(Omega*Omega)*rho
     out[0] = rho  # rho
     out[1] = mu_x  # mu_x
@@ -14699,6 +14726,9 @@ def aircraft_loads(state, demand, params, loads, total):
     tmp232 = math.pi*(Omega*Omega)*rho
     Q_R = C_Q*R**5.0*tmp232
     Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp232
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
     tmp233 = math.sin(gamma_s)
     tmp234 = lambda_0 - mu_z
     tmp235 = tmp234**8.0
@@ -14885,9 +14915,9 @@ def aircraft_loads(state, demand, params, loads, total):
     X = C_T*tmp389 + X_fin + X_fuselage + X_tailplane - tmp392
     Y = Y_fin + Y_fuselage + Y_tailplane + tmp393 + tmp394
     Z = Z_fin + Z_fuselage + Z_tailplane - tmp395 - tmp396
-    L = L_fin + L_fuselage + L_h*tmp390 + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
-    N = L_h*tmp384 + N_fin + N_fuselage + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
+    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
     tmp398 = math.cos(gamma_s)
     tmp399 = (R*R*R*R)
     tmp400 = (Omega*Omega)
@@ -14903,9 +14933,9 @@ def aircraft_loads(state, demand, params, loads, total):
     loads[0, 0] = tmp405
     loads[0, 1] = tmp406
     loads[0, 2] = tmp407
-    loads[0, 3] = L_h*tmp398 + h_R*tmp406 - tmp404*tmp408
-    loads[0, 4] = M_h - h_R*tmp405 + tmp407*x_cg
-    loads[0, 5] = L_h*tmp404 + tmp398*tmp408 - tmp406*x_cg
+    loads[0, 3] = L_hb + h_R*tmp406 - tmp404*tmp408
+    loads[0, 4] = M_hb - h_R*tmp405 + tmp407*x_cg
+    loads[0, 5] = N_hb + tmp398*tmp408 - tmp406*x_cg
     loads[1, 0] = 0.0
     loads[1, 1] = tmp409
     loads[1, 2] = 0.0

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module trim)
-# Derivation sources sha256: c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8
+# Derivation sources sha256: d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "c329c46abb30f7484e678f2e5eafa193278873c772dbaae18f9f7685829638e8"
+DERIVATION_SHA256 = "d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.

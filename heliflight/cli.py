@@ -110,6 +110,13 @@ def _flight_commands(commands):
             cmd.add_argument("--speed", type=float, required=True, help="airspeed [kt]")
             cmd.add_argument("--json", action="store_true", help="print one JSON object")
             cmd.add_argument("--verbose", action="store_true", help="residuals per iteration")
+            if name == "trim":
+                cmd.add_argument(
+                    "--model",
+                    default="full",
+                    help="the model to trim: full (default) or a variant, e.g. padfield (the "
+                    "model of Padfield's tables; heliflight.variants.MODELS)",
+                )
         cmd.add_argument("--climb-rate", type=float, default=0.0, help="rate of climb [m/s]")
         cmd.add_argument("--turn-rate", type=float, default=0.0, help="turn rate [deg/s]")
         cmd.add_argument("--sideslip", type=float, default=0.0, help="sideslip [deg]")
@@ -124,6 +131,12 @@ def main(argv=None) -> int:
     demo_cmd = commands.add_parser("demo", help="run the demonstration and write a report")
     demo_cmd.add_argument("--out", type=Path, default=Path("out"), help="output folder")
     demo_cmd.add_argument("--aircraft", default="bo105", help="aircraft name or TOML path")
+    demo_cmd.add_argument(
+        "--reduction",
+        choices=sorted(REDUCTIONS),
+        default=DEFAULT_REDUCTION,
+        help="8-state reduction of the derivatives and modes (heliflight.linearize.REDUCTIONS)",
+    )
     rotor_cmd = commands.add_parser("rotor", help="the main rotor alone in steady conditions")
     rotor_cmd.add_argument("aircraft", help="aircraft name or TOML path")
     rotor_cmd.add_argument("--mu", type=float, required=True, help="advance ratio")
@@ -153,7 +166,7 @@ def main(argv=None) -> int:
     if args.command == "demo":
         from heliflight.demo import run_demo
 
-        for path in run_demo(args.out, args.aircraft):
+        for path in run_demo(args.out, args.aircraft, reduction=args.reduction):
             print(f"wrote {path}")
     return 0
 

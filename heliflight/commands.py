@@ -62,7 +62,9 @@ def _print_table(title, values: dict):
 def trim_command(args) -> int:
     try:
         aircraft = load_aircraft(args.aircraft)
-        result = trim(aircraft, args.speed, verbose=args.verbose, **_condition(args))
+        result = trim(
+            aircraft, args.speed, verbose=args.verbose, model=args.model, **_condition(args)
+        )
     except (AircraftFileError, TrimError, ValueError) as error:
         return _fail("trim", error)
     summary = trim_summary(result)
@@ -76,7 +78,9 @@ def trim_command(args) -> int:
 def linearize_command(args) -> int:
     try:
         aircraft = load_aircraft(args.aircraft)
-        result = trim(aircraft, args.speed, verbose=args.verbose, **_condition(args))
+        # The trim of the model the reduction linearises (the padfield variant's or the full).
+        trimmed = "padfield" if args.reduction == "padfield" else "full"
+        result = trim(aircraft, args.speed, verbose=args.verbose, model=trimmed, **_condition(args))
         model = linearize(aircraft, result, reduction=args.reduction)
     except (AircraftFileError, TrimError, ValueError) as error:
         return _fail("linearize", error)
@@ -181,9 +185,10 @@ def derivatives_command(args) -> int:
     return 0
 
 
-def write_derivative_files(out_dir, name, speeds, models):
+def write_derivative_files(out_dir, name, speeds, models, reference=None):
     """A CSV of the 8-state elements vs speed, plots of the main derivatives and the eigenvalue
-    map (Padfield Appendix 4B style). Written atomically."""
+    map (Padfield Appendix 4B style), with ``reference`` ({speed_kt: (A, B)}, e.g. Helisim's
+    tables) overlaid as black points. Written atomically."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -203,9 +208,16 @@ def write_derivative_files(out_dir, name, speeds, models):
     main = ("X_u", "Z_w", "M_u", "M_w", "M_q", "Y_v", "L_v", "L_p", "N_v", "N_r")
     fig, axes = plt.subplots(2, 5, figsize=(14, 5.5), sharex=True)
     for ax, key in zip(axes.flat, main, strict=True):
-        ax.plot(speeds, [m.derivatives[key] for m in models], "o-")
+        ax.plot(speeds, [m.derivatives[key] for m in models], "o-", label="heliflight")
+        if reference:
+            from heliflight.validation import element
+
+            points = sorted(reference)
+            values = [element(*reference[s], key) for s in points]
+            ax.plot(points, values, "ko", mfc="none", label="reference (Helisim)")
         ax.set_title(key)
         ax.grid(True)
+    axes.flat[0].legend(fontsize=7)
     for ax in axes[1]:
         ax.set_xlabel("airspeed [kt]")
     fig.suptitle(f"{name}: stability derivatives (8-state model, SI per unit mass/inertia)")

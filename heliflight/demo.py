@@ -13,10 +13,12 @@ from heliflight.commands import trim_summary, write_derivative_files
 from heliflight.files import atomic_write, atomic_write_text
 from heliflight.inputs import parse
 from heliflight.linearize import linearize
-from heliflight.simulate import MODELS, simulate
+from heliflight.reductions import DEFAULT_REDUCTION
+from heliflight.simulate import simulate
 from heliflight.trim import trim_sweep
 from heliflight.units import KNOT
-from heliflight.validation import comparison_table, load_helisim
+from heliflight.validation import agreement, load_helisim, tables_markdown
+from heliflight.variants import MODELS
 
 SPEEDS = tuple(range(0, 141, 20))
 
@@ -50,7 +52,7 @@ def _plot_trim(out_dir, name, speeds, trims):
 
 
 def _plot_response(out_dir, name, runs, speed):
-    """The doublet response of every model (heliflight.simulate.MODELS), overlaid."""
+    """The doublet response of every model (heliflight.variants.MODELS), overlaid."""
     import matplotlib.pyplot as plt
 
     shown = (
@@ -81,8 +83,15 @@ def _plot_response(out_dir, name, runs, speed):
     return path
 
 
-def run_demo(out_dir=Path("out"), aircraft_name="bo105", speeds=SPEEDS, response_speed=80):
-    """Write the demo's plots and report; returns the paths written."""
+def run_demo(
+    out_dir=Path("out"),
+    aircraft_name="bo105",
+    speeds=SPEEDS,
+    response_speed=80,
+    reduction=DEFAULT_REDUCTION,
+):
+    """Write the demo's plots and report (8-state models by ``reduction``, heliflight.reductions);
+    returns the paths written."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -90,9 +99,10 @@ def run_demo(out_dir=Path("out"), aircraft_name="bo105", speeds=SPEEDS, response
     aircraft = load_aircraft(aircraft_name)
     speeds = list(speeds)
     trims = trim_sweep(aircraft, speeds)
-    models = [linearize(aircraft, t) for t in trims]
+    models = [linearize(aircraft, t, reduction=reduction) for t in trims]
+    helisim = load_helisim() if aircraft_name.lower() == "bo105" else None
     paths = [_plot_trim(out_dir, aircraft.name, speeds, trims)]
-    paths += write_derivative_files(out_dir, aircraft.name, speeds, models)
+    paths += write_derivative_files(out_dir, aircraft.name, speeds, models, reference=helisim)
     start = trims[speeds.index(response_speed)] if response_speed in speeds else trims[-1]
     doublet = [parse("doublet:longitudinal:1.0:1.0:1.0")]
     runs = {m: simulate(aircraft, start, doublet, 10.0, 0.002, model=m) for m in MODELS}
@@ -120,7 +130,7 @@ def run_demo(out_dir=Path("out"), aircraft_name="bo105", speeds=SPEEDS, response
         )
         cells = " | ".join(f"{s[k]:.2f}" for k in angles)
         lines.append(f"| {speed:g} | {cells} | {s['power_kw']:.0f} |")
-    lines += ["", "![trim](trim.png)", "", "## Modes (8-state model)", ""]
+    lines += ["", "![trim](trim.png)", "", f"## Modes (8-state model, {reduction} reduction)", ""]
     for speed, model in zip(speeds, models, strict=True):
         modes = "; ".join(
             f"{m.name} {m.eigenvalue.real:.3f}{m.eigenvalue.imag:+.3f}j" for m in model.modes
@@ -132,19 +142,26 @@ def run_demo(out_dir=Path("out"), aircraft_name="bo105", speeds=SPEEDS, response
         "",
         "![eigenvalues](" + paths[3].name + ")",
     ]
-    if aircraft_name.lower() == "bo105":
-        helisim = load_helisim()
-        lines += ["", "## Against Padfield's Helisim (Appendix 4B.3)", ""]
-        for speed in sorted(helisim):
-            if speed in speeds:
-                lines += comparison_table(models[speeds.index(speed)], helisim[speed], speed)
+    if helisim is not None and set(helisim) <= set(speeds):
+        measure = agreement({s: models[speeds.index(s)] for s in helisim}, helisim)
+        lines += [
+            "",
+            "## Against Padfield's Helisim (Appendix 4B.3; docs/validation.md)",
+            "",
+            f"Key elements within 10%: {measure.element_share:.0%}; eigenvalues within 10%: "
+            f"{measure.eigenvalue_share:.0%}; worst trim attitude error "
+            f"{np.degrees(measure.worst_attitude_error):.2f} deg. Helisim's points are the "
+            "black dots in the derivative plot.",
+            "",
+        ]
+        lines += tables_markdown(measure, f"{reduction} reduction")
     lines += [
         "",
         "## Response",
         "",
         f"A 1 deg longitudinal-cyclic doublet (1 s) from trim at {response_kt:.0f} kt, RK4, "
         "dt = 2 ms, with each model: " + ", ".join(MODELS) + " (the full model and its "
-        "emitted variants; heliflight.simulate.MODELS). Angles in the trim table are in degrees.",
+        "emitted variants; heliflight.variants.MODELS). Angles in the trim table are in degrees.",
         "",
         "![doublet](doublet.png)",
     ]

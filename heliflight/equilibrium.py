@@ -9,11 +9,14 @@ full model's trim, with a central-difference Jacobian (heliflight.variants.jacob
 same scaled tolerance as the full trim.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from heliflight.generated.aircraft import aircraft_quasi_steady_flap
 from heliflight.generated.trim import trim_kinematics
+from heliflight.layout import CONTROL
+from heliflight.model import AIRCRAFT_STATE, evaluate
 from heliflight.trim import TOLERANCE, TRIM_CONDITION, TrimError, residual_scale
 from heliflight.variants import RIGID_BODY_STATES, jacobians, model_layout, model_rhs
 
@@ -106,4 +109,47 @@ def trim_variant(aircraft, model, full_trim, max_iterations=20) -> VariantTrim:
         f"{TOLERANCE:g})",
         dict(zip((layout.names[k] for k in equations), map(float, r), strict=True)),
         layout.as_dict(state),
+    )
+
+
+_FLAP = ("coning", "longitudinal_flapping", "lateral_flapping")
+_FLAP_RATES = ("coning_rate", "longitudinal_flapping_rate", "lateral_flapping_rate")
+
+
+def full_state(model, state, demand, params, base) -> np.ndarray:
+    """The AIRCRAFT_STATE of a variant's ``state``: its own entries copied, the quasi-steady
+    flapping solved where the variant has no flap states (aircraft_quasi_steady_flap, the same
+    flap stages for the quasi_steady_flap and padfield variants), flap rates zero, the rest from
+    ``base`` (the full model's trim)."""
+    layout = model_layout(model)
+    full = base.copy()
+    for name in layout.names:
+        if name in AIRCRAFT_STATE.index:
+            full[AIRCRAFT_STATE.index[name]] = state[layout.index[name]]
+    if "coning" not in layout.index:
+        flap = np.empty(3)
+        aircraft_quasi_steady_flap(state, demand, params, flap)
+        for name, value in zip(_FLAP, flap, strict=True):
+            full[AIRCRAFT_STATE.index[name]] = value
+        for name in _FLAP_RATES:
+            full[AIRCRAFT_STATE.index[name]] = 0.0
+    return full
+
+
+def as_trim_result(aircraft, full_trim, settled: VariantTrim):
+    """A heliflight.trim.TrimResult of a variant's trim (outputs from the full model's output
+    functions at its full_state, as for simulated variants)."""
+    state = full_state(settled.model, settled.state, settled.demand, aircraft.params,
+                       full_trim.state)  # fmt: skip
+    return replace(
+        full_trim,
+        state=state,
+        demand=settled.demand,
+        states=AIRCRAFT_STATE.as_dict(state),
+        controls=CONTROL.as_dict(settled.demand),
+        outputs=evaluate(aircraft, state, settled.demand).outputs,
+        iterations=full_trim.iterations + settled.iterations,
+        residual_norm=settled.residual_norm,
+        model=settled.model,
+        model_state=settled.state,
     )

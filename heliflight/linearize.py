@@ -111,12 +111,20 @@ def linearize(aircraft, trim_result, reduction=DEFAULT_REDUCTION) -> Linearizati
     if reduction not in REDUCTIONS:
         raise ValueError(f"reduction: got {reduction!r}, expected one of {sorted(REDUCTIONS)}")
     if reduction == "full":
+        if trim_result.model != "full":
+            raise ValueError(
+                f"reduction 'full' needs a trim of the full model, got one of {trim_result.model!r}"
+            )
         layout, state = AIRCRAFT_STATE, trim_result.state
         a, b = full_jacobians(aircraft, state, trim_result.demand)
     else:
-        settled = trim_variant(aircraft, "padfield", trim_result)
-        layout, state = model_layout("padfield"), settled.state
-        a, b = jacobians(aircraft, "padfield", state, settled.demand)
+        if trim_result.model == "padfield":
+            state, demand = trim_result.model_state, trim_result.demand
+        else:
+            settled = trim_variant(aircraft, "padfield", trim_result)
+            state, demand = settled.state, settled.demand
+        layout = model_layout("padfield")
+        a, b = jacobians(aircraft, "padfield", state, demand)
         if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
             raise ArithmeticError(f"non-finite Jacobian at state {layout.as_dict(state)}")
     index = layout.index

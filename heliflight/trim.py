@@ -56,6 +56,8 @@ class TrimResult:
     converged: bool
     iterations: int
     residual_norm: float  # largest scaled residual
+    model: str = "full"  # the model trimmed (heliflight.variants.MODELS)
+    model_state: np.ndarray = field(default=None, repr=False)  # in that model's layout
 
 
 def residual_scale(aircraft, name) -> float:
@@ -178,10 +180,15 @@ def trim(
     initial=None,
     max_iterations=50,
     verbose=False,
+    model="full",
 ) -> TrimResult:
     """Trim the aircraft at an airspeed [kt], rate of climb [m/s], turn rate [deg/s], sideslip
     [deg] and altitude [m] (ISA, no wind). ``initial`` is a previous TrimResult to start from
-    (sweeps); raises TrimError if the iteration does not converge."""
+    (sweeps); raises TrimError if the iteration does not converge. ``model`` (default "full")
+    trims a variant instead (heliflight.variants.MODELS, e.g. "padfield", whose trim is that of
+    Padfield's tables), from the full model's trim (heliflight.equilibrium); its state is then
+    ``model_state``, and ``state`` the AIRCRAFT_STATE with the states it drops solved (the
+    flapping) or taken from the full trim."""
     speed = speed_kt * KNOT
     if not np.isfinite(speed) or speed < 0:
         raise ValueError(f"speed_kt: got {speed_kt!r}, expected a finite value >= 0")
@@ -232,7 +239,7 @@ def trim(
             {},
             AIRCRAFT_STATE.as_dict(state),
         )
-    return TrimResult(
+    result = TrimResult(
         condition=TRIM_CONDITION.as_dict(condition),
         state=state,
         demand=demand,
@@ -242,7 +249,13 @@ def trim(
         converged=True,
         iterations=iterations,
         residual_norm=float(norm),
+        model_state=state,
     )
+    if model == "full":
+        return result
+    from heliflight.equilibrium import as_trim_result, trim_variant
+
+    return as_trim_result(aircraft, result, trim_variant(aircraft, model, result))
 
 
 def trim_sweep(aircraft, speeds_kt, progress=False, **condition) -> list[TrimResult]:

@@ -1,6 +1,21 @@
-"""Comparison with Padfield's Helisim Bo105 tables (Appendix 4B.3; heliflight/reference)."""
+"""Comparison with Padfield's Helisim Bo105 tables (Appendix 4B.3; heliflight/reference).
+
+The measure (issue 11): at 0, 40, 80 and 120 kt, straight and level at sea level,
+- each of the KEY_ELEMENTS of A and B agrees when |heliflight - Helisim| <= 10% of the larger of
+  |Helisim| and 10% of the element's largest |Helisim| over the speeds (so that an element that
+  passes through zero is not judged by its smallest value);
+- each eigenvalue of Helisim's A is matched one to one (greedily, largest first) to the nearest
+  of heliflight's and agrees when the distance is at most 10% of its magnitude;
+- the trim pitch and roll attitudes agree with those implied by the tables' gravity and
+  kinematic terms (tan Phi = -Z_phi / Y_phi, tan Theta = -Z_theta / (-X_theta cos Phi)) within
+  ATTITUDE_TOLERANCE.
+``python -m heliflight.validation`` writes docs/validation.md and its figures from this module;
+the explanations of the elements still outside 10% are EXPLANATIONS (tests check that every
+failing element has one).
+"""
 
 import csv
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -8,16 +23,18 @@ import numpy as np
 from heliflight.linearize import COLUMN_NAMES, CONTROL_NAMES, ROW_NAMES
 
 REFERENCE = Path(__file__).resolve().parent / "reference" / "helisim_bo105_AB.csv"
-# The terms the validation aims to match within 10% (damping, speed stability, control power,
-# main couplings), by Padfield's names.
-MAIN_TERMS = (
-    "X_u", "Z_w", "M_u", "M_w", "M_q", "Y_v", "L_v", "L_p", "N_v", "N_r", "N_p", "L_q", "M_p",
-    "Z_th0", "M_th1s", "L_th1c", "N_th0T", "M_th0", "L_th1s", "M_th1c",
+KEY_ELEMENTS = (
+    "X_u", "X_w", "Z_u", "Z_w", "M_u", "M_w", "M_q", "M_p", "Y_v", "L_v", "L_p", "L_q", "N_v",
+    "N_p", "N_r", "X_th1s", "Z_th0", "M_th0", "M_th1s", "M_th1c", "L_th1s", "L_th1c", "L_th0T",
+    "N_th0", "N_th0T", "Y_th0T", "Y_th1c",
 )  # fmt: skip
+RELATIVE_TOLERANCE = 0.10
+FLOOR_FRACTION = 0.10  # of the element's largest |Helisim| over the speeds
+ATTITUDE_TOLERANCE = np.radians(0.5)
 
 
 def load_helisim(path=REFERENCE) -> dict:
-    """{speed_kt: (A 8x8, B 8x4)} from the shipped CSV."""
+    """{speed_kt: (A 8x8, B 8x4)} from the shipped CSV (a copy of shared/reference)."""
     tables = {}
     rows = {name: i for i, name in enumerate(ROW_NAMES)}
     columns = {name: j for j, name in enumerate(COLUMN_NAMES)}
@@ -42,74 +59,403 @@ def element(a, b, name: str) -> float:
     return float(b[i, CONTROL_NAMES.index(column)])
 
 
-def comparison_table(model, reference, speed) -> list[str]:
-    """Markdown lines comparing the main terms and the eigenvalues at one speed."""
-    a_ref, b_ref = reference
-    lines = [
-        f"### {speed} kt",
-        "",
-        "| term | heliflight | Helisim | ratio |",
-        "|---|---|---|---|",
-    ]
-    for name in MAIN_TERMS:
-        mine, theirs = element(model.A, model.B, name), element(a_ref, b_ref, name)
-        ratio = f"{mine / theirs:.2f}" if theirs else "-"
-        lines.append(f"| {name} | {mine:.4g} | {theirs:.4g} | {ratio} |")
-    ours = sorted(model.eigenvalues, key=lambda e: (-abs(e), e.imag))
-    theirs = sorted(np.linalg.eigvals(a_ref), key=lambda e: (-abs(e), e.imag))
-    lines += ["", "| eigenvalue, heliflight | Helisim |", "|---|---|"]
-    lines += [f"| {m:.4f} | {t:.4f} |" for m, t in zip(ours, theirs, strict=True)]
-    return lines + [""]
+def implied_attitudes(a) -> tuple:
+    """(pitch, roll) [rad] of the trim from the gravity terms of an 8-state A."""
+    x_theta, z_theta = a[0, COLUMN_NAMES.index("theta")], a[1, COLUMN_NAMES.index("theta")]
+    y_phi, z_phi = a[4, COLUMN_NAMES.index("phi")], a[1, COLUMN_NAMES.index("phi")]
+    roll = np.arctan2(-z_phi, y_phi)
+    return float(np.arctan2(-z_theta, -x_theta * np.cos(roll))), float(roll)
 
 
-def main(argv=None) -> int:
-    """``python -m heliflight.validation --out docs``: the Bo105 comparison plot and tables."""
-    import argparse
+def match_eigenvalues(reference, ours) -> list:
+    """[(Helisim's, heliflight's)] matched one to one, Helisim's largest first."""
+    left, pairs = list(ours), []
+    for e in sorted(reference, key=lambda e: (-abs(e), e.imag)):
+        k = int(np.argmin([abs(e - x) for x in left]))
+        pairs.append((complex(e), complex(left.pop(k))))
+    return pairs
 
+
+@dataclass(frozen=True)
+class Agreement:
+    """The measure at each speed: ``elements[speed][name] = (ours, Helisim's, agrees)``,
+    ``eigenvalues[speed] = [(Helisim's, ours, agrees)]``, ``attitudes[speed] = (pitch error,
+    roll error)`` [rad]."""
+
+    elements: dict = field(repr=False)
+    eigenvalues: dict = field(repr=False)
+    attitudes: dict = field(repr=False)
+
+    @property
+    def element_share(self) -> float:
+        flags = [ok for row in self.elements.values() for *_, ok in row.values()]
+        return sum(flags) / len(flags)
+
+    @property
+    def eigenvalue_share(self) -> float:
+        flags = [ok for row in self.eigenvalues.values() for *_, ok in row]
+        return sum(flags) / len(flags)
+
+    @property
+    def worst_attitude_error(self) -> float:
+        return max(abs(e) for pair in self.attitudes.values() for e in pair)
+
+    def outside(self) -> dict:
+        """{element: [speeds where it is outside 10%]}."""
+        found = {}
+        for speed, row in self.elements.items():
+            for name, (*_, ok) in row.items():
+                if not ok:
+                    found.setdefault(name, []).append(speed)
+        return found
+
+
+def agreement(models: dict, helisim: dict) -> Agreement:
+    """The measure for ``models`` {speed_kt: heliflight.linearize.Linearization} at Helisim's
+    speeds."""
+    speeds = sorted(helisim)
+    largest = {k: max(abs(element(*helisim[s], k)) for s in speeds) for k in KEY_ELEMENTS}
+    elements, eigenvalues, attitudes = {}, {}, {}
+    for speed in speeds:
+        a_ref, b_ref = helisim[speed]
+        model = models[speed]
+        row = {}
+        for name in KEY_ELEMENTS:
+            ours, theirs = element(model.A, model.B, name), element(a_ref, b_ref, name)
+            scale = max(abs(theirs), FLOOR_FRACTION * largest[name])
+            row[name] = (ours, theirs, abs(ours - theirs) <= RELATIVE_TOLERANCE * scale)
+        elements[speed] = row
+        pairs = match_eigenvalues(np.linalg.eigvals(a_ref), model.eigenvalues)
+        eigenvalues[speed] = [(e, x, abs(x - e) <= RELATIVE_TOLERANCE * abs(e)) for e, x in pairs]
+        pitch, roll = implied_attitudes(a_ref)
+        mine = model.trim_attitudes
+        attitudes[speed] = (mine["pitch_attitude"] - pitch, mine["roll_attitude"] - roll)
+    return Agreement(elements, eigenvalues, attitudes)
+
+
+def bo105_models(reduction="padfield", speeds=None, aircraft=None) -> dict:
+    """{speed_kt: Linearization} of the shipped Bo105 (or ``aircraft``), trimmed straight and
+    level at sea level, at ``speeds`` (default: Helisim's)."""
+    from heliflight import load_aircraft
+    from heliflight.linearize import linearize
+    from heliflight.trim import trim_sweep
+
+    aircraft = aircraft or load_aircraft("bo105")
+    speeds = sorted(load_helisim()) if speeds is None else list(speeds)
+    trims = trim_sweep(aircraft, speeds)
+    pairs = zip(speeds, trims, strict=True)
+    return {s: linearize(aircraft, t, reduction=reduction) for s, t in pairs}
+
+
+# Why each element still outside 10% departs (docs/validation.md), by element.
+_HOVER_SKEW = (
+    "the hover responses to in-plane velocity (X_u, M_u, L_v, N_v, Z_u) are set by the flapping "
+    "from the quasi-static wake-skew harmonic, whose gradient d lambda_1c / d mu in hover is "
+    "15 pi / 64 in Pitt-Peters' L matrix; all are 16-26% above Helisim's by a similar factor "
+    "(Z_u, 0.6% of Z_w, below it), which points to a weaker skew gradient in Helisim (by a "
+    "rough estimate, Coleman's tan(chi / 2), 0.68 of Pitt-Peters', would bring them near 0.9). "
+    "Not adopted: no source for Helisim's gradient, and the forward-flight values of the same "
+    "derivatives agree within 6%."
+)
+EXPLANATIONS = {
+    "X_u": _HOVER_SKEW,
+    "M_u": _HOVER_SKEW,
+    "L_v": _HOVER_SKEW,
+    "N_v": _HOVER_SKEW,
+    "Z_u": _HOVER_SKEW,
+    "M_w": (
+        "the sum of a destabilising fuselage moment (its slope read as N ft: 0.017, 0.035, "
+        "0.055 1/(m s) at 40, 80, 120 kt), the hingeless rotor (0.04-0.09) and the tailplane "
+        "(-0.03 to -0.09); heliflight's is 0.011-0.015 1/(m s) above Helisim's at every forward "
+        "speed, nearly independent of speed, about what a 3 cm shift of the thrust line from the "
+        "cg would give. No reading of the fuselage moments fixes it at every speed (the factor "
+        "Helisim would imply varies from 0.16 to 0.81). Not found; it also moves the heave "
+        "subsidence (11-14%) and the 120 kt phugoid."
+    ),
+    "M_p": (
+        "small off-axis rate responses of the hingeless rotor (hover M_p -0.03 against Helisim's "
+        "-0.10, 0.87 of it at 40 kt, within 2% from 80 kt): the flapping's phase in a roll rate, "
+        "which the quasi-steady flap without hub acceleration and the moment-free inflow set; "
+        "Helisim's hover value needs a source of cross-coupling the padfield reduction does not "
+        "have (the full reduction's moment-driven harmonics overshoot it 20-fold)."
+    ),
+    "L_q": (
+        "the lateral counterpart of M_p (0.47 of Helisim's in hover, 1.11 at 40 kt, within 10% "
+        "from 80 kt), for the same reason."
+    ),
+    "X_w": (
+        "small (|X_w| < 0.013 1/s) and the difference of the fuselage's drag slope "
+        "(about -0.009 1/s at 80 kt) and the rotor's thrust tilt (+0.007); 10% in either moves "
+        "the sum by 20-60%."
+    ),
+    "M_th0": (
+        "1.16 of Helisim's at 40 kt only (within 6% at the other speeds): the collective's "
+        "flapback at low speed, where the wake-skew harmonic changes fastest with speed."
+    ),
+}
+
+DATA_DECISIONS = """\
+## Data and conventions (all three aircraft)
+
+Each change is recorded in the aircraft files with its source; none was tuned to a table.
+
+- **Fin incidence.** The HEROES transcription writes the fin side force Y = q S a (beta_fn0 -
+  beta) (its stabiliser rolled by Gamma = pi/2: positive incidence turns the leading edge to
+  starboard); heliflight writes Y = -q S a (beta_0fn + beta). The same fin is therefore
+  beta_0fn = -beta_fn0: Bo105 -0.08116, Lynx +0.0524, Puma -0.0175 rad (one conversion for all
+  three; the Puma's value is rigidPuma.m's +0.0175, the transcription the reference file
+  follows; HEROES' earlier Puma.m has -0.0175). With it the Bo105's N_u changes sign to
+  Helisim's. After the conversion the Lynx and Puma fins load their tail rotors slightly at zero
+  sideslip (the Bo105's unloads it); we have no Lynx or Puma table to check this against.
+- **Tail rotor as Padfield defines it.** Padfield's data have no delta_3 and no fin blockage
+  (null in the reference file; HEROES' list of Helisim's Lynx variables has delta3 "we do not
+  have this variable"): both are 0 in the shipped files. Our former estimates (45 deg, 0.1) are
+  documented options (`Aircraft.with_parameters(tail_rotor_delta_3=0.785, fin_blockage=0.1)`).
+- **Tail-rotor collective sign.** Padfield's tables use one convention for every aircraft:
+  positive theta_0T gives starboard thrust (Y_th0T > 0, N_th0T < 0), the clockwise Puma included,
+  so the Puma trims with theta_0T < 0. heliflight now does the same for either sense of rotation
+  (derivation/tail_rotor.py; the pedal gearing and the yaw rate feedback follow,
+  derivation/controls.py; docs/conventions.md).
+- **Fuselage moments.** The force polynomials fit as N at 30.48 m/s (X_u, Y_v agree). The Bo105's
+  moment polynomials read as N m give slopes of 12,752 and -10,028 N m/rad at 30.48 m/s; Munk's
+  slender-body couple 2 q V (k2 - k1) for its fuselage (about 5.7 m^3 from the transcription's
+  7.5 m^2 plan, 8.3 m^2 side area and 8.56 m length, k2 - k1 about 0.9) is about 5,800 N m/rad.
+  A fuselage's viscous cross-flow acts aft of the cg and reduces Munk's destabilising couple,
+  so slopes of 2.2 and 1.7 times it are not physical; read as N ft (x 0.3048) they are 0.67 and
+  0.52 of it, and pitch and yaw then need the same factor, as the tables imply (0.28-0.40 for
+  both). We adopt the N ft reading for the Bo105's eight moment coefficients. The Puma's, read
+  as N m, are already 0.20 (pitch) and 0.56 (yaw) of Munk's couple for its 42 m^3, and as N ft
+  would be 0.06 and 0.17: they stay N m. The Lynx has no published fuselage data: its
+  coefficients are the Bo105's (moments read as N ft) scaled by geometric similarity, lengths
+  by R_Lynx / R_Bo105 = 1.3035, forces by its square and moments by its cube.
+- **Rotor downwash on the airframe.** Padfield's Helisim data (and HEROES' list of Helisim's
+  variables) define no downwash factor for the fuselage or tailplane; our former estimates
+  (1 + d / sqrt(d^2 + R^2), momentum theory) are documented options, the shipped aircraft have
+  none. In hover the tables' heave and collective derivatives are the isolated rotor's (Z_th0,
+  M_th0 agree to 1% without downwash, 5% and 29% off with it).
+- **Distances from the cg.** Padfield's l_T, l_tp and l_fn are measured from the reference
+  point under the hub, of which x_cg is the cg's position: each becomes l + x_cg from the cg.
+- **x_cg sign** (unchanged): positive is the cg forward of the hub (HEROES' xcg, and the hover
+  pitch attitude, which heliflight reproduces within 0.01 deg).
+- **Puma fin lift curve.** The transcription's C_L = 3.5 (11.143 beta^3 - 85.714 beta^5) has no
+  linear term; a dropped "beta +" restores C_L = 3.5 (beta + 11.143 beta^3 - 85.714 beta^5),
+  peaking at 1.39 near 18 deg. heliflight's lifting surfaces have no fifth-order term, so the
+  Puma fin keeps the linear slope 3.5 (the same at small sideslip; above about 10 deg the
+  restored curve is stronger).
+"""
+
+REDUCTION_NOTES = """\
+## The 8-state reductions
+
+`linearize(aircraft, trim, reduction=...)` (and `--reduction`) offers two; both eliminate the
+rotor, inflow, drivetrain and actuator states quasi-statically (a Schur complement, not a
+truncation), and `make demo`, the CLI and this comparison use the default, `padfield`.
+
+- **`padfield`** (the default): the model behind Padfield's 8-state tables, as the tables imply
+  (derivation/aircraft.py, the padfield variant, trimmed on its own from the full model's trim):
+  1. quasi-steady flapping without the hub's angular acceleration (Padfield's quasi-steady
+     rotor): M_th1c, L_th1s, M_q and L_p within 4%;
+  2. inflow forced by the thrust alone: uniform momentum inflow and the Pitt-Peters wake-skew
+     harmonic, no moment-driven harmonics: Z_w and Z_th0 within 1%;
+  3. the rotor's in-plane force is the thrust tilted with the tip-path plane plus the profile H
+     force: X_th1s and Y_th1c within 1% (strip theory's induced-drag and coning terms made
+     them 1.1-1.25 times Helisim's), and the trim pitch attitude within 0.1 deg at 80-120 kt;
+  4. angular quantities do not pass through the shaft tilt: the rotor sees the body roll rate
+     without the yaw rate's component about the tilted hub x axis (which gave L_r = -0.6 1/s
+     against Helisim's +0.13 to +0.40, and N_r 1.12-1.4 times Helisim's through I_xz), and the
+     spring hub moments act in body axes without the yaw component of the rolling moment (which
+     made hover N_v 1.6 times Helisim's).
+- **`full`**: the full model's own physics, eliminated as it is: flap dynamics with the hub's
+  angular acceleration, Pitt-Peters harmonics forced by the aerodynamic hub moments, the strip
+  theory in-plane forces and the exact rigid-body kinematics of the tilted shaft. It is the
+  better physics where the two differ (items 3 and 4 are Helisim's simplifications, item 1
+  Padfield's quasi-steady approximation); it agrees less with the tables (below).
+
+The default is `padfield` because the 8-state model is Padfield's construct and users compare
+it with his tables and figures; `full` is there for control design on the model that simulates.
+"""
+
+
+def _plot(models_by_reduction, helisim, out):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from heliflight.files import atomic_write
+
+    speeds = sorted(next(iter(models_by_reduction.values())))
+    fig, axes = plt.subplots(4, 7, figsize=(20, 11), sharex=True)
+    styles = {"padfield": "-", "full": "--"}
+    for ax, name in zip(axes.flat, KEY_ELEMENTS, strict=False):
+        for reduction, models in models_by_reduction.items():
+            values = [element(models[s].A, models[s].B, name) for s in speeds]
+            ax.plot(speeds, values, styles[reduction], label=f"heliflight, {reduction}")
+        points = sorted(helisim)
+        ax.plot(points, [element(*helisim[s], name) for s in points], "ko", label="Helisim")
+        ax.set_title(name)
+        ax.grid(True)
+    axes.flat[-1].axis("off")
+    axes.flat[0].legend(fontsize=7)
+    for ax in axes[-1]:
+        ax.set_xlabel("airspeed [kt]")
+    fig.suptitle("Bo105: 8-state derivatives against Padfield's Helisim (App. 4B.3)")
+    fig.tight_layout()
+    derivative_plot = atomic_write(
+        out / "validation_bo105.png", lambda tmp: fig.savefig(tmp, format="png", dpi=80)
+    )
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(8, 6))
+    models = models_by_reduction["padfield"]
+    for s in speeds:
+        e = models[s].eigenvalues
+        ax.plot(e.real, e.imag, ".", color=plt.cm.viridis(s / max(speeds)), ms=5)
+    for s in sorted(helisim):
+        e = np.linalg.eigvals(helisim[s][0])
+        ax.plot(e.real, e.imag, "kx", ms=7)
+    ax.plot([], [], "k.", label="heliflight (padfield), 0-140 kt, light = fast")
+    ax.plot([], [], "kx", label="Helisim, 0/40/80/120 kt")
+    ax.axvline(0, color="k", lw=0.8)
+    ax.set(xlabel="real [1/s]", ylabel="imaginary [rad/s]", title="Bo105 eigenvalues")
+    ax.grid(True)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    eigen_plot = atomic_write(
+        out / "validation_bo105_eigenvalues.png", lambda tmp: fig.savefig(tmp, format="png", dpi=90)
+    )
+    plt.close(fig)
+    return derivative_plot, eigen_plot
+
+
+def tables_markdown(agreement_, title) -> list:
+    """Markdown lines: the elements, eigenvalues and attitudes of an Agreement."""
+    lines = [f"### {title}", ""]
+    speeds = sorted(agreement_.elements)
+    lines += ["| element | " + " | ".join(f"{s} kt: heliflight / Helisim" for s in speeds) + " |"]
+    lines += ["|---" * (len(speeds) + 1) + "|"]
+    for name in KEY_ELEMENTS:
+        cells = []
+        for s in speeds:
+            ours, theirs, ok = agreement_.elements[s][name]
+            cells.append(f"{ours:.4g} / {theirs:.4g}{'' if ok else ' **x**'}")
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    lines += ["", "| speed | eigenvalues, Helisim -> heliflight (**x**: outside 10%) |"]
+    lines += ["|---|---|"]
+    for s in speeds:
+        pairs = [p for p in agreement_.eigenvalues[s] if p[0].imag >= 0]
+        text = "; ".join(f"{e:.3f} -> {x:.3f}{'' if ok else ' **x**'}" for e, x, ok in pairs)
+        lines.append(f"| {s} kt | {text} |")
+    lines += ["", "| speed | trim pitch, roll attitude error [deg] |", "|---|---|"]
+    for s in speeds:
+        pitch, roll = np.degrees(agreement_.attitudes[s])
+        lines.append(f"| {s} kt | {pitch:+.2f}, {roll:+.2f} |")
+    return lines + [""]
+
+
+def _summary(name, agreement_):
+    return (
+        f"| {name} | {agreement_.element_share:.0%} | {agreement_.eigenvalue_share:.0%} | "
+        f"{np.degrees(agreement_.worst_attitude_error):.2f} |"
+    )
+
+
+def _other_aircraft_lines():
     from heliflight import load_aircraft
-    from heliflight.files import atomic_write, atomic_write_text
     from heliflight.linearize import linearize
     from heliflight.trim import trim_sweep
+    from heliflight.units import KNOT
+
+    lines = [
+        "## The Lynx and the Puma: the same data checks, no tables",
+        "",
+        "Their data went through the same conversions (fin incidence, tail rotor without delta_3",
+        "and blockage, tail-rotor collective sign, no downwash, distances from the cg; the Lynx",
+        "fuselage scaled from the corrected Bo105's). We have no Helisim tables for them (they",
+        "are kept for independent checks). Trims straight and level at sea level, padfield",
+        "reduction:",
+        "",
+        "| aircraft | speed [kt] | pitch [deg] | roll [deg] | theta_0 [deg] | theta_0T [deg] |"
+        " modes |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for name in ("lynx", "puma"):
+        aircraft = load_aircraft(name)
+        for result in trim_sweep(aircraft, (0, 60, 120)):
+            model = linearize(aircraft, result)
+            modes = ", ".join(
+                f"{m.name} {m.eigenvalue.real:.2f}{m.eigenvalue.imag:+.2f}j" for m in model.modes
+            )
+            lines.append(
+                f"| {aircraft.name} | {result.condition['airspeed'] / KNOT:.0f} | "
+                f"{np.degrees(result.states['pitch_attitude']):.2f} | "
+                f"{np.degrees(result.states['roll_attitude']):.2f} | "
+                f"{np.degrees(result.controls['collective_pitch']):.2f} | "
+                f"{np.degrees(result.controls['tail_rotor_collective']):.2f} | {modes} |"
+            )
+    return lines + [""]
+
+
+def main(argv=None) -> int:
+    """``python -m heliflight.validation [--out docs]``: docs/validation.md and its figures."""
+    import argparse
+
+    from heliflight.files import atomic_write_text
 
     parser = argparse.ArgumentParser(description=main.__doc__)
     parser.add_argument("--out", type=Path, default=Path("docs"))
     args = parser.parse_args(argv)
-    aircraft = load_aircraft("bo105")
+    args.out.mkdir(parents=True, exist_ok=True)
     helisim = load_helisim()
     speeds = list(range(0, 141, 10))
-    trims = trim_sweep(aircraft, speeds)
-    options = ("eliminate", "truncate")
-    models = {o: [linearize(aircraft, t, harmonic_inflow=o) for t in trims] for o in options}
-    fig, axes = plt.subplots(4, 5, figsize=(16, 11), sharex=True)
-    for ax, name in zip(axes.flat, MAIN_TERMS, strict=True):
-        for option, style in zip(options, ("-", "--"), strict=True):
-            values = [element(m.A, m.B, name) for m in models[option]]
-            ax.plot(speeds, values, style, label=f"heliflight, harmonic inflow {option}d")
-        ax.plot(sorted(helisim), [element(*helisim[v], name) for v in sorted(helisim)], "ko",
-                label="Helisim (Padfield App. 4B.3)")  # fmt: skip
-        ax.set_title(name)
-        ax.grid(True)
-    axes.flat[0].legend(fontsize=7)
-    for ax in axes[-1]:
-        ax.set_xlabel("airspeed [kt]")
-    fig.suptitle("Bo105: 8-state derivatives against Padfield's Helisim")
-    fig.tight_layout()
-    plot = atomic_write(
-        args.out / "validation_bo105.png", lambda tmp: fig.savefig(tmp, format="png", dpi=90)
-    )
-    plt.close(fig)
-    lines = []
-    for option in options:
-        lines += [f"## Harmonic inflow {option}d", ""]
-        for speed in sorted(helisim):
-            lines += comparison_table(models[option][speeds.index(speed)], helisim[speed], speed)
-    tables = atomic_write_text(args.out / "validation_tables.md", "\n".join(lines) + "\n")
-    print(f"wrote {plot}\nwrote {tables}")
+    models = {r: bo105_models(r, speeds) for r in ("padfield", "full")}
+    results = {r: agreement(m, helisim) for r, m in models.items()}
+    plots = _plot(models, helisim, args.out)
+    padfield = results["padfield"]
+    outside = padfield.outside()
+    lines = [
+        "# Validation: the Bo105 against Padfield's Helisim (Appendix 4B.3)",
+        "",
+        "Written by `python -m heliflight.validation` (do not edit by hand; the explanations",
+        "live in heliflight/validation.py). Reference: `shared/reference/helisim_bo105_AB.csv`,",
+        "shipped as heliflight/reference/helisim_bo105_AB.csv: Helisim's 8-state A and B at 0,",
+        "40, 80 and 120 kt, straight and level at sea level. Nothing was tuned to the tables.",
+        "",
+        "The measure: each of the 27 key elements agrees within 10% of the larger of its",
+        "Helisim value and 10% of its largest Helisim value over the four speeds; each Helisim",
+        "eigenvalue, matched one to one with heliflight's, within 10% of its magnitude; the trim",
+        "pitch and roll within 0.5 deg of those implied by the tables' gravity terms.",
+        "tests/test_validation.py pins it.",
+        "",
+        "| reduction | key elements within 10% | eigenvalues within 10% | worst attitude error"
+        " [deg] |",
+        "|---|---|---|---|",
+        _summary("padfield (default)", padfield),
+        _summary("full", results["full"]),
+        "",
+        f"![derivatives against Helisim]({plots[0].name})",
+        "",
+        "Solid: padfield reduction; dashed: full; dots: Helisim.",
+        "",
+        f"![eigenvalues]({plots[1].name})",
+        "",
+        DATA_DECISIONS,
+        REDUCTION_NOTES,
+        "## Elements outside 10% (padfield reduction), and why",
+        "",
+    ]
+    by_reason = {}
+    for name, at in outside.items():
+        by_reason.setdefault(EXPLANATIONS.get(name, "not yet explained."), []).append((name, at))
+    for reason, names in by_reason.items():
+        where = "; ".join(f"**{n}** ({', '.join(f'{s} kt' for s in at)})" for n, at in names)
+        lines.append(f"- {where}: {reason}")
+    lines += ["", "## The tables", ""]
+    lines += tables_markdown(padfield, "padfield reduction (default)")
+    lines += tables_markdown(results["full"], "full reduction")
+    lines += _other_aircraft_lines()
+    document = atomic_write_text(args.out / "validation.md", "\n".join(lines))
+    for path in (*plots, document):
+        print(f"wrote {path}")
     return 0
 
 
