@@ -142,8 +142,9 @@ def run_demo(
         "",
         "![eigenvalues](" + paths[3].name + ")",
     ]
-    if helisim is not None and set(helisim) <= set(speeds):
-        measure = agreement({s: models[speeds.index(s)] for s in helisim}, helisim)
+    shared = {s: helisim[s] for s in helisim if s in speeds} if helisim else {}
+    if shared:  # Helisim's speeds among the demo's (all four by default)
+        measure = agreement({s: models[speeds.index(s)] for s in shared}, shared)
         lines += [
             "",
             "## Against Padfield's Helisim (Appendix 4B.3; docs/validation.md)",
@@ -151,7 +152,7 @@ def run_demo(
             f"Key elements within 10%: {measure.element_share:.0%}; eigenvalues within 10%: "
             f"{measure.eigenvalue_share:.0%}; worst trim attitude error "
             f"{np.degrees(measure.worst_attitude_error):.2f} deg. Helisim's points are the "
-            "black dots in the derivative plot.",
+            f"black dots in the derivative plot (at {', '.join(f'{s} kt' for s in shared)}).",
             "",
         ]
         lines += tables_markdown(measure, f"{reduction} reduction")

@@ -126,15 +126,17 @@ def test_hover_heave_damping_equals_momentum_theory():
     closed form applies exactly."""
     # the closed form is the rotor's alone: no fuselage download, no tail surfaces
     aircraft = BO105.with_parameters(shaft_tilt=0.0, cg_forward_of_hub=0.0, **airframe_off())
-    model = linearize(aircraft, trim(aircraft, 0.0))
     p = PARAMETER.as_dict(aircraft.params)
     radius, omega = p["rotor_radius"], p["nominal_rotor_speed"]
     solidity = p["blade_count"] * p["blade_chord"] / (np.pi * radius)
     a0, rho = p["lift_curve_slope"], 101325.0 / (287.05287 * 288.15)
-    lambda_0 = trim(aircraft, 0.0).states["uniform_inflow"]
-    closed = -2 * a0 * solidity * np.pi * radius**2 * rho * omega * radius * lambda_0
-    closed /= (16 * lambda_0 + a0 * solidity) * p["mass"]
-    assert model.derivatives["Z_w"] == pytest.approx(closed, rel=1e-6)
+    for reduction, model_trimmed in (("padfield", "padfield"), ("full", "full")):
+        trimmed = trim(aircraft, 0.0, model=model_trimmed)
+        model = linearize(aircraft, trimmed, reduction=reduction)
+        lambda_0 = trimmed.states["uniform_inflow"]
+        closed = -2 * a0 * solidity * np.pi * radius**2 * rho * omega * radius * lambda_0
+        closed /= (16 * lambda_0 + a0 * solidity) * p["mass"]
+        assert model.derivatives["Z_w"] == pytest.approx(closed, rel=1e-6), reduction
 
 
 def test_a_trim_beyond_the_power_available_fails_with_the_reason():
