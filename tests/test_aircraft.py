@@ -57,10 +57,10 @@ BROKEN = [
     ),
     (
         'unit = "kg", source = "Table 4B.1" }\nroll',
-        'unit = "lb", source = "Table 4B.1" }\nroll',
+        'unit = "ft", source = "Table 4B.1" }\nroll',
         "parameters.mass.unit",
-        "'lb'",
-        "expected one of ['kg']",
+        "'ft'",
+        "same dimension as 'kg'",
     ),
     (
         "roll_yaw_product_of_inertia = { value = 660.0",
@@ -69,7 +69,13 @@ BROKEN = [
         "6600.0",
         "I_xz^2 < I_xx I_zz",
     ),
-    ("hub_height", "hub_heigth", "parameters.hub_heigth", "unknown parameter", "expected one of"),
+    (
+        "hub_height",
+        "hub_heigth",
+        "parameters.hub_heigth",
+        "unknown parameter",
+        "did you mean hub_height",
+    ),
     (
         "rotation_sense = { value = 1,",
         "rotation_sense = { value = 2,",
@@ -145,7 +151,7 @@ def test_broken_file_fails_with_a_clear_message(tmp_path, old, new, field, value
 def test_unparseable_file_and_unknown_name(tmp_path):
     path = tmp_path / "bad.toml"
     path.write_text("mass = = 3")
-    with pytest.raises(AircraftFileError, match="cannot read"):
+    with pytest.raises(AircraftFileError, match="not valid TOML"):
         load_aircraft(path)
     with pytest.raises(AircraftFileError, match="no aircraft named 'chinook'"):
         load_aircraft("chinook")
