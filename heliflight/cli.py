@@ -1,36 +1,239 @@
-"""Command line: ``heliflight demo``, ``rotor``, ``trim``, ``linearize``, ``derivatives``."""
+"""Command line: ``heliflight demo``, ``rotor``, ``trim``, ``linearize``, ``derivatives``,
+``simulate``.
+
+Every bad input is answered in one line naming the option (or file, or field), the value and
+what was expected; no traceback escapes (``--verbose`` shows the detail: the trim's residual
+table, the traceback of an internal error). Numeric options are checked when they are parsed:
+finite, and within the ranges below. Output paths are checked before any computation. Ctrl-C
+exits with one line and status 130 (SIGTERM: 143), removing any half-written file.
+
+Exit status: 0 done, 1 the computation failed honestly (a trim that does not converge or that
+the aircraft cannot fly, a simulation that diverged), 2 bad input, 3 an internal error (a bug:
+please report it with the ``--verbose`` output), 130/143 interrupted.
+"""
 
 import argparse
 import json
+import math
+import signal
 import sys
+import warnings
 from pathlib import Path
 
-import numpy as np
+# Ranges of the command-line options (the API checks its own arguments).
+SPEED_KT = (0.0, 300.0)  # beyond the fastest helicopters (about 255 kt)
+CLIMB_RATE = (-30.0, 30.0)  # m/s
+TURN_RATE = (-60.0, 60.0)  # deg/s
+SIDESLIP = (-180.0, 180.0)  # deg, not wrapped: 720 is an error, not 0
+ALTITUDE = (-500.0, 11000.0)  # m: the emitted ISA troposphere (derivation/atmosphere.py)
+DT = (1e-5, 0.05)  # s, RK4 step
+MAX_SWEEP_POINTS = 1000
 
-from heliflight import load_aircraft
+
+def _fmt(x: float) -> str:
+    return f"{x:g}"
+
+
+def number(low=None, high=None, *, above=None, unit=""):
+    """An argparse type: a finite float within [low, high] (or > above), else a one-line
+    argparse error naming the option, the value and the range."""
+    if above is not None:
+        expected = f"a finite number > {_fmt(above)}"
+    elif low is not None and high is not None:
+        expected = f"a finite number in [{_fmt(low)}, {_fmt(high)}]"
+    else:
+        expected = "a finite number"
+    if high is not None and above is not None:
+        expected += f" and <= {_fmt(high)}"
+    expected += f" {unit}" if unit else ""
+
+    def convert(text):
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"got {text!r}, expected {expected}") from None
+        bad = not math.isfinite(value)
+        bad = bad or (low is not None and value < low) or (high is not None and value > high)
+        bad = bad or (above is not None and not value > above)
+        if bad:
+            raise argparse.ArgumentTypeError(f"got {text!r}, expected {expected}")
+        return value
+
+    convert.__name__ = "number"
+    return convert
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (no usage block)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: {message} (see {self.prog} --help)\n")
+
+
+def _range_help(text, bounds, unit):
+    return f"{text} [{unit}], {_fmt(bounds[0])} to {_fmt(bounds[1])}"
+
+
+def _verbose(cmd, text="detail of failures: residual tables, tracebacks"):
+    cmd.add_argument("--verbose", action="store_true", help=text)
+
+
+def _flight_commands(commands):
+    """heliflight trim / linearize / derivatives / simulate (Padfield Ch. 4 and 5)."""
+    from heliflight.limits import MAX_SAMPLES
+
+    helps = {
+        "trim": "trim the aircraft in a steady flight condition",
+        "linearize": "trim, then the 8-state linear model and its modes",
+        "derivatives": "8-state derivatives and eigenvalues over a speed sweep (CSV and plots)",
+        "simulate": "trim, then simulate a response to pilot inputs (NetCDF, optional plot)",
+    }
+    speed = number(*SPEED_KT, unit="kt")
+    for name, text in helps.items():
+        cmd = commands.add_parser(name, help=text)
+        cmd.add_argument("aircraft", help="aircraft name or TOML path")
+        if name == "derivatives":
+            cmd.add_argument(
+                "--speeds",
+                default="0:140:20",
+                help=f"START:STOP:STEP or a comma list [kt], within {SPEED_KT}, at most "
+                f"{MAX_SWEEP_POINTS} points",
+            )
+            cmd.add_argument("--out", type=Path, default=Path("out"), help="output folder")
+            cmd.add_argument("--quiet", action="store_true", help="no progress bar or listing")
+            _verbose(cmd)
+        elif name == "simulate":
+            cmd.add_argument(
+                "--speed", type=speed, required=True, help=_range_help("airspeed", SPEED_KT, "kt")
+            )
+            cmd.add_argument(
+                "--input",
+                action="append",
+                default=[],
+                help="KIND:CHANNEL:AMPLITUDE_DEG:DURATION[:START], e.g. doublet:lateral:1:1 "
+                "(finite amplitude, start within the run, duration at least one step)",
+            )
+            cmd.add_argument(
+                "--duration",
+                type=number(above=0.0, unit="s"),
+                default=10.0,
+                help=f"length [s], a whole number of steps, at most {MAX_SAMPLES} steps",
+            )
+            cmd.add_argument(
+                "--dt",
+                type=number(*DT, unit="s"),
+                default=0.005,
+                help=_range_help("RK4 step", DT, "s"),
+            )
+            cmd.add_argument(
+                "--model",
+                default="full",
+                help="full (default) or a variant: fixed_speed, quasi_steady_flap, "
+                "static_inflow, lag (heliflight.simulate.MODELS); it starts from the full "
+                "model's trim",
+            )
+            cmd.add_argument("--out", type=Path, default=Path("run.nc"), help="NetCDF file")
+            cmd.add_argument("--plot", type=Path, default=None, help="PNG of the response")
+            cmd.add_argument("--quiet", action="store_true", help="no progress bar or listing")
+            _verbose(cmd)
+        else:
+            cmd.add_argument(
+                "--speed", type=speed, required=True, help=_range_help("airspeed", SPEED_KT, "kt")
+            )
+            cmd.add_argument("--json", action="store_true", help="print one JSON object")
+            _verbose(cmd, "residuals per iteration; the residual table of a failed trim")
+        cmd.add_argument(
+            "--climb-rate",
+            type=number(*CLIMB_RATE, unit="m/s"),
+            default=0.0,
+            help=_range_help("rate of climb", CLIMB_RATE, "m/s"),
+        )
+        cmd.add_argument(
+            "--turn-rate",
+            type=number(*TURN_RATE, unit="deg/s"),
+            default=0.0,
+            help=_range_help("turn rate", TURN_RATE, "deg/s"),
+        )
+        cmd.add_argument(
+            "--sideslip",
+            type=number(*SIDESLIP, unit="deg"),
+            default=0.0,
+            help=_range_help("sideslip", SIDESLIP, "deg"),
+        )
+        cmd.add_argument(
+            "--altitude",
+            type=number(*ALTITUDE, unit="m"),
+            default=0.0,
+            help=_range_help("altitude, ISA troposphere", ALTITUDE, "m"),
+        )
+        if name in ("trim", "linearize", "derivatives", "simulate"):
+            cmd.add_argument(
+                "--allow-beyond-travel",
+                action="store_true",
+                help="flag, instead of refusing, a trim beyond the aircraft's control travel",
+            )
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="heliflight", description="Helicopter flight dynamics after Padfield")
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    demo_cmd = commands.add_parser("demo", help="run the demonstration and write a report")
+    demo_cmd.add_argument("--out", type=Path, default=Path("out"), help="output folder")
+    demo_cmd.add_argument("--aircraft", default="bo105", help="aircraft name or TOML path")
+    _verbose(demo_cmd)
+    rotor_cmd = commands.add_parser("rotor", help="the main rotor alone in steady conditions")
+    rotor_cmd.add_argument("aircraft", help="aircraft name or TOML path")
+    rotor_cmd.add_argument(
+        "--mu", type=number(0.0, 1.0), required=True, help="advance ratio, 0 to 1"
+    )
+    rotor_cmd.add_argument(
+        "--mu-z",
+        type=number(-1.0, 1.0),
+        default=0.0,
+        help="velocity down the shaft / (Omega R), -1 to 1",
+    )
+    for name in ("theta0", "theta1s", "theta1c"):
+        rotor_cmd.add_argument(
+            f"--{name}",
+            type=number(-90.0, 90.0, unit="deg"),
+            default=0.0,
+            required=name == "theta0",
+            help=f"{name} [deg] (cyclics in hub-wind axes), -90 to 90",
+        )
+    rotor_cmd.add_argument(
+        "--p-bar", type=number(-1.0, 1.0), default=0.0, help="roll rate / Omega, -1 to 1"
+    )
+    rotor_cmd.add_argument(
+        "--q-bar", type=number(-1.0, 1.0), default=0.0, help="pitch rate / Omega, -1 to 1"
+    )
+    rotor_cmd.add_argument(
+        "--height-over-R", type=number(above=0.0, high=1e3), default=None, help="hub height / R"
+    )
+    rotor_cmd.add_argument("--json", action="store_true", help="print one JSON object")
+    _verbose(rotor_cmd)
+    _flight_commands(commands)
+    return parser
 
 
 def rotor(args) -> int:
     """The main rotor alone: quasi-steady flapping and uniform inflow (Padfield Sec. 3.2.1)."""
-    from heliflight.aircraft import AircraftFileError
-    from heliflight.rotor import RotorInputError, solve_rotor
+    import numpy as np
 
-    try:
-        aircraft = load_aircraft(args.aircraft)
-        solution = solve_rotor(
-            aircraft,
-            args.mu,
-            args.mu_z,
-            np.radians(args.theta0),
-            np.radians(args.theta1s),
-            np.radians(args.theta1c),
-            args.p_bar,
-            args.q_bar,
-            args.height_over_R,
-        )
-    except (AircraftFileError, RotorInputError) as error:
-        print(f"heliflight rotor: {error}", file=sys.stderr)
-        return 2
+    from heliflight import load_aircraft
+    from heliflight.rotor import solve_rotor
+
+    aircraft = load_aircraft(args.aircraft)
+    solution = solve_rotor(
+        aircraft,
+        args.mu,
+        args.mu_z,
+        np.radians(args.theta0),
+        np.radians(args.theta1s),
+        np.radians(args.theta1c),
+        args.p_bar,
+        args.q_bar,
+        args.height_over_R,
+    )
     result = {
         "CT": solution.thrust_coefficient,
         "CH": solution.h_force_coefficient,
@@ -42,6 +245,13 @@ def rotor(args) -> int:
         "beta1s_deg": float(np.degrees(solution.lateral_flapping)),
         "converged": solution.converged,
     }
+    if not solution.converged:
+        print(
+            f"heliflight rotor: not converged after {solution.iterations} iterations "
+            f"(largest residual {solution.residual_norm:.3g})",
+            file=sys.stderr,
+        )
+        return 1
     if args.json:
         print(json.dumps(result))
     else:
@@ -52,101 +262,84 @@ def rotor(args) -> int:
                 if not isinstance(value, bool)
                 else f"  {key:11s} {value}"
             )
-    if not solution.converged:
-        print(
-            f"heliflight rotor: not converged after {solution.iterations} iterations "
-            f"(largest residual {solution.residual_norm:.3g})",
-            file=sys.stderr,
-        )
-        return 1
     return 0
 
 
-def _flight_commands(commands):
-    """heliflight trim / linearize / derivatives (Padfield Ch. 4)."""
-    helps = {
-        "trim": "trim the aircraft in a steady flight condition",
-        "linearize": "trim, then the 8-state linear model and its modes",
-        "derivatives": "8-state derivatives and eigenvalues over a speed sweep (CSV and plots)",
-        "simulate": "trim, then simulate a response to pilot inputs (NetCDF, optional plot)",
-    }
-    for name, text in helps.items():
-        cmd = commands.add_parser(name, help=text)
-        cmd.add_argument("aircraft", help="aircraft name or TOML path")
-        if name == "derivatives":
-            cmd.add_argument("--speeds", default="0:140:20", help="START:STOP:STEP [kt]")
-            cmd.add_argument("--out", type=Path, default=Path("out"), help="output folder")
-            cmd.add_argument("--quiet", action="store_true", help="no progress bar or listing")
-        elif name == "simulate":
-            cmd.add_argument("--speed", type=float, required=True, help="airspeed [kt]")
-            cmd.add_argument(
-                "--input",
-                action="append",
-                default=[],
-                help="KIND:CHANNEL:AMPLITUDE_DEG:DURATION[:START], e.g. doublet:lateral:1:1",
-            )
-            cmd.add_argument("--duration", type=float, default=10.0, help="length [s]")
-            cmd.add_argument("--dt", type=float, default=0.005, help="RK4 step [s]")
-            cmd.add_argument(
-                "--model",
-                default="full",
-                help="full (default) or a variant: fixed_speed, quasi_steady_flap, "
-                "static_inflow, lag (heliflight.simulate.MODELS); it starts from the full "
-                "model's trim",
-            )
-            cmd.add_argument("--out", type=Path, default=Path("run.nc"), help="NetCDF file")
-            cmd.add_argument("--plot", type=Path, default=None, help="PNG of the response")
-            cmd.add_argument("--quiet", action="store_true", help="no progress bar or listing")
-        else:
-            cmd.add_argument("--speed", type=float, required=True, help="airspeed [kt]")
-            cmd.add_argument("--json", action="store_true", help="print one JSON object")
-            cmd.add_argument("--verbose", action="store_true", help="residuals per iteration")
-        cmd.add_argument("--climb-rate", type=float, default=0.0, help="rate of climb [m/s]")
-        cmd.add_argument("--turn-rate", type=float, default=0.0, help="turn rate [deg/s]")
-        cmd.add_argument("--sideslip", type=float, default=0.0, help="sideslip [deg]")
-        cmd.add_argument("--altitude", type=float, default=0.0, help="altitude [m], ISA")
+def _one_line(error) -> str:
+    """The first line of an error's message (the detail is for --verbose)."""
+    lines = str(error).strip().splitlines() or [type(error).__name__]
+    return lines[0].removesuffix("; scaled residuals:")
+
+
+def _print_warning(message, category, filename, lineno, file=None, line=None):
+    print(f"heliflight: warning: {_one_line(message)}", file=sys.stderr)
+
+
+def _raise_interrupted(signum, frame):
+    from heliflight.errors import Interrupted
+
+    raise Interrupted(signum)
+
+
+def _run(args) -> int:
+    if args.command == "rotor":
+        return rotor(args)
+    from heliflight import commands as flight
+
+    if args.command == "demo":
+        return flight.demo_command(args)
+    return getattr(flight, args.command + "_command")(args)
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(
-        prog="heliflight", description="Helicopter flight dynamics after Padfield"
-    )
-    commands = parser.add_subparsers(dest="command", required=True)
-    demo_cmd = commands.add_parser("demo", help="run the demonstration and write a report")
-    demo_cmd.add_argument("--out", type=Path, default=Path("out"), help="output folder")
-    demo_cmd.add_argument("--aircraft", default="bo105", help="aircraft name or TOML path")
-    rotor_cmd = commands.add_parser("rotor", help="the main rotor alone in steady conditions")
-    rotor_cmd.add_argument("aircraft", help="aircraft name or TOML path")
-    rotor_cmd.add_argument("--mu", type=float, required=True, help="advance ratio")
-    rotor_cmd.add_argument(
-        "--mu-z", type=float, default=0.0, help="velocity down the shaft / (Omega R)"
-    )
-    for name in ("theta0", "theta1s", "theta1c"):
-        rotor_cmd.add_argument(
-            f"--{name}",
-            type=float,
-            default=0.0,
-            required=name == "theta0",
-            help=f"{name} [deg] (cyclics in hub-wind axes)",
+    parser = build_parser()
+    args = parser.parse_args(argv)  # bad options: one line from argparse, exit 2
+    prog = f"heliflight {args.command}"
+    verbose = getattr(args, "verbose", False)
+    previous_term = None
+    if hasattr(signal, "SIGTERM"):
+        try:
+            previous_term = signal.signal(signal.SIGTERM, _raise_interrupted)
+        except ValueError:  # not the main thread
+            previous_term = None
+    try:
+        with warnings.catch_warnings():
+            warnings.showwarning = _print_warning
+            return _run(args)
+    except KeyboardInterrupt as error:
+        signum = getattr(error, "signum", signal.SIGINT)
+        print(f"{prog}: interrupted; no partial output was kept", file=sys.stderr)
+        return 128 + int(signum)
+    except Exception as error:
+        from heliflight.errors import InputError
+        from heliflight.simulate import SimulationDiverged
+        from heliflight.trim import TrimError
+
+        if isinstance(error, TrimError | SimulationDiverged):
+            print(f"{prog}: {_one_line(error)}", file=sys.stderr)
+            if verbose:
+                print(str(error), file=sys.stderr)
+            return 1
+        if isinstance(error, InputError | ValueError):
+            print(f"{prog}: {_one_line(error)}", file=sys.stderr)
+            return 2
+        if isinstance(error, OSError):
+            where = f"{error.filename}: " if error.filename else ""
+            print(f"{prog}: {where}{error.strerror or error}", file=sys.stderr)
+            return 2
+        print(
+            f"{prog}: internal error {type(error).__name__}: {_one_line(error)}"
+            + ("" if verbose else " (rerun with --verbose for the traceback)"),
+            file=sys.stderr,
         )
-    rotor_cmd.add_argument("--p-bar", type=float, default=0.0, help="roll rate / Omega")
-    rotor_cmd.add_argument("--q-bar", type=float, default=0.0, help="pitch rate / Omega")
-    rotor_cmd.add_argument("--height-over-R", type=float, default=None, help="hub height / R")
-    rotor_cmd.add_argument("--json", action="store_true", help="print one JSON object")
-    _flight_commands(commands)
-    args = parser.parse_args(argv)
-    if args.command == "rotor":
-        return rotor(args)
-    if args.command in ("trim", "linearize", "derivatives", "simulate"):
-        from heliflight import commands as flight
+        if verbose:
+            import traceback
 
-        return getattr(flight, args.command + "_command")(args)
-    if args.command == "demo":
-        from heliflight.demo import run_demo
-
-        for path in run_demo(args.out, args.aircraft):
-            print(f"wrote {path}")
-    return 0
+            traceback.print_exc()
+        return 3
+    finally:
+        if previous_term is not None:
+            signal.signal(signal.SIGTERM, previous_term)
 
 
 if __name__ == "__main__":

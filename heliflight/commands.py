@@ -1,20 +1,33 @@
-"""The flight-mechanics commands: ``trim``, ``linearize`` and ``derivatives`` (Padfield Ch. 4).
+"""The flight-mechanics commands: ``trim``, ``linearize``, ``derivatives``, ``simulate`` and
+``demo`` (Padfield Ch. 4 and 5).
 
-Degrees, knots and kW appear only here, at the edge; everything below is SI.
+Degrees, knots and kW appear only here, at the edge; everything below is SI. The commands raise
+the documented exceptions (heliflight.errors, TrimError, SimulationDiverged); heliflight.cli
+turns each into one line. Inputs and output paths are checked before any computation.
 """
 
 import csv
 import io
 import json
 import sys
+from pathlib import Path
 
 import numpy as np
 
 from heliflight import load_aircraft
-from heliflight.aircraft import AircraftFileError
-from heliflight.files import atomic_write, atomic_write_text
+from heliflight.errors import InputError
+from heliflight.files import (
+    atomic_write,
+    atomic_write_text,
+    check_output_dir,
+    check_output_file,
+    inside,
+    safe_name,
+)
+from heliflight.limits import describe_flags
 from heliflight.linearize import COLUMN_NAMES, CONTROL_NAMES, ROW_NAMES, linearize
-from heliflight.trim import TrimError, trim, trim_sweep
+from heliflight.trim import trim, trim_sweep
+from heliflight.units import KNOT
 
 
 def trim_summary(result) -> dict:
@@ -35,6 +48,8 @@ def trim_summary(result) -> dict:
         "power_kw": result.outputs["power_required"] / 1e3,
         "rotor_speed_rad_s": s["rotor_speed"],
         "converged": result.converged,
+        "power_state": result.flags.get("power_state", "powered"),
+        "beyond_travel": sorted(result.flags.get("beyond_travel", {})),
     }
 
 
@@ -44,12 +59,15 @@ def _condition(args) -> dict:
         turn_rate_deg_s=args.turn_rate,
         sideslip_deg=args.sideslip,
         altitude=args.altitude,
+        allow_beyond_travel=getattr(args, "allow_beyond_travel", False),
     )
 
 
-def _fail(command, error) -> int:
-    print(f"heliflight {command}: {error}", file=sys.stderr)
-    return 1 if isinstance(error, TrimError) else 2
+def _notes(command, result):
+    """One line on stderr for each flag of a trim (autorotative, beyond travel)."""
+    speed = result.condition["airspeed"] / KNOT
+    for note in describe_flags(result.flags):
+        print(f"heliflight {command}: note: at {speed:.4g} kt, {note}", file=sys.stderr)
 
 
 def _print_table(title, values: dict):
@@ -60,11 +78,9 @@ def _print_table(title, values: dict):
 
 
 def trim_command(args) -> int:
-    try:
-        aircraft = load_aircraft(args.aircraft)
-        result = trim(aircraft, args.speed, verbose=args.verbose, **_condition(args))
-    except (AircraftFileError, TrimError, ValueError) as error:
-        return _fail("trim", error)
+    aircraft = load_aircraft(args.aircraft)
+    result = trim(aircraft, args.speed, verbose=args.verbose, **_condition(args))
+    _notes("trim", result)
     summary = trim_summary(result)
     if args.json:
         print(json.dumps(summary))
@@ -74,12 +90,10 @@ def trim_command(args) -> int:
 
 
 def linearize_command(args) -> int:
-    try:
-        aircraft = load_aircraft(args.aircraft)
-        result = trim(aircraft, args.speed, verbose=args.verbose, **_condition(args))
-        model = linearize(aircraft, result)
-    except (AircraftFileError, TrimError, ValueError) as error:
-        return _fail("linearize", error)
+    aircraft = load_aircraft(args.aircraft)
+    result = trim(aircraft, args.speed, verbose=args.verbose, **_condition(args))
+    _notes("linearize", result)
+    model = linearize(aircraft, result)
     output = model.as_dict() | {"trim": trim_summary(result)}
     if args.json:
         print(json.dumps(output))
@@ -98,17 +112,29 @@ def linearize_command(args) -> int:
 def simulate_command(args) -> int:
     from heliflight.inputs import parse
     from heliflight.results_io import save
-    from heliflight.simulate import SimulationDiverged, simulate
+    from heliflight.simulate import check_steps, model_layout, simulate
 
     try:
-        aircraft = load_aircraft(args.aircraft)
-        inputs = [parse(spec) for spec in args.input]
-        start = trim(aircraft, args.speed, **_condition(args))
-        run = simulate(
-            aircraft, start, inputs, args.duration, args.dt, not args.quiet, model=args.model
-        )
-    except (AircraftFileError, TrimError, SimulationDiverged, ValueError) as error:
-        return _fail("simulate", error)
+        check_steps(args.duration, args.dt)
+    except InputError as error:
+        raise InputError(f"--duration/--dt: {error}") from None
+    inputs = []
+    for spec in args.input:
+        source = parse(spec)
+        source.check_run(args.duration, args.dt, f"--input {spec!r}")
+        inputs.append(source)
+    model_layout(args.model)
+    check_output_file(args.out, "--out")
+    if args.plot:
+        check_output_file(args.plot, "--plot")
+        if Path(args.plot).resolve() == Path(args.out).resolve():
+            raise InputError(f"--plot: {args.plot} is also --out; expected two different files")
+    aircraft = load_aircraft(args.aircraft)
+    start = trim(aircraft, args.speed, **_condition(args))
+    _notes("simulate", start)
+    run = simulate(
+        aircraft, start, inputs, args.duration, args.dt, not args.quiet, model=args.model
+    )
     written = [save(run, args.out, {"aircraft": aircraft.name, "speed_kt": args.speed})]
     if args.plot:
         written.append(plot_response(run, args.plot, f"{aircraft.name} at {args.speed:g} kt"))
@@ -151,33 +177,98 @@ def plot_response(run, path, title):
     return written
 
 
-def parse_speeds(text: str) -> list[float]:
-    """ "0:140:20" -> [0, 20, ..., 140]; "0,40,80" -> [0, 40, 80]."""
+def parse_speeds(text: str, bounds=(0.0, 300.0), max_points=1000) -> list[float]:
+    """ "0:140:20" -> [0, 20, ..., 140]; "0,40,80" -> [0, 40, 80]. Raises InputError (naming
+    --speeds) unless every speed is finite and within ``bounds`` [kt], the list non-empty, in
+    increasing order and at most ``max_points`` long."""
+    expected = (
+        f"expected START:STOP:STEP (STOP >= START, STEP > 0) or an increasing comma list, "
+        f"speeds in [{bounds[0]:g}, {bounds[1]:g}] kt, at most {max_points} points"
+    )
     try:
         if ":" in text:
             start, stop, step = (float(x) for x in text.split(":"))
-            if step <= 0 or stop < start:
+            if not all(np.isfinite((start, stop, step))) or step <= 0 or stop < start:
                 raise ValueError
-            return list(np.arange(start, stop + step / 2, step))
-        return [float(x) for x in text.split(",")]
+            if (stop - start) / step + 1 > max_points:
+                raise ValueError
+            count = int(np.floor((stop - start) / step + 1e-9)) + 1
+            speeds = [start + k * step for k in range(count)]
+        else:
+            speeds = [float(x) for x in text.split(",")]
     except ValueError:
-        raise ValueError(
-            f"--speeds: got {text!r}, expected START:STOP:STEP (STEP > 0) or a comma list"
-        ) from None
+        raise InputError(f"--speeds: got {text!r}, {expected}") from None
+    if not speeds or len(speeds) > max_points:
+        raise InputError(f"--speeds: got {text!r} ({len(speeds)} points), {expected}")
+    for speed in speeds:
+        if not (np.isfinite(speed) and bounds[0] <= speed <= bounds[1]):
+            raise InputError(f"--speeds: got {text!r} (speed {speed:g} kt), {expected}")
+    if any(b <= a for a, b in zip(speeds, speeds[1:], strict=False)):
+        raise InputError(f"--speeds: got {text!r} (not increasing), {expected}")
+    return speeds
+
+
+def _failure_reason(error) -> str:
+    return str(error).strip().splitlines()[0].removesuffix("; scaled residuals:")
 
 
 def derivatives_command(args) -> int:
-    try:
-        aircraft = load_aircraft(args.aircraft)
-        speeds = parse_speeds(args.speeds)
-        results = trim_sweep(aircraft, speeds, progress=not args.quiet, **_condition(args))
-    except (AircraftFileError, TrimError, ValueError) as error:
-        return _fail("derivatives", error)
-    models = [linearize(aircraft, r) for r in results]
-    paths = write_derivative_files(args.out, aircraft.name, speeds, models)
+    from heliflight.cli import MAX_SWEEP_POINTS, SPEED_KT
+
+    speeds = parse_speeds(args.speeds, SPEED_KT, MAX_SWEEP_POINTS)
+    check_output_dir(args.out, "--out")
+    aircraft = load_aircraft(args.aircraft)
+    failures = []
+    results = trim_sweep(
+        aircraft, speeds, progress=not args.quiet, failures=failures, **_condition(args)
+    )
+    failed = {speed for speed, _ in failures}
+    good, models = [], []
+    for speed, result in zip([s for s in speeds if s not in failed], results, strict=True):
+        try:
+            models.append(linearize(aircraft, result))
+        except (ValueError, ArithmeticError, np.linalg.LinAlgError) as error:
+            failures.append((speed, error))
+            continue
+        good.append(speed)
+        _notes("derivatives", result)
+    failures.sort(key=lambda item: item[0])
+    paths = []
+    if good:
+        paths += write_derivative_files(args.out, aircraft.name, good, models)
+    if failures:
+        paths.append(write_failures(args.out, aircraft.name, failures))
+        for speed, error in failures:
+            print(
+                f"heliflight derivatives: {speed:g} kt failed: {_failure_reason(error)}",
+                file=sys.stderr,
+            )
     if not args.quiet:
         for path in paths:
             print(f"wrote {path}")
+    if not good:
+        print(f"heliflight derivatives: no point of {args.speeds!r} trimmed", file=sys.stderr)
+        return 1
+    return 1 if failures else 0
+
+
+def write_failures(out_dir, name, failures):
+    """A CSV of the sweep points that failed and why (airspeed_kt, error, reason)."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer)
+    writer.writerow(["airspeed_kt", "error", "reason"])
+    for speed, error in failures:
+        writer.writerow([f"{speed:g}", type(error).__name__, _failure_reason(error)])
+    return atomic_write_text(inside(out_dir, f"{safe_name(name)}_failures.csv"), buffer.getvalue())
+
+
+def demo_command(args) -> int:
+    from heliflight.demo import run_demo
+
+    check_output_dir(args.out, "--out")
+    load_aircraft(args.aircraft)  # a bad name fails in one line before any work
+    for path in run_demo(args.out, args.aircraft):
+        print(f"wrote {path}")
     return 0
 
 
@@ -198,7 +289,8 @@ def write_derivative_files(out_dir, name, speeds, models):
                 writer.writerow([f"{speed:g}", "A", f"{row}_{column}", f"{model.A[i, j]:.6g}"])
             for j, column in enumerate(CONTROL_NAMES):
                 writer.writerow([f"{speed:g}", "B", f"{row}_{column}", f"{model.B[i, j]:.6g}"])
-    table = atomic_write_text(out_dir / f"{name.lower()}_derivatives.csv", buffer.getvalue())
+    out_dir, stem = Path(out_dir), safe_name(name)
+    table = atomic_write_text(inside(out_dir, f"{stem}_derivatives.csv"), buffer.getvalue())
 
     main = ("X_u", "Z_w", "M_u", "M_w", "M_q", "Y_v", "L_v", "L_p", "N_v", "N_r")
     fig, axes = plt.subplots(2, 5, figsize=(14, 5.5), sharex=True)
@@ -211,7 +303,7 @@ def write_derivative_files(out_dir, name, speeds, models):
     fig.suptitle(f"{name}: stability derivatives (8-state model, SI per unit mass/inertia)")
     fig.tight_layout()
     plot = atomic_write(
-        out_dir / f"{name.lower()}_derivatives.png",
+        inside(out_dir, f"{stem}_derivatives.png"),
         lambda tmp: fig.savefig(tmp, format="png", dpi=100),
     )
     plt.close(fig)
@@ -228,7 +320,7 @@ def write_derivative_files(out_dir, name, speeds, models):
     ax.legend(fontsize=7)
     fig.tight_layout()
     roots = atomic_write(
-        out_dir / f"{name.lower()}_eigenvalues.png",
+        inside(out_dir, f"{stem}_eigenvalues.png"),
         lambda tmp: fig.savefig(tmp, format="png", dpi=100),
     )
     plt.close(fig)
@@ -236,6 +328,7 @@ def write_derivative_files(out_dir, name, speeds, models):
 
 
 __all__ = [
+    "demo_command",
     "derivatives_command",
     "linearize_command",
     "simulate_command",

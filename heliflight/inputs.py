@@ -8,15 +8,20 @@ of travel on a pilot control, e.g. ``step:collective_lever:0.05:1``. Blade-pitch
 abbreviated: collective, longitudinal, lateral, pedal (or tail).
 """
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from heliflight.errors import InputError
 from heliflight.layout import CONTROL, Layout
 
 PILOT = Layout("PILOT_CONTROL")
 
 KINDS = ("step", "pulse", "doublet", "3211", "sweep")
+# Amplitude bounds of command-line specs (parse): beyond any control travel.
+MAX_BLADE_PITCH_AMPLITUDE = math.radians(30.0)  # rad
+MAX_PILOT_AMPLITUDE = 2.0  # fraction of travel: stop to stop
 _ALIASES = {
     "collective": "collective_pitch",
     "longitudinal": "longitudinal_cyclic",
@@ -42,14 +47,55 @@ class Input:
 
     def __post_init__(self):
         if self.kind not in (*KINDS, "series"):
-            raise ValueError(f"input kind: got {self.kind!r}, expected one of {KINDS}")
+            raise InputError(f"input kind: got {self.kind!r}, expected one of {KINDS}")
         if self.channel not in CONTROL.index and self.channel not in PILOT.index:
-            raise ValueError(
+            raise InputError(
                 f"input channel: got {self.channel!r}, expected a blade-pitch demand "
                 f"{CONTROL.names} or a pilot control {PILOT.names}"
             )
+        for name in ("amplitude", "duration", "start"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int | float | np.floating):
+                raise InputError(f"input {name}: got {value!r}, expected a finite number")
+            if not math.isfinite(value):
+                raise InputError(f"input {name}: got {value!r}, expected a finite number")
         if not self.duration > 0 and self.kind != "step":
-            raise ValueError(f"input duration: got {self.duration!r}, expected > 0")
+            raise InputError(f"input duration: got {self.duration!r}, expected > 0")
+        if self.start < 0:
+            raise InputError(f"input start: got {self.start!r} s, expected >= 0")
+        if self.kind == "series":
+            times, values = self.samples
+            if times.ndim != 1 or times.shape != values.shape or times.size < 1:
+                raise InputError(
+                    f"input series: got times {times.shape} and values {values.shape}, "
+                    "expected two 1-d arrays of the same length"
+                )
+            if not (np.all(np.isfinite(times)) and np.all(np.isfinite(values))):
+                raise InputError("input series: expected finite times and values")
+            if np.any(np.diff(times) <= 0):
+                raise InputError("input series: expected strictly increasing times")
+
+    def check_run(self, duration: float, dt: float, label: str | None = None) -> None:
+        """Raise InputError unless the input acts within a run of ``duration`` s with step
+        ``dt`` s: it starts before the end, and a shaped input lasts at least one step."""
+        label = label or f"input {self.kind}:{self.channel}"
+        if self.kind == "series":
+            times = self.samples[0]
+            if times[0] >= duration:
+                raise InputError(
+                    f"{label}: the series starts at {times[0]:g} s, after the run ends "
+                    f"({duration:g} s)"
+                )
+            return
+        if not self.start < duration:
+            raise InputError(
+                f"{label}: start {self.start:g} s, expected a start within the run "
+                f"(0 to {duration:g} s)"
+            )
+        if self.kind != "step" and self.duration < dt:
+            raise InputError(
+                f"{label}: duration {self.duration:g} s, expected at least one step ({dt:g} s)"
+            )
 
     @property
     def on_pilot_control(self) -> bool:
@@ -93,8 +139,14 @@ def series(channel: str, times, values) -> Input:
 def parse(spec: str) -> Input:
     """``KIND:CHANNEL:AMPLITUDE_DEG:DURATION[:START]`` -> Input."""
     parts = spec.split(":")
+    if parts[0] == "series":
+        raise InputError(
+            f"input {spec[:40]!r}: a series is given from Python "
+            "(heliflight.inputs.series(channel, times, values)); on the command line use "
+            f"KIND:CHANNEL:AMPLITUDE_DEG:DURATION[:START] with KIND one of {', '.join(KINDS)}"
+        )
     if len(parts) not in (4, 5):
-        raise ValueError(
+        raise InputError(
             f"input {spec!r}: expected KIND:CHANNEL:AMPLITUDE_DEG:DURATION[:START], "
             f"e.g. doublet:lateral:1.0:1.0"
         )
@@ -102,7 +154,19 @@ def parse(spec: str) -> Input:
     try:
         numbers = [float(x) for x in parts[2:]]
     except ValueError:
-        raise ValueError(f"input {spec!r}: amplitude, duration and start must be numbers") from None
+        numbers = [math.nan]
+    if not all(math.isfinite(x) for x in numbers):
+        raise InputError(f"input {spec!r}: amplitude, duration and start must be finite numbers")
     start = numbers[2] if len(numbers) == 3 else 1.0
-    amplitude = numbers[0] if channel in PILOT.index else np.radians(numbers[0])
-    return Input(kind, channel, amplitude, numbers[1], start)
+    amplitude = numbers[0] if channel in PILOT.index else math.radians(numbers[0])
+    try:
+        source = Input(kind, channel, amplitude, numbers[1], start)
+    except InputError as error:
+        raise InputError(f"input {spec!r}: {str(error).removeprefix('input ')}") from None
+    limit = MAX_PILOT_AMPLITUDE if source.on_pilot_control else MAX_BLADE_PITCH_AMPLITUDE
+    if abs(source.amplitude) > limit:
+        bound = f"{limit:g} of travel" if source.on_pilot_control else "30 deg"
+        raise InputError(
+            f"input {spec!r}: amplitude {numbers[0]:g}, expected |amplitude| <= {bound}"
+        )
+    return source

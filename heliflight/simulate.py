@@ -4,9 +4,12 @@ is cached. ``model`` chooses the right-hand side (MODELS): the full model or one
 (fixed rotor speed, quasi-steady flap, static inflow, lead-lag).
 
 A run starts from a trim and superposes pilot inputs (heliflight.inputs) on the trim's
-blade-pitch demands. It stops, and reports where, if the state becomes non-finite or leaves the
-model's physical range (flap angles beyond FLAP_LIMIT, rotor speed outside ROTOR_SPEED_RANGE of
-nominal); nothing returns silent NaNs.
+blade-pitch demands. It stops, and reports where in one line, if the state becomes non-finite or
+leaves the model's physical range: flap angles beyond FLAP_LIMIT, rotor speed outside
+ROTOR_SPEED_RANGE of nominal, |pitch| or |roll| beyond heliflight.limits.ATTITUDE_LIMIT (85 deg:
+the attitudes are Euler angles, singular at 90 deg), the altitude outside ALTITUDE_FLOOR to
+ALTITUDE_CEILING, body rates beyond RATE_LIMIT or velocities beyond VELOCITY_LIMIT; nothing
+returns silent NaNs. A run has at most heliflight.limits.MAX_SAMPLES steps (its memory bound).
 """
 
 from dataclasses import dataclass, field
@@ -14,6 +17,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
+from heliflight import limits
+from heliflight.errors import InputError
 from heliflight.generated import aircraft as _emitted
 from heliflight.generated.aircraft import (
     aircraft_outputs,
@@ -44,7 +49,41 @@ MODELS = {name.removeprefix("aircraft_rhs_") if name != "aircraft_rhs" else "ful
 
 
 class SimulationDiverged(ArithmeticError):
-    """The state left the model's range; the message names the time and the first variable."""
+    """The state left the model's range; the message (one line) names the time, the first
+    variable, its value and the bound; ``state`` holds the whole state there (a dict)."""
+
+    def __init__(self, message, state=None):
+        super().__init__(message)
+        self.state = state or {}
+
+
+def _bounds(layout) -> list:
+    """(index, low, high, text) of the bounds checked after each chunk of steps (limits)."""
+    attitude = limits.ATTITUDE_LIMIT
+    table = [
+        ("pitch_attitude", -attitude, attitude, "+/-85 deg (Euler angles, singular at 90 deg)"),
+        ("roll_attitude", -attitude, attitude, "+/-85 deg (Euler angles, singular at 90 deg)"),
+        ("down_position", -limits.ALTITUDE_CEILING, -limits.ALTITUDE_FLOOR,
+         f"an altitude of {limits.ALTITUDE_FLOOR:g} to {limits.ALTITUDE_CEILING:g} m"),
+    ]  # fmt: skip
+    for name in ("roll_rate", "pitch_rate", "yaw_rate"):
+        rate = limits.RATE_LIMIT
+        table.append((name, -rate, rate, f"+/-{rate:g} rad/s"))
+    for name in ("forward_velocity", "lateral_velocity", "vertical_velocity"):
+        speed = limits.VELOCITY_LIMIT
+        table.append((name, -speed, speed, f"+/-{speed:g} m/s"))
+    return [(layout.index[n], lo, hi, text) for n, lo, hi, text in table if n in layout.index]
+
+
+def _first_out_of_bounds(block, bounds):
+    """(row, bound) of the first row of ``block`` beyond one of ``bounds``, else (None, None)."""
+    first, which = None, None
+    for bound in bounds:
+        column = block[:, bound[0]]
+        bad = np.flatnonzero((column < bound[1]) | (column > bound[2]))
+        if bad.size and (first is None or bad[0] < first):
+            first, which = int(bad[0]), bound
+    return first, which
 
 
 @dataclass(frozen=True)
@@ -95,8 +134,10 @@ def _gearing(aircraft) -> np.ndarray:
     return np.array(columns).T
 
 
-def _run_in_chunks(model, x0, demands, params, dt, states, checks, progress):
-    """RK4 over the whole run, in chunks of CHUNK_STEPS so that a progress bar can advance."""
+def _run_in_chunks(model, x0, demands, params, dt, states, checks, progress, bounds=()):
+    """RK4 over the whole run, in chunks of CHUNK_STEPS so that a progress bar can advance;
+    after each chunk its states are checked against ``bounds`` (_bounds). Returns (steps done,
+    offending index or -1, the bound or None)."""
     loop = RK4[MODELS[model]]
     n = states.shape[0] - 1
     bar = None
@@ -111,15 +152,18 @@ def _run_in_chunks(model, x0, demands, params, dt, states, checks, progress):
             done, bad = loop(
                 x, demands[2 * start : 2 * stop + 1], params, dt, states[start : stop + 1], *checks
             )
+            row, bound = _first_out_of_bounds(states[start : start + done + 1], bounds)
+            if row is not None:
+                return start + row, bound[0], bound
             if bad >= 0:
-                return start + done, bad
+                return start + done, bad, None
             if bar is not None:
                 bar.update(round((stop - start) * dt, 6))
             x, start = states[stop].copy(), stop
     finally:
         if bar is not None:
             bar.close()
-    return n, -1
+    return n, -1, None
 
 
 CHUNK_STEPS = 2000
@@ -218,6 +262,29 @@ def _quasi_steady_flap_run(states, demands, params, out):
         aircraft_quasi_steady_flap(states[i], demands[2 * i], params, out[i])
 
 
+def check_steps(duration, dt) -> int:
+    """The number of RK4 steps of a run, or InputError: duration and dt finite and positive, the
+    duration a whole number of steps (at least one), at most limits.MAX_SAMPLES steps."""
+    for name, value in (("duration", duration), ("dt", dt)):
+        if isinstance(value, bool) or not isinstance(value, int | float | np.floating):
+            raise InputError(f"{name}: got {value!r}, expected a finite number > 0 [s]")
+        if not (np.isfinite(value) and value > 0):
+            raise InputError(f"{name}: got {value!r}, expected a finite number > 0 [s]")
+    steps = duration / dt
+    if steps > limits.MAX_SAMPLES:
+        raise InputError(
+            f"duration {duration:g} s with dt {dt:g} s is {steps:.4g} steps, more than the "
+            f"limit of {limits.MAX_SAMPLES} (memory); use a larger dt or a shorter run"
+        )
+    n = int(round(steps))
+    if n < 1 or abs(steps - n) > 1e-6 * max(1.0, steps):
+        raise InputError(
+            f"duration {duration:g} s is not a whole number of steps of dt {dt:g} s "
+            f"({steps:.6g}); expected a duration of at least one step that dt divides"
+        )
+    return n
+
+
 def simulate(
     aircraft, initial, inputs=(), duration=10.0, dt=0.005, progress=False, model="full"
 ) -> SimulationResult:
@@ -225,10 +292,10 @@ def simulate(
     with step ``dt`` s; ``inputs`` are heliflight.inputs.Input objects added to the trim's
     blade-pitch demands; ``progress`` shows a progress bar on stderr; ``model`` is one of MODELS
     (its state starts from the trim, heliflight.simulate.initial_state)."""
-    if not (dt > 0 and duration > 0 and np.isfinite(dt) and np.isfinite(duration)):
-        raise ValueError(f"duration and dt: got {duration!r}, {dt!r}; expected positive values")
+    n = check_steps(duration, dt)
+    for source in inputs:
+        source.check_run(duration, dt)
     layout = model_layout(model)
-    n = int(round(duration / dt))
     half_times = np.arange(2 * n + 1) * (dt / 2)
     demands = np.tile(initial.demand, (2 * n + 1, 1))
     gearing = _gearing(aircraft)
@@ -244,12 +311,22 @@ def simulate(
     checks = (flap, layout.index.get("rotor_speed", -1))
     checks += (ROTOR_SPEED_RANGE[0] * omega, ROTOR_SPEED_RANGE[1] * omega, FLAP_LIMIT)
     x0 = initial_state(aircraft, model, initial)
-    done, bad = _run_in_chunks(model, x0, demands, aircraft.params, dt, states, checks, progress)
+    done, bad, bound = _run_in_chunks(
+        model, x0, demands, aircraft.params, dt, states, checks, progress, _bounds(layout)
+    )
     if bad >= 0:
         name = layout.names[bad]
+        value = states[done, bad]
+        if bound is not None:
+            shown = f"{np.degrees(value):.4g} deg" if name.endswith("attitude") else f"{value:.4g}"
+            if name == "down_position":
+                name, shown = "altitude", f"{-value:.4g} m"
+            expected = f"beyond the bound {bound[3]}"
+        else:
+            shown, expected = repr(float(value)), "outside the model's range"
         raise SimulationDiverged(
-            f"simulation stopped at t = {done * dt:.4g} s: {name} = {states[done, bad]!r} is "
-            f"outside the model's range; state {layout.as_dict(states[done])}"
+            f"simulation stopped at t = {done * dt:.4g} s: {name} = {shown} is {expected}",
+            layout.as_dict(states[done]),
         )
     outputs = np.empty((n + 1, len(AIRCRAFT_OUTPUT)))
     full = _full_states(aircraft, model, states, demands, dt, initial)

@@ -18,6 +18,7 @@ from numba import njit
 from heliflight.generated.aircraft import aircraft_jacobian
 from heliflight.generated.trim import trim_kinematics
 from heliflight.layout import CONTROL, Layout
+from heliflight.limits import check_trim
 from heliflight.linalg import solve_in_place
 from heliflight.model import AIRCRAFT_STATE, evaluate
 from heliflight.units import KNOT
@@ -56,6 +57,7 @@ class TrimResult:
     converged: bool
     iterations: int
     residual_norm: float  # largest scaled residual
+    flags: dict = field(default_factory=dict)  # heliflight.limits.check_trim: travel, power
 
 
 def residual_scales(aircraft) -> np.ndarray:
@@ -175,10 +177,12 @@ def trim(
     initial=None,
     max_iterations=50,
     verbose=False,
+    allow_beyond_travel=False,
 ) -> TrimResult:
     """Trim the aircraft at an airspeed [kt], rate of climb [m/s], turn rate [deg/s], sideslip
     [deg] and altitude [m] (ISA, no wind). ``initial`` is a previous TrimResult to start from
-    (sweeps); raises TrimError if the iteration does not converge."""
+    (sweeps); raises TrimError if the iteration does not converge, or if the trim is beyond the
+    control travel (unless ``allow_beyond_travel``: then flagged; heliflight.limits)."""
     speed = speed_kt * KNOT
     if not np.isfinite(speed) or speed < 0:
         raise ValueError(f"speed_kt: got {speed_kt!r}, expected a finite value >= 0")
@@ -229,7 +233,7 @@ def trim(
             {},
             AIRCRAFT_STATE.as_dict(state),
         )
-    return TrimResult(
+    result = TrimResult(
         condition=TRIM_CONDITION.as_dict(condition),
         state=state,
         demand=demand,
@@ -240,17 +244,26 @@ def trim(
         iterations=iterations,
         residual_norm=float(norm),
     )
+    return check_trim(aircraft, result, allow_beyond_travel)
 
 
-def trim_sweep(aircraft, speeds_kt, progress=False, **condition) -> list[TrimResult]:
+def trim_sweep(aircraft, speeds_kt, progress=False, failures=None, **condition) -> list[TrimResult]:
     """Trims at increasing speeds, each starting from the previous one (with a progress bar on
-    stderr when ``progress``)."""
+    stderr when ``progress``). With a list ``failures``, a point that fails is appended to it as
+    (speed_kt, error) and skipped (the next starts from the last good one); else it raises."""
     results, previous = [], None
     if progress:
         from tqdm import tqdm
 
         speeds_kt = tqdm(list(speeds_kt), desc=f"{aircraft.name} trim", unit="point")
     for speed in speeds_kt:
-        previous = trim(aircraft, speed, initial=previous, **condition)
+        try:
+            point = trim(aircraft, speed, initial=previous, **condition)
+        except (TrimError, ValueError) as error:
+            if failures is None:
+                raise
+            failures.append((speed, error))
+            continue
+        previous = point
         results.append(previous)
     return results

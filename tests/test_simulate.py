@@ -47,9 +47,17 @@ def test_a_divergent_run_stops_and_names_the_variable(trimmed):
     start = trimmed.state.copy()
     start[AIRCRAFT_STATE.index["engine_torque"]] = -5e5  # a wild engine torque stops the rotor
     initial = type(trimmed)(**{**trimmed.__dict__, "state": start})
+    # the torque reaction spins the fuselage first: the body-rate bound (heliflight.limits) stops
+    # the run before the rotor speed leaves its range
+    with pytest.raises(SimulationDiverged, match=r"yaw_rate = .* beyond the bound") as failure:
+        simulate(BO105, initial, duration=5.0, dt=0.005)
+    assert "t = " in str(failure.value) and "\n" not in str(failure.value)
+    start = trimmed.state.copy()
+    start[AIRCRAFT_STATE.index["rotor_speed"]] *= 0.45  # below ROTOR_SPEED_RANGE
+    initial = type(trimmed)(**{**trimmed.__dict__, "state": start})
     with pytest.raises(SimulationDiverged, match="rotor_speed") as failure:
         simulate(BO105, initial, duration=5.0, dt=0.005)
-    assert "t = " in str(failure.value)
+    assert failure.value.state["rotor_speed"] < 0.5 * 44.4
 
 
 def test_a_doublet_returns_to_the_trim_demand(trimmed):

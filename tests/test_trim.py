@@ -21,7 +21,7 @@ BO105 = load_aircraft("bo105")
 TRIM_KEYS = {
     "theta0_deg", "theta1s_deg", "theta1c_deg", "theta0T_deg", "pitch_deg", "roll_deg",
     "beta0_deg", "beta1c_deg", "beta1s_deg", "lambda0", "power_kw", "rotor_speed_rad_s",
-    "converged",
+    "converged", "power_state", "beyond_travel",
 }  # fmt: skip
 
 

@@ -1,0 +1,121 @@
+"""Stated limits: what a trim must respect to be honest, and the bounds at which a simulation
+stops. No physics here: the control travel comes from the aircraft file through the emitted
+inverse gearing (generated/controls.py, pilot_from_blade_pitch), the power from the emitted
+outputs.
+
+Trim post-checks (``check_trim``, called by heliflight.trim.trim):
+
+- Control travel: each pilot control at the trim, as a percentage of its travel (collective
+  lever 0-100 %, stick and pedals -100 to +100 %, from collective_pitch_lever_down and
+  collective_pitch_range, longitudinal_cyclic_range, lateral_cyclic_range,
+  tail_rotor_collective_pedals_centred and pedal_range, with the mixing). Beyond travel (by more
+  than TRAVEL_TOLERANCE) the trim raises TrimError naming the control and its percentage, or,
+  with ``allow_beyond_travel``, is returned with ``flags["beyond_travel"]`` set.
+- Power: a negative power required means the rotor extracts power from the air (the
+  autorotative / windmill-brake state): not a powered trim. It is returned with
+  ``flags["power_state"] = "autorotative"`` (else "powered") and ``flags["autorotative"]``.
+
+Simulation bounds (heliflight.simulate): the attitudes are Euler angles, singular at a pitch of
+90 deg, so a run stops when |pitch| or |roll| exceeds ATTITUDE_LIMIT; it also stops below
+ALTITUDE_FLOOR or above ALTITUDE_CEILING (the emitted ISA troposphere), and when a body rate
+exceeds RATE_LIMIT or a body velocity VELOCITY_LIMIT. MAX_SAMPLES bounds a run's memory.
+"""
+
+import math
+
+import numpy as np
+
+TRAVEL_TOLERANCE = 0.5  # percent of travel: rounding of a converged trim at a stop
+ATTITUDE_LIMIT = math.radians(85.0)  # rad, |pitch| and |roll|: Euler angles singular at 90 deg
+ALTITUDE_FLOOR = -500.0  # m, bottom of the altitude range (ISA, below sea level)
+ALTITUDE_CEILING = 11000.0  # m, the tropopause: the emitted ISA troposphere's validity
+RATE_LIMIT = 3.0  # rad/s (172 deg/s) on p, q, r: beyond any controlled manoeuvre
+VELOCITY_LIMIT = 200.0  # m/s (389 kt) on u, v, w: beyond any helicopter's speed
+MAX_SAMPLES = 200_000  # RK4 steps per run: about 150 MB of states, demands and outputs
+
+PILOT_NAMES = ("collective_lever", "longitudinal_stick", "lateral_stick", "pedals")
+_RANGES = {
+    "collective_lever": (0.0, 100.0, "collective_pitch_lever_down, collective_pitch_range"),
+    "longitudinal_stick": (-100.0, 100.0, "longitudinal_cyclic_range"),
+    "lateral_stick": (-100.0, 100.0, "lateral_cyclic_range"),
+    "pedals": (-100.0, 100.0, "tail_rotor_collective_pedals_centred, pedal_range"),
+}
+
+
+def control_travel(aircraft, demand) -> dict:
+    """Each pilot control [% of travel] that demands the blade pitch ``demand`` [rad]."""
+    from heliflight.generated.controls import pilot_from_blade_pitch
+    from heliflight.layout import Layout
+
+    pilot = Layout("PILOT_CONTROL")
+    assert tuple(pilot.names) == PILOT_NAMES
+    out = np.empty(len(pilot))
+    pilot_from_blade_pitch(np.asarray(demand, dtype=float), aircraft.params, out)
+    return {name: 100.0 * float(out[k]) for k, name in enumerate(pilot.names)}
+
+
+def beyond_travel(travel: dict) -> dict:
+    """The controls of ``travel`` beyond their stops (by more than TRAVEL_TOLERANCE)."""
+    return {
+        name: value
+        for name, value in travel.items()
+        if not (_RANGES[name][0] - TRAVEL_TOLERANCE <= value <= _RANGES[name][1] + TRAVEL_TOLERANCE)
+    }
+
+
+def check_trim(aircraft, result, allow_beyond_travel=False):
+    """The trim ``result`` with its flags set (control travel, power state); raises TrimError
+    for a trim beyond the control travel unless ``allow_beyond_travel``."""
+    from dataclasses import replace
+
+    from heliflight.trim import TrimError
+    from heliflight.units import KNOT
+
+    travel = control_travel(aircraft, result.demand)
+    beyond = beyond_travel(travel)
+    power = result.outputs["power_required"]
+    flags = dict(result.flags)
+    flags["control_travel_percent"] = travel
+    flags["beyond_travel"] = beyond
+    flags["autorotative"] = bool(power < 0.0)
+    flags["power_state"] = "autorotative" if power < 0.0 else "powered"
+    if beyond and not allow_beyond_travel:
+        name, value = max(beyond.items(), key=lambda item: abs(item[1]))
+        low, high, parameters = _RANGES[name]
+        speed = result.condition["airspeed"] / KNOT
+        raise TrimError(
+            f"{aircraft.name} trim at {speed:.4g} kt needs the {name.replace('_', ' ')} at "
+            f"{value:.1f}% of travel (travel {low:.0f} to {high:.0f}%, from {parameters}): "
+            "beyond the control travel, the condition cannot be flown "
+            "(allow_beyond_travel / --allow-beyond-travel to flag it instead)",
+            {},
+            dict(result.states) | {"travel_percent_" + k: v for k, v in travel.items()},
+        )
+    return replace(result, flags=flags)
+
+
+def describe_flags(flags: dict) -> list[str]:
+    """One-line notes for the command line about a trim's flags (empty for a normal trim)."""
+    notes = []
+    if flags.get("autorotative"):
+        notes.append(
+            "negative power required: the rotor extracts power from the air (autorotative / "
+            "windmill-brake state), not a powered trim"
+        )
+    for name, value in flags.get("beyond_travel", {}).items():
+        notes.append(f"{name.replace('_', ' ')} at {value:.1f}% of travel: beyond its stop")
+    return notes
+
+
+__all__ = [
+    "ALTITUDE_CEILING",
+    "ALTITUDE_FLOOR",
+    "ATTITUDE_LIMIT",
+    "MAX_SAMPLES",
+    "RATE_LIMIT",
+    "VELOCITY_LIMIT",
+    "beyond_travel",
+    "check_trim",
+    "control_travel",
+    "describe_flags",
+]
