@@ -124,12 +124,12 @@ def simulate_command(args) -> int:
         source.check_run(args.duration, args.dt, f"--input {spec!r}")
         inputs.append(source)
     model_layout(args.model)
+    if args.plot and Path(args.plot).resolve() == Path(args.out).resolve():
+        raise InputError(f"--plot: {args.plot} is also --out; expected two different files")
+    aircraft = load_aircraft(args.aircraft)
     check_output_file(args.out, "--out")
     if args.plot:
         check_output_file(args.plot, "--plot")
-        if Path(args.plot).resolve() == Path(args.out).resolve():
-            raise InputError(f"--plot: {args.plot} is also --out; expected two different files")
-    aircraft = load_aircraft(args.aircraft)
     start = trim(aircraft, args.speed, **_condition(args))
     _notes("simulate", start)
     run = simulate(
@@ -216,8 +216,8 @@ def derivatives_command(args) -> int:
     from heliflight.cli import MAX_SWEEP_POINTS, SPEED_KT
 
     speeds = parse_speeds(args.speeds, SPEED_KT, MAX_SWEEP_POINTS)
-    check_output_dir(args.out, "--out")
     aircraft = load_aircraft(args.aircraft)
+    check_output_dir(args.out, "--out")
     failures = []
     results = trim_sweep(
         aircraft, speeds, progress=not args.quiet, failures=failures, **_condition(args)
@@ -265,8 +265,8 @@ def write_failures(out_dir, name, failures):
 def demo_command(args) -> int:
     from heliflight.demo import run_demo
 
-    check_output_dir(args.out, "--out")
     load_aircraft(args.aircraft)  # a bad name fails in one line before any work
+    check_output_dir(args.out, "--out")
     for path in run_demo(args.out, args.aircraft):
         print(f"wrote {path}")
     return 0

@@ -1,11 +1,24 @@
 """Saving and loading simulation results (NetCDF, classic format, via scipy.io), written
-atomically so that an interrupted save leaves no partial file; conversion to pandas or xarray
-when those are installed."""
+atomically so that an interrupted save (an exception, SIGINT or SIGTERM) leaves no partial
+file; conversion to pandas or xarray when those are installed.
+
+Each file carries ``schema_version`` (SCHEMA_VERSION) and ``checksum``, the SHA-256 of the model
+name, the names and the values (float64, little-endian) of time, state, demand and output.
+``load`` checks the schema, every variable's presence, type and dimensions, the names against the
+model's layout, the time axis (finite, increasing) and the checksum, and raises ResultFileError
+naming the file for anything wrong: a corrupted file never loads with changed data.
+"""
+
+import hashlib
 
 import numpy as np
 
+from heliflight.errors import ResultFileError
 from heliflight.files import atomic_write
 from heliflight.simulate import SimulationResult
+
+SCHEMA_VERSION = 1
+_RESERVED = {"title", "model", "schema_version", "checksum"}
 
 _GROUPS = (("state", "states", "state_names"), ("demand", "demands", "control_names"),
            ("output", "outputs", "output_names"))  # fmt: skip
@@ -15,11 +28,23 @@ def save(result: SimulationResult, path, attributes=None):
     """Write a NetCDF file: variables time, state, demand, output (SI) and their names."""
     from scipy.io import netcdf_file
 
+    attributes = dict(attributes or {})
+    for key in attributes:
+        if key in _RESERVED or not str(key).isidentifier():
+            raise ValueError(f"attribute {key!r}: reserved or not a name ({sorted(_RESERVED)})")
+    checksum = _checksum(
+        result.model,
+        [result.state_names, result.control_names, result.output_names],
+        [result.time, result.states, result.demands, result.outputs],
+    )
+
     def write(tmp):
         with netcdf_file(tmp, "w", version=2) as nc:
             nc.title = "heliflight simulation"
             nc.model = result.model
-            for key, value in (attributes or {}).items():
+            nc.schema_version = SCHEMA_VERSION
+            nc.checksum = checksum
+            for key, value in attributes.items():
                 setattr(nc, key, str(value))
             nc.createDimension("time", len(result.time))
             time = nc.createVariable("time", "d", ("time",))
@@ -38,17 +63,111 @@ def save(result: SimulationResult, path, attributes=None):
     return atomic_write(path, write)
 
 
+def _checksum(model, names, arrays) -> str:
+    digest = hashlib.sha256(str(model).encode())
+    for group in names:
+        digest.update(("\x1f".join(group) + "\x1e").encode())
+    for values in arrays:
+        values = np.ascontiguousarray(values, dtype="<f8")
+        digest.update(str(values.shape).encode())
+        digest.update(values.tobytes())
+    return digest.hexdigest()
+
+
+def _text(value) -> str:
+    return value.decode("ascii") if isinstance(value, bytes) else str(value)
+
+
+def _read(nc, path):
+    """The checked contents of an open NetCDF file (ResultFileError naming ``path``)."""
+    from heliflight.layout import CONTROL
+    from heliflight.model import AIRCRAFT_OUTPUT
+    from heliflight.simulate import MODELS, model_layout
+
+    def fail(message):
+        raise ResultFileError(f"{path}: {message}")
+
+    attributes = nc._attributes
+    if _text(attributes.get("title", b"")) != "heliflight simulation":
+        fail("not a heliflight simulation result (no title 'heliflight simulation')")
+    version = attributes.get("schema_version")
+    try:
+        version = int(np.asarray(version).ravel()[0])
+    except (TypeError, ValueError, IndexError):
+        fail(f"schema_version {version!r}, expected {SCHEMA_VERSION}")
+    if version != SCHEMA_VERSION:
+        fail(f"schema_version {version}, expected {SCHEMA_VERSION}")
+    model = _text(attributes.get("model", b""))
+    if model not in MODELS:
+        fail(f"model {model[:40]!r}, expected one of {sorted(MODELS)}")
+    expected_names = {
+        "state": tuple(model_layout(model).names),
+        "demand": tuple(CONTROL.names),
+        "output": tuple(AIRCRAFT_OUTPUT.names),
+    }
+    variables = nc.variables
+    for name in ["time"] + [f"{p}{s}" for p, _, _ in _GROUPS for s in ("", "_name")]:
+        if name not in variables:
+            fail(f"variable {name!r} missing")
+    time = variables["time"]
+    if time.dimensions != ("time",) or time.typecode() != "d":
+        fail(f"time: dimensions {time.dimensions} type {time.typecode()!r}, expected (time,) 'd'")
+    data = {"time": np.array(time[:], dtype=float), "model": model}
+    n = data["time"].shape[0]
+    if n < 1 or not np.all(np.isfinite(data["time"])) or np.any(np.diff(data["time"]) <= 0):
+        fail(f"time: {n} values, expected at least one, finite and increasing")
+    for prefix, field, names in _GROUPS:
+        values, labels = variables[prefix], variables[prefix + "_name"]
+        if values.dimensions != ("time", prefix) or values.typecode() != "d":
+            fail(
+                f"{prefix}: dimensions {values.dimensions} type {values.typecode()!r}, "
+                f"expected ('time', {prefix!r}) 'd'"
+            )
+        if labels.dimensions != (prefix, prefix + "_chars") or labels.typecode() != "c":
+            fail(f"{prefix}_name: dimensions {labels.dimensions}, expected ({prefix!r}, chars)")
+        array = np.array(values[:], dtype=float)
+        try:
+            text = tuple(b"".join(row).decode("ascii").rstrip() for row in labels[:])
+        except UnicodeDecodeError:
+            fail(f"{prefix}_name: not ASCII names")
+        if text != expected_names[prefix]:
+            fail(
+                f"{prefix}_name: {len(text)} names, expected the {len(expected_names[prefix])} "
+                f"names of the {model!r} model's layout"
+            )
+        if array.shape != (n, len(text)):
+            fail(f"{prefix}: shape {array.shape}, expected ({n}, {len(text)}) for {n} times")
+        if not np.all(np.isfinite(array)):
+            fail(f"{prefix}: non-finite values")
+        data[field], data[names] = array, text
+    checksum = _text(attributes.get("checksum", b""))
+    actual = _checksum(
+        model,
+        [data["state_names"], data["control_names"], data["output_names"]],
+        [data["time"], data["states"], data["demands"], data["outputs"]],
+    )
+    if checksum != actual:
+        fail("checksum mismatch: the file was changed or corrupted after it was written")
+    return data
+
+
 def load(path) -> SimulationResult:
+    """Read a result written by ``save``; raises ResultFileError naming the file for anything
+    missing, malformed, inconsistent or corrupted."""
     from scipy.io import netcdf_file
 
-    with netcdf_file(path, "r", mmap=False) as nc:
-        data = {"time": nc.variables["time"][:].copy()}
-        model = getattr(nc, "model", b"full")
-        data["model"] = model.decode() if isinstance(model, bytes) else str(model)
-        for prefix, field, names in _GROUPS:
-            data[field] = nc.variables[prefix][:].copy()
-            raw = nc.variables[prefix + "_name"][:]
-            data[names] = tuple(b"".join(row).decode().rstrip() for row in raw)
+    try:
+        with netcdf_file(path, "r", mmap=False) as nc:
+            data = _read(nc, path)
+    except ResultFileError:
+        raise
+    except OSError as error:
+        raise ResultFileError(f"{path}: cannot read: {error.strerror or error}") from None
+    except Exception as error:  # scipy's reader raises many types for a corrupted file
+        raise ResultFileError(
+            f"{path}: not a readable NetCDF result ({type(error).__name__}: "
+            f"{str(error).splitlines()[0][:120] if str(error) else ''})"
+        ) from None
     return SimulationResult(**data)
 
 

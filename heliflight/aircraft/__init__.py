@@ -228,6 +228,7 @@ def _validate(path: Path, data: dict) -> Aircraft:
         entries[name] = _entry(path, name, unit, given[name])
     _check_physical(path, entries)
     _check_ranges(path, entries)
+    _check_inertia(path, entries)
     _check_derived(path, entries)
     return Aircraft(header["name"], header["description"], header["source"], path, entries)
 
@@ -407,6 +408,21 @@ def _check_derived(path, entries) -> None:
             )
 
 
+def _check_inertia(path, entries) -> None:
+    def value(name):
+        return entries[name].value
+
+    # I_xz^2 < I_xx I_zz, compared as square roots so that nothing overflows
+    product = abs(value("roll_yaw_product_of_inertia"))
+    if not product < math.sqrt(value("roll_inertia")) * math.sqrt(value("yaw_inertia")):
+        _fail(
+            path,
+            "parameters.roll_yaw_product_of_inertia",
+            f"got {value('roll_yaw_product_of_inertia')!r}, expected I_xz^2 < I_xx I_zz "
+            "(a positive-definite inertia tensor)",
+        )
+
+
 def _check_physical(path, entries) -> None:
     def value(name):
         if name in entries:
@@ -419,15 +435,6 @@ def _check_physical(path, entries) -> None:
     for name in _NON_NEGATIVE:
         if name in entries and not value(name) >= 0:
             _fail(path, f"parameters.{name}", f"got {value(name)!r}, expected a value >= 0")
-    # I_xz^2 < I_xx I_zz, compared as square roots so that nothing overflows
-    product = abs(value("roll_yaw_product_of_inertia"))
-    if not product < math.sqrt(value("roll_inertia")) * math.sqrt(value("yaw_inertia")):
-        _fail(
-            path,
-            "parameters.roll_yaw_product_of_inertia",
-            f"got {value('roll_yaw_product_of_inertia')!r}, expected I_xz^2 < I_xx I_zz "
-            "(a positive-definite inertia tensor)",
-        )
     if value("hinge_offset") != 0.0:
         _fail(
             path,
