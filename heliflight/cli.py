@@ -20,12 +20,10 @@ import sys
 import warnings
 from pathlib import Path
 
-# Ranges of the command-line options (the API checks its own arguments).
-SPEED_KT = (0.0, 300.0)  # beyond the fastest helicopters (about 255 kt)
-CLIMB_RATE = (-30.0, 30.0)  # m/s
-TURN_RATE = (-60.0, 60.0)  # deg/s
-SIDESLIP = (-180.0, 180.0)  # deg, not wrapped: 720 is an error, not 0
-ALTITUDE = (-500.0, 11000.0)  # m: the emitted ISA troposphere (derivation/atmosphere.py)
+from heliflight.limits import ALTITUDE, CLIMB_RATE, SIDESLIP, SPEED_KT, TURN_RATE
+
+# Ranges of the command-line options: the flight condition's from heliflight.limits (which
+# trim checks too), and the RK4 step's.
 DT = (1e-5, 0.05)  # s, RK4 step
 MAX_SWEEP_POINTS = 1000
 
@@ -166,12 +164,11 @@ def _flight_commands(commands):
             default=0.0,
             help=_range_help("altitude, ISA troposphere", ALTITUDE, "m"),
         )
-        if name in ("trim", "linearize", "derivatives", "simulate"):
-            cmd.add_argument(
-                "--allow-beyond-travel",
-                action="store_true",
-                help="flag, instead of refusing, a trim beyond the aircraft's control travel",
-            )
+        cmd.add_argument(
+            "--allow-beyond-travel",
+            action="store_true",
+            help="flag, instead of refusing, a trim beyond the aircraft's control travel",
+        )
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -34,13 +34,51 @@ def _terminate_as_interrupt():
         signal.signal(signal.SIGTERM, previous)
 
 
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OSError):
+        return True
+    return True
+
+
+def remove_stale_parts(path) -> list[Path]:
+    """Remove the ``.part`` files of ``path`` left by a writer that no longer runs (SIGKILL,
+    power loss): their names carry the writer's process id. Returns those removed."""
+    path = Path(path)
+    removed = []
+    pattern = re.compile(re.escape("." + path.name + ".") + r"(\d+)\.[^/]*\.part")
+    try:
+        candidates = list(path.parent.glob("." + glob_escape(path.name) + ".*.part"))
+    except OSError:
+        return removed
+    for candidate in candidates:
+        match = pattern.fullmatch(candidate.name)
+        if match and int(match[1]) != os.getpid() and not _pid_alive(int(match[1])):
+            try:
+                candidate.unlink()
+                removed.append(candidate)
+            except OSError:
+                pass
+    return removed
+
+
+def glob_escape(text: str) -> str:
+    return re.sub(r"([*?\[])", r"[\1]", text)
+
+
 def atomic_write(path, write) -> Path:
     """Call ``write(tmp_path)`` to produce the file beside ``path``, then rename it into place.
-    On any exception, SIGINT or SIGTERM the temporary ``.part`` file is removed."""
+    On any exception, SIGINT or SIGTERM the temporary ``.part`` file is removed; one left by a
+    killed writer (SIGKILL) is removed by the next write of the same file."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    remove_stale_parts(path)
     with _terminate_as_interrupt():
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name + ".", suffix=".part")
+        prefix = f".{path.name}.{os.getpid()}."
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=prefix, suffix=".part")
         os.close(fd)
         try:
             write(Path(tmp))

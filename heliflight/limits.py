@@ -11,6 +11,8 @@ Trim post-checks (``check_trim``, called by heliflight.trim.trim):
   tail_rotor_collective_pedals_centred and pedal_range, with the mixing). Beyond travel (by more
   than TRAVEL_TOLERANCE) the trim raises TrimError naming the control and its percentage, or,
   with ``allow_beyond_travel``, is returned with ``flags["beyond_travel"]`` set.
+- Attitude: a converged trim with |pitch| or |roll| beyond ATTITUDE_LIMIT is an implausible
+  solution of the equations (another root), and raises TrimError.
 - Power: a negative power required means the rotor extracts power from the air (the
   autorotative / windmill-brake state): not a powered trim. It is returned with
   ``flags["power_state"] = "autorotative"`` (else "powered") and ``flags["autorotative"]``.
@@ -33,6 +35,13 @@ RATE_LIMIT = 3.0  # rad/s (172 deg/s) on p, q, r: beyond any controlled manoeuvr
 VELOCITY_LIMIT = 200.0  # m/s (389 kt) on u, v, w: beyond any helicopter's speed
 MAX_SAMPLES = 200_000  # RK4 steps per run: about 150 MB of states, demands and outputs
 
+# The flight conditions trim accepts (the command line checks the same ranges at parse time).
+SPEED_KT = (0.0, 300.0)  # beyond the fastest helicopters (about 255 kt)
+CLIMB_RATE = (-30.0, 30.0)  # m/s
+TURN_RATE = (-60.0, 60.0)  # deg/s
+SIDESLIP = (-180.0, 180.0)  # deg, not wrapped: 720 is an error, not 0
+ALTITUDE = (ALTITUDE_FLOOR, ALTITUDE_CEILING)  # m, the emitted ISA troposphere
+
 PILOT_NAMES = ("collective_lever", "longitudinal_stick", "lateral_stick", "pedals")
 _RANGES = {
     "collective_lever": (0.0, 100.0, "collective_pitch_lever_down, collective_pitch_range"),
@@ -40,6 +49,29 @@ _RANGES = {
     "lateral_stick": (-100.0, 100.0, "lateral_cyclic_range"),
     "pedals": (-100.0, 100.0, "tail_rotor_collective_pedals_centred, pedal_range"),
 }
+
+
+def check_condition(speed_kt, climb_rate, turn_rate_deg_s, sideslip_deg, altitude) -> None:
+    """Raise InputError unless every value of a trim condition is a finite number within its
+    range above (the message names the argument, the value and the range)."""
+    from heliflight.errors import InputError
+
+    given = {
+        "speed_kt": (speed_kt, SPEED_KT, "kt"),
+        "climb_rate": (climb_rate, CLIMB_RATE, "m/s"),
+        "turn_rate_deg_s": (turn_rate_deg_s, TURN_RATE, "deg/s"),
+        "sideslip_deg": (sideslip_deg, SIDESLIP, "deg"),
+        "altitude": (altitude, ALTITUDE, "m"),
+    }
+    for name, (value, (low, high), unit) in given.items():
+        try:
+            number = float(value)
+        except (TypeError, ValueError):
+            number = math.nan
+        if isinstance(value, bool) or not (math.isfinite(number) and low <= number <= high):
+            raise InputError(
+                f"{name}: got {value!r}, expected a finite number in [{low:g}, {high:g}] {unit}"
+            )
 
 
 def control_travel(aircraft, demand) -> dict:
@@ -71,6 +103,17 @@ def check_trim(aircraft, result, allow_beyond_travel=False):
     from heliflight.trim import TrimError
     from heliflight.units import KNOT
 
+    speed = result.condition["airspeed"] / KNOT
+    for name in ("pitch_attitude", "roll_attitude"):
+        angle = result.states[name]
+        if not abs(angle) <= ATTITUDE_LIMIT:
+            raise TrimError(
+                f"{aircraft.name} trim at {speed:.4g} kt converged to an implausible solution: "
+                f"{name} {math.degrees(angle):.1f} deg, beyond +/-85 deg (Euler angles; "
+                "not a flyable trim)",
+                {},
+                dict(result.states),
+            )
     travel = control_travel(aircraft, result.demand)
     beyond = beyond_travel(travel)
     power = result.outputs["power_required"]
@@ -82,7 +125,6 @@ def check_trim(aircraft, result, allow_beyond_travel=False):
     if beyond and not allow_beyond_travel:
         name, value = max(beyond.items(), key=lambda item: abs(item[1]))
         low, high, parameters = _RANGES[name]
-        speed = result.condition["airspeed"] / KNOT
         raise TrimError(
             f"{aircraft.name} trim at {speed:.4g} kt needs the {name.replace('_', ' ')} at "
             f"{value:.1f}% of travel (travel {low:.0f} to {high:.0f}%, from {parameters}): "
@@ -115,6 +157,7 @@ __all__ = [
     "RATE_LIMIT",
     "VELOCITY_LIMIT",
     "beyond_travel",
+    "check_condition",
     "check_trim",
     "control_travel",
     "describe_flags",

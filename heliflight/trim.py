@@ -18,7 +18,7 @@ from numba import njit
 from heliflight.generated.aircraft import aircraft_jacobian
 from heliflight.generated.trim import trim_kinematics
 from heliflight.layout import CONTROL, Layout
-from heliflight.limits import check_trim
+from heliflight.limits import check_condition, check_trim
 from heliflight.linalg import solve_in_place
 from heliflight.model import AIRCRAFT_STATE, evaluate
 from heliflight.units import KNOT
@@ -183,6 +183,7 @@ def trim(
     [deg] and altitude [m] (ISA, no wind). ``initial`` is a previous TrimResult to start from
     (sweeps); raises TrimError if the iteration does not converge, or if the trim is beyond the
     control travel (unless ``allow_beyond_travel``: then flagged; heliflight.limits)."""
+    check_condition(speed_kt, climb_rate, turn_rate_deg_s, sideslip_deg, altitude)
     speed = speed_kt * KNOT
     if not np.isfinite(speed) or speed < 0:
         raise ValueError(f"speed_kt: got {speed_kt!r}, expected a finite value >= 0")

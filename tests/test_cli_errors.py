@@ -243,3 +243,19 @@ def test_the_attitude_and_altitude_bounds():
     block[2, AIRCRAFT_STATE.index["down_position"]] = -100.0
     row, bound = _first_out_of_bounds(block, bounds)
     assert row == 3 and "85 deg" in bound[3]
+
+
+def test_absurd_converged_trims_are_refused():
+    from dataclasses import replace
+
+    from heliflight.limits import check_trim
+
+    # the blade_twist of 6 rad (refused by the loader; forced here for the study API)
+    # converges with the collective lever far below its stop: refused, not "converged"
+    twisted = BO105.with_parameters(blade_twist=6.0)
+    with pytest.raises(TrimError, match=r"collective lever at -1\d{3}\.\d% of travel"):
+        trim(twisted, 80.0)
+    normal = trim(BO105, 80.0)
+    upside_down = replace(normal, states=normal.states | {"roll_attitude": math.radians(-162.0)})
+    with pytest.raises(TrimError, match=r"implausible solution: roll_attitude -162.0 deg"):
+        check_trim(BO105, upside_down)

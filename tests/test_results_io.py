@@ -159,3 +159,19 @@ def test_sigterm_during_a_save_removes_the_part_file_and_keeps_the_old_one(tmp_p
     assert path.read_text() == "old"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["result.txt"]
     assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL  # the handler is restored
+
+
+def test_a_part_file_left_by_a_killed_writer_is_removed_by_the_next_write(tmp_path):
+    import subprocess
+    import sys
+
+    from heliflight.files import atomic_write_text
+
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)  # fmt: skip
+    stale = tmp_path / f".result.txt.{dead.stdout.strip()}.abc123.part"
+    stale.write_text("half")
+    alive = tmp_path / f".result.txt.{os.getppid()}.def456.part"  # a running writer: kept
+    alive.write_text("in progress")
+    atomic_write_text(tmp_path / "result.txt", "new")
+    assert sorted(p.name for p in tmp_path.iterdir()) == [alive.name, "result.txt"]

@@ -144,7 +144,7 @@ def test_a_trim_beyond_the_power_available_fails_with_the_reason():
 
 def test_a_trim_that_does_not_converge_lists_every_residual():
     with pytest.raises(TrimError, match="did not converge") as failure:
-        trim(BO105, 400.0, max_iterations=3)
+        trim(BO105, 300.0, max_iterations=3)
     assert set(failure.value.residuals) == set(TRIM_EQUATION.names)
     assert "d/dt pitch_rate" in str(failure.value)
 

@@ -114,9 +114,17 @@ class Aircraft:
         """A copy with some parameters changed (by word name, SI), for studies and tests."""
         unknown = sorted(set(values) - set(PARAMETER.names))
         if unknown:
-            raise AircraftFileError(f"unknown parameters {unknown}")
+            near = _nearest(unknown[0], PARAMETER.names)
+            raise AircraftFileError(
+                f"with_parameters: unknown parameter {unknown[0]!r}"
+                + (f"; did you mean {', '.join(near)}?" if near else "")
+            )
         entries = dict(self.entries)
         for name, value in values.items():
+            if isinstance(value, bool) or not math.isfinite(float(value)):
+                raise AircraftFileError(
+                    f"with_parameters: {name}: got {value!r}, expected a finite number"
+                )
             entries[name] = Entry(float(value), PARAMETER.units[PARAMETER.index[name]], "changed")
         return replace(self, entries=entries)
 
