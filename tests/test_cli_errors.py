@@ -259,3 +259,16 @@ def test_absurd_converged_trims_are_refused():
     upside_down = replace(normal, states=normal.states | {"roll_attitude": math.radians(-162.0)})
     with pytest.raises(TrimError, match=r"implausible solution: roll_attitude -162.0 deg"):
         check_trim(BO105, upside_down)
+
+
+def test_an_unusual_aircraft_value_is_one_warning_line_and_the_run_goes_on(tmp_path, capsys):
+    text = (AIRCRAFT_DIR / "bo105.toml").read_text()
+    text = text.replace("profile_drag = { value = 0.0074", "profile_drag = { value = 0.021")
+    path = tmp_path / "draggy.toml"
+    path.write_text(text)
+    assert cli.main(["trim", str(path), "--speed", "80", "--json"]) == 0
+    captured = capsys.readouterr()
+    assert json.loads(captured.out)["converged"] is True
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("heliflight: warning: ")
+    assert "parameters.profile_drag" in lines[0] and "usual [0.005, 0.02]" in lines[0]
