@@ -316,6 +316,8 @@ def main(argv=None) -> int:
             print(f"{prog}: {_one_line(error)}", file=sys.stderr)
             if verbose:
                 print(str(error), file=sys.stderr)
+                for name, value in getattr(error, "state", {}).items():
+                    print(f"  {name:32s} {value:.6g}", file=sys.stderr)
             return 1
         if isinstance(error, InputError | ValueError):
             print(f"{prog}: {_one_line(error)}", file=sys.stderr)

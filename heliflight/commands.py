@@ -243,6 +243,8 @@ def derivatives_command(args) -> int:
                 f"heliflight derivatives: {speed:g} kt failed: {_failure_reason(error)}",
                 file=sys.stderr,
             )
+            if args.verbose:
+                print(str(error), file=sys.stderr)
     if not args.quiet:
         for path in paths:
             print(f"wrote {path}")

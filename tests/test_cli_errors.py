@@ -272,3 +272,23 @@ def test_an_unusual_aircraft_value_is_one_warning_line_and_the_run_goes_on(tmp_p
     lines = captured.err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("heliflight: warning: ")
     assert "parameters.profile_drag" in lines[0] and "usual [0.005, 0.02]" in lines[0]
+
+
+@settings(max_examples=30, deadline=None)
+@given(pilot=st.lists(st.floats(-1.5, 1.5), min_size=4, max_size=4))
+def test_property_control_travel_inverts_the_gearing(pilot):
+    from heliflight.generated.controls import blade_pitch_from_pilot
+    from heliflight.limits import PILOT_NAMES, beyond_travel, control_travel
+
+    demand = np.empty(4)
+    blade_pitch_from_pilot(np.array(pilot), BO105.params, demand)
+    travel = control_travel(BO105, demand)
+    for name, value in zip(PILOT_NAMES, pilot, strict=True):
+        assert travel[name] == pytest.approx(100.0 * value, abs=1e-9)
+    lows = {"collective_lever": 0.0}
+    expected = {
+        n
+        for n, v in zip(PILOT_NAMES, pilot, strict=True)
+        if not lows.get(n, -1) - 0.005 <= v <= 1.005
+    }
+    assert set(beyond_travel(travel)) == expected

@@ -44,7 +44,7 @@ RANGES = {
     "fuselage_side_drag": (0.0, 1e9, None, None),
     "fuselage_plan_centre_forward": (-50.0, 50.0, -10.0, 10.0),
     "fuselage_side_centre_forward": (-50.0, 50.0, -10.0, 10.0),
-    "fuselage_downwash_factor": (0.0, 3.0, 0.5, 2.0),
+    "fuselage_downwash_factor": (0.0, 3.0, 0.0, 2.0),  # 0: no downwash (Helisim data)
     "tailplane_area": (0.0, 50.0, 0.1, 10.0),
     "tailplane_lift_curve_slope": (0.0, 12.0, 1.0, 6.5),
     "tailplane_lift_cubic": (-1000.0, 1000.0, -50.0, 50.0),
@@ -52,7 +52,7 @@ RANGES = {
     "tailplane_arm": (0.0, 50.0, 1.0, 20.0),
     "tailplane_height": (-20.0, 20.0, -5.0, 5.0),
     "tailplane_flat_plate_coefficient": (0.0, 3.0, 0.5, 2.0),
-    "tailplane_downwash_factor": (0.0, 3.0, 0.5, 2.0),
+    "tailplane_downwash_factor": (0.0, 3.0, 0.0, 2.0),
     "fin_area": (0.0, 50.0, 0.1, 10.0),
     "fin_lift_curve_slope": (0.0, 12.0, 1.0, 6.5),
     "fin_lift_cubic": (-1000.0, 1000.0, -50.0, 50.0),
