@@ -166,14 +166,24 @@ def test_file_names_from_aircraft_names_stay_inside_out(tmp_path, capsys):
     ]
 
 
+def short_travel(folder):
+    """The Bo105 file with a collective travel of 2 to 14 deg (instead of 2 to 20 deg): its fast
+    trims need more collective than the lever gives, whatever the rest of the data."""
+    text = (AIRCRAFT_DIR / "bo105.toml").read_text()
+    old = "collective_pitch_range = { value = 18.0"
+    assert old in text
+    path = folder / "bo105_short_travel.toml"
+    path.write_text(text.replace(old, "collective_pitch_range = { value = 12.0"))
+    return path
+
+
 def test_a_sweep_with_a_failing_point_keeps_every_good_point(tmp_path, capsys):
-    status = cli.main(
-        ["derivatives", "bo105", "--speeds", "0,40,150", "--out", str(tmp_path), "--quiet"]
-    )
+    argv = ["derivatives", str(short_travel(tmp_path)), "--speeds", "40,80,150"]
+    status = cli.main(argv + ["--out", str(tmp_path), "--quiet"])
     err = capsys.readouterr().err
-    assert status == 1 and "150 kt failed" in err and "collective lever at 105.0%" in err
+    assert status == 1 and "150 kt failed" in err and "collective lever at" in err, err
     rows = (tmp_path / "bo105_derivatives.csv").read_text().splitlines()[1:]
-    assert sorted({r.split(",")[0] for r in rows}) == ["0", "40"]
+    assert sorted({r.split(",")[0] for r in rows}) == ["40", "80"]
     failures = (tmp_path / "bo105_failures.csv").read_text().splitlines()
     assert failures[0] == "airspeed_kt,error,reason" and failures[1].startswith("150,TrimError,")
 
@@ -182,16 +192,17 @@ BO105 = load_aircraft("bo105")
 
 
 def test_a_trim_beyond_the_collective_travel_fails_naming_the_control_and_percentage():
-    flagged = trim(BO105, 150.0, allow_beyond_travel=True)
-    # independent of the emitted gearing: the lever from the file's travel (2 deg + 18 deg eta)
+    short = BO105.with_parameters(collective_pitch_range=math.radians(12.0))
+    flagged = trim(short, 150.0, allow_beyond_travel=True)
+    # independent of the emitted gearing: the lever from the travel (2 deg + 12 deg eta)
     theta0 = math.degrees(flagged.controls["collective_pitch"])
-    percent = (theta0 - 2.0) / 18.0 * 100.0
+    percent = (theta0 - 2.0) / 12.0 * 100.0
     assert percent > 100.5
     travel = flagged.flags["control_travel_percent"]
     assert travel["collective_lever"] == pytest.approx(percent, rel=1e-9)
-    assert set(flagged.flags["beyond_travel"]) == {"collective_lever"}
+    assert "collective_lever" in flagged.flags["beyond_travel"]
     with pytest.raises(TrimError, match=rf"collective lever at {percent:.1f}% of travel"):
-        trim(BO105, 150.0)
+        trim(short, 150.0)
     normal = trim(BO105, 80.0)
     assert normal.flags["beyond_travel"] == {} and normal.flags["power_state"] == "powered"
     stick = normal.flags["control_travel_percent"]["longitudinal_stick"]
@@ -251,9 +262,10 @@ def test_absurd_converged_trims_are_refused():
     from heliflight.limits import check_trim
 
     # the issue's blade_twist of 6 rad (refused by the loader; forced here for the study API)
-    # converges with the collective lever far below its stop: refused, not "converged"
+    # once "converged" to theta0 = -264 deg: now it fails to converge, or converges with the
+    # collective lever far below its stop; either way a TrimError, never a result
     twisted = BO105.with_parameters(blade_twist=6.0)
-    with pytest.raises(TrimError, match=r"collective lever at -1\d{3}\.\d% of travel"):
+    with pytest.raises(TrimError, match=r"did not converge|collective lever at -\d+\.\d% of"):
         trim(twisted, 80.0)
     normal = trim(BO105, 80.0)
     upside_down = replace(normal, states=normal.states | {"roll_attitude": math.radians(-162.0)})

@@ -10,6 +10,7 @@ from heliflight import AircraftFileError, load_aircraft
 from heliflight.cli import main
 from heliflight.errors import AircraftWarning
 from tests.test_aircraft_validation import _with_value
+from tests.test_cli_errors import short_travel
 
 CORPUS = Path(__file__).parent / "fuzz"
 
@@ -61,8 +62,9 @@ def test_hostile_command_lines(tmp_path, capsys, status, expected, arguments):
     out = tmp_path / "out"
     out.mkdir()
     (out / "a_file").write_text("not a folder")
+    short = short_travel(tmp_path)
     before = sorted(tmp_path.rglob("*"))
-    argv = arguments.replace("{out}", str(out)).split(" ")
+    argv = arguments.replace("{out}", str(out)).replace("{short}", str(short)).split(" ")
     try:
         code = main(argv)
     except SystemExit as exit:  # argparse
