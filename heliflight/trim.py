@@ -18,6 +18,7 @@ from numba import njit
 from heliflight.generated.aircraft import aircraft_jacobian
 from heliflight.generated.trim import trim_kinematics
 from heliflight.layout import CONTROL, Layout
+from heliflight.limits import check_condition, check_trim
 from heliflight.linalg import solve_in_place
 from heliflight.model import AIRCRAFT_STATE, evaluate
 from heliflight.units import KNOT
@@ -58,6 +59,7 @@ class TrimResult:
     residual_norm: float  # largest scaled residual
     model: str = "full"  # the model trimmed (heliflight.variants.MODELS)
     model_state: np.ndarray = field(default=None, repr=False)  # in that model's layout
+    flags: dict = field(default_factory=dict)  # heliflight.limits.check_trim: travel, power
 
 
 def residual_scale(aircraft, name) -> float:
@@ -180,15 +182,18 @@ def trim(
     initial=None,
     max_iterations=50,
     verbose=False,
+    allow_beyond_travel=False,
     model="full",
 ) -> TrimResult:
     """Trim the aircraft at an airspeed [kt], rate of climb [m/s], turn rate [deg/s], sideslip
     [deg] and altitude [m] (ISA, no wind). ``initial`` is a previous TrimResult to start from
-    (sweeps); raises TrimError if the iteration does not converge. ``model`` (default "full")
-    trims a variant instead (heliflight.variants.MODELS, e.g. "padfield", whose trim is that of
-    Padfield's tables), from the full model's trim (heliflight.equilibrium); its state is then
-    ``model_state``, and ``state`` the AIRCRAFT_STATE with the states it drops solved (the
-    flapping) or taken from the full trim."""
+    (sweeps); raises TrimError if the iteration does not converge, or if the trim is beyond the
+    control travel (unless ``allow_beyond_travel``: then flagged; heliflight.limits). ``model``
+    (default "full") trims a variant instead (heliflight.variants.MODELS, e.g. "padfield", whose
+    trim is that of Padfield's tables), from the full model's trim (heliflight.equilibrium); its
+    state is then ``model_state``, and ``state`` the AIRCRAFT_STATE with the states it drops
+    solved (the flapping) or taken from the full trim."""
+    check_condition(speed_kt, climb_rate, turn_rate_deg_s, sideslip_deg, altitude)
     speed = speed_kt * KNOT
     if not np.isfinite(speed) or speed < 0:
         raise ValueError(f"speed_kt: got {speed_kt!r}, expected a finite value >= 0")
@@ -251,22 +256,30 @@ def trim(
         residual_norm=float(norm),
         model_state=state,
     )
-    if model == "full":
-        return result
-    from heliflight.equilibrium import as_trim_result, trim_variant
+    if model != "full":
+        from heliflight.equilibrium import as_trim_result, trim_variant
 
-    return as_trim_result(aircraft, result, trim_variant(aircraft, model, result))
+        result = as_trim_result(aircraft, result, trim_variant(aircraft, model, result))
+    return check_trim(aircraft, result, allow_beyond_travel)
 
 
-def trim_sweep(aircraft, speeds_kt, progress=False, **condition) -> list[TrimResult]:
+def trim_sweep(aircraft, speeds_kt, progress=False, failures=None, **condition) -> list[TrimResult]:
     """Trims at increasing speeds, each starting from the previous one (with a progress bar on
-    stderr when ``progress``)."""
+    stderr when ``progress``). With a list ``failures``, a point that fails is appended to it as
+    (speed_kt, error) and skipped (the next starts from the last good one); else it raises."""
     results, previous = [], None
     if progress:
         from tqdm import tqdm
 
         speeds_kt = tqdm(list(speeds_kt), desc=f"{aircraft.name} trim", unit="point")
     for speed in speeds_kt:
-        previous = trim(aircraft, speed, initial=previous, **condition)
+        try:
+            point = trim(aircraft, speed, initial=previous, **condition)
+        except (TrimError, ValueError) as error:
+            if failures is None:
+                raise
+            failures.append((speed, error))
+            continue
+        previous = point
         results.append(previous)
     return results

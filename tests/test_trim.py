@@ -21,7 +21,7 @@ BO105 = load_aircraft("bo105")
 TRIM_KEYS = {
     "theta0_deg", "theta1s_deg", "theta1c_deg", "theta0T_deg", "pitch_deg", "roll_deg",
     "beta0_deg", "beta1c_deg", "beta1s_deg", "lambda0", "power_kw", "rotor_speed_rad_s",
-    "converged",
+    "converged", "power_state", "beyond_travel",
 }  # fmt: skip
 
 
@@ -146,7 +146,7 @@ def test_a_trim_beyond_the_power_available_fails_with_the_reason():
 
 def test_a_trim_that_does_not_converge_lists_every_residual():
     with pytest.raises(TrimError, match="did not converge") as failure:
-        trim(BO105, 400.0, max_iterations=3)
+        trim(BO105, 300.0, max_iterations=3)
     assert set(failure.value.residuals) == set(TRIM_EQUATION.names)
     assert "d/dt pitch_rate" in str(failure.value)
 
