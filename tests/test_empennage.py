@@ -27,11 +27,16 @@ from tests.airframe_support import (
 
 # Padfield Appendix 4B via shared/reference/padfield_aircraft.yaml: area [m^2], lift slope
 # [1/rad], cubic factor [1/rad^2] of C_L = a (alpha + c alpha^3), incidence [rad], arm [m].
+# Arms are Padfield's from the reference point under the hub plus x_cg (the cg's position from
+# it); the fin incidence is the source's beta_fn0 with the sign of heliflight's convention,
+# Y = -q S a (beta_0fn + beta) against the source's Y = q S a (beta_fn0 - beta).
+X_CG = {"bo105": 0.0800, "puma": 0.0375}
 TAILPLANE = {
-    "bo105": (0.803, 3.262, 0.0, 0.0698, 4.56),  # Table 4B.1
-    "puma": (1.34, 3.7, -3.92, -0.0262, 9.0),  # Table 4B.3: C_L = 3.7 (alpha - 3.92 alpha^3)
+    "bo105": (0.803, 3.262, 0.0, 0.0698, 4.56 + X_CG["bo105"]),  # Table 4B.1
+    # Table 4B.3: C_L = 3.7 (alpha - 3.92 alpha^3)
+    "puma": (1.34, 3.7, -3.92, -0.0262, 9.0 + X_CG["puma"]),
 }
-FIN = {"bo105": (0.805, 2.704, 0.08116, 5.416)}  # Table 4B.1: area, slope, incidence, arm
+FIN = {"bo105": (0.805, 2.704, -0.08116, 5.416 + X_CG["bo105"])}  # Table 4B.1
 AIRCRAFT = ("bo105", "lynx", "puma")
 
 
@@ -79,8 +84,8 @@ def test_fin_side_force_at_small_sideslip_and_its_moments(name, aircraft):
     area, slope, incidence = (
         value(n) for n in ("fin_area", "fin_lift_curve_slope", "fin_incidence")
     )
-    if name in FIN:  # the file's values are Padfield's
-        assert (area, slope, incidence, value("fin_arm")) == FIN[name]
+    if name in FIN:  # the file's values are Padfield's, converted as stated above
+        assert (area, slope, incidence, value("fin_arm")) == pytest.approx(FIN[name], abs=1e-12)
     arm, height = value("fin_arm"), value("fin_height")
     speed = 35.0
     for deg in np.linspace(-12.0, 12.0, 9):

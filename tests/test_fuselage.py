@@ -44,6 +44,9 @@ PADFIELD_FUSELAGE = {
         "N": (0.0, -24269.2, 0.0, 97619.0),
     },
 }
+# The Bo105's moment polynomials are read as N ft (docs/validation.md, fuselage moments): the
+# file holds them times 0.3048 N m per N ft; the Puma's are read as N m.
+MOMENT_UNIT = {"bo105": 0.3048, "puma": 1.0}
 V_REF = 30.48  # m/s (100 ft/s)
 AIRCRAFT = ("bo105", "lynx", "puma")
 ROWS = {"X": 0, "Y": 1, "Z": 2, "L": 3, "M": 4, "N": 5}
@@ -64,6 +67,7 @@ def _padfield(name, u, v, w, rho=ISA_SEA_LEVEL):
         out[ROWS[load]] = scale * _poly(data[load], alpha)
     for load in "YN":
         out[ROWS[load]] = scale * _poly(data[load], beta)
+    out[[ROWS["M"], ROWS["N"]]] *= MOMENT_UNIT[name]
     return out
 
 
@@ -146,7 +150,10 @@ def test_through_the_blend_and_round_the_circle_no_jumps(name, params):
 def test_large_angle_model_in_hover_downwash(params):
     """Hover, u = v = w = 0: the fuselage sits in the downwash k_f lambda_0 Omega R, down the
     shaft, and carries the documented cross-flow loads (the plan-area drag Z_90 a download)."""
-    p, value = params["bo105"], load_aircraft("bo105").parameter
+    bo105 = load_aircraft("bo105")
+    # the shipped files have no downwash (Padfield's data define none): the documented option
+    estimate = bo105.with_parameters(fuselage_downwash_factor=1.289)
+    p, value = estimate.params, estimate.parameter
     inflow, omega = 0.05, 44.4
     x_rotor = rotor_in(inflow, omega=omega)
     flow = evaluate(fuselage_flow, 1, state(), x_rotor, p, size=8)
@@ -206,7 +213,9 @@ def _tabulated_params(base):
         for deg in range(-20, 21, 5):
             where = "minus_" if deg < 0 else "plus_" if deg else ""
             name = f"fuselage_{word}_table_at_{where}{abs(deg)}_deg"
-            p[PARAMETER.index[name]] = _poly(PADFIELD_FUSELAGE["bo105"][load], math.radians(deg))
+            unit = MOMENT_UNIT["bo105"] if load in "MN" else 1.0
+            value = unit * _poly(PADFIELD_FUSELAGE["bo105"][load], math.radians(deg))
+            p[PARAMETER.index[name]] = value
     return p
 
 
@@ -224,6 +233,8 @@ def test_tabulated_form_reproduces_the_polynomial_it_was_sampled_from(params):
             poly = _loads(p, x_state, rotor_in())
             for load in "XZM" if plane == "incidence" else "YN":
                 c2, c3 = PADFIELD_FUSELAGE["bo105"][load][2:]
+                if load in "MN":
+                    c2, c3 = c2 * MOMENT_UNIT["bo105"], c3 * MOMENT_UNIT["bo105"]
                 bound = h**2 / 8 * (2 * abs(c2) + 6 * abs(c3) * math.radians(20)) + 1e-9
                 if deg % 5 == 0:
                     bound = 1e-9 * max(1.0, abs(poly[ROWS[load]]))
