@@ -371,8 +371,8 @@ def _other_aircraft_lines():
         "Their data went through the same conversions (fin incidence, tail rotor without delta_3",
         "and blockage, tail-rotor collective sign, no downwash, distances from the cg; the Lynx",
         "fuselage scaled from the corrected Bo105's). We have no Helisim tables for them (they",
-        "are kept for independent checks). Trims straight and level at sea level, padfield",
-        "reduction:",
+        "are kept for independent checks). Trims of the padfield variant (the model of",
+        "Padfield's tables) straight and level at sea level, and its modes:",
         "",
         "| aircraft | speed [kt] | pitch [deg] | roll [deg] | theta_0 [deg] | theta_0T [deg] |"
         " modes |",
@@ -380,7 +380,7 @@ def _other_aircraft_lines():
     ]
     for name in ("lynx", "puma"):
         aircraft = load_aircraft(name)
-        for result in trim_sweep(aircraft, (0, 60, 120)):
+        for result in trim_sweep(aircraft, (0, 60, 120), model="padfield"):
             model = linearize(aircraft, result)
             modes = ", ".join(
                 f"{m.name} {m.eigenvalue.real:.2f}{m.eigenvalue.imag:+.2f}j" for m in model.modes
