@@ -21,7 +21,7 @@ from heliflight.layout import CONTROL
 from heliflight.model import AIRCRAFT_STATE
 from heliflight.modes import HOVER_SPEED, Mode, mode, name_modes  # noqa: F401 (re-exported)
 from heliflight.reductions import DEFAULT_REDUCTION, REDUCTIONS
-from heliflight.variants import RIGID_BODY_STATES, jacobians, model_layout
+from heliflight.variants import MODELS, RIGID_BODY_STATES, jacobians, model_layout
 
 RIGID_BODY = (
     "forward_velocity",
@@ -99,18 +99,25 @@ def reduce_quasi_statically(a, b, slow, fast):
 
 
 def linearize(aircraft, trim_result, reduction=DEFAULT_REDUCTION) -> Linearization:
-    """The linear model about a trim (heliflight.trim.TrimResult of the full model).
+    """The linear model about a trim (heliflight.trim.TrimResult).
 
     ``reduction`` (REDUCTIONS) chooses what the 8-state model assumes of the rotor and inflow:
     "padfield" (the default: the assumptions behind Padfield's 8-state derivatives, so that the
-    derivatives compare with the book's tables and figures; the variant is trimmed first from
-    the full model's trim) or "full" (the full model's quasi-steady elimination: flap dynamics
-    with the hub's angular acceleration, Pitt-Peters harmonics forced by the hub moments).
-    ``full_A`` and ``full_B`` are the chosen model's, over its states less heading and position.
-    docs/validation.md compares both with Padfield's tables."""
-    if reduction not in REDUCTIONS:
-        raise ValueError(f"reduction: got {reduction!r}, expected one of {sorted(REDUCTIONS)}")
-    if reduction == "full":
+    derivatives compare with the book's tables and figures) or "full" (the full model's
+    quasi-steady elimination: flap dynamics with the hub's angular acceleration, Pitt-Peters
+    harmonics forced by the hub moments). Any other model name (heliflight.variants.MODELS,
+    e.g. "lag") linearises that variant with its own states eliminated. A variant is trimmed
+    first from the given trim unless that is already its own; its Jacobian is by central
+    differences (heliflight.variants.jacobians), the full model's exact. ``full_A`` and
+    ``full_B`` are the chosen model's, over its states less heading and position.
+    docs/validation.md compares both reductions with Padfield's tables."""
+    if reduction not in REDUCTIONS and reduction not in MODELS:
+        raise ValueError(
+            f"reduction: got {reduction!r}, expected one of {sorted(REDUCTIONS)} or a model "
+            f"name {sorted(MODELS)}"
+        )
+    model = reduction  # the reductions are named after the models they linearise
+    if model == "full":
         if trim_result.model != "full":
             raise ValueError(
                 f"reduction 'full' needs a trim of the full model, got one of {trim_result.model!r}"
@@ -118,13 +125,13 @@ def linearize(aircraft, trim_result, reduction=DEFAULT_REDUCTION) -> Linearizati
         layout, state = AIRCRAFT_STATE, trim_result.state
         a, b = full_jacobians(aircraft, state, trim_result.demand)
     else:
-        if trim_result.model == "padfield":
+        if trim_result.model == model:
             state, demand = trim_result.model_state, trim_result.demand
         else:
-            settled = trim_variant(aircraft, "padfield", trim_result)
+            settled = trim_variant(aircraft, model, trim_result)
             state, demand = settled.state, settled.demand
-        layout = model_layout("padfield")
-        a, b = jacobians(aircraft, "padfield", state, demand)
+        layout = model_layout(model)
+        a, b = jacobians(aircraft, model, state, demand)
         if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
             raise ArithmeticError(f"non-finite Jacobian at state {layout.as_dict(state)}")
     index = layout.index

@@ -73,3 +73,27 @@ def test_hingeless_rotors_in_hover_have_padfields_six_hover_modes(linearizations
     assert heave["vertical_velocity"] > yaw["vertical_velocity"]
     assert yaw["yaw_rate"] > heave["yaw_rate"]
     assert abs(found["roll subsidence"].eigenvalue) > abs(found["pitch subsidence"].eigenvalue)
+
+
+@pytest.mark.parametrize("model", ["fixed_speed", "quasi_steady_flap", "static_inflow", "lag"])
+def test_every_variant_trims_and_linearises_near_the_full_model(model):
+    """Each variant's 8-state model at its own trim (central differences) against the full
+    reduction's (exact Jacobian): the same where the variant changes only what the elimination
+    removes anyway (static inflow: the inflow's dynamics; fixed speed: the isochronous
+    governor's steady state is Omega_0), close with the lag (its steady lag and inertial
+    torques), finite for the quasi-steady flap (no hub acceleration)."""
+    from heliflight.trim import trim
+
+    bo105 = load_aircraft("bo105")
+    full = linearize(bo105, trim(bo105, 80.0), reduction="full")
+    own = trim(bo105, 80.0, model=model)
+    assert own.model == model and own.model_state is not None
+    variant = linearize(bo105, own, reduction=model)
+    assert variant.A.shape == (8, 8) and np.all(np.isfinite(variant.A))
+    scale = np.abs(full.A).max(), np.abs(full.B).max()
+    if model in ("static_inflow", "fixed_speed"):
+        assert np.max(np.abs(variant.A - full.A)) < 1e-8 * scale[0]
+        assert np.max(np.abs(variant.B - full.B)) < 1e-8 * scale[1]
+    if model == "lag":
+        assert np.max(np.abs(variant.A - full.A)) < 0.02 * scale[0]
+        assert np.max(np.abs(variant.B - full.B)) < 0.05 * scale[1]
