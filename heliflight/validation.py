@@ -244,6 +244,15 @@ Each change is recorded in the aircraft files with its source; none was tuned to
   restored curve is stronger).
 """
 
+EIGENVALUE_NOTES = """\
+Eigenvalues outside 10% (padfield reduction): the two hover oscillations (13-15%, set by the
+hover M_u and L_v above), the heave subsidence at 40-120 kt (11-14%, which M_w's excess
+couples into), the 120 kt phugoid (12%, M_w and M_u) and the spiral, a root within 0.03 1/s
+of zero whose 10% window is smaller than the measure's resolution there (at 40 kt Helisim's is
+-0.001 1/s, heliflight's +0.03 1/s; at 80 kt -0.024 against -0.020). The roll and pitch
+subsidences and the Dutch roll agree within 4% at every speed.
+"""
+
 REDUCTION_NOTES = """\
 ## The 8-state reductions
 
@@ -449,7 +458,7 @@ def main(argv=None) -> int:
     for reason, names in by_reason.items():
         where = "; ".join(f"**{n}** ({', '.join(f'{s} kt' for s in at)})" for n, at in names)
         lines.append(f"- {where}: {reason}")
-    lines += ["", "## The tables", ""]
+    lines += ["", EIGENVALUE_NOTES, "## The tables", ""]
     lines += tables_markdown(padfield, "padfield reduction (default)")
     lines += tables_markdown(results["full"], "full reduction")
     lines += _other_aircraft_lines()
