@@ -6,7 +6,7 @@ STAMP := $(VENV)/.installed
 GEN := $(PY) -m derivation.generate
 LATEX_DIR := build/latex
 
-.PHONY: all demo test generate check-generated latex lint bench clean
+.PHONY: all demo test test-quick generate check-generated latex lint bench clean
 
 all: test
 
@@ -19,11 +19,19 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	$(PY) -m heliflight demo --out out
 
+# The suite regenerates generated/ once and compares it with the committed files (the check of
+# check-generated, not run twice). Coverage: the whole suite for the runtime, then the nojit tests
+# with numba's JIT off so that it also sees the generated code, appended into one report.
+COV := --cov=heliflight --cov=generated
+
 test: $(STAMP)
-	$(GEN) --check
-	$(PY) -m pytest
-	NUMBA_DISABLE_JIT=1 $(PY) -m pytest -m nojit -q -p no:cacheprovider \
-		--cov=heliflight --cov=generated --cov-report=term
+	$(PY) -m pytest $(COV) --cov-report=
+	NUMBA_DISABLE_JIT=1 $(PY) -m pytest -m nojit -q -p no:cacheprovider $(COV) --cov-append \
+		--cov-report=term
+
+# The quick loop while editing: everything but the regeneration and the subprocess tests.
+test-quick: $(STAMP)
+	$(PY) -m pytest -m "not slow" -q
 
 generate: $(STAMP)
 	$(GEN)

@@ -6,7 +6,7 @@ an ``@njit(cache=True, fastmath=True)`` function that unpacks its inputs into na
 evaluates the common subexpressions once (one ``sympy.cse`` pass per function, or per stage) and
 writes the results into preallocated output arrays.
 
-Large models are emitted in stages (derivation notes: substituting everything into one expression
+Large models are emitted in stages (docs/design.md: substituting everything into one expression
 makes the trees and the code several times larger): a stage is a group of named intermediate
 quantities (symbol, expression), evaluated in order, each stage's symbols being inputs of the
 later stages and of the outputs. The operation count after cse goes into the docstring

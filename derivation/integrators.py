@@ -2,7 +2,7 @@
 into generated/integrators.py.
 
 numba caches a compiled loop only when the right-hand side it calls is a module-level global (a
-jitted function passed as an argument is compiled again in every process; design notes), so each
+jitted function passed as an argument is compiled again in every process; docs/design.md), so each
 variant gets its own loop, emitted from one template. The loop is the classical fourth-order
 Runge-Kutta method (a numerical method, not physics): demands are sampled at every half step,
 and after every step the state is checked (non-finite values, flap angles beyond a limit, rotor

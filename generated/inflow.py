@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module inflow)
-# Derivation sources sha256: 65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281
+# Derivation sources sha256: 994e1783594b60f7411bb6cc94d813646770d65b5a4f7be52f42a9b319d42df0
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281"
+DERIVATION_SHA256 = "994e1783594b60f7411bb6cc94d813646770d65b5a4f7be52f42a9b319d42df0"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination.

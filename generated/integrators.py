@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module integrators)
-# Derivation sources sha256: 65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281
+# Derivation sources sha256: 994e1783594b60f7411bb6cc94d813646770d65b5a4f7be52f42a9b319d42df0
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -10,7 +10,7 @@
 into generated/integrators.py.
 
 numba caches a compiled loop only when the right-hand side it calls is a module-level global (a
-jitted function passed as an argument is compiled again in every process; design notes), so each
+jitted function passed as an argument is compiled again in every process; docs/design.md), so each
 variant gets its own loop, emitted from one template. The loop is the classical fourth-order
 Runge-Kutta method (a numerical method, not physics): demands are sampled at every half step,
 and after every step the state is checked (non-finite values, flap angles beyond a limit, rotor
@@ -27,7 +27,7 @@ from .aircraft import (
     aircraft_rhs_static_inflow,
 )
 
-DERIVATION_SHA256 = "65341d1c861f2373a4291f0bb8373eaa80270e3ebc2d0a6b60397570633e8281"
+DERIVATION_SHA256 = "994e1783594b60f7411bb6cc94d813646770d65b5a4f7be52f42a9b319d42df0"
 
 # Right-hand side -> its state layout (derivation.layouts).
 LAYOUTS = {

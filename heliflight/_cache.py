@@ -1,6 +1,6 @@
 """Where numba caches compiled code: a folder keyed by a hash of the runtime and generated
 sources. numba checks only a cached function's own file, so a runtime loop that inlined an
-emitted function would keep running the old one after `make generate` (design notes); keying
+emitted function would keep running the old one after `make generate` (docs/design.md); keying
 the whole cache by the sources makes any change start a fresh cache. Older folders are pruned.
 """
 

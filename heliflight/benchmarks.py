@@ -3,8 +3,11 @@
 Measures, on this machine: ns per evaluation of emitted functions inside a numba loop (with
 their operation counts and the floating-point floor those imply), a 60 s Bo105 simulation with
 RK4 against scipy's solve_ivp on the same right-hand side and on a lambdify/numpy one, trim
-and linearisation times, the time to regenerate generated/, and cold (compiling) and cached
-import-and-first-call times. Reports only: no test asserts a time.
+and linearisation times, the time to regenerate generated/, cold (compiling) and cached
+import-and-first-call times, and the start-up of the command line: the first
+``heliflight trim bo105 --speed 80`` on a fresh machine (a subprocess with an empty
+NUMBA_CACHE_DIR) and cached CLI wall times. ``--only SECTION ...`` runs a part. Reports only: no
+test asserts a time.
 """
 
 import argparse
@@ -83,7 +86,7 @@ def _loop_jacobian(n, state, demand, params, out, a, b):
 
 
 # The floor: one floating-point operation per 0.25 ns (a core retiring about four dependent-free
-# double-precision operations per ns); the design notes measured 0.13-0.35 ns per operation.
+# double-precision operations per ns); docs/design.md quotes 0.13-0.35 ns per operation.
 FLOOR_NS_PER_OPERATION = 0.25
 
 
@@ -324,41 +327,106 @@ def import_seconds() -> dict:
     return {"cold_import_and_compile_s": round(times[0], 3), "cached_import_s": round(times[1], 3)}
 
 
+def _cli_wall_seconds(args, env) -> float:
+    """Wall time of one ``python -m heliflight ARGS`` process (raises if it fails)."""
+    start = time.perf_counter()
+    run = subprocess.run(
+        [sys.executable, "-m", "heliflight", *args], env=env, capture_output=True, text=True
+    )
+    wall = time.perf_counter() - start
+    if run.returncode != 0:
+        raise RuntimeError(f"heliflight {' '.join(args)} failed:\n{run.stderr}")
+    return wall
+
+
+def startup_seconds(repeats=5) -> dict:
+    """The first ``heliflight trim bo105 --speed 80`` on a fresh machine (a subprocess with an
+    empty NUMBA_CACHE_DIR: every function it needs is compiled), then the same command and a
+    ``rotor`` command with that cache filled (median of repeats). Python's bytecode cache is
+    allowed (PYTHONDONTWRITEBYTECODE removed), as on a user's machine."""
+    trim_args = ["trim", "bo105", "--speed", "80", "--json"]
+    rotor_args = ["rotor", "bo105", "--mu", "0.2", "--theta0", "12", "--json"]
+    with tempfile.TemporaryDirectory() as cache:
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+        env["NUMBA_CACHE_DIR"] = cache
+        cold = _cli_wall_seconds(trim_args, env)
+        cached = sorted(_cli_wall_seconds(trim_args, env) for _ in range(repeats))
+        _cli_wall_seconds(rotor_args, env)  # compiles the rotor command's functions
+        rotor = sorted(_cli_wall_seconds(rotor_args, env) for _ in range(repeats))
+        python = sorted(
+            _wall(lambda: subprocess.run([sys.executable, "-c", "import numba"], env=env))
+            for _ in range(repeats)
+        )
+    return {
+        "cold_start_trim_s": round(cold, 2),
+        "cached_cli_trim_wall_s": round(cached[repeats // 2], 3),
+        "cached_cli_rotor_wall_s": round(rotor[repeats // 2], 3),
+        "python_import_numba_wall_s": round(python[repeats // 2], 3),
+    }
+
+
+def _wall(call) -> float:
+    start = time.perf_counter()
+    call()
+    return time.perf_counter() - start
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--out", type=Path, default=Path("bench.json"))
+    parser.add_argument(
+        "--only",
+        nargs="+",
+        choices=list(SECTIONS),
+        help="run only these sections (default: all)",
+    )
     args = parser.parse_args(argv)
     report = {
         "machine": {
             "python": platform.python_version(),
             "processor": platform.machine(),
             "cpus": os.cpu_count(),
-        },
-        "evaluation": evaluation_costs(),
-        "aircraft": aircraft_costs(),
-        "simulation": simulation_speeds(),
-        "trim": trim_costs(),
-        "generate_s": round(generate_seconds(), 3),
-        **import_seconds(),
+        }
     }
+    for name in args.only or SECTIONS:
+        result = SECTIONS[name]()
+        report |= result if name in MERGED else {name: result}
     atomic_write_text(args.out, json.dumps(report, indent=2) + "\n")
-    print(f"{'function':32s} {'ns/call':>9s} {'ops':>6s} {'ns/op':>7s}")
-    for name, row in report["evaluation"].items():
-        ns, ops, per_op = row["ns_per_call"], row["operations"], row["ns_per_operation"]
-        print(f"{name:32s} {ns:9.1f} {ops:6d} {per_op:7.3f}")
-    for name, row in report["aircraft"].items():
+    if "evaluation" in report:
+        print(f"{'function':32s} {'ns/call':>9s} {'ops':>6s} {'ns/op':>7s}")
+        for name, row in report["evaluation"].items():
+            ns, ops, per_op = row["ns_per_call"], row["operations"], row["ns_per_operation"]
+            print(f"{name:32s} {ns:9.1f} {ops:6d} {per_op:7.3f}")
+    for name, row in report.get("aircraft", {}).items():
         print(
             f"{name:32s} {row['ns_per_call']:9.1f} {row['operations']:6d} "
             f"(floor {row['floor_ns']} ns, ratio {row['ratio_to_floor']})"
         )
-    for key, value in {**report["simulation"], **report["trim"]}.items():
+    for key, value in {**report.get("simulation", {}), **report.get("trim", {})}.items():
         print(f"{key:40s} {value}")
-    print(
-        f"generate: {report['generate_s']} s; cold import+compile: "
-        f"{report['cold_import_and_compile_s']} s; cached import: {report['cached_import_s']} s"
-    )
+    for key in ("generate_s", "cold_import_and_compile_s", "cached_import_s", *STARTUP_KEYS):
+        if key in report:
+            print(f"{key:40s} {report[key]}")
     print(f"wrote {args.out}")
     return 0
+
+
+SECTIONS = {
+    "evaluation": evaluation_costs,
+    "aircraft": aircraft_costs,
+    "simulation": simulation_speeds,
+    "trim": trim_costs,
+    "generate": lambda: {"generate_s": round(generate_seconds(), 3)},
+    "import": import_seconds,
+    "startup": startup_seconds,
+}
+MERGED = {"generate", "import", "startup"}  # their keys go to the top level of the report
+STARTUP_KEYS = (
+    "cold_start_trim_s",
+    "cached_cli_trim_wall_s",
+    "cached_cli_rotor_wall_s",
+    "python_import_numba_wall_s",
+)
 
 
 if __name__ == "__main__":

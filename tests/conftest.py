@@ -1,7 +1,16 @@
-"""Shared test helpers: random inputs for emitted functions, finite differences."""
+"""Shared test helpers: random inputs for emitted functions, finite differences, a fixed
+quadrature rule over the rotor disc, the one regeneration of generated/ per test run."""
+
+import functools
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
 
 # Ranges for random inputs, by book symbol (default: uniform in [-1, 1]).
 RANGES = {
@@ -63,3 +72,55 @@ def airframe_off() -> dict:
     loads = ("fuselage_x", "fuselage_y", "fuselage_z", "fuselage_pitching", "fuselage_yawing")
     extra = ("fuselage_vertical_drag", "fuselage_side_drag", "tailplane_area", "fin_area")
     return {n: 0.0 for n in PARAMETER.names if n.startswith(loads) or n in extra}
+
+
+def polynomial_degrees(expr, r, cos_psi, sin_psi) -> tuple[int, int]:
+    """(degree in r, total degree in cos psi and sin psi) of a blade integrand; raises sympy's
+    PolynomialError if it is not a polynomial in them (then no fixed rule is exact)."""
+    import sympy as sp
+
+    poly = sp.Poly(sp.expand(expr), r, cos_psi, sin_psi)
+    return poly.degree(r), max(j + k for _, j, k in poly.monoms())
+
+
+def disc_mean(f, r_degree: int, trig_degree: int, **kwargs):
+    """Integral over 0 <= r_bar <= 1 and mean over the azimuth of f(r_bar, cos psi, sin psi)
+    (f vectorised, or called point by point), exact for a polynomial of degree r_degree in r_bar
+    and trig_degree in (cos psi, sin psi): Gauss-Legendre in r_bar with n nodes (exact to degree
+    2n - 1) and the periodic trapezoid rule with N equispaced azimuths (exact for trigonometric
+    polynomials of degree < N). Independent of the derivation's closed-form azimuth means."""
+    n = r_degree // 2 + 1
+    nodes, weights = np.polynomial.legendre.leggauss(n)
+    r, w = (nodes + 1) / 2, weights / 2
+    psi = 2 * np.pi * np.arange(trig_degree + 1) / (trig_degree + 1)
+    rr, pp = np.meshgrid(r, psi, indexing="ij")
+    values = np.vectorize(lambda a, b: f(a, np.cos(b), np.sin(b), **kwargs))(rr, pp)
+    return float(w @ values.mean(axis=1))
+
+
+@functools.cache
+def derived_functions() -> dict:
+    """{derivation module name: its functions()}, derived once per test run (the aircraft's take
+    most of half a minute)."""
+    from derivation.generate import _modules
+
+    return {name: tuple(module.functions()) for name, module in _modules().items()}
+
+
+@pytest.fixture(scope="session")
+def regenerated(tmp_path_factory):
+    """generated/ written afresh by ``python -m derivation.generate`` in a subprocess under a fixed
+    hash seed (1; `make generate` runs under a random one): the one regeneration of a test run,
+    shared by every test that needs it (tests/test_generated_sync.py). Takes most of a minute."""
+    out = tmp_path_factory.mktemp("regenerated")
+    env = dict(os.environ, PYTHONHASHSEED="1")
+    result = subprocess.run(
+        [sys.executable, "-m", "derivation.generate", "--out", str(out)],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert result.returncode == 0, result.stderr
+    return out

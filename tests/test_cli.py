@@ -5,6 +5,7 @@ import pytest
 from heliflight.files import atomic_write, atomic_write_text
 
 
+@pytest.mark.slow
 def test_demo_writes_report_and_plots_on_a_small_case(tmp_path):
     from heliflight.demo import run_demo
 

@@ -11,15 +11,14 @@ import pytest
 import sympy as sp
 
 from derivation.emit import _independent_runs
-from derivation.generate import _modules
-from tests.conftest import sample
+from tests.conftest import derived_functions, sample
 
 pytestmark = pytest.mark.nojit
 
 CASES = [
     (module_name, function)
-    for module_name, module in _modules().items()
-    for function in module.functions()
+    for module_name, functions in derived_functions().items()
+    for function in functions
 ]
 
 

@@ -1,5 +1,10 @@
 """generated/ stays in sync with derivation/: deterministic regeneration, hand edits caught,
-out-of-date code refused at import."""
+out-of-date code refused at import.
+
+One regeneration per test run (the session fixture ``regenerated`` of tests/conftest.py, a
+subprocess under hash seed 1): it is compared byte for byte with the committed files, which is the
+guarantee of `make check-generated`, so `make test` does not run that check again. The tests of
+the check command and the Makefile target reuse it instead of regenerating."""
 
 import os
 import shutil
@@ -12,41 +17,25 @@ import sympy
 
 import heliflight
 import heliflight.generated
-from derivation.generate import _modules, compare
-from derivation.source_hash import derivation_sha256
+from derivation import generate
+from derivation.generate import compare
+from derivation.source_hash import code_digest, derivation_sha256
 from heliflight._sync import GeneratedCodeOutOfDate, check_generated
+from tests.conftest import derived_functions
 
 ROOT = Path(__file__).resolve().parents[1]
 GENERATED = ROOT / "generated"
 GENERATED_FILES = sorted(p.name for p in GENERATED.glob("*.py"))
 
 
-def _generate(*args, cwd=ROOT, seed="0"):
-    env = dict(os.environ, PYTHONHASHSEED=seed)
-    return subprocess.run(
-        [sys.executable, "-m", "derivation.generate", *args],
-        cwd=cwd,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=300,
+@pytest.mark.slow
+def test_regeneration_is_byte_identical_under_another_hash_seed(regenerated):
+    """The committed files come from `make generate` (a random hash seed); the regeneration ran
+    under hash seed 1. The diff (empty when in sync) says what to regenerate."""
+    diff = compare(GENERATED, regenerated)
+    assert diff == [], "generated/ differs from its derivation: run `make generate`\n" + "".join(
+        diff[:200]
     )
-
-
-@pytest.fixture(scope="module")
-def regenerated(tmp_path_factory):
-    """One regeneration (hash seed 1) shared by the tests below: generation takes most of a
-    minute."""
-    out = tmp_path_factory.mktemp("regenerated")
-    result = _generate("--out", str(out), seed="1")
-    assert result.returncode == 0, result.stderr
-    return out
-
-
-def test_regeneration_is_byte_identical_under_any_hash_seed(regenerated):
-    assert compare(GENERATED, regenerated) == []  # hash seed 1 against the committed files
-    result = _generate("--check", seed="12345")
-    assert result.returncode == 0, result.stdout + result.stderr
 
 
 def test_every_generated_file_carries_the_banner():
@@ -60,13 +49,14 @@ def test_every_generated_file_carries_the_banner():
 
 
 def test_every_emitted_function_lists_its_operation_count():
-    for name, module in _modules().items():
+    for name, functions in derived_functions().items():
         text = (GENERATED / f"{name}.py").read_text()
-        for function in module.functions():
+        for function in functions:
             assert f"    {function.name!r}: " in text
             assert f"def {function.name}(" in text
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", GENERATED_FILES)
 def test_a_hand_edit_to_any_generated_file_shows_in_the_comparison(tmp_path, regenerated, name):
     copy = tmp_path / "generated"
@@ -77,16 +67,40 @@ def test_a_hand_edit_to_any_generated_file_shows_in_the_comparison(tmp_path, reg
     assert "-# a hand edit\n" in compare(copy, regenerated)
 
 
-def test_the_check_command_fails_on_a_hand_edit_and_shows_the_diff(tmp_path):
+@pytest.fixture
+def rendered(regenerated, monkeypatch):
+    """derivation.generate.render replaced by the session's regeneration (read back from disk),
+    so that main() --check runs its own comparison without deriving again."""
+    files = {p.name: p.read_text() for p in regenerated.glob("*.py")}
+    monkeypatch.setattr(generate, "render", lambda: dict(files))
+    return files
+
+
+@pytest.mark.slow
+def test_the_check_command_fails_on_a_hand_edit_and_shows_the_diff(tmp_path, rendered, capsys):
     copy = tmp_path / "generated"
     shutil.copytree(GENERATED, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    assert generate.main(["--check", "--out", str(copy)]) == 0
+    assert "in sync" in capsys.readouterr().out
     target = copy / "axes.py"
     target.write_text(target.read_text().replace("\n\n", "\n\n# a hand edit\n", 1))
-    result = _generate("--check", "--out", str(copy))
-    assert result.returncode == 1
-    assert "-# a hand edit" in result.stdout and "make generate" in result.stdout
+    assert generate.main(["--check", "--out", str(copy)]) == 1
+    out = capsys.readouterr().out
+    assert "-# a hand edit" in out and "make generate" in out
+    assert target.read_text().count("# a hand edit") == 1  # --check never writes
 
 
+@pytest.mark.slow
+def test_the_generate_command_rewrites_a_hand_edit_and_removes_stray_files(tmp_path, rendered):
+    copy = tmp_path / "generated"
+    shutil.copytree(GENERATED, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    (copy / "axes.py").write_text("# a hand edit\n")
+    (copy / "stray.py").write_text("x = 1\n")
+    assert generate.main(["--out", str(copy)]) == 0
+    assert compare(copy, GENERATED) == []
+
+
+@pytest.mark.slow
 def test_a_missing_or_extra_generated_file_fails_the_comparison(tmp_path, regenerated):
     copy = tmp_path / "generated"
     shutil.copytree(GENERATED, copy, ignore=shutil.ignore_patterns("__pycache__"))
@@ -114,27 +128,71 @@ def _project_copy(tmp_path):
     return copy
 
 
-@pytest.mark.skipif(
-    shutil.which("make") is None or not (ROOT / ".venv/.installed").exists(),
-    reason="needs make and the project's .venv",
-)
-def test_make_check_generated_catches_a_hand_edit(tmp_path):
-    copy = _project_copy(tmp_path)
-    run = ["make", "-s", "-C", str(copy), "check-generated"]
-    target = copy / "generated" / "blade_kinematics.py"
-    target.write_text(target.read_text().replace("out[0] =", "out[0] = 1.0 +", 1))
-    result = subprocess.run(run, capture_output=True, text=True, timeout=300)
-    assert result.returncode != 0
-    assert "out[0] = 1.0 +" in result.stdout
+@pytest.mark.slow
+@pytest.mark.skipif(shutil.which("make") is None, reason="needs make")
+def test_make_check_generated_runs_the_check_command():
+    """The target runs the command whose behaviour the tests above check (a dry run: no second
+    regeneration)."""
+    result = subprocess.run(
+        ["make", "-n", "-s", "-C", str(ROOT), "check-generated"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert result.returncode == 0, result.stderr
+    commands = [line for line in result.stdout.splitlines() if "derivation.generate" in line]
+    assert commands == [".venv/bin/python -m derivation.generate --check"]
 
 
 def test_runtime_refuses_code_generated_from_other_sources(tmp_path):
     copy = _project_copy(tmp_path)
     check_generated(copy / "generated")  # in sync: no error
     source = copy / "derivation" / "axes.py"
-    source.write_text(source.read_text() + "\n# an edit to the derivation\n")
+    text = source.read_text()
+    source.write_text(text + "\nAN_EDIT_TO_THE_DERIVATION = 1\n")
     with pytest.raises(GeneratedCodeOutOfDate, match="make generate"):
         check_generated(copy / "generated")
+    source.write_text(text)
+    check_generated(copy / "generated")  # the edit undone: in sync again
+
+
+def test_comments_and_docstrings_do_not_change_the_source_hash(tmp_path):
+    copy = _project_copy(tmp_path)
+    before = derivation_sha256(copy / "derivation")
+    source = copy / "derivation" / "axes.py"
+    text = source.read_text()
+    assert text.startswith('"""')
+    edited = text.replace('"""', '"""A docstring typo. ', 1).replace("\n\n", "\n\n# a comment\n", 1)
+    source.write_text(edited + "\n# a last comment\n")
+    assert derivation_sha256(copy / "derivation") == before
+    check_generated(copy / "generated")  # still in sync
+
+
+def test_the_code_digest_sees_code_and_literals_but_not_comments_or_docstrings():
+    base = code_digest(
+        '"""Module."""\nx = 1  # one\n\n\ndef f(a):\n    """Doc."""\n    return "s"\n'
+    )
+    same = code_digest('"""Other."""\n# comment\nx = 1\n\ndef f(a):\n    return "s"\n')
+    assert base == same
+    for changed in (
+        'x = 2\n\ndef f(a):\n    return "s"\n',
+        'x = 1\n\ndef f(b):\n    return "s"\n',
+        'x = 1\n\ndef f(a):\n    return "t"\n',
+        'x = 1\n\ndef f(a):\n    return "s"\n"a string after code is code"\n',
+    ):
+        assert code_digest(changed) != base, changed
+
+
+def test_the_digest_memo_never_changes_the_hash(tmp_path):
+    """The runtime looks each file's code digest up by its bytes: with or without the memo, and
+    after an edit, the hash is the one computed from scratch."""
+    copy = _project_copy(tmp_path) / "derivation"
+    fresh = derivation_sha256(copy, memo=False)
+    assert derivation_sha256(copy) == fresh  # writes the memo
+    assert derivation_sha256(copy) == fresh  # reads it
+    source = copy / "axes.py"
+    source.write_text(source.read_text() + "\nAN_EDIT = 1\n")
+    assert derivation_sha256(copy) == derivation_sha256(copy, memo=False) != fresh
 
 
 def test_runtime_skips_the_check_without_derivation_sources(tmp_path):
@@ -143,12 +201,13 @@ def test_runtime_skips_the_check_without_derivation_sources(tmp_path):
     check_generated(copy)  # an installed wheel has no derivation/ beside generated/
 
 
-def test_the_numba_cache_is_keyed_by_the_runtime_and_generated_sources(tmp_path):
+def test_the_numba_cache_is_keyed_by_the_runtime_and_generated_sources(tmp_path, monkeypatch):
     """A runtime loop inlines emitted functions; numba would not notice their change, so the
-    cache folder must change with any source (heliflight._cache)."""
+    cache folder must change with any source (heliflight._cache). Independent of the caller's
+    NUMBA_CACHE_DIR and XDG_CACHE_HOME."""
     from numba.core import config
 
-    from heliflight._cache import source_digest
+    from heliflight._cache import source_digest, use_keyed_cache
 
     runtime, emitted = tmp_path / "heliflight", tmp_path / "generated"
     runtime.mkdir()
@@ -158,6 +217,30 @@ def test_the_numba_cache_is_keyed_by_the_runtime_and_generated_sources(tmp_path)
     before = source_digest(runtime, emitted)
     (emitted / "rhs.py").write_text("y = 3\n")
     assert source_digest(runtime, emitted) != before
-    assert Path(config.CACHE_DIR).name == source_digest(
+
+    monkeypatch.setattr(config, "CACHE_DIR", config.CACHE_DIR)  # restored afterwards
+    monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    folder = use_keyed_cache(runtime, emitted)
+    assert folder == tmp_path / "cache" / "heliflight" / "numba" / source_digest(runtime, emitted)
+    assert folder.is_dir() and config.CACHE_DIR == str(folder)
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "mine"))
+    assert use_keyed_cache(runtime, emitted) is None  # the user's choice is left alone
+    assert config.CACHE_DIR == str(folder)
+
+
+@pytest.mark.slow
+def test_importing_heliflight_points_numba_at_the_keyed_cache(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    env["XDG_CACHE_HOME"] = str(tmp_path)
+    code = "import heliflight; from numba.core import config; print(config.CACHE_DIR)"
+    result = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120
+    )
+    assert result.returncode == 0, result.stderr
+    from heliflight._cache import source_digest
+
+    digest = source_digest(
         Path(heliflight.__file__).parent, Path(heliflight.generated.__file__).parent
     )
+    assert result.stdout.strip() == str(tmp_path / "heliflight" / "numba" / digest)

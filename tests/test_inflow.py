@@ -5,7 +5,6 @@ equations and time constant, its smoothness through hover and its frame invarian
 import numpy as np
 import pytest
 import sympy as sp
-from scipy import integrate
 
 from derivation import inflow as derived_inflow
 from derivation import rotor as derived
@@ -20,7 +19,7 @@ from heliflight.generated.rotor import quasi_steady_residual as rotor_quasi_stea
 from heliflight.generated.rotor import rotor_loads
 from heliflight.layout import PARAMETER
 from heliflight.rotor import ROTOR_INPUT, solve_rotor
-from tests.conftest import central_difference
+from tests.conftest import central_difference, disc_mean, polynomial_degrees
 
 BO105 = load_aircraft("bo105")
 OMEGA = BO105.parameter("nominal_rotor_speed")
@@ -119,33 +118,30 @@ def _solved_rotor_input(sol, advance_ratio, normal_velocity_ratio, controls, hei
 @pytest.mark.parametrize("sense", [1.0, -1.0])
 def test_aerodynamic_moments_equal_quadrature_of_the_lift_moment(rng, sense):
     """Moment about the hub centre of the first-order lift (up the shaft, at r_bar e_r), computed
-    here with numpy's cross product in hub axes and integrated by dblquad."""
+    here with numpy's cross product in hub axes and integrated by a fixed Gauss-Legendre and
+    periodic trapezoid rule that is exact for it (the lift is a polynomial in r_bar, cos psi and
+    sin psi; the lever arm adds one degree to each)."""
     params = _params(sense)
     lift = derived.lift.subs(derived.eps, 1)
+    gens = (derived.r_bar, derived.cos_psi, derived.sin_psi)
     for _ in range(3):
         rotor_in = _random_rotor_input(rng)
         values = {v.sym: x for v, x in zip(derived.ROTOR_INPUT, rotor_in, strict=True)}
         values |= {v.sym: x for v, x in zip(derived.PARAMETER, params, strict=True)}
-        f = sp.lambdify((derived.r_bar, derived.cos_psi, derived.sin_psi), lift.subs(values))
+        numeric = lift.subs(values)
+        f = sp.lambdify(gens, numeric)
+        r_degree, trig_degree = polynomial_degrees(numeric, *gens)
 
-        def moment(r, psi, axis, f=f):
-            position = r * np.array([-np.cos(psi), sense * np.sin(psi), 0.0])  # r_bar e_r
-            force = np.array([0.0, 0.0, -f(r, np.cos(psi), np.sin(psi))])  # lift, up = -z
+        def moment(r, cos_psi, sin_psi, axis, f=f):
+            position = r * np.array([-cos_psi, sense * sin_psi, 0.0])  # r_bar e_r
+            force = np.array([0.0, 0.0, -f(r, cos_psi, sin_psi)])  # lift, up = -z
             return np.cross(position, force)[axis]
 
         per_disc = float((derived.a_0 * derived.s / 2).subs(derived.GROUPS).subs(values))
         got = _moments(rotor_in, params)
         for axis in (0, 1):
-            quad, _ = integrate.dblquad(
-                lambda r, psi, a=axis: moment(r, psi, a),
-                0,
-                2 * np.pi,
-                0,
-                1,
-                epsabs=1e-14,
-                epsrel=1e-12,
-            )
-            assert got[axis] == pytest.approx(per_disc * quad / (2 * np.pi), rel=1e-9, abs=1e-15)
+            mean = disc_mean(moment, r_degree + 1, trig_degree + 1, axis=axis)
+            assert got[axis] == pytest.approx(per_disc * mean, rel=1e-9, abs=1e-15)
 
 
 @pytest.mark.parametrize("sense", [1.0, -1.0])

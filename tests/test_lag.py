@@ -5,7 +5,6 @@ emitted spine (Sec. 3A.4); the hover lag modes against their closed forms; the t
 import numpy as np
 import pytest
 import sympy as sp
-from scipy import integrate
 
 from heliflight import load_aircraft
 from heliflight.generated import blade_kinematics as spine
@@ -13,6 +12,8 @@ from heliflight.generated.lag import lag_equations, lag_groups, lag_hub_torque
 from heliflight.generated.rotor import rotor_groups, rotor_loads
 from heliflight.layout import PARAMETER, STATE
 from heliflight.rotor import ROTOR_INPUT, solve_rotor
+from tests.conftest import disc_mean as exact_disc_mean
+from tests.conftest import polynomial_degrees
 from tests.test_flap_dynamics import FLAP, FLAP_RATES, SMALL, disc_mean, hub_frame_params
 
 BO105 = load_aircraft("bo105")
@@ -68,18 +69,11 @@ def test_lag_equations_equal_quadrature_of_the_blade_equation(rng):
         numbers = {k: sp.Float(float(v), 30) for k, v in values.items()}
         blade = lag.lag_equation_blade.subs(rotor.eps, 1).xreplace(numbers)
         for k, weight in enumerate((1, 2 * rotor.cos_psi, 2 * rotor.sin_psi)):
-            f = sp.lambdify((rotor.r_bar, rotor.cos_psi, rotor.sin_psi), blade * weight, "math")
-            quad, _ = integrate.dblquad(
-                lambda r, psi, f=f: f(r, np.cos(psi), np.sin(psi)),
-                0,
-                2 * np.pi,
-                0,
-                1,
-                epsabs=1e-14,
-                epsrel=1e-12,
-            )
+            gens = (rotor.r_bar, rotor.cos_psi, rotor.sin_psi)
+            f = sp.lambdify(gens, blade * weight, "math")
+            mean = exact_disc_mean(f, *polynomial_degrees(blade * weight, *gens))
             expected = _residual(rotor_in, params, accelerations)[k]
-            assert expected == pytest.approx(quad / (2 * np.pi), abs=1e-12)
+            assert expected == pytest.approx(mean, abs=1e-12)
 
 
 def test_lag_drops_out_of_the_in_plane_aerodynamic_force_to_second_order():

@@ -48,10 +48,12 @@ def test_sections_tags_and_notation(tex_file):
     assert "Conventions" in text and "anticlockwise" in text and "mirror image" in text
 
 
+@pytest.mark.slow
 def test_output_is_deterministic(tex_file):
     assert latex.document() == tex_file.read_text()
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex not installed")
 def test_pdflatex_compiles(tex_file):
     run = ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", tex_file.name]

@@ -6,7 +6,6 @@ import json
 import numpy as np
 import pytest
 import sympy as sp
-from scipy import integrate
 
 from derivation import rotor as derived
 from heliflight import load_aircraft
@@ -14,6 +13,7 @@ from heliflight.cli import main
 from heliflight.generated.rotor import flap_equations, rotor_groups, rotor_loads
 from heliflight.layout import PARAMETER
 from heliflight.rotor import ROTOR_INPUT, RotorInputError, solve_rotor
+from tests.conftest import disc_mean, polynomial_degrees
 
 BO105 = load_aircraft("bo105")
 
@@ -58,20 +58,21 @@ def _numeric_substitution(rotor_in, params):
 
 
 def _disc_quadrature(integrand, values):
-    """Mean over azimuth of the integral over 0 <= r_bar <= 1, by adaptive quadrature."""
-    f = sp.lambdify(
-        (derived.r_bar, derived.cos_psi, derived.sin_psi), integrand.subs(values), "math"
-    )
-    total, _ = integrate.dblquad(
-        lambda r, psi: f(r, np.cos(psi), np.sin(psi)),
-        0,
-        2 * np.pi,
-        0,
-        1,
-        epsabs=1e-14,
-        epsrel=1e-12,
-    )
-    return total / (2 * np.pi)
+    """Mean over azimuth of the integral over 0 <= r_bar <= 1, by a fixed Gauss-Legendre and
+    periodic trapezoid rule of an order that integrates this polynomial integrand exactly."""
+    gens = (derived.r_bar, derived.cos_psi, derived.sin_psi)
+    numeric = integrand.xreplace({k: sp.Float(v) for k, v in values.items()})  # fast subs
+    f = sp.lambdify(gens, numeric, "math")
+    return disc_mean(f, *polynomial_degrees(numeric, *gens))
+
+
+def test_the_fixed_disc_rule_is_exact_to_its_degrees_and_not_beyond():
+    """The rule of tests.conftest.disc_mean against closed forms: the integral of r^5 over [0, 1]
+    is 1/6, the azimuth means of cos^4 and cos^2 sin^2 are 3/8 and 1/8."""
+    assert disc_mean(lambda r, c, s: r**5 * c**4, 5, 4) == pytest.approx(3 / 48, rel=1e-14)
+    assert disc_mean(lambda r, c, s: r**5 * c**2 * s**2, 5, 4) == pytest.approx(1 / 48, rel=1e-14)
+    assert disc_mean(lambda r, c, s: r**5, 3, 0) != pytest.approx(1 / 6, rel=1e-6)
+    assert disc_mean(lambda r, c, s: c**4, 0, 3) != pytest.approx(3 / 8, rel=1e-6)
 
 
 @pytest.mark.parametrize("sense", [1.0, -1.0])
