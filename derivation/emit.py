@@ -10,9 +10,18 @@ Large models are emitted in stages (docs/design.md: substituting everything into
 makes the trees and the code several times larger): a stage is a group of named intermediate
 quantities (symbol, expression), evaluated in order, each stage's symbols being inputs of the
 later stages and of the outputs. The operation count after cse goes into the docstring
-and into the module's OPERATION_COUNTS.
+and into the module's OPERATION_COUNTS (for a function that calls kernels, with theirs).
+
+Shared stage kernels (emit_module): a run of stage entries that two or more functions of a module
+evaluate identically (the variants' right-hand sides, the outputs and the loads share most of
+theirs) is emitted once, as an ``@njit(cache=True, fastmath=True)`` function of its inputs that
+returns its named entries, and called by each of those functions (small kernels inlined by
+numba, INLINE_BELOW_OPERATIONS); numba compiles a called kernel once per process and caches it.
+Every stage in the output starts with a ``# --- stage:`` comment naming its entries. The
+arithmetic is that of the inlined form (the same cse of the same run).
 """
 
+import textwrap
 from dataclasses import dataclass
 
 import sympy as sp
@@ -141,19 +150,130 @@ def _independent_runs(stages):
     return runs
 
 
+def _run_cse(run, symbols):
+    """(assignments, op count) of one run: its common subexpressions, then its named entries."""
+    names = [name for name, _ in run]
+    replacements, reduced = sp.cse([e for _, e in run], symbols=symbols, order="none")
+    assignments = [*replacements, *zip(names, reduced, strict=True)]
+    return assignments, int(sum(sp.count_ops(e) for _, e in assignments))
+
+
 def cse(function: Function):
     """Common subexpressions, stage by stage then of the outputs: (assignments, reduced outputs,
     op count). Assignments are (name, expression) in evaluation order."""
     tmp = sp.numbered_symbols("tmp", real=True)
     assignments = []
     for run in _independent_runs(function.stages):
-        names = [name for name, _ in run]
-        replacements, reduced = sp.cse([e for _, e in run], symbols=tmp, order="none")
-        assignments += [*replacements, *zip(names, reduced, strict=True)]
+        assignments += _run_cse(run, tmp)[0]
     replacements, reduced = sp.cse(function.output_exprs(), symbols=tmp, order="none")
     assignments += replacements
     ops = sum(sp.count_ops(e) for _, e in assignments) + sum(sp.count_ops(e) for e in reduced)
     return assignments, reduced, int(ops)
+
+
+# Kernels of fewer operations are inlined by numba (inline="always"), larger ones are called.
+# Measured on the Bo105's aircraft_rhs (2 cores, numba 0.6x): every kernel called cost 18-20% of
+# its speed (call overhead, no optimisation across the calls); every kernel inlined kept it but
+# took 2.5 times as long to compile; inlining those below 200 operations (all but the rotor's
+# coefficients and the airframe loads) was 7% slower than the fully inlined code, compiling as
+# fast, and the large kernels are compiled once for all the functions that call them.
+INLINE_BELOW_OPERATIONS = 200
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """A run of stage entries that several functions of a module evaluate identically, emitted
+    once as a jitted function that returns its named entries; the functions call it instead of
+    repeating its code. It reads its inputs from the array arguments that all its users share
+    (same name, same layout: e.g. params) and takes the others as scalars."""
+
+    name: str
+    run: tuple
+    users: tuple[str, ...]
+    arrays: tuple[Arg, ...] = ()
+
+    def free_symbols(self) -> set:
+        return set().union(*(e.free_symbols for _, e in self.run))
+
+    @property
+    def scalars(self) -> list[sp.Symbol]:
+        from_arrays = {var.sym for arg in self.arrays for var in arg.vars}
+        return sorted(self.free_symbols() - from_arrays, key=str)
+
+    @property
+    def params(self) -> list[str]:
+        return [arg.name for arg in self.arrays] + [str(s) for s in self.scalars]
+
+    @property
+    def outputs(self) -> list[sp.Symbol]:
+        return [name for name, _ in self.run]
+
+
+def shared_kernels(functions) -> dict:
+    """{run: Kernel} for every run of stage entries (derivation.emit._independent_runs) that
+    occurs in two or more of the functions, named after its first entry, in order of first use."""
+    users = {}
+    for function in functions:
+        for run in dict.fromkeys(tuple(r) for r in _independent_runs(function.stages)):
+            users.setdefault(run, []).append(function)
+    kernels, taken = {}, set()
+    for run, those in users.items():
+        if len(those) < 2:
+            continue
+        base = f"_stage_{run[0][0]}"
+        name, k = base, 2
+        while name in taken:
+            name, k = f"{base}_{k}", k + 1
+        taken.add(name)
+        free = set().union(*(e.free_symbols for _, e in run))
+        common = set.intersection(*({a for a in f.args if a.is_array} for f in those))
+        arrays = tuple(a for a in those[0].args if a in common and free & {v.sym for v in a.vars})
+        kernels[run] = Kernel(name, run, tuple(f.name for f in those), arrays)
+    return kernels
+
+
+def _unpack(arg: Arg, used) -> list[str]:
+    return [
+        f"    {var.symbol} = {arg.name}[{i}]  # {var.name} [{var.unit}]"
+        for i, var in enumerate(arg.vars)
+        if var.sym in used
+    ]
+
+
+def _wrapped(names, indent="        ") -> str:
+    """Comma-separated names wrapped at 100 columns, each line indented (inside brackets)."""
+    lines = textwrap.wrap(", ".join(map(str, names)) + ",", 100 - len(indent))
+    return "".join(f"\n{indent}{line}" for line in lines)
+
+
+def _stage_comment(run) -> str:
+    names = [str(name) for name, _ in run]
+    shown = ", ".join(names[:6]) + (f", ... ({len(names)} entries)" if len(names) > 6 else "")
+    return f"    # --- stage: {shown}"
+
+
+def emit_kernel(kernel: Kernel) -> tuple[str, int]:
+    """Python source of one shared stage kernel, and its operation count."""
+    assignments, ops = _run_cse(kernel.run, sp.numbered_symbols("tmp", real=True))
+    doc = textwrap.wrap(
+        f"Stage entries {', '.join(map(str, kernel.outputs))}, shared by "
+        f"{', '.join(kernel.users)}.",
+        96,
+    )
+    inline = ', inline="always"' if ops < INLINE_BELOW_OPERATIONS else ""
+    code = [
+        f"@njit(cache=True, fastmath=True{inline})",
+        f"def {kernel.name}({_wrapped(kernel.params, '    ')}\n):",
+        f'    """{doc[0]}',
+        *(f"    {line}" for line in doc[1:]),
+        "",
+        f'    Operations after cse: {ops}"""',
+    ]
+    for arg in kernel.arrays:
+        code += _unpack(arg, kernel.free_symbols())
+    code += [f"    {name} = {_PRINTER.doprint(expr)}" for name, expr in assignments]
+    code.append(f"    return ({_wrapped(kernel.outputs)}\n    )")
+    return "\n".join(code) + "\n", ops
 
 
 def _docstring(function: Function, ops: int) -> list[str]:
@@ -182,10 +302,29 @@ def _check_defined(function: Function) -> None:
         raise ValueError(f"{function.name}: symbols neither inputs nor stages: {undefined}")
 
 
-def emit_function(function: Function) -> tuple[str, int]:
-    """Python source of one jitted function, and its operation count."""
+def emit_function(function: Function, kernels=None) -> tuple[str, int]:
+    """Python source of one jitted function, and its operation count (with that of the shared
+    stage kernels it calls, ``kernels`` from shared_kernels)."""
     _check_defined(function)
-    replacements, reduced, ops = cse(function)
+    kernels = kernels or {}
+    tmp = sp.numbered_symbols("tmp", real=True)
+    body, ops = [], 0
+    read = set().union(*(e.free_symbols for e in function.output_exprs()))  # here, not in kernels
+    for run in _independent_runs(function.stages):
+        body.append(_stage_comment(run))
+        kernel = kernels.get(tuple(run))
+        assignments, run_ops = _run_cse(run, tmp if kernel is None else sp.numbered_symbols("k"))
+        ops += run_ops
+        if kernel is None:
+            body += [f"    {name} = {_PRINTER.doprint(expr)}" for name, expr in assignments]
+            read |= set().union(*(e.free_symbols for _, e in run))
+            continue
+        read |= set(kernel.scalars)
+        returned, called = _wrapped(kernel.outputs), _wrapped(kernel.params)
+        body.append(f"    ({returned}\n    ) = {kernel.name}({called}\n    )")
+    replacements, reduced = sp.cse(function.output_exprs(), symbols=tmp, order="none")
+    ops += sum(sp.count_ops(e) for _, e in replacements) + sum(sp.count_ops(e) for e in reduced)
+    ops = int(ops)
     params = [arg.name for arg in function.args] + [out.name for out in function.outs]
     doc = "\n".join(f"    {line}" if line else "" for line in _docstring(function, ops))
     code = [
@@ -193,12 +332,13 @@ def emit_function(function: Function) -> tuple[str, int]:
         f"def {function.name}({', '.join(params)}):",
         f'    """{doc.lstrip()}\n    """',
     ]
-    used = function.used_symbols()
     for arg in function.args:
-        for i, var in enumerate(arg.vars):
-            if arg.is_array and var.sym in used:
-                code.append(f"    {var.symbol} = {arg.name}[{i}]  # {var.name} [{var.unit}]")
-    code += [f"    {tmp} = {_PRINTER.doprint(expr)}" for tmp, expr in replacements]
+        if arg.is_array:
+            code += _unpack(arg, read)
+    code += body
+    if function.stages:
+        code.append("    # --- outputs")
+    code += [f"    {name} = {_PRINTER.doprint(expr)}" for name, expr in replacements]
     results = iter(reduced)
     for out in function.outs:
         labels = out.labels or [""] * len(out.positions())
@@ -222,8 +362,9 @@ def banner(generator: str, module: str, source_sha256: str) -> str:
 
 
 def emit_module(module: str, doc: str, functions, generator: str, source_sha256: str) -> str:
-    """The whole text of one generated module."""
-    emitted = [emit_function(f) for f in functions]
+    """The whole text of one generated module: the shared stage kernels, then the functions."""
+    kernels = shared_kernels(functions)
+    emitted = [emit_function(f, kernels) for f in functions]
     counts = "".join(
         f"\n    {f.name!r}: {ops}," for f, (_, ops) in zip(functions, emitted, strict=True)
     )
@@ -232,8 +373,15 @@ def emit_module(module: str, doc: str, functions, generator: str, source_sha256:
         f'"""{doc.strip()}"""\n',
         "import math  # noqa: F401\n\nfrom numba import njit\n",
         f'DERIVATION_SHA256 = "{source_sha256}"\nSYMPY_VERSION = "{sp.__version__}"\n',
-        "# Operations per function after common-subexpression elimination.",
+        "# Operations per function after common-subexpression elimination (with the stage",
+        "# kernels each calls).",
         f"OPERATION_COUNTS = {{{counts}\n}}\n",
     ]
+    if kernels:
+        parts.append(
+            "# Stage kernels: runs of stage entries that several functions below evaluate\n"
+            "# identically, emitted once (derivation.emit.shared_kernels)."
+        )
+        parts += [f"\n{emit_kernel(k)[0]}" for k in kernels.values()]
     parts += [f"\n{code}" for code, _ in emitted]
     return "\n".join(parts)

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: 994e1783594b60f7411bb6cc94d813646770d65b5a4f7be52f42a9b319d42df0
+# Derivation sources sha256: c83d94bad3bc467552d3144622c824759b48968a7f5c36180014a38b02e3aa9a
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,10 +12,11 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "994e1783594b60f7411bb6cc94d813646770d65b5a4f7be52f42a9b319d42df0"
+DERIVATION_SHA256 = "c83d94bad3bc467552d3144622c824759b48968a7f5c36180014a38b02e3aa9a"
 SYMPY_VERSION = "1.14.0"
 
-# Operations per function after common-subexpression elimination.
+# Operations per function after common-subexpression elimination (with the stage
+# kernels each calls).
 OPERATION_COUNTS = {
     'aircraft_rhs': 3018,
     'aircraft_rhs_fixed_speed': 2999,
@@ -28,6 +29,2418 @@ OPERATION_COUNTS = {
     'aircraft_outputs': 2592,
     'aircraft_loads': 2622,
 }
+
+# Stage kernels: runs of stage entries that several functions below evaluate
+# identically, emitted once (derivation.emit.shared_kernels).
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_rho(
+    params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+):
+    """Stage entries rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p,
+    beta_1s_p, mu_xT, mu_yT, mu_zT, shared by aircraft_rhs, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow, aircraft_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 75"""
+    h_G = params[6]  # ground_elevation [m]
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    g_T = params[113]  # tail_rotor_gear_ratio [1]
+    l_T = params[119]  # tail_rotor_arm [m]
+    h_T = params[120]  # tail_rotor_height [m]
+    tmp0 = x_cg*math.sin(Theta)
+    tmp1 = math.cos(Phi)
+    tmp2 = math.cos(Theta)
+    tmp3 = -u
+    tmp4 = -h_R*q - tmp3
+    tmp5 = math.cos(gamma_s)
+    tmp6 = q*x_cg + w
+    tmp7 = math.sin(gamma_s)
+    tmp8 = 1.0/(Omega)
+    tmp9 = tmp8/R
+    tmp10 = tmp8/(R_T*g_T)
+    tmp11 = s_Omega*tmp10
+    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
+    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
+    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
+    mu_y = tmp9*(h_R*p - r*x_cg + v)
+    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
+    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
+    q_bar_h = q*tmp8
+    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
+    beta_0_p = beta_0_dot*tmp8
+    beta_1c_p = beta_1c_dot*tmp8
+    beta_1s_p = beta_1s_dot*tmp8
+    mu_xT = tmp10*(-h_T*q - tmp3)
+    mu_yT = tmp11*(l_T*q + w)
+    mu_zT = -tmp11*(h_T*p - l_T*r + v)
+    return (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_K_T00(
+    params, mu_xT, mu_yT, rho,
+):
+    """Stage entries K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, shared by
+    aircraft_rhs, aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow, aircraft_static_inflow, aircraft_quasi_steady_flap,
+    aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 49"""
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
+    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    tmp0 = math.tan(delta_3T)
+    tmp1 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
+    tmp2 = (1.0/8.0)*tmp1
+    tmp3 = tmp0*tmp2
+    tmp4 = (mu_xT*mu_xT)
+    tmp5 = (mu_yT*mu_yT)
+    tmp6 = (1.0/6.0)*tmp1
+    tmp7 = mu_yT*s_Omega
+    tmp8 = tmp6*tmp7
+    tmp9 = mu_xT*tmp6
+    tmp10 = tmp0*tmp1
+    tmp11 = (1.0/3.0)*tmp10
+    tmp12 = (1.0/16.0)*tmp1
+    tmp13 = tmp12*tmp4
+    tmp14 = (3.0/16.0)*tmp10
+    tmp15 = mu_xT*tmp7
+    tmp16 = tmp15*tmp2
+    tmp17 = tmp12*tmp5
+    tmp18 = tmp13 + tmp15*tmp3 - tmp17
+    K_T00 = tmp3*tmp4 + tmp3*tmp5 + tmp3 + 1.0
+    K_T01 = tmp0*tmp8
+    K_T02 = tmp0*tmp9
+    K_T10 = tmp11*tmp7 + tmp9
+    K_T11 = tmp0*tmp13 + tmp14*tmp5 + tmp16 + tmp3
+    K_T12 = tmp18 + tmp2
+    K_T20 = mu_xT*tmp11 - tmp8
+    K_T21 = tmp18 - tmp2
+    K_T22 = tmp0*tmp17 + tmp14*tmp4 - tmp16 + tmp3
+    return (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_f_T0(
+    params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+):
+    """Stage entries f_T0, f_T1, f_T2, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_outputs,
+    aircraft_loads.
+
+    Operations after cse: 33"""
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
+    tmp0 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
+    tmp1 = (1.0/6.0)*tmp0
+    tmp2 = theta_0T*tmp0
+    tmp3 = (1.0/8.0)*tmp2
+    tmp4 = (1.0/4.0)*tmp0
+    tmp5 = mu_yT*s_Omega
+    tmp6 = tmp4*tmp5
+    tmp7 = (1.0/3.0)*tmp2
+    tmp8 = mu_xT*tmp4
+    f_T0 = -lambda_0T*tmp1 + (mu_xT*mu_xT)*tmp3 + (mu_yT*mu_yT)*tmp3 + mu_zT*tmp1 + tmp3
+    f_T1 = -lambda_0T*tmp6 + mu_zT*tmp6 + tmp5*tmp7
+    f_T2 = -lambda_0T*tmp8 + mu_xT*tmp7 + mu_zT*tmp8
+    return (
+        f_T0, f_T1, f_T2,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_beta_0T(
+    K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+):
+    """Stage entries beta_0T, beta_1cT, beta_1sT, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_outputs,
+    aircraft_loads.
+
+    Operations after cse: 63"""
+    tmp0 = K_T11*K_T22
+    tmp1 = K_T01*K_T12
+    tmp2 = K_T02*K_T21
+    tmp3 = K_T12*K_T21
+    tmp4 = K_T01*K_T22
+    tmp5 = K_T02*K_T11
+    tmp6 = 1.0/((K_T00*tmp0 - K_T00*tmp3 + K_T10*tmp2 - K_T10*tmp4 + K_T20*tmp1 - K_T20*tmp5))
+    tmp7 = K_T00*f_T2
+    tmp8 = K_T20*f_T1
+    tmp9 = K_T10*f_T0
+    beta_0T = tmp6*(f_T0*tmp0 - f_T0*tmp3 + f_T1*tmp2 - f_T1*tmp4 + f_T2*tmp1 - f_T2*tmp5)
+    beta_1cT = tmp6*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp8 + K_T12*K_T20*f_T0 - K_T12*tmp7 - K_T22*tmp9)
+    beta_1sT = tmp6*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp8 - K_T11*K_T20*f_T0 + K_T11*tmp7 + K_T21*tmp9)
+    return (
+        beta_0T, beta_1cT, beta_1sT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_C_T(
+    params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+    lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+    theta_0T, theta_1c, theta_1s,
+):
+    """Stage entries C_T, C_TT, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_outputs,
+    aircraft_loads.
+
+    Operations after cse: 108"""
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    N_bT = params[114]  # tail_rotor_blade_count [1]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    tmp0 = 1.0/(math.pi)
+    tmp1 = (1.0/4.0)*tmp0
+    tmp2 = N_b*a_0*c/R
+    tmp3 = tmp1*tmp2
+    tmp4 = tmp0*tmp2
+    tmp5 = (1.0/6.0)*tmp4
+    tmp6 = (1.0/8.0)*tmp4
+    tmp7 = theta_tw*tmp6
+    tmp8 = mu_x*tmp6
+    tmp9 = (mu_x*mu_x)
+    tmp10 = theta_0*tmp3
+    tmp11 = (mu_y*mu_y)
+    tmp12 = mu_y*s_Omega
+    tmp13 = tmp12*tmp6
+    tmp14 = 1.0/(R_T)
+    tmp15 = N_bT*a_0T*c_T*tmp14
+    tmp16 = tmp1*tmp15
+    tmp17 = (mu_xT*mu_xT)
+    tmp18 = (mu_yT*mu_yT)
+    tmp19 = math.tan(delta_3T)
+    tmp20 = beta_0T*tmp19
+    tmp21 = tmp16*tmp20
+    tmp22 = tmp16*tmp19
+    C_T = -beta_0_p*tmp5 - beta_1c_p*tmp13 - beta_1s_p*tmp8 - lambda_0*tmp3 - lambda_1c*tmp13 - lambda_1s*tmp8 + mu_x*theta_1s*tmp3 + mu_z*tmp3 + p_bar_h*s_Omega*tmp8 + q_bar_h*tmp13 + theta_0*tmp5 + theta_1c*tmp12*tmp3 + tmp10*tmp11 + tmp10*tmp9 + tmp11*tmp7 + tmp7*tmp9 + tmp7
+    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp0*tmp14 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp14*tmp17 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp14*tmp18 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp14 - beta_1cT*mu_yT*s_Omega*tmp22 - beta_1sT*mu_xT*tmp22 - lambda_0T*tmp16 - 1.0/6.0*tmp0*tmp15*tmp20 - tmp17*tmp21 - tmp18*tmp21
+    return (
+        C_T, C_TT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_delta(
+    params, C_T, C_TT,
+):
+    """Stage entries delta, delta_T, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_jacobian,
+    aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 6"""
+    delta_0 = params[13]  # profile_drag [1]
+    delta_2 = params[14]  # profile_drag_thrust_factor [1]
+    delta_0T = params[117]  # tail_rotor_profile_drag [1]
+    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
+    delta = (C_T*C_T)*delta_2 + delta_0
+    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
+    return (
+        delta, delta_T,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_C_L_aero(
+    params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT, beta_1s_p,
+    delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+):
+    """Stage entries C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT, shared by aircraft_rhs,
+    aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 1573"""
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    K_beta = params[16]  # hub_stiffness [N*m/rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    N_bT = params[114]  # tail_rotor_blade_count [1]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    tmp0 = 1.0/(math.pi)
+    tmp1 = (1.0/16.0)*tmp0
+    tmp2 = 1.0/(R)
+    tmp3 = c*tmp2
+    tmp4 = N_b*tmp3
+    tmp5 = a_0*tmp4
+    tmp6 = p_bar_h*tmp5
+    tmp7 = tmp1*tmp6
+    tmp8 = beta_0*mu_y
+    tmp9 = tmp0*tmp5
+    tmp10 = (1.0/12.0)*tmp9
+    tmp11 = tmp10*tmp8
+    tmp12 = N_b*beta_1c
+    tmp13 = a_0*tmp3
+    tmp14 = tmp1*tmp13
+    tmp15 = tmp12*tmp14
+    tmp16 = tmp1*tmp5
+    tmp17 = s_Omega*theta_1s*tmp16
+    tmp18 = (mu_x*mu_x)
+    tmp19 = (1.0/6.0)*theta_0
+    tmp20 = tmp19*tmp9
+    tmp21 = mu_x*s_Omega
+    tmp22 = (1.0/8.0)*tmp0
+    tmp23 = tmp22*tmp5
+    tmp24 = mu_x*tmp23
+    tmp25 = s_Omega*tmp24
+    tmp26 = N_b*beta_1s
+    tmp27 = mu_x*mu_y
+    tmp28 = theta_1c*tmp16
+    tmp29 = (mu_y*mu_y)
+    tmp30 = (1.0/32.0)*tmp29
+    tmp31 = tmp0*tmp13
+    tmp32 = tmp12*tmp31
+    tmp33 = s_Omega*tmp32
+    tmp34 = theta_1s*tmp9
+    tmp35 = s_Omega*tmp34
+    tmp36 = (3.0/32.0)*tmp18
+    tmp37 = q_bar_h*tmp16
+    tmp38 = tmp26*tmp31
+    tmp39 = tmp30*tmp38
+    tmp40 = theta_1c*tmp9
+    tmp41 = (1.0/32.0)*tmp18
+    tmp42 = (3.0/32.0)*tmp29
+    tmp43 = mu_y*s_Omega
+    tmp44 = mu_y*tmp23
+    tmp45 = s_Omega*tmp44
+    tmp46 = mu_z*tmp45
+    tmp47 = (1.0/4.0)*tmp0
+    tmp48 = delta*tmp4*tmp47
+    tmp49 = (3.0/8.0)*tmp32
+    tmp50 = tmp47*tmp5
+    tmp51 = lambda_0*tmp50
+    tmp52 = beta_0_p*tmp9
+    tmp53 = (1.0/6.0)*tmp52
+    tmp54 = tmp12*tmp13
+    tmp55 = tmp22*tmp54
+    tmp56 = theta_tw*tmp55
+    tmp57 = theta_1s*tmp23
+    tmp58 = mu_z*tmp57
+    tmp59 = beta_0*tmp10
+    tmp60 = tmp47*tmp54
+    tmp61 = mu_z*tmp50
+    tmp62 = (beta_0*beta_0)
+    tmp63 = (beta_1c*beta_1c)
+    tmp64 = (1.0/12.0)*beta_0
+    tmp65 = beta_0_p*tmp10
+    tmp66 = theta_0*tmp10
+    tmp67 = theta_tw*tmp16
+    tmp68 = p_bar_h*tmp38
+    tmp69 = (7.0/32.0)*mu_y
+    tmp70 = beta_0*tmp29
+    tmp71 = (1.0/2.0)*tmp38
+    tmp72 = theta_1c*tmp50
+    tmp73 = theta_0*tmp60
+    tmp74 = mu_x*theta_0
+    tmp75 = tmp47*tmp6
+    tmp76 = mu_x*theta_1s
+    tmp77 = theta_tw*tmp24
+    tmp78 = tmp0*tmp6
+    tmp79 = s_Omega*tmp78
+    tmp80 = (1.0/12.0)*theta_0
+    tmp81 = s_Omega*theta_tw
+    tmp82 = (1.0/32.0)*mu_x
+    tmp83 = tmp32*tmp82
+    tmp84 = tmp38*tmp82
+    tmp85 = tmp40*tmp82
+    tmp86 = mu_y*theta_1c
+    tmp87 = lambda_0*s_Omega
+    tmp88 = (1.0/6.0)*beta_0_p
+    tmp89 = beta_0_p*theta_0
+    tmp90 = theta_tw*tmp65
+    tmp91 = beta_1s_p*tmp34
+    tmp92 = (3.0/32.0)*mu_x
+    tmp93 = lambda_1s*tmp34
+    tmp94 = (5.0/32.0)*tmp33
+    tmp95 = s_Omega*tmp8
+    tmp96 = mu_z*tmp9
+    tmp97 = (3.0/4.0)*tmp96
+    tmp98 = (3.0/8.0)*tmp95
+    tmp99 = tmp21*tmp78
+    tmp100 = tmp50*tmp8
+    tmp101 = s_Omega*tmp26
+    tmp102 = tmp13*tmp22
+    tmp103 = tmp101*tmp102
+    tmp104 = (1.0/32.0)*mu_y
+    tmp105 = tmp21*tmp32
+    tmp106 = beta_1c_p*mu_y
+    tmp107 = (1.0/32.0)*tmp35
+    tmp108 = (1.0/32.0)*tmp40
+    tmp109 = tmp108*tmp43
+    tmp110 = lambda_1c*mu_y
+    tmp111 = tmp101*tmp31
+    tmp112 = tmp111*tmp69
+    tmp113 = tmp101*tmp13*tmp47
+    tmp114 = theta_0*tmp113
+    tmp115 = theta_tw*tmp103
+    tmp116 = (beta_1s*beta_1s)
+    tmp117 = s_Omega*tmp61
+    tmp118 = q_bar_h*s_Omega
+    tmp119 = tmp102*tmp26
+    tmp120 = s_Omega*tmp66
+    tmp121 = tmp104*tmp32
+    tmp122 = (1.0/32.0)*tmp38
+    tmp123 = (3.0/32.0)*tmp40
+    tmp124 = mu_x*tmp8
+    tmp125 = beta_0*tmp21
+    tmp126 = s_Omega*theta_1s
+    tmp127 = tmp35*tmp82
+    tmp128 = tmp108*tmp21
+    tmp129 = beta_0*tmp9
+    tmp130 = tmp23*tmp62
+    tmp131 = tmp63*tmp9
+    tmp132 = tmp116*tmp9
+    tmp133 = (1.0/6.0)*mu_x
+    tmp134 = tmp129*tmp133
+    tmp135 = (1.0/6.0)*tmp8
+    tmp136 = (1.0/2.0)*K_beta
+    tmp137 = 1.0/(R_T)
+    tmp138 = (mu_xT*mu_xT)
+    tmp139 = (mu_yT*mu_yT)
+    tmp140 = N_bT*c_T*tmp137
+    tmp141 = a_0T*tmp140
+    tmp142 = tmp141*tmp47
+    tmp143 = (beta_1cT*beta_1cT)
+    tmp144 = tmp1*tmp141
+    tmp145 = tmp143*tmp144
+    tmp146 = (beta_1sT*beta_1sT)
+    tmp147 = tmp0*tmp141
+    tmp148 = a_0T*tmp140*tmp22
+    tmp149 = (beta_0T*beta_0T)*tmp148
+    tmp150 = (1.0/32.0)*tmp147
+    tmp151 = (3.0/32.0)*tmp147
+    tmp152 = math.tan(delta_3T)
+    tmp153 = lambda_0T*mu_xT
+    tmp154 = (1.0/6.0)*beta_0T
+    tmp155 = tmp147*tmp154
+    tmp156 = mu_yT*s_Omega
+    tmp157 = beta_1cT*tmp156
+    tmp158 = beta_1sT*tmp152
+    tmp159 = mu_xT*tmp152
+    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp0*tmp18*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp0*tmp2 - mu_z*tmp25 - s_Omega*tmp15 - theta_tw*tmp25 - tmp11 - tmp14*tmp26*tmp27 - tmp17 - tmp20*tmp21 - tmp27*tmp28 - tmp30*tmp33 - tmp30*tmp35 - tmp35*tmp36 - tmp7
+    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp0*tmp18*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp0*tmp2 - theta_tw*tmp45 - tmp17*tmp27 - tmp20*tmp43 - tmp28 - tmp37 - tmp39 - tmp40*tmp41 - tmp40*tmp42 - tmp46
+    C_H = beta_0_p*tmp60 + beta_1c_p*tmp59 - beta_1c_p*tmp84 + beta_1c_p*tmp85 - beta_1s*tmp43*tmp55 + beta_1s_p*tmp109 + beta_1s_p*tmp112 - beta_1s_p*tmp51 - beta_1s_p*tmp53 + beta_1s_p*tmp61 + beta_1s_p*tmp66 + beta_1s_p*tmp67 - beta_1s_p*tmp83 + lambda_0*tmp49 + lambda_0*tmp57 + lambda_0*tmp77 + lambda_1c*tmp59 - lambda_1c*tmp84 + lambda_1c*tmp85 + lambda_1s*tmp109 + lambda_1s*tmp112 - lambda_1s*tmp51 - lambda_1s*tmp53 + lambda_1s*tmp61 + lambda_1s*tmp66 + lambda_1s*tmp67 - lambda_1s*tmp83 + mu_x*tmp48 + mu_x*tmp90 - mu_y*q_bar_h*tmp94 - mu_y*theta_1s*tmp103 - mu_z*s_Omega*tmp75 - mu_z*tmp49 - mu_z*tmp77 + (1.0/32.0)*p_bar_h*tmp105 - q_bar_h*tmp104*tmp35 - q_bar_h*tmp59 + q_bar_h*tmp84 - q_bar_h*tmp85 - theta_0*tmp9*tmp98 - theta_1c*tmp43*tmp60 - theta_1c*tmp59 - theta_1s*tmp100*tmp21 + theta_1s*tmp65 - 3.0/32.0*theta_1s*tmp99 - tmp100*tmp81 + (1.0/2.0)*tmp105*tmp8 + tmp106*tmp107 + tmp106*tmp94 + tmp107*tmp110 + tmp110*tmp94 - tmp114*tmp27 - tmp115*tmp27 - tmp19*tmp32 + tmp24*tmp62 + tmp24*tmp63 + tmp24*tmp89 - tmp29*tmp56 - tmp29*tmp73 + tmp38*tmp64 + tmp51*tmp74 + tmp52*tmp98 - tmp55*tmp76 - tmp56 - tmp58 - tmp61*tmp74 - tmp68*tmp69 - tmp7*tmp81 - tmp70*tmp71 - tmp70*tmp72 + tmp75*tmp87 - 1.0/32.0*tmp78*tmp86 - tmp79*tmp80 + tmp79*tmp88 + (3.0/4.0)*tmp8*tmp87*tmp9 + tmp91*tmp92 + tmp92*tmp93 - tmp95*tmp97
+    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp0*tmp2 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp0*tmp18*tmp2 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp0*tmp2 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp0*tmp2 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp0*tmp2 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp0*tmp2 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp0*tmp2 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp0*tmp2 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp0*tmp2 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp0*tmp2 - beta_0*tmp126*tmp18*tmp50 - beta_1c_p*tmp117 - beta_1c_p*tmp120 - beta_1c_p*tmp127 - beta_1c_p*tmp16*tmp81 - beta_1s_p*tmp121 - beta_1s_p*tmp128 - lambda_0*theta_tw*tmp44 - lambda_1c*tmp117 - lambda_1c*tmp120 - lambda_1c*tmp127 - lambda_1c*tmp16*tmp81 - lambda_1s*tmp121 - lambda_1s*tmp128 - 5.0/32.0*mu_x*tmp68 - mu_y*theta_0*tmp51 - mu_y*tmp48 - mu_y*tmp90 - 3.0/8.0*mu_z*tmp111 - 7.0/32.0*q_bar_h*tmp105 - s_Omega*theta_1c*tmp65 - s_Omega*theta_1s*tmp59 - 3.0/8.0*theta_0*tmp129*tmp21 - theta_1c*tmp21*tmp55 - theta_1c*tmp23*tmp87 - theta_tw*tmp125*tmp50 - tmp104*tmp91 - tmp104*tmp93 - tmp106*tmp122 - tmp106*tmp123 - tmp110*tmp122 - tmp110*tmp123 - tmp111*tmp19 - tmp113*tmp76 - tmp114*tmp18 - tmp115*tmp18 - tmp115 - tmp116*tmp44 - tmp118*tmp51 - tmp118*tmp53 - tmp119*tmp86 - tmp124*tmp71 - tmp124*tmp72 - tmp125*tmp97 - tmp27*tmp56 - tmp27*tmp73 - tmp33*tmp64 - tmp44*tmp62 - tmp44*tmp89 - tmp64*tmp78
+    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp0*tmp2 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp0*tmp2 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp0*tmp18*tmp2 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp0*tmp18*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp0*tmp2 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp0*tmp2 + (1.0/8.0)*N_b*c*delta*tmp0*tmp18*tmp2 + (1.0/8.0)*N_b*c*delta*tmp0*tmp2*tmp29 + (1.0/8.0)*N_b*c*delta*tmp0*tmp2 - beta_0*tmp133*tmp38 - (beta_0_p*beta_0_p)*tmp23 - (beta_1c_p*beta_1c_p)*tmp16 - beta_1c_p*lambda_1c*tmp23 - beta_1c_p*tmp119 - beta_1c_p*tmp134 - (beta_1s_p*beta_1s_p)*tmp16 - beta_1s_p*lambda_1s*tmp23 - (lambda_0*lambda_0)*tmp50 - lambda_0*mu_x*tmp60 - 1.0/3.0*lambda_0*tmp52 - (lambda_1c*lambda_1c)*tmp16 - lambda_1c*tmp119 - lambda_1c*tmp134 - (lambda_1s*lambda_1s)*tmp16 - mu_x*tmp32*tmp88 - mu_x*tmp58 - mu_y*mu_z*tmp113 - (mu_z*mu_z)*tmp50 - mu_z*theta_tw*tmp23 - (p_bar_h*p_bar_h)*tmp16 - p_bar_h*s_Omega*tmp55 - (q_bar_h*q_bar_h)*tmp16 - q_bar_h*tmp43*tmp66 - theta_1c*tmp37 - theta_1c*tmp39 - theta_1c*tmp46 - theta_1s*tmp101*tmp14*tmp27 - theta_1s*tmp15 - theta_1s*tmp30*tmp32 - theta_tw*tmp21*tmp7 - theta_tw*tmp37*tmp43 - tmp11*tmp126 - tmp116*tmp16 - tmp126*tmp7 - tmp130*tmp18 - tmp130*tmp29 - tmp131*tmp30 - tmp131*tmp36 - tmp132*tmp41 - tmp132*tmp42 - tmp135*tmp33 - tmp135*tmp78 - tmp16*tmp63 - tmp19*tmp96 - tmp80*tmp99
+    L_h = -tmp101*tmp136
+    M_h = -tmp12*tmp136
+    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp0*tmp137*tmp152 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp0*tmp137*tmp152 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp0*tmp137 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp0*tmp137*tmp139*tmp152 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp0*tmp137 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp0*tmp137*tmp152 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp0*tmp137 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp0*tmp137*tmp152 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp0*tmp137 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp0*tmp137 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp0*tmp137*tmp146*tmp152 + (1.0/8.0)*N_bT*c_T*delta_T*tmp0*tmp137*tmp138 + (1.0/8.0)*N_bT*c_T*delta_T*tmp0*tmp137*tmp139 + (1.0/8.0)*N_bT*c_T*delta_T*tmp0*tmp137 - 1.0/12.0*beta_0T*beta_1cT*tmp147*tmp159 - beta_1cT*tmp138*tmp144*tmp158 - beta_1cT*tmp142*tmp153 - beta_1sT*mu_xT*tmp155 - beta_1sT*mu_zT*tmp142*tmp156 - (lambda_0T*lambda_0T)*tmp142 - lambda_0T*tmp147*tmp152*tmp154 - lambda_0T*tmp148*tmp152*tmp157 - (mu_zT*mu_zT)*tmp142 - 1.0/6.0*mu_zT*theta_0T*tmp147 - tmp138*tmp143*tmp151 - tmp138*tmp146*tmp150 - tmp138*tmp149 - tmp139*tmp143*tmp150 - tmp139*tmp146*tmp151 - tmp139*tmp149 - tmp144*tmp146 - tmp145*tmp156*tmp159 - tmp145 - tmp148*tmp153*tmp158 - tmp155*tmp157
+    return (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_Q_R(
+    params, C_Q, C_QT, Omega, rho,
+):
+    """Stage entries Q_R, Q_T, shared by aircraft_rhs, aircraft_rhs_quasi_steady_flap,
+    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 11"""
+    R = params[7]  # rotor_radius [m]
+    R_T = params[112]  # tail_rotor_radius [m]
+    g_T = params[113]  # tail_rotor_gear_ratio [1]
+    tmp0 = math.pi*(Omega*Omega)*rho
+    Q_R = C_Q*R**5.0*tmp0
+    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp0
+    return (
+        Q_R, Q_T,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_X_fuselage(
+    params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+):
+    """Stage entries X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage,
+    X_tailplane, Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin,
+    Z_fin, L_fin, M_fin, N_fin, shared by aircraft_rhs, aircraft_rhs_quasi_steady_flap,
+    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 583"""
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
+    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
+    X_f0 = params[24]  # fuselage_x_force_c0 [N]
+    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
+    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
+    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
+    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
+    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
+    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
+    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
+    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
+    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
+    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
+    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
+    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
+    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
+    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
+    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
+    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
+    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
+    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
+    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
+    Z_f90 = params[44]  # fuselage_vertical_drag [N]
+    Y_f90 = params[45]  # fuselage_side_drag [N]
+    x_fp = params[46]  # fuselage_plan_centre_forward [m]
+    x_fs = params[47]  # fuselage_side_centre_forward [m]
+    k_f = params[48]  # fuselage_downwash_factor [1]
+    s_ft = params[49]  # fuselage_data_form [1]
+    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
+    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
+    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
+    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
+    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
+    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
+    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
+    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
+    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
+    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
+    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
+    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
+    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
+    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
+    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
+    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
+    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
+    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
+    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
+    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
+    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
+    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
+    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
+    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
+    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
+    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
+    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
+    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
+    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
+    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
+    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
+    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
+    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
+    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
+    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
+    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
+    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
+    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
+    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
+    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
+    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
+    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
+    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
+    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
+    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
+    S_tp = params[95]  # tailplane_area [m^2]
+    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
+    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
+    alpha_0tp = params[98]  # tailplane_incidence [rad]
+    l_tp = params[99]  # tailplane_arm [m]
+    h_tp = params[100]  # tailplane_height [m]
+    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
+    k_tp = params[102]  # tailplane_downwash_factor [1]
+    S_fn = params[103]  # fin_area [m^2]
+    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
+    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
+    beta_0fn = params[106]  # fin_incidence [rad]
+    l_fn = params[107]  # fin_arm [m]
+    h_fn = params[108]  # fin_height [m]
+    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
+    tmp0 = math.sin(gamma_s)
+    tmp1 = lambda_0 - mu_z
+    tmp2 = tmp1**8.0
+    tmp3 = Omega*R*lambda_0*tmp2
+    tmp4 = tmp0*tmp3
+    tmp5 = math.cos(gamma_s)
+    tmp6 = h_R*tmp5 - tmp0*x_cg
+    tmp7 = 1.0/(R)
+    tmp8 = mu_x*tmp7
+    tmp9 = tmp1*tmp7
+    tmp10 = (mu_y*mu_y)/(R*R)
+    tmp11 = tmp2 + 1.0e-40
+    tmp12 = k_f/(tmp11 + ((tmp10*(tmp6*tmp6) + ((tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))*(tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))))*(tmp10*(tmp6*tmp6) + ((tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))*(tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))))*(tmp10*(tmp6*tmp6) + ((tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))*(tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))))*(tmp10*(tmp6*tmp6) + ((tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))*(tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))))))
+    tmp13 = tmp12*tmp4 + u
+    tmp14 = tmp13*abs(tmp13)
+    tmp15 = X_f0*tmp14
+    tmp16 = (v*v)
+    tmp17 = tmp3*tmp5
+    tmp18 = tmp12*tmp17 - w
+    tmp19 = -tmp18
+    tmp20 = (tmp13*tmp13) + (tmp19*tmp19)
+    tmp21 = tmp16 + tmp20
+    tmp22 = math.sqrt(tmp20 + math.exp(-tmp20))
+    tmp23 = 0.76604444311897801*tmp22
+    tmp24 = math.atan2(tmp19, ((tmp13) if (tmp13 > tmp23) else (tmp23)))
+    tmp25 = (tmp24*tmp24)
+    tmp26 = (tmp24*tmp24*tmp24)
+    tmp27 = 1.0/(tmp22)
+    tmp28 = tmp13*tmp27
+    tmp29 = 5.7587704831436314*tmp28 - 4.411474127809771
+    tmp30 = tmp21 + math.exp(-tmp21)
+    tmp31 = tmp16/tmp30
+    tmp32 = 1.3949308436346985 - 3.3761185149839424*tmp31
+    tmp33 = ((1.0) if (tmp28 >= 0.93969262078590843) else (0.0) if (tmp28 <= 0.76604444311897801) else ((tmp29*tmp29*tmp29)*(-86.38155724715447*tmp28 + 6.0*(tmp29*tmp29) + 76.172111917146566)))*((1.0) if (tmp31 <= 0.11697777844051097) else (0.0) if (tmp31 >= 0.41317591116653473) else ((tmp32*tmp32*tmp32)*(50.641777724759135*tmp31 + 6.0*(tmp32*tmp32) - 10.923962654520478)))
+    tmp34 = 1.0/(V_ref_f*V_ref_f)
+    tmp35 = 1.0/(rho_ref_f)
+    tmp36 = rho*tmp34*tmp35
+    tmp37 = tmp36*(tmp15 + tmp33*(-tmp15 + tmp21*(X_f0 + X_f1*tmp24 + X_f2*tmp25 + X_f3*tmp26)))
+    tmp38 = X_ftp00*tmp14
+    tmp39 = (1.0/9.0)*math.pi
+    tmp40 = 1.0/(math.pi)
+    tmp41 = 36.0*tmp40
+    tmp42 = tmp41*(tmp24 + tmp39)
+    tmp43 = 0.2679491924311227*tmp28
+    tmp44 = tmp19*tmp27
+    tmp45 = -tmp44
+    tmp46 = (tmp43 < tmp45)
+    tmp47 = (1.0/12.0)*math.pi
+    tmp48 = tmp41*(tmp24 + tmp47)
+    tmp49 = 0.17632698070846498*tmp28
+    tmp50 = (tmp49 < tmp45)
+    tmp51 = (1.0/18.0)*math.pi
+    tmp52 = tmp41*(tmp24 + tmp51)
+    tmp53 = 0.087488663525924007*tmp28
+    tmp54 = (tmp53 < tmp45)
+    tmp55 = (1.0/36.0)*math.pi
+    tmp56 = tmp41*(tmp24 + tmp55)
+    tmp57 = (tmp44 < 0.0)
+    tmp58 = tmp24*tmp41
+    tmp59 = (tmp53 > tmp44)
+    tmp60 = -tmp55
+    tmp61 = tmp41*(tmp24 + tmp60)
+    tmp62 = (tmp49 > tmp44)
+    tmp63 = -tmp51
+    tmp64 = tmp41*(tmp24 + tmp63)
+    tmp65 = (tmp43 > tmp44)
+    tmp66 = -tmp47
+    tmp67 = tmp41*(tmp24 + tmp66)
+    tmp68 = v/math.sqrt(tmp30)
+    tmp69 = math.asin(((-0.64278760968653925) if (tmp68 < -0.64278760968653925) else (0.64278760968653925) if (tmp68 > 0.64278760968653925) else (tmp68)))
+    tmp70 = (tmp69*tmp69)
+    tmp71 = (tmp69*tmp69*tmp69)
+    tmp72 = Y_f90*v*abs(v)
+    tmp73 = -tmp72
+    tmp74 = tmp13*v
+    tmp75 = Y_f0*tmp14 + Y_f1*tmp74 + tmp73
+    tmp76 = tmp36*(tmp33*(tmp21*(Y_f0 + Y_f1*tmp69 + Y_f2*tmp70 + Y_f3*tmp71) - tmp75) + tmp75)
+    tmp77 = Y_ftp00*tmp14
+    tmp78 = tmp41*(tmp39 + tmp69)
+    tmp79 = (tmp68 < -0.25881904510252074)
+    tmp80 = tmp41*(tmp47 + tmp69)
+    tmp81 = (tmp68 < -0.17364817766693033)
+    tmp82 = tmp41*(tmp51 + tmp69)
+    tmp83 = (tmp68 < -0.087155742747658166)
+    tmp84 = tmp41*(tmp55 + tmp69)
+    tmp85 = (tmp68 < 0.0)
+    tmp86 = -Y_ftp05
+    tmp87 = tmp41*tmp69
+    tmp88 = (tmp68 < 0.087155742747658166)
+    tmp89 = tmp41*(tmp60 + tmp69)
+    tmp90 = (tmp68 < 0.17364817766693033)
+    tmp91 = tmp41*(tmp63 + tmp69)
+    tmp92 = (tmp68 < 0.25881904510252074)
+    tmp93 = tmp41*(tmp66 + tmp69)
+    tmp94 = 18.0*tmp40
+    tmp95 = tmp74*tmp94
+    tmp96 = tmp95*(-Y_ftm05 - tmp86)
+    tmp97 = Z_f90*tmp19*abs(tmp18)
+    tmp98 = -tmp97
+    tmp99 = tmp13*tmp19
+    tmp100 = Z_f0*tmp14 + Z_f1*tmp99 + tmp98
+    tmp101 = tmp36*(tmp100 + tmp33*(-tmp100 + tmp21*(Z_f0 + Z_f1*tmp24 + Z_f2*tmp25 + Z_f3*tmp26)))
+    tmp102 = Z_ftp00*tmp14
+    tmp103 = -Z_ftp05
+    tmp104 = tmp94*tmp99
+    tmp105 = tmp104*(-Z_ftm05 - tmp103)
+    tmp106 = tmp97*x_fp
+    tmp107 = M_f0*tmp14 + M_f1*tmp99 + tmp106
+    tmp108 = tmp36*(tmp107 + tmp33*(-tmp107 + tmp21*(M_f0 + M_f1*tmp24 + M_f2*tmp25 + M_f3*tmp26)))
+    tmp109 = -M_ftp05
+    tmp110 = M_ftp00*tmp14 + tmp104*(-M_ftm05 - tmp109) + tmp106
+    tmp111 = -tmp72*x_fs
+    tmp112 = N_f0*tmp14 + N_f1*tmp74 + tmp111
+    tmp113 = tmp36*(tmp112 + tmp33*(-tmp112 + tmp21*(N_f0 + N_f1*tmp69 + N_f2*tmp70 + N_f3*tmp71)))
+    tmp114 = -N_ftp05
+    tmp115 = N_ftp00*tmp14 + tmp111 + tmp95*(-N_ftm05 - tmp114)
+    tmp116 = h_R - h_tp
+    tmp117 = -l_tp + x_cg
+    tmp118 = -tmp0*tmp117 + tmp116*tmp5
+    tmp119 = k_tp/(tmp11 + ((tmp10*(tmp118*tmp118) + ((tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))*(tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))))*(tmp10*(tmp118*tmp118) + ((tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))*(tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))))*(tmp10*(tmp118*tmp118) + ((tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))*(tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))))*(tmp10*(tmp118*tmp118) + ((tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))*(tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))))))
+    tmp120 = -h_tp*q + tmp119*tmp4 + u
+    tmp121 = l_tp*q - tmp119*tmp17 + w
+    tmp122 = math.sin(alpha_0tp)
+    tmp123 = math.cos(alpha_0tp)
+    tmp124 = tmp120*tmp122 + tmp121*tmp123
+    tmp125 = tmp120*tmp123 - tmp121*tmp122
+    tmp126 = (tmp124*tmp124) + (tmp125*tmp125)
+    tmp127 = math.sqrt(tmp126 + math.exp(-tmp126))
+    tmp128 = 0.76604444311897801*tmp127
+    tmp129 = math.atan2(tmp124, ((tmp125) if (tmp125 > tmp128) else (tmp128)))
+    tmp130 = 1.0/(tmp127)
+    tmp131 = C_Ntp*tmp124*tmp130
+    tmp132 = tmp125*tmp130
+    tmp133 = 5.7587704831436314*tmp132 - 4.411474127809771
+    tmp134 = (1.0/2.0)*rho
+    tmp135 = S_tp*tmp134*((tmp120*tmp120) + (tmp121*tmp121))*(tmp131 + (a_tp*(c_tp3*(tmp129*tmp129*tmp129) + tmp129) - tmp131)*((1.0) if (tmp132 >= 0.93969262078590843) else (0.0) if (tmp132 <= 0.76604444311897801) else ((tmp133*tmp133*tmp133)*(-86.38155724715447*tmp132 + 6.0*(tmp133*tmp133) + 76.172111917146566))))
+    tmp136 = -h_fn*q + u
+    tmp137 = h_fn*p - l_fn*r + v
+    tmp138 = math.sin(beta_0fn)
+    tmp139 = math.cos(beta_0fn)
+    tmp140 = tmp136*tmp138 + tmp137*tmp139
+    tmp141 = tmp136*tmp139 - tmp137*tmp138
+    tmp142 = (tmp140*tmp140) + (tmp141*tmp141)
+    tmp143 = math.sqrt(tmp142 + math.exp(-tmp142))
+    tmp144 = 0.76604444311897801*tmp143
+    tmp145 = math.atan2(tmp140, ((tmp141) if (tmp141 > tmp144) else (tmp144)))
+    tmp146 = 1.0/(tmp143)
+    tmp147 = C_Nfn*tmp140*tmp146
+    tmp148 = tmp141*tmp146
+    tmp149 = 5.7587704831436314*tmp148 - 4.411474127809771
+    tmp150 = S_fn*tmp134*((tmp136*tmp136) + (tmp137*tmp137))*(tmp147 + (a_fn*(c_fn3*(tmp145*tmp145*tmp145) + tmp145) - tmp147)*((1.0) if (tmp148 >= 0.93969262078590843) else (0.0) if (tmp148 <= 0.76604444311897801) else ((tmp149*tmp149*tmp149)*(-86.38155724715447*tmp148 + 6.0*(tmp149*tmp149) + 76.172111917146566))))
+    X_fuselage = s_ft*(rho*tmp34*tmp35*(tmp33*(tmp21*((X_ftm20 + tmp42*(X_ftm15 - X_ftm20)) if tmp46 else (X_ftm15 + tmp48*(X_ftm10 - X_ftm15)) if tmp50 else (X_ftm10 + tmp52*(X_ftm05 - X_ftm10)) if tmp54 else (X_ftm05 + tmp56*(-X_ftm05 + X_ftp00)) if tmp57 else (X_ftp00 + tmp58*(-X_ftp00 + X_ftp05)) if tmp59 else (X_ftp05 + tmp61*(-X_ftp05 + X_ftp10)) if tmp62 else (X_ftp10 + tmp64*(-X_ftp10 + X_ftp15)) if tmp65 else (X_ftp15 + tmp67*(-X_ftp15 + X_ftp20))) - tmp38) + tmp38) - tmp37) + tmp37
+    Y_fuselage = s_ft*(rho*tmp34*tmp35*(tmp33*(tmp21*((Y_ftm20 + tmp78*(Y_ftm15 - Y_ftm20)) if tmp79 else (Y_ftm15 + tmp80*(Y_ftm10 - Y_ftm15)) if tmp81 else (Y_ftm10 + tmp82*(Y_ftm05 - Y_ftm10)) if tmp83 else (Y_ftm05 + tmp84*(-Y_ftm05 + Y_ftp00)) if tmp85 else (Y_ftp00 + tmp87*(-Y_ftp00 - tmp86)) if tmp88 else (Y_ftp05 + tmp89*(-Y_ftp05 + Y_ftp10)) if tmp90 else (Y_ftp10 + tmp91*(-Y_ftp10 + Y_ftp15)) if tmp92 else (Y_ftp15 + tmp93*(-Y_ftp15 + Y_ftp20))) + tmp72 - tmp77 - tmp96) + tmp73 + tmp77 + tmp96) - tmp76) + tmp76
+    Z_fuselage = s_ft*(rho*tmp34*tmp35*(tmp102 + tmp105 + tmp33*(-tmp102 - tmp105 + tmp21*((Z_ftm20 + tmp42*(Z_ftm15 - Z_ftm20)) if tmp46 else (Z_ftm15 + tmp48*(Z_ftm10 - Z_ftm15)) if tmp50 else (Z_ftm10 + tmp52*(Z_ftm05 - Z_ftm10)) if tmp54 else (Z_ftm05 + tmp56*(-Z_ftm05 + Z_ftp00)) if tmp57 else (Z_ftp00 + tmp58*(-Z_ftp00 - tmp103)) if tmp59 else (Z_ftp05 + tmp61*(-Z_ftp05 + Z_ftp10)) if tmp62 else (Z_ftp10 + tmp64*(-Z_ftp10 + Z_ftp15)) if tmp65 else (Z_ftp15 + tmp67*(-Z_ftp15 + Z_ftp20))) + tmp97) + tmp98) - tmp101) + tmp101
+    L_fuselage = 0.0
+    M_fuselage = s_ft*(rho*tmp34*tmp35*(tmp110 + tmp33*(-tmp110 + tmp21*((M_ftm20 + tmp42*(M_ftm15 - M_ftm20)) if tmp46 else (M_ftm15 + tmp48*(M_ftm10 - M_ftm15)) if tmp50 else (M_ftm10 + tmp52*(M_ftm05 - M_ftm10)) if tmp54 else (M_ftm05 + tmp56*(-M_ftm05 + M_ftp00)) if tmp57 else (M_ftp00 + tmp58*(-M_ftp00 - tmp109)) if tmp59 else (M_ftp05 + tmp61*(-M_ftp05 + M_ftp10)) if tmp62 else (M_ftp10 + tmp64*(-M_ftp10 + M_ftp15)) if tmp65 else (M_ftp15 + tmp67*(-M_ftp15 + M_ftp20))))) - tmp108) + tmp108
+    N_fuselage = s_ft*(rho*tmp34*tmp35*(tmp115 + tmp33*(-tmp115 + tmp21*((N_ftm20 + tmp78*(N_ftm15 - N_ftm20)) if tmp79 else (N_ftm15 + tmp80*(N_ftm10 - N_ftm15)) if tmp81 else (N_ftm10 + tmp82*(N_ftm05 - N_ftm10)) if tmp83 else (N_ftm05 + tmp84*(-N_ftm05 + N_ftp00)) if tmp85 else (N_ftp00 + tmp87*(-N_ftp00 - tmp114)) if tmp88 else (N_ftp05 + tmp89*(-N_ftp05 + N_ftp10)) if tmp90 else (N_ftp10 + tmp91*(-N_ftp10 + N_ftp15)) if tmp92 else (N_ftp15 + tmp93*(-N_ftp15 + N_ftp20))))) - tmp113) + tmp113
+    X_tailplane = 0.0
+    Y_tailplane = 0.0
+    Z_tailplane = -tmp135
+    L_tailplane = 0.0
+    M_tailplane = -l_tp*tmp135
+    N_tailplane = 0.0
+    X_fin = 0.0
+    Y_fin = -tmp150
+    Z_fin = 0.0
+    L_fin = -h_fn*tmp150
+    M_fin = 0.0
+    N_fin = l_fn*tmp150
+    return (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_X(
+    params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_h, L_tailplane, M_fin, M_fuselage, M_h,
+    M_tailplane, N_fin, N_fuselage, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage, X_tailplane,
+    Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+):
+    """Stage entries X, Y, Z, L, M, N, shared by aircraft_rhs, aircraft_rhs_quasi_steady_flap,
+    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 72"""
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    g_T = params[113]  # tail_rotor_gear_ratio [1]
+    l_T = params[119]  # tail_rotor_arm [m]
+    h_T = params[120]  # tail_rotor_height [m]
+    k_fin = params[121]  # fin_blockage [1]
+    tmp0 = math.sin(gamma_s)
+    tmp1 = (R*R*R*R)
+    tmp2 = (Omega*Omega)
+    tmp3 = math.pi*rho*tmp2
+    tmp4 = tmp1*tmp3
+    tmp5 = tmp0*tmp4
+    tmp6 = math.cos(gamma_s)
+    tmp7 = tmp4*tmp6
+    tmp8 = C_H*tmp7
+    tmp9 = C_Y*tmp4
+    tmp10 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp3*(1.0 - k_fin)
+    tmp11 = C_H*tmp5
+    tmp12 = C_T*tmp7
+    tmp13 = s_Omega*(-Q_T*g_T + Q_e)
+    X = C_T*tmp5 + X_fin + X_fuselage + X_tailplane - tmp8
+    Y = Y_fin + Y_fuselage + Y_tailplane + tmp10 + tmp9
+    Z = Z_fin + Z_fuselage + Z_tailplane - tmp11 - tmp12
+    L = L_fin + L_fuselage + L_h*tmp6 + L_tailplane + h_R*tmp9 + h_T*tmp10 - tmp0*tmp13
+    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp0*tmp1*tmp2 - tmp8) + x_cg*(-tmp11 - tmp12)
+    N = L_h*tmp0 + N_fin + N_fuselage + N_tailplane - l_T*tmp10 + tmp13*tmp6 - tmp9*x_cg
+    return (
+        X, Y, Z, L, M, N,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_u_dot(
+    params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+):
+    """Stage entries u_dot, v_dot, w_dot, p_dot, q_dot, r_dot, shared by aircraft_rhs,
+    aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow.
+
+    Operations after cse: 85"""
+    M_a = params[0]  # mass [kg]
+    I_xx = params[1]  # roll_inertia [kg*m^2]
+    I_yy = params[2]  # pitch_inertia [kg*m^2]
+    I_zz = params[3]  # yaw_inertia [kg*m^2]
+    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
+    g = params[5]  # gravity [m/s^2]
+    tmp0 = 1.0/(M_a)
+    tmp1 = g*math.cos(Theta)
+    tmp2 = (I_xz*I_xz)
+    tmp3 = 1.0/((I_xx*I_zz - tmp2))
+    tmp4 = q*r
+    tmp5 = p*q
+    tmp6 = I_xz*tmp5
+    tmp7 = I_yy*tmp4
+    tmp8 = I_xz*tmp4
+    u_dot = X*tmp0 - g*math.sin(Theta) - q*w + r*v
+    v_dot = Y*tmp0 + p*w - r*u + tmp1*math.sin(Phi)
+    w_dot = Z*tmp0 - p*v + q*u + tmp1*math.cos(Phi)
+    p_dot = tmp3*(I_xx*tmp6 + I_xz*N - I_yy*tmp6 - (I_zz*I_zz)*tmp4 + I_zz*L + I_zz*tmp6 + I_zz*tmp7 - tmp2*tmp4)
+    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
+    r_dot = tmp3*((I_xx*I_xx)*tmp5 - I_xx*I_yy*tmp5 + I_xx*N - I_xx*tmp8 + I_xz*L + I_xz*tmp7 - I_zz*tmp8 + tmp2*tmp5)
+    return (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_p_bar_h_p(
+    params, Omega, p_dot, q_dot, r_dot,
+):
+    """Stage entries p_bar_h_p, q_bar_h_p, shared by aircraft_rhs, aircraft_rhs_static_inflow.
+
+    Operations after cse: 9"""
+    gamma_s = params[20]  # shaft_tilt [rad]
+    tmp0 = 1.0/(Omega*Omega)
+    p_bar_h_p = tmp0*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
+    q_bar_h_p = q_dot*tmp0
+    return (
+        p_bar_h_p, q_bar_h_p,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_rho_2(
+    state, params,
+):
+    """Stage entries rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p,
+    beta_1s_p, mu_xT, mu_yT, mu_zT, shared by aircraft_rhs_quasi_steady_flap,
+    aircraft_quasi_steady_flap.
+
+    Operations after cse: 72"""
+    u = state[0]  # forward_velocity [m/s]
+    v = state[1]  # lateral_velocity [m/s]
+    w = state[2]  # vertical_velocity [m/s]
+    p = state[3]  # roll_rate [rad/s]
+    q = state[4]  # pitch_rate [rad/s]
+    r = state[5]  # yaw_rate [rad/s]
+    Phi = state[6]  # roll_attitude [rad]
+    Theta = state[7]  # pitch_attitude [rad]
+    z_E = state[11]  # down_position [m]
+    Omega = state[16]  # rotor_speed [rad/s]
+    h_G = params[6]  # ground_elevation [m]
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    g_T = params[113]  # tail_rotor_gear_ratio [1]
+    l_T = params[119]  # tail_rotor_arm [m]
+    h_T = params[120]  # tail_rotor_height [m]
+    tmp0 = x_cg*math.sin(Theta)
+    tmp1 = math.cos(Phi)
+    tmp2 = math.cos(Theta)
+    tmp3 = -u
+    tmp4 = -h_R*q - tmp3
+    tmp5 = math.cos(gamma_s)
+    tmp6 = q*x_cg + w
+    tmp7 = math.sin(gamma_s)
+    tmp8 = 1.0/(Omega)
+    tmp9 = tmp8/R
+    tmp10 = tmp8/(R_T*g_T)
+    tmp11 = s_Omega*tmp10
+    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
+    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
+    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
+    mu_y = tmp9*(h_R*p - r*x_cg + v)
+    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
+    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
+    q_bar_h = q*tmp8
+    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
+    beta_0_p = 0.0
+    beta_1c_p = 0.0
+    beta_1s_p = 0.0
+    mu_xT = tmp10*(-h_T*q - tmp3)
+    mu_yT = tmp11*(l_T*q + w)
+    mu_zT = -tmp11*(h_T*p - l_T*r + v)
+    return (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_K_00(
+    state, params, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, rho,
+):
+    """Stage entries K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2, shared by
+    aircraft_rhs_quasi_steady_flap, aircraft_quasi_steady_flap.
+
+    Operations after cse: 119"""
+    lambda_0 = state[12]  # uniform_inflow [1]
+    lambda_1s = state[13]  # lateral_inflow [1]
+    lambda_1c = state[14]  # longitudinal_inflow [1]
+    Omega = state[16]  # rotor_speed [rad/s]
+    theta_0 = state[19]  # collective_pitch [rad]
+    theta_1s = state[20]  # longitudinal_cyclic [rad]
+    theta_1c = state[21]  # lateral_cyclic [rad]
+    R = params[7]  # rotor_radius [m]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
+    K_beta = params[16]  # hub_stiffness [N*m/rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = 1.0/(I_beta)
+    tmp1 = K_beta*tmp0/(Omega*Omega)
+    tmp2 = (R*R*R*R)
+    tmp3 = a_0*c*rho*tmp0*tmp2
+    tmp4 = (1.0/6.0)*tmp3
+    tmp5 = mu_x*tmp4
+    tmp6 = (1.0/8.0)*tmp3
+    tmp7 = mu_y*s_Omega
+    tmp8 = mu_x*tmp7
+    tmp9 = tmp6*tmp8
+    tmp10 = (mu_y*mu_y)
+    tmp11 = (1.0/16.0)*tmp3
+    tmp12 = tmp10*tmp11
+    tmp13 = (mu_x*mu_x)
+    tmp14 = tmp11*tmp13
+    tmp15 = tmp4*tmp7
+    tmp16 = theta_0*tmp6
+    tmp17 = theta_tw*tmp3
+    tmp18 = mu_x*tmp3
+    tmp19 = (1.0/12.0)*tmp18
+    tmp20 = (1.0/12.0)*tmp17
+    tmp21 = tmp3*tmp7
+    tmp22 = (1.0/12.0)*tmp21
+    tmp23 = p_bar_h*s_Omega
+    tmp24 = theta_1c*tmp6
+    tmp25 = (3.0/16.0)*tmp3
+    tmp26 = (1.0/4.0)*tmp21
+    tmp27 = (1.0/3.0)*theta_0
+    tmp28 = (1.0/4.0)*tmp17
+    tmp29 = theta_1s*tmp6
+    tmp30 = (1.0/4.0)*tmp18
+    K_00 = tmp1 + 1.0
+    K_01 = 0.0
+    K_02 = 0.0
+    K_10 = tmp5
+    K_11 = tmp1 + tmp9
+    K_12 = -tmp12 + tmp14 + tmp6
+    K_20 = -tmp15
+    K_21 = (1.0/16.0)*a_0*c*rho*tmp0*tmp13*tmp2 - tmp12 - tmp6
+    K_22 = tmp1 - tmp9
+    f_0 = -lambda_0*tmp4 - lambda_1c*tmp22 - lambda_1s*tmp19 + mu_z*tmp4 + q_bar_h*tmp22 + theta_1c*tmp15 + theta_1s*tmp5 + tmp10*tmp16 + tmp10*tmp20 + tmp13*tmp16 + tmp13*tmp20 + tmp16 + (1.0/10.0)*tmp17 + tmp19*tmp23
+    f_1 = -lambda_0*tmp26 - lambda_1c*tmp6 + mu_z*tmp26 + q_bar_h*tmp6 + theta_1c*tmp10*tmp25 + theta_1c*tmp14 + tmp21*tmp27 + 2.0*tmp23 + tmp24 + tmp28*tmp7 + tmp29*tmp8
+    f_2 = -lambda_0*tmp30 - lambda_1s*tmp6 + mu_x*tmp28 + mu_z*tmp30 - 2.0*q_bar_h + theta_1s*tmp12 + theta_1s*tmp13*tmp25 + tmp18*tmp27 + tmp23*tmp6 + tmp24*tmp8 + tmp29
+    return (
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_beta_0(
+    K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+):
+    """Stage entries beta_0, beta_1c, beta_1s, shared by aircraft_rhs_quasi_steady_flap,
+    aircraft_quasi_steady_flap.
+
+    Operations after cse: 63"""
+    tmp0 = K_11*K_22
+    tmp1 = K_01*K_12
+    tmp2 = K_02*K_21
+    tmp3 = K_12*K_21
+    tmp4 = K_01*K_22
+    tmp5 = K_02*K_11
+    tmp6 = 1.0/((K_00*tmp0 - K_00*tmp3 + K_10*tmp2 - K_10*tmp4 + K_20*tmp1 - K_20*tmp5))
+    tmp7 = K_00*f_2
+    tmp8 = K_20*f_1
+    tmp9 = K_10*f_0
+    beta_0 = tmp6*(f_0*tmp0 - f_0*tmp3 + f_1*tmp2 - f_1*tmp4 + f_2*tmp1 - f_2*tmp5)
+    beta_1c = tmp6*(K_00*K_22*f_1 + K_02*K_10*f_2 - K_02*tmp8 + K_12*K_20*f_0 - K_12*tmp7 - K_22*tmp9)
+    beta_1s = tmp6*(-K_00*K_21*f_1 - K_01*K_10*f_2 + K_01*tmp8 - K_11*K_20*f_0 + K_11*tmp7 + K_21*tmp9)
+    return (
+        beta_0, beta_1c, beta_1s,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_C_T_at_0(
+    state, params, K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, beta_0_p,
+    beta_1c_p, beta_1s_p, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, rho,
+):
+    """Stage entries C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0,
+    dC_L_aero_dlambda_0, dC_L_aero_dlambda_1s, dC_L_aero_dlambda_1c, C_M_aero_at_0,
+    dC_M_aero_dlambda_0, dC_M_aero_dlambda_1s, dC_M_aero_dlambda_1c, C_TT_at_0, dC_TT_dlambda_0T,
+    shared by aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 518"""
+    beta_0 = state[12]  # coning [rad]
+    beta_1c = state[13]  # longitudinal_flapping [rad]
+    beta_1s = state[14]  # lateral_flapping [rad]
+    theta_0 = state[21]  # collective_pitch [rad]
+    theta_1s = state[22]  # longitudinal_cyclic [rad]
+    theta_1c = state[23]  # lateral_cyclic [rad]
+    theta_0T = state[24]  # tail_rotor_collective [rad]
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    N_bT = params[114]  # tail_rotor_blade_count [1]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
+    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    tmp0 = 1.0/(math.pi)
+    tmp1 = 1.0/(R)
+    tmp2 = N_b*a_0*c*tmp1
+    tmp3 = tmp0*tmp2
+    tmp4 = (1.0/6.0)*tmp3
+    tmp5 = (1.0/4.0)*tmp0
+    tmp6 = tmp2*tmp5
+    tmp7 = theta_0*tmp4
+    tmp8 = (1.0/8.0)*tmp3
+    tmp9 = theta_tw*tmp8
+    tmp10 = mu_x*tmp8
+    tmp11 = mu_x*theta_1s
+    tmp12 = (mu_x*mu_x)
+    tmp13 = theta_0*tmp6
+    tmp14 = (mu_y*mu_y)
+    tmp15 = mu_y*s_Omega
+    tmp16 = tmp15*tmp8
+    tmp17 = s_Omega*tmp10
+    tmp18 = (1.0/16.0)*tmp3
+    tmp19 = s_Omega*tmp18
+    tmp20 = mu_x*s_Omega
+    tmp21 = mu_x*mu_y
+    tmp22 = theta_1c*tmp18
+    tmp23 = tmp14*tmp3
+    tmp24 = (1.0/32.0)*tmp23
+    tmp25 = s_Omega*theta_1s
+    tmp26 = tmp12*tmp3
+    tmp27 = 1.0/(R_T)
+    tmp28 = (mu_xT*mu_xT)
+    tmp29 = (mu_yT*mu_yT)
+    tmp30 = K_T12*K_T21
+    tmp31 = (R_T*R_T*R_T*R_T)
+    tmp32 = a_0T*c_T
+    tmp33 = rho*tmp31*tmp32
+    tmp34 = 4.0*tmp33
+    tmp35 = theta_0T*tmp33
+    tmp36 = 3.0*tmp35
+    tmp37 = tmp30*tmp36
+    tmp38 = K_T11*K_T22
+    tmp39 = tmp36*tmp38
+    tmp40 = tmp34*tmp38
+    tmp41 = 8.0*tmp35
+    tmp42 = mu_xT*tmp41
+    tmp43 = K_T11*tmp42
+    tmp44 = 6.0*tmp33
+    tmp45 = mu_xT*tmp44
+    tmp46 = K_T11*tmp45
+    tmp47 = K_T01*mu_xT
+    tmp48 = K_T12*tmp47
+    tmp49 = tmp44*tmp48
+    tmp50 = mu_yT*s_Omega
+    tmp51 = tmp41*tmp50
+    tmp52 = K_T01*tmp51
+    tmp53 = tmp44*tmp50
+    tmp54 = K_T01*tmp53
+    tmp55 = K_T21*tmp53
+    tmp56 = K_T02*tmp55
+    tmp57 = K_T21*tmp51
+    tmp58 = -K_T02*mu_zT*tmp46 - K_T02*tmp43 + K_T02*tmp57 - K_T22*mu_zT*tmp54 - K_T22*tmp52 - mu_zT*tmp30*tmp34 + mu_zT*tmp40 + mu_zT*tmp49 + mu_zT*tmp56 - tmp28*tmp37 + tmp28*tmp39 - tmp29*tmp37 + tmp29*tmp39 - tmp37 + tmp39 + tmp41*tmp48
+    tmp59 = K_T12*K_T20
+    tmp60 = K_T10*K_T21
+    tmp61 = K_T10*K_T22
+    tmp62 = K_T11*K_T20
+    tmp63 = N_bT*tmp27*tmp32
+    tmp64 = tmp0*tmp63*math.tan(delta_3T)/(I_betaT*(-K_T00*tmp30 + K_T00*tmp38 + K_T01*tmp59 - K_T01*tmp61 + K_T02*tmp60 - K_T02*tmp62))
+    tmp65 = (1.0/144.0)*tmp64
+    tmp66 = tmp36*tmp62
+    tmp67 = tmp36*tmp60
+    tmp68 = tmp34*tmp60
+    tmp69 = K_T10*tmp47
+    tmp70 = K_T00*tmp46
+    tmp71 = K_T20*tmp54
+    tmp72 = (1.0/96.0)*tmp64
+    tmp73 = mu_xT*tmp72
+    tmp74 = tmp58*tmp72
+    tmp75 = tmp36*tmp61
+    tmp76 = tmp34*tmp61
+    tmp77 = K_T00*K_T12
+    tmp78 = tmp45*tmp77
+    tmp79 = K_T02*K_T20
+    tmp80 = tmp53*tmp79
+    tmp81 = tmp50*tmp72
+    tmp82 = 6.0*K_T01*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*tmp31 + 6.0*K_T02*K_T11*a_0T*c_T*mu_xT*rho*tmp31 + 4.0*K_T12*K_T21*a_0T*c_T*rho*tmp31 - tmp40 - tmp49 - tmp56
+    tmp83 = tmp72*tmp82
+    C_T_at_0 = -beta_0_p*tmp4 - beta_1c_p*tmp16 - beta_1s_p*tmp10 + mu_z*tmp6 + p_bar_h*tmp17 + q_bar_h*tmp16 + theta_1c*tmp15*tmp6 + tmp11*tmp6 + tmp12*tmp13 + tmp12*tmp9 + tmp13*tmp14 + tmp14*tmp9 + tmp7 + tmp9
+    dC_T_dlambda_0 = -tmp6
+    dC_T_dlambda_1s = -tmp10
+    dC_T_dlambda_1c = -tmp16
+    C_L_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp0*tmp1 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp0*tmp1*tmp12 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp0*tmp1 - 1.0/12.0*beta_0*mu_y*tmp3 - beta_1c*s_Omega*tmp24 - beta_1c*tmp19 - beta_1s*tmp18*tmp21 - mu_z*tmp17 - p_bar_h*tmp18 - theta_1s*tmp19 - tmp20*tmp7 - tmp20*tmp9 - tmp21*tmp22 - tmp24*tmp25 - 3.0/32.0*tmp25*tmp26
+    dC_L_aero_dlambda_0 = tmp17
+    dC_L_aero_dlambda_1s = tmp19
+    dC_L_aero_dlambda_1c = 0.0
+    C_M_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp0*tmp1 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp0*tmp1 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp0*tmp1 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp0*tmp1 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp0*tmp1*tmp12 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp0*tmp1 - 1.0/32.0*beta_1s*tmp23 - mu_y*tmp11*tmp19 - mu_z*tmp16 - q_bar_h*tmp18 - 3.0/32.0*theta_1c*tmp23 - 1.0/32.0*theta_1c*tmp26 - tmp15*tmp7 - tmp15*tmp9 - tmp22
+    dC_M_aero_dlambda_0 = tmp16
+    dC_M_aero_dlambda_1s = 0.0
+    dC_M_aero_dlambda_1c = tmp18
+    C_TT_at_0 = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp0*tmp27 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp27*tmp28 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp27*tmp29 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp27 - tmp28*tmp74 - tmp29*tmp74 - tmp58*tmp65 - tmp73*(-K_T00*mu_zT*tmp55 + K_T00*tmp43 - K_T00*tmp57 + K_T20*tmp52 - mu_zT*tmp34*tmp62 - mu_zT*tmp44*tmp69 + mu_zT*tmp68 + mu_zT*tmp70 + mu_zT*tmp71 - tmp28*tmp66 + tmp28*tmp67 - tmp29*tmp66 + tmp29*tmp67 - tmp41*tmp69 - tmp66 + tmp67) - tmp81*(6.0*K_T00*K_T22*a_0T*c_T*mu_yT*mu_zT*rho*s_Omega*tmp31 + 8.0*K_T00*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*theta_0T*tmp31 + 6.0*K_T02*K_T10*a_0T*c_T*mu_xT*mu_zT*rho*tmp31 + 8.0*K_T02*K_T10*a_0T*c_T*mu_xT*rho*theta_0T*tmp31 + 4.0*K_T12*K_T20*a_0T*c_T*mu_zT*rho*tmp31 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp28*tmp31 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp29*tmp31 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp31 - mu_zT*tmp76 - mu_zT*tmp78 - mu_zT*tmp80 - tmp28*tmp75 - tmp29*tmp75 - tmp42*tmp77 - tmp51*tmp79 - tmp75)
+    dC_TT_dlambda_0T = -tmp28*tmp83 - tmp29*tmp83 - tmp5*tmp63 - tmp65*tmp82 - tmp73*(6.0*K_T00*K_T21*a_0T*c_T*mu_yT*rho*s_Omega*tmp31 + 6.0*K_T01*K_T10*a_0T*c_T*mu_xT*rho*tmp31 + 4.0*K_T11*K_T20*a_0T*c_T*rho*tmp31 - tmp68 - tmp70 - tmp71) - tmp81*(-K_T00*K_T22*tmp53 - K_T02*K_T10*tmp45 - tmp34*tmp59 + tmp76 + tmp78 + tmp80)
+    return (
+        C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0,
+        dC_L_aero_dlambda_0, dC_L_aero_dlambda_1s, dC_L_aero_dlambda_1c, C_M_aero_at_0,
+        dC_M_aero_dlambda_0, dC_M_aero_dlambda_1s, dC_M_aero_dlambda_1c, C_TT_at_0,
+        dC_TT_dlambda_0T,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it0(
+    C_TT_at_0, C_T_at_0, mu_z, mu_zT,
+):
+    """Stage entries lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 22"""
+    lambda_0_it0 = (1.0/2.0)*mu_z + (1.0/2.0)*math.sqrt((mu_z*mu_z) + 2.0*abs(C_T_at_0))*(0.0 if C_T_at_0 == 0 else math.copysign(1, C_T_at_0))
+    lambda_1s_it0 = 0.0
+    lambda_1c_it0 = 0.0
+    lambda_0T_it0 = (1.0/2.0)*mu_zT + (1.0/2.0)*math.sqrt((mu_zT*mu_zT) + 2.0*abs(C_TT_at_0))*(0.0 if C_TT_at_0 == 0 else math.copysign(1, C_TT_at_0))
+    return (
+        lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it0(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, J_02_it0, J_10_it0,
+    J_11_it0, J_12_it0, J_20_it0, J_21_it0, J_22_it0, J_33_it0, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it0 + dC_T_dlambda_1c*lambda_1c_it0 + dC_T_dlambda_1s*lambda_1s_it0
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it0*lambda_0_it0)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it0 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it0*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it0*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it0*tmp45
+    tmp57 = lambda_0T_it0 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it0*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it0*tmp32
+    tmp76 = lambda_1c_it0*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it0*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it0*tmp38
+    tmp82 = tmp26*(lambda_0_it0*tmp39*tmp61 - lambda_0_it0*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it0*tmp82
+    tmp88 = lambda_0_it0*tmp84
+    tmp89 = lambda_0_it0*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it0*tmp53
+    tmp94 = lambda_1s_it0*tmp51
+    r_0_it0 = tmp37*(lambda_0_it0*tmp29 - lambda_1c_it0*tmp33 + lambda_1s_it0*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it0 = -tmp52*(lambda_0_it0*tmp47 + lambda_1s_it0*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it0 + dC_L_aero_dlambda_1c*lambda_1c_it0 + dC_L_aero_dlambda_1s*lambda_1s_it0) + tmp48*tmp51)
+    r_2_it0 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it0 + dC_M_aero_dlambda_1c*lambda_1c_it0 + dC_M_aero_dlambda_1s*lambda_1s_it0 - lambda_0_it0*tmp55 + lambda_1c_it0*tmp54 + tmp51*tmp56)
+    r_3_it0 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it0 - lambda_0T_it0*tmp59)
+    J_00_it0 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it0*lambda_0_it0*lambda_0_it0)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it0*tmp2*tmp7 + lambda_0_it0*tmp28*tmp66 + lambda_1s_it0*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it0 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it0 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it0 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it0 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it0 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it0 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it0 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it0 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it0 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it0*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0,
+        J_12_it0, J_20_it0, J_21_it0, J_22_it0, J_33_it0,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it1(
+    J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0, J_12_it0, J_20_it0, J_21_it0, J_22_it0,
+    J_33_it0, lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, r_0_it0, r_1_it0, r_2_it0,
+    r_3_it0,
+):
+    """Stage entries lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it0*J_22_it0
+    tmp1 = J_01_it0*J_12_it0
+    tmp2 = J_02_it0*J_21_it0
+    tmp3 = J_12_it0*J_21_it0
+    tmp4 = J_01_it0*J_22_it0
+    tmp5 = J_02_it0*J_11_it0
+    tmp6 = 1.0/((J_00_it0*tmp0 - J_00_it0*tmp3 + J_10_it0*tmp2 - J_10_it0*tmp4 + J_20_it0*tmp1 - J_20_it0*tmp5))
+    tmp7 = J_00_it0*r_2_it0
+    tmp8 = J_20_it0*r_1_it0
+    tmp9 = J_10_it0*r_0_it0
+    lambda_0_it1 = lambda_0_it0 - tmp6*(r_0_it0*tmp0 - r_0_it0*tmp3 + r_1_it0*tmp2 - r_1_it0*tmp4 + r_2_it0*tmp1 - r_2_it0*tmp5)
+    lambda_1s_it1 = lambda_1s_it0 - tmp6*(J_00_it0*J_22_it0*r_1_it0 + J_02_it0*J_10_it0*r_2_it0 - J_02_it0*tmp8 + J_12_it0*J_20_it0*r_0_it0 - J_12_it0*tmp7 - J_22_it0*tmp9)
+    lambda_1c_it1 = lambda_1c_it0 - tmp6*(-J_00_it0*J_21_it0*r_1_it0 - J_01_it0*J_10_it0*r_2_it0 + J_01_it0*tmp8 - J_11_it0*J_20_it0*r_0_it0 + J_11_it0*tmp7 + J_21_it0*tmp9)
+    lambda_0T_it1 = lambda_0T_it0 - r_3_it0/J_33_it0
+    return (
+        lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it1(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, J_02_it1, J_10_it1,
+    J_11_it1, J_12_it1, J_20_it1, J_21_it1, J_22_it1, J_33_it1, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it1 + dC_T_dlambda_1c*lambda_1c_it1 + dC_T_dlambda_1s*lambda_1s_it1
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it1*lambda_0_it1)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it1 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it1*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it1*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it1*tmp45
+    tmp57 = lambda_0T_it1 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it1*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it1*tmp32
+    tmp76 = lambda_1c_it1*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it1*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it1*tmp38
+    tmp82 = tmp26*(lambda_0_it1*tmp39*tmp61 - lambda_0_it1*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it1*tmp82
+    tmp88 = lambda_0_it1*tmp84
+    tmp89 = lambda_0_it1*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it1*tmp53
+    tmp94 = lambda_1s_it1*tmp51
+    r_0_it1 = tmp37*(lambda_0_it1*tmp29 - lambda_1c_it1*tmp33 + lambda_1s_it1*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it1 = -tmp52*(lambda_0_it1*tmp47 + lambda_1s_it1*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it1 + dC_L_aero_dlambda_1c*lambda_1c_it1 + dC_L_aero_dlambda_1s*lambda_1s_it1) + tmp48*tmp51)
+    r_2_it1 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it1 + dC_M_aero_dlambda_1c*lambda_1c_it1 + dC_M_aero_dlambda_1s*lambda_1s_it1 - lambda_0_it1*tmp55 + lambda_1c_it1*tmp54 + tmp51*tmp56)
+    r_3_it1 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it1 - lambda_0T_it1*tmp59)
+    J_00_it1 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it1*lambda_0_it1*lambda_0_it1)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it1*tmp2*tmp7 + lambda_0_it1*tmp28*tmp66 + lambda_1s_it1*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it1 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it1 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it1 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it1 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it1 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it1 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it1 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it1 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it1 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it1*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1,
+        J_12_it1, J_20_it1, J_21_it1, J_22_it1, J_33_it1,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it2(
+    J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1, J_12_it1, J_20_it1, J_21_it1, J_22_it1,
+    J_33_it1, lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, r_0_it1, r_1_it1, r_2_it1,
+    r_3_it1,
+):
+    """Stage entries lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it1*J_22_it1
+    tmp1 = J_01_it1*J_12_it1
+    tmp2 = J_02_it1*J_21_it1
+    tmp3 = J_12_it1*J_21_it1
+    tmp4 = J_01_it1*J_22_it1
+    tmp5 = J_02_it1*J_11_it1
+    tmp6 = 1.0/((J_00_it1*tmp0 - J_00_it1*tmp3 + J_10_it1*tmp2 - J_10_it1*tmp4 + J_20_it1*tmp1 - J_20_it1*tmp5))
+    tmp7 = J_00_it1*r_2_it1
+    tmp8 = J_20_it1*r_1_it1
+    tmp9 = J_10_it1*r_0_it1
+    lambda_0_it2 = lambda_0_it1 - tmp6*(r_0_it1*tmp0 - r_0_it1*tmp3 + r_1_it1*tmp2 - r_1_it1*tmp4 + r_2_it1*tmp1 - r_2_it1*tmp5)
+    lambda_1s_it2 = lambda_1s_it1 - tmp6*(J_00_it1*J_22_it1*r_1_it1 + J_02_it1*J_10_it1*r_2_it1 - J_02_it1*tmp8 + J_12_it1*J_20_it1*r_0_it1 - J_12_it1*tmp7 - J_22_it1*tmp9)
+    lambda_1c_it2 = lambda_1c_it1 - tmp6*(-J_00_it1*J_21_it1*r_1_it1 - J_01_it1*J_10_it1*r_2_it1 + J_01_it1*tmp8 - J_11_it1*J_20_it1*r_0_it1 + J_11_it1*tmp7 + J_21_it1*tmp9)
+    lambda_0T_it2 = lambda_0T_it1 - r_3_it1/J_33_it1
+    return (
+        lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it2(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, J_02_it2, J_10_it2,
+    J_11_it2, J_12_it2, J_20_it2, J_21_it2, J_22_it2, J_33_it2, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it2 + dC_T_dlambda_1c*lambda_1c_it2 + dC_T_dlambda_1s*lambda_1s_it2
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it2*lambda_0_it2)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it2 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it2*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it2*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it2*tmp45
+    tmp57 = lambda_0T_it2 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it2*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it2*tmp32
+    tmp76 = lambda_1c_it2*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it2*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it2*tmp38
+    tmp82 = tmp26*(lambda_0_it2*tmp39*tmp61 - lambda_0_it2*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it2*tmp82
+    tmp88 = lambda_0_it2*tmp84
+    tmp89 = lambda_0_it2*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it2*tmp53
+    tmp94 = lambda_1s_it2*tmp51
+    r_0_it2 = tmp37*(lambda_0_it2*tmp29 - lambda_1c_it2*tmp33 + lambda_1s_it2*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it2 = -tmp52*(lambda_0_it2*tmp47 + lambda_1s_it2*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it2 + dC_L_aero_dlambda_1c*lambda_1c_it2 + dC_L_aero_dlambda_1s*lambda_1s_it2) + tmp48*tmp51)
+    r_2_it2 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it2 + dC_M_aero_dlambda_1c*lambda_1c_it2 + dC_M_aero_dlambda_1s*lambda_1s_it2 - lambda_0_it2*tmp55 + lambda_1c_it2*tmp54 + tmp51*tmp56)
+    r_3_it2 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it2 - lambda_0T_it2*tmp59)
+    J_00_it2 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it2*lambda_0_it2*lambda_0_it2)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it2*tmp2*tmp7 + lambda_0_it2*tmp28*tmp66 + lambda_1s_it2*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it2 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it2 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it2 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it2 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it2 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it2 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it2 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it2 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it2 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it2*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2,
+        J_12_it2, J_20_it2, J_21_it2, J_22_it2, J_33_it2,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it3(
+    J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2, J_12_it2, J_20_it2, J_21_it2, J_22_it2,
+    J_33_it2, lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, r_0_it2, r_1_it2, r_2_it2,
+    r_3_it2,
+):
+    """Stage entries lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it2*J_22_it2
+    tmp1 = J_01_it2*J_12_it2
+    tmp2 = J_02_it2*J_21_it2
+    tmp3 = J_12_it2*J_21_it2
+    tmp4 = J_01_it2*J_22_it2
+    tmp5 = J_02_it2*J_11_it2
+    tmp6 = 1.0/((J_00_it2*tmp0 - J_00_it2*tmp3 + J_10_it2*tmp2 - J_10_it2*tmp4 + J_20_it2*tmp1 - J_20_it2*tmp5))
+    tmp7 = J_00_it2*r_2_it2
+    tmp8 = J_20_it2*r_1_it2
+    tmp9 = J_10_it2*r_0_it2
+    lambda_0_it3 = lambda_0_it2 - tmp6*(r_0_it2*tmp0 - r_0_it2*tmp3 + r_1_it2*tmp2 - r_1_it2*tmp4 + r_2_it2*tmp1 - r_2_it2*tmp5)
+    lambda_1s_it3 = lambda_1s_it2 - tmp6*(J_00_it2*J_22_it2*r_1_it2 + J_02_it2*J_10_it2*r_2_it2 - J_02_it2*tmp8 + J_12_it2*J_20_it2*r_0_it2 - J_12_it2*tmp7 - J_22_it2*tmp9)
+    lambda_1c_it3 = lambda_1c_it2 - tmp6*(-J_00_it2*J_21_it2*r_1_it2 - J_01_it2*J_10_it2*r_2_it2 + J_01_it2*tmp8 - J_11_it2*J_20_it2*r_0_it2 + J_11_it2*tmp7 + J_21_it2*tmp9)
+    lambda_0T_it3 = lambda_0T_it2 - r_3_it2/J_33_it2
+    return (
+        lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it3(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, J_02_it3, J_10_it3,
+    J_11_it3, J_12_it3, J_20_it3, J_21_it3, J_22_it3, J_33_it3, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it3 + dC_T_dlambda_1c*lambda_1c_it3 + dC_T_dlambda_1s*lambda_1s_it3
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it3*lambda_0_it3)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it3 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it3*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it3*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it3*tmp45
+    tmp57 = lambda_0T_it3 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it3*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it3*tmp32
+    tmp76 = lambda_1c_it3*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it3*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it3*tmp38
+    tmp82 = tmp26*(lambda_0_it3*tmp39*tmp61 - lambda_0_it3*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it3*tmp82
+    tmp88 = lambda_0_it3*tmp84
+    tmp89 = lambda_0_it3*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it3*tmp53
+    tmp94 = lambda_1s_it3*tmp51
+    r_0_it3 = tmp37*(lambda_0_it3*tmp29 - lambda_1c_it3*tmp33 + lambda_1s_it3*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it3 = -tmp52*(lambda_0_it3*tmp47 + lambda_1s_it3*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it3 + dC_L_aero_dlambda_1c*lambda_1c_it3 + dC_L_aero_dlambda_1s*lambda_1s_it3) + tmp48*tmp51)
+    r_2_it3 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it3 + dC_M_aero_dlambda_1c*lambda_1c_it3 + dC_M_aero_dlambda_1s*lambda_1s_it3 - lambda_0_it3*tmp55 + lambda_1c_it3*tmp54 + tmp51*tmp56)
+    r_3_it3 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it3 - lambda_0T_it3*tmp59)
+    J_00_it3 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it3*lambda_0_it3*lambda_0_it3)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it3*tmp2*tmp7 + lambda_0_it3*tmp28*tmp66 + lambda_1s_it3*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it3 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it3 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it3 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it3 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it3 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it3 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it3 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it3 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it3 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it3*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3,
+        J_12_it3, J_20_it3, J_21_it3, J_22_it3, J_33_it3,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it4(
+    J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3, J_12_it3, J_20_it3, J_21_it3, J_22_it3,
+    J_33_it3, lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, r_0_it3, r_1_it3, r_2_it3,
+    r_3_it3,
+):
+    """Stage entries lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it3*J_22_it3
+    tmp1 = J_01_it3*J_12_it3
+    tmp2 = J_02_it3*J_21_it3
+    tmp3 = J_12_it3*J_21_it3
+    tmp4 = J_01_it3*J_22_it3
+    tmp5 = J_02_it3*J_11_it3
+    tmp6 = 1.0/((J_00_it3*tmp0 - J_00_it3*tmp3 + J_10_it3*tmp2 - J_10_it3*tmp4 + J_20_it3*tmp1 - J_20_it3*tmp5))
+    tmp7 = J_00_it3*r_2_it3
+    tmp8 = J_20_it3*r_1_it3
+    tmp9 = J_10_it3*r_0_it3
+    lambda_0_it4 = lambda_0_it3 - tmp6*(r_0_it3*tmp0 - r_0_it3*tmp3 + r_1_it3*tmp2 - r_1_it3*tmp4 + r_2_it3*tmp1 - r_2_it3*tmp5)
+    lambda_1s_it4 = lambda_1s_it3 - tmp6*(J_00_it3*J_22_it3*r_1_it3 + J_02_it3*J_10_it3*r_2_it3 - J_02_it3*tmp8 + J_12_it3*J_20_it3*r_0_it3 - J_12_it3*tmp7 - J_22_it3*tmp9)
+    lambda_1c_it4 = lambda_1c_it3 - tmp6*(-J_00_it3*J_21_it3*r_1_it3 - J_01_it3*J_10_it3*r_2_it3 + J_01_it3*tmp8 - J_11_it3*J_20_it3*r_0_it3 + J_11_it3*tmp7 + J_21_it3*tmp9)
+    lambda_0T_it4 = lambda_0T_it3 - r_3_it3/J_33_it3
+    return (
+        lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it4(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, J_02_it4, J_10_it4,
+    J_11_it4, J_12_it4, J_20_it4, J_21_it4, J_22_it4, J_33_it4, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it4 + dC_T_dlambda_1c*lambda_1c_it4 + dC_T_dlambda_1s*lambda_1s_it4
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it4*lambda_0_it4)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it4 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it4*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it4*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it4*tmp45
+    tmp57 = lambda_0T_it4 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it4*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it4*tmp32
+    tmp76 = lambda_1c_it4*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it4*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it4*tmp38
+    tmp82 = tmp26*(lambda_0_it4*tmp39*tmp61 - lambda_0_it4*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it4*tmp82
+    tmp88 = lambda_0_it4*tmp84
+    tmp89 = lambda_0_it4*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it4*tmp53
+    tmp94 = lambda_1s_it4*tmp51
+    r_0_it4 = tmp37*(lambda_0_it4*tmp29 - lambda_1c_it4*tmp33 + lambda_1s_it4*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it4 = -tmp52*(lambda_0_it4*tmp47 + lambda_1s_it4*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it4 + dC_L_aero_dlambda_1c*lambda_1c_it4 + dC_L_aero_dlambda_1s*lambda_1s_it4) + tmp48*tmp51)
+    r_2_it4 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it4 + dC_M_aero_dlambda_1c*lambda_1c_it4 + dC_M_aero_dlambda_1s*lambda_1s_it4 - lambda_0_it4*tmp55 + lambda_1c_it4*tmp54 + tmp51*tmp56)
+    r_3_it4 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it4 - lambda_0T_it4*tmp59)
+    J_00_it4 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it4*lambda_0_it4*lambda_0_it4)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it4*tmp2*tmp7 + lambda_0_it4*tmp28*tmp66 + lambda_1s_it4*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it4 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it4 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it4 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it4 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it4 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it4 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it4 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it4 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it4 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it4*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4,
+        J_12_it4, J_20_it4, J_21_it4, J_22_it4, J_33_it4,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it5(
+    J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4, J_12_it4, J_20_it4, J_21_it4, J_22_it4,
+    J_33_it4, lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, r_0_it4, r_1_it4, r_2_it4,
+    r_3_it4,
+):
+    """Stage entries lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it4*J_22_it4
+    tmp1 = J_01_it4*J_12_it4
+    tmp2 = J_02_it4*J_21_it4
+    tmp3 = J_12_it4*J_21_it4
+    tmp4 = J_01_it4*J_22_it4
+    tmp5 = J_02_it4*J_11_it4
+    tmp6 = 1.0/((J_00_it4*tmp0 - J_00_it4*tmp3 + J_10_it4*tmp2 - J_10_it4*tmp4 + J_20_it4*tmp1 - J_20_it4*tmp5))
+    tmp7 = J_00_it4*r_2_it4
+    tmp8 = J_20_it4*r_1_it4
+    tmp9 = J_10_it4*r_0_it4
+    lambda_0_it5 = lambda_0_it4 - tmp6*(r_0_it4*tmp0 - r_0_it4*tmp3 + r_1_it4*tmp2 - r_1_it4*tmp4 + r_2_it4*tmp1 - r_2_it4*tmp5)
+    lambda_1s_it5 = lambda_1s_it4 - tmp6*(J_00_it4*J_22_it4*r_1_it4 + J_02_it4*J_10_it4*r_2_it4 - J_02_it4*tmp8 + J_12_it4*J_20_it4*r_0_it4 - J_12_it4*tmp7 - J_22_it4*tmp9)
+    lambda_1c_it5 = lambda_1c_it4 - tmp6*(-J_00_it4*J_21_it4*r_1_it4 - J_01_it4*J_10_it4*r_2_it4 + J_01_it4*tmp8 - J_11_it4*J_20_it4*r_0_it4 + J_11_it4*tmp7 + J_21_it4*tmp9)
+    lambda_0T_it5 = lambda_0T_it4 - r_3_it4/J_33_it4
+    return (
+        lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it5(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, J_02_it5, J_10_it5,
+    J_11_it5, J_12_it5, J_20_it5, J_21_it5, J_22_it5, J_33_it5, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it5 + dC_T_dlambda_1c*lambda_1c_it5 + dC_T_dlambda_1s*lambda_1s_it5
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it5*lambda_0_it5)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it5 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it5*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it5*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it5*tmp45
+    tmp57 = lambda_0T_it5 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it5*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it5*tmp32
+    tmp76 = lambda_1c_it5*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it5*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it5*tmp38
+    tmp82 = tmp26*(lambda_0_it5*tmp39*tmp61 - lambda_0_it5*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it5*tmp82
+    tmp88 = lambda_0_it5*tmp84
+    tmp89 = lambda_0_it5*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it5*tmp53
+    tmp94 = lambda_1s_it5*tmp51
+    r_0_it5 = tmp37*(lambda_0_it5*tmp29 - lambda_1c_it5*tmp33 + lambda_1s_it5*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it5 = -tmp52*(lambda_0_it5*tmp47 + lambda_1s_it5*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it5 + dC_L_aero_dlambda_1c*lambda_1c_it5 + dC_L_aero_dlambda_1s*lambda_1s_it5) + tmp48*tmp51)
+    r_2_it5 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it5 + dC_M_aero_dlambda_1c*lambda_1c_it5 + dC_M_aero_dlambda_1s*lambda_1s_it5 - lambda_0_it5*tmp55 + lambda_1c_it5*tmp54 + tmp51*tmp56)
+    r_3_it5 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it5 - lambda_0T_it5*tmp59)
+    J_00_it5 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it5*lambda_0_it5*lambda_0_it5)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it5*tmp2*tmp7 + lambda_0_it5*tmp28*tmp66 + lambda_1s_it5*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it5 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it5 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it5 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it5 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it5 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it5 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it5 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it5 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it5 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it5*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5,
+        J_12_it5, J_20_it5, J_21_it5, J_22_it5, J_33_it5,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it6(
+    J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5, J_12_it5, J_20_it5, J_21_it5, J_22_it5,
+    J_33_it5, lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, r_0_it5, r_1_it5, r_2_it5,
+    r_3_it5,
+):
+    """Stage entries lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it5*J_22_it5
+    tmp1 = J_01_it5*J_12_it5
+    tmp2 = J_02_it5*J_21_it5
+    tmp3 = J_12_it5*J_21_it5
+    tmp4 = J_01_it5*J_22_it5
+    tmp5 = J_02_it5*J_11_it5
+    tmp6 = 1.0/((J_00_it5*tmp0 - J_00_it5*tmp3 + J_10_it5*tmp2 - J_10_it5*tmp4 + J_20_it5*tmp1 - J_20_it5*tmp5))
+    tmp7 = J_00_it5*r_2_it5
+    tmp8 = J_20_it5*r_1_it5
+    tmp9 = J_10_it5*r_0_it5
+    lambda_0_it6 = lambda_0_it5 - tmp6*(r_0_it5*tmp0 - r_0_it5*tmp3 + r_1_it5*tmp2 - r_1_it5*tmp4 + r_2_it5*tmp1 - r_2_it5*tmp5)
+    lambda_1s_it6 = lambda_1s_it5 - tmp6*(J_00_it5*J_22_it5*r_1_it5 + J_02_it5*J_10_it5*r_2_it5 - J_02_it5*tmp8 + J_12_it5*J_20_it5*r_0_it5 - J_12_it5*tmp7 - J_22_it5*tmp9)
+    lambda_1c_it6 = lambda_1c_it5 - tmp6*(-J_00_it5*J_21_it5*r_1_it5 - J_01_it5*J_10_it5*r_2_it5 + J_01_it5*tmp8 - J_11_it5*J_20_it5*r_0_it5 + J_11_it5*tmp7 + J_21_it5*tmp9)
+    lambda_0T_it6 = lambda_0T_it5 - r_3_it5/J_33_it5
+    return (
+        lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it6(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, J_02_it6, J_10_it6,
+    J_11_it6, J_12_it6, J_20_it6, J_21_it6, J_22_it6, J_33_it6, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it6 + dC_T_dlambda_1c*lambda_1c_it6 + dC_T_dlambda_1s*lambda_1s_it6
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it6*lambda_0_it6)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it6 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it6*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it6*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it6*tmp45
+    tmp57 = lambda_0T_it6 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it6*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it6*tmp32
+    tmp76 = lambda_1c_it6*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it6*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it6*tmp38
+    tmp82 = tmp26*(lambda_0_it6*tmp39*tmp61 - lambda_0_it6*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it6*tmp82
+    tmp88 = lambda_0_it6*tmp84
+    tmp89 = lambda_0_it6*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it6*tmp53
+    tmp94 = lambda_1s_it6*tmp51
+    r_0_it6 = tmp37*(lambda_0_it6*tmp29 - lambda_1c_it6*tmp33 + lambda_1s_it6*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it6 = -tmp52*(lambda_0_it6*tmp47 + lambda_1s_it6*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it6 + dC_L_aero_dlambda_1c*lambda_1c_it6 + dC_L_aero_dlambda_1s*lambda_1s_it6) + tmp48*tmp51)
+    r_2_it6 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it6 + dC_M_aero_dlambda_1c*lambda_1c_it6 + dC_M_aero_dlambda_1s*lambda_1s_it6 - lambda_0_it6*tmp55 + lambda_1c_it6*tmp54 + tmp51*tmp56)
+    r_3_it6 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it6 - lambda_0T_it6*tmp59)
+    J_00_it6 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it6*lambda_0_it6*lambda_0_it6)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it6*tmp2*tmp7 + lambda_0_it6*tmp28*tmp66 + lambda_1s_it6*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it6 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it6 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it6 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it6 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it6 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it6 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it6 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it6 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it6 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it6*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6,
+        J_12_it6, J_20_it6, J_21_it6, J_22_it6, J_33_it6,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it7(
+    J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6, J_12_it6, J_20_it6, J_21_it6, J_22_it6,
+    J_33_it6, lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, r_0_it6, r_1_it6, r_2_it6,
+    r_3_it6,
+):
+    """Stage entries lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it6*J_22_it6
+    tmp1 = J_01_it6*J_12_it6
+    tmp2 = J_02_it6*J_21_it6
+    tmp3 = J_12_it6*J_21_it6
+    tmp4 = J_01_it6*J_22_it6
+    tmp5 = J_02_it6*J_11_it6
+    tmp6 = 1.0/((J_00_it6*tmp0 - J_00_it6*tmp3 + J_10_it6*tmp2 - J_10_it6*tmp4 + J_20_it6*tmp1 - J_20_it6*tmp5))
+    tmp7 = J_00_it6*r_2_it6
+    tmp8 = J_20_it6*r_1_it6
+    tmp9 = J_10_it6*r_0_it6
+    lambda_0_it7 = lambda_0_it6 - tmp6*(r_0_it6*tmp0 - r_0_it6*tmp3 + r_1_it6*tmp2 - r_1_it6*tmp4 + r_2_it6*tmp1 - r_2_it6*tmp5)
+    lambda_1s_it7 = lambda_1s_it6 - tmp6*(J_00_it6*J_22_it6*r_1_it6 + J_02_it6*J_10_it6*r_2_it6 - J_02_it6*tmp8 + J_12_it6*J_20_it6*r_0_it6 - J_12_it6*tmp7 - J_22_it6*tmp9)
+    lambda_1c_it7 = lambda_1c_it6 - tmp6*(-J_00_it6*J_21_it6*r_1_it6 - J_01_it6*J_10_it6*r_2_it6 + J_01_it6*tmp8 - J_11_it6*J_20_it6*r_0_it6 + J_11_it6*tmp7 + J_21_it6*tmp9)
+    lambda_0T_it7 = lambda_0T_it6 - r_3_it6/J_33_it6
+    return (
+        lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it7(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, J_02_it7, J_10_it7,
+    J_11_it7, J_12_it7, J_20_it7, J_21_it7, J_22_it7, J_33_it7, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it7 + dC_T_dlambda_1c*lambda_1c_it7 + dC_T_dlambda_1s*lambda_1s_it7
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it7*lambda_0_it7)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it7 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it7*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it7*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it7*tmp45
+    tmp57 = lambda_0T_it7 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it7*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it7*tmp32
+    tmp76 = lambda_1c_it7*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it7*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it7*tmp38
+    tmp82 = tmp26*(lambda_0_it7*tmp39*tmp61 - lambda_0_it7*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it7*tmp82
+    tmp88 = lambda_0_it7*tmp84
+    tmp89 = lambda_0_it7*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it7*tmp53
+    tmp94 = lambda_1s_it7*tmp51
+    r_0_it7 = tmp37*(lambda_0_it7*tmp29 - lambda_1c_it7*tmp33 + lambda_1s_it7*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it7 = -tmp52*(lambda_0_it7*tmp47 + lambda_1s_it7*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it7 + dC_L_aero_dlambda_1c*lambda_1c_it7 + dC_L_aero_dlambda_1s*lambda_1s_it7) + tmp48*tmp51)
+    r_2_it7 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it7 + dC_M_aero_dlambda_1c*lambda_1c_it7 + dC_M_aero_dlambda_1s*lambda_1s_it7 - lambda_0_it7*tmp55 + lambda_1c_it7*tmp54 + tmp51*tmp56)
+    r_3_it7 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it7 - lambda_0T_it7*tmp59)
+    J_00_it7 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it7*lambda_0_it7*lambda_0_it7)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it7*tmp2*tmp7 + lambda_0_it7*tmp28*tmp66 + lambda_1s_it7*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it7 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it7 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it7 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it7 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it7 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it7 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it7 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it7 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it7 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it7*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7,
+        J_12_it7, J_20_it7, J_21_it7, J_22_it7, J_33_it7,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it8(
+    J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7, J_12_it7, J_20_it7, J_21_it7, J_22_it7,
+    J_33_it7, lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, r_0_it7, r_1_it7, r_2_it7,
+    r_3_it7,
+):
+    """Stage entries lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it7*J_22_it7
+    tmp1 = J_01_it7*J_12_it7
+    tmp2 = J_02_it7*J_21_it7
+    tmp3 = J_12_it7*J_21_it7
+    tmp4 = J_01_it7*J_22_it7
+    tmp5 = J_02_it7*J_11_it7
+    tmp6 = 1.0/((J_00_it7*tmp0 - J_00_it7*tmp3 + J_10_it7*tmp2 - J_10_it7*tmp4 + J_20_it7*tmp1 - J_20_it7*tmp5))
+    tmp7 = J_00_it7*r_2_it7
+    tmp8 = J_20_it7*r_1_it7
+    tmp9 = J_10_it7*r_0_it7
+    lambda_0_it8 = lambda_0_it7 - tmp6*(r_0_it7*tmp0 - r_0_it7*tmp3 + r_1_it7*tmp2 - r_1_it7*tmp4 + r_2_it7*tmp1 - r_2_it7*tmp5)
+    lambda_1s_it8 = lambda_1s_it7 - tmp6*(J_00_it7*J_22_it7*r_1_it7 + J_02_it7*J_10_it7*r_2_it7 - J_02_it7*tmp8 + J_12_it7*J_20_it7*r_0_it7 - J_12_it7*tmp7 - J_22_it7*tmp9)
+    lambda_1c_it8 = lambda_1c_it7 - tmp6*(-J_00_it7*J_21_it7*r_1_it7 - J_01_it7*J_10_it7*r_2_it7 + J_01_it7*tmp8 - J_11_it7*J_20_it7*r_0_it7 + J_11_it7*tmp7 + J_21_it7*tmp9)
+    lambda_0T_it8 = lambda_0T_it7 - r_3_it7/J_33_it7
+    return (
+        lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0(
+    lambda_0T_it8, lambda_0_it8, lambda_1c_it8, lambda_1s_it8,
+):
+    """Stage entries lambda_0, lambda_1s, lambda_1c, lambda_0T, shared by aircraft_rhs_static_inflow,
+    aircraft_static_inflow.
+
+    Operations after cse: 0"""
+    lambda_0 = lambda_0_it8
+    lambda_1s = lambda_1s_it8
+    lambda_1c = lambda_1c_it8
+    lambda_0T = lambda_0T_it8
+    return (
+        lambda_0, lambda_1s, lambda_1c, lambda_0T,
+    )
 
 
 @njit(cache=True, fastmath=True)
@@ -235,127 +2648,15 @@ def aircraft_rhs(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
-    R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     I_R = params[124]  # drivetrain_inertia [kg*m^2]
     tau_e = params[125]  # engine_time_constant [s]
     omega_gov = params[126]  # governor_bandwidth [rad/s]
@@ -364,597 +2665,195 @@ def aircraft_rhs(state, demand, params, x_dot):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    tmp11 = s_Omega*tmp10
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp11*(l_T*q + w)
-    mu_zT = -tmp11*(h_T*p - l_T*r + v)
-    tmp12 = math.tan(delta_3T)
-    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp14 = (1.0/8.0)*tmp13
-    tmp15 = tmp12*tmp14
-    tmp16 = (mu_xT*mu_xT)
-    tmp17 = (mu_yT*mu_yT)
-    tmp18 = (1.0/6.0)*tmp13
-    tmp19 = mu_yT*s_Omega
-    tmp20 = tmp18*tmp19
-    tmp21 = mu_xT*tmp18
-    tmp22 = tmp12*tmp13
-    tmp23 = (1.0/3.0)*tmp22
-    tmp24 = (1.0/16.0)*tmp13
-    tmp25 = tmp16*tmp24
-    tmp26 = (3.0/16.0)*tmp22
-    tmp27 = mu_xT*tmp19
-    tmp28 = tmp14*tmp27
-    tmp29 = tmp17*tmp24
-    tmp30 = tmp15*tmp27 + tmp25 - tmp29
-    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
-    K_T01 = tmp12*tmp20
-    K_T02 = tmp12*tmp21
-    K_T10 = tmp19*tmp23 + tmp21
-    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
-    K_T12 = tmp14 + tmp30
-    K_T20 = mu_xT*tmp23 - tmp20
-    K_T21 = -tmp14 + tmp30
-    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
-    tmp31 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp32 = (1.0/6.0)*tmp31
-    tmp33 = theta_0T*tmp31
-    tmp34 = (1.0/8.0)*tmp33
-    tmp35 = (1.0/4.0)*tmp31
-    tmp36 = mu_yT*s_Omega
-    tmp37 = tmp35*tmp36
-    tmp38 = (1.0/3.0)*tmp33
-    tmp39 = mu_xT*tmp35
-    f_T0 = -lambda_0T*tmp32 + (mu_xT*mu_xT)*tmp34 + (mu_yT*mu_yT)*tmp34 + mu_zT*tmp32 + tmp34
-    f_T1 = -lambda_0T*tmp37 + mu_zT*tmp37 + tmp36*tmp38
-    f_T2 = -lambda_0T*tmp39 + mu_xT*tmp38 + mu_zT*tmp39
-    tmp40 = K_T11*K_T22
-    tmp41 = K_T01*K_T12
-    tmp42 = K_T02*K_T21
-    tmp43 = K_T12*K_T21
-    tmp44 = K_T01*K_T22
-    tmp45 = K_T02*K_T11
-    tmp46 = 1.0/((K_T00*tmp40 - K_T00*tmp43 + K_T10*tmp42 - K_T10*tmp44 + K_T20*tmp41 - K_T20*tmp45))
-    tmp47 = K_T00*f_T2
-    tmp48 = K_T20*f_T1
-    tmp49 = K_T10*f_T0
-    beta_0T = tmp46*(f_T0*tmp40 - f_T0*tmp43 + f_T1*tmp42 - f_T1*tmp44 + f_T2*tmp41 - f_T2*tmp45)
-    beta_1cT = tmp46*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp48 + K_T12*K_T20*f_T0 - K_T12*tmp47 - K_T22*tmp49)
-    beta_1sT = tmp46*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp48 - K_T11*K_T20*f_T0 + K_T11*tmp47 + K_T21*tmp49)
-    tmp50 = 1.0/(math.pi)
-    tmp51 = (1.0/4.0)*tmp50
-    tmp52 = N_b*a_0*c/R
-    tmp53 = tmp51*tmp52
-    tmp54 = tmp50*tmp52
-    tmp55 = (1.0/6.0)*tmp54
-    tmp56 = (1.0/8.0)*tmp54
-    tmp57 = theta_tw*tmp56
-    tmp58 = mu_x*tmp56
-    tmp59 = (mu_x*mu_x)
-    tmp60 = theta_0*tmp53
-    tmp61 = (mu_y*mu_y)
-    tmp62 = mu_y*s_Omega
-    tmp63 = tmp56*tmp62
-    tmp64 = 1.0/(R_T)
-    tmp65 = N_bT*a_0T*c_T*tmp64
-    tmp66 = tmp51*tmp65
-    tmp67 = (mu_xT*mu_xT)
-    tmp68 = (mu_yT*mu_yT)
-    tmp69 = math.tan(delta_3T)
-    tmp70 = beta_0T*tmp69
-    tmp71 = tmp66*tmp70
-    tmp72 = tmp66*tmp69
-    C_T = -beta_0_p*tmp55 - beta_1c_p*tmp63 - beta_1s_p*tmp58 - lambda_0*tmp53 - lambda_1c*tmp63 - lambda_1s*tmp58 + mu_x*theta_1s*tmp53 + mu_z*tmp53 + p_bar_h*s_Omega*tmp58 + q_bar_h*tmp63 + theta_0*tmp55 + theta_1c*tmp53*tmp62 + tmp57*tmp59 + tmp57*tmp61 + tmp57 + tmp59*tmp60 + tmp60*tmp61
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp50*tmp64 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp67 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp68 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64 - beta_1cT*mu_yT*s_Omega*tmp72 - beta_1sT*mu_xT*tmp72 - lambda_0T*tmp66 - 1.0/6.0*tmp50*tmp65*tmp70 - tmp67*tmp71 - tmp68*tmp71
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp73 = 1.0/(math.pi)
-    tmp74 = (1.0/16.0)*tmp73
-    tmp75 = 1.0/(R)
-    tmp76 = c*tmp75
-    tmp77 = N_b*tmp76
-    tmp78 = a_0*tmp77
-    tmp79 = p_bar_h*tmp78
-    tmp80 = tmp74*tmp79
-    tmp81 = beta_0*mu_y
-    tmp82 = tmp73*tmp78
-    tmp83 = (1.0/12.0)*tmp82
-    tmp84 = tmp81*tmp83
-    tmp85 = N_b*beta_1c
-    tmp86 = a_0*tmp76
-    tmp87 = tmp74*tmp86
-    tmp88 = tmp85*tmp87
-    tmp89 = tmp74*tmp78
-    tmp90 = s_Omega*theta_1s*tmp89
-    tmp91 = (mu_x*mu_x)
-    tmp92 = (1.0/6.0)*theta_0
-    tmp93 = tmp82*tmp92
-    tmp94 = mu_x*s_Omega
-    tmp95 = (1.0/8.0)*tmp73
-    tmp96 = tmp78*tmp95
-    tmp97 = mu_x*tmp96
-    tmp98 = s_Omega*tmp97
-    tmp99 = N_b*beta_1s
-    tmp100 = mu_x*mu_y
-    tmp101 = theta_1c*tmp89
-    tmp102 = (mu_y*mu_y)
-    tmp103 = (1.0/32.0)*tmp102
-    tmp104 = tmp73*tmp86
-    tmp105 = tmp104*tmp85
-    tmp106 = s_Omega*tmp105
-    tmp107 = theta_1s*tmp82
-    tmp108 = s_Omega*tmp107
-    tmp109 = (3.0/32.0)*tmp91
-    tmp110 = q_bar_h*tmp89
-    tmp111 = tmp104*tmp99
-    tmp112 = tmp103*tmp111
-    tmp113 = theta_1c*tmp82
-    tmp114 = (1.0/32.0)*tmp91
-    tmp115 = (3.0/32.0)*tmp102
-    tmp116 = mu_y*s_Omega
-    tmp117 = mu_y*tmp96
-    tmp118 = s_Omega*tmp117
-    tmp119 = mu_z*tmp118
-    tmp120 = (1.0/4.0)*tmp73
-    tmp121 = delta*tmp120*tmp77
-    tmp122 = (3.0/8.0)*tmp105
-    tmp123 = tmp120*tmp78
-    tmp124 = lambda_0*tmp123
-    tmp125 = beta_0_p*tmp82
-    tmp126 = (1.0/6.0)*tmp125
-    tmp127 = tmp85*tmp86
-    tmp128 = tmp127*tmp95
-    tmp129 = theta_tw*tmp128
-    tmp130 = theta_1s*tmp96
-    tmp131 = mu_z*tmp130
-    tmp132 = beta_0*tmp83
-    tmp133 = tmp120*tmp127
-    tmp134 = mu_z*tmp123
-    tmp135 = (beta_0*beta_0)
-    tmp136 = (beta_1c*beta_1c)
-    tmp137 = (1.0/12.0)*beta_0
-    tmp138 = beta_0_p*tmp83
-    tmp139 = theta_0*tmp83
-    tmp140 = theta_tw*tmp89
-    tmp141 = p_bar_h*tmp111
-    tmp142 = (7.0/32.0)*mu_y
-    tmp143 = beta_0*tmp102
-    tmp144 = (1.0/2.0)*tmp111
-    tmp145 = theta_1c*tmp123
-    tmp146 = theta_0*tmp133
-    tmp147 = mu_x*theta_0
-    tmp148 = tmp120*tmp79
-    tmp149 = mu_x*theta_1s
-    tmp150 = theta_tw*tmp97
-    tmp151 = tmp73*tmp79
-    tmp152 = s_Omega*tmp151
-    tmp153 = (1.0/12.0)*theta_0
-    tmp154 = s_Omega*theta_tw
-    tmp155 = (1.0/32.0)*mu_x
-    tmp156 = tmp105*tmp155
-    tmp157 = tmp111*tmp155
-    tmp158 = tmp113*tmp155
-    tmp159 = mu_y*theta_1c
-    tmp160 = lambda_0*s_Omega
-    tmp161 = (1.0/6.0)*beta_0_p
-    tmp162 = beta_0_p*theta_0
-    tmp163 = theta_tw*tmp138
-    tmp164 = beta_1s_p*tmp107
-    tmp165 = (3.0/32.0)*mu_x
-    tmp166 = lambda_1s*tmp107
-    tmp167 = (5.0/32.0)*tmp106
-    tmp168 = s_Omega*tmp81
-    tmp169 = mu_z*tmp82
-    tmp170 = (3.0/4.0)*tmp169
-    tmp171 = (3.0/8.0)*tmp168
-    tmp172 = tmp151*tmp94
-    tmp173 = tmp123*tmp81
-    tmp174 = s_Omega*tmp99
-    tmp175 = tmp86*tmp95
-    tmp176 = tmp174*tmp175
-    tmp177 = (1.0/32.0)*mu_y
-    tmp178 = tmp105*tmp94
-    tmp179 = beta_1c_p*mu_y
-    tmp180 = (1.0/32.0)*tmp108
-    tmp181 = (1.0/32.0)*tmp113
-    tmp182 = tmp116*tmp181
-    tmp183 = lambda_1c*mu_y
-    tmp184 = tmp104*tmp174
-    tmp185 = tmp142*tmp184
-    tmp186 = tmp120*tmp174*tmp86
-    tmp187 = theta_0*tmp186
-    tmp188 = theta_tw*tmp176
-    tmp189 = (beta_1s*beta_1s)
-    tmp190 = s_Omega*tmp134
-    tmp191 = q_bar_h*s_Omega
-    tmp192 = tmp175*tmp99
-    tmp193 = s_Omega*tmp139
-    tmp194 = tmp105*tmp177
-    tmp195 = (1.0/32.0)*tmp111
-    tmp196 = (3.0/32.0)*tmp113
-    tmp197 = mu_x*tmp81
-    tmp198 = beta_0*tmp94
-    tmp199 = s_Omega*theta_1s
-    tmp200 = tmp108*tmp155
-    tmp201 = tmp181*tmp94
-    tmp202 = beta_0*tmp82
-    tmp203 = tmp135*tmp96
-    tmp204 = tmp136*tmp82
-    tmp205 = tmp189*tmp82
-    tmp206 = (1.0/6.0)*mu_x
-    tmp207 = tmp202*tmp206
-    tmp208 = (1.0/6.0)*tmp81
-    tmp209 = (1.0/2.0)*K_beta
-    tmp210 = 1.0/(R_T)
-    tmp211 = (mu_xT*mu_xT)
-    tmp212 = (mu_yT*mu_yT)
-    tmp213 = N_bT*c_T*tmp210
-    tmp214 = a_0T*tmp213
-    tmp215 = tmp120*tmp214
-    tmp216 = (beta_1cT*beta_1cT)
-    tmp217 = tmp214*tmp74
-    tmp218 = tmp216*tmp217
-    tmp219 = (beta_1sT*beta_1sT)
-    tmp220 = tmp214*tmp73
-    tmp221 = a_0T*tmp213*tmp95
-    tmp222 = (beta_0T*beta_0T)*tmp221
-    tmp223 = (1.0/32.0)*tmp220
-    tmp224 = (3.0/32.0)*tmp220
-    tmp225 = math.tan(delta_3T)
-    tmp226 = lambda_0T*mu_xT
-    tmp227 = (1.0/6.0)*beta_0T
-    tmp228 = tmp220*tmp227
-    tmp229 = mu_yT*s_Omega
-    tmp230 = beta_1cT*tmp229
-    tmp231 = beta_1sT*tmp225
-    tmp232 = mu_xT*tmp225
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp73*tmp75 - mu_z*tmp98 - s_Omega*tmp88 - theta_tw*tmp98 - tmp100*tmp101 - tmp100*tmp87*tmp99 - tmp103*tmp106 - tmp103*tmp108 - tmp108*tmp109 - tmp80 - tmp84 - tmp90 - tmp93*tmp94
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp73*tmp75 - theta_tw*tmp118 - tmp100*tmp90 - tmp101 - tmp110 - tmp112 - tmp113*tmp114 - tmp113*tmp115 - tmp116*tmp93 - tmp119
-    C_H = beta_0_p*tmp133 + beta_1c_p*tmp132 - beta_1c_p*tmp157 + beta_1c_p*tmp158 - beta_1s*tmp116*tmp128 - beta_1s_p*tmp124 - beta_1s_p*tmp126 + beta_1s_p*tmp134 + beta_1s_p*tmp139 + beta_1s_p*tmp140 - beta_1s_p*tmp156 + beta_1s_p*tmp182 + beta_1s_p*tmp185 + lambda_0*tmp122 + lambda_0*tmp130 + lambda_0*tmp150 + lambda_1c*tmp132 - lambda_1c*tmp157 + lambda_1c*tmp158 - lambda_1s*tmp124 - lambda_1s*tmp126 + lambda_1s*tmp134 + lambda_1s*tmp139 + lambda_1s*tmp140 - lambda_1s*tmp156 + lambda_1s*tmp182 + lambda_1s*tmp185 + mu_x*tmp121 + mu_x*tmp163 - mu_y*q_bar_h*tmp167 - mu_y*theta_1s*tmp176 - mu_z*s_Omega*tmp148 - mu_z*tmp122 - mu_z*tmp150 + (1.0/32.0)*p_bar_h*tmp178 - q_bar_h*tmp108*tmp177 - q_bar_h*tmp132 + q_bar_h*tmp157 - q_bar_h*tmp158 - theta_0*tmp171*tmp82 - theta_1c*tmp116*tmp133 - theta_1c*tmp132 + theta_1s*tmp138 - 3.0/32.0*theta_1s*tmp172 - theta_1s*tmp173*tmp94 - tmp100*tmp187 - tmp100*tmp188 - tmp102*tmp129 - tmp102*tmp146 - tmp105*tmp92 + tmp111*tmp137 + tmp124*tmp147 + tmp125*tmp171 - tmp128*tmp149 - tmp129 - tmp131 - tmp134*tmp147 + tmp135*tmp97 + tmp136*tmp97 - tmp141*tmp142 - tmp143*tmp144 - tmp143*tmp145 + tmp148*tmp160 - 1.0/32.0*tmp151*tmp159 - tmp152*tmp153 + tmp152*tmp161 - tmp154*tmp173 - tmp154*tmp80 + (3.0/4.0)*tmp160*tmp81*tmp82 + tmp162*tmp97 + tmp164*tmp165 + tmp165*tmp166 + tmp167*tmp179 + tmp167*tmp183 - tmp168*tmp170 + (1.0/2.0)*tmp178*tmp81 + tmp179*tmp180 + tmp180*tmp183
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp73*tmp75 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp73*tmp75 - beta_0*tmp123*tmp199*tmp91 - beta_1c_p*tmp154*tmp89 - beta_1c_p*tmp190 - beta_1c_p*tmp193 - beta_1c_p*tmp200 - beta_1s_p*tmp194 - beta_1s_p*tmp201 - lambda_0*theta_tw*tmp117 - lambda_1c*tmp154*tmp89 - lambda_1c*tmp190 - lambda_1c*tmp193 - lambda_1c*tmp200 - lambda_1s*tmp194 - lambda_1s*tmp201 - 5.0/32.0*mu_x*tmp141 - mu_y*theta_0*tmp124 - mu_y*tmp121 - mu_y*tmp163 - 3.0/8.0*mu_z*tmp184 - 7.0/32.0*q_bar_h*tmp178 - s_Omega*theta_1c*tmp138 - s_Omega*theta_1s*tmp132 - 3.0/8.0*theta_0*tmp202*tmp94 - theta_1c*tmp128*tmp94 - theta_1c*tmp160*tmp96 - theta_tw*tmp123*tmp198 - tmp100*tmp129 - tmp100*tmp146 - tmp106*tmp137 - tmp117*tmp135 - tmp117*tmp162 - tmp117*tmp189 - tmp124*tmp191 - tmp126*tmp191 - tmp137*tmp151 - tmp144*tmp197 - tmp145*tmp197 - tmp149*tmp186 - tmp159*tmp192 - tmp164*tmp177 - tmp166*tmp177 - tmp170*tmp198 - tmp179*tmp195 - tmp179*tmp196 - tmp183*tmp195 - tmp183*tmp196 - tmp184*tmp92 - tmp187*tmp91 - tmp188*tmp91 - tmp188
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp73*tmp75 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp102*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75*tmp91 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75 - beta_0*tmp111*tmp206 - (beta_0_p*beta_0_p)*tmp96 - (beta_1c_p*beta_1c_p)*tmp89 - beta_1c_p*lambda_1c*tmp96 - beta_1c_p*tmp192 - beta_1c_p*tmp207 - (beta_1s_p*beta_1s_p)*tmp89 - beta_1s_p*lambda_1s*tmp96 - (lambda_0*lambda_0)*tmp123 - lambda_0*mu_x*tmp133 - 1.0/3.0*lambda_0*tmp125 - (lambda_1c*lambda_1c)*tmp89 - lambda_1c*tmp192 - lambda_1c*tmp207 - (lambda_1s*lambda_1s)*tmp89 - mu_x*tmp105*tmp161 - mu_x*tmp131 - mu_y*mu_z*tmp186 - (mu_z*mu_z)*tmp123 - mu_z*theta_tw*tmp96 - (p_bar_h*p_bar_h)*tmp89 - p_bar_h*s_Omega*tmp128 - (q_bar_h*q_bar_h)*tmp89 - q_bar_h*tmp116*tmp139 - theta_1c*tmp110 - theta_1c*tmp112 - theta_1c*tmp119 - theta_1s*tmp100*tmp174*tmp87 - theta_1s*tmp103*tmp105 - theta_1s*tmp88 - theta_tw*tmp110*tmp116 - theta_tw*tmp80*tmp94 - tmp102*tmp203 - tmp103*tmp204 - tmp106*tmp208 - tmp109*tmp204 - tmp114*tmp205 - tmp115*tmp205 - tmp136*tmp89 - tmp151*tmp208 - tmp153*tmp172 - tmp169*tmp92 - tmp189*tmp89 - tmp199*tmp80 - tmp199*tmp84 - tmp203*tmp91
-    L_h = -tmp174*tmp209
-    M_h = -tmp209*tmp85
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp210*tmp225*tmp73 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp210*tmp225*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp210*tmp212*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp210*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp210*tmp225*tmp73 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp210*tmp73 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp219*tmp225*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp211*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp212*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp73 - 1.0/12.0*beta_0T*beta_1cT*tmp220*tmp232 - beta_1cT*tmp211*tmp217*tmp231 - beta_1cT*tmp215*tmp226 - beta_1sT*mu_xT*tmp228 - beta_1sT*mu_zT*tmp215*tmp229 - (lambda_0T*lambda_0T)*tmp215 - lambda_0T*tmp220*tmp225*tmp227 - lambda_0T*tmp221*tmp225*tmp230 - (mu_zT*mu_zT)*tmp215 - 1.0/6.0*mu_zT*theta_0T*tmp220 - tmp211*tmp216*tmp224 - tmp211*tmp219*tmp223 - tmp211*tmp222 - tmp212*tmp216*tmp223 - tmp212*tmp219*tmp224 - tmp212*tmp222 - tmp217*tmp219 - tmp218*tmp229*tmp232 - tmp218 - tmp221*tmp226*tmp231 - tmp228*tmp230
-    tmp233 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp233
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp233
-    tmp234 = math.sin(gamma_s)
-    tmp235 = lambda_0 - mu_z
-    tmp236 = tmp235**8.0
-    tmp237 = Omega*R*lambda_0*tmp236
-    tmp238 = tmp234*tmp237
-    tmp239 = math.cos(gamma_s)
-    tmp240 = h_R*tmp239 - tmp234*x_cg
-    tmp241 = 1.0/(R)
-    tmp242 = mu_x*tmp241
-    tmp243 = tmp235*tmp241
-    tmp244 = (mu_y*mu_y)/(R*R)
-    tmp245 = tmp236 + 1.0e-40
-    tmp246 = k_f/(tmp245 + (((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))))
-    tmp247 = tmp238*tmp246 + u
-    tmp248 = tmp247*abs(tmp247)
-    tmp249 = X_f0*tmp248
-    tmp250 = (v*v)
-    tmp251 = tmp237*tmp239
-    tmp252 = tmp246*tmp251 - w
-    tmp253 = -tmp252
-    tmp254 = (tmp247*tmp247) + (tmp253*tmp253)
-    tmp255 = tmp250 + tmp254
-    tmp256 = math.sqrt(tmp254 + math.exp(-tmp254))
-    tmp257 = 0.76604444311897801*tmp256
-    tmp258 = math.atan2(tmp253, ((tmp247) if (tmp247 > tmp257) else (tmp257)))
-    tmp259 = (tmp258*tmp258)
-    tmp260 = (tmp258*tmp258*tmp258)
-    tmp261 = 1.0/(tmp256)
-    tmp262 = tmp247*tmp261
-    tmp263 = 5.7587704831436314*tmp262 - 4.411474127809771
-    tmp264 = tmp255 + math.exp(-tmp255)
-    tmp265 = tmp250/tmp264
-    tmp266 = 1.3949308436346985 - 3.3761185149839424*tmp265
-    tmp267 = ((1.0) if (tmp262 >= 0.93969262078590843) else (0.0) if (tmp262 <= 0.76604444311897801) else ((tmp263*tmp263*tmp263)*(-86.38155724715447*tmp262 + 6.0*(tmp263*tmp263) + 76.172111917146566)))*((1.0) if (tmp265 <= 0.11697777844051097) else (0.0) if (tmp265 >= 0.41317591116653473) else ((tmp266*tmp266*tmp266)*(50.641777724759135*tmp265 + 6.0*(tmp266*tmp266) - 10.923962654520478)))
-    tmp268 = 1.0/(V_ref_f*V_ref_f)
-    tmp269 = 1.0/(rho_ref_f)
-    tmp270 = rho*tmp268*tmp269
-    tmp271 = tmp270*(tmp249 + tmp267*(-tmp249 + tmp255*(X_f0 + X_f1*tmp258 + X_f2*tmp259 + X_f3*tmp260)))
-    tmp272 = X_ftp00*tmp248
-    tmp273 = (1.0/9.0)*math.pi
-    tmp274 = 1.0/(math.pi)
-    tmp275 = 36.0*tmp274
-    tmp276 = tmp275*(tmp258 + tmp273)
-    tmp277 = 0.2679491924311227*tmp262
-    tmp278 = tmp253*tmp261
-    tmp279 = -tmp278
-    tmp280 = (tmp277 < tmp279)
-    tmp281 = (1.0/12.0)*math.pi
-    tmp282 = tmp275*(tmp258 + tmp281)
-    tmp283 = 0.17632698070846498*tmp262
-    tmp284 = (tmp283 < tmp279)
-    tmp285 = (1.0/18.0)*math.pi
-    tmp286 = tmp275*(tmp258 + tmp285)
-    tmp287 = 0.087488663525924007*tmp262
-    tmp288 = (tmp287 < tmp279)
-    tmp289 = (1.0/36.0)*math.pi
-    tmp290 = tmp275*(tmp258 + tmp289)
-    tmp291 = (tmp278 < 0.0)
-    tmp292 = tmp258*tmp275
-    tmp293 = (tmp287 > tmp278)
-    tmp294 = -tmp289
-    tmp295 = tmp275*(tmp258 + tmp294)
-    tmp296 = (tmp283 > tmp278)
-    tmp297 = -tmp285
-    tmp298 = tmp275*(tmp258 + tmp297)
-    tmp299 = (tmp277 > tmp278)
-    tmp300 = -tmp281
-    tmp301 = tmp275*(tmp258 + tmp300)
-    tmp302 = v/math.sqrt(tmp264)
-    tmp303 = math.asin(((-0.64278760968653925) if (tmp302 < -0.64278760968653925) else (0.64278760968653925) if (tmp302 > 0.64278760968653925) else (tmp302)))
-    tmp304 = (tmp303*tmp303)
-    tmp305 = (tmp303*tmp303*tmp303)
-    tmp306 = Y_f90*v*abs(v)
-    tmp307 = -tmp306
-    tmp308 = tmp247*v
-    tmp309 = Y_f0*tmp248 + Y_f1*tmp308 + tmp307
-    tmp310 = tmp270*(tmp267*(tmp255*(Y_f0 + Y_f1*tmp303 + Y_f2*tmp304 + Y_f3*tmp305) - tmp309) + tmp309)
-    tmp311 = Y_ftp00*tmp248
-    tmp312 = tmp275*(tmp273 + tmp303)
-    tmp313 = (tmp302 < -0.25881904510252074)
-    tmp314 = tmp275*(tmp281 + tmp303)
-    tmp315 = (tmp302 < -0.17364817766693033)
-    tmp316 = tmp275*(tmp285 + tmp303)
-    tmp317 = (tmp302 < -0.087155742747658166)
-    tmp318 = tmp275*(tmp289 + tmp303)
-    tmp319 = (tmp302 < 0.0)
-    tmp320 = -Y_ftp05
-    tmp321 = tmp275*tmp303
-    tmp322 = (tmp302 < 0.087155742747658166)
-    tmp323 = tmp275*(tmp294 + tmp303)
-    tmp324 = (tmp302 < 0.17364817766693033)
-    tmp325 = tmp275*(tmp297 + tmp303)
-    tmp326 = (tmp302 < 0.25881904510252074)
-    tmp327 = tmp275*(tmp300 + tmp303)
-    tmp328 = 18.0*tmp274
-    tmp329 = tmp308*tmp328
-    tmp330 = tmp329*(-Y_ftm05 - tmp320)
-    tmp331 = Z_f90*tmp253*abs(tmp252)
-    tmp332 = -tmp331
-    tmp333 = tmp247*tmp253
-    tmp334 = Z_f0*tmp248 + Z_f1*tmp333 + tmp332
-    tmp335 = tmp270*(tmp267*(tmp255*(Z_f0 + Z_f1*tmp258 + Z_f2*tmp259 + Z_f3*tmp260) - tmp334) + tmp334)
-    tmp336 = Z_ftp00*tmp248
-    tmp337 = -Z_ftp05
-    tmp338 = tmp328*tmp333
-    tmp339 = tmp338*(-Z_ftm05 - tmp337)
-    tmp340 = tmp331*x_fp
-    tmp341 = M_f0*tmp248 + M_f1*tmp333 + tmp340
-    tmp342 = tmp270*(tmp267*(tmp255*(M_f0 + M_f1*tmp258 + M_f2*tmp259 + M_f3*tmp260) - tmp341) + tmp341)
-    tmp343 = -M_ftp05
-    tmp344 = M_ftp00*tmp248 + tmp338*(-M_ftm05 - tmp343) + tmp340
-    tmp345 = -tmp306*x_fs
-    tmp346 = N_f0*tmp248 + N_f1*tmp308 + tmp345
-    tmp347 = tmp270*(tmp267*(tmp255*(N_f0 + N_f1*tmp303 + N_f2*tmp304 + N_f3*tmp305) - tmp346) + tmp346)
-    tmp348 = -N_ftp05
-    tmp349 = N_ftp00*tmp248 + tmp329*(-N_ftm05 - tmp348) + tmp345
-    tmp350 = h_R - h_tp
-    tmp351 = -l_tp + x_cg
-    tmp352 = -tmp234*tmp351 + tmp239*tmp350
-    tmp353 = k_tp/(tmp245 + ((tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))))
-    tmp354 = -h_tp*q + tmp238*tmp353 + u
-    tmp355 = l_tp*q - tmp251*tmp353 + w
-    tmp356 = math.sin(alpha_0tp)
-    tmp357 = math.cos(alpha_0tp)
-    tmp358 = tmp354*tmp356 + tmp355*tmp357
-    tmp359 = tmp354*tmp357 - tmp355*tmp356
-    tmp360 = (tmp358*tmp358) + (tmp359*tmp359)
-    tmp361 = math.sqrt(tmp360 + math.exp(-tmp360))
-    tmp362 = 0.76604444311897801*tmp361
-    tmp363 = math.atan2(tmp358, ((tmp359) if (tmp359 > tmp362) else (tmp362)))
-    tmp364 = 1.0/(tmp361)
-    tmp365 = C_Ntp*tmp358*tmp364
-    tmp366 = tmp359*tmp364
-    tmp367 = 5.7587704831436314*tmp366 - 4.411474127809771
-    tmp368 = (1.0/2.0)*rho
-    tmp369 = S_tp*tmp368*((tmp354*tmp354) + (tmp355*tmp355))*(tmp365 + (a_tp*(c_tp3*(tmp363*tmp363*tmp363) + tmp363) - tmp365)*((1.0) if (tmp366 >= 0.93969262078590843) else (0.0) if (tmp366 <= 0.76604444311897801) else ((tmp367*tmp367*tmp367)*(-86.38155724715447*tmp366 + 6.0*(tmp367*tmp367) + 76.172111917146566))))
-    tmp370 = -h_fn*q + u
-    tmp371 = h_fn*p - l_fn*r + v
-    tmp372 = math.sin(beta_0fn)
-    tmp373 = math.cos(beta_0fn)
-    tmp374 = tmp370*tmp372 + tmp371*tmp373
-    tmp375 = tmp370*tmp373 - tmp371*tmp372
-    tmp376 = (tmp374*tmp374) + (tmp375*tmp375)
-    tmp377 = math.sqrt(tmp376 + math.exp(-tmp376))
-    tmp378 = 0.76604444311897801*tmp377
-    tmp379 = math.atan2(tmp374, ((tmp375) if (tmp375 > tmp378) else (tmp378)))
-    tmp380 = 1.0/(tmp377)
-    tmp381 = C_Nfn*tmp374*tmp380
-    tmp382 = tmp375*tmp380
-    tmp383 = 5.7587704831436314*tmp382 - 4.411474127809771
-    tmp384 = S_fn*tmp368*((tmp370*tmp370) + (tmp371*tmp371))*(tmp381 + (a_fn*(c_fn3*(tmp379*tmp379*tmp379) + tmp379) - tmp381)*((1.0) if (tmp382 >= 0.93969262078590843) else (0.0) if (tmp382 <= 0.76604444311897801) else ((tmp383*tmp383*tmp383)*(-86.38155724715447*tmp382 + 6.0*(tmp383*tmp383) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((X_ftm20 + tmp276*(X_ftm15 - X_ftm20)) if tmp280 else (X_ftm15 + tmp282*(X_ftm10 - X_ftm15)) if tmp284 else (X_ftm10 + tmp286*(X_ftm05 - X_ftm10)) if tmp288 else (X_ftm05 + tmp290*(-X_ftm05 + X_ftp00)) if tmp291 else (X_ftp00 + tmp292*(-X_ftp00 + X_ftp05)) if tmp293 else (X_ftp05 + tmp295*(-X_ftp05 + X_ftp10)) if tmp296 else (X_ftp10 + tmp298*(-X_ftp10 + X_ftp15)) if tmp299 else (X_ftp15 + tmp301*(-X_ftp15 + X_ftp20))) - tmp272) + tmp272) - tmp271) + tmp271
-    Y_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Y_ftm20 + tmp312*(Y_ftm15 - Y_ftm20)) if tmp313 else (Y_ftm15 + tmp314*(Y_ftm10 - Y_ftm15)) if tmp315 else (Y_ftm10 + tmp316*(Y_ftm05 - Y_ftm10)) if tmp317 else (Y_ftm05 + tmp318*(-Y_ftm05 + Y_ftp00)) if tmp319 else (Y_ftp00 + tmp321*(-Y_ftp00 - tmp320)) if tmp322 else (Y_ftp05 + tmp323*(-Y_ftp05 + Y_ftp10)) if tmp324 else (Y_ftp10 + tmp325*(-Y_ftp10 + Y_ftp15)) if tmp326 else (Y_ftp15 + tmp327*(-Y_ftp15 + Y_ftp20))) + tmp306 - tmp311 - tmp330) + tmp307 + tmp311 + tmp330) - tmp310) + tmp310
-    Z_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Z_ftm20 + tmp276*(Z_ftm15 - Z_ftm20)) if tmp280 else (Z_ftm15 + tmp282*(Z_ftm10 - Z_ftm15)) if tmp284 else (Z_ftm10 + tmp286*(Z_ftm05 - Z_ftm10)) if tmp288 else (Z_ftm05 + tmp290*(-Z_ftm05 + Z_ftp00)) if tmp291 else (Z_ftp00 + tmp292*(-Z_ftp00 - tmp337)) if tmp293 else (Z_ftp05 + tmp295*(-Z_ftp05 + Z_ftp10)) if tmp296 else (Z_ftp10 + tmp298*(-Z_ftp10 + Z_ftp15)) if tmp299 else (Z_ftp15 + tmp301*(-Z_ftp15 + Z_ftp20))) + tmp331 - tmp336 - tmp339) + tmp332 + tmp336 + tmp339) - tmp335) + tmp335
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((M_ftm20 + tmp276*(M_ftm15 - M_ftm20)) if tmp280 else (M_ftm15 + tmp282*(M_ftm10 - M_ftm15)) if tmp284 else (M_ftm10 + tmp286*(M_ftm05 - M_ftm10)) if tmp288 else (M_ftm05 + tmp290*(-M_ftm05 + M_ftp00)) if tmp291 else (M_ftp00 + tmp292*(-M_ftp00 - tmp343)) if tmp293 else (M_ftp05 + tmp295*(-M_ftp05 + M_ftp10)) if tmp296 else (M_ftp10 + tmp298*(-M_ftp10 + M_ftp15)) if tmp299 else (M_ftp15 + tmp301*(-M_ftp15 + M_ftp20))) - tmp344) + tmp344) - tmp342) + tmp342
-    N_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((N_ftm20 + tmp312*(N_ftm15 - N_ftm20)) if tmp313 else (N_ftm15 + tmp314*(N_ftm10 - N_ftm15)) if tmp315 else (N_ftm10 + tmp316*(N_ftm05 - N_ftm10)) if tmp317 else (N_ftm05 + tmp318*(-N_ftm05 + N_ftp00)) if tmp319 else (N_ftp00 + tmp321*(-N_ftp00 - tmp348)) if tmp322 else (N_ftp05 + tmp323*(-N_ftp05 + N_ftp10)) if tmp324 else (N_ftp10 + tmp325*(-N_ftp10 + N_ftp15)) if tmp326 else (N_ftp15 + tmp327*(-N_ftp15 + N_ftp20))) - tmp349) + tmp349) - tmp347) + tmp347
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp369
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp369
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp384
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp384
-    M_fin = 0.0
-    N_fin = l_fn*tmp384
-    tmp385 = math.sin(gamma_s)
-    tmp386 = (R*R*R*R)
-    tmp387 = (Omega*Omega)
-    tmp388 = math.pi*rho*tmp387
-    tmp389 = tmp386*tmp388
-    tmp390 = tmp385*tmp389
-    tmp391 = math.cos(gamma_s)
-    tmp392 = tmp389*tmp391
-    tmp393 = C_H*tmp392
-    tmp394 = C_Y*tmp389
-    tmp395 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp388*(1.0 - k_fin)
-    tmp396 = C_H*tmp390
-    tmp397 = C_T*tmp392
-    tmp398 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp390 + X_fin + X_fuselage + X_tailplane - tmp393
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp394 + tmp395
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp396 - tmp397
-    L = L_fin + L_fuselage + L_h*tmp391 + L_tailplane + h_R*tmp394 + h_T*tmp395 - tmp385*tmp398
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp385*tmp386*tmp387 - tmp393) + x_cg*(-tmp396 - tmp397)
-    N = L_h*tmp385 + N_fin + N_fuselage + N_tailplane - l_T*tmp395 + tmp391*tmp398 - tmp394*x_cg
-    tmp399 = 1.0/(M_a)
-    tmp400 = g*math.cos(Theta)
-    tmp401 = (I_xz*I_xz)
-    tmp402 = 1.0/((I_xx*I_zz - tmp401))
-    tmp403 = q*r
-    tmp404 = p*q
-    tmp405 = I_xz*tmp404
-    tmp406 = I_yy*tmp403
-    tmp407 = I_xz*tmp403
-    u_dot = X*tmp399 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp399 + p*w - r*u + tmp400*math.sin(Phi)
-    w_dot = Z*tmp399 - p*v + q*u + tmp400*math.cos(Phi)
-    p_dot = tmp402*(I_xx*tmp405 + I_xz*N - I_yy*tmp405 - (I_zz*I_zz)*tmp403 + I_zz*L + I_zz*tmp405 + I_zz*tmp406 - tmp401*tmp403)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp402*((I_xx*I_xx)*tmp404 - I_xx*I_yy*tmp404 + I_xx*N - I_xx*tmp407 + I_xz*L + I_xz*tmp406 - I_zz*tmp407 + tmp401*tmp404)
-    tmp408 = 1.0/(Omega*Omega)
-    p_bar_h_p = tmp408*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
-    q_bar_h_p = q_dot*tmp408
-    tmp409 = math.tan(Theta)
-    tmp410 = math.sin(Phi)
-    tmp411 = q*tmp410
-    tmp412 = math.cos(Phi)
-    tmp413 = r*tmp412
-    tmp414 = math.cos(Theta)
-    tmp415 = 1.0/(tmp414)
-    tmp416 = math.sin(Psi)
-    tmp417 = math.sin(Theta)
-    tmp418 = math.cos(Psi)
-    tmp419 = tmp410*tmp418
-    tmp420 = tmp410*tmp416
-    tmp421 = tmp412*tmp418
-    tmp422 = tmp414*u
-    tmp423 = (Omega*Omega)
-    tmp424 = 1.0/(I_beta)
-    tmp425 = K_beta*tmp424/tmp423
-    tmp426 = (R*R*R*R)
-    tmp427 = a_0*c*rho*tmp424*tmp426
-    tmp428 = (1.0/6.0)*tmp427
-    tmp429 = (1.0/8.0)*tmp427
-    tmp430 = theta_0*tmp429
-    tmp431 = theta_tw*tmp427
-    tmp432 = mu_x*tmp427
-    tmp433 = (1.0/12.0)*tmp432
-    tmp434 = mu_x*tmp428
-    tmp435 = (mu_x*mu_x)
-    tmp436 = (mu_y*mu_y)
-    tmp437 = (1.0/12.0)*tmp431
-    tmp438 = mu_y*s_Omega
-    tmp439 = tmp427*tmp438
-    tmp440 = (1.0/12.0)*tmp439
-    tmp441 = tmp428*tmp438
-    tmp442 = p_bar_h*s_Omega
-    tmp443 = mu_x*tmp438
-    tmp444 = tmp429*tmp443
-    tmp445 = (1.0/16.0)*tmp427
-    tmp446 = tmp436*tmp445
-    tmp447 = tmp435*tmp445
-    tmp448 = theta_1c*tmp429
-    tmp449 = (3.0/16.0)*tmp427
-    tmp450 = (1.0/4.0)*tmp439
-    tmp451 = (1.0/3.0)*theta_0
-    tmp452 = (1.0/4.0)*tmp431
-    tmp453 = theta_1s*tmp429
-    tmp454 = (1.0/4.0)*tmp432
-    tmp455 = (lambda_0*lambda_0)
-    tmp456 = lambda_0 - mu_z
-    tmp457 = math.sqrt(tmp435 + tmp436 + (tmp456*tmp456) + 1.0/1000000000000000000000000.0)
-    tmp458 = abs(tmp456)
-    tmp459 = tmp457 + tmp458
-    tmp460 = 1.0/(tmp459*tmp459)
-    tmp461 = tmp435*tmp460
-    tmp462 = tmp436*tmp460
-    tmp463 = tmp461 + tmp462
-    tmp464 = 4096.0*tmp461
-    tmp465 = (math.pi*math.pi)
-    tmp466 = 225.0*tmp465
-    tmp467 = tmp461*tmp466 - tmp464 + 4096.0
-    tmp468 = 4096.0*tmp462
-    tmp469 = tmp462*tmp466 - tmp468
-    tmp470 = 1.0/((tmp467 + tmp469))
-    tmp471 = tmp457*tmp470
-    tmp472 = 960.0*math.pi/tmp459
-    tmp473 = mu_x*tmp472
-    tmp474 = tmp438*tmp472
-    tmp475 = math.pi*Omega
-    tmp476 = (3.0/8.0)*tmp475
-    tmp477 = tmp470*(lambda_0*tmp458/tmp457 + tmp457)
-    tmp478 = (1.0/2.0)*tmp477/(tmp463 + 1.0)
-    tmp479 = lambda_1s*tmp478
-    tmp480 = lambda_0*tmp477
-    tmp481 = lambda_1c*tmp478
-    tmp482 = tmp443*tmp460*(225.0*tmp465 - 8192.0)
-    tmp483 = (45.0/16.0)*tmp475
-    tmp484 = -Q_e
-    tmp485 = -Omega + Omega_0
-    tmp486 = 1.0/(tau_act)
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T
+    (
+        Q_R, Q_T,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_h, L_tailplane, M_fin, M_fuselage, M_h,
+        M_tailplane, N_fin, N_fuselage, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- stage: p_bar_h_p, q_bar_h_p
+    (
+        p_bar_h_p, q_bar_h_p,
+    ) = _stage_p_bar_h_p(
+        params, Omega, p_dot, q_dot, r_dot,
+    )
+    # --- outputs
+    tmp0 = math.tan(Theta)
+    tmp1 = math.sin(Phi)
+    tmp2 = q*tmp1
+    tmp3 = math.cos(Phi)
+    tmp4 = r*tmp3
+    tmp5 = math.cos(Theta)
+    tmp6 = 1.0/(tmp5)
+    tmp7 = math.sin(Psi)
+    tmp8 = math.sin(Theta)
+    tmp9 = math.cos(Psi)
+    tmp10 = tmp1*tmp9
+    tmp11 = tmp1*tmp7
+    tmp12 = tmp3*tmp9
+    tmp13 = tmp5*u
+    tmp14 = (Omega*Omega)
+    tmp15 = 1.0/(I_beta)
+    tmp16 = K_beta*tmp15/tmp14
+    tmp17 = (R*R*R*R)
+    tmp18 = a_0*c*rho*tmp15*tmp17
+    tmp19 = (1.0/6.0)*tmp18
+    tmp20 = (1.0/8.0)*tmp18
+    tmp21 = theta_0*tmp20
+    tmp22 = theta_tw*tmp18
+    tmp23 = mu_x*tmp18
+    tmp24 = (1.0/12.0)*tmp23
+    tmp25 = mu_x*tmp19
+    tmp26 = (mu_x*mu_x)
+    tmp27 = (mu_y*mu_y)
+    tmp28 = (1.0/12.0)*tmp22
+    tmp29 = mu_y*s_Omega
+    tmp30 = tmp18*tmp29
+    tmp31 = (1.0/12.0)*tmp30
+    tmp32 = tmp19*tmp29
+    tmp33 = p_bar_h*s_Omega
+    tmp34 = mu_x*tmp29
+    tmp35 = tmp20*tmp34
+    tmp36 = (1.0/16.0)*tmp18
+    tmp37 = tmp27*tmp36
+    tmp38 = tmp26*tmp36
+    tmp39 = theta_1c*tmp20
+    tmp40 = (3.0/16.0)*tmp18
+    tmp41 = (1.0/4.0)*tmp30
+    tmp42 = (1.0/3.0)*theta_0
+    tmp43 = (1.0/4.0)*tmp22
+    tmp44 = theta_1s*tmp20
+    tmp45 = (1.0/4.0)*tmp23
+    tmp46 = (lambda_0*lambda_0)
+    tmp47 = lambda_0 - mu_z
+    tmp48 = math.sqrt(tmp26 + tmp27 + (tmp47*tmp47) + 1.0/1000000000000000000000000.0)
+    tmp49 = abs(tmp47)
+    tmp50 = tmp48 + tmp49
+    tmp51 = 1.0/(tmp50*tmp50)
+    tmp52 = tmp26*tmp51
+    tmp53 = tmp27*tmp51
+    tmp54 = tmp52 + tmp53
+    tmp55 = 4096.0*tmp52
+    tmp56 = (math.pi*math.pi)
+    tmp57 = 225.0*tmp56
+    tmp58 = tmp52*tmp57 - tmp55 + 4096.0
+    tmp59 = 4096.0*tmp53
+    tmp60 = tmp53*tmp57 - tmp59
+    tmp61 = 1.0/((tmp58 + tmp60))
+    tmp62 = tmp48*tmp61
+    tmp63 = 960.0*math.pi/tmp50
+    tmp64 = mu_x*tmp63
+    tmp65 = tmp29*tmp63
+    tmp66 = math.pi*Omega
+    tmp67 = (3.0/8.0)*tmp66
+    tmp68 = tmp61*(lambda_0*tmp49/tmp48 + tmp48)
+    tmp69 = (1.0/2.0)*tmp68/(tmp54 + 1.0)
+    tmp70 = lambda_1s*tmp69
+    tmp71 = lambda_0*tmp68
+    tmp72 = lambda_1c*tmp69
+    tmp73 = tmp34*tmp51*(225.0*tmp56 - 8192.0)
+    tmp74 = (45.0/16.0)*tmp66
+    tmp75 = -Q_e
+    tmp76 = -Omega + Omega_0
+    tmp77 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp409*tmp411 + tmp409*tmp413  # Phi_dot
-    x_dot[7] = q*tmp412 - r*tmp410  # Theta_dot
-    x_dot[8] = tmp411*tmp415 + tmp413*tmp415  # Psi_dot
-    x_dot[9] = tmp418*tmp422 + v*(-tmp412*tmp416 + tmp417*tmp419) + w*(tmp417*tmp421 + tmp420)  # x_E_dot
-    x_dot[10] = tmp416*tmp422 + v*(tmp417*tmp420 + tmp421) + w*(tmp412*tmp416*tmp417 - tmp419)  # y_E_dot
-    x_dot[11] = tmp410*tmp414*v + tmp412*tmp414*w - tmp417*u  # z_E_dot
+    x_dot[6] = p + tmp0*tmp2 + tmp0*tmp4  # Phi_dot
+    x_dot[7] = q*tmp3 - r*tmp1  # Theta_dot
+    x_dot[8] = tmp2*tmp6 + tmp4*tmp6  # Psi_dot
+    x_dot[9] = tmp13*tmp9 + v*(tmp10*tmp8 - tmp3*tmp7) + w*(tmp11 + tmp12*tmp8)  # x_E_dot
+    x_dot[10] = tmp13*tmp7 + v*(tmp11*tmp8 + tmp12) + w*(-tmp10 + tmp3*tmp7*tmp8)  # y_E_dot
+    x_dot[11] = tmp1*tmp5*v + tmp3*tmp5*w - tmp8*u  # z_E_dot
     x_dot[12] = beta_0_dot  # beta_0_dot
     x_dot[13] = beta_1c_dot  # beta_1c_dot
     x_dot[14] = beta_1s_dot  # beta_1s_dot
-    x_dot[15] = tmp423*(-beta_0*(tmp425 + 1.0) - beta_0_p*tmp429 - beta_1c_p*tmp440 - beta_1s_p*tmp433 - lambda_0*tmp428 - lambda_1c*tmp440 - lambda_1s*tmp433 + mu_z*tmp428 + q_bar_h*tmp440 + theta_1c*tmp441 + theta_1s*tmp434 + tmp430*tmp435 + tmp430*tmp436 + tmp430 + (1.0/10.0)*tmp431 + tmp433*tmp442 + tmp435*tmp437 + tmp436*tmp437)  # beta_0_dot_dot
-    x_dot[16] = tmp423*(-beta_0*tmp434 - beta_0_p*tmp441 - beta_1c*(tmp425 + tmp444) - beta_1c_p*tmp429 - beta_1s*(tmp429 - tmp446 + tmp447) - 2.0*beta_1s_p - lambda_0*tmp450 - lambda_1c*tmp429 + mu_z*tmp450 + q_bar_h*tmp429 + q_bar_h_p + theta_1c*tmp436*tmp449 + theta_1c*tmp447 + tmp438*tmp452 + tmp439*tmp451 + 2.0*tmp442 + tmp443*tmp453 + tmp448)  # beta_1c_dot_dot
-    x_dot[17] = tmp423*(beta_0*tmp441 - beta_0_p*tmp434 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp424*tmp426*tmp435 - tmp429 - tmp446) + 2.0*beta_1c_p - beta_1s*(tmp425 - tmp444) - beta_1s_p*tmp429 - lambda_0*tmp454 - lambda_1s*tmp429 + mu_x*tmp452 + mu_z*tmp454 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp435*tmp449 + theta_1s*tmp446 + tmp429*tmp442 + tmp432*tmp451 + tmp443*tmp448 + tmp453)  # beta_1s_dot_dot
-    x_dot[18] = tmp476*(-C_T*(R_over_h*R_over_h)*tmp455/(16.0*tmp435 + 16.0*tmp436 + 16.0*tmp455 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp471*(tmp463 - 1.0) - lambda_1c*tmp471*tmp473 + lambda_1s*tmp471*tmp474)  # lambda_0_dot
-    x_dot[19] = -tmp483*(C_L_aero*s_Omega + tmp474*tmp480 + tmp479*(tmp467 + tmp468) + tmp481*tmp482)  # lambda_1s_dot
-    x_dot[20] = -tmp483*(C_M_aero - tmp473*tmp480 + tmp479*tmp482 + tmp481*(tmp464 + tmp469 + 4096.0))  # lambda_1c_dot
-    x_dot[21] = g_T*tmp476*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
-    x_dot[22] = (-Q_R - Q_T*g_T - tmp484)/I_R  # Omega_dot
-    x_dot[23] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp485*zeta_gov + tmp484)/tau_e  # Q_e_dot
-    x_dot[24] = tmp485  # x_gov_dot
-    x_dot[25] = tmp486*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[26] = tmp486*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[27] = tmp486*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[28] = tmp486*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[15] = tmp14*(-beta_0*(tmp16 + 1.0) - beta_0_p*tmp20 - beta_1c_p*tmp31 - beta_1s_p*tmp24 - lambda_0*tmp19 - lambda_1c*tmp31 - lambda_1s*tmp24 + mu_z*tmp19 + q_bar_h*tmp31 + theta_1c*tmp32 + theta_1s*tmp25 + tmp21*tmp26 + tmp21*tmp27 + tmp21 + (1.0/10.0)*tmp22 + tmp24*tmp33 + tmp26*tmp28 + tmp27*tmp28)  # beta_0_dot_dot
+    x_dot[16] = tmp14*(-beta_0*tmp25 - beta_0_p*tmp32 - beta_1c*(tmp16 + tmp35) - beta_1c_p*tmp20 - beta_1s*(tmp20 - tmp37 + tmp38) - 2.0*beta_1s_p - lambda_0*tmp41 - lambda_1c*tmp20 + mu_z*tmp41 + q_bar_h*tmp20 + q_bar_h_p + theta_1c*tmp27*tmp40 + theta_1c*tmp38 + tmp29*tmp43 + tmp30*tmp42 + 2.0*tmp33 + tmp34*tmp44 + tmp39)  # beta_1c_dot_dot
+    x_dot[17] = tmp14*(beta_0*tmp32 - beta_0_p*tmp25 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp15*tmp17*tmp26 - tmp20 - tmp37) + 2.0*beta_1c_p - beta_1s*(tmp16 - tmp35) - beta_1s_p*tmp20 - lambda_0*tmp45 - lambda_1s*tmp20 + mu_x*tmp43 + mu_z*tmp45 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp26*tmp40 + theta_1s*tmp37 + tmp20*tmp33 + tmp23*tmp42 + tmp34*tmp39 + tmp44)  # beta_1s_dot_dot
+    x_dot[18] = tmp67*(-C_T*(R_over_h*R_over_h)*tmp46/(16.0*tmp26 + 16.0*tmp27 + 16.0*tmp46 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp62*(tmp54 - 1.0) - lambda_1c*tmp62*tmp64 + lambda_1s*tmp62*tmp65)  # lambda_0_dot
+    x_dot[19] = -tmp74*(C_L_aero*s_Omega + tmp65*tmp71 + tmp70*(tmp58 + tmp59) + tmp72*tmp73)  # lambda_1s_dot
+    x_dot[20] = -tmp74*(C_M_aero - tmp64*tmp71 + tmp70*tmp73 + tmp72*(tmp55 + tmp60 + 4096.0))  # lambda_1c_dot
+    x_dot[21] = g_T*tmp67*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[22] = (-Q_R - Q_T*g_T - tmp75)/I_R  # Omega_dot
+    x_dot[23] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp76*zeta_gov + tmp75)/tau_e  # Q_e_dot
+    x_dot[24] = tmp76  # x_gov_dot
+    x_dot[25] = tmp77*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[26] = tmp77*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[27] = tmp77*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[28] = tmp77*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -1152,21 +3051,12 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
     h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
     h_R = params[18]  # hub_height [m]
@@ -1263,20 +3153,14 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
     C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
     l_T = params[119]  # tail_rotor_arm [m]
     h_T = params[120]  # tail_rotor_height [m]
     k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     tau_act = params[129]  # actuator_time_constant [s]
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
     tmp0 = x_cg*math.sin(Theta)
     tmp1 = math.cos(Phi)
     tmp2 = math.cos(Theta)
@@ -1303,566 +3187,354 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
     mu_xT = tmp10*(-h_T*q - tmp3)
     mu_yT = tmp11*(l_T*q + w)
     mu_zT = -tmp11*(h_T*p - l_T*r + v)
-    tmp12 = math.tan(delta_3T)
-    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp14 = (1.0/8.0)*tmp13
-    tmp15 = tmp12*tmp14
-    tmp16 = (mu_xT*mu_xT)
-    tmp17 = (mu_yT*mu_yT)
-    tmp18 = (1.0/6.0)*tmp13
-    tmp19 = mu_yT*s_Omega
-    tmp20 = tmp18*tmp19
-    tmp21 = mu_xT*tmp18
-    tmp22 = tmp12*tmp13
-    tmp23 = (1.0/3.0)*tmp22
-    tmp24 = (1.0/16.0)*tmp13
-    tmp25 = tmp16*tmp24
-    tmp26 = (3.0/16.0)*tmp22
-    tmp27 = mu_xT*tmp19
-    tmp28 = tmp14*tmp27
-    tmp29 = tmp17*tmp24
-    tmp30 = tmp15*tmp27 + tmp25 - tmp29
-    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
-    K_T01 = tmp12*tmp20
-    K_T02 = tmp12*tmp21
-    K_T10 = tmp19*tmp23 + tmp21
-    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
-    K_T12 = tmp14 + tmp30
-    K_T20 = mu_xT*tmp23 - tmp20
-    K_T21 = -tmp14 + tmp30
-    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
-    tmp31 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp32 = (1.0/6.0)*tmp31
-    tmp33 = theta_0T*tmp31
-    tmp34 = (1.0/8.0)*tmp33
-    tmp35 = (1.0/4.0)*tmp31
-    tmp36 = mu_yT*s_Omega
-    tmp37 = tmp35*tmp36
-    tmp38 = (1.0/3.0)*tmp33
-    tmp39 = mu_xT*tmp35
-    f_T0 = -lambda_0T*tmp32 + (mu_xT*mu_xT)*tmp34 + (mu_yT*mu_yT)*tmp34 + mu_zT*tmp32 + tmp34
-    f_T1 = -lambda_0T*tmp37 + mu_zT*tmp37 + tmp36*tmp38
-    f_T2 = -lambda_0T*tmp39 + mu_xT*tmp38 + mu_zT*tmp39
-    tmp40 = K_T11*K_T22
-    tmp41 = K_T01*K_T12
-    tmp42 = K_T02*K_T21
-    tmp43 = K_T12*K_T21
-    tmp44 = K_T01*K_T22
-    tmp45 = K_T02*K_T11
-    tmp46 = 1.0/((K_T00*tmp40 - K_T00*tmp43 + K_T10*tmp42 - K_T10*tmp44 + K_T20*tmp41 - K_T20*tmp45))
-    tmp47 = K_T00*f_T2
-    tmp48 = K_T20*f_T1
-    tmp49 = K_T10*f_T0
-    beta_0T = tmp46*(f_T0*tmp40 - f_T0*tmp43 + f_T1*tmp42 - f_T1*tmp44 + f_T2*tmp41 - f_T2*tmp45)
-    beta_1cT = tmp46*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp48 + K_T12*K_T20*f_T0 - K_T12*tmp47 - K_T22*tmp49)
-    beta_1sT = tmp46*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp48 - K_T11*K_T20*f_T0 + K_T11*tmp47 + K_T21*tmp49)
-    tmp50 = 1.0/(math.pi)
-    tmp51 = (1.0/4.0)*tmp50
-    tmp52 = N_b*a_0*c/R
-    tmp53 = tmp51*tmp52
-    tmp54 = tmp50*tmp52
-    tmp55 = (1.0/6.0)*tmp54
-    tmp56 = (1.0/8.0)*tmp54
-    tmp57 = theta_tw*tmp56
-    tmp58 = mu_x*tmp56
-    tmp59 = (mu_x*mu_x)
-    tmp60 = theta_0*tmp53
-    tmp61 = (mu_y*mu_y)
-    tmp62 = mu_y*s_Omega
-    tmp63 = tmp56*tmp62
-    tmp64 = 1.0/(R_T)
-    tmp65 = N_bT*a_0T*c_T*tmp64
-    tmp66 = tmp51*tmp65
-    tmp67 = (mu_xT*mu_xT)
-    tmp68 = (mu_yT*mu_yT)
-    tmp69 = math.tan(delta_3T)
-    tmp70 = beta_0T*tmp69
-    tmp71 = tmp66*tmp70
-    tmp72 = tmp66*tmp69
-    C_T = -beta_0_p*tmp55 - beta_1c_p*tmp63 - beta_1s_p*tmp58 - lambda_0*tmp53 - lambda_1c*tmp63 - lambda_1s*tmp58 + mu_x*theta_1s*tmp53 + mu_z*tmp53 + p_bar_h*s_Omega*tmp58 + q_bar_h*tmp63 + theta_0*tmp55 + theta_1c*tmp53*tmp62 + tmp57*tmp59 + tmp57*tmp61 + tmp57 + tmp59*tmp60 + tmp60*tmp61
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp50*tmp64 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp67 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp68 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64 - beta_1cT*mu_yT*s_Omega*tmp72 - beta_1sT*mu_xT*tmp72 - lambda_0T*tmp66 - 1.0/6.0*tmp50*tmp65*tmp70 - tmp67*tmp71 - tmp68*tmp71
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp73 = 1.0/(math.pi)
-    tmp74 = (1.0/16.0)*tmp73
-    tmp75 = 1.0/(R)
-    tmp76 = c*tmp75
-    tmp77 = N_b*tmp76
-    tmp78 = a_0*tmp77
-    tmp79 = p_bar_h*tmp78
-    tmp80 = tmp74*tmp79
-    tmp81 = beta_0*mu_y
-    tmp82 = tmp73*tmp78
-    tmp83 = (1.0/12.0)*tmp82
-    tmp84 = tmp81*tmp83
-    tmp85 = N_b*beta_1c
-    tmp86 = a_0*tmp76
-    tmp87 = tmp74*tmp86
-    tmp88 = tmp85*tmp87
-    tmp89 = tmp74*tmp78
-    tmp90 = s_Omega*theta_1s*tmp89
-    tmp91 = (mu_x*mu_x)
-    tmp92 = (1.0/6.0)*theta_0
-    tmp93 = tmp82*tmp92
-    tmp94 = mu_x*s_Omega
-    tmp95 = (1.0/8.0)*tmp73
-    tmp96 = tmp78*tmp95
-    tmp97 = mu_x*tmp96
-    tmp98 = s_Omega*tmp97
-    tmp99 = N_b*beta_1s
-    tmp100 = mu_x*mu_y
-    tmp101 = theta_1c*tmp89
-    tmp102 = (mu_y*mu_y)
-    tmp103 = (1.0/32.0)*tmp102
-    tmp104 = tmp73*tmp86
-    tmp105 = tmp104*tmp85
-    tmp106 = s_Omega*tmp105
-    tmp107 = theta_1s*tmp82
-    tmp108 = s_Omega*tmp107
-    tmp109 = (3.0/32.0)*tmp91
-    tmp110 = q_bar_h*tmp89
-    tmp111 = tmp104*tmp99
-    tmp112 = tmp103*tmp111
-    tmp113 = theta_1c*tmp82
-    tmp114 = (1.0/32.0)*tmp91
-    tmp115 = (3.0/32.0)*tmp102
-    tmp116 = mu_y*s_Omega
-    tmp117 = mu_y*tmp96
-    tmp118 = s_Omega*tmp117
-    tmp119 = mu_z*tmp118
-    tmp120 = (1.0/4.0)*tmp73
-    tmp121 = delta*tmp120*tmp77
-    tmp122 = (3.0/8.0)*tmp105
-    tmp123 = tmp120*tmp78
-    tmp124 = lambda_0*tmp123
-    tmp125 = beta_0_p*tmp82
-    tmp126 = (1.0/6.0)*tmp125
-    tmp127 = tmp85*tmp86
-    tmp128 = tmp127*tmp95
-    tmp129 = theta_tw*tmp128
-    tmp130 = theta_1s*tmp96
-    tmp131 = mu_z*tmp130
-    tmp132 = beta_0*tmp83
-    tmp133 = tmp120*tmp127
-    tmp134 = mu_z*tmp123
-    tmp135 = (beta_0*beta_0)
-    tmp136 = (beta_1c*beta_1c)
-    tmp137 = (1.0/12.0)*beta_0
-    tmp138 = beta_0_p*tmp83
-    tmp139 = theta_0*tmp83
-    tmp140 = theta_tw*tmp89
-    tmp141 = p_bar_h*tmp111
-    tmp142 = (7.0/32.0)*mu_y
-    tmp143 = beta_0*tmp102
-    tmp144 = (1.0/2.0)*tmp111
-    tmp145 = theta_1c*tmp123
-    tmp146 = theta_0*tmp133
-    tmp147 = mu_x*theta_0
-    tmp148 = tmp120*tmp79
-    tmp149 = mu_x*theta_1s
-    tmp150 = theta_tw*tmp97
-    tmp151 = tmp73*tmp79
-    tmp152 = s_Omega*tmp151
-    tmp153 = (1.0/12.0)*theta_0
-    tmp154 = s_Omega*theta_tw
-    tmp155 = (1.0/32.0)*mu_x
-    tmp156 = tmp105*tmp155
-    tmp157 = tmp111*tmp155
-    tmp158 = tmp113*tmp155
-    tmp159 = mu_y*theta_1c
-    tmp160 = lambda_0*s_Omega
-    tmp161 = (1.0/6.0)*beta_0_p
-    tmp162 = beta_0_p*theta_0
-    tmp163 = theta_tw*tmp138
-    tmp164 = beta_1s_p*tmp107
-    tmp165 = (3.0/32.0)*mu_x
-    tmp166 = lambda_1s*tmp107
-    tmp167 = (5.0/32.0)*tmp106
-    tmp168 = s_Omega*tmp81
-    tmp169 = mu_z*tmp82
-    tmp170 = (3.0/4.0)*tmp169
-    tmp171 = (3.0/8.0)*tmp168
-    tmp172 = tmp151*tmp94
-    tmp173 = tmp123*tmp81
-    tmp174 = s_Omega*tmp99
-    tmp175 = tmp86*tmp95
-    tmp176 = tmp174*tmp175
-    tmp177 = (1.0/32.0)*mu_y
-    tmp178 = tmp105*tmp94
-    tmp179 = beta_1c_p*mu_y
-    tmp180 = (1.0/32.0)*tmp108
-    tmp181 = (1.0/32.0)*tmp113
-    tmp182 = tmp116*tmp181
-    tmp183 = lambda_1c*mu_y
-    tmp184 = tmp104*tmp174
-    tmp185 = tmp142*tmp184
-    tmp186 = tmp120*tmp174*tmp86
-    tmp187 = theta_0*tmp186
-    tmp188 = theta_tw*tmp176
-    tmp189 = (beta_1s*beta_1s)
-    tmp190 = s_Omega*tmp134
-    tmp191 = q_bar_h*s_Omega
-    tmp192 = tmp175*tmp99
-    tmp193 = s_Omega*tmp139
-    tmp194 = tmp105*tmp177
-    tmp195 = (1.0/32.0)*tmp111
-    tmp196 = (3.0/32.0)*tmp113
-    tmp197 = mu_x*tmp81
-    tmp198 = beta_0*tmp94
-    tmp199 = s_Omega*theta_1s
-    tmp200 = tmp108*tmp155
-    tmp201 = tmp181*tmp94
-    tmp202 = beta_0*tmp82
-    tmp203 = tmp135*tmp96
-    tmp204 = tmp136*tmp82
-    tmp205 = tmp189*tmp82
-    tmp206 = (1.0/6.0)*mu_x
-    tmp207 = tmp202*tmp206
-    tmp208 = (1.0/6.0)*tmp81
-    tmp209 = (1.0/2.0)*K_beta
-    tmp210 = 1.0/(R_T)
-    tmp211 = (mu_xT*mu_xT)
-    tmp212 = (mu_yT*mu_yT)
-    tmp213 = N_bT*c_T*tmp210
-    tmp214 = a_0T*tmp213
-    tmp215 = tmp120*tmp214
-    tmp216 = (beta_1cT*beta_1cT)
-    tmp217 = tmp214*tmp74
-    tmp218 = tmp216*tmp217
-    tmp219 = (beta_1sT*beta_1sT)
-    tmp220 = tmp214*tmp73
-    tmp221 = a_0T*tmp213*tmp95
-    tmp222 = (beta_0T*beta_0T)*tmp221
-    tmp223 = (1.0/32.0)*tmp220
-    tmp224 = (3.0/32.0)*tmp220
-    tmp225 = math.tan(delta_3T)
-    tmp226 = lambda_0T*mu_xT
-    tmp227 = (1.0/6.0)*beta_0T
-    tmp228 = tmp220*tmp227
-    tmp229 = mu_yT*s_Omega
-    tmp230 = beta_1cT*tmp229
-    tmp231 = beta_1sT*tmp225
-    tmp232 = mu_xT*tmp225
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp73*tmp75 - mu_z*tmp98 - s_Omega*tmp88 - theta_tw*tmp98 - tmp100*tmp101 - tmp100*tmp87*tmp99 - tmp103*tmp106 - tmp103*tmp108 - tmp108*tmp109 - tmp80 - tmp84 - tmp90 - tmp93*tmp94
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp73*tmp75 - theta_tw*tmp118 - tmp100*tmp90 - tmp101 - tmp110 - tmp112 - tmp113*tmp114 - tmp113*tmp115 - tmp116*tmp93 - tmp119
-    C_H = beta_0_p*tmp133 + beta_1c_p*tmp132 - beta_1c_p*tmp157 + beta_1c_p*tmp158 - beta_1s*tmp116*tmp128 - beta_1s_p*tmp124 - beta_1s_p*tmp126 + beta_1s_p*tmp134 + beta_1s_p*tmp139 + beta_1s_p*tmp140 - beta_1s_p*tmp156 + beta_1s_p*tmp182 + beta_1s_p*tmp185 + lambda_0*tmp122 + lambda_0*tmp130 + lambda_0*tmp150 + lambda_1c*tmp132 - lambda_1c*tmp157 + lambda_1c*tmp158 - lambda_1s*tmp124 - lambda_1s*tmp126 + lambda_1s*tmp134 + lambda_1s*tmp139 + lambda_1s*tmp140 - lambda_1s*tmp156 + lambda_1s*tmp182 + lambda_1s*tmp185 + mu_x*tmp121 + mu_x*tmp163 - mu_y*q_bar_h*tmp167 - mu_y*theta_1s*tmp176 - mu_z*s_Omega*tmp148 - mu_z*tmp122 - mu_z*tmp150 + (1.0/32.0)*p_bar_h*tmp178 - q_bar_h*tmp108*tmp177 - q_bar_h*tmp132 + q_bar_h*tmp157 - q_bar_h*tmp158 - theta_0*tmp171*tmp82 - theta_1c*tmp116*tmp133 - theta_1c*tmp132 + theta_1s*tmp138 - 3.0/32.0*theta_1s*tmp172 - theta_1s*tmp173*tmp94 - tmp100*tmp187 - tmp100*tmp188 - tmp102*tmp129 - tmp102*tmp146 - tmp105*tmp92 + tmp111*tmp137 + tmp124*tmp147 + tmp125*tmp171 - tmp128*tmp149 - tmp129 - tmp131 - tmp134*tmp147 + tmp135*tmp97 + tmp136*tmp97 - tmp141*tmp142 - tmp143*tmp144 - tmp143*tmp145 + tmp148*tmp160 - 1.0/32.0*tmp151*tmp159 - tmp152*tmp153 + tmp152*tmp161 - tmp154*tmp173 - tmp154*tmp80 + (3.0/4.0)*tmp160*tmp81*tmp82 + tmp162*tmp97 + tmp164*tmp165 + tmp165*tmp166 + tmp167*tmp179 + tmp167*tmp183 - tmp168*tmp170 + (1.0/2.0)*tmp178*tmp81 + tmp179*tmp180 + tmp180*tmp183
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp73*tmp75 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp73*tmp75 - beta_0*tmp123*tmp199*tmp91 - beta_1c_p*tmp154*tmp89 - beta_1c_p*tmp190 - beta_1c_p*tmp193 - beta_1c_p*tmp200 - beta_1s_p*tmp194 - beta_1s_p*tmp201 - lambda_0*theta_tw*tmp117 - lambda_1c*tmp154*tmp89 - lambda_1c*tmp190 - lambda_1c*tmp193 - lambda_1c*tmp200 - lambda_1s*tmp194 - lambda_1s*tmp201 - 5.0/32.0*mu_x*tmp141 - mu_y*theta_0*tmp124 - mu_y*tmp121 - mu_y*tmp163 - 3.0/8.0*mu_z*tmp184 - 7.0/32.0*q_bar_h*tmp178 - s_Omega*theta_1c*tmp138 - s_Omega*theta_1s*tmp132 - 3.0/8.0*theta_0*tmp202*tmp94 - theta_1c*tmp128*tmp94 - theta_1c*tmp160*tmp96 - theta_tw*tmp123*tmp198 - tmp100*tmp129 - tmp100*tmp146 - tmp106*tmp137 - tmp117*tmp135 - tmp117*tmp162 - tmp117*tmp189 - tmp124*tmp191 - tmp126*tmp191 - tmp137*tmp151 - tmp144*tmp197 - tmp145*tmp197 - tmp149*tmp186 - tmp159*tmp192 - tmp164*tmp177 - tmp166*tmp177 - tmp170*tmp198 - tmp179*tmp195 - tmp179*tmp196 - tmp183*tmp195 - tmp183*tmp196 - tmp184*tmp92 - tmp187*tmp91 - tmp188*tmp91 - tmp188
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp73*tmp75 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp102*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75*tmp91 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75 - beta_0*tmp111*tmp206 - (beta_0_p*beta_0_p)*tmp96 - (beta_1c_p*beta_1c_p)*tmp89 - beta_1c_p*lambda_1c*tmp96 - beta_1c_p*tmp192 - beta_1c_p*tmp207 - (beta_1s_p*beta_1s_p)*tmp89 - beta_1s_p*lambda_1s*tmp96 - (lambda_0*lambda_0)*tmp123 - lambda_0*mu_x*tmp133 - 1.0/3.0*lambda_0*tmp125 - (lambda_1c*lambda_1c)*tmp89 - lambda_1c*tmp192 - lambda_1c*tmp207 - (lambda_1s*lambda_1s)*tmp89 - mu_x*tmp105*tmp161 - mu_x*tmp131 - mu_y*mu_z*tmp186 - (mu_z*mu_z)*tmp123 - mu_z*theta_tw*tmp96 - (p_bar_h*p_bar_h)*tmp89 - p_bar_h*s_Omega*tmp128 - (q_bar_h*q_bar_h)*tmp89 - q_bar_h*tmp116*tmp139 - theta_1c*tmp110 - theta_1c*tmp112 - theta_1c*tmp119 - theta_1s*tmp100*tmp174*tmp87 - theta_1s*tmp103*tmp105 - theta_1s*tmp88 - theta_tw*tmp110*tmp116 - theta_tw*tmp80*tmp94 - tmp102*tmp203 - tmp103*tmp204 - tmp106*tmp208 - tmp109*tmp204 - tmp114*tmp205 - tmp115*tmp205 - tmp136*tmp89 - tmp151*tmp208 - tmp153*tmp172 - tmp169*tmp92 - tmp189*tmp89 - tmp199*tmp80 - tmp199*tmp84 - tmp203*tmp91
-    L_h = -tmp174*tmp209
-    M_h = -tmp209*tmp85
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp210*tmp225*tmp73 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp210*tmp225*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp210*tmp212*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp210*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp210*tmp225*tmp73 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp210*tmp73 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp219*tmp225*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp211*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp212*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp73 - 1.0/12.0*beta_0T*beta_1cT*tmp220*tmp232 - beta_1cT*tmp211*tmp217*tmp231 - beta_1cT*tmp215*tmp226 - beta_1sT*mu_xT*tmp228 - beta_1sT*mu_zT*tmp215*tmp229 - (lambda_0T*lambda_0T)*tmp215 - lambda_0T*tmp220*tmp225*tmp227 - lambda_0T*tmp221*tmp225*tmp230 - (mu_zT*mu_zT)*tmp215 - 1.0/6.0*mu_zT*theta_0T*tmp220 - tmp211*tmp216*tmp224 - tmp211*tmp219*tmp223 - tmp211*tmp222 - tmp212*tmp216*tmp223 - tmp212*tmp219*tmp224 - tmp212*tmp222 - tmp217*tmp219 - tmp218*tmp229*tmp232 - tmp218 - tmp221*tmp226*tmp231 - tmp228*tmp230
-    tmp233 = math.pi*(Omega_0*Omega_0)*rho
-    Q_R = C_Q*R**5.0*tmp233
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp233
-    tmp234 = math.sin(gamma_s)
-    tmp235 = lambda_0 - mu_z
-    tmp236 = tmp235**8.0
-    tmp237 = Omega_0*R*lambda_0*tmp236
-    tmp238 = tmp234*tmp237
-    tmp239 = math.cos(gamma_s)
-    tmp240 = h_R*tmp239 - tmp234*x_cg
-    tmp241 = 1.0/(R)
-    tmp242 = mu_x*tmp241
-    tmp243 = tmp235*tmp241
-    tmp244 = (mu_y*mu_y)/(R*R)
-    tmp245 = tmp236 + 1.0e-40
-    tmp246 = k_f/(tmp245 + (((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))))
-    tmp247 = tmp238*tmp246 + u
-    tmp248 = tmp247*abs(tmp247)
-    tmp249 = X_f0*tmp248
-    tmp250 = (v*v)
-    tmp251 = tmp237*tmp239
-    tmp252 = tmp246*tmp251 - w
-    tmp253 = -tmp252
-    tmp254 = (tmp247*tmp247) + (tmp253*tmp253)
-    tmp255 = tmp250 + tmp254
-    tmp256 = math.sqrt(tmp254 + math.exp(-tmp254))
-    tmp257 = 0.76604444311897801*tmp256
-    tmp258 = math.atan2(tmp253, ((tmp247) if (tmp247 > tmp257) else (tmp257)))
-    tmp259 = (tmp258*tmp258)
-    tmp260 = (tmp258*tmp258*tmp258)
-    tmp261 = 1.0/(tmp256)
-    tmp262 = tmp247*tmp261
-    tmp263 = 5.7587704831436314*tmp262 - 4.411474127809771
-    tmp264 = tmp255 + math.exp(-tmp255)
-    tmp265 = tmp250/tmp264
-    tmp266 = 1.3949308436346985 - 3.3761185149839424*tmp265
-    tmp267 = ((1.0) if (tmp262 >= 0.93969262078590843) else (0.0) if (tmp262 <= 0.76604444311897801) else ((tmp263*tmp263*tmp263)*(-86.38155724715447*tmp262 + 6.0*(tmp263*tmp263) + 76.172111917146566)))*((1.0) if (tmp265 <= 0.11697777844051097) else (0.0) if (tmp265 >= 0.41317591116653473) else ((tmp266*tmp266*tmp266)*(50.641777724759135*tmp265 + 6.0*(tmp266*tmp266) - 10.923962654520478)))
-    tmp268 = 1.0/(V_ref_f*V_ref_f)
-    tmp269 = 1.0/(rho_ref_f)
-    tmp270 = rho*tmp268*tmp269
-    tmp271 = tmp270*(tmp249 + tmp267*(-tmp249 + tmp255*(X_f0 + X_f1*tmp258 + X_f2*tmp259 + X_f3*tmp260)))
-    tmp272 = X_ftp00*tmp248
-    tmp273 = (1.0/9.0)*math.pi
-    tmp274 = 1.0/(math.pi)
-    tmp275 = 36.0*tmp274
-    tmp276 = tmp275*(tmp258 + tmp273)
-    tmp277 = 0.2679491924311227*tmp262
-    tmp278 = tmp253*tmp261
-    tmp279 = -tmp278
-    tmp280 = (tmp277 < tmp279)
-    tmp281 = (1.0/12.0)*math.pi
-    tmp282 = tmp275*(tmp258 + tmp281)
-    tmp283 = 0.17632698070846498*tmp262
-    tmp284 = (tmp283 < tmp279)
-    tmp285 = (1.0/18.0)*math.pi
-    tmp286 = tmp275*(tmp258 + tmp285)
-    tmp287 = 0.087488663525924007*tmp262
-    tmp288 = (tmp287 < tmp279)
-    tmp289 = (1.0/36.0)*math.pi
-    tmp290 = tmp275*(tmp258 + tmp289)
-    tmp291 = (tmp278 < 0.0)
-    tmp292 = tmp258*tmp275
-    tmp293 = (tmp287 > tmp278)
-    tmp294 = -tmp289
-    tmp295 = tmp275*(tmp258 + tmp294)
-    tmp296 = (tmp283 > tmp278)
-    tmp297 = -tmp285
-    tmp298 = tmp275*(tmp258 + tmp297)
-    tmp299 = (tmp277 > tmp278)
-    tmp300 = -tmp281
-    tmp301 = tmp275*(tmp258 + tmp300)
-    tmp302 = v/math.sqrt(tmp264)
-    tmp303 = math.asin(((-0.64278760968653925) if (tmp302 < -0.64278760968653925) else (0.64278760968653925) if (tmp302 > 0.64278760968653925) else (tmp302)))
-    tmp304 = (tmp303*tmp303)
-    tmp305 = (tmp303*tmp303*tmp303)
-    tmp306 = Y_f90*v*abs(v)
-    tmp307 = -tmp306
-    tmp308 = tmp247*v
-    tmp309 = Y_f0*tmp248 + Y_f1*tmp308 + tmp307
-    tmp310 = tmp270*(tmp267*(tmp255*(Y_f0 + Y_f1*tmp303 + Y_f2*tmp304 + Y_f3*tmp305) - tmp309) + tmp309)
-    tmp311 = Y_ftp00*tmp248
-    tmp312 = tmp275*(tmp273 + tmp303)
-    tmp313 = (tmp302 < -0.25881904510252074)
-    tmp314 = tmp275*(tmp281 + tmp303)
-    tmp315 = (tmp302 < -0.17364817766693033)
-    tmp316 = tmp275*(tmp285 + tmp303)
-    tmp317 = (tmp302 < -0.087155742747658166)
-    tmp318 = tmp275*(tmp289 + tmp303)
-    tmp319 = (tmp302 < 0.0)
-    tmp320 = -Y_ftp05
-    tmp321 = tmp275*tmp303
-    tmp322 = (tmp302 < 0.087155742747658166)
-    tmp323 = tmp275*(tmp294 + tmp303)
-    tmp324 = (tmp302 < 0.17364817766693033)
-    tmp325 = tmp275*(tmp297 + tmp303)
-    tmp326 = (tmp302 < 0.25881904510252074)
-    tmp327 = tmp275*(tmp300 + tmp303)
-    tmp328 = 18.0*tmp274
-    tmp329 = tmp308*tmp328
-    tmp330 = tmp329*(-Y_ftm05 - tmp320)
-    tmp331 = Z_f90*tmp253*abs(tmp252)
-    tmp332 = -tmp331
-    tmp333 = tmp247*tmp253
-    tmp334 = Z_f0*tmp248 + Z_f1*tmp333 + tmp332
-    tmp335 = tmp270*(tmp267*(tmp255*(Z_f0 + Z_f1*tmp258 + Z_f2*tmp259 + Z_f3*tmp260) - tmp334) + tmp334)
-    tmp336 = Z_ftp00*tmp248
-    tmp337 = -Z_ftp05
-    tmp338 = tmp328*tmp333
-    tmp339 = tmp338*(-Z_ftm05 - tmp337)
-    tmp340 = tmp331*x_fp
-    tmp341 = M_f0*tmp248 + M_f1*tmp333 + tmp340
-    tmp342 = tmp270*(tmp267*(tmp255*(M_f0 + M_f1*tmp258 + M_f2*tmp259 + M_f3*tmp260) - tmp341) + tmp341)
-    tmp343 = -M_ftp05
-    tmp344 = M_ftp00*tmp248 + tmp338*(-M_ftm05 - tmp343) + tmp340
-    tmp345 = -tmp306*x_fs
-    tmp346 = N_f0*tmp248 + N_f1*tmp308 + tmp345
-    tmp347 = tmp270*(tmp267*(tmp255*(N_f0 + N_f1*tmp303 + N_f2*tmp304 + N_f3*tmp305) - tmp346) + tmp346)
-    tmp348 = -N_ftp05
-    tmp349 = N_ftp00*tmp248 + tmp329*(-N_ftm05 - tmp348) + tmp345
-    tmp350 = h_R - h_tp
-    tmp351 = -l_tp + x_cg
-    tmp352 = -tmp234*tmp351 + tmp239*tmp350
-    tmp353 = k_tp/(tmp245 + ((tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))))
-    tmp354 = -h_tp*q + tmp238*tmp353 + u
-    tmp355 = l_tp*q - tmp251*tmp353 + w
-    tmp356 = math.sin(alpha_0tp)
-    tmp357 = math.cos(alpha_0tp)
-    tmp358 = tmp354*tmp356 + tmp355*tmp357
-    tmp359 = tmp354*tmp357 - tmp355*tmp356
-    tmp360 = (tmp358*tmp358) + (tmp359*tmp359)
-    tmp361 = math.sqrt(tmp360 + math.exp(-tmp360))
-    tmp362 = 0.76604444311897801*tmp361
-    tmp363 = math.atan2(tmp358, ((tmp359) if (tmp359 > tmp362) else (tmp362)))
-    tmp364 = 1.0/(tmp361)
-    tmp365 = C_Ntp*tmp358*tmp364
-    tmp366 = tmp359*tmp364
-    tmp367 = 5.7587704831436314*tmp366 - 4.411474127809771
-    tmp368 = (1.0/2.0)*rho
-    tmp369 = S_tp*tmp368*((tmp354*tmp354) + (tmp355*tmp355))*(tmp365 + (a_tp*(c_tp3*(tmp363*tmp363*tmp363) + tmp363) - tmp365)*((1.0) if (tmp366 >= 0.93969262078590843) else (0.0) if (tmp366 <= 0.76604444311897801) else ((tmp367*tmp367*tmp367)*(-86.38155724715447*tmp366 + 6.0*(tmp367*tmp367) + 76.172111917146566))))
-    tmp370 = -h_fn*q + u
-    tmp371 = h_fn*p - l_fn*r + v
-    tmp372 = math.sin(beta_0fn)
-    tmp373 = math.cos(beta_0fn)
-    tmp374 = tmp370*tmp372 + tmp371*tmp373
-    tmp375 = tmp370*tmp373 - tmp371*tmp372
-    tmp376 = (tmp374*tmp374) + (tmp375*tmp375)
-    tmp377 = math.sqrt(tmp376 + math.exp(-tmp376))
-    tmp378 = 0.76604444311897801*tmp377
-    tmp379 = math.atan2(tmp374, ((tmp375) if (tmp375 > tmp378) else (tmp378)))
-    tmp380 = 1.0/(tmp377)
-    tmp381 = C_Nfn*tmp374*tmp380
-    tmp382 = tmp375*tmp380
-    tmp383 = 5.7587704831436314*tmp382 - 4.411474127809771
-    tmp384 = S_fn*tmp368*((tmp370*tmp370) + (tmp371*tmp371))*(tmp381 + (a_fn*(c_fn3*(tmp379*tmp379*tmp379) + tmp379) - tmp381)*((1.0) if (tmp382 >= 0.93969262078590843) else (0.0) if (tmp382 <= 0.76604444311897801) else ((tmp383*tmp383*tmp383)*(-86.38155724715447*tmp382 + 6.0*(tmp383*tmp383) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((X_ftm20 + tmp276*(X_ftm15 - X_ftm20)) if tmp280 else (X_ftm15 + tmp282*(X_ftm10 - X_ftm15)) if tmp284 else (X_ftm10 + tmp286*(X_ftm05 - X_ftm10)) if tmp288 else (X_ftm05 + tmp290*(-X_ftm05 + X_ftp00)) if tmp291 else (X_ftp00 + tmp292*(-X_ftp00 + X_ftp05)) if tmp293 else (X_ftp05 + tmp295*(-X_ftp05 + X_ftp10)) if tmp296 else (X_ftp10 + tmp298*(-X_ftp10 + X_ftp15)) if tmp299 else (X_ftp15 + tmp301*(-X_ftp15 + X_ftp20))) - tmp272) + tmp272) - tmp271) + tmp271
-    Y_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Y_ftm20 + tmp312*(Y_ftm15 - Y_ftm20)) if tmp313 else (Y_ftm15 + tmp314*(Y_ftm10 - Y_ftm15)) if tmp315 else (Y_ftm10 + tmp316*(Y_ftm05 - Y_ftm10)) if tmp317 else (Y_ftm05 + tmp318*(-Y_ftm05 + Y_ftp00)) if tmp319 else (Y_ftp00 + tmp321*(-Y_ftp00 - tmp320)) if tmp322 else (Y_ftp05 + tmp323*(-Y_ftp05 + Y_ftp10)) if tmp324 else (Y_ftp10 + tmp325*(-Y_ftp10 + Y_ftp15)) if tmp326 else (Y_ftp15 + tmp327*(-Y_ftp15 + Y_ftp20))) + tmp306 - tmp311 - tmp330) + tmp307 + tmp311 + tmp330) - tmp310) + tmp310
-    Z_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Z_ftm20 + tmp276*(Z_ftm15 - Z_ftm20)) if tmp280 else (Z_ftm15 + tmp282*(Z_ftm10 - Z_ftm15)) if tmp284 else (Z_ftm10 + tmp286*(Z_ftm05 - Z_ftm10)) if tmp288 else (Z_ftm05 + tmp290*(-Z_ftm05 + Z_ftp00)) if tmp291 else (Z_ftp00 + tmp292*(-Z_ftp00 - tmp337)) if tmp293 else (Z_ftp05 + tmp295*(-Z_ftp05 + Z_ftp10)) if tmp296 else (Z_ftp10 + tmp298*(-Z_ftp10 + Z_ftp15)) if tmp299 else (Z_ftp15 + tmp301*(-Z_ftp15 + Z_ftp20))) + tmp331 - tmp336 - tmp339) + tmp332 + tmp336 + tmp339) - tmp335) + tmp335
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T
+    tmp12 = math.pi*(Omega_0*Omega_0)*rho
+    Q_R = C_Q*R**5.0*tmp12
+    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp12
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    tmp13 = math.sin(gamma_s)
+    tmp14 = lambda_0 - mu_z
+    tmp15 = tmp14**8.0
+    tmp16 = Omega_0*R*lambda_0*tmp15
+    tmp17 = tmp13*tmp16
+    tmp18 = math.cos(gamma_s)
+    tmp19 = h_R*tmp18 - tmp13*x_cg
+    tmp20 = 1.0/(R)
+    tmp21 = mu_x*tmp20
+    tmp22 = tmp14*tmp20
+    tmp23 = (mu_y*mu_y)/(R*R)
+    tmp24 = tmp15 + 1.0e-40
+    tmp25 = k_f/(tmp24 + (((tmp19*tmp19)*tmp23 + ((tmp19*tmp21 + tmp22*(h_R*tmp13 + tmp18*x_cg))*(tmp19*tmp21 + tmp22*(h_R*tmp13 + tmp18*x_cg))))*((tmp19*tmp19)*tmp23 + ((tmp19*tmp21 + tmp22*(h_R*tmp13 + tmp18*x_cg))*(tmp19*tmp21 + tmp22*(h_R*tmp13 + tmp18*x_cg))))*((tmp19*tmp19)*tmp23 + ((tmp19*tmp21 + tmp22*(h_R*tmp13 + tmp18*x_cg))*(tmp19*tmp21 + tmp22*(h_R*tmp13 + tmp18*x_cg))))*((tmp19*tmp19)*tmp23 + ((tmp19*tmp21 + tmp22*(h_R*tmp13 + tmp18*x_cg))*(tmp19*tmp21 + tmp22*(h_R*tmp13 + tmp18*x_cg))))))
+    tmp26 = tmp17*tmp25 + u
+    tmp27 = tmp26*abs(tmp26)
+    tmp28 = X_f0*tmp27
+    tmp29 = (v*v)
+    tmp30 = tmp16*tmp18
+    tmp31 = tmp25*tmp30 - w
+    tmp32 = -tmp31
+    tmp33 = (tmp26*tmp26) + (tmp32*tmp32)
+    tmp34 = tmp29 + tmp33
+    tmp35 = math.sqrt(tmp33 + math.exp(-tmp33))
+    tmp36 = 0.76604444311897801*tmp35
+    tmp37 = math.atan2(tmp32, ((tmp26) if (tmp26 > tmp36) else (tmp36)))
+    tmp38 = (tmp37*tmp37)
+    tmp39 = (tmp37*tmp37*tmp37)
+    tmp40 = 1.0/(tmp35)
+    tmp41 = tmp26*tmp40
+    tmp42 = 5.7587704831436314*tmp41 - 4.411474127809771
+    tmp43 = tmp34 + math.exp(-tmp34)
+    tmp44 = tmp29/tmp43
+    tmp45 = 1.3949308436346985 - 3.3761185149839424*tmp44
+    tmp46 = ((1.0) if (tmp41 >= 0.93969262078590843) else (0.0) if (tmp41 <= 0.76604444311897801) else ((tmp42*tmp42*tmp42)*(-86.38155724715447*tmp41 + 6.0*(tmp42*tmp42) + 76.172111917146566)))*((1.0) if (tmp44 <= 0.11697777844051097) else (0.0) if (tmp44 >= 0.41317591116653473) else ((tmp45*tmp45*tmp45)*(50.641777724759135*tmp44 + 6.0*(tmp45*tmp45) - 10.923962654520478)))
+    tmp47 = 1.0/(V_ref_f*V_ref_f)
+    tmp48 = 1.0/(rho_ref_f)
+    tmp49 = rho*tmp47*tmp48
+    tmp50 = tmp49*(tmp28 + tmp46*(-tmp28 + tmp34*(X_f0 + X_f1*tmp37 + X_f2*tmp38 + X_f3*tmp39)))
+    tmp51 = X_ftp00*tmp27
+    tmp52 = (1.0/9.0)*math.pi
+    tmp53 = 1.0/(math.pi)
+    tmp54 = 36.0*tmp53
+    tmp55 = tmp54*(tmp37 + tmp52)
+    tmp56 = 0.2679491924311227*tmp41
+    tmp57 = tmp32*tmp40
+    tmp58 = -tmp57
+    tmp59 = (tmp56 < tmp58)
+    tmp60 = (1.0/12.0)*math.pi
+    tmp61 = tmp54*(tmp37 + tmp60)
+    tmp62 = 0.17632698070846498*tmp41
+    tmp63 = (tmp62 < tmp58)
+    tmp64 = (1.0/18.0)*math.pi
+    tmp65 = tmp54*(tmp37 + tmp64)
+    tmp66 = 0.087488663525924007*tmp41
+    tmp67 = (tmp66 < tmp58)
+    tmp68 = (1.0/36.0)*math.pi
+    tmp69 = tmp54*(tmp37 + tmp68)
+    tmp70 = (tmp57 < 0.0)
+    tmp71 = tmp37*tmp54
+    tmp72 = (tmp66 > tmp57)
+    tmp73 = -tmp68
+    tmp74 = tmp54*(tmp37 + tmp73)
+    tmp75 = (tmp62 > tmp57)
+    tmp76 = -tmp64
+    tmp77 = tmp54*(tmp37 + tmp76)
+    tmp78 = (tmp56 > tmp57)
+    tmp79 = -tmp60
+    tmp80 = tmp54*(tmp37 + tmp79)
+    tmp81 = v/math.sqrt(tmp43)
+    tmp82 = math.asin(((-0.64278760968653925) if (tmp81 < -0.64278760968653925) else (0.64278760968653925) if (tmp81 > 0.64278760968653925) else (tmp81)))
+    tmp83 = (tmp82*tmp82)
+    tmp84 = (tmp82*tmp82*tmp82)
+    tmp85 = Y_f90*v*abs(v)
+    tmp86 = -tmp85
+    tmp87 = tmp26*v
+    tmp88 = Y_f0*tmp27 + Y_f1*tmp87 + tmp86
+    tmp89 = tmp49*(tmp46*(tmp34*(Y_f0 + Y_f1*tmp82 + Y_f2*tmp83 + Y_f3*tmp84) - tmp88) + tmp88)
+    tmp90 = Y_ftp00*tmp27
+    tmp91 = tmp54*(tmp52 + tmp82)
+    tmp92 = (tmp81 < -0.25881904510252074)
+    tmp93 = tmp54*(tmp60 + tmp82)
+    tmp94 = (tmp81 < -0.17364817766693033)
+    tmp95 = tmp54*(tmp64 + tmp82)
+    tmp96 = (tmp81 < -0.087155742747658166)
+    tmp97 = tmp54*(tmp68 + tmp82)
+    tmp98 = (tmp81 < 0.0)
+    tmp99 = -Y_ftp05
+    tmp100 = tmp54*tmp82
+    tmp101 = (tmp81 < 0.087155742747658166)
+    tmp102 = tmp54*(tmp73 + tmp82)
+    tmp103 = (tmp81 < 0.17364817766693033)
+    tmp104 = tmp54*(tmp76 + tmp82)
+    tmp105 = (tmp81 < 0.25881904510252074)
+    tmp106 = tmp54*(tmp79 + tmp82)
+    tmp107 = 18.0*tmp53
+    tmp108 = tmp107*tmp87
+    tmp109 = tmp108*(-Y_ftm05 - tmp99)
+    tmp110 = Z_f90*tmp32*abs(tmp31)
+    tmp111 = -tmp110
+    tmp112 = tmp26*tmp32
+    tmp113 = Z_f0*tmp27 + Z_f1*tmp112 + tmp111
+    tmp114 = tmp49*(tmp113 + tmp46*(-tmp113 + tmp34*(Z_f0 + Z_f1*tmp37 + Z_f2*tmp38 + Z_f3*tmp39)))
+    tmp115 = Z_ftp00*tmp27
+    tmp116 = -Z_ftp05
+    tmp117 = tmp107*tmp112
+    tmp118 = tmp117*(-Z_ftm05 - tmp116)
+    tmp119 = tmp110*x_fp
+    tmp120 = M_f0*tmp27 + M_f1*tmp112 + tmp119
+    tmp121 = tmp49*(tmp120 + tmp46*(-tmp120 + tmp34*(M_f0 + M_f1*tmp37 + M_f2*tmp38 + M_f3*tmp39)))
+    tmp122 = -M_ftp05
+    tmp123 = M_ftp00*tmp27 + tmp117*(-M_ftm05 - tmp122) + tmp119
+    tmp124 = -tmp85*x_fs
+    tmp125 = N_f0*tmp27 + N_f1*tmp87 + tmp124
+    tmp126 = tmp49*(tmp125 + tmp46*(-tmp125 + tmp34*(N_f0 + N_f1*tmp82 + N_f2*tmp83 + N_f3*tmp84)))
+    tmp127 = -N_ftp05
+    tmp128 = N_ftp00*tmp27 + tmp108*(-N_ftm05 - tmp127) + tmp124
+    tmp129 = h_R - h_tp
+    tmp130 = -l_tp + x_cg
+    tmp131 = tmp129*tmp18 - tmp13*tmp130
+    tmp132 = k_tp/(tmp24 + (((tmp131*tmp131)*tmp23 + ((tmp131*tmp21 + tmp22*(tmp129*tmp13 + tmp130*tmp18))*(tmp131*tmp21 + tmp22*(tmp129*tmp13 + tmp130*tmp18))))*((tmp131*tmp131)*tmp23 + ((tmp131*tmp21 + tmp22*(tmp129*tmp13 + tmp130*tmp18))*(tmp131*tmp21 + tmp22*(tmp129*tmp13 + tmp130*tmp18))))*((tmp131*tmp131)*tmp23 + ((tmp131*tmp21 + tmp22*(tmp129*tmp13 + tmp130*tmp18))*(tmp131*tmp21 + tmp22*(tmp129*tmp13 + tmp130*tmp18))))*((tmp131*tmp131)*tmp23 + ((tmp131*tmp21 + tmp22*(tmp129*tmp13 + tmp130*tmp18))*(tmp131*tmp21 + tmp22*(tmp129*tmp13 + tmp130*tmp18))))))
+    tmp133 = -h_tp*q + tmp132*tmp17 + u
+    tmp134 = l_tp*q - tmp132*tmp30 + w
+    tmp135 = math.sin(alpha_0tp)
+    tmp136 = math.cos(alpha_0tp)
+    tmp137 = tmp133*tmp135 + tmp134*tmp136
+    tmp138 = tmp133*tmp136 - tmp134*tmp135
+    tmp139 = (tmp137*tmp137) + (tmp138*tmp138)
+    tmp140 = math.sqrt(tmp139 + math.exp(-tmp139))
+    tmp141 = 0.76604444311897801*tmp140
+    tmp142 = math.atan2(tmp137, ((tmp138) if (tmp138 > tmp141) else (tmp141)))
+    tmp143 = 1.0/(tmp140)
+    tmp144 = C_Ntp*tmp137*tmp143
+    tmp145 = tmp138*tmp143
+    tmp146 = 5.7587704831436314*tmp145 - 4.411474127809771
+    tmp147 = (1.0/2.0)*rho
+    tmp148 = S_tp*tmp147*((tmp133*tmp133) + (tmp134*tmp134))*(tmp144 + (a_tp*(c_tp3*(tmp142*tmp142*tmp142) + tmp142) - tmp144)*((1.0) if (tmp145 >= 0.93969262078590843) else (0.0) if (tmp145 <= 0.76604444311897801) else ((tmp146*tmp146*tmp146)*(-86.38155724715447*tmp145 + 6.0*(tmp146*tmp146) + 76.172111917146566))))
+    tmp149 = -h_fn*q + u
+    tmp150 = h_fn*p - l_fn*r + v
+    tmp151 = math.sin(beta_0fn)
+    tmp152 = math.cos(beta_0fn)
+    tmp153 = tmp149*tmp151 + tmp150*tmp152
+    tmp154 = tmp149*tmp152 - tmp150*tmp151
+    tmp155 = (tmp153*tmp153) + (tmp154*tmp154)
+    tmp156 = math.sqrt(tmp155 + math.exp(-tmp155))
+    tmp157 = 0.76604444311897801*tmp156
+    tmp158 = math.atan2(tmp153, ((tmp154) if (tmp154 > tmp157) else (tmp157)))
+    tmp159 = 1.0/(tmp156)
+    tmp160 = C_Nfn*tmp153*tmp159
+    tmp161 = tmp154*tmp159
+    tmp162 = 5.7587704831436314*tmp161 - 4.411474127809771
+    tmp163 = S_fn*tmp147*((tmp149*tmp149) + (tmp150*tmp150))*(tmp160 + (a_fn*(c_fn3*(tmp158*tmp158*tmp158) + tmp158) - tmp160)*((1.0) if (tmp161 >= 0.93969262078590843) else (0.0) if (tmp161 <= 0.76604444311897801) else ((tmp162*tmp162*tmp162)*(-86.38155724715447*tmp161 + 6.0*(tmp162*tmp162) + 76.172111917146566))))
+    X_fuselage = s_ft*(rho*tmp47*tmp48*(tmp46*(tmp34*((X_ftm20 + tmp55*(X_ftm15 - X_ftm20)) if tmp59 else (X_ftm15 + tmp61*(X_ftm10 - X_ftm15)) if tmp63 else (X_ftm10 + tmp65*(X_ftm05 - X_ftm10)) if tmp67 else (X_ftm05 + tmp69*(-X_ftm05 + X_ftp00)) if tmp70 else (X_ftp00 + tmp71*(-X_ftp00 + X_ftp05)) if tmp72 else (X_ftp05 + tmp74*(-X_ftp05 + X_ftp10)) if tmp75 else (X_ftp10 + tmp77*(-X_ftp10 + X_ftp15)) if tmp78 else (X_ftp15 + tmp80*(-X_ftp15 + X_ftp20))) - tmp51) + tmp51) - tmp50) + tmp50
+    Y_fuselage = s_ft*(rho*tmp47*tmp48*(tmp109 + tmp46*(-tmp109 + tmp34*((Y_ftm20 + tmp91*(Y_ftm15 - Y_ftm20)) if tmp92 else (Y_ftm15 + tmp93*(Y_ftm10 - Y_ftm15)) if tmp94 else (Y_ftm10 + tmp95*(Y_ftm05 - Y_ftm10)) if tmp96 else (Y_ftm05 + tmp97*(-Y_ftm05 + Y_ftp00)) if tmp98 else (Y_ftp00 + tmp100*(-Y_ftp00 - tmp99)) if tmp101 else (Y_ftp05 + tmp102*(-Y_ftp05 + Y_ftp10)) if tmp103 else (Y_ftp10 + tmp104*(-Y_ftp10 + Y_ftp15)) if tmp105 else (Y_ftp15 + tmp106*(-Y_ftp15 + Y_ftp20))) + tmp85 - tmp90) + tmp86 + tmp90) - tmp89) + tmp89
+    Z_fuselage = s_ft*(rho*tmp47*tmp48*(tmp111 + tmp115 + tmp118 + tmp46*(tmp110 - tmp115 - tmp118 + tmp34*((Z_ftm20 + tmp55*(Z_ftm15 - Z_ftm20)) if tmp59 else (Z_ftm15 + tmp61*(Z_ftm10 - Z_ftm15)) if tmp63 else (Z_ftm10 + tmp65*(Z_ftm05 - Z_ftm10)) if tmp67 else (Z_ftm05 + tmp69*(-Z_ftm05 + Z_ftp00)) if tmp70 else (Z_ftp00 + tmp71*(-Z_ftp00 - tmp116)) if tmp72 else (Z_ftp05 + tmp74*(-Z_ftp05 + Z_ftp10)) if tmp75 else (Z_ftp10 + tmp77*(-Z_ftp10 + Z_ftp15)) if tmp78 else (Z_ftp15 + tmp80*(-Z_ftp15 + Z_ftp20))))) - tmp114) + tmp114
     L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((M_ftm20 + tmp276*(M_ftm15 - M_ftm20)) if tmp280 else (M_ftm15 + tmp282*(M_ftm10 - M_ftm15)) if tmp284 else (M_ftm10 + tmp286*(M_ftm05 - M_ftm10)) if tmp288 else (M_ftm05 + tmp290*(-M_ftm05 + M_ftp00)) if tmp291 else (M_ftp00 + tmp292*(-M_ftp00 - tmp343)) if tmp293 else (M_ftp05 + tmp295*(-M_ftp05 + M_ftp10)) if tmp296 else (M_ftp10 + tmp298*(-M_ftp10 + M_ftp15)) if tmp299 else (M_ftp15 + tmp301*(-M_ftp15 + M_ftp20))) - tmp344) + tmp344) - tmp342) + tmp342
-    N_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((N_ftm20 + tmp312*(N_ftm15 - N_ftm20)) if tmp313 else (N_ftm15 + tmp314*(N_ftm10 - N_ftm15)) if tmp315 else (N_ftm10 + tmp316*(N_ftm05 - N_ftm10)) if tmp317 else (N_ftm05 + tmp318*(-N_ftm05 + N_ftp00)) if tmp319 else (N_ftp00 + tmp321*(-N_ftp00 - tmp348)) if tmp322 else (N_ftp05 + tmp323*(-N_ftp05 + N_ftp10)) if tmp324 else (N_ftp10 + tmp325*(-N_ftp10 + N_ftp15)) if tmp326 else (N_ftp15 + tmp327*(-N_ftp15 + N_ftp20))) - tmp349) + tmp349) - tmp347) + tmp347
+    M_fuselage = s_ft*(rho*tmp47*tmp48*(tmp123 + tmp46*(-tmp123 + tmp34*((M_ftm20 + tmp55*(M_ftm15 - M_ftm20)) if tmp59 else (M_ftm15 + tmp61*(M_ftm10 - M_ftm15)) if tmp63 else (M_ftm10 + tmp65*(M_ftm05 - M_ftm10)) if tmp67 else (M_ftm05 + tmp69*(-M_ftm05 + M_ftp00)) if tmp70 else (M_ftp00 + tmp71*(-M_ftp00 - tmp122)) if tmp72 else (M_ftp05 + tmp74*(-M_ftp05 + M_ftp10)) if tmp75 else (M_ftp10 + tmp77*(-M_ftp10 + M_ftp15)) if tmp78 else (M_ftp15 + tmp80*(-M_ftp15 + M_ftp20))))) - tmp121) + tmp121
+    N_fuselage = s_ft*(rho*tmp47*tmp48*(tmp128 + tmp46*(-tmp128 + tmp34*((N_ftm20 + tmp91*(N_ftm15 - N_ftm20)) if tmp92 else (N_ftm15 + tmp93*(N_ftm10 - N_ftm15)) if tmp94 else (N_ftm10 + tmp95*(N_ftm05 - N_ftm10)) if tmp96 else (N_ftm05 + tmp97*(-N_ftm05 + N_ftp00)) if tmp98 else (N_ftp00 + tmp100*(-N_ftp00 - tmp127)) if tmp101 else (N_ftp05 + tmp102*(-N_ftp05 + N_ftp10)) if tmp103 else (N_ftp10 + tmp104*(-N_ftp10 + N_ftp15)) if tmp105 else (N_ftp15 + tmp106*(-N_ftp15 + N_ftp20))))) - tmp126) + tmp126
     X_tailplane = 0.0
     Y_tailplane = 0.0
-    Z_tailplane = -tmp369
+    Z_tailplane = -tmp148
     L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp369
+    M_tailplane = -l_tp*tmp148
     N_tailplane = 0.0
     X_fin = 0.0
-    Y_fin = -tmp384
+    Y_fin = -tmp163
     Z_fin = 0.0
-    L_fin = -h_fn*tmp384
+    L_fin = -h_fn*tmp163
     M_fin = 0.0
-    N_fin = l_fn*tmp384
-    tmp385 = math.sin(gamma_s)
-    tmp386 = (R*R*R*R)
-    tmp387 = (Omega_0*Omega_0)
-    tmp388 = math.pi*rho*tmp387
-    tmp389 = tmp386*tmp388
-    tmp390 = tmp385*tmp389
-    tmp391 = math.cos(gamma_s)
-    tmp392 = tmp389*tmp391
-    tmp393 = C_H*tmp392
-    tmp394 = C_Y*tmp389
-    tmp395 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp388*(1.0 - k_fin)
-    tmp396 = C_H*tmp390
-    tmp397 = C_T*tmp392
-    tmp398 = Q_R*s_Omega
-    X = C_T*tmp390 + X_fin + X_fuselage + X_tailplane - tmp393
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp394 + tmp395
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp396 - tmp397
-    L = L_fin + L_fuselage + L_h*tmp391 + L_tailplane + h_R*tmp394 + h_T*tmp395 - tmp385*tmp398
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp385*tmp386*tmp387 - tmp393) + x_cg*(-tmp396 - tmp397)
-    N = L_h*tmp385 + N_fin + N_fuselage + N_tailplane - l_T*tmp395 + tmp391*tmp398 - tmp394*x_cg
-    tmp399 = 1.0/(M_a)
-    tmp400 = g*math.cos(Theta)
-    tmp401 = (I_xz*I_xz)
-    tmp402 = 1.0/((I_xx*I_zz - tmp401))
-    tmp403 = q*r
-    tmp404 = p*q
-    tmp405 = I_xz*tmp404
-    tmp406 = I_yy*tmp403
-    tmp407 = I_xz*tmp403
-    u_dot = X*tmp399 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp399 + p*w - r*u + tmp400*math.sin(Phi)
-    w_dot = Z*tmp399 - p*v + q*u + tmp400*math.cos(Phi)
-    p_dot = tmp402*(I_xx*tmp405 + I_xz*N - I_yy*tmp405 - (I_zz*I_zz)*tmp403 + I_zz*L + I_zz*tmp405 + I_zz*tmp406 - tmp401*tmp403)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp402*((I_xx*I_xx)*tmp404 - I_xx*I_yy*tmp404 + I_xx*N - I_xx*tmp407 + I_xz*L + I_xz*tmp406 - I_zz*tmp407 + tmp401*tmp404)
-    tmp408 = 1.0/(Omega_0*Omega_0)
-    p_bar_h_p = tmp408*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
-    q_bar_h_p = q_dot*tmp408
-    tmp409 = math.tan(Theta)
-    tmp410 = math.sin(Phi)
-    tmp411 = q*tmp410
-    tmp412 = math.cos(Phi)
-    tmp413 = r*tmp412
-    tmp414 = math.cos(Theta)
-    tmp415 = 1.0/(tmp414)
-    tmp416 = math.sin(Psi)
-    tmp417 = math.sin(Theta)
-    tmp418 = math.cos(Psi)
-    tmp419 = tmp410*tmp418
-    tmp420 = tmp410*tmp416
-    tmp421 = tmp412*tmp418
-    tmp422 = tmp414*u
-    tmp423 = (Omega_0*Omega_0)
-    tmp424 = 1.0/(I_beta)
-    tmp425 = K_beta*tmp424/tmp423
-    tmp426 = (R*R*R*R)
-    tmp427 = a_0*c*rho*tmp424*tmp426
-    tmp428 = (1.0/6.0)*tmp427
-    tmp429 = (1.0/8.0)*tmp427
-    tmp430 = theta_0*tmp429
-    tmp431 = theta_tw*tmp427
-    tmp432 = mu_x*tmp427
-    tmp433 = (1.0/12.0)*tmp432
-    tmp434 = mu_x*tmp428
-    tmp435 = (mu_x*mu_x)
-    tmp436 = (mu_y*mu_y)
-    tmp437 = (1.0/12.0)*tmp431
-    tmp438 = mu_y*s_Omega
-    tmp439 = tmp427*tmp438
-    tmp440 = (1.0/12.0)*tmp439
-    tmp441 = tmp428*tmp438
-    tmp442 = p_bar_h*s_Omega
-    tmp443 = mu_x*tmp438
-    tmp444 = tmp429*tmp443
-    tmp445 = (1.0/16.0)*tmp427
-    tmp446 = tmp436*tmp445
-    tmp447 = tmp435*tmp445
-    tmp448 = theta_1c*tmp429
-    tmp449 = (3.0/16.0)*tmp427
-    tmp450 = (1.0/4.0)*tmp439
-    tmp451 = (1.0/3.0)*theta_0
-    tmp452 = (1.0/4.0)*tmp431
-    tmp453 = theta_1s*tmp429
-    tmp454 = (1.0/4.0)*tmp432
-    tmp455 = (lambda_0*lambda_0)
-    tmp456 = lambda_0 - mu_z
-    tmp457 = math.sqrt(tmp435 + tmp436 + (tmp456*tmp456) + 1.0/1000000000000000000000000.0)
-    tmp458 = abs(tmp456)
-    tmp459 = tmp457 + tmp458
-    tmp460 = 1.0/(tmp459*tmp459)
-    tmp461 = tmp435*tmp460
-    tmp462 = tmp436*tmp460
-    tmp463 = tmp461 + tmp462
-    tmp464 = 4096.0*tmp461
-    tmp465 = (math.pi*math.pi)
-    tmp466 = 225.0*tmp465
-    tmp467 = tmp461*tmp466 - tmp464 + 4096.0
-    tmp468 = 4096.0*tmp462
-    tmp469 = tmp462*tmp466 - tmp468
-    tmp470 = 1.0/((tmp467 + tmp469))
-    tmp471 = tmp457*tmp470
-    tmp472 = 960.0*math.pi/tmp459
-    tmp473 = mu_x*tmp472
-    tmp474 = tmp438*tmp472
-    tmp475 = math.pi*Omega_0
-    tmp476 = (3.0/8.0)*tmp475
-    tmp477 = tmp470*(lambda_0*tmp458/tmp457 + tmp457)
-    tmp478 = (1.0/2.0)*tmp477/(tmp463 + 1.0)
-    tmp479 = lambda_1s*tmp478
-    tmp480 = lambda_0*tmp477
-    tmp481 = lambda_1c*tmp478
-    tmp482 = tmp443*tmp460*(225.0*tmp465 - 8192.0)
-    tmp483 = (45.0/16.0)*tmp475
-    tmp484 = 1.0/(tau_act)
+    N_fin = l_fn*tmp163
+    # --- stage: X, Y, Z, L, M, N
+    tmp164 = math.sin(gamma_s)
+    tmp165 = (R*R*R*R)
+    tmp166 = (Omega_0*Omega_0)
+    tmp167 = math.pi*rho*tmp166
+    tmp168 = tmp165*tmp167
+    tmp169 = tmp164*tmp168
+    tmp170 = math.cos(gamma_s)
+    tmp171 = tmp168*tmp170
+    tmp172 = C_H*tmp171
+    tmp173 = C_Y*tmp168
+    tmp174 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp167*(1.0 - k_fin)
+    tmp175 = C_H*tmp169
+    tmp176 = C_T*tmp171
+    tmp177 = Q_R*s_Omega
+    X = C_T*tmp169 + X_fin + X_fuselage + X_tailplane - tmp172
+    Y = Y_fin + Y_fuselage + Y_tailplane + tmp173 + tmp174
+    Z = Z_fin + Z_fuselage + Z_tailplane - tmp175 - tmp176
+    L = L_fin + L_fuselage + L_h*tmp170 + L_tailplane + h_R*tmp173 + h_T*tmp174 - tmp164*tmp177
+    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp164*tmp165*tmp166 - tmp172) + x_cg*(-tmp175 - tmp176)
+    N = L_h*tmp164 + N_fin + N_fuselage + N_tailplane - l_T*tmp174 + tmp170*tmp177 - tmp173*x_cg
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- stage: p_bar_h_p, q_bar_h_p
+    tmp178 = 1.0/(Omega_0*Omega_0)
+    p_bar_h_p = tmp178*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
+    q_bar_h_p = q_dot*tmp178
+    # --- outputs
+    tmp179 = math.tan(Theta)
+    tmp180 = math.sin(Phi)
+    tmp181 = q*tmp180
+    tmp182 = math.cos(Phi)
+    tmp183 = r*tmp182
+    tmp184 = math.cos(Theta)
+    tmp185 = 1.0/(tmp184)
+    tmp186 = math.sin(Psi)
+    tmp187 = math.sin(Theta)
+    tmp188 = math.cos(Psi)
+    tmp189 = tmp180*tmp188
+    tmp190 = tmp180*tmp186
+    tmp191 = tmp182*tmp188
+    tmp192 = tmp184*u
+    tmp193 = (Omega_0*Omega_0)
+    tmp194 = 1.0/(I_beta)
+    tmp195 = K_beta*tmp194/tmp193
+    tmp196 = (R*R*R*R)
+    tmp197 = a_0*c*rho*tmp194*tmp196
+    tmp198 = (1.0/6.0)*tmp197
+    tmp199 = (1.0/8.0)*tmp197
+    tmp200 = theta_0*tmp199
+    tmp201 = theta_tw*tmp197
+    tmp202 = mu_x*tmp197
+    tmp203 = (1.0/12.0)*tmp202
+    tmp204 = mu_x*tmp198
+    tmp205 = (mu_x*mu_x)
+    tmp206 = (mu_y*mu_y)
+    tmp207 = (1.0/12.0)*tmp201
+    tmp208 = mu_y*s_Omega
+    tmp209 = tmp197*tmp208
+    tmp210 = (1.0/12.0)*tmp209
+    tmp211 = tmp198*tmp208
+    tmp212 = p_bar_h*s_Omega
+    tmp213 = mu_x*tmp208
+    tmp214 = tmp199*tmp213
+    tmp215 = (1.0/16.0)*tmp197
+    tmp216 = tmp206*tmp215
+    tmp217 = tmp205*tmp215
+    tmp218 = theta_1c*tmp199
+    tmp219 = (3.0/16.0)*tmp197
+    tmp220 = (1.0/4.0)*tmp209
+    tmp221 = (1.0/3.0)*theta_0
+    tmp222 = (1.0/4.0)*tmp201
+    tmp223 = theta_1s*tmp199
+    tmp224 = (1.0/4.0)*tmp202
+    tmp225 = (lambda_0*lambda_0)
+    tmp226 = lambda_0 - mu_z
+    tmp227 = math.sqrt(tmp205 + tmp206 + (tmp226*tmp226) + 1.0/1000000000000000000000000.0)
+    tmp228 = abs(tmp226)
+    tmp229 = tmp227 + tmp228
+    tmp230 = 1.0/(tmp229*tmp229)
+    tmp231 = tmp205*tmp230
+    tmp232 = tmp206*tmp230
+    tmp233 = tmp231 + tmp232
+    tmp234 = 4096.0*tmp231
+    tmp235 = (math.pi*math.pi)
+    tmp236 = 225.0*tmp235
+    tmp237 = tmp231*tmp236 - tmp234 + 4096.0
+    tmp238 = 4096.0*tmp232
+    tmp239 = tmp232*tmp236 - tmp238
+    tmp240 = 1.0/((tmp237 + tmp239))
+    tmp241 = tmp227*tmp240
+    tmp242 = 960.0*math.pi/tmp229
+    tmp243 = mu_x*tmp242
+    tmp244 = tmp208*tmp242
+    tmp245 = math.pi*Omega_0
+    tmp246 = (3.0/8.0)*tmp245
+    tmp247 = tmp240*(lambda_0*tmp228/tmp227 + tmp227)
+    tmp248 = (1.0/2.0)*tmp247/(tmp233 + 1.0)
+    tmp249 = lambda_1s*tmp248
+    tmp250 = lambda_0*tmp247
+    tmp251 = lambda_1c*tmp248
+    tmp252 = tmp213*tmp230*(225.0*tmp235 - 8192.0)
+    tmp253 = (45.0/16.0)*tmp245
+    tmp254 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp409*tmp411 + tmp409*tmp413  # Phi_dot
-    x_dot[7] = q*tmp412 - r*tmp410  # Theta_dot
-    x_dot[8] = tmp411*tmp415 + tmp413*tmp415  # Psi_dot
-    x_dot[9] = tmp418*tmp422 + v*(-tmp412*tmp416 + tmp417*tmp419) + w*(tmp417*tmp421 + tmp420)  # x_E_dot
-    x_dot[10] = tmp416*tmp422 + v*(tmp417*tmp420 + tmp421) + w*(tmp412*tmp416*tmp417 - tmp419)  # y_E_dot
-    x_dot[11] = tmp410*tmp414*v + tmp412*tmp414*w - tmp417*u  # z_E_dot
+    x_dot[6] = p + tmp179*tmp181 + tmp179*tmp183  # Phi_dot
+    x_dot[7] = q*tmp182 - r*tmp180  # Theta_dot
+    x_dot[8] = tmp181*tmp185 + tmp183*tmp185  # Psi_dot
+    x_dot[9] = tmp188*tmp192 + v*(-tmp182*tmp186 + tmp187*tmp189) + w*(tmp187*tmp191 + tmp190)  # x_E_dot
+    x_dot[10] = tmp186*tmp192 + v*(tmp187*tmp190 + tmp191) + w*(tmp182*tmp186*tmp187 - tmp189)  # y_E_dot
+    x_dot[11] = tmp180*tmp184*v + tmp182*tmp184*w - tmp187*u  # z_E_dot
     x_dot[12] = beta_0_dot  # beta_0_dot
     x_dot[13] = beta_1c_dot  # beta_1c_dot
     x_dot[14] = beta_1s_dot  # beta_1s_dot
-    x_dot[15] = tmp423*(-beta_0*(tmp425 + 1.0) - beta_0_p*tmp429 - beta_1c_p*tmp440 - beta_1s_p*tmp433 - lambda_0*tmp428 - lambda_1c*tmp440 - lambda_1s*tmp433 + mu_z*tmp428 + q_bar_h*tmp440 + theta_1c*tmp441 + theta_1s*tmp434 + tmp430*tmp435 + tmp430*tmp436 + tmp430 + (1.0/10.0)*tmp431 + tmp433*tmp442 + tmp435*tmp437 + tmp436*tmp437)  # beta_0_dot_dot
-    x_dot[16] = tmp423*(-beta_0*tmp434 - beta_0_p*tmp441 - beta_1c*(tmp425 + tmp444) - beta_1c_p*tmp429 - beta_1s*(tmp429 - tmp446 + tmp447) - 2.0*beta_1s_p - lambda_0*tmp450 - lambda_1c*tmp429 + mu_z*tmp450 + q_bar_h*tmp429 + q_bar_h_p + theta_1c*tmp436*tmp449 + theta_1c*tmp447 + tmp438*tmp452 + tmp439*tmp451 + 2.0*tmp442 + tmp443*tmp453 + tmp448)  # beta_1c_dot_dot
-    x_dot[17] = tmp423*(beta_0*tmp441 - beta_0_p*tmp434 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp424*tmp426*tmp435 - tmp429 - tmp446) + 2.0*beta_1c_p - beta_1s*(tmp425 - tmp444) - beta_1s_p*tmp429 - lambda_0*tmp454 - lambda_1s*tmp429 + mu_x*tmp452 + mu_z*tmp454 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp435*tmp449 + theta_1s*tmp446 + tmp429*tmp442 + tmp432*tmp451 + tmp443*tmp448 + tmp453)  # beta_1s_dot_dot
-    x_dot[18] = tmp476*(-C_T*(R_over_h*R_over_h)*tmp455/(16.0*tmp435 + 16.0*tmp436 + 16.0*tmp455 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp471*(tmp463 - 1.0) - lambda_1c*tmp471*tmp473 + lambda_1s*tmp471*tmp474)  # lambda_0_dot
-    x_dot[19] = -tmp483*(C_L_aero*s_Omega + tmp474*tmp480 + tmp479*(tmp467 + tmp468) + tmp481*tmp482)  # lambda_1s_dot
-    x_dot[20] = -tmp483*(C_M_aero - tmp473*tmp480 + tmp479*tmp482 + tmp481*(tmp464 + tmp469 + 4096.0))  # lambda_1c_dot
-    x_dot[21] = g_T*tmp476*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
-    x_dot[22] = tmp484*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[23] = tmp484*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[24] = tmp484*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[25] = tmp484*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[15] = tmp193*(-beta_0*(tmp195 + 1.0) - beta_0_p*tmp199 - beta_1c_p*tmp210 - beta_1s_p*tmp203 - lambda_0*tmp198 - lambda_1c*tmp210 - lambda_1s*tmp203 + mu_z*tmp198 + q_bar_h*tmp210 + theta_1c*tmp211 + theta_1s*tmp204 + tmp200*tmp205 + tmp200*tmp206 + tmp200 + (1.0/10.0)*tmp201 + tmp203*tmp212 + tmp205*tmp207 + tmp206*tmp207)  # beta_0_dot_dot
+    x_dot[16] = tmp193*(-beta_0*tmp204 - beta_0_p*tmp211 - beta_1c*(tmp195 + tmp214) - beta_1c_p*tmp199 - beta_1s*(tmp199 - tmp216 + tmp217) - 2.0*beta_1s_p - lambda_0*tmp220 - lambda_1c*tmp199 + mu_z*tmp220 + q_bar_h*tmp199 + q_bar_h_p + theta_1c*tmp206*tmp219 + theta_1c*tmp217 + tmp208*tmp222 + tmp209*tmp221 + 2.0*tmp212 + tmp213*tmp223 + tmp218)  # beta_1c_dot_dot
+    x_dot[17] = tmp193*(beta_0*tmp211 - beta_0_p*tmp204 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp194*tmp196*tmp205 - tmp199 - tmp216) + 2.0*beta_1c_p - beta_1s*(tmp195 - tmp214) - beta_1s_p*tmp199 - lambda_0*tmp224 - lambda_1s*tmp199 + mu_x*tmp222 + mu_z*tmp224 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp205*tmp219 + theta_1s*tmp216 + tmp199*tmp212 + tmp202*tmp221 + tmp213*tmp218 + tmp223)  # beta_1s_dot_dot
+    x_dot[18] = tmp246*(-C_T*(R_over_h*R_over_h)*tmp225/(16.0*tmp205 + 16.0*tmp206 + 16.0*tmp225 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp241*(tmp233 - 1.0) - lambda_1c*tmp241*tmp243 + lambda_1s*tmp241*tmp244)  # lambda_0_dot
+    x_dot[19] = -tmp253*(C_L_aero*s_Omega + tmp244*tmp250 + tmp249*(tmp237 + tmp238) + tmp251*tmp252)  # lambda_1s_dot
+    x_dot[20] = -tmp253*(C_M_aero - tmp243*tmp250 + tmp249*tmp252 + tmp251*(tmp234 + tmp239 + 4096.0))  # lambda_1c_dot
+    x_dot[21] = g_T*tmp246*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[22] = tmp254*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[23] = tmp254*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[24] = tmp254*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[25] = tmp254*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -2042,7 +3714,6 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     Phi = state[6]  # roll_attitude [rad]
     Theta = state[7]  # pitch_attitude [rad]
     Psi = state[8]  # heading [rad]
-    z_E = state[11]  # down_position [m]
     lambda_0 = state[12]  # uniform_inflow [1]
     lambda_1s = state[13]  # lateral_inflow [1]
     lambda_1c = state[14]  # longitudinal_inflow [1]
@@ -2058,127 +3729,9 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
-    R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    N_b = params[9]  # blade_count [1]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
-    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
-    R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     I_R = params[124]  # drivetrain_inertia [kg*m^2]
     tau_e = params[125]  # engine_time_constant [s]
     omega_gov = params[126]  # governor_bandwidth [rad/s]
@@ -2187,615 +3740,166 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    tmp11 = s_Omega*tmp10
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = 0.0
-    beta_1c_p = 0.0
-    beta_1s_p = 0.0
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp11*(l_T*q + w)
-    mu_zT = -tmp11*(h_T*p - l_T*r + v)
-    tmp12 = math.tan(delta_3T)
-    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp14 = (1.0/8.0)*tmp13
-    tmp15 = tmp12*tmp14
-    tmp16 = (mu_xT*mu_xT)
-    tmp17 = (mu_yT*mu_yT)
-    tmp18 = (1.0/6.0)*tmp13
-    tmp19 = mu_yT*s_Omega
-    tmp20 = tmp18*tmp19
-    tmp21 = mu_xT*tmp18
-    tmp22 = tmp12*tmp13
-    tmp23 = (1.0/3.0)*tmp22
-    tmp24 = (1.0/16.0)*tmp13
-    tmp25 = tmp16*tmp24
-    tmp26 = (3.0/16.0)*tmp22
-    tmp27 = mu_xT*tmp19
-    tmp28 = tmp14*tmp27
-    tmp29 = tmp17*tmp24
-    tmp30 = tmp15*tmp27 + tmp25 - tmp29
-    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
-    K_T01 = tmp12*tmp20
-    K_T02 = tmp12*tmp21
-    K_T10 = tmp19*tmp23 + tmp21
-    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
-    K_T12 = tmp14 + tmp30
-    K_T20 = mu_xT*tmp23 - tmp20
-    K_T21 = -tmp14 + tmp30
-    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
-    tmp31 = 1.0/(I_beta)
-    tmp32 = K_beta*tmp31/(Omega*Omega)
-    tmp33 = (R*R*R*R)
-    tmp34 = a_0*c*rho*tmp31*tmp33
-    tmp35 = (1.0/6.0)*tmp34
-    tmp36 = mu_x*tmp35
-    tmp37 = (1.0/8.0)*tmp34
-    tmp38 = mu_y*s_Omega
-    tmp39 = mu_x*tmp38
-    tmp40 = tmp37*tmp39
-    tmp41 = (mu_y*mu_y)
-    tmp42 = (1.0/16.0)*tmp34
-    tmp43 = tmp41*tmp42
-    tmp44 = (mu_x*mu_x)
-    tmp45 = tmp42*tmp44
-    tmp46 = tmp35*tmp38
-    tmp47 = theta_0*tmp37
-    tmp48 = theta_tw*tmp34
-    tmp49 = mu_x*tmp34
-    tmp50 = (1.0/12.0)*tmp49
-    tmp51 = (1.0/12.0)*tmp48
-    tmp52 = tmp34*tmp38
-    tmp53 = (1.0/12.0)*tmp52
-    tmp54 = p_bar_h*s_Omega
-    tmp55 = theta_1c*tmp37
-    tmp56 = (3.0/16.0)*tmp34
-    tmp57 = (1.0/4.0)*tmp52
-    tmp58 = (1.0/3.0)*theta_0
-    tmp59 = (1.0/4.0)*tmp48
-    tmp60 = theta_1s*tmp37
-    tmp61 = (1.0/4.0)*tmp49
-    K_00 = tmp32 + 1.0
-    K_01 = 0.0
-    K_02 = 0.0
-    K_10 = tmp36
-    K_11 = tmp32 + tmp40
-    K_12 = tmp37 - tmp43 + tmp45
-    K_20 = -tmp46
-    K_21 = (1.0/16.0)*a_0*c*rho*tmp31*tmp33*tmp44 - tmp37 - tmp43
-    K_22 = tmp32 - tmp40
-    f_0 = -lambda_0*tmp35 - lambda_1c*tmp53 - lambda_1s*tmp50 + mu_z*tmp35 + q_bar_h*tmp53 + theta_1c*tmp46 + theta_1s*tmp36 + tmp41*tmp47 + tmp41*tmp51 + tmp44*tmp47 + tmp44*tmp51 + tmp47 + (1.0/10.0)*tmp48 + tmp50*tmp54
-    f_1 = -lambda_0*tmp57 - lambda_1c*tmp37 + mu_z*tmp57 + q_bar_h*tmp37 + theta_1c*tmp41*tmp56 + theta_1c*tmp45 + tmp38*tmp59 + tmp39*tmp60 + tmp52*tmp58 + 2.0*tmp54 + tmp55
-    f_2 = -lambda_0*tmp61 - lambda_1s*tmp37 + mu_x*tmp59 + mu_z*tmp61 - 2.0*q_bar_h + theta_1s*tmp43 + theta_1s*tmp44*tmp56 + tmp37*tmp54 + tmp39*tmp55 + tmp49*tmp58 + tmp60
-    tmp62 = K_11*K_22
-    tmp63 = K_01*K_12
-    tmp64 = K_02*K_21
-    tmp65 = K_12*K_21
-    tmp66 = K_01*K_22
-    tmp67 = K_02*K_11
-    tmp68 = 1.0/((K_00*tmp62 - K_00*tmp65 + K_10*tmp64 - K_10*tmp66 + K_20*tmp63 - K_20*tmp67))
-    tmp69 = K_00*f_2
-    tmp70 = K_20*f_1
-    tmp71 = K_10*f_0
-    beta_0 = tmp68*(f_0*tmp62 - f_0*tmp65 + f_1*tmp64 - f_1*tmp66 + f_2*tmp63 - f_2*tmp67)
-    beta_1c = tmp68*(K_00*K_22*f_1 + K_02*K_10*f_2 - K_02*tmp70 + K_12*K_20*f_0 - K_12*tmp69 - K_22*tmp71)
-    beta_1s = tmp68*(-K_00*K_21*f_1 - K_01*K_10*f_2 + K_01*tmp70 - K_11*K_20*f_0 + K_11*tmp69 + K_21*tmp71)
-    tmp72 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp73 = (1.0/6.0)*tmp72
-    tmp74 = theta_0T*tmp72
-    tmp75 = (1.0/8.0)*tmp74
-    tmp76 = (1.0/4.0)*tmp72
-    tmp77 = mu_yT*s_Omega
-    tmp78 = tmp76*tmp77
-    tmp79 = (1.0/3.0)*tmp74
-    tmp80 = mu_xT*tmp76
-    f_T0 = -lambda_0T*tmp73 + (mu_xT*mu_xT)*tmp75 + (mu_yT*mu_yT)*tmp75 + mu_zT*tmp73 + tmp75
-    f_T1 = -lambda_0T*tmp78 + mu_zT*tmp78 + tmp77*tmp79
-    f_T2 = -lambda_0T*tmp80 + mu_xT*tmp79 + mu_zT*tmp80
-    tmp81 = K_T11*K_T22
-    tmp82 = K_T01*K_T12
-    tmp83 = K_T02*K_T21
-    tmp84 = K_T12*K_T21
-    tmp85 = K_T01*K_T22
-    tmp86 = K_T02*K_T11
-    tmp87 = 1.0/((K_T00*tmp81 - K_T00*tmp84 + K_T10*tmp83 - K_T10*tmp85 + K_T20*tmp82 - K_T20*tmp86))
-    tmp88 = K_T00*f_T2
-    tmp89 = K_T20*f_T1
-    tmp90 = K_T10*f_T0
-    beta_0T = tmp87*(f_T0*tmp81 - f_T0*tmp84 + f_T1*tmp83 - f_T1*tmp85 + f_T2*tmp82 - f_T2*tmp86)
-    beta_1cT = tmp87*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp89 + K_T12*K_T20*f_T0 - K_T12*tmp88 - K_T22*tmp90)
-    beta_1sT = tmp87*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp89 - K_T11*K_T20*f_T0 + K_T11*tmp88 + K_T21*tmp90)
-    tmp91 = 1.0/(math.pi)
-    tmp92 = (1.0/4.0)*tmp91
-    tmp93 = N_b*a_0*c/R
-    tmp94 = tmp92*tmp93
-    tmp95 = tmp91*tmp93
-    tmp96 = (1.0/6.0)*tmp95
-    tmp97 = (1.0/8.0)*tmp95
-    tmp98 = theta_tw*tmp97
-    tmp99 = mu_x*tmp97
-    tmp100 = (mu_x*mu_x)
-    tmp101 = theta_0*tmp94
-    tmp102 = (mu_y*mu_y)
-    tmp103 = mu_y*s_Omega
-    tmp104 = tmp103*tmp97
-    tmp105 = 1.0/(R_T)
-    tmp106 = N_bT*a_0T*c_T*tmp105
-    tmp107 = tmp106*tmp92
-    tmp108 = (mu_xT*mu_xT)
-    tmp109 = (mu_yT*mu_yT)
-    tmp110 = math.tan(delta_3T)
-    tmp111 = beta_0T*tmp110
-    tmp112 = tmp107*tmp111
-    tmp113 = tmp107*tmp110
-    C_T = -beta_0_p*tmp96 - beta_1c_p*tmp104 - beta_1s_p*tmp99 - lambda_0*tmp94 - lambda_1c*tmp104 - lambda_1s*tmp99 + mu_x*theta_1s*tmp94 + mu_z*tmp94 + p_bar_h*s_Omega*tmp99 + q_bar_h*tmp104 + theta_0*tmp96 + theta_1c*tmp103*tmp94 + tmp100*tmp101 + tmp100*tmp98 + tmp101*tmp102 + tmp102*tmp98 + tmp98
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp105*tmp91 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp105*tmp108*tmp91 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp105*tmp109*tmp91 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp105*tmp91 - beta_1cT*mu_yT*s_Omega*tmp113 - beta_1sT*mu_xT*tmp113 - lambda_0T*tmp107 - 1.0/6.0*tmp106*tmp111*tmp91 - tmp108*tmp112 - tmp109*tmp112
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp114 = 1.0/(math.pi)
-    tmp115 = (1.0/16.0)*tmp114
-    tmp116 = 1.0/(R)
-    tmp117 = c*tmp116
-    tmp118 = N_b*tmp117
-    tmp119 = a_0*tmp118
-    tmp120 = p_bar_h*tmp119
-    tmp121 = tmp115*tmp120
-    tmp122 = beta_0*mu_y
-    tmp123 = tmp114*tmp119
-    tmp124 = (1.0/12.0)*tmp123
-    tmp125 = tmp122*tmp124
-    tmp126 = N_b*beta_1c
-    tmp127 = a_0*tmp117
-    tmp128 = tmp115*tmp127
-    tmp129 = tmp126*tmp128
-    tmp130 = tmp115*tmp119
-    tmp131 = s_Omega*theta_1s*tmp130
-    tmp132 = (mu_x*mu_x)
-    tmp133 = (1.0/6.0)*theta_0
-    tmp134 = tmp123*tmp133
-    tmp135 = mu_x*s_Omega
-    tmp136 = (1.0/8.0)*tmp114
-    tmp137 = tmp119*tmp136
-    tmp138 = mu_x*tmp137
-    tmp139 = s_Omega*tmp138
-    tmp140 = N_b*beta_1s
-    tmp141 = mu_x*mu_y
-    tmp142 = theta_1c*tmp130
-    tmp143 = (mu_y*mu_y)
-    tmp144 = (1.0/32.0)*tmp143
-    tmp145 = tmp114*tmp127
-    tmp146 = tmp126*tmp145
-    tmp147 = s_Omega*tmp146
-    tmp148 = theta_1s*tmp123
-    tmp149 = s_Omega*tmp148
-    tmp150 = (3.0/32.0)*tmp132
-    tmp151 = q_bar_h*tmp130
-    tmp152 = tmp140*tmp145
-    tmp153 = tmp144*tmp152
-    tmp154 = theta_1c*tmp123
-    tmp155 = (1.0/32.0)*tmp132
-    tmp156 = (3.0/32.0)*tmp143
-    tmp157 = mu_y*s_Omega
-    tmp158 = mu_y*tmp137
-    tmp159 = s_Omega*tmp158
-    tmp160 = mu_z*tmp159
-    tmp161 = (1.0/4.0)*tmp114
-    tmp162 = delta*tmp118*tmp161
-    tmp163 = (3.0/8.0)*tmp146
-    tmp164 = tmp119*tmp161
-    tmp165 = lambda_0*tmp164
-    tmp166 = beta_0_p*tmp123
-    tmp167 = (1.0/6.0)*tmp166
-    tmp168 = tmp126*tmp127
-    tmp169 = tmp136*tmp168
-    tmp170 = theta_tw*tmp169
-    tmp171 = theta_1s*tmp137
-    tmp172 = mu_z*tmp171
-    tmp173 = beta_0*tmp124
-    tmp174 = tmp161*tmp168
-    tmp175 = mu_z*tmp164
-    tmp176 = (beta_0*beta_0)
-    tmp177 = (beta_1c*beta_1c)
-    tmp178 = (1.0/12.0)*beta_0
-    tmp179 = beta_0_p*tmp124
-    tmp180 = theta_0*tmp124
-    tmp181 = theta_tw*tmp130
-    tmp182 = p_bar_h*tmp152
-    tmp183 = (7.0/32.0)*mu_y
-    tmp184 = beta_0*tmp143
-    tmp185 = (1.0/2.0)*tmp152
-    tmp186 = theta_1c*tmp164
-    tmp187 = theta_0*tmp174
-    tmp188 = mu_x*theta_0
-    tmp189 = tmp120*tmp161
-    tmp190 = mu_x*theta_1s
-    tmp191 = theta_tw*tmp138
-    tmp192 = tmp114*tmp120
-    tmp193 = s_Omega*tmp192
-    tmp194 = (1.0/12.0)*theta_0
-    tmp195 = s_Omega*theta_tw
-    tmp196 = (1.0/32.0)*mu_x
-    tmp197 = tmp146*tmp196
-    tmp198 = tmp152*tmp196
-    tmp199 = tmp154*tmp196
-    tmp200 = mu_y*theta_1c
-    tmp201 = lambda_0*s_Omega
-    tmp202 = (1.0/6.0)*beta_0_p
-    tmp203 = beta_0_p*theta_0
-    tmp204 = theta_tw*tmp179
-    tmp205 = beta_1s_p*tmp148
-    tmp206 = (3.0/32.0)*mu_x
-    tmp207 = lambda_1s*tmp148
-    tmp208 = (5.0/32.0)*tmp147
-    tmp209 = s_Omega*tmp122
-    tmp210 = mu_z*tmp123
-    tmp211 = (3.0/4.0)*tmp210
-    tmp212 = (3.0/8.0)*tmp209
-    tmp213 = tmp135*tmp192
-    tmp214 = tmp122*tmp164
-    tmp215 = s_Omega*tmp140
-    tmp216 = tmp127*tmp136
-    tmp217 = tmp215*tmp216
-    tmp218 = (1.0/32.0)*mu_y
-    tmp219 = tmp135*tmp146
-    tmp220 = beta_1c_p*mu_y
-    tmp221 = (1.0/32.0)*tmp149
-    tmp222 = (1.0/32.0)*tmp154
-    tmp223 = tmp157*tmp222
-    tmp224 = lambda_1c*mu_y
-    tmp225 = tmp145*tmp215
-    tmp226 = tmp183*tmp225
-    tmp227 = tmp127*tmp161*tmp215
-    tmp228 = theta_0*tmp227
-    tmp229 = theta_tw*tmp217
-    tmp230 = (beta_1s*beta_1s)
-    tmp231 = s_Omega*tmp175
-    tmp232 = q_bar_h*s_Omega
-    tmp233 = tmp140*tmp216
-    tmp234 = s_Omega*tmp180
-    tmp235 = tmp146*tmp218
-    tmp236 = (1.0/32.0)*tmp152
-    tmp237 = (3.0/32.0)*tmp154
-    tmp238 = mu_x*tmp122
-    tmp239 = beta_0*tmp135
-    tmp240 = s_Omega*theta_1s
-    tmp241 = tmp149*tmp196
-    tmp242 = tmp135*tmp222
-    tmp243 = beta_0*tmp123
-    tmp244 = tmp137*tmp176
-    tmp245 = tmp123*tmp177
-    tmp246 = tmp123*tmp230
-    tmp247 = (1.0/6.0)*mu_x
-    tmp248 = tmp243*tmp247
-    tmp249 = (1.0/6.0)*tmp122
-    tmp250 = (1.0/2.0)*K_beta
-    tmp251 = 1.0/(R_T)
-    tmp252 = (mu_xT*mu_xT)
-    tmp253 = (mu_yT*mu_yT)
-    tmp254 = N_bT*c_T*tmp251
-    tmp255 = a_0T*tmp254
-    tmp256 = tmp161*tmp255
-    tmp257 = (beta_1cT*beta_1cT)
-    tmp258 = tmp115*tmp255
-    tmp259 = tmp257*tmp258
-    tmp260 = (beta_1sT*beta_1sT)
-    tmp261 = tmp114*tmp255
-    tmp262 = a_0T*tmp136*tmp254
-    tmp263 = (beta_0T*beta_0T)*tmp262
-    tmp264 = (1.0/32.0)*tmp261
-    tmp265 = (3.0/32.0)*tmp261
-    tmp266 = math.tan(delta_3T)
-    tmp267 = lambda_0T*mu_xT
-    tmp268 = (1.0/6.0)*beta_0T
-    tmp269 = tmp261*tmp268
-    tmp270 = mu_yT*s_Omega
-    tmp271 = beta_1cT*tmp270
-    tmp272 = beta_1sT*tmp266
-    tmp273 = mu_xT*tmp266
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp114*tmp116 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp114*tmp116*tmp132 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp114*tmp116 - mu_z*tmp139 - s_Omega*tmp129 - theta_tw*tmp139 - tmp121 - tmp125 - tmp128*tmp140*tmp141 - tmp131 - tmp134*tmp135 - tmp141*tmp142 - tmp144*tmp147 - tmp144*tmp149 - tmp149*tmp150
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp114*tmp116 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp114*tmp116 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp114*tmp116*tmp132 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp114*tmp116 - theta_tw*tmp159 - tmp131*tmp141 - tmp134*tmp157 - tmp142 - tmp151 - tmp153 - tmp154*tmp155 - tmp154*tmp156 - tmp160
-    C_H = beta_0_p*tmp174 + beta_1c_p*tmp173 - beta_1c_p*tmp198 + beta_1c_p*tmp199 - beta_1s*tmp157*tmp169 - beta_1s_p*tmp165 - beta_1s_p*tmp167 + beta_1s_p*tmp175 + beta_1s_p*tmp180 + beta_1s_p*tmp181 - beta_1s_p*tmp197 + beta_1s_p*tmp223 + beta_1s_p*tmp226 + lambda_0*tmp163 + lambda_0*tmp171 + lambda_0*tmp191 + lambda_1c*tmp173 - lambda_1c*tmp198 + lambda_1c*tmp199 - lambda_1s*tmp165 - lambda_1s*tmp167 + lambda_1s*tmp175 + lambda_1s*tmp180 + lambda_1s*tmp181 - lambda_1s*tmp197 + lambda_1s*tmp223 + lambda_1s*tmp226 + mu_x*tmp162 + mu_x*tmp204 - mu_y*q_bar_h*tmp208 - mu_y*theta_1s*tmp217 - mu_z*s_Omega*tmp189 - mu_z*tmp163 - mu_z*tmp191 + (1.0/32.0)*p_bar_h*tmp219 - q_bar_h*tmp149*tmp218 - q_bar_h*tmp173 + q_bar_h*tmp198 - q_bar_h*tmp199 - theta_0*tmp123*tmp212 - theta_1c*tmp157*tmp174 - theta_1c*tmp173 - theta_1s*tmp135*tmp214 + theta_1s*tmp179 - 3.0/32.0*theta_1s*tmp213 - tmp121*tmp195 + (3.0/4.0)*tmp122*tmp123*tmp201 + (1.0/2.0)*tmp122*tmp219 - tmp133*tmp146 + tmp138*tmp176 + tmp138*tmp177 + tmp138*tmp203 - tmp141*tmp228 - tmp141*tmp229 - tmp143*tmp170 - tmp143*tmp187 + tmp152*tmp178 + tmp165*tmp188 + tmp166*tmp212 - tmp169*tmp190 - tmp170 - tmp172 - tmp175*tmp188 - tmp182*tmp183 - tmp184*tmp185 - tmp184*tmp186 + tmp189*tmp201 - 1.0/32.0*tmp192*tmp200 - tmp193*tmp194 + tmp193*tmp202 - tmp195*tmp214 + tmp205*tmp206 + tmp206*tmp207 + tmp208*tmp220 + tmp208*tmp224 - tmp209*tmp211 + tmp220*tmp221 + tmp221*tmp224
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp114*tmp116 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp114*tmp116*tmp132 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp114*tmp116 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp114*tmp116 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp114*tmp116 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp114*tmp116 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp114*tmp116 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp114*tmp116 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp114*tmp116 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp114*tmp116 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp114*tmp116 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp114*tmp116 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp114*tmp116 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp114*tmp116 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp114*tmp116 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp114*tmp116 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp114*tmp116 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp114*tmp116 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp114*tmp116 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp114*tmp116 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp114*tmp116 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp114*tmp116 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp114*tmp116 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp114*tmp116 - beta_0*tmp132*tmp164*tmp240 - beta_1c_p*tmp130*tmp195 - beta_1c_p*tmp231 - beta_1c_p*tmp234 - beta_1c_p*tmp241 - beta_1s_p*tmp235 - beta_1s_p*tmp242 - lambda_0*theta_tw*tmp158 - lambda_1c*tmp130*tmp195 - lambda_1c*tmp231 - lambda_1c*tmp234 - lambda_1c*tmp241 - lambda_1s*tmp235 - lambda_1s*tmp242 - 5.0/32.0*mu_x*tmp182 - mu_y*theta_0*tmp165 - mu_y*tmp162 - mu_y*tmp204 - 3.0/8.0*mu_z*tmp225 - 7.0/32.0*q_bar_h*tmp219 - s_Omega*theta_1c*tmp179 - s_Omega*theta_1s*tmp173 - 3.0/8.0*theta_0*tmp135*tmp243 - theta_1c*tmp135*tmp169 - theta_1c*tmp137*tmp201 - theta_tw*tmp164*tmp239 - tmp132*tmp228 - tmp132*tmp229 - tmp133*tmp225 - tmp141*tmp170 - tmp141*tmp187 - tmp147*tmp178 - tmp158*tmp176 - tmp158*tmp203 - tmp158*tmp230 - tmp165*tmp232 - tmp167*tmp232 - tmp178*tmp192 - tmp185*tmp238 - tmp186*tmp238 - tmp190*tmp227 - tmp200*tmp233 - tmp205*tmp218 - tmp207*tmp218 - tmp211*tmp239 - tmp220*tmp236 - tmp220*tmp237 - tmp224*tmp236 - tmp224*tmp237 - tmp229
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp114*tmp116 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp114*tmp116 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp114*tmp116 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp114*tmp116 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp114*tmp116 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp114*tmp116 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp114*tmp116 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp114*tmp116 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp114*tmp116 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp114*tmp116 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp114*tmp116*tmp132 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp114*tmp116 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp114*tmp116 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp114*tmp116*tmp132 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp114*tmp116 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp114*tmp116 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp114*tmp116 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp114*tmp116 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp114*tmp116 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp114*tmp116 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp114*tmp116 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp114*tmp116 + (1.0/8.0)*N_b*c*delta*tmp114*tmp116*tmp132 + (1.0/8.0)*N_b*c*delta*tmp114*tmp116*tmp143 + (1.0/8.0)*N_b*c*delta*tmp114*tmp116 - beta_0*tmp152*tmp247 - (beta_0_p*beta_0_p)*tmp137 - (beta_1c_p*beta_1c_p)*tmp130 - beta_1c_p*lambda_1c*tmp137 - beta_1c_p*tmp233 - beta_1c_p*tmp248 - (beta_1s_p*beta_1s_p)*tmp130 - beta_1s_p*lambda_1s*tmp137 - (lambda_0*lambda_0)*tmp164 - lambda_0*mu_x*tmp174 - 1.0/3.0*lambda_0*tmp166 - (lambda_1c*lambda_1c)*tmp130 - lambda_1c*tmp233 - lambda_1c*tmp248 - (lambda_1s*lambda_1s)*tmp130 - mu_x*tmp146*tmp202 - mu_x*tmp172 - mu_y*mu_z*tmp227 - (mu_z*mu_z)*tmp164 - mu_z*theta_tw*tmp137 - (p_bar_h*p_bar_h)*tmp130 - p_bar_h*s_Omega*tmp169 - (q_bar_h*q_bar_h)*tmp130 - q_bar_h*tmp157*tmp180 - theta_1c*tmp151 - theta_1c*tmp153 - theta_1c*tmp160 - theta_1s*tmp128*tmp141*tmp215 - theta_1s*tmp129 - theta_1s*tmp144*tmp146 - theta_tw*tmp121*tmp135 - theta_tw*tmp151*tmp157 - tmp121*tmp240 - tmp125*tmp240 - tmp130*tmp177 - tmp130*tmp230 - tmp132*tmp244 - tmp133*tmp210 - tmp143*tmp244 - tmp144*tmp245 - tmp147*tmp249 - tmp150*tmp245 - tmp155*tmp246 - tmp156*tmp246 - tmp192*tmp249 - tmp194*tmp213
-    L_h = -tmp215*tmp250
-    M_h = -tmp126*tmp250
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp114*tmp251*tmp266 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp114*tmp251*tmp266 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp114*tmp251 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp114*tmp251*tmp253*tmp266 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp114*tmp251 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp114*tmp251*tmp266 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp114*tmp251 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp114*tmp251*tmp266 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp114*tmp251 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp114*tmp251 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp114*tmp251*tmp260*tmp266 + (1.0/8.0)*N_bT*c_T*delta_T*tmp114*tmp251*tmp252 + (1.0/8.0)*N_bT*c_T*delta_T*tmp114*tmp251*tmp253 + (1.0/8.0)*N_bT*c_T*delta_T*tmp114*tmp251 - 1.0/12.0*beta_0T*beta_1cT*tmp261*tmp273 - beta_1cT*tmp252*tmp258*tmp272 - beta_1cT*tmp256*tmp267 - beta_1sT*mu_xT*tmp269 - beta_1sT*mu_zT*tmp256*tmp270 - (lambda_0T*lambda_0T)*tmp256 - lambda_0T*tmp261*tmp266*tmp268 - lambda_0T*tmp262*tmp266*tmp271 - (mu_zT*mu_zT)*tmp256 - 1.0/6.0*mu_zT*theta_0T*tmp261 - tmp252*tmp257*tmp265 - tmp252*tmp260*tmp264 - tmp252*tmp263 - tmp253*tmp257*tmp264 - tmp253*tmp260*tmp265 - tmp253*tmp263 - tmp258*tmp260 - tmp259*tmp270*tmp273 - tmp259 - tmp262*tmp267*tmp272 - tmp269*tmp271
-    tmp274 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp274
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp274
-    tmp275 = math.sin(gamma_s)
-    tmp276 = lambda_0 - mu_z
-    tmp277 = tmp276**8.0
-    tmp278 = Omega*R*lambda_0*tmp277
-    tmp279 = tmp275*tmp278
-    tmp280 = math.cos(gamma_s)
-    tmp281 = h_R*tmp280 - tmp275*x_cg
-    tmp282 = 1.0/(R)
-    tmp283 = mu_x*tmp282
-    tmp284 = tmp276*tmp282
-    tmp285 = (mu_y*mu_y)/(R*R)
-    tmp286 = tmp277 + 1.0e-40
-    tmp287 = k_f/(tmp286 + (((tmp281*tmp281)*tmp285 + ((tmp281*tmp283 + tmp284*(h_R*tmp275 + tmp280*x_cg))*(tmp281*tmp283 + tmp284*(h_R*tmp275 + tmp280*x_cg))))*((tmp281*tmp281)*tmp285 + ((tmp281*tmp283 + tmp284*(h_R*tmp275 + tmp280*x_cg))*(tmp281*tmp283 + tmp284*(h_R*tmp275 + tmp280*x_cg))))*((tmp281*tmp281)*tmp285 + ((tmp281*tmp283 + tmp284*(h_R*tmp275 + tmp280*x_cg))*(tmp281*tmp283 + tmp284*(h_R*tmp275 + tmp280*x_cg))))*((tmp281*tmp281)*tmp285 + ((tmp281*tmp283 + tmp284*(h_R*tmp275 + tmp280*x_cg))*(tmp281*tmp283 + tmp284*(h_R*tmp275 + tmp280*x_cg))))))
-    tmp288 = tmp279*tmp287 + u
-    tmp289 = tmp288*abs(tmp288)
-    tmp290 = X_f0*tmp289
-    tmp291 = (v*v)
-    tmp292 = tmp278*tmp280
-    tmp293 = tmp287*tmp292 - w
-    tmp294 = -tmp293
-    tmp295 = (tmp288*tmp288) + (tmp294*tmp294)
-    tmp296 = tmp291 + tmp295
-    tmp297 = math.sqrt(tmp295 + math.exp(-tmp295))
-    tmp298 = 0.76604444311897801*tmp297
-    tmp299 = math.atan2(tmp294, ((tmp288) if (tmp288 > tmp298) else (tmp298)))
-    tmp300 = (tmp299*tmp299)
-    tmp301 = (tmp299*tmp299*tmp299)
-    tmp302 = 1.0/(tmp297)
-    tmp303 = tmp288*tmp302
-    tmp304 = 5.7587704831436314*tmp303 - 4.411474127809771
-    tmp305 = tmp296 + math.exp(-tmp296)
-    tmp306 = tmp291/tmp305
-    tmp307 = 1.3949308436346985 - 3.3761185149839424*tmp306
-    tmp308 = ((1.0) if (tmp303 >= 0.93969262078590843) else (0.0) if (tmp303 <= 0.76604444311897801) else ((tmp304*tmp304*tmp304)*(-86.38155724715447*tmp303 + 6.0*(tmp304*tmp304) + 76.172111917146566)))*((1.0) if (tmp306 <= 0.11697777844051097) else (0.0) if (tmp306 >= 0.41317591116653473) else ((tmp307*tmp307*tmp307)*(50.641777724759135*tmp306 + 6.0*(tmp307*tmp307) - 10.923962654520478)))
-    tmp309 = 1.0/(V_ref_f*V_ref_f)
-    tmp310 = 1.0/(rho_ref_f)
-    tmp311 = rho*tmp309*tmp310
-    tmp312 = tmp311*(tmp290 + tmp308*(-tmp290 + tmp296*(X_f0 + X_f1*tmp299 + X_f2*tmp300 + X_f3*tmp301)))
-    tmp313 = X_ftp00*tmp289
-    tmp314 = (1.0/9.0)*math.pi
-    tmp315 = 1.0/(math.pi)
-    tmp316 = 36.0*tmp315
-    tmp317 = tmp316*(tmp299 + tmp314)
-    tmp318 = 0.2679491924311227*tmp303
-    tmp319 = tmp294*tmp302
-    tmp320 = -tmp319
-    tmp321 = (tmp318 < tmp320)
-    tmp322 = (1.0/12.0)*math.pi
-    tmp323 = tmp316*(tmp299 + tmp322)
-    tmp324 = 0.17632698070846498*tmp303
-    tmp325 = (tmp324 < tmp320)
-    tmp326 = (1.0/18.0)*math.pi
-    tmp327 = tmp316*(tmp299 + tmp326)
-    tmp328 = 0.087488663525924007*tmp303
-    tmp329 = (tmp328 < tmp320)
-    tmp330 = (1.0/36.0)*math.pi
-    tmp331 = tmp316*(tmp299 + tmp330)
-    tmp332 = (tmp319 < 0.0)
-    tmp333 = tmp299*tmp316
-    tmp334 = (tmp328 > tmp319)
-    tmp335 = -tmp330
-    tmp336 = tmp316*(tmp299 + tmp335)
-    tmp337 = (tmp324 > tmp319)
-    tmp338 = -tmp326
-    tmp339 = tmp316*(tmp299 + tmp338)
-    tmp340 = (tmp318 > tmp319)
-    tmp341 = -tmp322
-    tmp342 = tmp316*(tmp299 + tmp341)
-    tmp343 = v/math.sqrt(tmp305)
-    tmp344 = math.asin(((-0.64278760968653925) if (tmp343 < -0.64278760968653925) else (0.64278760968653925) if (tmp343 > 0.64278760968653925) else (tmp343)))
-    tmp345 = (tmp344*tmp344)
-    tmp346 = (tmp344*tmp344*tmp344)
-    tmp347 = Y_f90*v*abs(v)
-    tmp348 = -tmp347
-    tmp349 = tmp288*v
-    tmp350 = Y_f0*tmp289 + Y_f1*tmp349 + tmp348
-    tmp351 = tmp311*(tmp308*(tmp296*(Y_f0 + Y_f1*tmp344 + Y_f2*tmp345 + Y_f3*tmp346) - tmp350) + tmp350)
-    tmp352 = Y_ftp00*tmp289
-    tmp353 = tmp316*(tmp314 + tmp344)
-    tmp354 = (tmp343 < -0.25881904510252074)
-    tmp355 = tmp316*(tmp322 + tmp344)
-    tmp356 = (tmp343 < -0.17364817766693033)
-    tmp357 = tmp316*(tmp326 + tmp344)
-    tmp358 = (tmp343 < -0.087155742747658166)
-    tmp359 = tmp316*(tmp330 + tmp344)
-    tmp360 = (tmp343 < 0.0)
-    tmp361 = -Y_ftp05
-    tmp362 = tmp316*tmp344
-    tmp363 = (tmp343 < 0.087155742747658166)
-    tmp364 = tmp316*(tmp335 + tmp344)
-    tmp365 = (tmp343 < 0.17364817766693033)
-    tmp366 = tmp316*(tmp338 + tmp344)
-    tmp367 = (tmp343 < 0.25881904510252074)
-    tmp368 = tmp316*(tmp341 + tmp344)
-    tmp369 = 18.0*tmp315
-    tmp370 = tmp349*tmp369
-    tmp371 = tmp370*(-Y_ftm05 - tmp361)
-    tmp372 = Z_f90*tmp294*abs(tmp293)
-    tmp373 = -tmp372
-    tmp374 = tmp288*tmp294
-    tmp375 = Z_f0*tmp289 + Z_f1*tmp374 + tmp373
-    tmp376 = tmp311*(tmp308*(tmp296*(Z_f0 + Z_f1*tmp299 + Z_f2*tmp300 + Z_f3*tmp301) - tmp375) + tmp375)
-    tmp377 = Z_ftp00*tmp289
-    tmp378 = -Z_ftp05
-    tmp379 = tmp369*tmp374
-    tmp380 = tmp379*(-Z_ftm05 - tmp378)
-    tmp381 = tmp372*x_fp
-    tmp382 = M_f0*tmp289 + M_f1*tmp374 + tmp381
-    tmp383 = tmp311*(tmp308*(tmp296*(M_f0 + M_f1*tmp299 + M_f2*tmp300 + M_f3*tmp301) - tmp382) + tmp382)
-    tmp384 = -M_ftp05
-    tmp385 = M_ftp00*tmp289 + tmp379*(-M_ftm05 - tmp384) + tmp381
-    tmp386 = -tmp347*x_fs
-    tmp387 = N_f0*tmp289 + N_f1*tmp349 + tmp386
-    tmp388 = tmp311*(tmp308*(tmp296*(N_f0 + N_f1*tmp344 + N_f2*tmp345 + N_f3*tmp346) - tmp387) + tmp387)
-    tmp389 = -N_ftp05
-    tmp390 = N_ftp00*tmp289 + tmp370*(-N_ftm05 - tmp389) + tmp386
-    tmp391 = h_R - h_tp
-    tmp392 = -l_tp + x_cg
-    tmp393 = -tmp275*tmp392 + tmp280*tmp391
-    tmp394 = k_tp/(tmp286 + ((tmp285*(tmp393*tmp393) + ((tmp283*tmp393 + tmp284*(tmp275*tmp391 + tmp280*tmp392))*(tmp283*tmp393 + tmp284*(tmp275*tmp391 + tmp280*tmp392))))*(tmp285*(tmp393*tmp393) + ((tmp283*tmp393 + tmp284*(tmp275*tmp391 + tmp280*tmp392))*(tmp283*tmp393 + tmp284*(tmp275*tmp391 + tmp280*tmp392))))*(tmp285*(tmp393*tmp393) + ((tmp283*tmp393 + tmp284*(tmp275*tmp391 + tmp280*tmp392))*(tmp283*tmp393 + tmp284*(tmp275*tmp391 + tmp280*tmp392))))*(tmp285*(tmp393*tmp393) + ((tmp283*tmp393 + tmp284*(tmp275*tmp391 + tmp280*tmp392))*(tmp283*tmp393 + tmp284*(tmp275*tmp391 + tmp280*tmp392))))))
-    tmp395 = -h_tp*q + tmp279*tmp394 + u
-    tmp396 = l_tp*q - tmp292*tmp394 + w
-    tmp397 = math.sin(alpha_0tp)
-    tmp398 = math.cos(alpha_0tp)
-    tmp399 = tmp395*tmp397 + tmp396*tmp398
-    tmp400 = tmp395*tmp398 - tmp396*tmp397
-    tmp401 = (tmp399*tmp399) + (tmp400*tmp400)
-    tmp402 = math.sqrt(tmp401 + math.exp(-tmp401))
-    tmp403 = 0.76604444311897801*tmp402
-    tmp404 = math.atan2(tmp399, ((tmp400) if (tmp400 > tmp403) else (tmp403)))
-    tmp405 = 1.0/(tmp402)
-    tmp406 = C_Ntp*tmp399*tmp405
-    tmp407 = tmp400*tmp405
-    tmp408 = 5.7587704831436314*tmp407 - 4.411474127809771
-    tmp409 = (1.0/2.0)*rho
-    tmp410 = S_tp*tmp409*((tmp395*tmp395) + (tmp396*tmp396))*(tmp406 + (a_tp*(c_tp3*(tmp404*tmp404*tmp404) + tmp404) - tmp406)*((1.0) if (tmp407 >= 0.93969262078590843) else (0.0) if (tmp407 <= 0.76604444311897801) else ((tmp408*tmp408*tmp408)*(-86.38155724715447*tmp407 + 6.0*(tmp408*tmp408) + 76.172111917146566))))
-    tmp411 = -h_fn*q + u
-    tmp412 = h_fn*p - l_fn*r + v
-    tmp413 = math.sin(beta_0fn)
-    tmp414 = math.cos(beta_0fn)
-    tmp415 = tmp411*tmp413 + tmp412*tmp414
-    tmp416 = tmp411*tmp414 - tmp412*tmp413
-    tmp417 = (tmp415*tmp415) + (tmp416*tmp416)
-    tmp418 = math.sqrt(tmp417 + math.exp(-tmp417))
-    tmp419 = 0.76604444311897801*tmp418
-    tmp420 = math.atan2(tmp415, ((tmp416) if (tmp416 > tmp419) else (tmp419)))
-    tmp421 = 1.0/(tmp418)
-    tmp422 = C_Nfn*tmp415*tmp421
-    tmp423 = tmp416*tmp421
-    tmp424 = 5.7587704831436314*tmp423 - 4.411474127809771
-    tmp425 = S_fn*tmp409*((tmp411*tmp411) + (tmp412*tmp412))*(tmp422 + (a_fn*(c_fn3*(tmp420*tmp420*tmp420) + tmp420) - tmp422)*((1.0) if (tmp423 >= 0.93969262078590843) else (0.0) if (tmp423 <= 0.76604444311897801) else ((tmp424*tmp424*tmp424)*(-86.38155724715447*tmp423 + 6.0*(tmp424*tmp424) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp309*tmp310*(tmp308*(tmp296*((X_ftm20 + tmp317*(X_ftm15 - X_ftm20)) if tmp321 else (X_ftm15 + tmp323*(X_ftm10 - X_ftm15)) if tmp325 else (X_ftm10 + tmp327*(X_ftm05 - X_ftm10)) if tmp329 else (X_ftm05 + tmp331*(-X_ftm05 + X_ftp00)) if tmp332 else (X_ftp00 + tmp333*(-X_ftp00 + X_ftp05)) if tmp334 else (X_ftp05 + tmp336*(-X_ftp05 + X_ftp10)) if tmp337 else (X_ftp10 + tmp339*(-X_ftp10 + X_ftp15)) if tmp340 else (X_ftp15 + tmp342*(-X_ftp15 + X_ftp20))) - tmp313) + tmp313) - tmp312) + tmp312
-    Y_fuselage = s_ft*(rho*tmp309*tmp310*(tmp308*(tmp296*((Y_ftm20 + tmp353*(Y_ftm15 - Y_ftm20)) if tmp354 else (Y_ftm15 + tmp355*(Y_ftm10 - Y_ftm15)) if tmp356 else (Y_ftm10 + tmp357*(Y_ftm05 - Y_ftm10)) if tmp358 else (Y_ftm05 + tmp359*(-Y_ftm05 + Y_ftp00)) if tmp360 else (Y_ftp00 + tmp362*(-Y_ftp00 - tmp361)) if tmp363 else (Y_ftp05 + tmp364*(-Y_ftp05 + Y_ftp10)) if tmp365 else (Y_ftp10 + tmp366*(-Y_ftp10 + Y_ftp15)) if tmp367 else (Y_ftp15 + tmp368*(-Y_ftp15 + Y_ftp20))) + tmp347 - tmp352 - tmp371) + tmp348 + tmp352 + tmp371) - tmp351) + tmp351
-    Z_fuselage = s_ft*(rho*tmp309*tmp310*(tmp308*(tmp296*((Z_ftm20 + tmp317*(Z_ftm15 - Z_ftm20)) if tmp321 else (Z_ftm15 + tmp323*(Z_ftm10 - Z_ftm15)) if tmp325 else (Z_ftm10 + tmp327*(Z_ftm05 - Z_ftm10)) if tmp329 else (Z_ftm05 + tmp331*(-Z_ftm05 + Z_ftp00)) if tmp332 else (Z_ftp00 + tmp333*(-Z_ftp00 - tmp378)) if tmp334 else (Z_ftp05 + tmp336*(-Z_ftp05 + Z_ftp10)) if tmp337 else (Z_ftp10 + tmp339*(-Z_ftp10 + Z_ftp15)) if tmp340 else (Z_ftp15 + tmp342*(-Z_ftp15 + Z_ftp20))) + tmp372 - tmp377 - tmp380) + tmp373 + tmp377 + tmp380) - tmp376) + tmp376
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp309*tmp310*(tmp308*(tmp296*((M_ftm20 + tmp317*(M_ftm15 - M_ftm20)) if tmp321 else (M_ftm15 + tmp323*(M_ftm10 - M_ftm15)) if tmp325 else (M_ftm10 + tmp327*(M_ftm05 - M_ftm10)) if tmp329 else (M_ftm05 + tmp331*(-M_ftm05 + M_ftp00)) if tmp332 else (M_ftp00 + tmp333*(-M_ftp00 - tmp384)) if tmp334 else (M_ftp05 + tmp336*(-M_ftp05 + M_ftp10)) if tmp337 else (M_ftp10 + tmp339*(-M_ftp10 + M_ftp15)) if tmp340 else (M_ftp15 + tmp342*(-M_ftp15 + M_ftp20))) - tmp385) + tmp385) - tmp383) + tmp383
-    N_fuselage = s_ft*(rho*tmp309*tmp310*(tmp308*(tmp296*((N_ftm20 + tmp353*(N_ftm15 - N_ftm20)) if tmp354 else (N_ftm15 + tmp355*(N_ftm10 - N_ftm15)) if tmp356 else (N_ftm10 + tmp357*(N_ftm05 - N_ftm10)) if tmp358 else (N_ftm05 + tmp359*(-N_ftm05 + N_ftp00)) if tmp360 else (N_ftp00 + tmp362*(-N_ftp00 - tmp389)) if tmp363 else (N_ftp05 + tmp364*(-N_ftp05 + N_ftp10)) if tmp365 else (N_ftp10 + tmp366*(-N_ftp10 + N_ftp15)) if tmp367 else (N_ftp15 + tmp368*(-N_ftp15 + N_ftp20))) - tmp390) + tmp390) - tmp388) + tmp388
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp410
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp410
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp425
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp425
-    M_fin = 0.0
-    N_fin = l_fn*tmp425
-    tmp426 = math.sin(gamma_s)
-    tmp427 = (R*R*R*R)
-    tmp428 = (Omega*Omega)
-    tmp429 = math.pi*rho*tmp428
-    tmp430 = tmp427*tmp429
-    tmp431 = tmp426*tmp430
-    tmp432 = math.cos(gamma_s)
-    tmp433 = tmp430*tmp432
-    tmp434 = C_H*tmp433
-    tmp435 = C_Y*tmp430
-    tmp436 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp429*(1.0 - k_fin)
-    tmp437 = C_H*tmp431
-    tmp438 = C_T*tmp433
-    tmp439 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp431 + X_fin + X_fuselage + X_tailplane - tmp434
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp435 + tmp436
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp437 - tmp438
-    L = L_fin + L_fuselage + L_h*tmp432 + L_tailplane + h_R*tmp435 + h_T*tmp436 - tmp426*tmp439
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp426*tmp427*tmp428 - tmp434) + x_cg*(-tmp437 - tmp438)
-    N = L_h*tmp426 + N_fin + N_fuselage + N_tailplane - l_T*tmp436 + tmp432*tmp439 - tmp435*x_cg
-    tmp440 = 1.0/(M_a)
-    tmp441 = g*math.cos(Theta)
-    tmp442 = (I_xz*I_xz)
-    tmp443 = 1.0/((I_xx*I_zz - tmp442))
-    tmp444 = q*r
-    tmp445 = p*q
-    tmp446 = I_xz*tmp445
-    tmp447 = I_yy*tmp444
-    tmp448 = I_xz*tmp444
-    u_dot = X*tmp440 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp440 + p*w - r*u + tmp441*math.sin(Phi)
-    w_dot = Z*tmp440 - p*v + q*u + tmp441*math.cos(Phi)
-    p_dot = tmp443*(I_xx*tmp446 + I_xz*N - I_yy*tmp446 - (I_zz*I_zz)*tmp444 + I_zz*L + I_zz*tmp446 + I_zz*tmp447 - tmp442*tmp444)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp443*((I_xx*I_xx)*tmp445 - I_xx*I_yy*tmp445 + I_xx*N - I_xx*tmp448 + I_xz*L + I_xz*tmp447 - I_zz*tmp448 + tmp442*tmp445)
-    tmp449 = math.tan(Theta)
-    tmp450 = math.sin(Phi)
-    tmp451 = q*tmp450
-    tmp452 = math.cos(Phi)
-    tmp453 = r*tmp452
-    tmp454 = math.cos(Theta)
-    tmp455 = 1.0/(tmp454)
-    tmp456 = math.sin(Psi)
-    tmp457 = math.sin(Theta)
-    tmp458 = math.cos(Psi)
-    tmp459 = tmp450*tmp458
-    tmp460 = tmp450*tmp456
-    tmp461 = tmp452*tmp458
-    tmp462 = tmp454*u
-    tmp463 = (lambda_0*lambda_0)
-    tmp464 = (mu_x*mu_x)
-    tmp465 = (mu_y*mu_y)
-    tmp466 = lambda_0 - mu_z
-    tmp467 = math.sqrt(tmp464 + tmp465 + (tmp466*tmp466) + 1.0/1000000000000000000000000.0)
-    tmp468 = abs(tmp466)
-    tmp469 = tmp467 + tmp468
-    tmp470 = 1.0/(tmp469*tmp469)
-    tmp471 = tmp464*tmp470
-    tmp472 = tmp465*tmp470
-    tmp473 = tmp471 + tmp472
-    tmp474 = 4096.0*tmp471
-    tmp475 = (math.pi*math.pi)
-    tmp476 = 225.0*tmp475
-    tmp477 = tmp471*tmp476 - tmp474 + 4096.0
-    tmp478 = 4096.0*tmp472
-    tmp479 = tmp472*tmp476 - tmp478
-    tmp480 = 1.0/((tmp477 + tmp479))
-    tmp481 = tmp467*tmp480
-    tmp482 = 960.0*math.pi/tmp469
-    tmp483 = mu_x*tmp482
-    tmp484 = mu_y*s_Omega
-    tmp485 = tmp482*tmp484
-    tmp486 = math.pi*Omega
-    tmp487 = (3.0/8.0)*tmp486
-    tmp488 = tmp480*(lambda_0*tmp468/tmp467 + tmp467)
-    tmp489 = (1.0/2.0)*tmp488/(tmp473 + 1.0)
-    tmp490 = lambda_1s*tmp489
-    tmp491 = lambda_0*tmp488
-    tmp492 = lambda_1c*tmp489
-    tmp493 = mu_x*tmp470*tmp484*(225.0*tmp475 - 8192.0)
-    tmp494 = (45.0/16.0)*tmp486
-    tmp495 = -Q_e
-    tmp496 = -Omega + Omega_0
-    tmp497 = 1.0/(tau_act)
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho_2(
+        state, params,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: K_00, K_01, K_02, K_10, K_11, K_12, ... (12 entries)
+    (
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    ) = _stage_K_00(
+        state, params, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, rho,
+    )
+    # --- stage: beta_0, beta_1c, beta_1s
+    (
+        beta_0, beta_1c, beta_1s,
+    ) = _stage_beta_0(
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T
+    (
+        Q_R, Q_T,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_h, L_tailplane, M_fin, M_fuselage, M_h,
+        M_tailplane, N_fin, N_fuselage, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- outputs
+    tmp0 = math.tan(Theta)
+    tmp1 = math.sin(Phi)
+    tmp2 = q*tmp1
+    tmp3 = math.cos(Phi)
+    tmp4 = r*tmp3
+    tmp5 = math.cos(Theta)
+    tmp6 = 1.0/(tmp5)
+    tmp7 = math.sin(Psi)
+    tmp8 = math.sin(Theta)
+    tmp9 = math.cos(Psi)
+    tmp10 = tmp1*tmp9
+    tmp11 = tmp1*tmp7
+    tmp12 = tmp3*tmp9
+    tmp13 = tmp5*u
+    tmp14 = (lambda_0*lambda_0)
+    tmp15 = (mu_x*mu_x)
+    tmp16 = (mu_y*mu_y)
+    tmp17 = lambda_0 - mu_z
+    tmp18 = math.sqrt(tmp15 + tmp16 + (tmp17*tmp17) + 1.0/1000000000000000000000000.0)
+    tmp19 = abs(tmp17)
+    tmp20 = tmp18 + tmp19
+    tmp21 = 1.0/(tmp20*tmp20)
+    tmp22 = tmp15*tmp21
+    tmp23 = tmp16*tmp21
+    tmp24 = tmp22 + tmp23
+    tmp25 = 4096.0*tmp22
+    tmp26 = (math.pi*math.pi)
+    tmp27 = 225.0*tmp26
+    tmp28 = tmp22*tmp27 - tmp25 + 4096.0
+    tmp29 = 4096.0*tmp23
+    tmp30 = tmp23*tmp27 - tmp29
+    tmp31 = 1.0/((tmp28 + tmp30))
+    tmp32 = tmp18*tmp31
+    tmp33 = 960.0*math.pi/tmp20
+    tmp34 = mu_x*tmp33
+    tmp35 = mu_y*s_Omega
+    tmp36 = tmp33*tmp35
+    tmp37 = math.pi*Omega
+    tmp38 = (3.0/8.0)*tmp37
+    tmp39 = tmp31*(lambda_0*tmp19/tmp18 + tmp18)
+    tmp40 = (1.0/2.0)*tmp39/(tmp24 + 1.0)
+    tmp41 = lambda_1s*tmp40
+    tmp42 = lambda_0*tmp39
+    tmp43 = lambda_1c*tmp40
+    tmp44 = mu_x*tmp21*tmp35*(225.0*tmp26 - 8192.0)
+    tmp45 = (45.0/16.0)*tmp37
+    tmp46 = -Q_e
+    tmp47 = -Omega + Omega_0
+    tmp48 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp449*tmp451 + tmp449*tmp453  # Phi_dot
-    x_dot[7] = q*tmp452 - r*tmp450  # Theta_dot
-    x_dot[8] = tmp451*tmp455 + tmp453*tmp455  # Psi_dot
-    x_dot[9] = tmp458*tmp462 + v*(-tmp452*tmp456 + tmp457*tmp459) + w*(tmp457*tmp461 + tmp460)  # x_E_dot
-    x_dot[10] = tmp456*tmp462 + v*(tmp457*tmp460 + tmp461) + w*(tmp452*tmp456*tmp457 - tmp459)  # y_E_dot
-    x_dot[11] = tmp450*tmp454*v + tmp452*tmp454*w - tmp457*u  # z_E_dot
-    x_dot[12] = tmp487*(-C_T*(R_over_h*R_over_h)*tmp463/(16.0*tmp463 + 16.0*tmp464 + 16.0*tmp465 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp481*(tmp473 - 1.0) - lambda_1c*tmp481*tmp483 + lambda_1s*tmp481*tmp485)  # lambda_0_dot
-    x_dot[13] = -tmp494*(C_L_aero*s_Omega + tmp485*tmp491 + tmp490*(tmp477 + tmp478) + tmp492*tmp493)  # lambda_1s_dot
-    x_dot[14] = -tmp494*(C_M_aero - tmp483*tmp491 + tmp490*tmp493 + tmp492*(tmp474 + tmp479 + 4096.0))  # lambda_1c_dot
-    x_dot[15] = g_T*tmp487*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
-    x_dot[16] = (-Q_R - Q_T*g_T - tmp495)/I_R  # Omega_dot
-    x_dot[17] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp496*zeta_gov + tmp495)/tau_e  # Q_e_dot
-    x_dot[18] = tmp496  # x_gov_dot
-    x_dot[19] = tmp497*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[20] = tmp497*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[21] = tmp497*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[22] = tmp497*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[6] = p + tmp0*tmp2 + tmp0*tmp4  # Phi_dot
+    x_dot[7] = q*tmp3 - r*tmp1  # Theta_dot
+    x_dot[8] = tmp2*tmp6 + tmp4*tmp6  # Psi_dot
+    x_dot[9] = tmp13*tmp9 + v*(tmp10*tmp8 - tmp3*tmp7) + w*(tmp11 + tmp12*tmp8)  # x_E_dot
+    x_dot[10] = tmp13*tmp7 + v*(tmp11*tmp8 + tmp12) + w*(-tmp10 + tmp3*tmp7*tmp8)  # y_E_dot
+    x_dot[11] = tmp1*tmp5*v + tmp3*tmp5*w - tmp8*u  # z_E_dot
+    x_dot[12] = tmp38*(-C_T*(R_over_h*R_over_h)*tmp14/(16.0*tmp14 + 16.0*tmp15 + 16.0*tmp16 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp32*(tmp24 - 1.0) - lambda_1c*tmp32*tmp34 + lambda_1s*tmp32*tmp36)  # lambda_0_dot
+    x_dot[13] = -tmp45*(C_L_aero*s_Omega + tmp36*tmp42 + tmp41*(tmp28 + tmp29) + tmp43*tmp44)  # lambda_1s_dot
+    x_dot[14] = -tmp45*(C_M_aero - tmp34*tmp42 + tmp41*tmp44 + tmp43*(tmp25 + tmp30 + 4096.0))  # lambda_1c_dot
+    x_dot[15] = g_T*tmp38*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[16] = (-Q_R - Q_T*g_T - tmp46)/I_R  # Omega_dot
+    x_dot[17] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp47*zeta_gov + tmp46)/tau_e  # Q_e_dot
+    x_dot[18] = tmp47  # x_gov_dot
+    x_dot[19] = tmp48*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[20] = tmp48*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[21] = tmp48*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[22] = tmp48*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -3017,129 +4121,19 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
     N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
     gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     K_zeta = params[110]  # lag_stiffness [N*m/rad]
     C_zeta = params[111]  # lag_damping [N*m*s/rad]
-    R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     I_R = params[124]  # drivetrain_inertia [kg*m^2]
     tau_e = params[125]  # engine_time_constant [s]
     omega_gov = params[126]  # governor_bandwidth [rad/s]
@@ -3148,707 +4142,306 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    tmp11 = s_Omega*tmp10
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp11*(l_T*q + w)
-    mu_zT = -tmp11*(h_T*p - l_T*r + v)
-    tmp12 = math.tan(delta_3T)
-    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp14 = (1.0/8.0)*tmp13
-    tmp15 = tmp12*tmp14
-    tmp16 = (mu_xT*mu_xT)
-    tmp17 = (mu_yT*mu_yT)
-    tmp18 = (1.0/6.0)*tmp13
-    tmp19 = mu_yT*s_Omega
-    tmp20 = tmp18*tmp19
-    tmp21 = mu_xT*tmp18
-    tmp22 = tmp12*tmp13
-    tmp23 = (1.0/3.0)*tmp22
-    tmp24 = (1.0/16.0)*tmp13
-    tmp25 = tmp16*tmp24
-    tmp26 = (3.0/16.0)*tmp22
-    tmp27 = mu_xT*tmp19
-    tmp28 = tmp14*tmp27
-    tmp29 = tmp17*tmp24
-    tmp30 = tmp15*tmp27 + tmp25 - tmp29
-    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
-    K_T01 = tmp12*tmp20
-    K_T02 = tmp12*tmp21
-    K_T10 = tmp19*tmp23 + tmp21
-    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
-    K_T12 = tmp14 + tmp30
-    K_T20 = mu_xT*tmp23 - tmp20
-    K_T21 = -tmp14 + tmp30
-    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
-    tmp31 = 1.0/(Omega)
-    zeta_0_p = tmp31*zeta_0_dot
-    zeta_1c_p = tmp31*zeta_1c_dot
-    zeta_1s_p = tmp31*zeta_1s_dot
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: zeta_0_p, zeta_1c_p, zeta_1s_p
+    tmp0 = 1.0/(Omega)
+    zeta_0_p = tmp0*zeta_0_dot
+    zeta_1c_p = tmp0*zeta_1c_dot
+    zeta_1s_p = tmp0*zeta_1s_dot
+    # --- stage: Q_zeta
     Q_zeta = C_zeta*N_b*Omega*zeta_0_p + K_zeta*N_b*zeta_0
-    tmp32 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp33 = (1.0/6.0)*tmp32
-    tmp34 = theta_0T*tmp32
-    tmp35 = (1.0/8.0)*tmp34
-    tmp36 = (1.0/4.0)*tmp32
-    tmp37 = mu_yT*s_Omega
-    tmp38 = tmp36*tmp37
-    tmp39 = (1.0/3.0)*tmp34
-    tmp40 = mu_xT*tmp36
-    f_T0 = -lambda_0T*tmp33 + (mu_xT*mu_xT)*tmp35 + (mu_yT*mu_yT)*tmp35 + mu_zT*tmp33 + tmp35
-    f_T1 = -lambda_0T*tmp38 + mu_zT*tmp38 + tmp37*tmp39
-    f_T2 = -lambda_0T*tmp40 + mu_xT*tmp39 + mu_zT*tmp40
-    tmp41 = K_T11*K_T22
-    tmp42 = K_T01*K_T12
-    tmp43 = K_T02*K_T21
-    tmp44 = K_T12*K_T21
-    tmp45 = K_T01*K_T22
-    tmp46 = K_T02*K_T11
-    tmp47 = 1.0/((K_T00*tmp41 - K_T00*tmp44 + K_T10*tmp43 - K_T10*tmp45 + K_T20*tmp42 - K_T20*tmp46))
-    tmp48 = K_T00*f_T2
-    tmp49 = K_T20*f_T1
-    tmp50 = K_T10*f_T0
-    beta_0T = tmp47*(f_T0*tmp41 - f_T0*tmp44 + f_T1*tmp43 - f_T1*tmp45 + f_T2*tmp42 - f_T2*tmp46)
-    beta_1cT = tmp47*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp49 + K_T12*K_T20*f_T0 - K_T12*tmp48 - K_T22*tmp50)
-    beta_1sT = tmp47*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp49 - K_T11*K_T20*f_T0 + K_T11*tmp48 + K_T21*tmp50)
-    tmp51 = 1.0/(math.pi)
-    tmp52 = (1.0/4.0)*tmp51
-    tmp53 = N_b*a_0*c/R
-    tmp54 = tmp52*tmp53
-    tmp55 = tmp51*tmp53
-    tmp56 = (1.0/6.0)*tmp55
-    tmp57 = (1.0/8.0)*tmp55
-    tmp58 = theta_tw*tmp57
-    tmp59 = mu_x*tmp57
-    tmp60 = (mu_x*mu_x)
-    tmp61 = theta_0*tmp54
-    tmp62 = (mu_y*mu_y)
-    tmp63 = mu_y*s_Omega
-    tmp64 = tmp57*tmp63
-    tmp65 = 1.0/(R_T)
-    tmp66 = N_bT*a_0T*c_T*tmp65
-    tmp67 = tmp52*tmp66
-    tmp68 = (mu_xT*mu_xT)
-    tmp69 = (mu_yT*mu_yT)
-    tmp70 = math.tan(delta_3T)
-    tmp71 = beta_0T*tmp70
-    tmp72 = tmp67*tmp71
-    tmp73 = tmp67*tmp70
-    C_T = -beta_0_p*tmp56 - beta_1c_p*tmp64 - beta_1s_p*tmp59 - lambda_0*tmp54 - lambda_1c*tmp64 - lambda_1s*tmp59 + mu_x*theta_1s*tmp54 + mu_z*tmp54 + p_bar_h*s_Omega*tmp59 + q_bar_h*tmp64 + theta_0*tmp56 + theta_1c*tmp54*tmp63 + tmp58*tmp60 + tmp58*tmp62 + tmp58 + tmp60*tmp61 + tmp61*tmp62
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp51*tmp65 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp51*tmp65*tmp68 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp51*tmp65*tmp69 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp51*tmp65 - beta_1cT*mu_yT*s_Omega*tmp73 - beta_1sT*mu_xT*tmp73 - lambda_0T*tmp67 - 1.0/6.0*tmp51*tmp66*tmp71 - tmp68*tmp72 - tmp69*tmp72
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp74 = 1.0/(math.pi)
-    tmp75 = (1.0/16.0)*tmp74
-    tmp76 = 1.0/(R)
-    tmp77 = c*tmp76
-    tmp78 = N_b*tmp77
-    tmp79 = a_0*tmp78
-    tmp80 = p_bar_h*tmp79
-    tmp81 = tmp75*tmp80
-    tmp82 = beta_0*mu_y
-    tmp83 = tmp74*tmp79
-    tmp84 = (1.0/12.0)*tmp83
-    tmp85 = tmp82*tmp84
-    tmp86 = N_b*beta_1c
-    tmp87 = a_0*tmp77
-    tmp88 = tmp75*tmp87
-    tmp89 = tmp86*tmp88
-    tmp90 = tmp75*tmp79
-    tmp91 = s_Omega*theta_1s*tmp90
-    tmp92 = (mu_x*mu_x)
-    tmp93 = (1.0/6.0)*theta_0
-    tmp94 = tmp83*tmp93
-    tmp95 = mu_x*s_Omega
-    tmp96 = (1.0/8.0)*tmp74
-    tmp97 = tmp79*tmp96
-    tmp98 = mu_x*tmp97
-    tmp99 = s_Omega*tmp98
-    tmp100 = N_b*beta_1s
-    tmp101 = mu_x*mu_y
-    tmp102 = theta_1c*tmp90
-    tmp103 = (mu_y*mu_y)
-    tmp104 = (1.0/32.0)*tmp103
-    tmp105 = tmp74*tmp87
-    tmp106 = tmp105*tmp86
-    tmp107 = s_Omega*tmp106
-    tmp108 = theta_1s*tmp83
-    tmp109 = s_Omega*tmp108
-    tmp110 = (3.0/32.0)*tmp92
-    tmp111 = q_bar_h*tmp90
-    tmp112 = tmp100*tmp105
-    tmp113 = tmp104*tmp112
-    tmp114 = theta_1c*tmp83
-    tmp115 = (1.0/32.0)*tmp92
-    tmp116 = (3.0/32.0)*tmp103
-    tmp117 = mu_y*s_Omega
-    tmp118 = mu_y*tmp97
-    tmp119 = s_Omega*tmp118
-    tmp120 = mu_z*tmp119
-    tmp121 = (1.0/4.0)*tmp74
-    tmp122 = delta*tmp121*tmp78
-    tmp123 = (3.0/8.0)*tmp106
-    tmp124 = tmp121*tmp79
-    tmp125 = lambda_0*tmp124
-    tmp126 = beta_0_p*tmp83
-    tmp127 = (1.0/6.0)*tmp126
-    tmp128 = tmp86*tmp87
-    tmp129 = tmp128*tmp96
-    tmp130 = theta_tw*tmp129
-    tmp131 = theta_1s*tmp97
-    tmp132 = mu_z*tmp131
-    tmp133 = beta_0*tmp84
-    tmp134 = tmp121*tmp128
-    tmp135 = mu_z*tmp124
-    tmp136 = (beta_0*beta_0)
-    tmp137 = (beta_1c*beta_1c)
-    tmp138 = (1.0/12.0)*beta_0
-    tmp139 = beta_0_p*tmp84
-    tmp140 = theta_0*tmp84
-    tmp141 = theta_tw*tmp90
-    tmp142 = p_bar_h*tmp112
-    tmp143 = (7.0/32.0)*mu_y
-    tmp144 = beta_0*tmp103
-    tmp145 = (1.0/2.0)*tmp112
-    tmp146 = theta_1c*tmp124
-    tmp147 = theta_0*tmp134
-    tmp148 = mu_x*theta_0
-    tmp149 = tmp121*tmp80
-    tmp150 = mu_x*theta_1s
-    tmp151 = theta_tw*tmp98
-    tmp152 = tmp74*tmp80
-    tmp153 = s_Omega*tmp152
-    tmp154 = (1.0/12.0)*theta_0
-    tmp155 = s_Omega*theta_tw
-    tmp156 = (1.0/32.0)*mu_x
-    tmp157 = tmp106*tmp156
-    tmp158 = tmp112*tmp156
-    tmp159 = tmp114*tmp156
-    tmp160 = mu_y*theta_1c
-    tmp161 = lambda_0*s_Omega
-    tmp162 = (1.0/6.0)*beta_0_p
-    tmp163 = beta_0_p*theta_0
-    tmp164 = theta_tw*tmp139
-    tmp165 = beta_1s_p*tmp108
-    tmp166 = (3.0/32.0)*mu_x
-    tmp167 = lambda_1s*tmp108
-    tmp168 = (5.0/32.0)*tmp107
-    tmp169 = s_Omega*tmp82
-    tmp170 = mu_z*tmp83
-    tmp171 = (3.0/4.0)*tmp170
-    tmp172 = (3.0/8.0)*tmp169
-    tmp173 = tmp152*tmp95
-    tmp174 = tmp124*tmp82
-    tmp175 = s_Omega*tmp100
-    tmp176 = tmp87*tmp96
-    tmp177 = tmp175*tmp176
-    tmp178 = (1.0/32.0)*mu_y
-    tmp179 = tmp106*tmp95
-    tmp180 = beta_1c_p*mu_y
-    tmp181 = (1.0/32.0)*tmp109
-    tmp182 = (1.0/32.0)*tmp114
-    tmp183 = tmp117*tmp182
-    tmp184 = lambda_1c*mu_y
-    tmp185 = tmp105*tmp175
-    tmp186 = tmp143*tmp185
-    tmp187 = tmp121*tmp175*tmp87
-    tmp188 = theta_0*tmp187
-    tmp189 = theta_tw*tmp177
-    tmp190 = (beta_1s*beta_1s)
-    tmp191 = s_Omega*tmp135
-    tmp192 = q_bar_h*s_Omega
-    tmp193 = tmp100*tmp176
-    tmp194 = s_Omega*tmp140
-    tmp195 = tmp106*tmp178
-    tmp196 = (1.0/32.0)*tmp112
-    tmp197 = (3.0/32.0)*tmp114
-    tmp198 = mu_x*tmp82
-    tmp199 = beta_0*tmp95
-    tmp200 = s_Omega*theta_1s
-    tmp201 = tmp109*tmp156
-    tmp202 = tmp182*tmp95
-    tmp203 = beta_0*tmp83
-    tmp204 = tmp136*tmp97
-    tmp205 = tmp137*tmp83
-    tmp206 = tmp190*tmp83
-    tmp207 = (1.0/6.0)*mu_x
-    tmp208 = tmp203*tmp207
-    tmp209 = (1.0/6.0)*tmp82
-    tmp210 = (1.0/2.0)*K_beta
-    tmp211 = 1.0/(R_T)
-    tmp212 = (mu_xT*mu_xT)
-    tmp213 = (mu_yT*mu_yT)
-    tmp214 = N_bT*c_T*tmp211
-    tmp215 = a_0T*tmp214
-    tmp216 = tmp121*tmp215
-    tmp217 = (beta_1cT*beta_1cT)
-    tmp218 = tmp215*tmp75
-    tmp219 = tmp217*tmp218
-    tmp220 = (beta_1sT*beta_1sT)
-    tmp221 = tmp215*tmp74
-    tmp222 = a_0T*tmp214*tmp96
-    tmp223 = (beta_0T*beta_0T)*tmp222
-    tmp224 = (1.0/32.0)*tmp221
-    tmp225 = (3.0/32.0)*tmp221
-    tmp226 = math.tan(delta_3T)
-    tmp227 = lambda_0T*mu_xT
-    tmp228 = (1.0/6.0)*beta_0T
-    tmp229 = tmp221*tmp228
-    tmp230 = mu_yT*s_Omega
-    tmp231 = beta_1cT*tmp230
-    tmp232 = beta_1sT*tmp226
-    tmp233 = mu_xT*tmp226
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp74*tmp76 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp74*tmp76*tmp92 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp74*tmp76 - mu_z*tmp99 - s_Omega*tmp89 - theta_tw*tmp99 - tmp100*tmp101*tmp88 - tmp101*tmp102 - tmp104*tmp107 - tmp104*tmp109 - tmp109*tmp110 - tmp81 - tmp85 - tmp91 - tmp94*tmp95
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp74*tmp76 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp74*tmp76 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp74*tmp76*tmp92 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp74*tmp76 - theta_tw*tmp119 - tmp101*tmp91 - tmp102 - tmp111 - tmp113 - tmp114*tmp115 - tmp114*tmp116 - tmp117*tmp94 - tmp120
-    C_H = beta_0_p*tmp134 + beta_1c_p*tmp133 - beta_1c_p*tmp158 + beta_1c_p*tmp159 - beta_1s*tmp117*tmp129 - beta_1s_p*tmp125 - beta_1s_p*tmp127 + beta_1s_p*tmp135 + beta_1s_p*tmp140 + beta_1s_p*tmp141 - beta_1s_p*tmp157 + beta_1s_p*tmp183 + beta_1s_p*tmp186 + lambda_0*tmp123 + lambda_0*tmp131 + lambda_0*tmp151 + lambda_1c*tmp133 - lambda_1c*tmp158 + lambda_1c*tmp159 - lambda_1s*tmp125 - lambda_1s*tmp127 + lambda_1s*tmp135 + lambda_1s*tmp140 + lambda_1s*tmp141 - lambda_1s*tmp157 + lambda_1s*tmp183 + lambda_1s*tmp186 + mu_x*tmp122 + mu_x*tmp164 - mu_y*q_bar_h*tmp168 - mu_y*theta_1s*tmp177 - mu_z*s_Omega*tmp149 - mu_z*tmp123 - mu_z*tmp151 + (1.0/32.0)*p_bar_h*tmp179 - q_bar_h*tmp109*tmp178 - q_bar_h*tmp133 + q_bar_h*tmp158 - q_bar_h*tmp159 - theta_0*tmp172*tmp83 - theta_1c*tmp117*tmp134 - theta_1c*tmp133 + theta_1s*tmp139 - 3.0/32.0*theta_1s*tmp173 - theta_1s*tmp174*tmp95 - tmp101*tmp188 - tmp101*tmp189 - tmp103*tmp130 - tmp103*tmp147 - tmp106*tmp93 + tmp112*tmp138 + tmp125*tmp148 + tmp126*tmp172 - tmp129*tmp150 - tmp130 - tmp132 - tmp135*tmp148 + tmp136*tmp98 + tmp137*tmp98 - tmp142*tmp143 - tmp144*tmp145 - tmp144*tmp146 + tmp149*tmp161 - 1.0/32.0*tmp152*tmp160 - tmp153*tmp154 + tmp153*tmp162 - tmp155*tmp174 - tmp155*tmp81 + (3.0/4.0)*tmp161*tmp82*tmp83 + tmp163*tmp98 + tmp165*tmp166 + tmp166*tmp167 + tmp168*tmp180 + tmp168*tmp184 - tmp169*tmp171 + (1.0/2.0)*tmp179*tmp82 + tmp180*tmp181 + tmp181*tmp184
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp74*tmp76 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp74*tmp76*tmp92 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp74*tmp76 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp74*tmp76 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp74*tmp76 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp74*tmp76 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp74*tmp76 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp74*tmp76 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp74*tmp76 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp74*tmp76 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp74*tmp76 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp74*tmp76 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp74*tmp76 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp74*tmp76 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp74*tmp76 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp74*tmp76 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp74*tmp76 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp74*tmp76 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp74*tmp76 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp74*tmp76 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp74*tmp76 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp74*tmp76 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp74*tmp76 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp74*tmp76 - beta_0*tmp124*tmp200*tmp92 - beta_1c_p*tmp155*tmp90 - beta_1c_p*tmp191 - beta_1c_p*tmp194 - beta_1c_p*tmp201 - beta_1s_p*tmp195 - beta_1s_p*tmp202 - lambda_0*theta_tw*tmp118 - lambda_1c*tmp155*tmp90 - lambda_1c*tmp191 - lambda_1c*tmp194 - lambda_1c*tmp201 - lambda_1s*tmp195 - lambda_1s*tmp202 - 5.0/32.0*mu_x*tmp142 - mu_y*theta_0*tmp125 - mu_y*tmp122 - mu_y*tmp164 - 3.0/8.0*mu_z*tmp185 - 7.0/32.0*q_bar_h*tmp179 - s_Omega*theta_1c*tmp139 - s_Omega*theta_1s*tmp133 - 3.0/8.0*theta_0*tmp203*tmp95 - theta_1c*tmp129*tmp95 - theta_1c*tmp161*tmp97 - theta_tw*tmp124*tmp199 - tmp101*tmp130 - tmp101*tmp147 - tmp107*tmp138 - tmp118*tmp136 - tmp118*tmp163 - tmp118*tmp190 - tmp125*tmp192 - tmp127*tmp192 - tmp138*tmp152 - tmp145*tmp198 - tmp146*tmp198 - tmp150*tmp187 - tmp160*tmp193 - tmp165*tmp178 - tmp167*tmp178 - tmp171*tmp199 - tmp180*tmp196 - tmp180*tmp197 - tmp184*tmp196 - tmp184*tmp197 - tmp185*tmp93 - tmp188*tmp92 - tmp189*tmp92 - tmp189
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp74*tmp76 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp74*tmp76 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp74*tmp76 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp74*tmp76 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp74*tmp76 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp74*tmp76 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp74*tmp76 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp74*tmp76 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp74*tmp76 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp74*tmp76 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp74*tmp76*tmp92 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp74*tmp76 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp74*tmp76 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp74*tmp76*tmp92 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp74*tmp76 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp74*tmp76 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp74*tmp76 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp74*tmp76 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp74*tmp76 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp74*tmp76 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp74*tmp76 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp74*tmp76 + (1.0/8.0)*N_b*c*delta*tmp103*tmp74*tmp76 + (1.0/8.0)*N_b*c*delta*tmp74*tmp76*tmp92 + (1.0/8.0)*N_b*c*delta*tmp74*tmp76 - beta_0*tmp112*tmp207 - (beta_0_p*beta_0_p)*tmp97 - (beta_1c_p*beta_1c_p)*tmp90 - beta_1c_p*lambda_1c*tmp97 - beta_1c_p*tmp193 - beta_1c_p*tmp208 - (beta_1s_p*beta_1s_p)*tmp90 - beta_1s_p*lambda_1s*tmp97 - (lambda_0*lambda_0)*tmp124 - lambda_0*mu_x*tmp134 - 1.0/3.0*lambda_0*tmp126 - (lambda_1c*lambda_1c)*tmp90 - lambda_1c*tmp193 - lambda_1c*tmp208 - (lambda_1s*lambda_1s)*tmp90 - mu_x*tmp106*tmp162 - mu_x*tmp132 - mu_y*mu_z*tmp187 - (mu_z*mu_z)*tmp124 - mu_z*theta_tw*tmp97 - (p_bar_h*p_bar_h)*tmp90 - p_bar_h*s_Omega*tmp129 - (q_bar_h*q_bar_h)*tmp90 - q_bar_h*tmp117*tmp140 - theta_1c*tmp111 - theta_1c*tmp113 - theta_1c*tmp120 - theta_1s*tmp101*tmp175*tmp88 - theta_1s*tmp104*tmp106 - theta_1s*tmp89 - theta_tw*tmp111*tmp117 - theta_tw*tmp81*tmp95 - tmp103*tmp204 - tmp104*tmp205 - tmp107*tmp209 - tmp110*tmp205 - tmp115*tmp206 - tmp116*tmp206 - tmp137*tmp90 - tmp152*tmp209 - tmp154*tmp173 - tmp170*tmp93 - tmp190*tmp90 - tmp200*tmp81 - tmp200*tmp85 - tmp204*tmp92
-    L_h = -tmp175*tmp210
-    M_h = -tmp210*tmp86
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp211*tmp226*tmp74 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp211*tmp226*tmp74 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp211*tmp74 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp211*tmp213*tmp226*tmp74 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp211*tmp74 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp211*tmp226*tmp74 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp211*tmp74 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp211*tmp226*tmp74 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp211*tmp74 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp211*tmp74 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp211*tmp220*tmp226*tmp74 + (1.0/8.0)*N_bT*c_T*delta_T*tmp211*tmp212*tmp74 + (1.0/8.0)*N_bT*c_T*delta_T*tmp211*tmp213*tmp74 + (1.0/8.0)*N_bT*c_T*delta_T*tmp211*tmp74 - 1.0/12.0*beta_0T*beta_1cT*tmp221*tmp233 - beta_1cT*tmp212*tmp218*tmp232 - beta_1cT*tmp216*tmp227 - beta_1sT*mu_xT*tmp229 - beta_1sT*mu_zT*tmp216*tmp230 - (lambda_0T*lambda_0T)*tmp216 - lambda_0T*tmp221*tmp226*tmp228 - lambda_0T*tmp222*tmp226*tmp231 - (mu_zT*mu_zT)*tmp216 - 1.0/6.0*mu_zT*theta_0T*tmp221 - tmp212*tmp217*tmp225 - tmp212*tmp220*tmp224 - tmp212*tmp223 - tmp213*tmp217*tmp224 - tmp213*tmp220*tmp225 - tmp213*tmp223 - tmp218*tmp220 - tmp219*tmp230*tmp233 - tmp219 - tmp222*tmp227*tmp232 - tmp229*tmp231
-    tmp234 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp234
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp234
-    tmp235 = math.sin(gamma_s)
-    tmp236 = lambda_0 - mu_z
-    tmp237 = tmp236**8.0
-    tmp238 = Omega*R*lambda_0*tmp237
-    tmp239 = tmp235*tmp238
-    tmp240 = math.cos(gamma_s)
-    tmp241 = h_R*tmp240 - tmp235*x_cg
-    tmp242 = 1.0/(R)
-    tmp243 = mu_x*tmp242
-    tmp244 = tmp236*tmp242
-    tmp245 = (mu_y*mu_y)/(R*R)
-    tmp246 = tmp237 + 1.0e-40
-    tmp247 = k_f/(tmp246 + (((tmp241*tmp241)*tmp245 + ((tmp241*tmp243 + tmp244*(h_R*tmp235 + tmp240*x_cg))*(tmp241*tmp243 + tmp244*(h_R*tmp235 + tmp240*x_cg))))*((tmp241*tmp241)*tmp245 + ((tmp241*tmp243 + tmp244*(h_R*tmp235 + tmp240*x_cg))*(tmp241*tmp243 + tmp244*(h_R*tmp235 + tmp240*x_cg))))*((tmp241*tmp241)*tmp245 + ((tmp241*tmp243 + tmp244*(h_R*tmp235 + tmp240*x_cg))*(tmp241*tmp243 + tmp244*(h_R*tmp235 + tmp240*x_cg))))*((tmp241*tmp241)*tmp245 + ((tmp241*tmp243 + tmp244*(h_R*tmp235 + tmp240*x_cg))*(tmp241*tmp243 + tmp244*(h_R*tmp235 + tmp240*x_cg))))))
-    tmp248 = tmp239*tmp247 + u
-    tmp249 = tmp248*abs(tmp248)
-    tmp250 = X_f0*tmp249
-    tmp251 = (v*v)
-    tmp252 = tmp238*tmp240
-    tmp253 = tmp247*tmp252 - w
-    tmp254 = -tmp253
-    tmp255 = (tmp248*tmp248) + (tmp254*tmp254)
-    tmp256 = tmp251 + tmp255
-    tmp257 = math.sqrt(tmp255 + math.exp(-tmp255))
-    tmp258 = 0.76604444311897801*tmp257
-    tmp259 = math.atan2(tmp254, ((tmp248) if (tmp248 > tmp258) else (tmp258)))
-    tmp260 = (tmp259*tmp259)
-    tmp261 = (tmp259*tmp259*tmp259)
-    tmp262 = 1.0/(tmp257)
-    tmp263 = tmp248*tmp262
-    tmp264 = 5.7587704831436314*tmp263 - 4.411474127809771
-    tmp265 = tmp256 + math.exp(-tmp256)
-    tmp266 = tmp251/tmp265
-    tmp267 = 1.3949308436346985 - 3.3761185149839424*tmp266
-    tmp268 = ((1.0) if (tmp263 >= 0.93969262078590843) else (0.0) if (tmp263 <= 0.76604444311897801) else ((tmp264*tmp264*tmp264)*(-86.38155724715447*tmp263 + 6.0*(tmp264*tmp264) + 76.172111917146566)))*((1.0) if (tmp266 <= 0.11697777844051097) else (0.0) if (tmp266 >= 0.41317591116653473) else ((tmp267*tmp267*tmp267)*(50.641777724759135*tmp266 + 6.0*(tmp267*tmp267) - 10.923962654520478)))
-    tmp269 = 1.0/(V_ref_f*V_ref_f)
-    tmp270 = 1.0/(rho_ref_f)
-    tmp271 = rho*tmp269*tmp270
-    tmp272 = tmp271*(tmp250 + tmp268*(-tmp250 + tmp256*(X_f0 + X_f1*tmp259 + X_f2*tmp260 + X_f3*tmp261)))
-    tmp273 = X_ftp00*tmp249
-    tmp274 = (1.0/9.0)*math.pi
-    tmp275 = 1.0/(math.pi)
-    tmp276 = 36.0*tmp275
-    tmp277 = tmp276*(tmp259 + tmp274)
-    tmp278 = 0.2679491924311227*tmp263
-    tmp279 = tmp254*tmp262
-    tmp280 = -tmp279
-    tmp281 = (tmp278 < tmp280)
-    tmp282 = (1.0/12.0)*math.pi
-    tmp283 = tmp276*(tmp259 + tmp282)
-    tmp284 = 0.17632698070846498*tmp263
-    tmp285 = (tmp284 < tmp280)
-    tmp286 = (1.0/18.0)*math.pi
-    tmp287 = tmp276*(tmp259 + tmp286)
-    tmp288 = 0.087488663525924007*tmp263
-    tmp289 = (tmp288 < tmp280)
-    tmp290 = (1.0/36.0)*math.pi
-    tmp291 = tmp276*(tmp259 + tmp290)
-    tmp292 = (tmp279 < 0.0)
-    tmp293 = tmp259*tmp276
-    tmp294 = (tmp288 > tmp279)
-    tmp295 = -tmp290
-    tmp296 = tmp276*(tmp259 + tmp295)
-    tmp297 = (tmp284 > tmp279)
-    tmp298 = -tmp286
-    tmp299 = tmp276*(tmp259 + tmp298)
-    tmp300 = (tmp278 > tmp279)
-    tmp301 = -tmp282
-    tmp302 = tmp276*(tmp259 + tmp301)
-    tmp303 = v/math.sqrt(tmp265)
-    tmp304 = math.asin(((-0.64278760968653925) if (tmp303 < -0.64278760968653925) else (0.64278760968653925) if (tmp303 > 0.64278760968653925) else (tmp303)))
-    tmp305 = (tmp304*tmp304)
-    tmp306 = (tmp304*tmp304*tmp304)
-    tmp307 = Y_f90*v*abs(v)
-    tmp308 = -tmp307
-    tmp309 = tmp248*v
-    tmp310 = Y_f0*tmp249 + Y_f1*tmp309 + tmp308
-    tmp311 = tmp271*(tmp268*(tmp256*(Y_f0 + Y_f1*tmp304 + Y_f2*tmp305 + Y_f3*tmp306) - tmp310) + tmp310)
-    tmp312 = Y_ftp00*tmp249
-    tmp313 = tmp276*(tmp274 + tmp304)
-    tmp314 = (tmp303 < -0.25881904510252074)
-    tmp315 = tmp276*(tmp282 + tmp304)
-    tmp316 = (tmp303 < -0.17364817766693033)
-    tmp317 = tmp276*(tmp286 + tmp304)
-    tmp318 = (tmp303 < -0.087155742747658166)
-    tmp319 = tmp276*(tmp290 + tmp304)
-    tmp320 = (tmp303 < 0.0)
-    tmp321 = -Y_ftp05
-    tmp322 = tmp276*tmp304
-    tmp323 = (tmp303 < 0.087155742747658166)
-    tmp324 = tmp276*(tmp295 + tmp304)
-    tmp325 = (tmp303 < 0.17364817766693033)
-    tmp326 = tmp276*(tmp298 + tmp304)
-    tmp327 = (tmp303 < 0.25881904510252074)
-    tmp328 = tmp276*(tmp301 + tmp304)
-    tmp329 = 18.0*tmp275
-    tmp330 = tmp309*tmp329
-    tmp331 = tmp330*(-Y_ftm05 - tmp321)
-    tmp332 = Z_f90*tmp254*abs(tmp253)
-    tmp333 = -tmp332
-    tmp334 = tmp248*tmp254
-    tmp335 = Z_f0*tmp249 + Z_f1*tmp334 + tmp333
-    tmp336 = tmp271*(tmp268*(tmp256*(Z_f0 + Z_f1*tmp259 + Z_f2*tmp260 + Z_f3*tmp261) - tmp335) + tmp335)
-    tmp337 = Z_ftp00*tmp249
-    tmp338 = -Z_ftp05
-    tmp339 = tmp329*tmp334
-    tmp340 = tmp339*(-Z_ftm05 - tmp338)
-    tmp341 = tmp332*x_fp
-    tmp342 = M_f0*tmp249 + M_f1*tmp334 + tmp341
-    tmp343 = tmp271*(tmp268*(tmp256*(M_f0 + M_f1*tmp259 + M_f2*tmp260 + M_f3*tmp261) - tmp342) + tmp342)
-    tmp344 = -M_ftp05
-    tmp345 = M_ftp00*tmp249 + tmp339*(-M_ftm05 - tmp344) + tmp341
-    tmp346 = -tmp307*x_fs
-    tmp347 = N_f0*tmp249 + N_f1*tmp309 + tmp346
-    tmp348 = tmp271*(tmp268*(tmp256*(N_f0 + N_f1*tmp304 + N_f2*tmp305 + N_f3*tmp306) - tmp347) + tmp347)
-    tmp349 = -N_ftp05
-    tmp350 = N_ftp00*tmp249 + tmp330*(-N_ftm05 - tmp349) + tmp346
-    tmp351 = h_R - h_tp
-    tmp352 = -l_tp + x_cg
-    tmp353 = -tmp235*tmp352 + tmp240*tmp351
-    tmp354 = k_tp/(tmp246 + ((tmp245*(tmp353*tmp353) + ((tmp243*tmp353 + tmp244*(tmp235*tmp351 + tmp240*tmp352))*(tmp243*tmp353 + tmp244*(tmp235*tmp351 + tmp240*tmp352))))*(tmp245*(tmp353*tmp353) + ((tmp243*tmp353 + tmp244*(tmp235*tmp351 + tmp240*tmp352))*(tmp243*tmp353 + tmp244*(tmp235*tmp351 + tmp240*tmp352))))*(tmp245*(tmp353*tmp353) + ((tmp243*tmp353 + tmp244*(tmp235*tmp351 + tmp240*tmp352))*(tmp243*tmp353 + tmp244*(tmp235*tmp351 + tmp240*tmp352))))*(tmp245*(tmp353*tmp353) + ((tmp243*tmp353 + tmp244*(tmp235*tmp351 + tmp240*tmp352))*(tmp243*tmp353 + tmp244*(tmp235*tmp351 + tmp240*tmp352))))))
-    tmp355 = -h_tp*q + tmp239*tmp354 + u
-    tmp356 = l_tp*q - tmp252*tmp354 + w
-    tmp357 = math.sin(alpha_0tp)
-    tmp358 = math.cos(alpha_0tp)
-    tmp359 = tmp355*tmp357 + tmp356*tmp358
-    tmp360 = tmp355*tmp358 - tmp356*tmp357
-    tmp361 = (tmp359*tmp359) + (tmp360*tmp360)
-    tmp362 = math.sqrt(tmp361 + math.exp(-tmp361))
-    tmp363 = 0.76604444311897801*tmp362
-    tmp364 = math.atan2(tmp359, ((tmp360) if (tmp360 > tmp363) else (tmp363)))
-    tmp365 = 1.0/(tmp362)
-    tmp366 = C_Ntp*tmp359*tmp365
-    tmp367 = tmp360*tmp365
-    tmp368 = 5.7587704831436314*tmp367 - 4.411474127809771
-    tmp369 = (1.0/2.0)*rho
-    tmp370 = S_tp*tmp369*((tmp355*tmp355) + (tmp356*tmp356))*(tmp366 + (a_tp*(c_tp3*(tmp364*tmp364*tmp364) + tmp364) - tmp366)*((1.0) if (tmp367 >= 0.93969262078590843) else (0.0) if (tmp367 <= 0.76604444311897801) else ((tmp368*tmp368*tmp368)*(-86.38155724715447*tmp367 + 6.0*(tmp368*tmp368) + 76.172111917146566))))
-    tmp371 = -h_fn*q + u
-    tmp372 = h_fn*p - l_fn*r + v
-    tmp373 = math.sin(beta_0fn)
-    tmp374 = math.cos(beta_0fn)
-    tmp375 = tmp371*tmp373 + tmp372*tmp374
-    tmp376 = tmp371*tmp374 - tmp372*tmp373
-    tmp377 = (tmp375*tmp375) + (tmp376*tmp376)
-    tmp378 = math.sqrt(tmp377 + math.exp(-tmp377))
-    tmp379 = 0.76604444311897801*tmp378
-    tmp380 = math.atan2(tmp375, ((tmp376) if (tmp376 > tmp379) else (tmp379)))
-    tmp381 = 1.0/(tmp378)
-    tmp382 = C_Nfn*tmp375*tmp381
-    tmp383 = tmp376*tmp381
-    tmp384 = 5.7587704831436314*tmp383 - 4.411474127809771
-    tmp385 = S_fn*tmp369*((tmp371*tmp371) + (tmp372*tmp372))*(tmp382 + (a_fn*(c_fn3*(tmp380*tmp380*tmp380) + tmp380) - tmp382)*((1.0) if (tmp383 >= 0.93969262078590843) else (0.0) if (tmp383 <= 0.76604444311897801) else ((tmp384*tmp384*tmp384)*(-86.38155724715447*tmp383 + 6.0*(tmp384*tmp384) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp269*tmp270*(tmp268*(tmp256*((X_ftm20 + tmp277*(X_ftm15 - X_ftm20)) if tmp281 else (X_ftm15 + tmp283*(X_ftm10 - X_ftm15)) if tmp285 else (X_ftm10 + tmp287*(X_ftm05 - X_ftm10)) if tmp289 else (X_ftm05 + tmp291*(-X_ftm05 + X_ftp00)) if tmp292 else (X_ftp00 + tmp293*(-X_ftp00 + X_ftp05)) if tmp294 else (X_ftp05 + tmp296*(-X_ftp05 + X_ftp10)) if tmp297 else (X_ftp10 + tmp299*(-X_ftp10 + X_ftp15)) if tmp300 else (X_ftp15 + tmp302*(-X_ftp15 + X_ftp20))) - tmp273) + tmp273) - tmp272) + tmp272
-    Y_fuselage = s_ft*(rho*tmp269*tmp270*(tmp268*(tmp256*((Y_ftm20 + tmp313*(Y_ftm15 - Y_ftm20)) if tmp314 else (Y_ftm15 + tmp315*(Y_ftm10 - Y_ftm15)) if tmp316 else (Y_ftm10 + tmp317*(Y_ftm05 - Y_ftm10)) if tmp318 else (Y_ftm05 + tmp319*(-Y_ftm05 + Y_ftp00)) if tmp320 else (Y_ftp00 + tmp322*(-Y_ftp00 - tmp321)) if tmp323 else (Y_ftp05 + tmp324*(-Y_ftp05 + Y_ftp10)) if tmp325 else (Y_ftp10 + tmp326*(-Y_ftp10 + Y_ftp15)) if tmp327 else (Y_ftp15 + tmp328*(-Y_ftp15 + Y_ftp20))) + tmp307 - tmp312 - tmp331) + tmp308 + tmp312 + tmp331) - tmp311) + tmp311
-    Z_fuselage = s_ft*(rho*tmp269*tmp270*(tmp268*(tmp256*((Z_ftm20 + tmp277*(Z_ftm15 - Z_ftm20)) if tmp281 else (Z_ftm15 + tmp283*(Z_ftm10 - Z_ftm15)) if tmp285 else (Z_ftm10 + tmp287*(Z_ftm05 - Z_ftm10)) if tmp289 else (Z_ftm05 + tmp291*(-Z_ftm05 + Z_ftp00)) if tmp292 else (Z_ftp00 + tmp293*(-Z_ftp00 - tmp338)) if tmp294 else (Z_ftp05 + tmp296*(-Z_ftp05 + Z_ftp10)) if tmp297 else (Z_ftp10 + tmp299*(-Z_ftp10 + Z_ftp15)) if tmp300 else (Z_ftp15 + tmp302*(-Z_ftp15 + Z_ftp20))) + tmp332 - tmp337 - tmp340) + tmp333 + tmp337 + tmp340) - tmp336) + tmp336
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp269*tmp270*(tmp268*(tmp256*((M_ftm20 + tmp277*(M_ftm15 - M_ftm20)) if tmp281 else (M_ftm15 + tmp283*(M_ftm10 - M_ftm15)) if tmp285 else (M_ftm10 + tmp287*(M_ftm05 - M_ftm10)) if tmp289 else (M_ftm05 + tmp291*(-M_ftm05 + M_ftp00)) if tmp292 else (M_ftp00 + tmp293*(-M_ftp00 - tmp344)) if tmp294 else (M_ftp05 + tmp296*(-M_ftp05 + M_ftp10)) if tmp297 else (M_ftp10 + tmp299*(-M_ftp10 + M_ftp15)) if tmp300 else (M_ftp15 + tmp302*(-M_ftp15 + M_ftp20))) - tmp345) + tmp345) - tmp343) + tmp343
-    N_fuselage = s_ft*(rho*tmp269*tmp270*(tmp268*(tmp256*((N_ftm20 + tmp313*(N_ftm15 - N_ftm20)) if tmp314 else (N_ftm15 + tmp315*(N_ftm10 - N_ftm15)) if tmp316 else (N_ftm10 + tmp317*(N_ftm05 - N_ftm10)) if tmp318 else (N_ftm05 + tmp319*(-N_ftm05 + N_ftp00)) if tmp320 else (N_ftp00 + tmp322*(-N_ftp00 - tmp349)) if tmp323 else (N_ftp05 + tmp324*(-N_ftp05 + N_ftp10)) if tmp325 else (N_ftp10 + tmp326*(-N_ftp10 + N_ftp15)) if tmp327 else (N_ftp15 + tmp328*(-N_ftp15 + N_ftp20))) - tmp350) + tmp350) - tmp348) + tmp348
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp370
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp370
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp385
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp385
-    M_fin = 0.0
-    N_fin = l_fn*tmp385
-    tmp386 = math.sin(gamma_s)
-    tmp387 = (R*R*R*R)
-    tmp388 = (Omega*Omega)
-    tmp389 = math.pi*rho*tmp388
-    tmp390 = tmp387*tmp389
-    tmp391 = tmp386*tmp390
-    tmp392 = math.cos(gamma_s)
-    tmp393 = tmp390*tmp392
-    tmp394 = C_H*tmp393
-    tmp395 = C_Y*tmp390
-    tmp396 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp389*(1.0 - k_fin)
-    tmp397 = C_H*tmp391
-    tmp398 = C_T*tmp393
-    tmp399 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp391 + X_fin + X_fuselage + X_tailplane - tmp394
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp395 + tmp396
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp397 - tmp398
-    L = L_fin + L_fuselage + L_h*tmp392 + L_tailplane + h_R*tmp395 + h_T*tmp396 - tmp386*tmp399
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp386*tmp387*tmp388 - tmp394) + x_cg*(-tmp397 - tmp398)
-    N = L_h*tmp386 + N_fin + N_fuselage + N_tailplane - l_T*tmp396 + tmp392*tmp399 - tmp395*x_cg
-    tmp400 = 1.0/(M_a)
-    tmp401 = g*math.cos(Theta)
-    tmp402 = (I_xz*I_xz)
-    tmp403 = 1.0/((I_xx*I_zz - tmp402))
-    tmp404 = q*r
-    tmp405 = p*q
-    tmp406 = I_xz*tmp405
-    tmp407 = I_yy*tmp404
-    tmp408 = I_xz*tmp404
-    u_dot = X*tmp400 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp400 + p*w - r*u + tmp401*math.sin(Phi)
-    w_dot = Z*tmp400 - p*v + q*u + tmp401*math.cos(Phi)
-    p_dot = tmp403*(I_xx*tmp406 + I_xz*N - I_yy*tmp406 - (I_zz*I_zz)*tmp404 + I_zz*L + I_zz*tmp406 + I_zz*tmp407 - tmp402*tmp404)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp403*((I_xx*I_xx)*tmp405 - I_xx*I_yy*tmp405 + I_xx*N - I_xx*tmp408 + I_xz*L + I_xz*tmp407 - I_zz*tmp408 + tmp402*tmp405)
-    tmp409 = 1.0/(Omega*Omega)
-    tmp410 = math.cos(gamma_s)
-    tmp411 = math.sin(gamma_s)
-    p_bar_h_p = tmp409*(p_dot*tmp410 + r_dot*tmp411)
-    q_bar_h_p = q_dot*tmp409
-    r_bar_h_p = tmp409*(-p_dot*tmp411 + r_dot*tmp410)
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T
+    (
+        Q_R, Q_T,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_h, L_tailplane, M_fin, M_fuselage, M_h,
+        M_tailplane, N_fin, N_fuselage, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- stage: p_bar_h_p, q_bar_h_p, r_bar_h_p, Omega_dot
+    tmp1 = 1.0/(Omega*Omega)
+    tmp2 = math.cos(gamma_s)
+    tmp3 = math.sin(gamma_s)
+    p_bar_h_p = tmp1*(p_dot*tmp2 + r_dot*tmp3)
+    q_bar_h_p = q_dot*tmp1
+    r_bar_h_p = tmp1*(-p_dot*tmp3 + r_dot*tmp2)
     Omega_dot = (-Q_T*g_T + Q_e - Q_zeta)/(I_R - I_beta*N_b)
+    # --- stage: Omega_p
     Omega_p = Omega_dot/(Omega*Omega)
-    tmp412 = math.tan(Theta)
-    tmp413 = math.sin(Phi)
-    tmp414 = q*tmp413
-    tmp415 = math.cos(Phi)
-    tmp416 = r*tmp415
-    tmp417 = math.cos(Theta)
-    tmp418 = 1.0/(tmp417)
-    tmp419 = math.sin(Psi)
-    tmp420 = math.sin(Theta)
-    tmp421 = math.cos(Psi)
-    tmp422 = tmp413*tmp421
-    tmp423 = tmp413*tmp419
-    tmp424 = tmp415*tmp421
-    tmp425 = tmp417*u
-    tmp426 = (Omega*Omega)
-    tmp427 = 1.0/(I_beta)
-    tmp428 = 1.0/(tmp426)
-    tmp429 = tmp427*tmp428
-    tmp430 = K_beta*tmp429
-    tmp431 = (R*R*R*R)
-    tmp432 = c*rho*tmp427*tmp431
-    tmp433 = a_0*tmp432
-    tmp434 = (1.0/6.0)*tmp433
-    tmp435 = lambda_0*tmp434
-    tmp436 = (1.0/8.0)*a_0*tmp432
-    tmp437 = beta_0_p*tmp436
-    tmp438 = mu_z*tmp434
-    tmp439 = theta_0*tmp436
-    tmp440 = theta_tw*tmp433
-    tmp441 = (1.0/10.0)*tmp440
-    tmp442 = beta_1s_p*tmp433
-    tmp443 = (1.0/12.0)*mu_x
-    tmp444 = tmp442*tmp443
-    tmp445 = lambda_1s*tmp433
-    tmp446 = tmp443*tmp445
-    tmp447 = mu_x*tmp434
-    tmp448 = (mu_x*mu_x)
-    tmp449 = (mu_y*mu_y)
-    tmp450 = (1.0/12.0)*tmp440
-    tmp451 = (1.0/12.0)*tmp433
-    tmp452 = mu_y*s_Omega
-    tmp453 = beta_1c_p*tmp451*tmp452
-    tmp454 = tmp451*tmp452
-    tmp455 = lambda_1c*tmp454
-    tmp456 = tmp434*tmp452
-    tmp457 = p_bar_h*s_Omega
-    tmp458 = tmp433*tmp443
-    tmp459 = q_bar_h*tmp454
-    tmp460 = 2.0*beta_1s_p
-    tmp461 = mu_x*tmp452
-    tmp462 = tmp436*tmp461
-    tmp463 = (1.0/16.0)*tmp433
-    tmp464 = tmp449*tmp463
-    tmp465 = tmp448*tmp463
-    tmp466 = 2.0*tmp457
-    tmp467 = beta_1c_p*tmp436
-    tmp468 = lambda_1c*tmp436
-    tmp469 = q_bar_h*tmp436
-    tmp470 = theta_1c*tmp436
-    tmp471 = beta_0*tmp447
-    tmp472 = (3.0/16.0)*tmp433
-    tmp473 = theta_1c*tmp449
-    tmp474 = (1.0/4.0)*tmp433
-    tmp475 = lambda_0*tmp452
-    tmp476 = tmp474*tmp475
-    tmp477 = beta_0_p*tmp456
-    tmp478 = theta_0*tmp433
-    tmp479 = (1.0/3.0)*tmp452
-    tmp480 = mu_z*tmp474
-    tmp481 = tmp452*tmp480
-    tmp482 = (1.0/4.0)*tmp440
-    tmp483 = theta_1s*tmp436
-    tmp484 = tmp461*tmp483
-    tmp485 = 2.0*q_bar_h
-    tmp486 = 2.0*beta_1c_p
-    tmp487 = p_bar_h_p*s_Omega
-    tmp488 = beta_1s_p*tmp436
-    tmp489 = lambda_0*mu_x
-    tmp490 = tmp474*tmp489
-    tmp491 = beta_0_p*tmp447
-    tmp492 = (1.0/3.0)*mu_x
-    tmp493 = mu_x*tmp480
-    tmp494 = tmp436*tmp457
-    tmp495 = theta_1s*tmp464
-    tmp496 = beta_0*tmp456
-    tmp497 = tmp461*tmp470
-    tmp498 = (lambda_0*lambda_0)
-    tmp499 = lambda_0 - mu_z
-    tmp500 = math.sqrt(tmp448 + tmp449 + (tmp499*tmp499) + 1.0/1000000000000000000000000.0)
-    tmp501 = abs(tmp499)
-    tmp502 = tmp500 + tmp501
-    tmp503 = 1.0/(tmp502*tmp502)
-    tmp504 = tmp448*tmp503
-    tmp505 = tmp449*tmp503
-    tmp506 = tmp504 + tmp505
-    tmp507 = 4096.0*tmp504
-    tmp508 = (math.pi*math.pi)
-    tmp509 = 225.0*tmp508
-    tmp510 = tmp504*tmp509 - tmp507 + 4096.0
-    tmp511 = 4096.0*tmp505
-    tmp512 = tmp505*tmp509 - tmp511
-    tmp513 = 1.0/((tmp510 + tmp512))
-    tmp514 = tmp500*tmp513
-    tmp515 = lambda_1c*mu_x
-    tmp516 = 960.0*math.pi/tmp502
-    tmp517 = tmp514*tmp516
-    tmp518 = math.pi*Omega
-    tmp519 = (3.0/8.0)*tmp518
-    tmp520 = tmp513*(lambda_0*tmp501/tmp500 + tmp500)
-    tmp521 = (1.0/2.0)*tmp520/(tmp506 + 1.0)
-    tmp522 = lambda_1s*tmp521
-    tmp523 = tmp516*tmp520
-    tmp524 = lambda_1c*tmp521
-    tmp525 = tmp461*tmp503*(225.0*tmp508 - 8192.0)
-    tmp526 = (45.0/16.0)*tmp518
-    tmp527 = -Omega + Omega_0
-    tmp528 = 1.0/(tau_act)
-    tmp529 = beta_1c*beta_1c_p
-    tmp530 = beta_1s*beta_1s_p
-    tmp531 = C_zeta*tmp427/Omega + Omega_p
-    tmp532 = 2.0*beta_0
-    tmp533 = (beta_1c*beta_1c)
-    tmp534 = (beta_1s*beta_1s)
-    tmp535 = lambda_0*tmp433
-    tmp536 = theta_tw*tmp436
-    tmp537 = (beta_0*beta_0)*tmp436
-    tmp538 = theta_1s*tmp463
-    tmp539 = (1.0/32.0)*tmp433
-    tmp540 = tmp449*tmp539
-    tmp541 = (3.0/32.0)*tmp433
-    tmp542 = beta_0*tmp434
-    tmp543 = mu_y*p_bar_h
-    tmp544 = mu_x*tmp483
-    tmp545 = beta_1c*theta_1s
-    tmp546 = beta_0*theta_1s
-    tmp547 = q_bar_h*tmp452
-    tmp548 = (1.0/16.0)*tmp440
-    tmp549 = K_zeta*tmp427*tmp428 - 1.0
-    tmp550 = 2.0*beta_0_p
-    tmp551 = (1.0/3.0)*tmp535
-    tmp552 = (1.0/3.0)*mu_z*tmp433
-    tmp553 = beta_0_p*tmp474
-    tmp554 = beta_1s*tmp439
-    tmp555 = beta_0*tmp433
-    tmp556 = (1.0/2.0)*mu_z*tmp555
-    tmp557 = (3.0/8.0)*tmp555
-    tmp558 = mu_x*tmp474
-    tmp559 = beta_1c*beta_1s
-    tmp560 = beta_0*tmp436
-    tmp561 = beta_1c*tmp449
-    tmp562 = beta_1s*theta_0
-    tmp563 = beta_1s*tmp449
-    tmp564 = (1.0/24.0)*tmp440
-    tmp565 = (1.0/24.0)*mu_x
-    tmp566 = theta_1s*tmp433
-    tmp567 = tmp565*tmp566
-    tmp568 = (1.0/24.0)*tmp566
-    tmp569 = beta_1c*q_bar_h
-    tmp570 = beta_0*tmp536
-    tmp571 = beta_1s*tmp448
-    tmp572 = theta_1c*tmp565
-    tmp573 = theta_tw*tmp452
-    tmp574 = theta_1c*tmp452
-    tmp575 = tmp433*tmp572
-    tmp576 = tmp442*tmp452
-    tmp577 = (1.0/12.0)*beta_1c
-    tmp578 = tmp445*tmp452
-    tmp579 = (1.0/24.0)*theta_1s
-    tmp580 = beta_1s*tmp474
-    tmp581 = beta_1c*tmp439
-    tmp582 = tmp440*tmp443*tmp452
-    tmp583 = (1.0/3.0)*lambda_0
+    # --- outputs
+    tmp4 = math.tan(Theta)
+    tmp5 = math.sin(Phi)
+    tmp6 = q*tmp5
+    tmp7 = math.cos(Phi)
+    tmp8 = r*tmp7
+    tmp9 = math.cos(Theta)
+    tmp10 = 1.0/(tmp9)
+    tmp11 = math.sin(Psi)
+    tmp12 = math.sin(Theta)
+    tmp13 = math.cos(Psi)
+    tmp14 = tmp13*tmp5
+    tmp15 = tmp11*tmp5
+    tmp16 = tmp13*tmp7
+    tmp17 = tmp9*u
+    tmp18 = (Omega*Omega)
+    tmp19 = 1.0/(I_beta)
+    tmp20 = 1.0/(tmp18)
+    tmp21 = tmp19*tmp20
+    tmp22 = K_beta*tmp21
+    tmp23 = (R*R*R*R)
+    tmp24 = c*rho*tmp19*tmp23
+    tmp25 = a_0*tmp24
+    tmp26 = (1.0/6.0)*tmp25
+    tmp27 = lambda_0*tmp26
+    tmp28 = (1.0/8.0)*a_0*tmp24
+    tmp29 = beta_0_p*tmp28
+    tmp30 = mu_z*tmp26
+    tmp31 = theta_0*tmp28
+    tmp32 = theta_tw*tmp25
+    tmp33 = (1.0/10.0)*tmp32
+    tmp34 = beta_1s_p*tmp25
+    tmp35 = (1.0/12.0)*mu_x
+    tmp36 = tmp34*tmp35
+    tmp37 = lambda_1s*tmp25
+    tmp38 = tmp35*tmp37
+    tmp39 = mu_x*tmp26
+    tmp40 = (mu_x*mu_x)
+    tmp41 = (mu_y*mu_y)
+    tmp42 = (1.0/12.0)*tmp32
+    tmp43 = (1.0/12.0)*tmp25
+    tmp44 = mu_y*s_Omega
+    tmp45 = beta_1c_p*tmp43*tmp44
+    tmp46 = tmp43*tmp44
+    tmp47 = lambda_1c*tmp46
+    tmp48 = tmp26*tmp44
+    tmp49 = p_bar_h*s_Omega
+    tmp50 = tmp25*tmp35
+    tmp51 = q_bar_h*tmp46
+    tmp52 = 2.0*beta_1s_p
+    tmp53 = mu_x*tmp44
+    tmp54 = tmp28*tmp53
+    tmp55 = (1.0/16.0)*tmp25
+    tmp56 = tmp41*tmp55
+    tmp57 = tmp40*tmp55
+    tmp58 = 2.0*tmp49
+    tmp59 = beta_1c_p*tmp28
+    tmp60 = lambda_1c*tmp28
+    tmp61 = q_bar_h*tmp28
+    tmp62 = theta_1c*tmp28
+    tmp63 = beta_0*tmp39
+    tmp64 = (3.0/16.0)*tmp25
+    tmp65 = theta_1c*tmp41
+    tmp66 = (1.0/4.0)*tmp25
+    tmp67 = lambda_0*tmp44
+    tmp68 = tmp66*tmp67
+    tmp69 = beta_0_p*tmp48
+    tmp70 = theta_0*tmp25
+    tmp71 = (1.0/3.0)*tmp44
+    tmp72 = mu_z*tmp66
+    tmp73 = tmp44*tmp72
+    tmp74 = (1.0/4.0)*tmp32
+    tmp75 = theta_1s*tmp28
+    tmp76 = tmp53*tmp75
+    tmp77 = 2.0*q_bar_h
+    tmp78 = 2.0*beta_1c_p
+    tmp79 = p_bar_h_p*s_Omega
+    tmp80 = beta_1s_p*tmp28
+    tmp81 = lambda_0*mu_x
+    tmp82 = tmp66*tmp81
+    tmp83 = beta_0_p*tmp39
+    tmp84 = (1.0/3.0)*mu_x
+    tmp85 = mu_x*tmp72
+    tmp86 = tmp28*tmp49
+    tmp87 = theta_1s*tmp56
+    tmp88 = beta_0*tmp48
+    tmp89 = tmp53*tmp62
+    tmp90 = (lambda_0*lambda_0)
+    tmp91 = lambda_0 - mu_z
+    tmp92 = math.sqrt(tmp40 + tmp41 + (tmp91*tmp91) + 1.0/1000000000000000000000000.0)
+    tmp93 = abs(tmp91)
+    tmp94 = tmp92 + tmp93
+    tmp95 = 1.0/(tmp94*tmp94)
+    tmp96 = tmp40*tmp95
+    tmp97 = tmp41*tmp95
+    tmp98 = tmp96 + tmp97
+    tmp99 = 4096.0*tmp96
+    tmp100 = (math.pi*math.pi)
+    tmp101 = 225.0*tmp100
+    tmp102 = tmp101*tmp96 - tmp99 + 4096.0
+    tmp103 = 4096.0*tmp97
+    tmp104 = tmp101*tmp97 - tmp103
+    tmp105 = 1.0/((tmp102 + tmp104))
+    tmp106 = tmp105*tmp92
+    tmp107 = lambda_1c*mu_x
+    tmp108 = 960.0*math.pi/tmp94
+    tmp109 = tmp106*tmp108
+    tmp110 = math.pi*Omega
+    tmp111 = (3.0/8.0)*tmp110
+    tmp112 = tmp105*(lambda_0*tmp93/tmp92 + tmp92)
+    tmp113 = (1.0/2.0)*tmp112/(tmp98 + 1.0)
+    tmp114 = lambda_1s*tmp113
+    tmp115 = tmp108*tmp112
+    tmp116 = lambda_1c*tmp113
+    tmp117 = tmp53*tmp95*(225.0*tmp100 - 8192.0)
+    tmp118 = (45.0/16.0)*tmp110
+    tmp119 = -Omega + Omega_0
+    tmp120 = 1.0/(tau_act)
+    tmp121 = beta_1c*beta_1c_p
+    tmp122 = beta_1s*beta_1s_p
+    tmp123 = C_zeta*tmp19/Omega + Omega_p
+    tmp124 = 2.0*beta_0
+    tmp125 = (beta_1c*beta_1c)
+    tmp126 = (beta_1s*beta_1s)
+    tmp127 = lambda_0*tmp25
+    tmp128 = theta_tw*tmp28
+    tmp129 = (beta_0*beta_0)*tmp28
+    tmp130 = theta_1s*tmp55
+    tmp131 = (1.0/32.0)*tmp25
+    tmp132 = tmp131*tmp41
+    tmp133 = (3.0/32.0)*tmp25
+    tmp134 = beta_0*tmp26
+    tmp135 = mu_y*p_bar_h
+    tmp136 = mu_x*tmp75
+    tmp137 = beta_1c*theta_1s
+    tmp138 = beta_0*theta_1s
+    tmp139 = q_bar_h*tmp44
+    tmp140 = (1.0/16.0)*tmp32
+    tmp141 = K_zeta*tmp19*tmp20 - 1.0
+    tmp142 = 2.0*beta_0_p
+    tmp143 = (1.0/3.0)*tmp127
+    tmp144 = (1.0/3.0)*mu_z*tmp25
+    tmp145 = beta_0_p*tmp66
+    tmp146 = beta_1s*tmp31
+    tmp147 = beta_0*tmp25
+    tmp148 = (1.0/2.0)*mu_z*tmp147
+    tmp149 = (3.0/8.0)*tmp147
+    tmp150 = mu_x*tmp66
+    tmp151 = beta_1c*beta_1s
+    tmp152 = beta_0*tmp28
+    tmp153 = beta_1c*tmp41
+    tmp154 = beta_1s*theta_0
+    tmp155 = beta_1s*tmp41
+    tmp156 = (1.0/24.0)*tmp32
+    tmp157 = (1.0/24.0)*mu_x
+    tmp158 = theta_1s*tmp25
+    tmp159 = tmp157*tmp158
+    tmp160 = (1.0/24.0)*tmp158
+    tmp161 = beta_1c*q_bar_h
+    tmp162 = beta_0*tmp128
+    tmp163 = beta_1s*tmp40
+    tmp164 = theta_1c*tmp157
+    tmp165 = theta_tw*tmp44
+    tmp166 = theta_1c*tmp44
+    tmp167 = tmp164*tmp25
+    tmp168 = tmp34*tmp44
+    tmp169 = (1.0/12.0)*beta_1c
+    tmp170 = tmp37*tmp44
+    tmp171 = (1.0/24.0)*theta_1s
+    tmp172 = beta_1s*tmp66
+    tmp173 = beta_1c*tmp31
+    tmp174 = tmp32*tmp35*tmp44
+    tmp175 = (1.0/3.0)*lambda_0
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp412*tmp414 + tmp412*tmp416  # Phi_dot
-    x_dot[7] = q*tmp415 - r*tmp413  # Theta_dot
-    x_dot[8] = tmp414*tmp418 + tmp416*tmp418  # Psi_dot
-    x_dot[9] = tmp421*tmp425 + v*(-tmp415*tmp419 + tmp420*tmp422) + w*(tmp420*tmp424 + tmp423)  # x_E_dot
-    x_dot[10] = tmp419*tmp425 + v*(tmp420*tmp423 + tmp424) + w*(tmp415*tmp419*tmp420 - tmp422)  # y_E_dot
-    x_dot[11] = tmp413*tmp417*v + tmp415*tmp417*w - tmp420*u  # z_E_dot
+    x_dot[6] = p + tmp4*tmp6 + tmp4*tmp8  # Phi_dot
+    x_dot[7] = q*tmp7 - r*tmp5  # Theta_dot
+    x_dot[8] = tmp10*tmp6 + tmp10*tmp8  # Psi_dot
+    x_dot[9] = tmp13*tmp17 + v*(-tmp11*tmp7 + tmp12*tmp14) + w*(tmp12*tmp16 + tmp15)  # x_E_dot
+    x_dot[10] = tmp11*tmp17 + v*(tmp12*tmp15 + tmp16) + w*(tmp11*tmp12*tmp7 - tmp14)  # y_E_dot
+    x_dot[11] = -tmp12*u + tmp5*tmp9*v + tmp7*tmp9*w  # z_E_dot
     x_dot[12] = beta_0_dot  # beta_0_dot
     x_dot[13] = beta_1c_dot  # beta_1c_dot
     x_dot[14] = beta_1s_dot  # beta_1s_dot
-    x_dot[15] = tmp426*(-beta_0*(tmp430 + 1.0) + theta_1c*tmp456 + theta_1s*tmp447 - tmp435 - tmp437 + tmp438 + tmp439*tmp448 + tmp439*tmp449 + tmp439 + tmp441 - tmp444 - tmp446 + tmp448*tmp450 + tmp449*tmp450 - tmp453 - tmp455 + tmp457*tmp458 + tmp459)  # beta_0_dot_dot
-    x_dot[16] = tmp426*(-beta_1c*(tmp430 + tmp462) - beta_1s*(tmp436 - tmp464 + tmp465) + q_bar_h_p + theta_1c*tmp465 + tmp452*tmp482 - tmp460 + tmp466 - tmp467 - tmp468 + tmp469 + tmp470 - tmp471 + tmp472*tmp473 - tmp476 - tmp477 + tmp478*tmp479 + tmp481 + tmp484)  # beta_1c_dot_dot
-    x_dot[17] = tmp426*(-beta_1c*((1.0/16.0)*a_0*c*rho*tmp427*tmp431*tmp448 - tmp436 - tmp464) - beta_1s*(tmp430 - tmp462) - lambda_1s*tmp436 + mu_x*tmp482 + theta_1s*tmp448*tmp472 + tmp478*tmp492 + tmp483 - tmp485 + tmp486 + tmp487 - tmp488 - tmp490 - tmp491 + tmp493 + tmp494 + tmp495 + tmp496 + tmp497)  # beta_1s_dot_dot
-    x_dot[18] = tmp519*(-C_T*(R_over_h*R_over_h)*tmp498/(16.0*tmp448 + 16.0*tmp449 + 16.0*tmp498 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp514*(tmp506 - 1.0) + lambda_1s*tmp452*tmp517 - tmp515*tmp517)  # lambda_0_dot
-    x_dot[19] = -tmp526*(C_L_aero*s_Omega + tmp475*tmp523 + tmp522*(tmp510 + tmp511) + tmp524*tmp525)  # lambda_1s_dot
-    x_dot[20] = -tmp526*(C_M_aero - tmp489*tmp523 + tmp522*tmp525 + tmp524*(tmp507 + tmp512 + 4096.0))  # lambda_1c_dot
-    x_dot[21] = g_T*tmp519*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[15] = tmp18*(-beta_0*(tmp22 + 1.0) + theta_1c*tmp48 + theta_1s*tmp39 - tmp27 - tmp29 + tmp30 + tmp31*tmp40 + tmp31*tmp41 + tmp31 + tmp33 - tmp36 - tmp38 + tmp40*tmp42 + tmp41*tmp42 - tmp45 - tmp47 + tmp49*tmp50 + tmp51)  # beta_0_dot_dot
+    x_dot[16] = tmp18*(-beta_1c*(tmp22 + tmp54) - beta_1s*(tmp28 - tmp56 + tmp57) + q_bar_h_p + theta_1c*tmp57 + tmp44*tmp74 - tmp52 + tmp58 - tmp59 - tmp60 + tmp61 + tmp62 - tmp63 + tmp64*tmp65 - tmp68 - tmp69 + tmp70*tmp71 + tmp73 + tmp76)  # beta_1c_dot_dot
+    x_dot[17] = tmp18*(-beta_1c*((1.0/16.0)*a_0*c*rho*tmp19*tmp23*tmp40 - tmp28 - tmp56) - beta_1s*(tmp22 - tmp54) - lambda_1s*tmp28 + mu_x*tmp74 + theta_1s*tmp40*tmp64 + tmp70*tmp84 + tmp75 - tmp77 + tmp78 + tmp79 - tmp80 - tmp82 - tmp83 + tmp85 + tmp86 + tmp87 + tmp88 + tmp89)  # beta_1s_dot_dot
+    x_dot[18] = tmp111*(-C_T*(R_over_h*R_over_h)*tmp90/(16.0*tmp40 + 16.0*tmp41 + 16.0*tmp90 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp106*(tmp98 - 1.0) + lambda_1s*tmp109*tmp44 - tmp107*tmp109)  # lambda_0_dot
+    x_dot[19] = -tmp118*(C_L_aero*s_Omega + tmp114*(tmp102 + tmp103) + tmp115*tmp67 + tmp116*tmp117)  # lambda_1s_dot
+    x_dot[20] = -tmp118*(C_M_aero + tmp114*tmp117 - tmp115*tmp81 + tmp116*(tmp104 + tmp99 + 4096.0))  # lambda_1c_dot
+    x_dot[21] = g_T*tmp111*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
     x_dot[22] = Omega_dot  # Omega_dot
-    x_dot[23] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp527*zeta_gov - Q_e)/tau_e  # Q_e_dot
-    x_dot[24] = tmp527  # x_gov_dot
-    x_dot[25] = tmp528*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[26] = tmp528*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[27] = tmp528*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[28] = tmp528*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[23] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp119*zeta_gov - Q_e)/tau_e  # Q_e_dot
+    x_dot[24] = tmp119  # x_gov_dot
+    x_dot[25] = tmp120*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[26] = tmp120*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[27] = tmp120*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[28] = tmp120*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
     x_dot[29] = zeta_0_dot  # zeta_0_dot
     x_dot[30] = zeta_1c_dot  # zeta_1c_dot
     x_dot[31] = zeta_1s_dot  # zeta_1s_dot
-    x_dot[32] = tmp426*(-K_zeta*tmp429*zeta_0 + Omega_p*zeta_0_p + Omega_p + (1.0/6.0)*a_0*beta_0*beta_1s_p*c*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/6.0)*a_0*beta_0*c*lambda_1s*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/6.0)*a_0*beta_0*c*mu_x*q_bar_h*rho*tmp427*tmp431 + (1.0/12.0)*a_0*beta_0*c*mu_x*rho*theta_1c*tmp427*tmp431 + (1.0/6.0)*a_0*beta_0_p*beta_1s*c*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/12.0)*a_0*beta_0_p*c*mu_x*rho*theta_1s*tmp427*tmp431 + (1.0/12.0)*a_0*beta_0_p*c*mu_y*rho*s_Omega*theta_1c*tmp427*tmp431 + (1.0/3.0)*a_0*beta_0_p*c*mu_z*rho*tmp427*tmp431 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_0*tmp427*tmp431 + (1.0/10.0)*a_0*beta_0_p*c*rho*theta_tw*tmp427*tmp431 + (1.0/8.0)*a_0*beta_1c*beta_1s*c*mu_x*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/8.0)*a_0*beta_1c*beta_1s_p*c*rho*tmp427*tmp431 + (1.0/8.0)*a_0*beta_1c*c*lambda_1s*rho*tmp427*tmp431 + (1.0/16.0)*a_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*theta_1c*tmp427*tmp431 + (1.0/4.0)*a_0*beta_1c*c*mu_x*mu_z*rho*tmp427*tmp431 + (1.0/32.0)*a_0*beta_1c*c*rho*theta_1s*tmp427*tmp431*tmp448 + (1.0/12.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_0*tmp427*tmp431 + (1.0/16.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_tw*tmp427*tmp431 + (1.0/8.0)*a_0*beta_1c_p*c*q_bar_h*rho*tmp427*tmp431 + (1.0/16.0)*a_0*beta_1c_p*c*rho*theta_1c*tmp427*tmp431 + (1.0/4.0)*a_0*beta_1s*c*lambda_0*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/8.0)*a_0*beta_1s*c*q_bar_h*rho*tmp427*tmp431 + (1.0/32.0)*a_0*beta_1s*c*rho*theta_1c*tmp427*tmp431*tmp448 + (1.0/16.0)*a_0*beta_1s*c*rho*theta_1c*tmp427*tmp431 + (1.0/12.0)*a_0*beta_1s_p*c*mu_x*rho*theta_0*tmp427*tmp431 + (1.0/16.0)*a_0*beta_1s_p*c*mu_x*rho*theta_tw*tmp427*tmp431 + (1.0/8.0)*a_0*beta_1s_p*c*p_bar_h*rho*s_Omega*tmp427*tmp431 + (1.0/16.0)*a_0*beta_1s_p*c*rho*theta_1s*tmp427*tmp431 + (1.0/8.0)*a_0*c*lambda_0*mu_x*rho*theta_1s*tmp427*tmp431 + (1.0/8.0)*a_0*c*lambda_0*mu_y*rho*s_Omega*theta_1c*tmp427*tmp431 + (1.0/2.0)*a_0*c*lambda_0*mu_z*rho*tmp427*tmp431 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_0*tmp427*tmp431 + (1.0/8.0)*a_0*c*lambda_0*rho*theta_tw*tmp427*tmp431 + (1.0/12.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_0*tmp427*tmp431 + (1.0/16.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_tw*tmp427*tmp431 + (1.0/8.0)*a_0*c*lambda_1c*q_bar_h*rho*tmp427*tmp431 + (1.0/16.0)*a_0*c*lambda_1c*rho*theta_1c*tmp427*tmp431 + (1.0/12.0)*a_0*c*lambda_1s*mu_x*rho*theta_0*tmp427*tmp431 + (1.0/16.0)*a_0*c*lambda_1s*mu_x*rho*theta_tw*tmp427*tmp431 + (1.0/8.0)*a_0*c*lambda_1s*p_bar_h*rho*s_Omega*tmp427*tmp431 + (1.0/16.0)*a_0*c*lambda_1s*rho*theta_1s*tmp427*tmp431 - (beta_0_p*beta_0_p)*tmp436 - beta_0_p*tmp532 - 1.0/3.0*beta_0_p*tmp535 + (1.0/2.0)*beta_1c*p_bar_h_p*s_Omega + beta_1c*q_bar_h - beta_1c*tmp490 - beta_1c*tmp491 - beta_1c*tmp494 - beta_1c*tmp496 - beta_1c*tmp538 - (beta_1c_p*beta_1c_p)*tmp463 + beta_1c_p*p_bar_h*s_Omega - beta_1c_p*tmp471 + beta_1s*p_bar_h*s_Omega - 1.0/2.0*beta_1s*q_bar_h_p - beta_1s*tmp461*tmp538 - beta_1s*tmp467 - beta_1s*tmp468 - beta_1s*tmp471 - beta_1s*tmp473*tmp539 - beta_1s*tmp481 - (beta_1s_p*beta_1s_p)*tmp463 - beta_1s_p*q_bar_h + (1.0/8.0)*c*delta*rho*tmp427*tmp431*tmp448 + (1.0/8.0)*c*delta*rho*tmp427*tmp431*tmp449 + (1.0/8.0)*c*delta*rho*tmp427*tmp431 - (lambda_1c*lambda_1c)*tmp463 - lambda_1c*tmp467 - (lambda_1s*lambda_1s)*tmp463 - lambda_1s*tmp488 - mu_x*tmp457*tmp548 - (mu_z*mu_z)*tmp474 - mu_z*tmp452*tmp470 - mu_z*tmp536 - mu_z*tmp544 - (p_bar_h*p_bar_h)*tmp463 - (q_bar_h*q_bar_h)*tmp463 - q_bar_h*theta_1c*tmp463 - r_bar_h_p*s_Omega - theta_0*tmp438 - tmp443*tmp457*tmp478 - tmp448*tmp533*tmp541 - tmp448*tmp534*tmp539 - tmp448*tmp537 - tmp449*tmp534*tmp541 - tmp449*tmp537 - tmp454*tmp546 - tmp457*tmp538 - tmp463*tmp533 - tmp463*tmp534 - tmp474*tmp498 - 1.0/12.0*tmp478*tmp547 - tmp515*tmp542 - tmp529 - tmp530 - tmp531*zeta_0_p - tmp533*tmp540 - tmp540*tmp545 - tmp542*tmp543 - tmp547*tmp548)  # zeta_0_dot_dot
-    x_dot[33] = tmp426*(Omega_p*zeta_1c_p + beta_0*tmp461*tmp580 - beta_0*tmp486 + beta_0*tmp487 - beta_0*tmp495 + beta_0*tmp497 + beta_0_p*tmp466 - beta_0_p*tmp492*tmp555 + beta_1c*theta_1c*tmp458 - beta_1c*tmp448*tmp557 - beta_1c*tmp451*tmp543 - beta_1c*tmp474*tmp515 - beta_1c*tmp550 + beta_1c*tmp582 + beta_1c_p*tmp439 + beta_1c_p*tmp441 - beta_1c_p*tmp551 + beta_1c_p*tmp552 - beta_1c_p*tmp553 + beta_1c_p*tmp567 + beta_1s*theta_1c*tmp454 + beta_1s*theta_1s*tmp458 + beta_1s*tmp441 - beta_1s*tmp446 + beta_1s*tmp453 + beta_1s*tmp455 + beta_1s*tmp457*tmp458 - beta_1s*tmp459 - beta_1s*tmp532 - beta_1s*tmp551 + beta_1s*tmp552 - beta_1s*tmp553 + delta*tmp432*tmp479 + lambda_1c*tmp439 + lambda_1c*tmp441 - lambda_1c*tmp551 + lambda_1c*tmp552 - lambda_1c*tmp553 + mu_x*tmp556 + mu_x*tmp570 - q_bar_h*tmp439 - q_bar_h*tmp441 + q_bar_h*tmp551 - q_bar_h*tmp552 + q_bar_h*tmp553 - q_bar_h*tmp567 + theta_0*tmp471 + theta_0*tmp476 + theta_0*tmp477 - theta_0*tmp481 + theta_1c*tmp435 + theta_1c*tmp437 - theta_1c*tmp438 + tmp435*tmp573 + tmp437*tmp573 - tmp438*tmp573 + tmp442*tmp572 + tmp445*tmp572 - tmp447*tmp559 - tmp454*tmp533 + tmp454*tmp534 - tmp454*tmp545 - tmp457*tmp575 - tmp458*tmp530 + tmp461*tmp581 - tmp464*tmp562 + tmp465*tmp546 + tmp465*tmp562 + tmp467*tmp574 + tmp468*tmp574 - tmp469*tmp574 - 1.0/2.0*tmp489*tmp555 + tmp515*tmp568 - tmp529*tmp558 - tmp531*zeta_1c_p - tmp531*zeta_1s - tmp543*tmp568 - tmp549*zeta_1c + tmp554 + tmp558*tmp569 - tmp560*tmp561 - tmp563*tmp564 + tmp564*tmp571 + tmp576*tmp577 + tmp576*tmp579 + tmp577*tmp578 + tmp578*tmp579 - 2.0*zeta_1s_p)  # zeta_1c_dot_dot
-    x_dot[34] = tmp426*(Omega_p*zeta_1s_p + (1.0/3.0)*a_0*beta_0*beta_0_p*c*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/4.0)*a_0*beta_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/2.0)*a_0*beta_0*c*lambda_0*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/16.0)*a_0*beta_0*c*rho*theta_1c*tmp427*tmp431*tmp448 + (1.0/4.0)*a_0*beta_0_p*beta_1c*c*rho*tmp427*tmp431 + (1.0/6.0)*a_0*beta_0_p*c*mu_x*rho*theta_0*tmp427*tmp431 + (1.0/8.0)*a_0*beta_0_p*c*mu_x*rho*theta_tw*tmp427*tmp431 + (1.0/4.0)*a_0*beta_0_p*c*p_bar_h*rho*s_Omega*tmp427*tmp431 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_1s*tmp427*tmp431 + (1.0/12.0)*a_0*beta_1c*beta_1c_p*c*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/3.0)*a_0*beta_1c*c*lambda_0*rho*tmp427*tmp431 + (1.0/12.0)*a_0*beta_1c*c*lambda_1c*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/12.0)*a_0*beta_1c*c*mu_x*p_bar_h*rho*s_Omega*tmp427*tmp431 + (1.0/16.0)*a_0*beta_1c*c*rho*theta_0*tmp427*tmp431*tmp448 + (1.0/24.0)*a_0*beta_1c*c*rho*theta_tw*tmp427*tmp431*tmp448 + (1.0/24.0)*a_0*beta_1c_p*c*mu_x*rho*theta_1c*tmp427*tmp431 + (1.0/24.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_1s*tmp427*tmp431 + (1.0/4.0)*a_0*beta_1s*beta_1s_p*c*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/4.0)*a_0*beta_1s*c*lambda_1s*mu_y*rho*s_Omega*tmp427*tmp431 + (1.0/12.0)*a_0*beta_1s*c*mu_x*q_bar_h*rho*tmp427*tmp431 + (1.0/12.0)*a_0*beta_1s*c*mu_x*rho*theta_1c*tmp427*tmp431 + (1.0/8.0)*a_0*beta_1s_p*c*mu_x*rho*theta_1s*tmp427*tmp431 + (1.0/24.0)*a_0*beta_1s_p*c*mu_y*rho*s_Omega*theta_1c*tmp427*tmp431 + (1.0/3.0)*a_0*beta_1s_p*c*mu_z*rho*tmp427*tmp431 + (1.0/8.0)*a_0*beta_1s_p*c*rho*theta_0*tmp427*tmp431 + (1.0/10.0)*a_0*beta_1s_p*c*rho*theta_tw*tmp427*tmp431 + (1.0/4.0)*a_0*c*lambda_0*mu_x*rho*theta_0*tmp427*tmp431 + (1.0/6.0)*a_0*c*lambda_0*mu_x*rho*theta_tw*tmp427*tmp431 + (1.0/3.0)*a_0*c*lambda_0*p_bar_h*rho*s_Omega*tmp427*tmp431 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_1s*tmp427*tmp431 + (1.0/24.0)*a_0*c*lambda_1c*mu_x*rho*theta_1c*tmp427*tmp431 + (1.0/24.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_1s*tmp427*tmp431 + (1.0/8.0)*a_0*c*lambda_1s*mu_x*rho*theta_1s*tmp427*tmp431 + (1.0/24.0)*a_0*c*lambda_1s*mu_y*rho*s_Omega*theta_1c*tmp427*tmp431 + (1.0/3.0)*a_0*c*lambda_1s*mu_z*rho*tmp427*tmp431 + (1.0/8.0)*a_0*c*lambda_1s*rho*theta_0*tmp427*tmp431 + (1.0/10.0)*a_0*c*lambda_1s*rho*theta_tw*tmp427*tmp431 + (1.0/12.0)*a_0*c*mu_x*rho*tmp427*tmp431*tmp533 + 2.0*beta_0*beta_1c - beta_0*q_bar_h_p - beta_0*theta_1c*tmp464 - beta_0*tmp460 - beta_0*tmp484 - beta_0_p*tmp485 - beta_1c*theta_0*tmp464 - beta_1c*theta_1c*tmp454 - beta_1c*tmp441 - beta_1c*tmp444 - beta_1c*tmp446 - beta_1c*tmp552 - beta_1c_p*beta_1s*tmp458 - beta_1s*theta_1s*tmp454 - beta_1s*tmp451*tmp515 - beta_1s*tmp550 - beta_1s*tmp582 - beta_1s_p*tmp553 + (1.0/3.0)*c*delta*mu_x*rho*tmp427*tmp431 - lambda_1s*tmp553 - mu_x*theta_tw*tmp438 - q_bar_h*tmp575 - theta_0*tmp493 - theta_0*tmp496 - 1.0/24.0*theta_1c*tmp433*tmp543 - theta_1s*tmp438 - tmp439*tmp457 - tmp441*tmp457 - tmp442*tmp583 - tmp445*tmp583 - tmp452*tmp556 - tmp452*tmp570 - tmp454*tmp569 - tmp456*tmp559 - tmp457*tmp544 - tmp457*tmp552 - tmp458*tmp534 - tmp458*tmp545 - tmp461*tmp554 + tmp531*zeta_1c - tmp531*zeta_1s_p - tmp543*tmp580 - tmp547*tmp568 - tmp549*zeta_1s - tmp557*tmp563 - tmp560*tmp571 - tmp561*tmp564 - tmp581 + 2.0*zeta_1c_p)  # zeta_1s_dot_dot
+    x_dot[32] = tmp18*(-K_zeta*tmp21*zeta_0 + Omega_p*zeta_0_p + Omega_p + (1.0/6.0)*a_0*beta_0*beta_1s_p*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/6.0)*a_0*beta_0*c*lambda_1s*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/6.0)*a_0*beta_0*c*mu_x*q_bar_h*rho*tmp19*tmp23 + (1.0/12.0)*a_0*beta_0*c*mu_x*rho*theta_1c*tmp19*tmp23 + (1.0/6.0)*a_0*beta_0_p*beta_1s*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/12.0)*a_0*beta_0_p*c*mu_x*rho*theta_1s*tmp19*tmp23 + (1.0/12.0)*a_0*beta_0_p*c*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/3.0)*a_0*beta_0_p*c*mu_z*rho*tmp19*tmp23 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_0*tmp19*tmp23 + (1.0/10.0)*a_0*beta_0_p*c*rho*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1c*beta_1s*c*mu_x*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1c*beta_1s_p*c*rho*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1c*c*lambda_1s*rho*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/4.0)*a_0*beta_1c*c*mu_x*mu_z*rho*tmp19*tmp23 + (1.0/32.0)*a_0*beta_1c*c*rho*theta_1s*tmp19*tmp23*tmp40 + (1.0/12.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_0*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1c_p*c*q_bar_h*rho*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1c_p*c*rho*theta_1c*tmp19*tmp23 + (1.0/4.0)*a_0*beta_1s*c*lambda_0*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1s*c*q_bar_h*rho*tmp19*tmp23 + (1.0/32.0)*a_0*beta_1s*c*rho*theta_1c*tmp19*tmp23*tmp40 + (1.0/16.0)*a_0*beta_1s*c*rho*theta_1c*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1s_p*c*mu_x*rho*theta_0*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1s_p*c*mu_x*rho*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1s_p*c*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1s_p*c*rho*theta_1s*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_0*mu_x*rho*theta_1s*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_0*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/2.0)*a_0*c*lambda_0*mu_z*rho*tmp19*tmp23 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_0*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_0*rho*theta_tw*tmp19*tmp23 + (1.0/12.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_0*tmp19*tmp23 + (1.0/16.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_1c*q_bar_h*rho*tmp19*tmp23 + (1.0/16.0)*a_0*c*lambda_1c*rho*theta_1c*tmp19*tmp23 + (1.0/12.0)*a_0*c*lambda_1s*mu_x*rho*theta_0*tmp19*tmp23 + (1.0/16.0)*a_0*c*lambda_1s*mu_x*rho*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_1s*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/16.0)*a_0*c*lambda_1s*rho*theta_1s*tmp19*tmp23 - (beta_0_p*beta_0_p)*tmp28 - beta_0_p*tmp124 - 1.0/3.0*beta_0_p*tmp127 + (1.0/2.0)*beta_1c*p_bar_h_p*s_Omega + beta_1c*q_bar_h - beta_1c*tmp130 - beta_1c*tmp82 - beta_1c*tmp83 - beta_1c*tmp86 - beta_1c*tmp88 - (beta_1c_p*beta_1c_p)*tmp55 + beta_1c_p*p_bar_h*s_Omega - beta_1c_p*tmp63 + beta_1s*p_bar_h*s_Omega - 1.0/2.0*beta_1s*q_bar_h_p - beta_1s*tmp130*tmp53 - beta_1s*tmp131*tmp65 - beta_1s*tmp59 - beta_1s*tmp60 - beta_1s*tmp63 - beta_1s*tmp73 - (beta_1s_p*beta_1s_p)*tmp55 - beta_1s_p*q_bar_h + (1.0/8.0)*c*delta*rho*tmp19*tmp23*tmp40 + (1.0/8.0)*c*delta*rho*tmp19*tmp23*tmp41 + (1.0/8.0)*c*delta*rho*tmp19*tmp23 - (lambda_1c*lambda_1c)*tmp55 - lambda_1c*tmp59 - (lambda_1s*lambda_1s)*tmp55 - lambda_1s*tmp80 - mu_x*tmp140*tmp49 - (mu_z*mu_z)*tmp66 - mu_z*tmp128 - mu_z*tmp136 - mu_z*tmp44*tmp62 - (p_bar_h*p_bar_h)*tmp55 - (q_bar_h*q_bar_h)*tmp55 - q_bar_h*theta_1c*tmp55 - r_bar_h_p*s_Omega - theta_0*tmp30 - tmp107*tmp134 - tmp121 - tmp122 - tmp123*zeta_0_p - tmp125*tmp132 - tmp125*tmp133*tmp40 - tmp125*tmp55 - tmp126*tmp131*tmp40 - tmp126*tmp133*tmp41 - tmp126*tmp55 - tmp129*tmp40 - tmp129*tmp41 - tmp130*tmp49 - tmp132*tmp137 - tmp134*tmp135 - tmp138*tmp46 - tmp139*tmp140 - 1.0/12.0*tmp139*tmp70 - tmp35*tmp49*tmp70 - tmp66*tmp90)  # zeta_0_dot_dot
+    x_dot[33] = tmp18*(Omega_p*zeta_1c_p + beta_0*tmp172*tmp53 - beta_0*tmp78 + beta_0*tmp79 - beta_0*tmp87 + beta_0*tmp89 - beta_0_p*tmp147*tmp84 + beta_0_p*tmp58 + beta_1c*theta_1c*tmp50 - beta_1c*tmp107*tmp66 - beta_1c*tmp135*tmp43 - beta_1c*tmp142 - beta_1c*tmp149*tmp40 + beta_1c*tmp174 - beta_1c_p*tmp143 + beta_1c_p*tmp144 - beta_1c_p*tmp145 + beta_1c_p*tmp159 + beta_1c_p*tmp31 + beta_1c_p*tmp33 + beta_1s*theta_1c*tmp46 + beta_1s*theta_1s*tmp50 - beta_1s*tmp124 - beta_1s*tmp143 + beta_1s*tmp144 - beta_1s*tmp145 + beta_1s*tmp33 - beta_1s*tmp38 + beta_1s*tmp45 + beta_1s*tmp47 + beta_1s*tmp49*tmp50 - beta_1s*tmp51 + delta*tmp24*tmp71 - lambda_1c*tmp143 + lambda_1c*tmp144 - lambda_1c*tmp145 + lambda_1c*tmp31 + lambda_1c*tmp33 + mu_x*tmp148 + mu_x*tmp162 + q_bar_h*tmp143 - q_bar_h*tmp144 + q_bar_h*tmp145 - q_bar_h*tmp159 - q_bar_h*tmp31 - q_bar_h*tmp33 + theta_0*tmp63 + theta_0*tmp68 + theta_0*tmp69 - theta_0*tmp73 + theta_1c*tmp27 + theta_1c*tmp29 - theta_1c*tmp30 + tmp107*tmp160 - tmp121*tmp150 - tmp122*tmp50 - tmp123*zeta_1c_p - tmp123*zeta_1s - tmp125*tmp46 + tmp126*tmp46 - tmp135*tmp160 - tmp137*tmp46 + tmp138*tmp57 - tmp141*zeta_1c + tmp146 - 1.0/2.0*tmp147*tmp81 + tmp150*tmp161 - tmp151*tmp39 - tmp152*tmp153 - tmp154*tmp56 + tmp154*tmp57 - tmp155*tmp156 + tmp156*tmp163 + tmp164*tmp34 + tmp164*tmp37 + tmp165*tmp27 + tmp165*tmp29 - tmp165*tmp30 + tmp166*tmp59 + tmp166*tmp60 - tmp166*tmp61 - tmp167*tmp49 + tmp168*tmp169 + tmp168*tmp171 + tmp169*tmp170 + tmp170*tmp171 + tmp173*tmp53 - 2.0*zeta_1s_p)  # zeta_1c_dot_dot
+    x_dot[34] = tmp18*(Omega_p*zeta_1s_p + (1.0/3.0)*a_0*beta_0*beta_0_p*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/4.0)*a_0*beta_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/2.0)*a_0*beta_0*c*lambda_0*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/16.0)*a_0*beta_0*c*rho*theta_1c*tmp19*tmp23*tmp40 + (1.0/4.0)*a_0*beta_0_p*beta_1c*c*rho*tmp19*tmp23 + (1.0/6.0)*a_0*beta_0_p*c*mu_x*rho*theta_0*tmp19*tmp23 + (1.0/8.0)*a_0*beta_0_p*c*mu_x*rho*theta_tw*tmp19*tmp23 + (1.0/4.0)*a_0*beta_0_p*c*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_1s*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1c*beta_1c_p*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/3.0)*a_0*beta_1c*c*lambda_0*rho*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1c*c*lambda_1c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1c*c*mu_x*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1c*c*rho*theta_0*tmp19*tmp23*tmp40 + (1.0/24.0)*a_0*beta_1c*c*rho*theta_tw*tmp19*tmp23*tmp40 + (1.0/24.0)*a_0*beta_1c_p*c*mu_x*rho*theta_1c*tmp19*tmp23 + (1.0/24.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_1s*tmp19*tmp23 + (1.0/4.0)*a_0*beta_1s*beta_1s_p*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/4.0)*a_0*beta_1s*c*lambda_1s*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1s*c*mu_x*q_bar_h*rho*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1s*c*mu_x*rho*theta_1c*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1s_p*c*mu_x*rho*theta_1s*tmp19*tmp23 + (1.0/24.0)*a_0*beta_1s_p*c*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/3.0)*a_0*beta_1s_p*c*mu_z*rho*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1s_p*c*rho*theta_0*tmp19*tmp23 + (1.0/10.0)*a_0*beta_1s_p*c*rho*theta_tw*tmp19*tmp23 + (1.0/4.0)*a_0*c*lambda_0*mu_x*rho*theta_0*tmp19*tmp23 + (1.0/6.0)*a_0*c*lambda_0*mu_x*rho*theta_tw*tmp19*tmp23 + (1.0/3.0)*a_0*c*lambda_0*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_1s*tmp19*tmp23 + (1.0/24.0)*a_0*c*lambda_1c*mu_x*rho*theta_1c*tmp19*tmp23 + (1.0/24.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_1s*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_1s*mu_x*rho*theta_1s*tmp19*tmp23 + (1.0/24.0)*a_0*c*lambda_1s*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/3.0)*a_0*c*lambda_1s*mu_z*rho*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_1s*rho*theta_0*tmp19*tmp23 + (1.0/10.0)*a_0*c*lambda_1s*rho*theta_tw*tmp19*tmp23 + (1.0/12.0)*a_0*c*mu_x*rho*tmp125*tmp19*tmp23 + 2.0*beta_0*beta_1c - beta_0*q_bar_h_p - beta_0*theta_1c*tmp56 - beta_0*tmp52 - beta_0*tmp76 - beta_0_p*tmp77 - beta_1c*theta_0*tmp56 - beta_1c*theta_1c*tmp46 - beta_1c*tmp144 - beta_1c*tmp33 - beta_1c*tmp36 - beta_1c*tmp38 - beta_1c_p*beta_1s*tmp50 - beta_1s*theta_1s*tmp46 - beta_1s*tmp107*tmp43 - beta_1s*tmp142 - beta_1s*tmp174 - beta_1s_p*tmp145 + (1.0/3.0)*c*delta*mu_x*rho*tmp19*tmp23 - lambda_1s*tmp145 - mu_x*theta_tw*tmp30 - q_bar_h*tmp167 - theta_0*tmp85 - theta_0*tmp88 - 1.0/24.0*theta_1c*tmp135*tmp25 - theta_1s*tmp30 + tmp123*zeta_1c - tmp123*zeta_1s_p - tmp126*tmp50 - tmp135*tmp172 - tmp136*tmp49 - tmp137*tmp50 - tmp139*tmp160 - tmp141*zeta_1s - tmp144*tmp49 - tmp146*tmp53 - tmp148*tmp44 - tmp149*tmp155 - tmp151*tmp48 - tmp152*tmp163 - tmp153*tmp156 - tmp161*tmp46 - tmp162*tmp44 - tmp173 - tmp175*tmp34 - tmp175*tmp37 - tmp31*tmp49 - tmp33*tmp49 + 2.0*zeta_1c_p)  # zeta_1s_dot_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -4048,127 +4641,15 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
-    R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     I_R = params[124]  # drivetrain_inertia [kg*m^2]
     tau_e = params[125]  # engine_time_constant [s]
     omega_gov = params[126]  # governor_bandwidth [rad/s]
@@ -4177,1654 +4658,336 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    tmp11 = s_Omega*tmp10
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp11*(l_T*q + w)
-    mu_zT = -tmp11*(h_T*p - l_T*r + v)
-    tmp12 = math.tan(delta_3T)
-    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp14 = (1.0/8.0)*tmp13
-    tmp15 = tmp12*tmp14
-    tmp16 = (mu_xT*mu_xT)
-    tmp17 = (mu_yT*mu_yT)
-    tmp18 = (1.0/6.0)*tmp13
-    tmp19 = mu_yT*s_Omega
-    tmp20 = tmp18*tmp19
-    tmp21 = mu_xT*tmp18
-    tmp22 = tmp12*tmp13
-    tmp23 = (1.0/3.0)*tmp22
-    tmp24 = (1.0/16.0)*tmp13
-    tmp25 = tmp16*tmp24
-    tmp26 = (3.0/16.0)*tmp22
-    tmp27 = mu_xT*tmp19
-    tmp28 = tmp14*tmp27
-    tmp29 = tmp17*tmp24
-    tmp30 = tmp15*tmp27 + tmp25 - tmp29
-    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
-    K_T01 = tmp12*tmp20
-    K_T02 = tmp12*tmp21
-    K_T10 = tmp19*tmp23 + tmp21
-    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
-    K_T12 = tmp14 + tmp30
-    K_T20 = mu_xT*tmp23 - tmp20
-    K_T21 = -tmp14 + tmp30
-    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
-    tmp31 = 1.0/(math.pi)
-    tmp32 = 1.0/(R)
-    tmp33 = N_b*a_0*c*tmp32
-    tmp34 = tmp31*tmp33
-    tmp35 = (1.0/6.0)*tmp34
-    tmp36 = (1.0/4.0)*tmp31
-    tmp37 = tmp33*tmp36
-    tmp38 = theta_0*tmp35
-    tmp39 = (1.0/8.0)*tmp34
-    tmp40 = theta_tw*tmp39
-    tmp41 = mu_x*tmp39
-    tmp42 = mu_x*theta_1s
-    tmp43 = (mu_x*mu_x)
-    tmp44 = theta_0*tmp37
-    tmp45 = (mu_y*mu_y)
-    tmp46 = mu_y*s_Omega
-    tmp47 = tmp39*tmp46
-    tmp48 = s_Omega*tmp41
-    tmp49 = (1.0/16.0)*tmp34
-    tmp50 = s_Omega*tmp49
-    tmp51 = mu_x*s_Omega
-    tmp52 = mu_x*mu_y
-    tmp53 = theta_1c*tmp49
-    tmp54 = tmp34*tmp45
-    tmp55 = (1.0/32.0)*tmp54
-    tmp56 = s_Omega*theta_1s
-    tmp57 = tmp34*tmp43
-    tmp58 = 1.0/(R_T)
-    tmp59 = (mu_xT*mu_xT)
-    tmp60 = (mu_yT*mu_yT)
-    tmp61 = K_T12*K_T21
-    tmp62 = (R_T*R_T*R_T*R_T)
-    tmp63 = a_0T*c_T
-    tmp64 = rho*tmp62*tmp63
-    tmp65 = 4.0*tmp64
-    tmp66 = theta_0T*tmp64
-    tmp67 = 3.0*tmp66
-    tmp68 = tmp61*tmp67
-    tmp69 = K_T11*K_T22
-    tmp70 = tmp67*tmp69
-    tmp71 = tmp65*tmp69
-    tmp72 = 8.0*tmp66
-    tmp73 = mu_xT*tmp72
-    tmp74 = K_T11*tmp73
-    tmp75 = 6.0*tmp64
-    tmp76 = mu_xT*tmp75
-    tmp77 = K_T11*tmp76
-    tmp78 = K_T01*mu_xT
-    tmp79 = K_T12*tmp78
-    tmp80 = tmp75*tmp79
-    tmp81 = mu_yT*s_Omega
-    tmp82 = tmp72*tmp81
-    tmp83 = K_T01*tmp82
-    tmp84 = tmp75*tmp81
-    tmp85 = K_T01*tmp84
-    tmp86 = K_T21*tmp84
-    tmp87 = K_T02*tmp86
-    tmp88 = K_T21*tmp82
-    tmp89 = -K_T02*mu_zT*tmp77 - K_T02*tmp74 + K_T02*tmp88 - K_T22*mu_zT*tmp85 - K_T22*tmp83 - mu_zT*tmp61*tmp65 + mu_zT*tmp71 + mu_zT*tmp80 + mu_zT*tmp87 - tmp59*tmp68 + tmp59*tmp70 - tmp60*tmp68 + tmp60*tmp70 - tmp68 + tmp70 + tmp72*tmp79
-    tmp90 = K_T12*K_T20
-    tmp91 = K_T10*K_T21
-    tmp92 = K_T10*K_T22
-    tmp93 = K_T11*K_T20
-    tmp94 = N_bT*tmp58*tmp63
-    tmp95 = tmp31*tmp94*math.tan(delta_3T)/(I_betaT*(-K_T00*tmp61 + K_T00*tmp69 + K_T01*tmp90 - K_T01*tmp92 + K_T02*tmp91 - K_T02*tmp93))
-    tmp96 = (1.0/144.0)*tmp95
-    tmp97 = tmp67*tmp93
-    tmp98 = tmp67*tmp91
-    tmp99 = tmp65*tmp91
-    tmp100 = K_T10*tmp78
-    tmp101 = K_T00*tmp77
-    tmp102 = K_T20*tmp85
-    tmp103 = (1.0/96.0)*tmp95
-    tmp104 = mu_xT*tmp103
-    tmp105 = tmp103*tmp89
-    tmp106 = tmp67*tmp92
-    tmp107 = tmp65*tmp92
-    tmp108 = K_T00*K_T12
-    tmp109 = tmp108*tmp76
-    tmp110 = K_T02*K_T20
-    tmp111 = tmp110*tmp84
-    tmp112 = tmp103*tmp81
-    tmp113 = 6.0*K_T01*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*tmp62 + 6.0*K_T02*K_T11*a_0T*c_T*mu_xT*rho*tmp62 + 4.0*K_T12*K_T21*a_0T*c_T*rho*tmp62 - tmp71 - tmp80 - tmp87
-    tmp114 = tmp103*tmp113
-    C_T_at_0 = -beta_0_p*tmp35 - beta_1c_p*tmp47 - beta_1s_p*tmp41 + mu_z*tmp37 + p_bar_h*tmp48 + q_bar_h*tmp47 + theta_1c*tmp37*tmp46 + tmp37*tmp42 + tmp38 + tmp40*tmp43 + tmp40*tmp45 + tmp40 + tmp43*tmp44 + tmp44*tmp45
-    dC_T_dlambda_0 = -tmp37
-    dC_T_dlambda_1s = -tmp41
-    dC_T_dlambda_1c = -tmp47
-    C_L_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp31*tmp32 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp31*tmp32*tmp43 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp31*tmp32 - 1.0/12.0*beta_0*mu_y*tmp34 - beta_1c*s_Omega*tmp55 - beta_1c*tmp50 - beta_1s*tmp49*tmp52 - mu_z*tmp48 - p_bar_h*tmp49 - theta_1s*tmp50 - tmp38*tmp51 - tmp40*tmp51 - tmp52*tmp53 - tmp55*tmp56 - 3.0/32.0*tmp56*tmp57
-    dC_L_aero_dlambda_0 = tmp48
-    dC_L_aero_dlambda_1s = tmp50
-    dC_L_aero_dlambda_1c = 0.0
-    C_M_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp31*tmp32 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp31*tmp32 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp31*tmp32 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp31*tmp32 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp31*tmp32*tmp43 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp31*tmp32 - 1.0/32.0*beta_1s*tmp54 - mu_y*tmp42*tmp50 - mu_z*tmp47 - q_bar_h*tmp49 - 3.0/32.0*theta_1c*tmp54 - 1.0/32.0*theta_1c*tmp57 - tmp38*tmp46 - tmp40*tmp46 - tmp53
-    dC_M_aero_dlambda_0 = tmp47
-    dC_M_aero_dlambda_1s = 0.0
-    dC_M_aero_dlambda_1c = tmp49
-    C_TT_at_0 = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp31*tmp58 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp31*tmp58*tmp59 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp31*tmp58*tmp60 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp31*tmp58 - tmp104*(-K_T00*mu_zT*tmp86 + K_T00*tmp74 - K_T00*tmp88 + K_T20*tmp83 - mu_zT*tmp100*tmp75 + mu_zT*tmp101 + mu_zT*tmp102 - mu_zT*tmp65*tmp93 + mu_zT*tmp99 - tmp100*tmp72 - tmp59*tmp97 + tmp59*tmp98 - tmp60*tmp97 + tmp60*tmp98 - tmp97 + tmp98) - tmp105*tmp59 - tmp105*tmp60 - tmp112*(6.0*K_T00*K_T22*a_0T*c_T*mu_yT*mu_zT*rho*s_Omega*tmp62 + 8.0*K_T00*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*theta_0T*tmp62 + 6.0*K_T02*K_T10*a_0T*c_T*mu_xT*mu_zT*rho*tmp62 + 8.0*K_T02*K_T10*a_0T*c_T*mu_xT*rho*theta_0T*tmp62 + 4.0*K_T12*K_T20*a_0T*c_T*mu_zT*rho*tmp62 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp59*tmp62 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp60*tmp62 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp62 - mu_zT*tmp107 - mu_zT*tmp109 - mu_zT*tmp111 - tmp106*tmp59 - tmp106*tmp60 - tmp106 - tmp108*tmp73 - tmp110*tmp82) - tmp89*tmp96
-    dC_TT_dlambda_0T = -tmp104*(6.0*K_T00*K_T21*a_0T*c_T*mu_yT*rho*s_Omega*tmp62 + 6.0*K_T01*K_T10*a_0T*c_T*mu_xT*rho*tmp62 + 4.0*K_T11*K_T20*a_0T*c_T*rho*tmp62 - tmp101 - tmp102 - tmp99) - tmp112*(-K_T00*K_T22*tmp84 - K_T02*K_T10*tmp76 + tmp107 + tmp109 + tmp111 - tmp65*tmp90) - tmp113*tmp96 - tmp114*tmp59 - tmp114*tmp60 - tmp36*tmp94
-    lambda_0_it0 = (1.0/2.0)*mu_z + (1.0/2.0)*math.sqrt((mu_z*mu_z) + 2.0*abs(C_T_at_0))*(0.0 if C_T_at_0 == 0 else math.copysign(1, C_T_at_0))
-    lambda_1s_it0 = 0.0
-    lambda_1c_it0 = 0.0
-    lambda_0T_it0 = (1.0/2.0)*mu_zT + (1.0/2.0)*math.sqrt((mu_zT*mu_zT) + 2.0*abs(C_TT_at_0))*(0.0 if C_TT_at_0 == 0 else math.copysign(1, C_TT_at_0))
-    tmp115 = (R_over_h*R_over_h)
-    tmp116 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it0 + dC_T_dlambda_1c*lambda_1c_it0 + dC_T_dlambda_1s*lambda_1s_it0
-    tmp117 = tmp115*tmp116
-    tmp118 = (lambda_0_it0*lambda_0_it0)
-    tmp119 = (mu_x*mu_x)
-    tmp120 = (mu_y*mu_y)
-    tmp121 = 16.0*tmp118 + 16.0*tmp119 + 16.0*tmp120 + 1.0/62500000000000000000000.0
-    tmp122 = 1.0/(tmp121)
-    tmp123 = tmp118*tmp122
-    tmp124 = lambda_0_it0 - mu_z
-    tmp125 = tmp119 + tmp120 + (tmp124*tmp124) + 1.0/1000000000000000000000000.0
-    tmp126 = math.sqrt(tmp125)
-    tmp127 = abs(tmp124)
-    tmp128 = tmp126 + tmp127
-    tmp129 = 1.0/(tmp128*tmp128)
-    tmp130 = tmp119*tmp129
-    tmp131 = tmp120*tmp129
-    tmp132 = tmp130 + tmp131
-    tmp133 = tmp132 - 1.0
-    tmp134 = 4096.0*tmp130
-    tmp135 = (math.pi*math.pi)
-    tmp136 = 225.0*tmp135
-    tmp137 = tmp130*tmp136 - tmp134 + 4096.0
-    tmp138 = 4096.0*tmp131
-    tmp139 = tmp131*tmp136 - tmp138
-    tmp140 = tmp137 + tmp139
-    tmp141 = 1.0/(tmp140)
-    tmp142 = tmp126*tmp141
-    tmp143 = 8192.0*tmp142
-    tmp144 = tmp133*tmp143
-    tmp145 = 960.0*math.pi
-    tmp146 = tmp145/tmp128
-    tmp147 = mu_x*tmp146
-    tmp148 = tmp142*tmp147
-    tmp149 = mu_y*s_Omega
-    tmp150 = tmp146*tmp149
-    tmp151 = tmp142*tmp150
-    tmp152 = (3.0/8.0)*math.pi
-    tmp153 = tmp137 + tmp138
-    tmp154 = 1.0/(tmp126)
-    tmp155 = tmp127*tmp154
-    tmp156 = lambda_0_it0*tmp155 + tmp126
-    tmp157 = tmp141*tmp156
-    tmp158 = tmp132 + 1.0
-    tmp159 = (1.0/2.0)/tmp158
-    tmp160 = tmp157*tmp159
-    tmp161 = tmp153*tmp160
-    tmp162 = tmp150*tmp157
-    tmp163 = lambda_1c_it0*tmp160
-    tmp164 = mu_x*tmp129
-    tmp165 = tmp149*(225.0*tmp135 - 8192.0)
-    tmp166 = tmp164*tmp165
-    tmp167 = (45.0/16.0)*math.pi
-    tmp168 = tmp134 + tmp139 + 4096.0
-    tmp169 = tmp160*tmp168
-    tmp170 = tmp147*tmp157
-    tmp171 = lambda_1s_it0*tmp160
-    tmp172 = lambda_0T_it0 - mu_zT
-    tmp173 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp172*tmp172) + 1.0/1000000000000000000000000.0)
-    tmp174 = 2.0*tmp173
-    tmp175 = tmp115*tmp123
-    tmp176 = (0.0 if tmp124 == 0 else math.copysign(1, tmp124))
-    tmp177 = tmp124*tmp154
-    tmp178 = (-2.0*tmp176 - 2.0*tmp177)/(tmp128*tmp128*tmp128)
-    tmp179 = tmp119*tmp178
-    tmp180 = tmp120*tmp178
-    tmp181 = tmp179 + tmp180
-    tmp182 = 8192.0*lambda_0_it0*tmp133
-    tmp183 = 4096.0*tmp179
-    tmp184 = 4096.0*tmp180
-    tmp185 = tmp136*tmp179
-    tmp186 = tmp136*tmp180
-    tmp187 = (tmp183 + tmp184 - tmp185 - tmp186)/(tmp140*tmp140)
-    tmp188 = tmp126*tmp187
-    tmp189 = tmp141*tmp177
-    tmp190 = lambda_1c_it0*tmp147
-    tmp191 = lambda_1c_it0*tmp164
-    tmp192 = tmp145*(-tmp176 - tmp177)
-    tmp193 = tmp142*tmp192
-    tmp194 = lambda_1s_it0*tmp150
-    tmp195 = tmp129*tmp149
-    tmp196 = lambda_1s_it0*tmp153
-    tmp197 = tmp141*(-lambda_0_it0*tmp124*tmp127/tmp125**(3.0/2.0) + lambda_0_it0*tmp154*tmp176 + tmp155 + tmp177)
-    tmp198 = tmp159*tmp197
-    tmp199 = tmp156*tmp187
-    tmp200 = tmp159*tmp199
-    tmp201 = -1.0/2.0*tmp157*tmp181/(tmp158*tmp158)
-    tmp202 = lambda_0_it0*tmp197
-    tmp203 = lambda_0_it0*tmp199
-    tmp204 = lambda_0_it0*tmp157*tmp192
-    tmp205 = tmp165*tmp191
-    tmp206 = mu_x*tmp165*tmp178
-    tmp207 = tmp160*tmp166
-    tmp208 = lambda_1c_it0*tmp168
-    tmp209 = lambda_1s_it0*tmp166
-    r_0_it0 = tmp152*(lambda_0_it0*tmp144 - lambda_1c_it0*tmp148 + lambda_1s_it0*tmp151 + tmp116 - tmp117*tmp123)
-    r_1_it0 = -tmp167*(lambda_0_it0*tmp162 + lambda_1s_it0*tmp161 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it0 + dC_L_aero_dlambda_1c*lambda_1c_it0 + dC_L_aero_dlambda_1s*lambda_1s_it0) + tmp163*tmp166)
-    r_2_it0 = -tmp167*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it0 + dC_M_aero_dlambda_1c*lambda_1c_it0 + dC_M_aero_dlambda_1s*lambda_1s_it0 - lambda_0_it0*tmp170 + lambda_1c_it0*tmp169 + tmp166*tmp171)
-    r_3_it0 = tmp152*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it0 - lambda_0T_it0*tmp174)
-    J_00_it0 = tmp152*(-dC_T_dlambda_0*tmp175 + dC_T_dlambda_0 + 32.0*(lambda_0_it0*lambda_0_it0*lambda_0_it0)*tmp117/(tmp121*tmp121) - 2.0*lambda_0_it0*tmp117*tmp122 + lambda_0_it0*tmp143*tmp181 + lambda_1s_it0*tmp193*tmp195 + tmp144 + tmp182*tmp188 + tmp182*tmp189 - tmp188*tmp190 + tmp188*tmp194 - tmp189*tmp190 + tmp189*tmp194 - tmp191*tmp193)
-    J_01_it0 = tmp152*(-dC_T_dlambda_1s*tmp175 + dC_T_dlambda_1s + tmp151)
-    J_02_it0 = tmp152*(-dC_T_dlambda_1c*tmp175 + dC_T_dlambda_1c - tmp148)
-    J_10_it0 = -tmp167*(dC_L_aero_dlambda_0*s_Omega + tmp150*tmp202 + tmp150*tmp203 + tmp162 + tmp163*tmp206 + tmp171*(-tmp183 + tmp184 + tmp185) + tmp195*tmp204 + tmp196*tmp198 + tmp196*tmp200 + tmp196*tmp201 + tmp198*tmp205 + tmp200*tmp205 + tmp201*tmp205)
-    J_11_it0 = -tmp167*(dC_L_aero_dlambda_1s*s_Omega + tmp161)
-    J_12_it0 = -tmp167*(dC_L_aero_dlambda_1c*s_Omega + tmp207)
-    J_20_it0 = -tmp167*(dC_M_aero_dlambda_0 - tmp147*tmp202 - tmp147*tmp203 + tmp163*(tmp183 - tmp184 + tmp186) - tmp164*tmp204 - tmp170 + tmp171*tmp206 + tmp198*tmp208 + tmp198*tmp209 + tmp200*tmp208 + tmp200*tmp209 + tmp201*tmp208 + tmp201*tmp209)
-    J_21_it0 = -tmp167*(dC_M_aero_dlambda_1s + tmp207)
-    J_22_it0 = -tmp167*(dC_M_aero_dlambda_1c + tmp169)
-    J_33_it0 = tmp152*(dC_TT_dlambda_0T - 2.0*lambda_0T_it0*tmp172/tmp173 - tmp174)
-    tmp210 = J_11_it0*J_22_it0
-    tmp211 = J_01_it0*J_12_it0
-    tmp212 = J_02_it0*J_21_it0
-    tmp213 = J_12_it0*J_21_it0
-    tmp214 = J_01_it0*J_22_it0
-    tmp215 = J_02_it0*J_11_it0
-    tmp216 = 1.0/((J_00_it0*tmp210 - J_00_it0*tmp213 + J_10_it0*tmp212 - J_10_it0*tmp214 + J_20_it0*tmp211 - J_20_it0*tmp215))
-    tmp217 = J_00_it0*r_2_it0
-    tmp218 = J_20_it0*r_1_it0
-    tmp219 = J_10_it0*r_0_it0
-    lambda_0_it1 = lambda_0_it0 - tmp216*(r_0_it0*tmp210 - r_0_it0*tmp213 + r_1_it0*tmp212 - r_1_it0*tmp214 + r_2_it0*tmp211 - r_2_it0*tmp215)
-    lambda_1s_it1 = lambda_1s_it0 - tmp216*(J_00_it0*J_22_it0*r_1_it0 + J_02_it0*J_10_it0*r_2_it0 - J_02_it0*tmp218 + J_12_it0*J_20_it0*r_0_it0 - J_12_it0*tmp217 - J_22_it0*tmp219)
-    lambda_1c_it1 = lambda_1c_it0 - tmp216*(-J_00_it0*J_21_it0*r_1_it0 - J_01_it0*J_10_it0*r_2_it0 + J_01_it0*tmp218 - J_11_it0*J_20_it0*r_0_it0 + J_11_it0*tmp217 + J_21_it0*tmp219)
-    lambda_0T_it1 = lambda_0T_it0 - r_3_it0/J_33_it0
-    tmp220 = (R_over_h*R_over_h)
-    tmp221 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it1 + dC_T_dlambda_1c*lambda_1c_it1 + dC_T_dlambda_1s*lambda_1s_it1
-    tmp222 = tmp220*tmp221
-    tmp223 = (lambda_0_it1*lambda_0_it1)
-    tmp224 = (mu_x*mu_x)
-    tmp225 = (mu_y*mu_y)
-    tmp226 = 16.0*tmp223 + 16.0*tmp224 + 16.0*tmp225 + 1.0/62500000000000000000000.0
-    tmp227 = 1.0/(tmp226)
-    tmp228 = tmp223*tmp227
-    tmp229 = lambda_0_it1 - mu_z
-    tmp230 = tmp224 + tmp225 + (tmp229*tmp229) + 1.0/1000000000000000000000000.0
-    tmp231 = math.sqrt(tmp230)
-    tmp232 = abs(tmp229)
-    tmp233 = tmp231 + tmp232
-    tmp234 = 1.0/(tmp233*tmp233)
-    tmp235 = tmp224*tmp234
-    tmp236 = tmp225*tmp234
-    tmp237 = tmp235 + tmp236
-    tmp238 = tmp237 - 1.0
-    tmp239 = 4096.0*tmp235
-    tmp240 = (math.pi*math.pi)
-    tmp241 = 225.0*tmp240
-    tmp242 = tmp235*tmp241 - tmp239 + 4096.0
-    tmp243 = 4096.0*tmp236
-    tmp244 = tmp236*tmp241 - tmp243
-    tmp245 = tmp242 + tmp244
-    tmp246 = 1.0/(tmp245)
-    tmp247 = tmp231*tmp246
-    tmp248 = 8192.0*tmp247
-    tmp249 = tmp238*tmp248
-    tmp250 = 960.0*math.pi
-    tmp251 = tmp250/tmp233
-    tmp252 = mu_x*tmp251
-    tmp253 = tmp247*tmp252
-    tmp254 = mu_y*s_Omega
-    tmp255 = tmp251*tmp254
-    tmp256 = tmp247*tmp255
-    tmp257 = (3.0/8.0)*math.pi
-    tmp258 = tmp242 + tmp243
-    tmp259 = 1.0/(tmp231)
-    tmp260 = tmp232*tmp259
-    tmp261 = lambda_0_it1*tmp260 + tmp231
-    tmp262 = tmp246*tmp261
-    tmp263 = tmp237 + 1.0
-    tmp264 = (1.0/2.0)/tmp263
-    tmp265 = tmp262*tmp264
-    tmp266 = tmp258*tmp265
-    tmp267 = tmp255*tmp262
-    tmp268 = lambda_1c_it1*tmp265
-    tmp269 = mu_x*tmp234
-    tmp270 = tmp254*(225.0*tmp240 - 8192.0)
-    tmp271 = tmp269*tmp270
-    tmp272 = (45.0/16.0)*math.pi
-    tmp273 = tmp239 + tmp244 + 4096.0
-    tmp274 = tmp265*tmp273
-    tmp275 = tmp252*tmp262
-    tmp276 = lambda_1s_it1*tmp265
-    tmp277 = lambda_0T_it1 - mu_zT
-    tmp278 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp277*tmp277) + 1.0/1000000000000000000000000.0)
-    tmp279 = 2.0*tmp278
-    tmp280 = tmp220*tmp228
-    tmp281 = (0.0 if tmp229 == 0 else math.copysign(1, tmp229))
-    tmp282 = tmp229*tmp259
-    tmp283 = (-2.0*tmp281 - 2.0*tmp282)/(tmp233*tmp233*tmp233)
-    tmp284 = tmp224*tmp283
-    tmp285 = tmp225*tmp283
-    tmp286 = tmp284 + tmp285
-    tmp287 = 8192.0*lambda_0_it1*tmp238
-    tmp288 = 4096.0*tmp284
-    tmp289 = 4096.0*tmp285
-    tmp290 = tmp241*tmp284
-    tmp291 = tmp241*tmp285
-    tmp292 = (tmp288 + tmp289 - tmp290 - tmp291)/(tmp245*tmp245)
-    tmp293 = tmp231*tmp292
-    tmp294 = tmp246*tmp282
-    tmp295 = lambda_1c_it1*tmp252
-    tmp296 = lambda_1c_it1*tmp269
-    tmp297 = tmp250*(-tmp281 - tmp282)
-    tmp298 = tmp247*tmp297
-    tmp299 = lambda_1s_it1*tmp255
-    tmp300 = tmp234*tmp254
-    tmp301 = lambda_1s_it1*tmp258
-    tmp302 = tmp246*(-lambda_0_it1*tmp229*tmp232/tmp230**(3.0/2.0) + lambda_0_it1*tmp259*tmp281 + tmp260 + tmp282)
-    tmp303 = tmp264*tmp302
-    tmp304 = tmp261*tmp292
-    tmp305 = tmp264*tmp304
-    tmp306 = -1.0/2.0*tmp262*tmp286/(tmp263*tmp263)
-    tmp307 = lambda_0_it1*tmp302
-    tmp308 = lambda_0_it1*tmp304
-    tmp309 = lambda_0_it1*tmp262*tmp297
-    tmp310 = tmp270*tmp296
-    tmp311 = mu_x*tmp270*tmp283
-    tmp312 = tmp265*tmp271
-    tmp313 = lambda_1c_it1*tmp273
-    tmp314 = lambda_1s_it1*tmp271
-    r_0_it1 = tmp257*(lambda_0_it1*tmp249 - lambda_1c_it1*tmp253 + lambda_1s_it1*tmp256 + tmp221 - tmp222*tmp228)
-    r_1_it1 = -tmp272*(lambda_0_it1*tmp267 + lambda_1s_it1*tmp266 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it1 + dC_L_aero_dlambda_1c*lambda_1c_it1 + dC_L_aero_dlambda_1s*lambda_1s_it1) + tmp268*tmp271)
-    r_2_it1 = -tmp272*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it1 + dC_M_aero_dlambda_1c*lambda_1c_it1 + dC_M_aero_dlambda_1s*lambda_1s_it1 - lambda_0_it1*tmp275 + lambda_1c_it1*tmp274 + tmp271*tmp276)
-    r_3_it1 = tmp257*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it1 - lambda_0T_it1*tmp279)
-    J_00_it1 = tmp257*(-dC_T_dlambda_0*tmp280 + dC_T_dlambda_0 + 32.0*(lambda_0_it1*lambda_0_it1*lambda_0_it1)*tmp222/(tmp226*tmp226) - 2.0*lambda_0_it1*tmp222*tmp227 + lambda_0_it1*tmp248*tmp286 + lambda_1s_it1*tmp298*tmp300 + tmp249 + tmp287*tmp293 + tmp287*tmp294 - tmp293*tmp295 + tmp293*tmp299 - tmp294*tmp295 + tmp294*tmp299 - tmp296*tmp298)
-    J_01_it1 = tmp257*(-dC_T_dlambda_1s*tmp280 + dC_T_dlambda_1s + tmp256)
-    J_02_it1 = tmp257*(-dC_T_dlambda_1c*tmp280 + dC_T_dlambda_1c - tmp253)
-    J_10_it1 = -tmp272*(dC_L_aero_dlambda_0*s_Omega + tmp255*tmp307 + tmp255*tmp308 + tmp267 + tmp268*tmp311 + tmp276*(-tmp288 + tmp289 + tmp290) + tmp300*tmp309 + tmp301*tmp303 + tmp301*tmp305 + tmp301*tmp306 + tmp303*tmp310 + tmp305*tmp310 + tmp306*tmp310)
-    J_11_it1 = -tmp272*(dC_L_aero_dlambda_1s*s_Omega + tmp266)
-    J_12_it1 = -tmp272*(dC_L_aero_dlambda_1c*s_Omega + tmp312)
-    J_20_it1 = -tmp272*(dC_M_aero_dlambda_0 - tmp252*tmp307 - tmp252*tmp308 + tmp268*(tmp288 - tmp289 + tmp291) - tmp269*tmp309 - tmp275 + tmp276*tmp311 + tmp303*tmp313 + tmp303*tmp314 + tmp305*tmp313 + tmp305*tmp314 + tmp306*tmp313 + tmp306*tmp314)
-    J_21_it1 = -tmp272*(dC_M_aero_dlambda_1s + tmp312)
-    J_22_it1 = -tmp272*(dC_M_aero_dlambda_1c + tmp274)
-    J_33_it1 = tmp257*(dC_TT_dlambda_0T - 2.0*lambda_0T_it1*tmp277/tmp278 - tmp279)
-    tmp315 = J_11_it1*J_22_it1
-    tmp316 = J_01_it1*J_12_it1
-    tmp317 = J_02_it1*J_21_it1
-    tmp318 = J_12_it1*J_21_it1
-    tmp319 = J_01_it1*J_22_it1
-    tmp320 = J_02_it1*J_11_it1
-    tmp321 = 1.0/((J_00_it1*tmp315 - J_00_it1*tmp318 + J_10_it1*tmp317 - J_10_it1*tmp319 + J_20_it1*tmp316 - J_20_it1*tmp320))
-    tmp322 = J_00_it1*r_2_it1
-    tmp323 = J_20_it1*r_1_it1
-    tmp324 = J_10_it1*r_0_it1
-    lambda_0_it2 = lambda_0_it1 - tmp321*(r_0_it1*tmp315 - r_0_it1*tmp318 + r_1_it1*tmp317 - r_1_it1*tmp319 + r_2_it1*tmp316 - r_2_it1*tmp320)
-    lambda_1s_it2 = lambda_1s_it1 - tmp321*(J_00_it1*J_22_it1*r_1_it1 + J_02_it1*J_10_it1*r_2_it1 - J_02_it1*tmp323 + J_12_it1*J_20_it1*r_0_it1 - J_12_it1*tmp322 - J_22_it1*tmp324)
-    lambda_1c_it2 = lambda_1c_it1 - tmp321*(-J_00_it1*J_21_it1*r_1_it1 - J_01_it1*J_10_it1*r_2_it1 + J_01_it1*tmp323 - J_11_it1*J_20_it1*r_0_it1 + J_11_it1*tmp322 + J_21_it1*tmp324)
-    lambda_0T_it2 = lambda_0T_it1 - r_3_it1/J_33_it1
-    tmp325 = (R_over_h*R_over_h)
-    tmp326 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it2 + dC_T_dlambda_1c*lambda_1c_it2 + dC_T_dlambda_1s*lambda_1s_it2
-    tmp327 = tmp325*tmp326
-    tmp328 = (lambda_0_it2*lambda_0_it2)
-    tmp329 = (mu_x*mu_x)
-    tmp330 = (mu_y*mu_y)
-    tmp331 = 16.0*tmp328 + 16.0*tmp329 + 16.0*tmp330 + 1.0/62500000000000000000000.0
-    tmp332 = 1.0/(tmp331)
-    tmp333 = tmp328*tmp332
-    tmp334 = lambda_0_it2 - mu_z
-    tmp335 = tmp329 + tmp330 + (tmp334*tmp334) + 1.0/1000000000000000000000000.0
-    tmp336 = math.sqrt(tmp335)
-    tmp337 = abs(tmp334)
-    tmp338 = tmp336 + tmp337
-    tmp339 = 1.0/(tmp338*tmp338)
-    tmp340 = tmp329*tmp339
-    tmp341 = tmp330*tmp339
-    tmp342 = tmp340 + tmp341
-    tmp343 = tmp342 - 1.0
-    tmp344 = 4096.0*tmp340
-    tmp345 = (math.pi*math.pi)
-    tmp346 = 225.0*tmp345
-    tmp347 = tmp340*tmp346 - tmp344 + 4096.0
-    tmp348 = 4096.0*tmp341
-    tmp349 = tmp341*tmp346 - tmp348
-    tmp350 = tmp347 + tmp349
-    tmp351 = 1.0/(tmp350)
-    tmp352 = tmp336*tmp351
-    tmp353 = 8192.0*tmp352
-    tmp354 = tmp343*tmp353
-    tmp355 = 960.0*math.pi
-    tmp356 = tmp355/tmp338
-    tmp357 = mu_x*tmp356
-    tmp358 = tmp352*tmp357
-    tmp359 = mu_y*s_Omega
-    tmp360 = tmp356*tmp359
-    tmp361 = tmp352*tmp360
-    tmp362 = (3.0/8.0)*math.pi
-    tmp363 = tmp347 + tmp348
-    tmp364 = 1.0/(tmp336)
-    tmp365 = tmp337*tmp364
-    tmp366 = lambda_0_it2*tmp365 + tmp336
-    tmp367 = tmp351*tmp366
-    tmp368 = tmp342 + 1.0
-    tmp369 = (1.0/2.0)/tmp368
-    tmp370 = tmp367*tmp369
-    tmp371 = tmp363*tmp370
-    tmp372 = tmp360*tmp367
-    tmp373 = lambda_1c_it2*tmp370
-    tmp374 = mu_x*tmp339
-    tmp375 = tmp359*(225.0*tmp345 - 8192.0)
-    tmp376 = tmp374*tmp375
-    tmp377 = (45.0/16.0)*math.pi
-    tmp378 = tmp344 + tmp349 + 4096.0
-    tmp379 = tmp370*tmp378
-    tmp380 = tmp357*tmp367
-    tmp381 = lambda_1s_it2*tmp370
-    tmp382 = lambda_0T_it2 - mu_zT
-    tmp383 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp382*tmp382) + 1.0/1000000000000000000000000.0)
-    tmp384 = 2.0*tmp383
-    tmp385 = tmp325*tmp333
-    tmp386 = (0.0 if tmp334 == 0 else math.copysign(1, tmp334))
-    tmp387 = tmp334*tmp364
-    tmp388 = (-2.0*tmp386 - 2.0*tmp387)/(tmp338*tmp338*tmp338)
-    tmp389 = tmp329*tmp388
-    tmp390 = tmp330*tmp388
-    tmp391 = tmp389 + tmp390
-    tmp392 = 8192.0*lambda_0_it2*tmp343
-    tmp393 = 4096.0*tmp389
-    tmp394 = 4096.0*tmp390
-    tmp395 = tmp346*tmp389
-    tmp396 = tmp346*tmp390
-    tmp397 = (tmp393 + tmp394 - tmp395 - tmp396)/(tmp350*tmp350)
-    tmp398 = tmp336*tmp397
-    tmp399 = tmp351*tmp387
-    tmp400 = lambda_1c_it2*tmp357
-    tmp401 = lambda_1c_it2*tmp374
-    tmp402 = tmp355*(-tmp386 - tmp387)
-    tmp403 = tmp352*tmp402
-    tmp404 = lambda_1s_it2*tmp360
-    tmp405 = tmp339*tmp359
-    tmp406 = lambda_1s_it2*tmp363
-    tmp407 = tmp351*(-lambda_0_it2*tmp334*tmp337/tmp335**(3.0/2.0) + lambda_0_it2*tmp364*tmp386 + tmp365 + tmp387)
-    tmp408 = tmp369*tmp407
-    tmp409 = tmp366*tmp397
-    tmp410 = tmp369*tmp409
-    tmp411 = -1.0/2.0*tmp367*tmp391/(tmp368*tmp368)
-    tmp412 = lambda_0_it2*tmp407
-    tmp413 = lambda_0_it2*tmp409
-    tmp414 = lambda_0_it2*tmp367*tmp402
-    tmp415 = tmp375*tmp401
-    tmp416 = mu_x*tmp375*tmp388
-    tmp417 = tmp370*tmp376
-    tmp418 = lambda_1c_it2*tmp378
-    tmp419 = lambda_1s_it2*tmp376
-    r_0_it2 = tmp362*(lambda_0_it2*tmp354 - lambda_1c_it2*tmp358 + lambda_1s_it2*tmp361 + tmp326 - tmp327*tmp333)
-    r_1_it2 = -tmp377*(lambda_0_it2*tmp372 + lambda_1s_it2*tmp371 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it2 + dC_L_aero_dlambda_1c*lambda_1c_it2 + dC_L_aero_dlambda_1s*lambda_1s_it2) + tmp373*tmp376)
-    r_2_it2 = -tmp377*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it2 + dC_M_aero_dlambda_1c*lambda_1c_it2 + dC_M_aero_dlambda_1s*lambda_1s_it2 - lambda_0_it2*tmp380 + lambda_1c_it2*tmp379 + tmp376*tmp381)
-    r_3_it2 = tmp362*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it2 - lambda_0T_it2*tmp384)
-    J_00_it2 = tmp362*(-dC_T_dlambda_0*tmp385 + dC_T_dlambda_0 + 32.0*(lambda_0_it2*lambda_0_it2*lambda_0_it2)*tmp327/(tmp331*tmp331) - 2.0*lambda_0_it2*tmp327*tmp332 + lambda_0_it2*tmp353*tmp391 + lambda_1s_it2*tmp403*tmp405 + tmp354 + tmp392*tmp398 + tmp392*tmp399 - tmp398*tmp400 + tmp398*tmp404 - tmp399*tmp400 + tmp399*tmp404 - tmp401*tmp403)
-    J_01_it2 = tmp362*(-dC_T_dlambda_1s*tmp385 + dC_T_dlambda_1s + tmp361)
-    J_02_it2 = tmp362*(-dC_T_dlambda_1c*tmp385 + dC_T_dlambda_1c - tmp358)
-    J_10_it2 = -tmp377*(dC_L_aero_dlambda_0*s_Omega + tmp360*tmp412 + tmp360*tmp413 + tmp372 + tmp373*tmp416 + tmp381*(-tmp393 + tmp394 + tmp395) + tmp405*tmp414 + tmp406*tmp408 + tmp406*tmp410 + tmp406*tmp411 + tmp408*tmp415 + tmp410*tmp415 + tmp411*tmp415)
-    J_11_it2 = -tmp377*(dC_L_aero_dlambda_1s*s_Omega + tmp371)
-    J_12_it2 = -tmp377*(dC_L_aero_dlambda_1c*s_Omega + tmp417)
-    J_20_it2 = -tmp377*(dC_M_aero_dlambda_0 - tmp357*tmp412 - tmp357*tmp413 + tmp373*(tmp393 - tmp394 + tmp396) - tmp374*tmp414 - tmp380 + tmp381*tmp416 + tmp408*tmp418 + tmp408*tmp419 + tmp410*tmp418 + tmp410*tmp419 + tmp411*tmp418 + tmp411*tmp419)
-    J_21_it2 = -tmp377*(dC_M_aero_dlambda_1s + tmp417)
-    J_22_it2 = -tmp377*(dC_M_aero_dlambda_1c + tmp379)
-    J_33_it2 = tmp362*(dC_TT_dlambda_0T - 2.0*lambda_0T_it2*tmp382/tmp383 - tmp384)
-    tmp420 = J_11_it2*J_22_it2
-    tmp421 = J_01_it2*J_12_it2
-    tmp422 = J_02_it2*J_21_it2
-    tmp423 = J_12_it2*J_21_it2
-    tmp424 = J_01_it2*J_22_it2
-    tmp425 = J_02_it2*J_11_it2
-    tmp426 = 1.0/((J_00_it2*tmp420 - J_00_it2*tmp423 + J_10_it2*tmp422 - J_10_it2*tmp424 + J_20_it2*tmp421 - J_20_it2*tmp425))
-    tmp427 = J_00_it2*r_2_it2
-    tmp428 = J_20_it2*r_1_it2
-    tmp429 = J_10_it2*r_0_it2
-    lambda_0_it3 = lambda_0_it2 - tmp426*(r_0_it2*tmp420 - r_0_it2*tmp423 + r_1_it2*tmp422 - r_1_it2*tmp424 + r_2_it2*tmp421 - r_2_it2*tmp425)
-    lambda_1s_it3 = lambda_1s_it2 - tmp426*(J_00_it2*J_22_it2*r_1_it2 + J_02_it2*J_10_it2*r_2_it2 - J_02_it2*tmp428 + J_12_it2*J_20_it2*r_0_it2 - J_12_it2*tmp427 - J_22_it2*tmp429)
-    lambda_1c_it3 = lambda_1c_it2 - tmp426*(-J_00_it2*J_21_it2*r_1_it2 - J_01_it2*J_10_it2*r_2_it2 + J_01_it2*tmp428 - J_11_it2*J_20_it2*r_0_it2 + J_11_it2*tmp427 + J_21_it2*tmp429)
-    lambda_0T_it3 = lambda_0T_it2 - r_3_it2/J_33_it2
-    tmp430 = (R_over_h*R_over_h)
-    tmp431 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it3 + dC_T_dlambda_1c*lambda_1c_it3 + dC_T_dlambda_1s*lambda_1s_it3
-    tmp432 = tmp430*tmp431
-    tmp433 = (lambda_0_it3*lambda_0_it3)
-    tmp434 = (mu_x*mu_x)
-    tmp435 = (mu_y*mu_y)
-    tmp436 = 16.0*tmp433 + 16.0*tmp434 + 16.0*tmp435 + 1.0/62500000000000000000000.0
-    tmp437 = 1.0/(tmp436)
-    tmp438 = tmp433*tmp437
-    tmp439 = lambda_0_it3 - mu_z
-    tmp440 = tmp434 + tmp435 + (tmp439*tmp439) + 1.0/1000000000000000000000000.0
-    tmp441 = math.sqrt(tmp440)
-    tmp442 = abs(tmp439)
-    tmp443 = tmp441 + tmp442
-    tmp444 = 1.0/(tmp443*tmp443)
-    tmp445 = tmp434*tmp444
-    tmp446 = tmp435*tmp444
-    tmp447 = tmp445 + tmp446
-    tmp448 = tmp447 - 1.0
-    tmp449 = 4096.0*tmp445
-    tmp450 = (math.pi*math.pi)
-    tmp451 = 225.0*tmp450
-    tmp452 = tmp445*tmp451 - tmp449 + 4096.0
-    tmp453 = 4096.0*tmp446
-    tmp454 = tmp446*tmp451 - tmp453
-    tmp455 = tmp452 + tmp454
-    tmp456 = 1.0/(tmp455)
-    tmp457 = tmp441*tmp456
-    tmp458 = 8192.0*tmp457
-    tmp459 = tmp448*tmp458
-    tmp460 = 960.0*math.pi
-    tmp461 = tmp460/tmp443
-    tmp462 = mu_x*tmp461
-    tmp463 = tmp457*tmp462
-    tmp464 = mu_y*s_Omega
-    tmp465 = tmp461*tmp464
-    tmp466 = tmp457*tmp465
-    tmp467 = (3.0/8.0)*math.pi
-    tmp468 = tmp452 + tmp453
-    tmp469 = 1.0/(tmp441)
-    tmp470 = tmp442*tmp469
-    tmp471 = lambda_0_it3*tmp470 + tmp441
-    tmp472 = tmp456*tmp471
-    tmp473 = tmp447 + 1.0
-    tmp474 = (1.0/2.0)/tmp473
-    tmp475 = tmp472*tmp474
-    tmp476 = tmp468*tmp475
-    tmp477 = tmp465*tmp472
-    tmp478 = lambda_1c_it3*tmp475
-    tmp479 = mu_x*tmp444
-    tmp480 = tmp464*(225.0*tmp450 - 8192.0)
-    tmp481 = tmp479*tmp480
-    tmp482 = (45.0/16.0)*math.pi
-    tmp483 = tmp449 + tmp454 + 4096.0
-    tmp484 = tmp475*tmp483
-    tmp485 = tmp462*tmp472
-    tmp486 = lambda_1s_it3*tmp475
-    tmp487 = lambda_0T_it3 - mu_zT
-    tmp488 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp487*tmp487) + 1.0/1000000000000000000000000.0)
-    tmp489 = 2.0*tmp488
-    tmp490 = tmp430*tmp438
-    tmp491 = (0.0 if tmp439 == 0 else math.copysign(1, tmp439))
-    tmp492 = tmp439*tmp469
-    tmp493 = (-2.0*tmp491 - 2.0*tmp492)/(tmp443*tmp443*tmp443)
-    tmp494 = tmp434*tmp493
-    tmp495 = tmp435*tmp493
-    tmp496 = tmp494 + tmp495
-    tmp497 = 8192.0*lambda_0_it3*tmp448
-    tmp498 = 4096.0*tmp494
-    tmp499 = 4096.0*tmp495
-    tmp500 = tmp451*tmp494
-    tmp501 = tmp451*tmp495
-    tmp502 = (tmp498 + tmp499 - tmp500 - tmp501)/(tmp455*tmp455)
-    tmp503 = tmp441*tmp502
-    tmp504 = tmp456*tmp492
-    tmp505 = lambda_1c_it3*tmp462
-    tmp506 = lambda_1c_it3*tmp479
-    tmp507 = tmp460*(-tmp491 - tmp492)
-    tmp508 = tmp457*tmp507
-    tmp509 = lambda_1s_it3*tmp465
-    tmp510 = tmp444*tmp464
-    tmp511 = lambda_1s_it3*tmp468
-    tmp512 = tmp456*(-lambda_0_it3*tmp439*tmp442/tmp440**(3.0/2.0) + lambda_0_it3*tmp469*tmp491 + tmp470 + tmp492)
-    tmp513 = tmp474*tmp512
-    tmp514 = tmp471*tmp502
-    tmp515 = tmp474*tmp514
-    tmp516 = -1.0/2.0*tmp472*tmp496/(tmp473*tmp473)
-    tmp517 = lambda_0_it3*tmp512
-    tmp518 = lambda_0_it3*tmp514
-    tmp519 = lambda_0_it3*tmp472*tmp507
-    tmp520 = tmp480*tmp506
-    tmp521 = mu_x*tmp480*tmp493
-    tmp522 = tmp475*tmp481
-    tmp523 = lambda_1c_it3*tmp483
-    tmp524 = lambda_1s_it3*tmp481
-    r_0_it3 = tmp467*(lambda_0_it3*tmp459 - lambda_1c_it3*tmp463 + lambda_1s_it3*tmp466 + tmp431 - tmp432*tmp438)
-    r_1_it3 = -tmp482*(lambda_0_it3*tmp477 + lambda_1s_it3*tmp476 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it3 + dC_L_aero_dlambda_1c*lambda_1c_it3 + dC_L_aero_dlambda_1s*lambda_1s_it3) + tmp478*tmp481)
-    r_2_it3 = -tmp482*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it3 + dC_M_aero_dlambda_1c*lambda_1c_it3 + dC_M_aero_dlambda_1s*lambda_1s_it3 - lambda_0_it3*tmp485 + lambda_1c_it3*tmp484 + tmp481*tmp486)
-    r_3_it3 = tmp467*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it3 - lambda_0T_it3*tmp489)
-    J_00_it3 = tmp467*(-dC_T_dlambda_0*tmp490 + dC_T_dlambda_0 + 32.0*(lambda_0_it3*lambda_0_it3*lambda_0_it3)*tmp432/(tmp436*tmp436) - 2.0*lambda_0_it3*tmp432*tmp437 + lambda_0_it3*tmp458*tmp496 + lambda_1s_it3*tmp508*tmp510 + tmp459 + tmp497*tmp503 + tmp497*tmp504 - tmp503*tmp505 + tmp503*tmp509 - tmp504*tmp505 + tmp504*tmp509 - tmp506*tmp508)
-    J_01_it3 = tmp467*(-dC_T_dlambda_1s*tmp490 + dC_T_dlambda_1s + tmp466)
-    J_02_it3 = tmp467*(-dC_T_dlambda_1c*tmp490 + dC_T_dlambda_1c - tmp463)
-    J_10_it3 = -tmp482*(dC_L_aero_dlambda_0*s_Omega + tmp465*tmp517 + tmp465*tmp518 + tmp477 + tmp478*tmp521 + tmp486*(-tmp498 + tmp499 + tmp500) + tmp510*tmp519 + tmp511*tmp513 + tmp511*tmp515 + tmp511*tmp516 + tmp513*tmp520 + tmp515*tmp520 + tmp516*tmp520)
-    J_11_it3 = -tmp482*(dC_L_aero_dlambda_1s*s_Omega + tmp476)
-    J_12_it3 = -tmp482*(dC_L_aero_dlambda_1c*s_Omega + tmp522)
-    J_20_it3 = -tmp482*(dC_M_aero_dlambda_0 - tmp462*tmp517 - tmp462*tmp518 + tmp478*(tmp498 - tmp499 + tmp501) - tmp479*tmp519 - tmp485 + tmp486*tmp521 + tmp513*tmp523 + tmp513*tmp524 + tmp515*tmp523 + tmp515*tmp524 + tmp516*tmp523 + tmp516*tmp524)
-    J_21_it3 = -tmp482*(dC_M_aero_dlambda_1s + tmp522)
-    J_22_it3 = -tmp482*(dC_M_aero_dlambda_1c + tmp484)
-    J_33_it3 = tmp467*(dC_TT_dlambda_0T - 2.0*lambda_0T_it3*tmp487/tmp488 - tmp489)
-    tmp525 = J_11_it3*J_22_it3
-    tmp526 = J_01_it3*J_12_it3
-    tmp527 = J_02_it3*J_21_it3
-    tmp528 = J_12_it3*J_21_it3
-    tmp529 = J_01_it3*J_22_it3
-    tmp530 = J_02_it3*J_11_it3
-    tmp531 = 1.0/((J_00_it3*tmp525 - J_00_it3*tmp528 + J_10_it3*tmp527 - J_10_it3*tmp529 + J_20_it3*tmp526 - J_20_it3*tmp530))
-    tmp532 = J_00_it3*r_2_it3
-    tmp533 = J_20_it3*r_1_it3
-    tmp534 = J_10_it3*r_0_it3
-    lambda_0_it4 = lambda_0_it3 - tmp531*(r_0_it3*tmp525 - r_0_it3*tmp528 + r_1_it3*tmp527 - r_1_it3*tmp529 + r_2_it3*tmp526 - r_2_it3*tmp530)
-    lambda_1s_it4 = lambda_1s_it3 - tmp531*(J_00_it3*J_22_it3*r_1_it3 + J_02_it3*J_10_it3*r_2_it3 - J_02_it3*tmp533 + J_12_it3*J_20_it3*r_0_it3 - J_12_it3*tmp532 - J_22_it3*tmp534)
-    lambda_1c_it4 = lambda_1c_it3 - tmp531*(-J_00_it3*J_21_it3*r_1_it3 - J_01_it3*J_10_it3*r_2_it3 + J_01_it3*tmp533 - J_11_it3*J_20_it3*r_0_it3 + J_11_it3*tmp532 + J_21_it3*tmp534)
-    lambda_0T_it4 = lambda_0T_it3 - r_3_it3/J_33_it3
-    tmp535 = (R_over_h*R_over_h)
-    tmp536 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it4 + dC_T_dlambda_1c*lambda_1c_it4 + dC_T_dlambda_1s*lambda_1s_it4
-    tmp537 = tmp535*tmp536
-    tmp538 = (lambda_0_it4*lambda_0_it4)
-    tmp539 = (mu_x*mu_x)
-    tmp540 = (mu_y*mu_y)
-    tmp541 = 16.0*tmp538 + 16.0*tmp539 + 16.0*tmp540 + 1.0/62500000000000000000000.0
-    tmp542 = 1.0/(tmp541)
-    tmp543 = tmp538*tmp542
-    tmp544 = lambda_0_it4 - mu_z
-    tmp545 = tmp539 + tmp540 + (tmp544*tmp544) + 1.0/1000000000000000000000000.0
-    tmp546 = math.sqrt(tmp545)
-    tmp547 = abs(tmp544)
-    tmp548 = tmp546 + tmp547
-    tmp549 = 1.0/(tmp548*tmp548)
-    tmp550 = tmp539*tmp549
-    tmp551 = tmp540*tmp549
-    tmp552 = tmp550 + tmp551
-    tmp553 = tmp552 - 1.0
-    tmp554 = 4096.0*tmp550
-    tmp555 = (math.pi*math.pi)
-    tmp556 = 225.0*tmp555
-    tmp557 = tmp550*tmp556 - tmp554 + 4096.0
-    tmp558 = 4096.0*tmp551
-    tmp559 = tmp551*tmp556 - tmp558
-    tmp560 = tmp557 + tmp559
-    tmp561 = 1.0/(tmp560)
-    tmp562 = tmp546*tmp561
-    tmp563 = 8192.0*tmp562
-    tmp564 = tmp553*tmp563
-    tmp565 = 960.0*math.pi
-    tmp566 = tmp565/tmp548
-    tmp567 = mu_x*tmp566
-    tmp568 = tmp562*tmp567
-    tmp569 = mu_y*s_Omega
-    tmp570 = tmp566*tmp569
-    tmp571 = tmp562*tmp570
-    tmp572 = (3.0/8.0)*math.pi
-    tmp573 = tmp557 + tmp558
-    tmp574 = 1.0/(tmp546)
-    tmp575 = tmp547*tmp574
-    tmp576 = lambda_0_it4*tmp575 + tmp546
-    tmp577 = tmp561*tmp576
-    tmp578 = tmp552 + 1.0
-    tmp579 = (1.0/2.0)/tmp578
-    tmp580 = tmp577*tmp579
-    tmp581 = tmp573*tmp580
-    tmp582 = tmp570*tmp577
-    tmp583 = lambda_1c_it4*tmp580
-    tmp584 = mu_x*tmp549
-    tmp585 = tmp569*(225.0*tmp555 - 8192.0)
-    tmp586 = tmp584*tmp585
-    tmp587 = (45.0/16.0)*math.pi
-    tmp588 = tmp554 + tmp559 + 4096.0
-    tmp589 = tmp580*tmp588
-    tmp590 = tmp567*tmp577
-    tmp591 = lambda_1s_it4*tmp580
-    tmp592 = lambda_0T_it4 - mu_zT
-    tmp593 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp592*tmp592) + 1.0/1000000000000000000000000.0)
-    tmp594 = 2.0*tmp593
-    tmp595 = tmp535*tmp543
-    tmp596 = (0.0 if tmp544 == 0 else math.copysign(1, tmp544))
-    tmp597 = tmp544*tmp574
-    tmp598 = (-2.0*tmp596 - 2.0*tmp597)/(tmp548*tmp548*tmp548)
-    tmp599 = tmp539*tmp598
-    tmp600 = tmp540*tmp598
-    tmp601 = tmp599 + tmp600
-    tmp602 = 8192.0*lambda_0_it4*tmp553
-    tmp603 = 4096.0*tmp599
-    tmp604 = 4096.0*tmp600
-    tmp605 = tmp556*tmp599
-    tmp606 = tmp556*tmp600
-    tmp607 = (tmp603 + tmp604 - tmp605 - tmp606)/(tmp560*tmp560)
-    tmp608 = tmp546*tmp607
-    tmp609 = tmp561*tmp597
-    tmp610 = lambda_1c_it4*tmp567
-    tmp611 = lambda_1c_it4*tmp584
-    tmp612 = tmp565*(-tmp596 - tmp597)
-    tmp613 = tmp562*tmp612
-    tmp614 = lambda_1s_it4*tmp570
-    tmp615 = tmp549*tmp569
-    tmp616 = lambda_1s_it4*tmp573
-    tmp617 = tmp561*(-lambda_0_it4*tmp544*tmp547/tmp545**(3.0/2.0) + lambda_0_it4*tmp574*tmp596 + tmp575 + tmp597)
-    tmp618 = tmp579*tmp617
-    tmp619 = tmp576*tmp607
-    tmp620 = tmp579*tmp619
-    tmp621 = -1.0/2.0*tmp577*tmp601/(tmp578*tmp578)
-    tmp622 = lambda_0_it4*tmp617
-    tmp623 = lambda_0_it4*tmp619
-    tmp624 = lambda_0_it4*tmp577*tmp612
-    tmp625 = tmp585*tmp611
-    tmp626 = mu_x*tmp585*tmp598
-    tmp627 = tmp580*tmp586
-    tmp628 = lambda_1c_it4*tmp588
-    tmp629 = lambda_1s_it4*tmp586
-    r_0_it4 = tmp572*(lambda_0_it4*tmp564 - lambda_1c_it4*tmp568 + lambda_1s_it4*tmp571 + tmp536 - tmp537*tmp543)
-    r_1_it4 = -tmp587*(lambda_0_it4*tmp582 + lambda_1s_it4*tmp581 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it4 + dC_L_aero_dlambda_1c*lambda_1c_it4 + dC_L_aero_dlambda_1s*lambda_1s_it4) + tmp583*tmp586)
-    r_2_it4 = -tmp587*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it4 + dC_M_aero_dlambda_1c*lambda_1c_it4 + dC_M_aero_dlambda_1s*lambda_1s_it4 - lambda_0_it4*tmp590 + lambda_1c_it4*tmp589 + tmp586*tmp591)
-    r_3_it4 = tmp572*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it4 - lambda_0T_it4*tmp594)
-    J_00_it4 = tmp572*(-dC_T_dlambda_0*tmp595 + dC_T_dlambda_0 + 32.0*(lambda_0_it4*lambda_0_it4*lambda_0_it4)*tmp537/(tmp541*tmp541) - 2.0*lambda_0_it4*tmp537*tmp542 + lambda_0_it4*tmp563*tmp601 + lambda_1s_it4*tmp613*tmp615 + tmp564 + tmp602*tmp608 + tmp602*tmp609 - tmp608*tmp610 + tmp608*tmp614 - tmp609*tmp610 + tmp609*tmp614 - tmp611*tmp613)
-    J_01_it4 = tmp572*(-dC_T_dlambda_1s*tmp595 + dC_T_dlambda_1s + tmp571)
-    J_02_it4 = tmp572*(-dC_T_dlambda_1c*tmp595 + dC_T_dlambda_1c - tmp568)
-    J_10_it4 = -tmp587*(dC_L_aero_dlambda_0*s_Omega + tmp570*tmp622 + tmp570*tmp623 + tmp582 + tmp583*tmp626 + tmp591*(-tmp603 + tmp604 + tmp605) + tmp615*tmp624 + tmp616*tmp618 + tmp616*tmp620 + tmp616*tmp621 + tmp618*tmp625 + tmp620*tmp625 + tmp621*tmp625)
-    J_11_it4 = -tmp587*(dC_L_aero_dlambda_1s*s_Omega + tmp581)
-    J_12_it4 = -tmp587*(dC_L_aero_dlambda_1c*s_Omega + tmp627)
-    J_20_it4 = -tmp587*(dC_M_aero_dlambda_0 - tmp567*tmp622 - tmp567*tmp623 + tmp583*(tmp603 - tmp604 + tmp606) - tmp584*tmp624 - tmp590 + tmp591*tmp626 + tmp618*tmp628 + tmp618*tmp629 + tmp620*tmp628 + tmp620*tmp629 + tmp621*tmp628 + tmp621*tmp629)
-    J_21_it4 = -tmp587*(dC_M_aero_dlambda_1s + tmp627)
-    J_22_it4 = -tmp587*(dC_M_aero_dlambda_1c + tmp589)
-    J_33_it4 = tmp572*(dC_TT_dlambda_0T - 2.0*lambda_0T_it4*tmp592/tmp593 - tmp594)
-    tmp630 = J_11_it4*J_22_it4
-    tmp631 = J_01_it4*J_12_it4
-    tmp632 = J_02_it4*J_21_it4
-    tmp633 = J_12_it4*J_21_it4
-    tmp634 = J_01_it4*J_22_it4
-    tmp635 = J_02_it4*J_11_it4
-    tmp636 = 1.0/((J_00_it4*tmp630 - J_00_it4*tmp633 + J_10_it4*tmp632 - J_10_it4*tmp634 + J_20_it4*tmp631 - J_20_it4*tmp635))
-    tmp637 = J_00_it4*r_2_it4
-    tmp638 = J_20_it4*r_1_it4
-    tmp639 = J_10_it4*r_0_it4
-    lambda_0_it5 = lambda_0_it4 - tmp636*(r_0_it4*tmp630 - r_0_it4*tmp633 + r_1_it4*tmp632 - r_1_it4*tmp634 + r_2_it4*tmp631 - r_2_it4*tmp635)
-    lambda_1s_it5 = lambda_1s_it4 - tmp636*(J_00_it4*J_22_it4*r_1_it4 + J_02_it4*J_10_it4*r_2_it4 - J_02_it4*tmp638 + J_12_it4*J_20_it4*r_0_it4 - J_12_it4*tmp637 - J_22_it4*tmp639)
-    lambda_1c_it5 = lambda_1c_it4 - tmp636*(-J_00_it4*J_21_it4*r_1_it4 - J_01_it4*J_10_it4*r_2_it4 + J_01_it4*tmp638 - J_11_it4*J_20_it4*r_0_it4 + J_11_it4*tmp637 + J_21_it4*tmp639)
-    lambda_0T_it5 = lambda_0T_it4 - r_3_it4/J_33_it4
-    tmp640 = (R_over_h*R_over_h)
-    tmp641 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it5 + dC_T_dlambda_1c*lambda_1c_it5 + dC_T_dlambda_1s*lambda_1s_it5
-    tmp642 = tmp640*tmp641
-    tmp643 = (lambda_0_it5*lambda_0_it5)
-    tmp644 = (mu_x*mu_x)
-    tmp645 = (mu_y*mu_y)
-    tmp646 = 16.0*tmp643 + 16.0*tmp644 + 16.0*tmp645 + 1.0/62500000000000000000000.0
-    tmp647 = 1.0/(tmp646)
-    tmp648 = tmp643*tmp647
-    tmp649 = lambda_0_it5 - mu_z
-    tmp650 = tmp644 + tmp645 + (tmp649*tmp649) + 1.0/1000000000000000000000000.0
-    tmp651 = math.sqrt(tmp650)
-    tmp652 = abs(tmp649)
-    tmp653 = tmp651 + tmp652
-    tmp654 = 1.0/(tmp653*tmp653)
-    tmp655 = tmp644*tmp654
-    tmp656 = tmp645*tmp654
-    tmp657 = tmp655 + tmp656
-    tmp658 = tmp657 - 1.0
-    tmp659 = 4096.0*tmp655
-    tmp660 = (math.pi*math.pi)
-    tmp661 = 225.0*tmp660
-    tmp662 = tmp655*tmp661 - tmp659 + 4096.0
-    tmp663 = 4096.0*tmp656
-    tmp664 = tmp656*tmp661 - tmp663
-    tmp665 = tmp662 + tmp664
-    tmp666 = 1.0/(tmp665)
-    tmp667 = tmp651*tmp666
-    tmp668 = 8192.0*tmp667
-    tmp669 = tmp658*tmp668
-    tmp670 = 960.0*math.pi
-    tmp671 = tmp670/tmp653
-    tmp672 = mu_x*tmp671
-    tmp673 = tmp667*tmp672
-    tmp674 = mu_y*s_Omega
-    tmp675 = tmp671*tmp674
-    tmp676 = tmp667*tmp675
-    tmp677 = (3.0/8.0)*math.pi
-    tmp678 = tmp662 + tmp663
-    tmp679 = 1.0/(tmp651)
-    tmp680 = tmp652*tmp679
-    tmp681 = lambda_0_it5*tmp680 + tmp651
-    tmp682 = tmp666*tmp681
-    tmp683 = tmp657 + 1.0
-    tmp684 = (1.0/2.0)/tmp683
-    tmp685 = tmp682*tmp684
-    tmp686 = tmp678*tmp685
-    tmp687 = tmp675*tmp682
-    tmp688 = lambda_1c_it5*tmp685
-    tmp689 = mu_x*tmp654
-    tmp690 = tmp674*(225.0*tmp660 - 8192.0)
-    tmp691 = tmp689*tmp690
-    tmp692 = (45.0/16.0)*math.pi
-    tmp693 = tmp659 + tmp664 + 4096.0
-    tmp694 = tmp685*tmp693
-    tmp695 = tmp672*tmp682
-    tmp696 = lambda_1s_it5*tmp685
-    tmp697 = lambda_0T_it5 - mu_zT
-    tmp698 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp697*tmp697) + 1.0/1000000000000000000000000.0)
-    tmp699 = 2.0*tmp698
-    tmp700 = tmp640*tmp648
-    tmp701 = (0.0 if tmp649 == 0 else math.copysign(1, tmp649))
-    tmp702 = tmp649*tmp679
-    tmp703 = (-2.0*tmp701 - 2.0*tmp702)/(tmp653*tmp653*tmp653)
-    tmp704 = tmp644*tmp703
-    tmp705 = tmp645*tmp703
-    tmp706 = tmp704 + tmp705
-    tmp707 = 8192.0*lambda_0_it5*tmp658
-    tmp708 = 4096.0*tmp704
-    tmp709 = 4096.0*tmp705
-    tmp710 = tmp661*tmp704
-    tmp711 = tmp661*tmp705
-    tmp712 = (tmp708 + tmp709 - tmp710 - tmp711)/(tmp665*tmp665)
-    tmp713 = tmp651*tmp712
-    tmp714 = tmp666*tmp702
-    tmp715 = lambda_1c_it5*tmp672
-    tmp716 = lambda_1c_it5*tmp689
-    tmp717 = tmp670*(-tmp701 - tmp702)
-    tmp718 = tmp667*tmp717
-    tmp719 = lambda_1s_it5*tmp675
-    tmp720 = tmp654*tmp674
-    tmp721 = lambda_1s_it5*tmp678
-    tmp722 = tmp666*(-lambda_0_it5*tmp649*tmp652/tmp650**(3.0/2.0) + lambda_0_it5*tmp679*tmp701 + tmp680 + tmp702)
-    tmp723 = tmp684*tmp722
-    tmp724 = tmp681*tmp712
-    tmp725 = tmp684*tmp724
-    tmp726 = -1.0/2.0*tmp682*tmp706/(tmp683*tmp683)
-    tmp727 = lambda_0_it5*tmp722
-    tmp728 = lambda_0_it5*tmp724
-    tmp729 = lambda_0_it5*tmp682*tmp717
-    tmp730 = tmp690*tmp716
-    tmp731 = mu_x*tmp690*tmp703
-    tmp732 = tmp685*tmp691
-    tmp733 = lambda_1c_it5*tmp693
-    tmp734 = lambda_1s_it5*tmp691
-    r_0_it5 = tmp677*(lambda_0_it5*tmp669 - lambda_1c_it5*tmp673 + lambda_1s_it5*tmp676 + tmp641 - tmp642*tmp648)
-    r_1_it5 = -tmp692*(lambda_0_it5*tmp687 + lambda_1s_it5*tmp686 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it5 + dC_L_aero_dlambda_1c*lambda_1c_it5 + dC_L_aero_dlambda_1s*lambda_1s_it5) + tmp688*tmp691)
-    r_2_it5 = -tmp692*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it5 + dC_M_aero_dlambda_1c*lambda_1c_it5 + dC_M_aero_dlambda_1s*lambda_1s_it5 - lambda_0_it5*tmp695 + lambda_1c_it5*tmp694 + tmp691*tmp696)
-    r_3_it5 = tmp677*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it5 - lambda_0T_it5*tmp699)
-    J_00_it5 = tmp677*(-dC_T_dlambda_0*tmp700 + dC_T_dlambda_0 + 32.0*(lambda_0_it5*lambda_0_it5*lambda_0_it5)*tmp642/(tmp646*tmp646) - 2.0*lambda_0_it5*tmp642*tmp647 + lambda_0_it5*tmp668*tmp706 + lambda_1s_it5*tmp718*tmp720 + tmp669 + tmp707*tmp713 + tmp707*tmp714 - tmp713*tmp715 + tmp713*tmp719 - tmp714*tmp715 + tmp714*tmp719 - tmp716*tmp718)
-    J_01_it5 = tmp677*(-dC_T_dlambda_1s*tmp700 + dC_T_dlambda_1s + tmp676)
-    J_02_it5 = tmp677*(-dC_T_dlambda_1c*tmp700 + dC_T_dlambda_1c - tmp673)
-    J_10_it5 = -tmp692*(dC_L_aero_dlambda_0*s_Omega + tmp675*tmp727 + tmp675*tmp728 + tmp687 + tmp688*tmp731 + tmp696*(-tmp708 + tmp709 + tmp710) + tmp720*tmp729 + tmp721*tmp723 + tmp721*tmp725 + tmp721*tmp726 + tmp723*tmp730 + tmp725*tmp730 + tmp726*tmp730)
-    J_11_it5 = -tmp692*(dC_L_aero_dlambda_1s*s_Omega + tmp686)
-    J_12_it5 = -tmp692*(dC_L_aero_dlambda_1c*s_Omega + tmp732)
-    J_20_it5 = -tmp692*(dC_M_aero_dlambda_0 - tmp672*tmp727 - tmp672*tmp728 + tmp688*(tmp708 - tmp709 + tmp711) - tmp689*tmp729 - tmp695 + tmp696*tmp731 + tmp723*tmp733 + tmp723*tmp734 + tmp725*tmp733 + tmp725*tmp734 + tmp726*tmp733 + tmp726*tmp734)
-    J_21_it5 = -tmp692*(dC_M_aero_dlambda_1s + tmp732)
-    J_22_it5 = -tmp692*(dC_M_aero_dlambda_1c + tmp694)
-    J_33_it5 = tmp677*(dC_TT_dlambda_0T - 2.0*lambda_0T_it5*tmp697/tmp698 - tmp699)
-    tmp735 = J_11_it5*J_22_it5
-    tmp736 = J_01_it5*J_12_it5
-    tmp737 = J_02_it5*J_21_it5
-    tmp738 = J_12_it5*J_21_it5
-    tmp739 = J_01_it5*J_22_it5
-    tmp740 = J_02_it5*J_11_it5
-    tmp741 = 1.0/((J_00_it5*tmp735 - J_00_it5*tmp738 + J_10_it5*tmp737 - J_10_it5*tmp739 + J_20_it5*tmp736 - J_20_it5*tmp740))
-    tmp742 = J_00_it5*r_2_it5
-    tmp743 = J_20_it5*r_1_it5
-    tmp744 = J_10_it5*r_0_it5
-    lambda_0_it6 = lambda_0_it5 - tmp741*(r_0_it5*tmp735 - r_0_it5*tmp738 + r_1_it5*tmp737 - r_1_it5*tmp739 + r_2_it5*tmp736 - r_2_it5*tmp740)
-    lambda_1s_it6 = lambda_1s_it5 - tmp741*(J_00_it5*J_22_it5*r_1_it5 + J_02_it5*J_10_it5*r_2_it5 - J_02_it5*tmp743 + J_12_it5*J_20_it5*r_0_it5 - J_12_it5*tmp742 - J_22_it5*tmp744)
-    lambda_1c_it6 = lambda_1c_it5 - tmp741*(-J_00_it5*J_21_it5*r_1_it5 - J_01_it5*J_10_it5*r_2_it5 + J_01_it5*tmp743 - J_11_it5*J_20_it5*r_0_it5 + J_11_it5*tmp742 + J_21_it5*tmp744)
-    lambda_0T_it6 = lambda_0T_it5 - r_3_it5/J_33_it5
-    tmp745 = (R_over_h*R_over_h)
-    tmp746 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it6 + dC_T_dlambda_1c*lambda_1c_it6 + dC_T_dlambda_1s*lambda_1s_it6
-    tmp747 = tmp745*tmp746
-    tmp748 = (lambda_0_it6*lambda_0_it6)
-    tmp749 = (mu_x*mu_x)
-    tmp750 = (mu_y*mu_y)
-    tmp751 = 16.0*tmp748 + 16.0*tmp749 + 16.0*tmp750 + 1.0/62500000000000000000000.0
-    tmp752 = 1.0/(tmp751)
-    tmp753 = tmp748*tmp752
-    tmp754 = lambda_0_it6 - mu_z
-    tmp755 = tmp749 + tmp750 + (tmp754*tmp754) + 1.0/1000000000000000000000000.0
-    tmp756 = math.sqrt(tmp755)
-    tmp757 = abs(tmp754)
-    tmp758 = tmp756 + tmp757
-    tmp759 = 1.0/(tmp758*tmp758)
-    tmp760 = tmp749*tmp759
-    tmp761 = tmp750*tmp759
-    tmp762 = tmp760 + tmp761
-    tmp763 = tmp762 - 1.0
-    tmp764 = 4096.0*tmp760
-    tmp765 = (math.pi*math.pi)
-    tmp766 = 225.0*tmp765
-    tmp767 = tmp760*tmp766 - tmp764 + 4096.0
-    tmp768 = 4096.0*tmp761
-    tmp769 = tmp761*tmp766 - tmp768
-    tmp770 = tmp767 + tmp769
-    tmp771 = 1.0/(tmp770)
-    tmp772 = tmp756*tmp771
-    tmp773 = 8192.0*tmp772
-    tmp774 = tmp763*tmp773
-    tmp775 = 960.0*math.pi
-    tmp776 = tmp775/tmp758
-    tmp777 = mu_x*tmp776
-    tmp778 = tmp772*tmp777
-    tmp779 = mu_y*s_Omega
-    tmp780 = tmp776*tmp779
-    tmp781 = tmp772*tmp780
-    tmp782 = (3.0/8.0)*math.pi
-    tmp783 = tmp767 + tmp768
-    tmp784 = 1.0/(tmp756)
-    tmp785 = tmp757*tmp784
-    tmp786 = lambda_0_it6*tmp785 + tmp756
-    tmp787 = tmp771*tmp786
-    tmp788 = tmp762 + 1.0
-    tmp789 = (1.0/2.0)/tmp788
-    tmp790 = tmp787*tmp789
-    tmp791 = tmp783*tmp790
-    tmp792 = tmp780*tmp787
-    tmp793 = lambda_1c_it6*tmp790
-    tmp794 = mu_x*tmp759
-    tmp795 = tmp779*(225.0*tmp765 - 8192.0)
-    tmp796 = tmp794*tmp795
-    tmp797 = (45.0/16.0)*math.pi
-    tmp798 = tmp764 + tmp769 + 4096.0
-    tmp799 = tmp790*tmp798
-    tmp800 = tmp777*tmp787
-    tmp801 = lambda_1s_it6*tmp790
-    tmp802 = lambda_0T_it6 - mu_zT
-    tmp803 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp802*tmp802) + 1.0/1000000000000000000000000.0)
-    tmp804 = 2.0*tmp803
-    tmp805 = tmp745*tmp753
-    tmp806 = (0.0 if tmp754 == 0 else math.copysign(1, tmp754))
-    tmp807 = tmp754*tmp784
-    tmp808 = (-2.0*tmp806 - 2.0*tmp807)/(tmp758*tmp758*tmp758)
-    tmp809 = tmp749*tmp808
-    tmp810 = tmp750*tmp808
-    tmp811 = tmp809 + tmp810
-    tmp812 = 8192.0*lambda_0_it6*tmp763
-    tmp813 = 4096.0*tmp809
-    tmp814 = 4096.0*tmp810
-    tmp815 = tmp766*tmp809
-    tmp816 = tmp766*tmp810
-    tmp817 = (tmp813 + tmp814 - tmp815 - tmp816)/(tmp770*tmp770)
-    tmp818 = tmp756*tmp817
-    tmp819 = tmp771*tmp807
-    tmp820 = lambda_1c_it6*tmp777
-    tmp821 = lambda_1c_it6*tmp794
-    tmp822 = tmp775*(-tmp806 - tmp807)
-    tmp823 = tmp772*tmp822
-    tmp824 = lambda_1s_it6*tmp780
-    tmp825 = tmp759*tmp779
-    tmp826 = lambda_1s_it6*tmp783
-    tmp827 = tmp771*(-lambda_0_it6*tmp754*tmp757/tmp755**(3.0/2.0) + lambda_0_it6*tmp784*tmp806 + tmp785 + tmp807)
-    tmp828 = tmp789*tmp827
-    tmp829 = tmp786*tmp817
-    tmp830 = tmp789*tmp829
-    tmp831 = -1.0/2.0*tmp787*tmp811/(tmp788*tmp788)
-    tmp832 = lambda_0_it6*tmp827
-    tmp833 = lambda_0_it6*tmp829
-    tmp834 = lambda_0_it6*tmp787*tmp822
-    tmp835 = tmp795*tmp821
-    tmp836 = mu_x*tmp795*tmp808
-    tmp837 = tmp790*tmp796
-    tmp838 = lambda_1c_it6*tmp798
-    tmp839 = lambda_1s_it6*tmp796
-    r_0_it6 = tmp782*(lambda_0_it6*tmp774 - lambda_1c_it6*tmp778 + lambda_1s_it6*tmp781 + tmp746 - tmp747*tmp753)
-    r_1_it6 = -tmp797*(lambda_0_it6*tmp792 + lambda_1s_it6*tmp791 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it6 + dC_L_aero_dlambda_1c*lambda_1c_it6 + dC_L_aero_dlambda_1s*lambda_1s_it6) + tmp793*tmp796)
-    r_2_it6 = -tmp797*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it6 + dC_M_aero_dlambda_1c*lambda_1c_it6 + dC_M_aero_dlambda_1s*lambda_1s_it6 - lambda_0_it6*tmp800 + lambda_1c_it6*tmp799 + tmp796*tmp801)
-    r_3_it6 = tmp782*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it6 - lambda_0T_it6*tmp804)
-    J_00_it6 = tmp782*(-dC_T_dlambda_0*tmp805 + dC_T_dlambda_0 + 32.0*(lambda_0_it6*lambda_0_it6*lambda_0_it6)*tmp747/(tmp751*tmp751) - 2.0*lambda_0_it6*tmp747*tmp752 + lambda_0_it6*tmp773*tmp811 + lambda_1s_it6*tmp823*tmp825 + tmp774 + tmp812*tmp818 + tmp812*tmp819 - tmp818*tmp820 + tmp818*tmp824 - tmp819*tmp820 + tmp819*tmp824 - tmp821*tmp823)
-    J_01_it6 = tmp782*(-dC_T_dlambda_1s*tmp805 + dC_T_dlambda_1s + tmp781)
-    J_02_it6 = tmp782*(-dC_T_dlambda_1c*tmp805 + dC_T_dlambda_1c - tmp778)
-    J_10_it6 = -tmp797*(dC_L_aero_dlambda_0*s_Omega + tmp780*tmp832 + tmp780*tmp833 + tmp792 + tmp793*tmp836 + tmp801*(-tmp813 + tmp814 + tmp815) + tmp825*tmp834 + tmp826*tmp828 + tmp826*tmp830 + tmp826*tmp831 + tmp828*tmp835 + tmp830*tmp835 + tmp831*tmp835)
-    J_11_it6 = -tmp797*(dC_L_aero_dlambda_1s*s_Omega + tmp791)
-    J_12_it6 = -tmp797*(dC_L_aero_dlambda_1c*s_Omega + tmp837)
-    J_20_it6 = -tmp797*(dC_M_aero_dlambda_0 - tmp777*tmp832 - tmp777*tmp833 + tmp793*(tmp813 - tmp814 + tmp816) - tmp794*tmp834 - tmp800 + tmp801*tmp836 + tmp828*tmp838 + tmp828*tmp839 + tmp830*tmp838 + tmp830*tmp839 + tmp831*tmp838 + tmp831*tmp839)
-    J_21_it6 = -tmp797*(dC_M_aero_dlambda_1s + tmp837)
-    J_22_it6 = -tmp797*(dC_M_aero_dlambda_1c + tmp799)
-    J_33_it6 = tmp782*(dC_TT_dlambda_0T - 2.0*lambda_0T_it6*tmp802/tmp803 - tmp804)
-    tmp840 = J_11_it6*J_22_it6
-    tmp841 = J_01_it6*J_12_it6
-    tmp842 = J_02_it6*J_21_it6
-    tmp843 = J_12_it6*J_21_it6
-    tmp844 = J_01_it6*J_22_it6
-    tmp845 = J_02_it6*J_11_it6
-    tmp846 = 1.0/((J_00_it6*tmp840 - J_00_it6*tmp843 + J_10_it6*tmp842 - J_10_it6*tmp844 + J_20_it6*tmp841 - J_20_it6*tmp845))
-    tmp847 = J_00_it6*r_2_it6
-    tmp848 = J_20_it6*r_1_it6
-    tmp849 = J_10_it6*r_0_it6
-    lambda_0_it7 = lambda_0_it6 - tmp846*(r_0_it6*tmp840 - r_0_it6*tmp843 + r_1_it6*tmp842 - r_1_it6*tmp844 + r_2_it6*tmp841 - r_2_it6*tmp845)
-    lambda_1s_it7 = lambda_1s_it6 - tmp846*(J_00_it6*J_22_it6*r_1_it6 + J_02_it6*J_10_it6*r_2_it6 - J_02_it6*tmp848 + J_12_it6*J_20_it6*r_0_it6 - J_12_it6*tmp847 - J_22_it6*tmp849)
-    lambda_1c_it7 = lambda_1c_it6 - tmp846*(-J_00_it6*J_21_it6*r_1_it6 - J_01_it6*J_10_it6*r_2_it6 + J_01_it6*tmp848 - J_11_it6*J_20_it6*r_0_it6 + J_11_it6*tmp847 + J_21_it6*tmp849)
-    lambda_0T_it7 = lambda_0T_it6 - r_3_it6/J_33_it6
-    tmp850 = (R_over_h*R_over_h)
-    tmp851 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it7 + dC_T_dlambda_1c*lambda_1c_it7 + dC_T_dlambda_1s*lambda_1s_it7
-    tmp852 = tmp850*tmp851
-    tmp853 = (lambda_0_it7*lambda_0_it7)
-    tmp854 = (mu_x*mu_x)
-    tmp855 = (mu_y*mu_y)
-    tmp856 = 16.0*tmp853 + 16.0*tmp854 + 16.0*tmp855 + 1.0/62500000000000000000000.0
-    tmp857 = 1.0/(tmp856)
-    tmp858 = tmp853*tmp857
-    tmp859 = lambda_0_it7 - mu_z
-    tmp860 = tmp854 + tmp855 + (tmp859*tmp859) + 1.0/1000000000000000000000000.0
-    tmp861 = math.sqrt(tmp860)
-    tmp862 = abs(tmp859)
-    tmp863 = tmp861 + tmp862
-    tmp864 = 1.0/(tmp863*tmp863)
-    tmp865 = tmp854*tmp864
-    tmp866 = tmp855*tmp864
-    tmp867 = tmp865 + tmp866
-    tmp868 = tmp867 - 1.0
-    tmp869 = 4096.0*tmp865
-    tmp870 = (math.pi*math.pi)
-    tmp871 = 225.0*tmp870
-    tmp872 = tmp865*tmp871 - tmp869 + 4096.0
-    tmp873 = 4096.0*tmp866
-    tmp874 = tmp866*tmp871 - tmp873
-    tmp875 = tmp872 + tmp874
-    tmp876 = 1.0/(tmp875)
-    tmp877 = tmp861*tmp876
-    tmp878 = 8192.0*tmp877
-    tmp879 = tmp868*tmp878
-    tmp880 = 960.0*math.pi
-    tmp881 = tmp880/tmp863
-    tmp882 = mu_x*tmp881
-    tmp883 = tmp877*tmp882
-    tmp884 = mu_y*s_Omega
-    tmp885 = tmp881*tmp884
-    tmp886 = tmp877*tmp885
-    tmp887 = (3.0/8.0)*math.pi
-    tmp888 = tmp872 + tmp873
-    tmp889 = 1.0/(tmp861)
-    tmp890 = tmp862*tmp889
-    tmp891 = lambda_0_it7*tmp890 + tmp861
-    tmp892 = tmp876*tmp891
-    tmp893 = tmp867 + 1.0
-    tmp894 = (1.0/2.0)/tmp893
-    tmp895 = tmp892*tmp894
-    tmp896 = tmp888*tmp895
-    tmp897 = tmp885*tmp892
-    tmp898 = lambda_1c_it7*tmp895
-    tmp899 = mu_x*tmp864
-    tmp900 = tmp884*(225.0*tmp870 - 8192.0)
-    tmp901 = tmp899*tmp900
-    tmp902 = (45.0/16.0)*math.pi
-    tmp903 = tmp869 + tmp874 + 4096.0
-    tmp904 = tmp895*tmp903
-    tmp905 = tmp882*tmp892
-    tmp906 = lambda_1s_it7*tmp895
-    tmp907 = lambda_0T_it7 - mu_zT
-    tmp908 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp907*tmp907) + 1.0/1000000000000000000000000.0)
-    tmp909 = 2.0*tmp908
-    tmp910 = tmp850*tmp858
-    tmp911 = (0.0 if tmp859 == 0 else math.copysign(1, tmp859))
-    tmp912 = tmp859*tmp889
-    tmp913 = (-2.0*tmp911 - 2.0*tmp912)/(tmp863*tmp863*tmp863)
-    tmp914 = tmp854*tmp913
-    tmp915 = tmp855*tmp913
-    tmp916 = tmp914 + tmp915
-    tmp917 = 8192.0*lambda_0_it7*tmp868
-    tmp918 = 4096.0*tmp914
-    tmp919 = 4096.0*tmp915
-    tmp920 = tmp871*tmp914
-    tmp921 = tmp871*tmp915
-    tmp922 = (tmp918 + tmp919 - tmp920 - tmp921)/(tmp875*tmp875)
-    tmp923 = tmp861*tmp922
-    tmp924 = tmp876*tmp912
-    tmp925 = lambda_1c_it7*tmp882
-    tmp926 = lambda_1c_it7*tmp899
-    tmp927 = tmp880*(-tmp911 - tmp912)
-    tmp928 = tmp877*tmp927
-    tmp929 = lambda_1s_it7*tmp885
-    tmp930 = tmp864*tmp884
-    tmp931 = lambda_1s_it7*tmp888
-    tmp932 = tmp876*(-lambda_0_it7*tmp859*tmp862/tmp860**(3.0/2.0) + lambda_0_it7*tmp889*tmp911 + tmp890 + tmp912)
-    tmp933 = tmp894*tmp932
-    tmp934 = tmp891*tmp922
-    tmp935 = tmp894*tmp934
-    tmp936 = -1.0/2.0*tmp892*tmp916/(tmp893*tmp893)
-    tmp937 = lambda_0_it7*tmp932
-    tmp938 = lambda_0_it7*tmp934
-    tmp939 = lambda_0_it7*tmp892*tmp927
-    tmp940 = tmp900*tmp926
-    tmp941 = mu_x*tmp900*tmp913
-    tmp942 = tmp895*tmp901
-    tmp943 = lambda_1c_it7*tmp903
-    tmp944 = lambda_1s_it7*tmp901
-    r_0_it7 = tmp887*(lambda_0_it7*tmp879 - lambda_1c_it7*tmp883 + lambda_1s_it7*tmp886 + tmp851 - tmp852*tmp858)
-    r_1_it7 = -tmp902*(lambda_0_it7*tmp897 + lambda_1s_it7*tmp896 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it7 + dC_L_aero_dlambda_1c*lambda_1c_it7 + dC_L_aero_dlambda_1s*lambda_1s_it7) + tmp898*tmp901)
-    r_2_it7 = -tmp902*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it7 + dC_M_aero_dlambda_1c*lambda_1c_it7 + dC_M_aero_dlambda_1s*lambda_1s_it7 - lambda_0_it7*tmp905 + lambda_1c_it7*tmp904 + tmp901*tmp906)
-    r_3_it7 = tmp887*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it7 - lambda_0T_it7*tmp909)
-    J_00_it7 = tmp887*(-dC_T_dlambda_0*tmp910 + dC_T_dlambda_0 + 32.0*(lambda_0_it7*lambda_0_it7*lambda_0_it7)*tmp852/(tmp856*tmp856) - 2.0*lambda_0_it7*tmp852*tmp857 + lambda_0_it7*tmp878*tmp916 + lambda_1s_it7*tmp928*tmp930 + tmp879 + tmp917*tmp923 + tmp917*tmp924 - tmp923*tmp925 + tmp923*tmp929 - tmp924*tmp925 + tmp924*tmp929 - tmp926*tmp928)
-    J_01_it7 = tmp887*(-dC_T_dlambda_1s*tmp910 + dC_T_dlambda_1s + tmp886)
-    J_02_it7 = tmp887*(-dC_T_dlambda_1c*tmp910 + dC_T_dlambda_1c - tmp883)
-    J_10_it7 = -tmp902*(dC_L_aero_dlambda_0*s_Omega + tmp885*tmp937 + tmp885*tmp938 + tmp897 + tmp898*tmp941 + tmp906*(-tmp918 + tmp919 + tmp920) + tmp930*tmp939 + tmp931*tmp933 + tmp931*tmp935 + tmp931*tmp936 + tmp933*tmp940 + tmp935*tmp940 + tmp936*tmp940)
-    J_11_it7 = -tmp902*(dC_L_aero_dlambda_1s*s_Omega + tmp896)
-    J_12_it7 = -tmp902*(dC_L_aero_dlambda_1c*s_Omega + tmp942)
-    J_20_it7 = -tmp902*(dC_M_aero_dlambda_0 - tmp882*tmp937 - tmp882*tmp938 + tmp898*(tmp918 - tmp919 + tmp921) - tmp899*tmp939 - tmp905 + tmp906*tmp941 + tmp933*tmp943 + tmp933*tmp944 + tmp935*tmp943 + tmp935*tmp944 + tmp936*tmp943 + tmp936*tmp944)
-    J_21_it7 = -tmp902*(dC_M_aero_dlambda_1s + tmp942)
-    J_22_it7 = -tmp902*(dC_M_aero_dlambda_1c + tmp904)
-    J_33_it7 = tmp887*(dC_TT_dlambda_0T - 2.0*lambda_0T_it7*tmp907/tmp908 - tmp909)
-    tmp945 = J_11_it7*J_22_it7
-    tmp946 = J_01_it7*J_12_it7
-    tmp947 = J_02_it7*J_21_it7
-    tmp948 = J_12_it7*J_21_it7
-    tmp949 = J_01_it7*J_22_it7
-    tmp950 = J_02_it7*J_11_it7
-    tmp951 = 1.0/((J_00_it7*tmp945 - J_00_it7*tmp948 + J_10_it7*tmp947 - J_10_it7*tmp949 + J_20_it7*tmp946 - J_20_it7*tmp950))
-    tmp952 = J_00_it7*r_2_it7
-    tmp953 = J_20_it7*r_1_it7
-    tmp954 = J_10_it7*r_0_it7
-    lambda_0_it8 = lambda_0_it7 - tmp951*(r_0_it7*tmp945 - r_0_it7*tmp948 + r_1_it7*tmp947 - r_1_it7*tmp949 + r_2_it7*tmp946 - r_2_it7*tmp950)
-    lambda_1s_it8 = lambda_1s_it7 - tmp951*(J_00_it7*J_22_it7*r_1_it7 + J_02_it7*J_10_it7*r_2_it7 - J_02_it7*tmp953 + J_12_it7*J_20_it7*r_0_it7 - J_12_it7*tmp952 - J_22_it7*tmp954)
-    lambda_1c_it8 = lambda_1c_it7 - tmp951*(-J_00_it7*J_21_it7*r_1_it7 - J_01_it7*J_10_it7*r_2_it7 + J_01_it7*tmp953 - J_11_it7*J_20_it7*r_0_it7 + J_11_it7*tmp952 + J_21_it7*tmp954)
-    lambda_0T_it8 = lambda_0T_it7 - r_3_it7/J_33_it7
-    lambda_0 = lambda_0_it8
-    lambda_1s = lambda_1s_it8
-    lambda_1c = lambda_1c_it8
-    lambda_0T = lambda_0T_it8
-    tmp955 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp956 = (1.0/6.0)*tmp955
-    tmp957 = theta_0T*tmp955
-    tmp958 = (1.0/8.0)*tmp957
-    tmp959 = (1.0/4.0)*tmp955
-    tmp960 = mu_yT*s_Omega
-    tmp961 = tmp959*tmp960
-    tmp962 = (1.0/3.0)*tmp957
-    tmp963 = mu_xT*tmp959
-    f_T0 = -lambda_0T*tmp956 + (mu_xT*mu_xT)*tmp958 + (mu_yT*mu_yT)*tmp958 + mu_zT*tmp956 + tmp958
-    f_T1 = -lambda_0T*tmp961 + mu_zT*tmp961 + tmp960*tmp962
-    f_T2 = -lambda_0T*tmp963 + mu_xT*tmp962 + mu_zT*tmp963
-    tmp964 = K_T11*K_T22
-    tmp965 = K_T01*K_T12
-    tmp966 = K_T02*K_T21
-    tmp967 = K_T12*K_T21
-    tmp968 = K_T01*K_T22
-    tmp969 = K_T02*K_T11
-    tmp970 = 1.0/((K_T00*tmp964 - K_T00*tmp967 + K_T10*tmp966 - K_T10*tmp968 + K_T20*tmp965 - K_T20*tmp969))
-    tmp971 = K_T00*f_T2
-    tmp972 = K_T20*f_T1
-    tmp973 = K_T10*f_T0
-    beta_0T = tmp970*(f_T0*tmp964 - f_T0*tmp967 + f_T1*tmp966 - f_T1*tmp968 + f_T2*tmp965 - f_T2*tmp969)
-    beta_1cT = tmp970*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp972 + K_T12*K_T20*f_T0 - K_T12*tmp971 - K_T22*tmp973)
-    beta_1sT = tmp970*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp972 - K_T11*K_T20*f_T0 + K_T11*tmp971 + K_T21*tmp973)
-    tmp974 = 1.0/(math.pi)
-    tmp975 = (1.0/4.0)*tmp974
-    tmp976 = N_b*a_0*c/R
-    tmp977 = tmp975*tmp976
-    tmp978 = tmp974*tmp976
-    tmp979 = (1.0/6.0)*tmp978
-    tmp980 = (1.0/8.0)*tmp978
-    tmp981 = theta_tw*tmp980
-    tmp982 = mu_x*tmp980
-    tmp983 = (mu_x*mu_x)
-    tmp984 = theta_0*tmp977
-    tmp985 = (mu_y*mu_y)
-    tmp986 = mu_y*s_Omega
-    tmp987 = tmp980*tmp986
-    tmp988 = 1.0/(R_T)
-    tmp989 = N_bT*a_0T*c_T*tmp988
-    tmp990 = tmp975*tmp989
-    tmp991 = (mu_xT*mu_xT)
-    tmp992 = (mu_yT*mu_yT)
-    tmp993 = math.tan(delta_3T)
-    tmp994 = beta_0T*tmp993
-    tmp995 = tmp990*tmp994
-    tmp996 = tmp990*tmp993
-    C_T = -beta_0_p*tmp979 - beta_1c_p*tmp987 - beta_1s_p*tmp982 - lambda_0*tmp977 - lambda_1c*tmp987 - lambda_1s*tmp982 + mu_x*theta_1s*tmp977 + mu_z*tmp977 + p_bar_h*s_Omega*tmp982 + q_bar_h*tmp987 + theta_0*tmp979 + theta_1c*tmp977*tmp986 + tmp981*tmp983 + tmp981*tmp985 + tmp981 + tmp983*tmp984 + tmp984*tmp985
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp974*tmp988 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp974*tmp988*tmp991 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp974*tmp988*tmp992 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp974*tmp988 - beta_1cT*mu_yT*s_Omega*tmp996 - beta_1sT*mu_xT*tmp996 - lambda_0T*tmp990 - 1.0/6.0*tmp974*tmp989*tmp994 - tmp991*tmp995 - tmp992*tmp995
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp997 = 1.0/(math.pi)
-    tmp998 = (1.0/16.0)*tmp997
-    tmp999 = 1.0/(R)
-    tmp1000 = c*tmp999
-    tmp1001 = N_b*tmp1000
-    tmp1002 = a_0*tmp1001
-    tmp1003 = p_bar_h*tmp1002
-    tmp1004 = tmp1003*tmp998
-    tmp1005 = beta_0*mu_y
-    tmp1006 = tmp1002*tmp997
-    tmp1007 = (1.0/12.0)*tmp1006
-    tmp1008 = tmp1005*tmp1007
-    tmp1009 = N_b*beta_1c
-    tmp1010 = a_0*tmp1000
-    tmp1011 = tmp1010*tmp998
-    tmp1012 = tmp1009*tmp1011
-    tmp1013 = tmp1002*tmp998
-    tmp1014 = s_Omega*theta_1s*tmp1013
-    tmp1015 = (mu_x*mu_x)
-    tmp1016 = (1.0/6.0)*theta_0
-    tmp1017 = tmp1006*tmp1016
-    tmp1018 = mu_x*s_Omega
-    tmp1019 = (1.0/8.0)*tmp997
-    tmp1020 = tmp1002*tmp1019
-    tmp1021 = mu_x*tmp1020
-    tmp1022 = s_Omega*tmp1021
-    tmp1023 = N_b*beta_1s
-    tmp1024 = mu_x*mu_y
-    tmp1025 = theta_1c*tmp1013
-    tmp1026 = (mu_y*mu_y)
-    tmp1027 = (1.0/32.0)*tmp1026
-    tmp1028 = tmp1010*tmp997
-    tmp1029 = tmp1009*tmp1028
-    tmp1030 = s_Omega*tmp1029
-    tmp1031 = theta_1s*tmp1006
-    tmp1032 = s_Omega*tmp1031
-    tmp1033 = (3.0/32.0)*tmp1015
-    tmp1034 = q_bar_h*tmp1013
-    tmp1035 = tmp1023*tmp1028
-    tmp1036 = tmp1027*tmp1035
-    tmp1037 = theta_1c*tmp1006
-    tmp1038 = (1.0/32.0)*tmp1015
-    tmp1039 = (3.0/32.0)*tmp1026
-    tmp1040 = mu_y*s_Omega
-    tmp1041 = mu_y*tmp1020
-    tmp1042 = s_Omega*tmp1041
-    tmp1043 = mu_z*tmp1042
-    tmp1044 = (1.0/4.0)*tmp997
-    tmp1045 = delta*tmp1001*tmp1044
-    tmp1046 = (3.0/8.0)*tmp1029
-    tmp1047 = tmp1002*tmp1044
-    tmp1048 = lambda_0*tmp1047
-    tmp1049 = beta_0_p*tmp1006
-    tmp1050 = (1.0/6.0)*tmp1049
-    tmp1051 = tmp1009*tmp1010
-    tmp1052 = tmp1019*tmp1051
-    tmp1053 = theta_tw*tmp1052
-    tmp1054 = theta_1s*tmp1020
-    tmp1055 = mu_z*tmp1054
-    tmp1056 = beta_0*tmp1007
-    tmp1057 = tmp1044*tmp1051
-    tmp1058 = mu_z*tmp1047
-    tmp1059 = (beta_0*beta_0)
-    tmp1060 = (beta_1c*beta_1c)
-    tmp1061 = (1.0/12.0)*beta_0
-    tmp1062 = beta_0_p*tmp1007
-    tmp1063 = theta_0*tmp1007
-    tmp1064 = theta_tw*tmp1013
-    tmp1065 = p_bar_h*tmp1035
-    tmp1066 = (7.0/32.0)*mu_y
-    tmp1067 = beta_0*tmp1026
-    tmp1068 = (1.0/2.0)*tmp1035
-    tmp1069 = theta_1c*tmp1047
-    tmp1070 = theta_0*tmp1057
-    tmp1071 = mu_x*theta_0
-    tmp1072 = tmp1003*tmp1044
-    tmp1073 = mu_x*theta_1s
-    tmp1074 = theta_tw*tmp1021
-    tmp1075 = tmp1003*tmp997
-    tmp1076 = s_Omega*tmp1075
-    tmp1077 = (1.0/12.0)*theta_0
-    tmp1078 = s_Omega*theta_tw
-    tmp1079 = (1.0/32.0)*mu_x
-    tmp1080 = tmp1029*tmp1079
-    tmp1081 = tmp1035*tmp1079
-    tmp1082 = tmp1037*tmp1079
-    tmp1083 = mu_y*theta_1c
-    tmp1084 = lambda_0*s_Omega
-    tmp1085 = (1.0/6.0)*beta_0_p
-    tmp1086 = beta_0_p*theta_0
-    tmp1087 = theta_tw*tmp1062
-    tmp1088 = beta_1s_p*tmp1031
-    tmp1089 = (3.0/32.0)*mu_x
-    tmp1090 = lambda_1s*tmp1031
-    tmp1091 = (5.0/32.0)*tmp1030
-    tmp1092 = s_Omega*tmp1005
-    tmp1093 = mu_z*tmp1006
-    tmp1094 = (3.0/4.0)*tmp1093
-    tmp1095 = (3.0/8.0)*tmp1092
-    tmp1096 = tmp1018*tmp1075
-    tmp1097 = tmp1005*tmp1047
-    tmp1098 = s_Omega*tmp1023
-    tmp1099 = tmp1010*tmp1019
-    tmp1100 = tmp1098*tmp1099
-    tmp1101 = (1.0/32.0)*mu_y
-    tmp1102 = tmp1018*tmp1029
-    tmp1103 = beta_1c_p*mu_y
-    tmp1104 = (1.0/32.0)*tmp1032
-    tmp1105 = (1.0/32.0)*tmp1037
-    tmp1106 = tmp1040*tmp1105
-    tmp1107 = lambda_1c*mu_y
-    tmp1108 = tmp1028*tmp1098
-    tmp1109 = tmp1066*tmp1108
-    tmp1110 = tmp1010*tmp1044*tmp1098
-    tmp1111 = theta_0*tmp1110
-    tmp1112 = theta_tw*tmp1100
-    tmp1113 = (beta_1s*beta_1s)
-    tmp1114 = s_Omega*tmp1058
-    tmp1115 = q_bar_h*s_Omega
-    tmp1116 = tmp1023*tmp1099
-    tmp1117 = s_Omega*tmp1063
-    tmp1118 = tmp1029*tmp1101
-    tmp1119 = (1.0/32.0)*tmp1035
-    tmp1120 = (3.0/32.0)*tmp1037
-    tmp1121 = mu_x*tmp1005
-    tmp1122 = beta_0*tmp1018
-    tmp1123 = s_Omega*theta_1s
-    tmp1124 = tmp1032*tmp1079
-    tmp1125 = tmp1018*tmp1105
-    tmp1126 = beta_0*tmp1006
-    tmp1127 = tmp1020*tmp1059
-    tmp1128 = tmp1006*tmp1060
-    tmp1129 = tmp1006*tmp1113
-    tmp1130 = (1.0/6.0)*mu_x
-    tmp1131 = tmp1126*tmp1130
-    tmp1132 = (1.0/6.0)*tmp1005
-    tmp1133 = (1.0/2.0)*K_beta
-    tmp1134 = 1.0/(R_T)
-    tmp1135 = (mu_xT*mu_xT)
-    tmp1136 = (mu_yT*mu_yT)
-    tmp1137 = N_bT*c_T*tmp1134
-    tmp1138 = a_0T*tmp1137
-    tmp1139 = tmp1044*tmp1138
-    tmp1140 = (beta_1cT*beta_1cT)
-    tmp1141 = tmp1138*tmp998
-    tmp1142 = tmp1140*tmp1141
-    tmp1143 = (beta_1sT*beta_1sT)
-    tmp1144 = tmp1138*tmp997
-    tmp1145 = a_0T*tmp1019*tmp1137
-    tmp1146 = (beta_0T*beta_0T)*tmp1145
-    tmp1147 = (1.0/32.0)*tmp1144
-    tmp1148 = (3.0/32.0)*tmp1144
-    tmp1149 = math.tan(delta_3T)
-    tmp1150 = lambda_0T*mu_xT
-    tmp1151 = (1.0/6.0)*beta_0T
-    tmp1152 = tmp1144*tmp1151
-    tmp1153 = mu_yT*s_Omega
-    tmp1154 = beta_1cT*tmp1153
-    tmp1155 = beta_1sT*tmp1149
-    tmp1156 = mu_xT*tmp1149
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp997*tmp999 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp1015*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp997*tmp999 - mu_z*tmp1022 - s_Omega*tmp1012 - theta_tw*tmp1022 - tmp1004 - tmp1008 - tmp1011*tmp1023*tmp1024 - tmp1014 - tmp1017*tmp1018 - tmp1024*tmp1025 - tmp1027*tmp1030 - tmp1027*tmp1032 - tmp1032*tmp1033
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp997*tmp999 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp1015*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp997*tmp999 - theta_tw*tmp1042 - tmp1014*tmp1024 - tmp1017*tmp1040 - tmp1025 - tmp1034 - tmp1036 - tmp1037*tmp1038 - tmp1037*tmp1039 - tmp1043
-    C_H = beta_0_p*tmp1057 + beta_1c_p*tmp1056 - beta_1c_p*tmp1081 + beta_1c_p*tmp1082 - beta_1s*tmp1040*tmp1052 - beta_1s_p*tmp1048 - beta_1s_p*tmp1050 + beta_1s_p*tmp1058 + beta_1s_p*tmp1063 + beta_1s_p*tmp1064 - beta_1s_p*tmp1080 + beta_1s_p*tmp1106 + beta_1s_p*tmp1109 + lambda_0*tmp1046 + lambda_0*tmp1054 + lambda_0*tmp1074 + lambda_1c*tmp1056 - lambda_1c*tmp1081 + lambda_1c*tmp1082 - lambda_1s*tmp1048 - lambda_1s*tmp1050 + lambda_1s*tmp1058 + lambda_1s*tmp1063 + lambda_1s*tmp1064 - lambda_1s*tmp1080 + lambda_1s*tmp1106 + lambda_1s*tmp1109 + mu_x*tmp1045 + mu_x*tmp1087 - mu_y*q_bar_h*tmp1091 - mu_y*theta_1s*tmp1100 - mu_z*s_Omega*tmp1072 - mu_z*tmp1046 - mu_z*tmp1074 + (1.0/32.0)*p_bar_h*tmp1102 - q_bar_h*tmp1032*tmp1101 - q_bar_h*tmp1056 + q_bar_h*tmp1081 - q_bar_h*tmp1082 - theta_0*tmp1006*tmp1095 - theta_1c*tmp1040*tmp1057 - theta_1c*tmp1056 - theta_1s*tmp1018*tmp1097 + theta_1s*tmp1062 - 3.0/32.0*theta_1s*tmp1096 - tmp1004*tmp1078 + (3.0/4.0)*tmp1005*tmp1006*tmp1084 + (1.0/2.0)*tmp1005*tmp1102 - tmp1016*tmp1029 + tmp1021*tmp1059 + tmp1021*tmp1060 + tmp1021*tmp1086 - tmp1024*tmp1111 - tmp1024*tmp1112 - tmp1026*tmp1053 - tmp1026*tmp1070 + tmp1035*tmp1061 + tmp1048*tmp1071 + tmp1049*tmp1095 - tmp1052*tmp1073 - tmp1053 - tmp1055 - tmp1058*tmp1071 - tmp1065*tmp1066 - tmp1067*tmp1068 - tmp1067*tmp1069 + tmp1072*tmp1084 - 1.0/32.0*tmp1075*tmp1083 - tmp1076*tmp1077 + tmp1076*tmp1085 - tmp1078*tmp1097 + tmp1088*tmp1089 + tmp1089*tmp1090 + tmp1091*tmp1103 + tmp1091*tmp1107 - tmp1092*tmp1094 + tmp1103*tmp1104 + tmp1104*tmp1107
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp997*tmp999 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp1015*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp997*tmp999 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp997*tmp999 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp997*tmp999 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp997*tmp999 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp997*tmp999 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp997*tmp999 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp997*tmp999 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp997*tmp999 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp997*tmp999 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp997*tmp999 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp997*tmp999 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp997*tmp999 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp997*tmp999 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp997*tmp999 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp997*tmp999 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp997*tmp999 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp997*tmp999 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp997*tmp999 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp997*tmp999 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp997*tmp999 - beta_0*tmp1015*tmp1047*tmp1123 - beta_1c_p*tmp1013*tmp1078 - beta_1c_p*tmp1114 - beta_1c_p*tmp1117 - beta_1c_p*tmp1124 - beta_1s_p*tmp1118 - beta_1s_p*tmp1125 - lambda_0*theta_tw*tmp1041 - lambda_1c*tmp1013*tmp1078 - lambda_1c*tmp1114 - lambda_1c*tmp1117 - lambda_1c*tmp1124 - lambda_1s*tmp1118 - lambda_1s*tmp1125 - 5.0/32.0*mu_x*tmp1065 - mu_y*theta_0*tmp1048 - mu_y*tmp1045 - mu_y*tmp1087 - 3.0/8.0*mu_z*tmp1108 - 7.0/32.0*q_bar_h*tmp1102 - s_Omega*theta_1c*tmp1062 - s_Omega*theta_1s*tmp1056 - 3.0/8.0*theta_0*tmp1018*tmp1126 - theta_1c*tmp1018*tmp1052 - theta_1c*tmp1020*tmp1084 - theta_tw*tmp1047*tmp1122 - tmp1015*tmp1111 - tmp1015*tmp1112 - tmp1016*tmp1108 - tmp1024*tmp1053 - tmp1024*tmp1070 - tmp1030*tmp1061 - tmp1041*tmp1059 - tmp1041*tmp1086 - tmp1041*tmp1113 - tmp1048*tmp1115 - tmp1050*tmp1115 - tmp1061*tmp1075 - tmp1068*tmp1121 - tmp1069*tmp1121 - tmp1073*tmp1110 - tmp1083*tmp1116 - tmp1088*tmp1101 - tmp1090*tmp1101 - tmp1094*tmp1122 - tmp1103*tmp1119 - tmp1103*tmp1120 - tmp1107*tmp1119 - tmp1107*tmp1120 - tmp1112
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp997*tmp999 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp997*tmp999 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp997*tmp999 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp997*tmp999 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp997*tmp999 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp997*tmp999 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp997*tmp999 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp1015*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp997*tmp999 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp997*tmp999 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp1015*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp997*tmp999 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp997*tmp999 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp997*tmp999 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp997*tmp999 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp997*tmp999 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp997*tmp999 + (1.0/8.0)*N_b*c*delta*tmp1015*tmp997*tmp999 + (1.0/8.0)*N_b*c*delta*tmp1026*tmp997*tmp999 + (1.0/8.0)*N_b*c*delta*tmp997*tmp999 - beta_0*tmp1035*tmp1130 - (beta_0_p*beta_0_p)*tmp1020 - (beta_1c_p*beta_1c_p)*tmp1013 - beta_1c_p*lambda_1c*tmp1020 - beta_1c_p*tmp1116 - beta_1c_p*tmp1131 - (beta_1s_p*beta_1s_p)*tmp1013 - beta_1s_p*lambda_1s*tmp1020 - (lambda_0*lambda_0)*tmp1047 - lambda_0*mu_x*tmp1057 - 1.0/3.0*lambda_0*tmp1049 - (lambda_1c*lambda_1c)*tmp1013 - lambda_1c*tmp1116 - lambda_1c*tmp1131 - (lambda_1s*lambda_1s)*tmp1013 - mu_x*tmp1029*tmp1085 - mu_x*tmp1055 - mu_y*mu_z*tmp1110 - (mu_z*mu_z)*tmp1047 - mu_z*theta_tw*tmp1020 - (p_bar_h*p_bar_h)*tmp1013 - p_bar_h*s_Omega*tmp1052 - (q_bar_h*q_bar_h)*tmp1013 - q_bar_h*tmp1040*tmp1063 - theta_1c*tmp1034 - theta_1c*tmp1036 - theta_1c*tmp1043 - theta_1s*tmp1011*tmp1024*tmp1098 - theta_1s*tmp1012 - theta_1s*tmp1027*tmp1029 - theta_tw*tmp1004*tmp1018 - theta_tw*tmp1034*tmp1040 - tmp1004*tmp1123 - tmp1008*tmp1123 - tmp1013*tmp1060 - tmp1013*tmp1113 - tmp1015*tmp1127 - tmp1016*tmp1093 - tmp1026*tmp1127 - tmp1027*tmp1128 - tmp1030*tmp1132 - tmp1033*tmp1128 - tmp1038*tmp1129 - tmp1039*tmp1129 - tmp1075*tmp1132 - tmp1077*tmp1096
-    L_h = -tmp1098*tmp1133
-    M_h = -tmp1009*tmp1133
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp1134*tmp1149*tmp997 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp1134*tmp1149*tmp997 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp1134*tmp997 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp1134*tmp1136*tmp1149*tmp997 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp1134*tmp997 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp1134*tmp1149*tmp997 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp1134*tmp997 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp1134*tmp1149*tmp997 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp1134*tmp997 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp1134*tmp997 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp1134*tmp1143*tmp1149*tmp997 + (1.0/8.0)*N_bT*c_T*delta_T*tmp1134*tmp1135*tmp997 + (1.0/8.0)*N_bT*c_T*delta_T*tmp1134*tmp1136*tmp997 + (1.0/8.0)*N_bT*c_T*delta_T*tmp1134*tmp997 - 1.0/12.0*beta_0T*beta_1cT*tmp1144*tmp1156 - beta_1cT*tmp1135*tmp1141*tmp1155 - beta_1cT*tmp1139*tmp1150 - beta_1sT*mu_xT*tmp1152 - beta_1sT*mu_zT*tmp1139*tmp1153 - (lambda_0T*lambda_0T)*tmp1139 - lambda_0T*tmp1144*tmp1149*tmp1151 - lambda_0T*tmp1145*tmp1149*tmp1154 - (mu_zT*mu_zT)*tmp1139 - 1.0/6.0*mu_zT*theta_0T*tmp1144 - tmp1135*tmp1140*tmp1148 - tmp1135*tmp1143*tmp1147 - tmp1135*tmp1146 - tmp1136*tmp1140*tmp1147 - tmp1136*tmp1143*tmp1148 - tmp1136*tmp1146 - tmp1141*tmp1143 - tmp1142*tmp1153*tmp1156 - tmp1142 - tmp1145*tmp1150*tmp1155 - tmp1152*tmp1154
-    tmp1157 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp1157
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp1157
-    tmp1158 = math.sin(gamma_s)
-    tmp1159 = lambda_0 - mu_z
-    tmp1160 = tmp1159**8.0
-    tmp1161 = Omega*R*lambda_0*tmp1160
-    tmp1162 = tmp1158*tmp1161
-    tmp1163 = math.cos(gamma_s)
-    tmp1164 = h_R*tmp1163 - tmp1158*x_cg
-    tmp1165 = 1.0/(R)
-    tmp1166 = mu_x*tmp1165
-    tmp1167 = tmp1159*tmp1165
-    tmp1168 = (mu_y*mu_y)/(R*R)
-    tmp1169 = tmp1160 + 1.0e-40
-    tmp1170 = k_f/(tmp1169 + (((tmp1164*tmp1164)*tmp1168 + ((tmp1164*tmp1166 + tmp1167*(h_R*tmp1158 + tmp1163*x_cg))*(tmp1164*tmp1166 + tmp1167*(h_R*tmp1158 + tmp1163*x_cg))))*((tmp1164*tmp1164)*tmp1168 + ((tmp1164*tmp1166 + tmp1167*(h_R*tmp1158 + tmp1163*x_cg))*(tmp1164*tmp1166 + tmp1167*(h_R*tmp1158 + tmp1163*x_cg))))*((tmp1164*tmp1164)*tmp1168 + ((tmp1164*tmp1166 + tmp1167*(h_R*tmp1158 + tmp1163*x_cg))*(tmp1164*tmp1166 + tmp1167*(h_R*tmp1158 + tmp1163*x_cg))))*((tmp1164*tmp1164)*tmp1168 + ((tmp1164*tmp1166 + tmp1167*(h_R*tmp1158 + tmp1163*x_cg))*(tmp1164*tmp1166 + tmp1167*(h_R*tmp1158 + tmp1163*x_cg))))))
-    tmp1171 = tmp1162*tmp1170 + u
-    tmp1172 = tmp1171*abs(tmp1171)
-    tmp1173 = X_f0*tmp1172
-    tmp1174 = (v*v)
-    tmp1175 = tmp1161*tmp1163
-    tmp1176 = tmp1170*tmp1175 - w
-    tmp1177 = -tmp1176
-    tmp1178 = (tmp1171*tmp1171) + (tmp1177*tmp1177)
-    tmp1179 = tmp1174 + tmp1178
-    tmp1180 = math.sqrt(tmp1178 + math.exp(-tmp1178))
-    tmp1181 = 0.76604444311897801*tmp1180
-    tmp1182 = math.atan2(tmp1177, ((tmp1171) if (tmp1171 > tmp1181) else (tmp1181)))
-    tmp1183 = (tmp1182*tmp1182)
-    tmp1184 = (tmp1182*tmp1182*tmp1182)
-    tmp1185 = 1.0/(tmp1180)
-    tmp1186 = tmp1171*tmp1185
-    tmp1187 = 5.7587704831436314*tmp1186 - 4.411474127809771
-    tmp1188 = tmp1179 + math.exp(-tmp1179)
-    tmp1189 = tmp1174/tmp1188
-    tmp1190 = 1.3949308436346985 - 3.3761185149839424*tmp1189
-    tmp1191 = ((1.0) if (tmp1186 >= 0.93969262078590843) else (0.0) if (tmp1186 <= 0.76604444311897801) else ((tmp1187*tmp1187*tmp1187)*(-86.38155724715447*tmp1186 + 6.0*(tmp1187*tmp1187) + 76.172111917146566)))*((1.0) if (tmp1189 <= 0.11697777844051097) else (0.0) if (tmp1189 >= 0.41317591116653473) else ((tmp1190*tmp1190*tmp1190)*(50.641777724759135*tmp1189 + 6.0*(tmp1190*tmp1190) - 10.923962654520478)))
-    tmp1192 = 1.0/(V_ref_f*V_ref_f)
-    tmp1193 = 1.0/(rho_ref_f)
-    tmp1194 = rho*tmp1192*tmp1193
-    tmp1195 = tmp1194*(tmp1173 + tmp1191*(-tmp1173 + tmp1179*(X_f0 + X_f1*tmp1182 + X_f2*tmp1183 + X_f3*tmp1184)))
-    tmp1196 = X_ftp00*tmp1172
-    tmp1197 = (1.0/9.0)*math.pi
-    tmp1198 = 1.0/(math.pi)
-    tmp1199 = 36.0*tmp1198
-    tmp1200 = tmp1199*(tmp1182 + tmp1197)
-    tmp1201 = 0.2679491924311227*tmp1186
-    tmp1202 = tmp1177*tmp1185
-    tmp1203 = -tmp1202
-    tmp1204 = (tmp1201 < tmp1203)
-    tmp1205 = (1.0/12.0)*math.pi
-    tmp1206 = tmp1199*(tmp1182 + tmp1205)
-    tmp1207 = 0.17632698070846498*tmp1186
-    tmp1208 = (tmp1207 < tmp1203)
-    tmp1209 = (1.0/18.0)*math.pi
-    tmp1210 = tmp1199*(tmp1182 + tmp1209)
-    tmp1211 = 0.087488663525924007*tmp1186
-    tmp1212 = (tmp1211 < tmp1203)
-    tmp1213 = (1.0/36.0)*math.pi
-    tmp1214 = tmp1199*(tmp1182 + tmp1213)
-    tmp1215 = (tmp1202 < 0.0)
-    tmp1216 = tmp1182*tmp1199
-    tmp1217 = (tmp1211 > tmp1202)
-    tmp1218 = -tmp1213
-    tmp1219 = tmp1199*(tmp1182 + tmp1218)
-    tmp1220 = (tmp1207 > tmp1202)
-    tmp1221 = -tmp1209
-    tmp1222 = tmp1199*(tmp1182 + tmp1221)
-    tmp1223 = (tmp1201 > tmp1202)
-    tmp1224 = -tmp1205
-    tmp1225 = tmp1199*(tmp1182 + tmp1224)
-    tmp1226 = v/math.sqrt(tmp1188)
-    tmp1227 = math.asin(((-0.64278760968653925) if (tmp1226 < -0.64278760968653925) else (0.64278760968653925) if (tmp1226 > 0.64278760968653925) else (tmp1226)))
-    tmp1228 = (tmp1227*tmp1227)
-    tmp1229 = (tmp1227*tmp1227*tmp1227)
-    tmp1230 = Y_f90*v*abs(v)
-    tmp1231 = -tmp1230
-    tmp1232 = tmp1171*v
-    tmp1233 = Y_f0*tmp1172 + Y_f1*tmp1232 + tmp1231
-    tmp1234 = tmp1194*(tmp1191*(tmp1179*(Y_f0 + Y_f1*tmp1227 + Y_f2*tmp1228 + Y_f3*tmp1229) - tmp1233) + tmp1233)
-    tmp1235 = Y_ftp00*tmp1172
-    tmp1236 = tmp1199*(tmp1197 + tmp1227)
-    tmp1237 = (tmp1226 < -0.25881904510252074)
-    tmp1238 = tmp1199*(tmp1205 + tmp1227)
-    tmp1239 = (tmp1226 < -0.17364817766693033)
-    tmp1240 = tmp1199*(tmp1209 + tmp1227)
-    tmp1241 = (tmp1226 < -0.087155742747658166)
-    tmp1242 = tmp1199*(tmp1213 + tmp1227)
-    tmp1243 = (tmp1226 < 0.0)
-    tmp1244 = -Y_ftp05
-    tmp1245 = tmp1199*tmp1227
-    tmp1246 = (tmp1226 < 0.087155742747658166)
-    tmp1247 = tmp1199*(tmp1218 + tmp1227)
-    tmp1248 = (tmp1226 < 0.17364817766693033)
-    tmp1249 = tmp1199*(tmp1221 + tmp1227)
-    tmp1250 = (tmp1226 < 0.25881904510252074)
-    tmp1251 = tmp1199*(tmp1224 + tmp1227)
-    tmp1252 = 18.0*tmp1198
-    tmp1253 = tmp1232*tmp1252
-    tmp1254 = tmp1253*(-Y_ftm05 - tmp1244)
-    tmp1255 = Z_f90*tmp1177*abs(tmp1176)
-    tmp1256 = -tmp1255
-    tmp1257 = tmp1171*tmp1177
-    tmp1258 = Z_f0*tmp1172 + Z_f1*tmp1257 + tmp1256
-    tmp1259 = tmp1194*(tmp1191*(tmp1179*(Z_f0 + Z_f1*tmp1182 + Z_f2*tmp1183 + Z_f3*tmp1184) - tmp1258) + tmp1258)
-    tmp1260 = Z_ftp00*tmp1172
-    tmp1261 = -Z_ftp05
-    tmp1262 = tmp1252*tmp1257
-    tmp1263 = tmp1262*(-Z_ftm05 - tmp1261)
-    tmp1264 = tmp1255*x_fp
-    tmp1265 = M_f0*tmp1172 + M_f1*tmp1257 + tmp1264
-    tmp1266 = tmp1194*(tmp1191*(tmp1179*(M_f0 + M_f1*tmp1182 + M_f2*tmp1183 + M_f3*tmp1184) - tmp1265) + tmp1265)
-    tmp1267 = -M_ftp05
-    tmp1268 = M_ftp00*tmp1172 + tmp1262*(-M_ftm05 - tmp1267) + tmp1264
-    tmp1269 = -tmp1230*x_fs
-    tmp1270 = N_f0*tmp1172 + N_f1*tmp1232 + tmp1269
-    tmp1271 = tmp1194*(tmp1191*(tmp1179*(N_f0 + N_f1*tmp1227 + N_f2*tmp1228 + N_f3*tmp1229) - tmp1270) + tmp1270)
-    tmp1272 = -N_ftp05
-    tmp1273 = N_ftp00*tmp1172 + tmp1253*(-N_ftm05 - tmp1272) + tmp1269
-    tmp1274 = h_R - h_tp
-    tmp1275 = -l_tp + x_cg
-    tmp1276 = -tmp1158*tmp1275 + tmp1163*tmp1274
-    tmp1277 = k_tp/(tmp1169 + ((tmp1168*(tmp1276*tmp1276) + ((tmp1166*tmp1276 + tmp1167*(tmp1158*tmp1274 + tmp1163*tmp1275))*(tmp1166*tmp1276 + tmp1167*(tmp1158*tmp1274 + tmp1163*tmp1275))))*(tmp1168*(tmp1276*tmp1276) + ((tmp1166*tmp1276 + tmp1167*(tmp1158*tmp1274 + tmp1163*tmp1275))*(tmp1166*tmp1276 + tmp1167*(tmp1158*tmp1274 + tmp1163*tmp1275))))*(tmp1168*(tmp1276*tmp1276) + ((tmp1166*tmp1276 + tmp1167*(tmp1158*tmp1274 + tmp1163*tmp1275))*(tmp1166*tmp1276 + tmp1167*(tmp1158*tmp1274 + tmp1163*tmp1275))))*(tmp1168*(tmp1276*tmp1276) + ((tmp1166*tmp1276 + tmp1167*(tmp1158*tmp1274 + tmp1163*tmp1275))*(tmp1166*tmp1276 + tmp1167*(tmp1158*tmp1274 + tmp1163*tmp1275))))))
-    tmp1278 = -h_tp*q + tmp1162*tmp1277 + u
-    tmp1279 = l_tp*q - tmp1175*tmp1277 + w
-    tmp1280 = math.sin(alpha_0tp)
-    tmp1281 = math.cos(alpha_0tp)
-    tmp1282 = tmp1278*tmp1280 + tmp1279*tmp1281
-    tmp1283 = tmp1278*tmp1281 - tmp1279*tmp1280
-    tmp1284 = (tmp1282*tmp1282) + (tmp1283*tmp1283)
-    tmp1285 = math.sqrt(tmp1284 + math.exp(-tmp1284))
-    tmp1286 = 0.76604444311897801*tmp1285
-    tmp1287 = math.atan2(tmp1282, ((tmp1283) if (tmp1283 > tmp1286) else (tmp1286)))
-    tmp1288 = 1.0/(tmp1285)
-    tmp1289 = C_Ntp*tmp1282*tmp1288
-    tmp1290 = tmp1283*tmp1288
-    tmp1291 = 5.7587704831436314*tmp1290 - 4.411474127809771
-    tmp1292 = (1.0/2.0)*rho
-    tmp1293 = S_tp*tmp1292*((tmp1278*tmp1278) + (tmp1279*tmp1279))*(tmp1289 + (a_tp*(c_tp3*(tmp1287*tmp1287*tmp1287) + tmp1287) - tmp1289)*((1.0) if (tmp1290 >= 0.93969262078590843) else (0.0) if (tmp1290 <= 0.76604444311897801) else ((tmp1291*tmp1291*tmp1291)*(-86.38155724715447*tmp1290 + 6.0*(tmp1291*tmp1291) + 76.172111917146566))))
-    tmp1294 = -h_fn*q + u
-    tmp1295 = h_fn*p - l_fn*r + v
-    tmp1296 = math.sin(beta_0fn)
-    tmp1297 = math.cos(beta_0fn)
-    tmp1298 = tmp1294*tmp1296 + tmp1295*tmp1297
-    tmp1299 = tmp1294*tmp1297 - tmp1295*tmp1296
-    tmp1300 = (tmp1298*tmp1298) + (tmp1299*tmp1299)
-    tmp1301 = math.sqrt(tmp1300 + math.exp(-tmp1300))
-    tmp1302 = 0.76604444311897801*tmp1301
-    tmp1303 = math.atan2(tmp1298, ((tmp1299) if (tmp1299 > tmp1302) else (tmp1302)))
-    tmp1304 = 1.0/(tmp1301)
-    tmp1305 = C_Nfn*tmp1298*tmp1304
-    tmp1306 = tmp1299*tmp1304
-    tmp1307 = 5.7587704831436314*tmp1306 - 4.411474127809771
-    tmp1308 = S_fn*tmp1292*((tmp1294*tmp1294) + (tmp1295*tmp1295))*(tmp1305 + (a_fn*(c_fn3*(tmp1303*tmp1303*tmp1303) + tmp1303) - tmp1305)*((1.0) if (tmp1306 >= 0.93969262078590843) else (0.0) if (tmp1306 <= 0.76604444311897801) else ((tmp1307*tmp1307*tmp1307)*(-86.38155724715447*tmp1306 + 6.0*(tmp1307*tmp1307) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp1192*tmp1193*(tmp1191*(tmp1179*((X_ftm20 + tmp1200*(X_ftm15 - X_ftm20)) if tmp1204 else (X_ftm15 + tmp1206*(X_ftm10 - X_ftm15)) if tmp1208 else (X_ftm10 + tmp1210*(X_ftm05 - X_ftm10)) if tmp1212 else (X_ftm05 + tmp1214*(-X_ftm05 + X_ftp00)) if tmp1215 else (X_ftp00 + tmp1216*(-X_ftp00 + X_ftp05)) if tmp1217 else (X_ftp05 + tmp1219*(-X_ftp05 + X_ftp10)) if tmp1220 else (X_ftp10 + tmp1222*(-X_ftp10 + X_ftp15)) if tmp1223 else (X_ftp15 + tmp1225*(-X_ftp15 + X_ftp20))) - tmp1196) + tmp1196) - tmp1195) + tmp1195
-    Y_fuselage = s_ft*(rho*tmp1192*tmp1193*(tmp1191*(tmp1179*((Y_ftm20 + tmp1236*(Y_ftm15 - Y_ftm20)) if tmp1237 else (Y_ftm15 + tmp1238*(Y_ftm10 - Y_ftm15)) if tmp1239 else (Y_ftm10 + tmp1240*(Y_ftm05 - Y_ftm10)) if tmp1241 else (Y_ftm05 + tmp1242*(-Y_ftm05 + Y_ftp00)) if tmp1243 else (Y_ftp00 + tmp1245*(-Y_ftp00 - tmp1244)) if tmp1246 else (Y_ftp05 + tmp1247*(-Y_ftp05 + Y_ftp10)) if tmp1248 else (Y_ftp10 + tmp1249*(-Y_ftp10 + Y_ftp15)) if tmp1250 else (Y_ftp15 + tmp1251*(-Y_ftp15 + Y_ftp20))) + tmp1230 - tmp1235 - tmp1254) + tmp1231 + tmp1235 + tmp1254) - tmp1234) + tmp1234
-    Z_fuselage = s_ft*(rho*tmp1192*tmp1193*(tmp1191*(tmp1179*((Z_ftm20 + tmp1200*(Z_ftm15 - Z_ftm20)) if tmp1204 else (Z_ftm15 + tmp1206*(Z_ftm10 - Z_ftm15)) if tmp1208 else (Z_ftm10 + tmp1210*(Z_ftm05 - Z_ftm10)) if tmp1212 else (Z_ftm05 + tmp1214*(-Z_ftm05 + Z_ftp00)) if tmp1215 else (Z_ftp00 + tmp1216*(-Z_ftp00 - tmp1261)) if tmp1217 else (Z_ftp05 + tmp1219*(-Z_ftp05 + Z_ftp10)) if tmp1220 else (Z_ftp10 + tmp1222*(-Z_ftp10 + Z_ftp15)) if tmp1223 else (Z_ftp15 + tmp1225*(-Z_ftp15 + Z_ftp20))) + tmp1255 - tmp1260 - tmp1263) + tmp1256 + tmp1260 + tmp1263) - tmp1259) + tmp1259
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp1192*tmp1193*(tmp1191*(tmp1179*((M_ftm20 + tmp1200*(M_ftm15 - M_ftm20)) if tmp1204 else (M_ftm15 + tmp1206*(M_ftm10 - M_ftm15)) if tmp1208 else (M_ftm10 + tmp1210*(M_ftm05 - M_ftm10)) if tmp1212 else (M_ftm05 + tmp1214*(-M_ftm05 + M_ftp00)) if tmp1215 else (M_ftp00 + tmp1216*(-M_ftp00 - tmp1267)) if tmp1217 else (M_ftp05 + tmp1219*(-M_ftp05 + M_ftp10)) if tmp1220 else (M_ftp10 + tmp1222*(-M_ftp10 + M_ftp15)) if tmp1223 else (M_ftp15 + tmp1225*(-M_ftp15 + M_ftp20))) - tmp1268) + tmp1268) - tmp1266) + tmp1266
-    N_fuselage = s_ft*(rho*tmp1192*tmp1193*(tmp1191*(tmp1179*((N_ftm20 + tmp1236*(N_ftm15 - N_ftm20)) if tmp1237 else (N_ftm15 + tmp1238*(N_ftm10 - N_ftm15)) if tmp1239 else (N_ftm10 + tmp1240*(N_ftm05 - N_ftm10)) if tmp1241 else (N_ftm05 + tmp1242*(-N_ftm05 + N_ftp00)) if tmp1243 else (N_ftp00 + tmp1245*(-N_ftp00 - tmp1272)) if tmp1246 else (N_ftp05 + tmp1247*(-N_ftp05 + N_ftp10)) if tmp1248 else (N_ftp10 + tmp1249*(-N_ftp10 + N_ftp15)) if tmp1250 else (N_ftp15 + tmp1251*(-N_ftp15 + N_ftp20))) - tmp1273) + tmp1273) - tmp1271) + tmp1271
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp1293
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp1293
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp1308
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp1308
-    M_fin = 0.0
-    N_fin = l_fn*tmp1308
-    tmp1309 = math.sin(gamma_s)
-    tmp1310 = (R*R*R*R)
-    tmp1311 = (Omega*Omega)
-    tmp1312 = math.pi*rho*tmp1311
-    tmp1313 = tmp1310*tmp1312
-    tmp1314 = tmp1309*tmp1313
-    tmp1315 = math.cos(gamma_s)
-    tmp1316 = tmp1313*tmp1315
-    tmp1317 = C_H*tmp1316
-    tmp1318 = C_Y*tmp1313
-    tmp1319 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp1312*(1.0 - k_fin)
-    tmp1320 = C_H*tmp1314
-    tmp1321 = C_T*tmp1316
-    tmp1322 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp1314 + X_fin + X_fuselage + X_tailplane - tmp1317
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp1318 + tmp1319
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp1320 - tmp1321
-    L = L_fin + L_fuselage + L_h*tmp1315 + L_tailplane + h_R*tmp1318 + h_T*tmp1319 - tmp1309*tmp1322
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp1309*tmp1310*tmp1311 - tmp1317) + x_cg*(-tmp1320 - tmp1321)
-    N = L_h*tmp1309 + N_fin + N_fuselage + N_tailplane - l_T*tmp1319 + tmp1315*tmp1322 - tmp1318*x_cg
-    tmp1323 = 1.0/(M_a)
-    tmp1324 = g*math.cos(Theta)
-    tmp1325 = (I_xz*I_xz)
-    tmp1326 = 1.0/((I_xx*I_zz - tmp1325))
-    tmp1327 = q*r
-    tmp1328 = p*q
-    tmp1329 = I_xz*tmp1328
-    tmp1330 = I_yy*tmp1327
-    tmp1331 = I_xz*tmp1327
-    u_dot = X*tmp1323 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp1323 + p*w - r*u + tmp1324*math.sin(Phi)
-    w_dot = Z*tmp1323 - p*v + q*u + tmp1324*math.cos(Phi)
-    p_dot = tmp1326*(I_xx*tmp1329 + I_xz*N - I_yy*tmp1329 - (I_zz*I_zz)*tmp1327 + I_zz*L + I_zz*tmp1329 + I_zz*tmp1330 - tmp1325*tmp1327)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp1326*((I_xx*I_xx)*tmp1328 - I_xx*I_yy*tmp1328 + I_xx*N - I_xx*tmp1331 + I_xz*L + I_xz*tmp1330 - I_zz*tmp1331 + tmp1325*tmp1328)
-    tmp1332 = 1.0/(Omega*Omega)
-    p_bar_h_p = tmp1332*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
-    q_bar_h_p = q_dot*tmp1332
-    tmp1333 = math.tan(Theta)
-    tmp1334 = math.sin(Phi)
-    tmp1335 = q*tmp1334
-    tmp1336 = math.cos(Phi)
-    tmp1337 = r*tmp1336
-    tmp1338 = math.cos(Theta)
-    tmp1339 = 1.0/(tmp1338)
-    tmp1340 = math.sin(Psi)
-    tmp1341 = math.sin(Theta)
-    tmp1342 = math.cos(Psi)
-    tmp1343 = tmp1334*tmp1342
-    tmp1344 = tmp1334*tmp1340
-    tmp1345 = tmp1336*tmp1342
-    tmp1346 = tmp1338*u
-    tmp1347 = (Omega*Omega)
-    tmp1348 = 1.0/(I_beta)
-    tmp1349 = K_beta*tmp1348/tmp1347
-    tmp1350 = (R*R*R*R)
-    tmp1351 = a_0*c*rho*tmp1348*tmp1350
-    tmp1352 = (1.0/6.0)*tmp1351
-    tmp1353 = (1.0/8.0)*tmp1351
-    tmp1354 = theta_0*tmp1353
-    tmp1355 = theta_tw*tmp1351
-    tmp1356 = mu_x*tmp1351
-    tmp1357 = (1.0/12.0)*tmp1356
-    tmp1358 = mu_x*tmp1352
-    tmp1359 = (mu_x*mu_x)
-    tmp1360 = (mu_y*mu_y)
-    tmp1361 = (1.0/12.0)*tmp1355
-    tmp1362 = mu_y*s_Omega
-    tmp1363 = tmp1351*tmp1362
-    tmp1364 = (1.0/12.0)*tmp1363
-    tmp1365 = tmp1352*tmp1362
-    tmp1366 = p_bar_h*s_Omega
-    tmp1367 = mu_x*tmp1362
-    tmp1368 = tmp1353*tmp1367
-    tmp1369 = (1.0/16.0)*tmp1351
-    tmp1370 = tmp1360*tmp1369
-    tmp1371 = tmp1359*tmp1369
-    tmp1372 = theta_1c*tmp1353
-    tmp1373 = (3.0/16.0)*tmp1351
-    tmp1374 = (1.0/4.0)*tmp1363
-    tmp1375 = (1.0/3.0)*theta_0
-    tmp1376 = (1.0/4.0)*tmp1355
-    tmp1377 = theta_1s*tmp1353
-    tmp1378 = (1.0/4.0)*tmp1356
-    tmp1379 = -Q_e
-    tmp1380 = -Omega + Omega_0
-    tmp1381 = 1.0/(tau_act)
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0, dC_L_aero_dlambda_0, ... (14 entries)
+    (
+        C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0,
+        dC_L_aero_dlambda_0, dC_L_aero_dlambda_1s, dC_L_aero_dlambda_1c, C_M_aero_at_0,
+        dC_M_aero_dlambda_0, dC_M_aero_dlambda_1s, dC_M_aero_dlambda_1c, C_TT_at_0,
+        dC_TT_dlambda_0T,
+    ) = _stage_C_T_at_0(
+        state, params, K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, beta_0_p,
+        beta_1c_p, beta_1s_p, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, rho,
+    )
+    # --- stage: lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0
+    (
+        lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0,
+    ) = _stage_lambda_0_it0(
+        C_TT_at_0, C_T_at_0, mu_z, mu_zT,
+    )
+    # --- stage: r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, ... (14 entries)
+    (
+        r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0,
+        J_12_it0, J_20_it0, J_21_it0, J_22_it0, J_33_it0,
+    ) = _stage_r_0_it0(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1
+    (
+        lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1,
+    ) = _stage_lambda_0_it1(
+        J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0, J_12_it0, J_20_it0, J_21_it0, J_22_it0,
+        J_33_it0, lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, r_0_it0, r_1_it0,
+        r_2_it0, r_3_it0,
+    )
+    # --- stage: r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, ... (14 entries)
+    (
+        r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1,
+        J_12_it1, J_20_it1, J_21_it1, J_22_it1, J_33_it1,
+    ) = _stage_r_0_it1(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2
+    (
+        lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2,
+    ) = _stage_lambda_0_it2(
+        J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1, J_12_it1, J_20_it1, J_21_it1, J_22_it1,
+        J_33_it1, lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, r_0_it1, r_1_it1,
+        r_2_it1, r_3_it1,
+    )
+    # --- stage: r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, ... (14 entries)
+    (
+        r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2,
+        J_12_it2, J_20_it2, J_21_it2, J_22_it2, J_33_it2,
+    ) = _stage_r_0_it2(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3
+    (
+        lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3,
+    ) = _stage_lambda_0_it3(
+        J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2, J_12_it2, J_20_it2, J_21_it2, J_22_it2,
+        J_33_it2, lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, r_0_it2, r_1_it2,
+        r_2_it2, r_3_it2,
+    )
+    # --- stage: r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, ... (14 entries)
+    (
+        r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3,
+        J_12_it3, J_20_it3, J_21_it3, J_22_it3, J_33_it3,
+    ) = _stage_r_0_it3(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4
+    (
+        lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4,
+    ) = _stage_lambda_0_it4(
+        J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3, J_12_it3, J_20_it3, J_21_it3, J_22_it3,
+        J_33_it3, lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, r_0_it3, r_1_it3,
+        r_2_it3, r_3_it3,
+    )
+    # --- stage: r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, ... (14 entries)
+    (
+        r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4,
+        J_12_it4, J_20_it4, J_21_it4, J_22_it4, J_33_it4,
+    ) = _stage_r_0_it4(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5
+    (
+        lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5,
+    ) = _stage_lambda_0_it5(
+        J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4, J_12_it4, J_20_it4, J_21_it4, J_22_it4,
+        J_33_it4, lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, r_0_it4, r_1_it4,
+        r_2_it4, r_3_it4,
+    )
+    # --- stage: r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, ... (14 entries)
+    (
+        r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5,
+        J_12_it5, J_20_it5, J_21_it5, J_22_it5, J_33_it5,
+    ) = _stage_r_0_it5(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6
+    (
+        lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6,
+    ) = _stage_lambda_0_it6(
+        J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5, J_12_it5, J_20_it5, J_21_it5, J_22_it5,
+        J_33_it5, lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, r_0_it5, r_1_it5,
+        r_2_it5, r_3_it5,
+    )
+    # --- stage: r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, ... (14 entries)
+    (
+        r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6,
+        J_12_it6, J_20_it6, J_21_it6, J_22_it6, J_33_it6,
+    ) = _stage_r_0_it6(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7
+    (
+        lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7,
+    ) = _stage_lambda_0_it7(
+        J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6, J_12_it6, J_20_it6, J_21_it6, J_22_it6,
+        J_33_it6, lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, r_0_it6, r_1_it6,
+        r_2_it6, r_3_it6,
+    )
+    # --- stage: r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, ... (14 entries)
+    (
+        r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7,
+        J_12_it7, J_20_it7, J_21_it7, J_22_it7, J_33_it7,
+    ) = _stage_r_0_it7(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8
+    (
+        lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8,
+    ) = _stage_lambda_0_it8(
+        J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7, J_12_it7, J_20_it7, J_21_it7, J_22_it7,
+        J_33_it7, lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, r_0_it7, r_1_it7,
+        r_2_it7, r_3_it7,
+    )
+    # --- stage: lambda_0, lambda_1s, lambda_1c, lambda_0T
+    (
+        lambda_0, lambda_1s, lambda_1c, lambda_0T,
+    ) = _stage_lambda_0(
+        lambda_0T_it8, lambda_0_it8, lambda_1c_it8, lambda_1s_it8,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T
+    (
+        Q_R, Q_T,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_h, L_tailplane, M_fin, M_fuselage, M_h,
+        M_tailplane, N_fin, N_fuselage, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- stage: p_bar_h_p, q_bar_h_p
+    (
+        p_bar_h_p, q_bar_h_p,
+    ) = _stage_p_bar_h_p(
+        params, Omega, p_dot, q_dot, r_dot,
+    )
+    # --- outputs
+    tmp0 = math.tan(Theta)
+    tmp1 = math.sin(Phi)
+    tmp2 = q*tmp1
+    tmp3 = math.cos(Phi)
+    tmp4 = r*tmp3
+    tmp5 = math.cos(Theta)
+    tmp6 = 1.0/(tmp5)
+    tmp7 = math.sin(Psi)
+    tmp8 = math.sin(Theta)
+    tmp9 = math.cos(Psi)
+    tmp10 = tmp1*tmp9
+    tmp11 = tmp1*tmp7
+    tmp12 = tmp3*tmp9
+    tmp13 = tmp5*u
+    tmp14 = (Omega*Omega)
+    tmp15 = 1.0/(I_beta)
+    tmp16 = K_beta*tmp15/tmp14
+    tmp17 = (R*R*R*R)
+    tmp18 = a_0*c*rho*tmp15*tmp17
+    tmp19 = (1.0/6.0)*tmp18
+    tmp20 = (1.0/8.0)*tmp18
+    tmp21 = theta_0*tmp20
+    tmp22 = theta_tw*tmp18
+    tmp23 = mu_x*tmp18
+    tmp24 = (1.0/12.0)*tmp23
+    tmp25 = mu_x*tmp19
+    tmp26 = (mu_x*mu_x)
+    tmp27 = (mu_y*mu_y)
+    tmp28 = (1.0/12.0)*tmp22
+    tmp29 = mu_y*s_Omega
+    tmp30 = tmp18*tmp29
+    tmp31 = (1.0/12.0)*tmp30
+    tmp32 = tmp19*tmp29
+    tmp33 = p_bar_h*s_Omega
+    tmp34 = mu_x*tmp29
+    tmp35 = tmp20*tmp34
+    tmp36 = (1.0/16.0)*tmp18
+    tmp37 = tmp27*tmp36
+    tmp38 = tmp26*tmp36
+    tmp39 = theta_1c*tmp20
+    tmp40 = (3.0/16.0)*tmp18
+    tmp41 = (1.0/4.0)*tmp30
+    tmp42 = (1.0/3.0)*theta_0
+    tmp43 = (1.0/4.0)*tmp22
+    tmp44 = theta_1s*tmp20
+    tmp45 = (1.0/4.0)*tmp23
+    tmp46 = -Q_e
+    tmp47 = -Omega + Omega_0
+    tmp48 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp1333*tmp1335 + tmp1333*tmp1337  # Phi_dot
-    x_dot[7] = q*tmp1336 - r*tmp1334  # Theta_dot
-    x_dot[8] = tmp1335*tmp1339 + tmp1337*tmp1339  # Psi_dot
-    x_dot[9] = tmp1342*tmp1346 + v*(-tmp1336*tmp1340 + tmp1341*tmp1343) + w*(tmp1341*tmp1345 + tmp1344)  # x_E_dot
-    x_dot[10] = tmp1340*tmp1346 + v*(tmp1341*tmp1344 + tmp1345) + w*(tmp1336*tmp1340*tmp1341 - tmp1343)  # y_E_dot
-    x_dot[11] = tmp1334*tmp1338*v + tmp1336*tmp1338*w - tmp1341*u  # z_E_dot
+    x_dot[6] = p + tmp0*tmp2 + tmp0*tmp4  # Phi_dot
+    x_dot[7] = q*tmp3 - r*tmp1  # Theta_dot
+    x_dot[8] = tmp2*tmp6 + tmp4*tmp6  # Psi_dot
+    x_dot[9] = tmp13*tmp9 + v*(tmp10*tmp8 - tmp3*tmp7) + w*(tmp11 + tmp12*tmp8)  # x_E_dot
+    x_dot[10] = tmp13*tmp7 + v*(tmp11*tmp8 + tmp12) + w*(-tmp10 + tmp3*tmp7*tmp8)  # y_E_dot
+    x_dot[11] = tmp1*tmp5*v + tmp3*tmp5*w - tmp8*u  # z_E_dot
     x_dot[12] = beta_0_dot  # beta_0_dot
     x_dot[13] = beta_1c_dot  # beta_1c_dot
     x_dot[14] = beta_1s_dot  # beta_1s_dot
-    x_dot[15] = tmp1347*(-beta_0*(tmp1349 + 1.0) - beta_0_p*tmp1353 - beta_1c_p*tmp1364 - beta_1s_p*tmp1357 - lambda_0*tmp1352 - lambda_1c*tmp1364 - lambda_1s*tmp1357 + mu_z*tmp1352 + q_bar_h*tmp1364 + theta_1c*tmp1365 + theta_1s*tmp1358 + tmp1354*tmp1359 + tmp1354*tmp1360 + tmp1354 + (1.0/10.0)*tmp1355 + tmp1357*tmp1366 + tmp1359*tmp1361 + tmp1360*tmp1361)  # beta_0_dot_dot
-    x_dot[16] = tmp1347*(-beta_0*tmp1358 - beta_0_p*tmp1365 - beta_1c*(tmp1349 + tmp1368) - beta_1c_p*tmp1353 - beta_1s*(tmp1353 - tmp1370 + tmp1371) - 2.0*beta_1s_p - lambda_0*tmp1374 - lambda_1c*tmp1353 + mu_z*tmp1374 + q_bar_h*tmp1353 + q_bar_h_p + theta_1c*tmp1360*tmp1373 + theta_1c*tmp1371 + tmp1362*tmp1376 + tmp1363*tmp1375 + 2.0*tmp1366 + tmp1367*tmp1377 + tmp1372)  # beta_1c_dot_dot
-    x_dot[17] = tmp1347*(beta_0*tmp1365 - beta_0_p*tmp1358 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp1348*tmp1350*tmp1359 - tmp1353 - tmp1370) + 2.0*beta_1c_p - beta_1s*(tmp1349 - tmp1368) - beta_1s_p*tmp1353 - lambda_0*tmp1378 - lambda_1s*tmp1353 + mu_x*tmp1376 + mu_z*tmp1378 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp1359*tmp1373 + theta_1s*tmp1370 + tmp1353*tmp1366 + tmp1356*tmp1375 + tmp1367*tmp1372 + tmp1377)  # beta_1s_dot_dot
-    x_dot[18] = (-Q_R - Q_T*g_T - tmp1379)/I_R  # Omega_dot
-    x_dot[19] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp1380*zeta_gov + tmp1379)/tau_e  # Q_e_dot
-    x_dot[20] = tmp1380  # x_gov_dot
-    x_dot[21] = tmp1381*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[22] = tmp1381*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[23] = tmp1381*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[24] = tmp1381*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[15] = tmp14*(-beta_0*(tmp16 + 1.0) - beta_0_p*tmp20 - beta_1c_p*tmp31 - beta_1s_p*tmp24 - lambda_0*tmp19 - lambda_1c*tmp31 - lambda_1s*tmp24 + mu_z*tmp19 + q_bar_h*tmp31 + theta_1c*tmp32 + theta_1s*tmp25 + tmp21*tmp26 + tmp21*tmp27 + tmp21 + (1.0/10.0)*tmp22 + tmp24*tmp33 + tmp26*tmp28 + tmp27*tmp28)  # beta_0_dot_dot
+    x_dot[16] = tmp14*(-beta_0*tmp25 - beta_0_p*tmp32 - beta_1c*(tmp16 + tmp35) - beta_1c_p*tmp20 - beta_1s*(tmp20 - tmp37 + tmp38) - 2.0*beta_1s_p - lambda_0*tmp41 - lambda_1c*tmp20 + mu_z*tmp41 + q_bar_h*tmp20 + q_bar_h_p + theta_1c*tmp27*tmp40 + theta_1c*tmp38 + tmp29*tmp43 + tmp30*tmp42 + 2.0*tmp33 + tmp34*tmp44 + tmp39)  # beta_1c_dot_dot
+    x_dot[17] = tmp14*(beta_0*tmp32 - beta_0_p*tmp25 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp15*tmp17*tmp26 - tmp20 - tmp37) + 2.0*beta_1c_p - beta_1s*(tmp16 - tmp35) - beta_1s_p*tmp20 - lambda_0*tmp45 - lambda_1s*tmp20 + mu_x*tmp43 + mu_z*tmp45 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp26*tmp40 + theta_1s*tmp37 + tmp20*tmp33 + tmp23*tmp42 + tmp34*tmp39 + tmp44)  # beta_1s_dot_dot
+    x_dot[18] = (-Q_R - Q_T*g_T - tmp46)/I_R  # Omega_dot
+    x_dot[19] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp47*zeta_gov + tmp46)/tau_e  # Q_e_dot
+    x_dot[20] = tmp47  # x_gov_dot
+    x_dot[21] = tmp48*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[22] = tmp48*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[23] = tmp48*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[24] = tmp48*(K_r_sas*r*s_Omega - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -6047,7 +5210,6 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
     delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
@@ -6148,7 +5310,6 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     N_bT = params[114]  # tail_rotor_blade_count [1]
     c_T = params[115]  # tail_rotor_chord [m]
     a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
     delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
     l_T = params[119]  # tail_rotor_arm [m]
     h_T = params[120]  # tail_rotor_height [m]
@@ -6163,30 +5324,39 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
+    # --- stage: c0_0, c0_1, c0_2, c0_3
     c0_0 = x_cg*math.sin(Theta)
     c0_1 = math.cos(Phi)
     c0_2 = math.cos(Theta)
     c0_3 = -u
+    # --- stage: c0_4, c0_5, c0_6, c0_7, c0_8
     c0_4 = -c0_3 - h_R*q
     c0_5 = math.cos(gamma_s)
     c0_6 = q*x_cg + w
     c0_7 = math.sin(gamma_s)
     c0_8 = 1.0/(Omega)
+    # --- stage: c0_9, c0_10
     c0_9 = c0_8/R
     c0_10 = c0_8/(R_T*g_T)
+    # --- stage: c0_11
     c0_11 = c0_10*s_Omega
+    # --- stage: d_c0_0__Theta, d_c0_1__Phi, d_c0_2__Theta, d_c0_3__u
     d_c0_0__Theta = x_cg*math.cos(Theta)
     d_c0_1__Phi = -math.sin(Phi)
     d_c0_2__Theta = -math.sin(Theta)
     d_c0_3__u = -1.0
+    # --- stage: d_c0_4__u, d_c0_4__q, d_c0_6__w, d_c0_6__q, d_c0_8__Omega
     d_c0_4__u = -d_c0_3__u
     d_c0_4__q = -h_R
     d_c0_6__w = 1.0
     d_c0_6__q = x_cg
     d_c0_8__Omega = -1.0/(Omega*Omega)
+    # --- stage: d_c0_9__Omega, d_c0_10__Omega
     d_c0_9__Omega = d_c0_8__Omega/R
     d_c0_10__Omega = d_c0_8__Omega/(R_T*g_T)
+    # --- stage: d_c0_11__Omega
     d_c0_11__Omega = d_c0_10__Omega*s_Omega
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
     rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
     R_over_h = ((2.0) if (R > -2.0*c0_0 + 2.0*c0_1*c0_2*h_R - 2.0*h_G - 2.0*z_E) else (R/(-c0_0 + c0_1*c0_2*h_R - h_G - z_E)))
     mu_x = c0_9*(c0_4*c0_5 + c0_6*c0_7)
@@ -6201,6 +5371,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     mu_xT = c0_10*(-c0_3 - h_T*q)
     mu_yT = c0_11*(l_T*q + w)
     mu_zT = -c0_11*(h_T*p - l_T*r + v)
+    # --- stage: d_rho__z_E, d_R_over_h__Phi, d_R_over_h__Theta, d_R_over_h__z_E, d_mu_x__u, d_mu_x__w, ... (40 entries)
     tmp0 = (R > -2.0*c0_0 + 2.0*c0_1*c0_2*h_R - 2.0*h_G - 2.0*z_E)
     tmp1 = R/((-c0_0 + c0_1*c0_2*h_R - h_G - z_E)*(-c0_0 + c0_1*c0_2*h_R - h_G - z_E))
     tmp2 = ((0.0) if tmp0 else (tmp1))
@@ -6249,27 +5420,38 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_mu_zT__p = -c0_11*h_T
     d_mu_zT__r = tmp7
     d_mu_zT__Omega = d_c0_11__Omega*(-h_T*p + l_T*r - v)
+    # --- stage: c1_0, c1_1
     c1_0 = math.tan(delta_3T)
     c1_1 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
+    # --- stage: c1_2
     c1_2 = (1.0/8.0)*c1_1
+    # --- stage: c1_3, c1_4, c1_5, c1_6, c1_7
     c1_3 = c1_0*c1_2
     c1_4 = (mu_xT*mu_xT)
     c1_5 = (mu_yT*mu_yT)
     c1_6 = (1.0/6.0)*c1_1
     c1_7 = mu_yT*s_Omega
+    # --- stage: c1_8, c1_9, c1_10
     c1_8 = c1_6*c1_7
     c1_9 = c1_6*mu_xT
     c1_10 = c1_0*c1_1
+    # --- stage: c1_11, c1_12
     c1_11 = (1.0/3.0)*c1_10
     c1_12 = (1.0/16.0)*c1_1
+    # --- stage: c1_13, c1_14, c1_15
     c1_13 = c1_12*c1_4
     c1_14 = (3.0/16.0)*c1_10
     c1_15 = c1_7*mu_xT
+    # --- stage: c1_16, c1_17
     c1_16 = c1_15*c1_2
     c1_17 = c1_12*c1_5
+    # --- stage: c1_18
     c1_18 = c1_13 + c1_15*c1_3 - c1_17
+    # --- stage: d_c1_1__z_E
     d_c1_1__z_E = (R_T*R_T*R_T*R_T)*a_0T*c_T*d_rho__z_E/I_betaT
+    # --- stage: d_c1_2__z_E
     d_c1_2__z_E = (1.0/8.0)*d_c1_1__z_E
+    # --- stage: d_c1_3__z_E, d_c1_4__u, d_c1_4__q, d_c1_4__Omega, d_c1_5__w, d_c1_5__q, ... (11 entries)
     tmp8 = 2.0*mu_xT
     tmp9 = 2.0*mu_yT
     d_c1_3__z_E = c1_0*d_c1_2__z_E
@@ -6283,6 +5465,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c1_7__w = d_mu_yT__w*s_Omega
     d_c1_7__q = d_mu_yT__q*s_Omega
     d_c1_7__Omega = d_mu_yT__Omega*s_Omega
+    # --- stage: d_c1_8__w, d_c1_8__q, d_c1_8__z_E, d_c1_8__Omega, d_c1_9__u, d_c1_9__q, ... (9 entries)
     d_c1_8__w = c1_6*d_c1_7__w
     d_c1_8__q = c1_6*d_c1_7__q
     d_c1_8__z_E = c1_7*d_c1_6__z_E
@@ -6292,10 +5475,12 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c1_9__z_E = d_c1_6__z_E*mu_xT
     d_c1_9__Omega = c1_6*d_mu_xT__Omega
     d_c1_10__z_E = c1_0*d_c1_1__z_E
+    # --- stage: d_c1_11__z_E, d_c1_12__z_E, d_c1_13__u, d_c1_13__q
     d_c1_11__z_E = (1.0/3.0)*d_c1_10__z_E
     d_c1_12__z_E = (1.0/16.0)*d_c1_1__z_E
     d_c1_13__u = c1_12*d_c1_4__u
     d_c1_13__q = c1_12*d_c1_4__q
+    # --- stage: d_c1_13__z_E, d_c1_13__Omega, d_c1_14__z_E, d_c1_15__u, d_c1_15__w, d_c1_15__q, ... (7 entries)
     d_c1_13__z_E = c1_4*d_c1_12__z_E
     d_c1_13__Omega = c1_12*d_c1_4__Omega
     d_c1_14__z_E = (3.0/16.0)*d_c1_10__z_E
@@ -6303,6 +5488,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c1_15__w = d_c1_7__w*mu_xT
     d_c1_15__q = c1_7*d_mu_xT__q + d_c1_7__q*mu_xT
     d_c1_15__Omega = c1_7*d_mu_xT__Omega + d_c1_7__Omega*mu_xT
+    # --- stage: d_c1_16__u, d_c1_16__w, d_c1_16__q, d_c1_16__z_E, d_c1_16__Omega, d_c1_17__w, ... (10 entries)
     d_c1_16__u = c1_2*d_c1_15__u
     d_c1_16__w = c1_2*d_c1_15__w
     d_c1_16__q = c1_2*d_c1_15__q
@@ -6313,10 +5499,12 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c1_17__z_E = c1_5*d_c1_12__z_E
     d_c1_17__Omega = c1_12*d_c1_5__Omega
     d_c1_18__u = c1_3*d_c1_15__u + d_c1_13__u
+    # --- stage: d_c1_18__w, d_c1_18__q, d_c1_18__z_E, d_c1_18__Omega
     d_c1_18__w = c1_3*d_c1_15__w - d_c1_17__w
     d_c1_18__q = c1_3*d_c1_15__q + d_c1_13__q - d_c1_17__q
     d_c1_18__z_E = c1_15*d_c1_3__z_E + d_c1_13__z_E - d_c1_17__z_E
     d_c1_18__Omega = c1_3*d_c1_15__Omega + d_c1_13__Omega - d_c1_17__Omega
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
     K_T00 = c1_3*c1_4 + c1_3*c1_5 + c1_3 + 1.0
     K_T01 = c1_0*c1_8
     K_T02 = c1_0*c1_9
@@ -6326,6 +5514,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     K_T20 = c1_11*mu_xT - c1_8
     K_T21 = c1_18 - c1_2
     K_T22 = c1_0*c1_17 + c1_14*c1_4 - c1_16 + c1_3
+    # --- stage: d_K_T00__u, d_K_T00__w, d_K_T00__q, d_K_T00__z_E, d_K_T00__Omega, d_K_T01__w, ... (43 entries)
     d_K_T00__u = c1_3*d_c1_4__u
     d_K_T00__w = c1_3*d_c1_5__w
     d_K_T00__q = c1_3*d_c1_4__q + c1_3*d_c1_5__q
@@ -6369,25 +5558,33 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_K_T22__q = c1_0*d_c1_17__q + c1_14*d_c1_4__q - d_c1_16__q
     d_K_T22__z_E = c1_0*d_c1_17__z_E + c1_4*d_c1_14__z_E - d_c1_16__z_E + d_c1_3__z_E
     d_K_T22__Omega = c1_0*d_c1_17__Omega + c1_14*d_c1_4__Omega - d_c1_16__Omega
+    # --- stage: c2_0
     c2_0 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
+    # --- stage: c2_1, c2_2
     c2_1 = (1.0/6.0)*c2_0
     c2_2 = c2_0*theta_0T
+    # --- stage: c2_3, c2_4, c2_5
     c2_3 = (1.0/8.0)*c2_2
     c2_4 = (1.0/4.0)*c2_0
     c2_5 = mu_yT*s_Omega
+    # --- stage: c2_6, c2_7, c2_8
     c2_6 = c2_4*c2_5
     c2_7 = (1.0/3.0)*c2_2
     c2_8 = c2_4*mu_xT
+    # --- stage: d_c2_0__z_E
     d_c2_0__z_E = (R_T*R_T*R_T*R_T)*a_0T*c_T*d_rho__z_E/I_betaT
+    # --- stage: d_c2_1__z_E, d_c2_2__z_E, d_c2_2__theta_0T
     d_c2_1__z_E = (1.0/6.0)*d_c2_0__z_E
     d_c2_2__z_E = d_c2_0__z_E*theta_0T
     d_c2_2__theta_0T = c2_0
+    # --- stage: d_c2_3__z_E, d_c2_3__theta_0T, d_c2_4__z_E, d_c2_5__w, d_c2_5__q, d_c2_5__Omega
     d_c2_3__z_E = (1.0/8.0)*d_c2_2__z_E
     d_c2_3__theta_0T = (1.0/8.0)*d_c2_2__theta_0T
     d_c2_4__z_E = (1.0/4.0)*d_c2_0__z_E
     d_c2_5__w = d_mu_yT__w*s_Omega
     d_c2_5__q = d_mu_yT__q*s_Omega
     d_c2_5__Omega = d_mu_yT__Omega*s_Omega
+    # --- stage: d_c2_6__w, d_c2_6__q, d_c2_6__z_E, d_c2_6__Omega, d_c2_7__z_E, d_c2_7__theta_0T, ... (10 entries)
     d_c2_6__w = c2_4*d_c2_5__w
     d_c2_6__q = c2_4*d_c2_5__q
     d_c2_6__z_E = c2_5*d_c2_4__z_E
@@ -6398,9 +5595,11 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c2_8__q = c2_4*d_mu_xT__q
     d_c2_8__z_E = d_c2_4__z_E*mu_xT
     d_c2_8__Omega = c2_4*d_mu_xT__Omega
+    # --- stage: f_T0, f_T1, f_T2
     f_T0 = -c2_1*lambda_0T + c2_1*mu_zT + c2_3*(mu_xT*mu_xT) + c2_3*(mu_yT*mu_yT) + c2_3
     f_T1 = c2_5*c2_7 - c2_6*lambda_0T + c2_6*mu_zT
     f_T2 = c2_7*mu_xT - c2_8*lambda_0T + c2_8*mu_zT
+    # --- stage: d_f_T0__u, d_f_T0__v, d_f_T0__w, d_f_T0__p, d_f_T0__q, d_f_T0__r, ... (28 entries)
     tmp10 = 2.0*c2_3
     tmp11 = mu_xT*tmp10
     tmp12 = mu_yT*tmp10
@@ -6434,16 +5633,19 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_f_T2__lambda_0T = -c2_8
     d_f_T2__Omega = c2_7*d_mu_xT__Omega + c2_8*d_mu_zT__Omega + d_c2_8__Omega*tmp13
     d_f_T2__theta_0T = d_c2_7__theta_0T*mu_xT
+    # --- stage: c3_0, c3_1, c3_2, c3_3, c3_4, c3_5
     c3_0 = K_T11*K_T22
     c3_1 = K_T01*K_T12
     c3_2 = K_T02*K_T21
     c3_3 = K_T12*K_T21
     c3_4 = K_T01*K_T22
     c3_5 = K_T02*K_T11
+    # --- stage: c3_6, c3_7, c3_8, c3_9
     c3_6 = 1.0/((K_T00*c3_0 - K_T00*c3_3 + K_T10*c3_2 - K_T10*c3_4 + K_T20*c3_1 - K_T20*c3_5))
     c3_7 = K_T00*f_T2
     c3_8 = K_T20*f_T1
     c3_9 = K_T10*f_T0
+    # --- stage: d_c3_0__u, d_c3_0__w, d_c3_0__q, d_c3_0__z_E, d_c3_0__Omega, d_c3_1__u, ... (30 entries)
     d_c3_0__u = K_T11*d_K_T22__u + K_T22*d_K_T11__u
     d_c3_0__w = K_T11*d_K_T22__w + K_T22*d_K_T11__w
     d_c3_0__q = K_T11*d_K_T22__q + K_T22*d_K_T11__q
@@ -6474,6 +5676,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c3_5__q = K_T02*d_K_T11__q + K_T11*d_K_T02__q
     d_c3_5__z_E = K_T02*d_K_T11__z_E + K_T11*d_K_T02__z_E
     d_c3_5__Omega = K_T02*d_K_T11__Omega + K_T11*d_K_T02__Omega
+    # --- stage: d_c3_6__u, d_c3_6__w, d_c3_6__q, d_c3_6__z_E, d_c3_6__Omega, d_c3_7__u, ... (35 entries)
     tmp15 = 1.0/((K_T00*c3_0 - K_T00*c3_3 + K_T10*c3_2 - K_T10*c3_4 + K_T20*c3_1 - K_T20*c3_5)*(K_T00*c3_0 - K_T00*c3_3 + K_T10*c3_2 - K_T10*c3_4 + K_T20*c3_1 - K_T20*c3_5))
     tmp16 = K_T00*tmp15
     tmp17 = K_T10*tmp15
@@ -6516,12 +5719,14 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c3_9__lambda_0T = K_T10*d_f_T0__lambda_0T
     d_c3_9__Omega = K_T10*d_f_T0__Omega + d_K_T10__Omega*f_T0
     d_c3_9__theta_0T = K_T10*d_f_T0__theta_0T
+    # --- stage: beta_0T, beta_1cT, beta_1sT
     tmp22 = K_T00*f_T1
     tmp23 = K_T10*f_T2
     tmp24 = K_T20*f_T0
     beta_0T = c3_6*(c3_0*f_T0 + c3_1*f_T2 + c3_2*f_T1 - c3_3*f_T0 - c3_4*f_T1 - c3_5*f_T2)
     beta_1cT = c3_6*(-K_T02*c3_8 + K_T02*tmp23 - K_T12*c3_7 + K_T12*tmp24 - K_T22*c3_9 + K_T22*tmp22)
     beta_1sT = c3_6*(K_T01*c3_8 - K_T01*tmp23 + K_T11*c3_7 - K_T11*tmp24 + K_T21*c3_9 - K_T21*tmp22)
+    # --- stage: d_beta_0T__u, d_beta_0T__v, d_beta_0T__w, d_beta_0T__p, d_beta_0T__q, d_beta_0T__r, ... (30 entries)
     tmp25 = c3_0*f_T0 + c3_1*f_T2 + c3_2*f_T1 - c3_3*f_T0 - c3_4*f_T1 - c3_5*f_T2
     tmp26 = c3_6*f_T0
     tmp27 = c3_6*f_T2
@@ -6591,29 +5796,40 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_beta_1sT__lambda_0T = K_T01*c3_6*d_c3_8__lambda_0T + K_T11*c3_6*d_c3_7__lambda_0T + K_T21*c3_6*d_c3_9__lambda_0T - d_f_T0__lambda_0T*tmp59 - d_f_T1__lambda_0T*tmp62 - d_f_T2__lambda_0T*tmp57
     d_beta_1sT__Omega = -d_K_T00__Omega*tmp61 + d_K_T01__Omega*tmp63 - d_K_T10__Omega*tmp58 + d_K_T11__Omega*tmp55 - d_K_T20__Omega*tmp60 + d_K_T21__Omega*tmp56 + d_c3_6__Omega*tmp51 + d_c3_7__Omega*tmp53 + d_c3_8__Omega*tmp52 + d_c3_9__Omega*tmp54 - d_f_T0__Omega*tmp59 - d_f_T1__Omega*tmp62 - d_f_T2__Omega*tmp57
     d_beta_1sT__theta_0T = K_T01*c3_6*d_c3_8__theta_0T + K_T11*c3_6*d_c3_7__theta_0T + K_T21*c3_6*d_c3_9__theta_0T - d_f_T0__theta_0T*tmp59 - d_f_T1__theta_0T*tmp62 - d_f_T2__theta_0T*tmp57
+    # --- stage: c4_0
     c4_0 = 1.0/(math.pi)
+    # --- stage: c4_1, c4_2
     c4_1 = (1.0/4.0)*c4_0
     c4_2 = N_b*a_0*c/R
+    # --- stage: c4_3, c4_4
     c4_3 = c4_1*c4_2
     c4_4 = c4_0*c4_2
+    # --- stage: c4_5, c4_6
     c4_5 = (1.0/6.0)*c4_4
     c4_6 = (1.0/8.0)*c4_4
+    # --- stage: c4_7, c4_8, c4_9, c4_10, c4_11, c4_12
     c4_7 = c4_6*theta_tw
     c4_8 = c4_6*mu_x
     c4_9 = (mu_x*mu_x)
     c4_10 = c4_3*theta_0
     c4_11 = (mu_y*mu_y)
     c4_12 = mu_y*s_Omega
+    # --- stage: c4_13, c4_14
     c4_13 = c4_12*c4_6
     c4_14 = 1.0/(R_T)
+    # --- stage: c4_15
     c4_15 = N_bT*a_0T*c4_14*c_T
+    # --- stage: c4_16, c4_17, c4_18, c4_19
     c4_16 = c4_1*c4_15
     c4_17 = (mu_xT*mu_xT)
     c4_18 = (mu_yT*mu_yT)
     c4_19 = math.tan(delta_3T)
+    # --- stage: c4_20
     c4_20 = beta_0T*c4_19
+    # --- stage: c4_21, c4_22
     c4_21 = c4_16*c4_20
     c4_22 = c4_16*c4_19
+    # --- stage: d_c4_8__u, d_c4_8__w, d_c4_8__q, d_c4_8__Omega, d_c4_9__u, d_c4_9__w, ... (17 entries)
     tmp64 = 2.0*mu_x
     tmp65 = 2.0*mu_y
     d_c4_8__u = c4_6*d_mu_x__u
@@ -6633,6 +5849,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c4_12__p = d_mu_y__p*s_Omega
     d_c4_12__r = d_mu_y__r*s_Omega
     d_c4_12__Omega = d_mu_y__Omega*s_Omega
+    # --- stage: d_c4_13__v, d_c4_13__p, d_c4_13__r, d_c4_13__Omega, d_c4_17__u, d_c4_17__q, ... (20 entries)
     tmp66 = 2.0*mu_xT
     tmp67 = 2.0*mu_yT
     d_c4_13__v = c4_6*d_c4_12__v
@@ -6655,6 +5872,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c4_20__lambda_0T = c4_19*d_beta_0T__lambda_0T
     d_c4_20__Omega = c4_19*d_beta_0T__Omega
     d_c4_20__theta_0T = c4_19*d_beta_0T__theta_0T
+    # --- stage: d_c4_21__u, d_c4_21__v, d_c4_21__w, d_c4_21__p, d_c4_21__q, d_c4_21__r, ... (10 entries)
     d_c4_21__u = c4_16*d_c4_20__u
     d_c4_21__v = c4_16*d_c4_20__v
     d_c4_21__w = c4_16*d_c4_20__w
@@ -6665,8 +5883,10 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c4_21__lambda_0T = c4_16*d_c4_20__lambda_0T
     d_c4_21__Omega = c4_16*d_c4_20__Omega
     d_c4_21__theta_0T = c4_16*d_c4_20__theta_0T
+    # --- stage: C_T, C_TT
     C_T = -beta_0_p*c4_5 - beta_1c_p*c4_13 - beta_1s_p*c4_8 + c4_10*c4_11 + c4_10*c4_9 + c4_11*c4_7 + c4_12*c4_3*theta_1c - c4_13*lambda_1c + c4_13*q_bar_h - c4_3*lambda_0 + c4_3*mu_x*theta_1s + c4_3*mu_z + c4_5*theta_0 + c4_7*c4_9 + c4_7 - c4_8*lambda_1s + c4_8*p_bar_h*s_Omega
     C_TT = (1.0/4.0)*N_bT*a_0T*c4_0*c4_14*c4_17*c_T*theta_0T + (1.0/4.0)*N_bT*a_0T*c4_0*c4_14*c4_18*c_T*theta_0T + (1.0/4.0)*N_bT*a_0T*c4_0*c4_14*c_T*mu_zT + (1.0/6.0)*N_bT*a_0T*c4_0*c4_14*c_T*theta_0T - beta_1cT*c4_22*mu_yT*s_Omega - beta_1sT*c4_22*mu_xT - 1.0/6.0*c4_0*c4_15*c4_20 - c4_16*lambda_0T - c4_17*c4_21 - c4_18*c4_21
+    # --- stage: d_C_T__u, d_C_T__v, d_C_T__w, d_C_T__p, d_C_T__q, d_C_T__r, ... (26 entries)
     tmp68 = -beta_1s_p - lambda_1s + p_bar_h*s_Omega
     tmp69 = c4_10 + c4_7
     tmp70 = c4_3*theta_1s
@@ -6710,8 +5930,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_C_TT__lambda_0T = -c4_16 - d_beta_1cT__lambda_0T*tmp83 - d_beta_1sT__lambda_0T*tmp79 - d_c4_20__lambda_0T*tmp81 + d_c4_21__lambda_0T*tmp77
     d_C_TT__Omega = (1.0/4.0)*N_bT*a_0T*c4_0*c4_14*c_T*d_mu_zT__Omega - d_beta_1cT__Omega*tmp83 - d_beta_1sT__Omega*tmp79 + d_c4_17__Omega*tmp76 + d_c4_18__Omega*tmp76 - d_c4_20__Omega*tmp81 + d_c4_21__Omega*tmp77 - d_mu_xT__Omega*tmp78 - d_mu_yT__Omega*tmp84
     d_C_TT__theta_0T = c4_17*tmp75 + c4_18*tmp75 - d_beta_1cT__theta_0T*tmp83 - d_beta_1sT__theta_0T*tmp79 - d_c4_20__theta_0T*tmp81 + d_c4_21__theta_0T*tmp77 + tmp74*tmp80
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: d_delta__u, d_delta__v, d_delta__w, d_delta__p, d_delta__q, d_delta__r, ... (26 entries)
     tmp85 = 2.0*C_T*delta_2
     tmp86 = 2.0*C_TT*delta_2T
     d_delta__u = d_C_T__u*tmp85
@@ -6740,64 +5965,93 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_delta_T__lambda_0T = d_C_TT__lambda_0T*tmp86
     d_delta_T__Omega = d_C_TT__Omega*tmp86
     d_delta_T__theta_0T = d_C_TT__theta_0T*tmp86
+    # --- stage: c6_0
     c6_0 = 1.0/(math.pi)
+    # --- stage: c6_1, c6_2
     c6_1 = (1.0/16.0)*c6_0
     c6_2 = 1.0/(R)
+    # --- stage: c6_3
     c6_3 = c*c6_2
+    # --- stage: c6_4
     c6_4 = N_b*c6_3
+    # --- stage: c6_5
     c6_5 = a_0*c6_4
+    # --- stage: c6_6
     c6_6 = c6_5*p_bar_h
+    # --- stage: c6_7, c6_8, c6_9
     c6_7 = c6_1*c6_6
     c6_8 = beta_0*mu_y
     c6_9 = c6_0*c6_5
+    # --- stage: c6_10
     c6_10 = (1.0/12.0)*c6_9
+    # --- stage: c6_11, c6_12, c6_13
     c6_11 = c6_10*c6_8
     c6_12 = N_b*beta_1c
     c6_13 = a_0*c6_3
+    # --- stage: c6_14
     c6_14 = c6_1*c6_13
+    # --- stage: c6_15, c6_16
     c6_15 = c6_12*c6_14
     c6_16 = c6_1*c6_5
+    # --- stage: c6_17, c6_18, c6_19
     c6_17 = c6_16*s_Omega*theta_1s
     c6_18 = (mu_x*mu_x)
     c6_19 = (1.0/6.0)*theta_0
+    # --- stage: c6_20, c6_21, c6_22
     c6_20 = c6_19*c6_9
     c6_21 = mu_x*s_Omega
     c6_22 = (1.0/8.0)*c6_0
+    # --- stage: c6_23
     c6_23 = c6_22*c6_5
+    # --- stage: c6_24
     c6_24 = c6_23*mu_x
+    # --- stage: c6_25, c6_26, c6_27, c6_28, c6_29
     c6_25 = c6_24*s_Omega
     c6_26 = N_b*beta_1s
     c6_27 = mu_x*mu_y
     c6_28 = c6_16*theta_1c
     c6_29 = (mu_y*mu_y)
+    # --- stage: c6_30, c6_31
     c6_30 = (1.0/32.0)*c6_29
     c6_31 = c6_0*c6_13
+    # --- stage: c6_32
     c6_32 = c6_12*c6_31
+    # --- stage: c6_33, c6_34
     c6_33 = c6_32*s_Omega
     c6_34 = c6_9*theta_1s
+    # --- stage: c6_35, c6_36, c6_37, c6_38
     c6_35 = c6_34*s_Omega
     c6_36 = (3.0/32.0)*c6_18
     c6_37 = c6_16*q_bar_h
     c6_38 = c6_26*c6_31
+    # --- stage: c6_39, c6_40, c6_41, c6_42, c6_43, c6_44
     c6_39 = c6_30*c6_38
     c6_40 = c6_9*theta_1c
     c6_41 = (1.0/32.0)*c6_18
     c6_42 = (3.0/32.0)*c6_29
     c6_43 = mu_y*s_Omega
     c6_44 = c6_23*mu_y
+    # --- stage: c6_45
     c6_45 = c6_44*s_Omega
+    # --- stage: c6_46, c6_47
     c6_46 = c6_45*mu_z
     c6_47 = (1.0/4.0)*c6_0
+    # --- stage: c6_48, c6_49, c6_50
     c6_48 = c6_4*c6_47*delta
     c6_49 = (3.0/8.0)*c6_32
     c6_50 = c6_47*c6_5
+    # --- stage: c6_51, c6_52
     c6_51 = c6_50*lambda_0
     c6_52 = beta_0_p*c6_9
+    # --- stage: c6_53, c6_54
     c6_53 = (1.0/6.0)*c6_52
     c6_54 = c6_12*c6_13
+    # --- stage: c6_55
     c6_55 = c6_22*c6_54
+    # --- stage: c6_56, c6_57
     c6_56 = c6_55*theta_tw
     c6_57 = c6_23*theta_1s
+    # --- stage: c6_58, c6_59, c6_60, c6_61, c6_62, c6_63, ... (15 entries)
     c6_58 = c6_57*mu_z
     c6_59 = beta_0*c6_10
     c6_60 = c6_47*c6_54
@@ -6813,16 +6067,19 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c6_70 = beta_0*c6_29
     c6_71 = (1.0/2.0)*c6_38
     c6_72 = c6_50*theta_1c
+    # --- stage: c6_73, c6_74, c6_75, c6_76, c6_77, c6_78
     c6_73 = c6_60*theta_0
     c6_74 = mu_x*theta_0
     c6_75 = c6_47*c6_6
     c6_76 = mu_x*theta_1s
     c6_77 = c6_24*theta_tw
     c6_78 = c6_0*c6_6
+    # --- stage: c6_79, c6_80, c6_81, c6_82
     c6_79 = c6_78*s_Omega
     c6_80 = (1.0/12.0)*theta_0
     c6_81 = s_Omega*theta_tw
     c6_82 = (1.0/32.0)*mu_x
+    # --- stage: c6_83, c6_84, c6_85, c6_86, c6_87, c6_88, ... (14 entries)
     c6_83 = c6_32*c6_82
     c6_84 = c6_38*c6_82
     c6_85 = c6_40*c6_82
@@ -6837,23 +6094,28 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c6_94 = (5.0/32.0)*c6_33
     c6_95 = c6_8*s_Omega
     c6_96 = c6_9*mu_z
+    # --- stage: c6_97, c6_98, c6_99, c6_100, c6_101, c6_102
     c6_97 = (3.0/4.0)*c6_96
     c6_98 = (3.0/8.0)*c6_95
     c6_99 = c6_21*c6_78
     c6_100 = c6_50*c6_8
     c6_101 = c6_26*s_Omega
     c6_102 = c6_13*c6_22
+    # --- stage: c6_103, c6_104, c6_105, c6_106, c6_107, c6_108
     c6_103 = c6_101*c6_102
     c6_104 = (1.0/32.0)*mu_y
     c6_105 = c6_21*c6_32
     c6_106 = beta_1c_p*mu_y
     c6_107 = (1.0/32.0)*c6_35
     c6_108 = (1.0/32.0)*c6_40
+    # --- stage: c6_109, c6_110, c6_111
     c6_109 = c6_108*c6_43
     c6_110 = lambda_1c*mu_y
     c6_111 = c6_101*c6_31
+    # --- stage: c6_112, c6_113
     c6_112 = c6_111*c6_69
     c6_113 = c6_101*c6_13*c6_47
+    # --- stage: c6_114, c6_115, c6_116, c6_117, c6_118, c6_119, ... (18 entries)
     c6_114 = c6_113*theta_0
     c6_115 = c6_103*theta_tw
     c6_116 = (beta_1s*beta_1s)
@@ -6872,37 +6134,48 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c6_129 = beta_0*c6_9
     c6_130 = c6_23*c6_62
     c6_131 = c6_63*c6_9
+    # --- stage: c6_132, c6_133
     c6_132 = c6_116*c6_9
     c6_133 = (1.0/6.0)*mu_x
+    # --- stage: c6_134, c6_135, c6_136, c6_137, c6_138, c6_139
     c6_134 = c6_129*c6_133
     c6_135 = (1.0/6.0)*c6_8
     c6_136 = (1.0/2.0)*K_beta
     c6_137 = 1.0/(R_T)
     c6_138 = (mu_xT*mu_xT)
     c6_139 = (mu_yT*mu_yT)
+    # --- stage: c6_140
     c6_140 = N_bT*c6_137*c_T
+    # --- stage: c6_141
     c6_141 = a_0T*c6_140
+    # --- stage: c6_142, c6_143, c6_144
     c6_142 = c6_141*c6_47
     c6_143 = (beta_1cT*beta_1cT)
     c6_144 = c6_1*c6_141
+    # --- stage: c6_145, c6_146, c6_147, c6_148
     c6_145 = c6_143*c6_144
     c6_146 = (beta_1sT*beta_1sT)
     c6_147 = c6_0*c6_141
     c6_148 = a_0T*c6_140*c6_22
+    # --- stage: c6_149, c6_150, c6_151, c6_152, c6_153, c6_154
     c6_149 = (beta_0T*beta_0T)*c6_148
     c6_150 = (1.0/32.0)*c6_147
     c6_151 = (3.0/32.0)*c6_147
     c6_152 = math.tan(delta_3T)
     c6_153 = lambda_0T*mu_xT
     c6_154 = (1.0/6.0)*beta_0T
+    # --- stage: c6_155, c6_156
     c6_155 = c6_147*c6_154
     c6_156 = mu_yT*s_Omega
+    # --- stage: c6_157, c6_158, c6_159
     c6_157 = beta_1cT*c6_156
     c6_158 = beta_1sT*c6_152
     c6_159 = c6_152*mu_xT
+    # --- stage: d_c6_6__p, d_c6_6__r, d_c6_6__Omega
     d_c6_6__p = c6_5*d_p_bar_h__p
     d_c6_6__r = c6_5*d_p_bar_h__r
     d_c6_6__Omega = c6_5*d_p_bar_h__Omega
+    # --- stage: d_c6_7__p, d_c6_7__r, d_c6_7__Omega, d_c6_8__v, d_c6_8__p, d_c6_8__r, ... (8 entries)
     d_c6_7__p = c6_1*d_c6_6__p
     d_c6_7__r = c6_1*d_c6_6__r
     d_c6_7__Omega = c6_1*d_c6_6__Omega
@@ -6911,12 +6184,14 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_8__r = beta_0*d_mu_y__r
     d_c6_8__beta_0 = mu_y
     d_c6_8__Omega = beta_0*d_mu_y__Omega
+    # --- stage: d_c6_11__v, d_c6_11__p, d_c6_11__r, d_c6_11__beta_0, d_c6_11__Omega, d_c6_12__beta_1c
     d_c6_11__v = c6_10*d_c6_8__v
     d_c6_11__p = c6_10*d_c6_8__p
     d_c6_11__r = c6_10*d_c6_8__r
     d_c6_11__beta_0 = c6_10*d_c6_8__beta_0
     d_c6_11__Omega = c6_10*d_c6_8__Omega
     d_c6_12__beta_1c = N_b
+    # --- stage: d_c6_15__beta_1c, d_c6_17__theta_1s, d_c6_18__u, d_c6_18__w, d_c6_18__q, d_c6_18__Omega, ... (7 entries)
     tmp87 = 2.0*mu_x
     d_c6_15__beta_1c = c6_14*d_c6_12__beta_1c
     d_c6_17__theta_1s = c6_16*s_Omega
@@ -6925,6 +6200,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_18__q = d_mu_x__q*tmp87
     d_c6_18__Omega = d_mu_x__Omega*tmp87
     d_c6_19__theta_0 = 1.0/6.0
+    # --- stage: d_c6_20__theta_0, d_c6_21__u, d_c6_21__w, d_c6_21__q, d_c6_21__Omega, d_c6_24__u, ... (9 entries)
     d_c6_20__theta_0 = c6_9*d_c6_19__theta_0
     d_c6_21__u = d_mu_x__u*s_Omega
     d_c6_21__w = d_mu_x__w*s_Omega
@@ -6934,6 +6210,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_24__w = c6_23*d_mu_x__w
     d_c6_24__q = c6_23*d_mu_x__q
     d_c6_24__Omega = c6_23*d_mu_x__Omega
+    # --- stage: d_c6_25__u, d_c6_25__w, d_c6_25__q, d_c6_25__Omega, d_c6_26__beta_1s, d_c6_27__u, ... (17 entries)
     tmp88 = 2.0*mu_y
     d_c6_25__u = d_c6_24__u*s_Omega
     d_c6_25__w = d_c6_24__w*s_Omega
@@ -6952,13 +6229,16 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_29__p = d_mu_y__p*tmp88
     d_c6_29__r = d_mu_y__r*tmp88
     d_c6_29__Omega = d_mu_y__Omega*tmp88
+    # --- stage: d_c6_30__v, d_c6_30__p, d_c6_30__r, d_c6_30__Omega, d_c6_32__beta_1c
     d_c6_30__v = (1.0/32.0)*d_c6_29__v
     d_c6_30__p = (1.0/32.0)*d_c6_29__p
     d_c6_30__r = (1.0/32.0)*d_c6_29__r
     d_c6_30__Omega = (1.0/32.0)*d_c6_29__Omega
     d_c6_32__beta_1c = c6_31*d_c6_12__beta_1c
+    # --- stage: d_c6_33__beta_1c, d_c6_34__theta_1s
     d_c6_33__beta_1c = d_c6_32__beta_1c*s_Omega
     d_c6_34__theta_1s = c6_9
+    # --- stage: d_c6_35__theta_1s, d_c6_36__u, d_c6_36__w, d_c6_36__q, d_c6_36__Omega, d_c6_37__q, ... (11 entries)
     d_c6_35__theta_1s = d_c6_34__theta_1s*s_Omega
     d_c6_36__u = (3.0/32.0)*d_c6_18__u
     d_c6_36__w = (3.0/32.0)*d_c6_18__w
@@ -6970,6 +6250,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_39__v = c6_38*d_c6_30__v
     d_c6_39__p = c6_38*d_c6_30__p
     d_c6_39__r = c6_38*d_c6_30__r
+    # --- stage: d_c6_39__beta_1s, d_c6_39__Omega, d_c6_40__theta_1c, d_c6_41__u, d_c6_41__w, d_c6_41__q, ... (19 entries)
     d_c6_39__beta_1s = c6_30*d_c6_38__beta_1s
     d_c6_39__Omega = c6_38*d_c6_30__Omega
     d_c6_40__theta_1c = c6_9
@@ -6989,11 +6270,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_44__p = c6_23*d_mu_y__p
     d_c6_44__r = c6_23*d_mu_y__r
     d_c6_44__Omega = c6_23*d_mu_y__Omega
+    # --- stage: d_c6_45__v, d_c6_45__p, d_c6_45__r, d_c6_45__Omega, d_c6_46__u
     d_c6_45__v = d_c6_44__v*s_Omega
     d_c6_45__p = d_c6_44__p*s_Omega
     d_c6_45__r = d_c6_44__r*s_Omega
     d_c6_45__Omega = d_c6_44__Omega*s_Omega
     d_c6_46__u = c6_45*d_mu_z__u
+    # --- stage: d_c6_46__v, d_c6_46__w, d_c6_46__p, d_c6_46__q, d_c6_46__r, d_c6_46__Omega, ... (26 entries)
     tmp89 = c6_4*c6_47
     d_c6_46__v = d_c6_45__v*mu_z
     d_c6_46__w = c6_45*d_mu_z__w
@@ -7021,16 +6304,20 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_51__lambda_0 = c6_50
     d_c6_52__beta_0_dot = c6_9*d_beta_0_p__beta_0_dot
     d_c6_52__Omega = c6_9*d_beta_0_p__Omega
+    # --- stage: d_c6_53__beta_0_dot, d_c6_53__Omega, d_c6_54__beta_1c
     d_c6_53__beta_0_dot = (1.0/6.0)*d_c6_52__beta_0_dot
     d_c6_53__Omega = (1.0/6.0)*d_c6_52__Omega
     d_c6_54__beta_1c = c6_13*d_c6_12__beta_1c
+    # --- stage: d_c6_55__beta_1c
     d_c6_55__beta_1c = c6_22*d_c6_54__beta_1c
+    # --- stage: d_c6_56__beta_1c, d_c6_57__theta_1s, d_c6_58__u, d_c6_58__w, d_c6_58__q, d_c6_58__Omega
     d_c6_56__beta_1c = d_c6_55__beta_1c*theta_tw
     d_c6_57__theta_1s = c6_23
     d_c6_58__u = c6_57*d_mu_z__u
     d_c6_58__w = c6_57*d_mu_z__w
     d_c6_58__q = c6_57*d_mu_z__q
     d_c6_58__Omega = c6_57*d_mu_z__Omega
+    # --- stage: d_c6_58__theta_1s, d_c6_59__beta_0, d_c6_60__beta_1c, d_c6_61__u, d_c6_61__w, d_c6_61__q, ... (28 entries)
     d_c6_58__theta_1s = d_c6_57__theta_1s*mu_z
     d_c6_59__beta_0 = c6_10
     d_c6_60__beta_1c = c6_47*d_c6_54__beta_1c
@@ -7059,6 +6346,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_70__Omega = beta_0*d_c6_29__Omega
     d_c6_71__beta_1s = (1.0/2.0)*d_c6_38__beta_1s
     d_c6_72__theta_1c = c6_50
+    # --- stage: d_c6_73__beta_1c, d_c6_73__theta_0, d_c6_74__u, d_c6_74__w, d_c6_74__q, d_c6_74__Omega, ... (22 entries)
     d_c6_73__beta_1c = d_c6_60__beta_1c*theta_0
     d_c6_73__theta_0 = c6_60
     d_c6_74__u = d_mu_x__u*theta_0
@@ -7081,6 +6369,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_78__p = c6_0*d_c6_6__p
     d_c6_78__r = c6_0*d_c6_6__r
     d_c6_78__Omega = c6_0*d_c6_6__Omega
+    # --- stage: d_c6_79__p, d_c6_79__r, d_c6_79__Omega, d_c6_80__theta_0, d_c6_82__u, d_c6_82__w, ... (8 entries)
     d_c6_79__p = d_c6_78__p*s_Omega
     d_c6_79__r = d_c6_78__r*s_Omega
     d_c6_79__Omega = d_c6_78__Omega*s_Omega
@@ -7089,6 +6378,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_82__w = (1.0/32.0)*d_mu_x__w
     d_c6_82__q = (1.0/32.0)*d_mu_x__q
     d_c6_82__Omega = (1.0/32.0)*d_mu_x__Omega
+    # --- stage: d_c6_83__u, d_c6_83__w, d_c6_83__q, d_c6_83__beta_1c, d_c6_83__Omega, d_c6_84__u, ... (47 entries)
     d_c6_83__u = c6_32*d_c6_82__u
     d_c6_83__w = c6_32*d_c6_82__w
     d_c6_83__q = c6_32*d_c6_82__q
@@ -7136,6 +6426,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_96__w = c6_9*d_mu_z__w
     d_c6_96__q = c6_9*d_mu_z__q
     d_c6_96__Omega = c6_9*d_mu_z__Omega
+    # --- stage: d_c6_97__u, d_c6_97__w, d_c6_97__q, d_c6_97__Omega, d_c6_98__v, d_c6_98__p, ... (21 entries)
     d_c6_97__u = (3.0/4.0)*d_c6_96__u
     d_c6_97__w = (3.0/4.0)*d_c6_96__w
     d_c6_97__q = (3.0/4.0)*d_c6_96__q
@@ -7157,6 +6448,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_100__beta_0 = c6_50*d_c6_8__beta_0
     d_c6_100__Omega = c6_50*d_c6_8__Omega
     d_c6_101__beta_1s = d_c6_26__beta_1s*s_Omega
+    # --- stage: d_c6_103__beta_1s, d_c6_104__v, d_c6_104__p, d_c6_104__r, d_c6_104__Omega, d_c6_105__u, ... (21 entries)
     d_c6_103__beta_1s = c6_102*d_c6_101__beta_1s
     d_c6_104__v = (1.0/32.0)*d_mu_y__v
     d_c6_104__p = (1.0/32.0)*d_mu_y__p
@@ -7178,6 +6470,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_109__p = c6_108*d_c6_43__p
     d_c6_109__r = c6_108*d_c6_43__r
     d_c6_109__Omega = c6_108*d_c6_43__Omega
+    # --- stage: d_c6_109__theta_1c, d_c6_110__v, d_c6_110__p, d_c6_110__r, d_c6_110__lambda_1c, d_c6_110__Omega, ... (10 entries)
     d_c6_109__theta_1c = c6_43*d_c6_108__theta_1c
     d_c6_110__v = d_mu_y__v*lambda_1c
     d_c6_110__p = d_mu_y__p*lambda_1c
@@ -7188,9 +6481,11 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_112__v = c6_111*d_c6_69__v
     d_c6_112__p = c6_111*d_c6_69__p
     d_c6_112__r = c6_111*d_c6_69__r
+    # --- stage: d_c6_112__beta_1s, d_c6_112__Omega, d_c6_113__beta_1s
     d_c6_112__beta_1s = c6_69*d_c6_111__beta_1s
     d_c6_112__Omega = c6_111*d_c6_69__Omega
     d_c6_113__beta_1s = c6_13*c6_47*d_c6_101__beta_1s
+    # --- stage: d_c6_114__beta_1s, d_c6_114__theta_0, d_c6_115__beta_1s, d_c6_116__beta_1s, d_c6_117__u, d_c6_117__w, ... (46 entries)
     d_c6_114__beta_1s = d_c6_113__beta_1s*theta_0
     d_c6_114__theta_0 = c6_113
     d_c6_115__beta_1s = d_c6_103__beta_1s*theta_tw
@@ -7237,11 +6532,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_129__beta_0 = c6_9
     d_c6_130__beta_0 = c6_23*d_c6_62__beta_0
     d_c6_131__beta_1c = c6_9*d_c6_63__beta_1c
+    # --- stage: d_c6_132__beta_1s, d_c6_133__u, d_c6_133__w, d_c6_133__q, d_c6_133__Omega
     d_c6_132__beta_1s = c6_9*d_c6_116__beta_1s
     d_c6_133__u = (1.0/6.0)*d_mu_x__u
     d_c6_133__w = (1.0/6.0)*d_mu_x__w
     d_c6_133__q = (1.0/6.0)*d_mu_x__q
     d_c6_133__Omega = (1.0/6.0)*d_mu_x__Omega
+    # --- stage: d_c6_134__u, d_c6_134__w, d_c6_134__q, d_c6_134__beta_0, d_c6_134__Omega, d_c6_135__v, ... (26 entries)
     tmp90 = 2.0*mu_xT
     tmp91 = 2.0*mu_yT
     tmp92 = 2.0*beta_1cT
@@ -7271,6 +6568,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_143__lambda_0T = d_beta_1cT__lambda_0T*tmp92
     d_c6_143__Omega = d_beta_1cT__Omega*tmp92
     d_c6_143__theta_0T = d_beta_1cT__theta_0T*tmp92
+    # --- stage: d_c6_145__u, d_c6_145__v, d_c6_145__w, d_c6_145__p, d_c6_145__q, d_c6_145__r, ... (44 entries)
     tmp93 = 2.0*beta_1sT
     tmp94 = 2.0*beta_0T*c6_148
     d_c6_145__u = c6_144*d_c6_143__u
@@ -7317,6 +6615,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_154__lambda_0T = (1.0/6.0)*d_beta_0T__lambda_0T
     d_c6_154__Omega = (1.0/6.0)*d_beta_0T__Omega
     d_c6_154__theta_0T = (1.0/6.0)*d_beta_0T__theta_0T
+    # --- stage: d_c6_155__u, d_c6_155__v, d_c6_155__w, d_c6_155__p, d_c6_155__q, d_c6_155__r, ... (15 entries)
     d_c6_155__u = c6_147*d_c6_154__u
     d_c6_155__v = c6_147*d_c6_154__v
     d_c6_155__w = c6_147*d_c6_154__w
@@ -7332,6 +6631,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_156__Omega = d_mu_yT__Omega*s_Omega
     d_c6_157__u = c6_156*d_beta_1cT__u
     d_c6_157__v = c6_156*d_beta_1cT__v
+    # --- stage: d_c6_157__w, d_c6_157__p, d_c6_157__q, d_c6_157__r, d_c6_157__z_E, d_c6_157__lambda_0T, ... (21 entries)
     d_c6_157__w = beta_1cT*d_c6_156__w + c6_156*d_beta_1cT__w
     d_c6_157__p = c6_156*d_beta_1cT__p
     d_c6_157__q = beta_1cT*d_c6_156__q + c6_156*d_beta_1cT__q
@@ -7353,6 +6653,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_159__u = c6_152*d_mu_xT__u
     d_c6_159__q = c6_152*d_mu_xT__q
     d_c6_159__Omega = c6_152*d_mu_xT__Omega
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
     tmp95 = c6_14*c6_27
     tmp96 = c6_16*c6_81
     tmp97 = c6_152*lambda_0T
@@ -7364,6 +6665,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     L_h = -c6_101*c6_136
     M_h = -c6_12*c6_136
     C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c6_0*c6_137*c6_152*c_T*mu_yT*s_Omega + (1.0/6.0)*N_bT*a_0T*beta_0T*c6_0*c6_137*c6_152*c_T*mu_zT + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c6_0*c6_137*c6_139*c6_152*c_T + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c6_0*c6_137*c_T*mu_xT*mu_yT*s_Omega + (1.0/8.0)*N_bT*a_0T*beta_1cT*c6_0*c6_137*c6_152*c_T*mu_yT*mu_zT*s_Omega + (1.0/4.0)*N_bT*a_0T*beta_1cT*c6_0*c6_137*c_T*mu_xT*mu_zT + (1.0/8.0)*N_bT*a_0T*beta_1sT*c6_0*c6_137*c6_152*c_T*mu_xT*mu_zT + (1.0/4.0)*N_bT*a_0T*beta_1sT*c6_0*c6_137*c_T*lambda_0T*mu_yT*s_Omega + (1.0/16.0)*N_bT*a_0T*c6_0*c6_137*c6_146*c6_152*c_T*mu_xT*mu_yT*s_Omega + (1.0/2.0)*N_bT*a_0T*c6_0*c6_137*c_T*lambda_0T*mu_zT + (1.0/6.0)*N_bT*a_0T*c6_0*c6_137*c_T*lambda_0T*theta_0T + (1.0/8.0)*N_bT*c6_0*c6_137*c6_138*c_T*delta_T + (1.0/8.0)*N_bT*c6_0*c6_137*c6_139*c_T*delta_T + (1.0/8.0)*N_bT*c6_0*c6_137*c_T*delta_T - 1.0/12.0*beta_0T*beta_1cT*c6_147*c6_159 - beta_1cT*c6_138*c6_144*c6_158 - beta_1cT*c6_142*c6_153 - beta_1sT*c6_142*c6_156*mu_zT - beta_1sT*c6_155*mu_xT - c6_138*c6_143*c6_151 - c6_138*c6_146*c6_150 - c6_138*c6_149 - c6_139*c6_143*c6_150 - c6_139*c6_146*c6_151 - c6_139*c6_149 - c6_142*(lambda_0T*lambda_0T) - c6_142*(mu_zT*mu_zT) - c6_144*c6_146 - c6_145*c6_156*c6_159 - c6_145 - c6_147*c6_154*tmp97 - 1.0/6.0*c6_147*mu_zT*theta_0T - c6_148*c6_153*c6_158 - c6_148*c6_157*tmp97 - c6_155*c6_157
+    # --- stage: d_C_L_aero__u, d_C_L_aero__v, d_C_L_aero__w, d_C_L_aero__p, d_C_L_aero__q, d_C_L_aero__r, ... (103 entries)
     tmp98 = -mu_z - theta_tw
     tmp99 = -c6_14*c6_26 - c6_28
     tmp100 = (1.0/8.0)*c6_0
@@ -7694,11 +6996,15 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_C_QT__lambda_0T = -2.0*c6_142*lambda_0T - c6_154*tmp317 - c6_157*tmp308 + d_beta_0T__lambda_0T*tmp283 + d_beta_1cT__lambda_0T*tmp295 + d_beta_1sT__lambda_0T*tmp299 + d_c6_143__lambda_0T*tmp302 + d_c6_145__lambda_0T*tmp303 + d_c6_146__lambda_0T*tmp304 + d_c6_149__lambda_0T*tmp305 + d_c6_153__lambda_0T*tmp306 - d_c6_154__lambda_0T*tmp318 + d_c6_155__lambda_0T*tmp307 + d_c6_157__lambda_0T*tmp309 + d_c6_158__lambda_0T*tmp310 + d_delta_T__lambda_0T*tmp312 + mu_zT*tmp320 + theta_0T*tmp278 + tmp285*tmp314
     d_C_QT__Omega = d_beta_0T__Omega*tmp283 + d_beta_1cT__Omega*tmp295 + d_beta_1sT__Omega*tmp299 + d_c6_138__Omega*tmp301 + d_c6_139__Omega*tmp322 + d_c6_143__Omega*tmp302 + d_c6_145__Omega*tmp303 + d_c6_146__Omega*tmp304 + d_c6_149__Omega*tmp305 + d_c6_153__Omega*tmp306 - d_c6_154__Omega*tmp318 + d_c6_155__Omega*tmp307 + d_c6_156__Omega*tmp323 + d_c6_157__Omega*tmp309 + d_c6_158__Omega*tmp310 + d_c6_159__Omega*tmp311 + d_delta_T__Omega*tmp312 + d_mu_xT__Omega*tmp316 + d_mu_yT__Omega*tmp324 + d_mu_zT__Omega*tmp321
     d_C_QT__theta_0T = d_beta_0T__theta_0T*tmp283 + d_beta_1cT__theta_0T*tmp295 + d_beta_1sT__theta_0T*tmp299 + d_c6_143__theta_0T*tmp302 + d_c6_145__theta_0T*tmp303 + d_c6_146__theta_0T*tmp304 + d_c6_149__theta_0T*tmp305 - d_c6_154__theta_0T*tmp318 + d_c6_155__theta_0T*tmp307 + d_c6_157__theta_0T*tmp309 + d_c6_158__theta_0T*tmp310 + d_delta_T__theta_0T*tmp312 + lambda_0T*tmp278 - mu_zT*tmp319
+    # --- stage: c7_0
     c7_0 = math.pi*(Omega*Omega)*rho
+    # --- stage: d_c7_0__z_E, d_c7_0__Omega
     d_c7_0__z_E = math.pi*(Omega*Omega)*d_rho__z_E
     d_c7_0__Omega = 2.0*math.pi*Omega*rho
+    # --- stage: Q_R, Q_T
     Q_R = C_Q*R**5.0*c7_0
     Q_T = C_QT*R_T**5.0*c7_0*(g_T*g_T)
+    # --- stage: d_Q_R__u, d_Q_R__v, d_Q_R__w, d_Q_R__p, d_Q_R__q, d_Q_R__r, ... (30 entries)
     tmp325 = R**5.0
     tmp326 = c7_0*tmp325
     tmp327 = C_Q*tmp325
@@ -7735,82 +7041,123 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_Q_T__lambda_0T = d_C_QT__lambda_0T*tmp329
     d_Q_T__Omega = d_C_QT__Omega*tmp329 + d_c7_0__Omega*tmp330
     d_Q_T__theta_0T = d_C_QT__theta_0T*tmp329
+    # --- stage: c8_0, c8_1
     c8_0 = math.sin(gamma_s)
     c8_1 = lambda_0 - mu_z
+    # --- stage: c8_2
     c8_2 = c8_1**8.0
+    # --- stage: c8_3
     c8_3 = Omega*R*c8_2*lambda_0
+    # --- stage: c8_4, c8_5
     c8_4 = c8_0*c8_3
     c8_5 = math.cos(gamma_s)
+    # --- stage: c8_6, c8_7
     c8_6 = -c8_0*x_cg + c8_5*h_R
     c8_7 = 1.0/(R)
+    # --- stage: c8_8, c8_9, c8_10, c8_11
     c8_8 = c8_7*mu_x
     c8_9 = c8_1*c8_7
     c8_10 = (mu_y*mu_y)/(R*R)
     c8_11 = c8_2 + 1.0e-40
+    # --- stage: c8_12
     c8_12 = k_f/(c8_11 + ((c8_10*(c8_6*c8_6) + ((c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))*(c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))))*(c8_10*(c8_6*c8_6) + ((c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))*(c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))))*(c8_10*(c8_6*c8_6) + ((c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))*(c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))))*(c8_10*(c8_6*c8_6) + ((c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))*(c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))))))
+    # --- stage: c8_13
     c8_13 = c8_12*c8_4 + u
+    # --- stage: c8_14
     c8_14 = c8_13*abs(c8_13)
+    # --- stage: c8_15, c8_16, c8_17
     c8_15 = X_f0*c8_14
     c8_16 = (v*v)
     c8_17 = c8_3*c8_5
+    # --- stage: c8_18
     c8_18 = c8_12*c8_17 - w
+    # --- stage: c8_19
     c8_19 = -c8_18
+    # --- stage: c8_20
     c8_20 = (c8_13*c8_13) + (c8_19*c8_19)
+    # --- stage: c8_21, c8_22
     c8_21 = c8_16 + c8_20
     c8_22 = math.sqrt(c8_20 + math.exp(-c8_20))
+    # --- stage: c8_23
     c8_23 = 0.76604444311897801*c8_22
+    # --- stage: c8_24
     c8_24 = math.atan2(c8_19, ((c8_13) if (c8_13 > c8_23) else (c8_23)))
+    # --- stage: c8_25, c8_26, c8_27
     c8_25 = (c8_24*c8_24)
     c8_26 = (c8_24*c8_24*c8_24)
     c8_27 = 1.0/(c8_22)
+    # --- stage: c8_28
     c8_28 = c8_13*c8_27
+    # --- stage: c8_29, c8_30
     c8_29 = 5.7587704831436314*c8_28 - 4.411474127809771
     c8_30 = c8_21 + math.exp(-c8_21)
+    # --- stage: c8_31
     c8_31 = c8_16/c8_30
+    # --- stage: c8_32
     c8_32 = 1.3949308436346985 - 3.3761185149839424*c8_31
+    # --- stage: c8_33, c8_34, c8_35
     c8_33 = ((1.0) if (c8_28 >= 0.93969262078590843) else (0.0) if (c8_28 <= 0.76604444311897801) else ((c8_29*c8_29*c8_29)*(-86.38155724715447*c8_28 + 6.0*(c8_29*c8_29) + 76.172111917146566)))*((1.0) if (c8_31 <= 0.11697777844051097) else (0.0) if (c8_31 >= 0.41317591116653473) else ((c8_32*c8_32*c8_32)*(50.641777724759135*c8_31 + 6.0*(c8_32*c8_32) - 10.923962654520478)))
     c8_34 = 1.0/(V_ref_f*V_ref_f)
     c8_35 = 1.0/(rho_ref_f)
+    # --- stage: c8_36
     c8_36 = c8_34*c8_35*rho
+    # --- stage: c8_37, c8_38, c8_39, c8_40
     c8_37 = c8_36*(c8_15 + c8_33*(-c8_15 + c8_21*(X_f0 + X_f1*c8_24 + X_f2*c8_25 + X_f3*c8_26)))
     c8_38 = X_ftp00*c8_14
     c8_39 = (1.0/9.0)*math.pi
     c8_40 = 1.0/(math.pi)
+    # --- stage: c8_41
     c8_41 = 36.0*c8_40
+    # --- stage: c8_42, c8_43, c8_44
     c8_42 = c8_41*(c8_24 + c8_39)
     c8_43 = 0.2679491924311227*c8_28
     c8_44 = c8_19*c8_27
+    # --- stage: c8_45
     c8_45 = -c8_44
+    # --- stage: c8_46, c8_47
     c8_46 = (c8_43 < c8_45)
     c8_47 = (1.0/12.0)*math.pi
+    # --- stage: c8_48, c8_49
     c8_48 = c8_41*(c8_24 + c8_47)
     c8_49 = 0.17632698070846498*c8_28
+    # --- stage: c8_50, c8_51
     c8_50 = (c8_49 < c8_45)
     c8_51 = (1.0/18.0)*math.pi
+    # --- stage: c8_52, c8_53
     c8_52 = c8_41*(c8_24 + c8_51)
     c8_53 = 0.087488663525924007*c8_28
+    # --- stage: c8_54, c8_55
     c8_54 = (c8_53 < c8_45)
     c8_55 = (1.0/36.0)*math.pi
+    # --- stage: c8_56, c8_57, c8_58, c8_59, c8_60
     c8_56 = c8_41*(c8_24 + c8_55)
     c8_57 = (c8_44 < 0.0)
     c8_58 = c8_24*c8_41
     c8_59 = (c8_53 > c8_44)
     c8_60 = -c8_55
+    # --- stage: c8_61, c8_62, c8_63
     c8_61 = c8_41*(c8_24 + c8_60)
     c8_62 = (c8_49 > c8_44)
     c8_63 = -c8_51
+    # --- stage: c8_64, c8_65, c8_66
     c8_64 = c8_41*(c8_24 + c8_63)
     c8_65 = (c8_43 > c8_44)
     c8_66 = -c8_47
+    # --- stage: c8_67, c8_68
     c8_67 = c8_41*(c8_24 + c8_66)
     c8_68 = v/math.sqrt(c8_30)
+    # --- stage: c8_69
     c8_69 = math.asin(((-0.64278760968653925) if (c8_68 < -0.64278760968653925) else (0.64278760968653925) if (c8_68 > 0.64278760968653925) else (c8_68)))
+    # --- stage: c8_70, c8_71, c8_72
     c8_70 = (c8_69*c8_69)
     c8_71 = (c8_69*c8_69*c8_69)
     c8_72 = Y_f90*v*abs(v)
+    # --- stage: c8_73, c8_74
     c8_73 = -c8_72
     c8_74 = c8_13*v
+    # --- stage: c8_75
     c8_75 = Y_f0*c8_14 + Y_f1*c8_74 + c8_73
+    # --- stage: c8_76, c8_77, c8_78, c8_79, c8_80, c8_81, ... (19 entries)
     c8_76 = c8_36*(c8_33*(c8_21*(Y_f0 + Y_f1*c8_69 + Y_f2*c8_70 + Y_f3*c8_71) - c8_75) + c8_75)
     c8_77 = Y_ftp00*c8_14
     c8_78 = c8_41*(c8_39 + c8_69)
@@ -7830,73 +7177,107 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c8_92 = (c8_68 < 0.25881904510252074)
     c8_93 = c8_41*(c8_66 + c8_69)
     c8_94 = 18.0*c8_40
+    # --- stage: c8_95
     c8_95 = c8_74*c8_94
+    # --- stage: c8_96, c8_97
     c8_96 = c8_95*(-Y_ftm05 - c8_86)
     c8_97 = Z_f90*c8_19*abs(c8_18)
+    # --- stage: c8_98, c8_99
     c8_98 = -c8_97
     c8_99 = c8_13*c8_19
+    # --- stage: c8_100
     c8_100 = Z_f0*c8_14 + Z_f1*c8_99 + c8_98
+    # --- stage: c8_101, c8_102, c8_103, c8_104
     c8_101 = c8_36*(c8_100 + c8_33*(-c8_100 + c8_21*(Z_f0 + Z_f1*c8_24 + Z_f2*c8_25 + Z_f3*c8_26)))
     c8_102 = Z_ftp00*c8_14
     c8_103 = -Z_ftp05
     c8_104 = c8_94*c8_99
+    # --- stage: c8_105, c8_106
     c8_105 = c8_104*(-Z_ftm05 - c8_103)
     c8_106 = c8_97*x_fp
+    # --- stage: c8_107
     c8_107 = M_f0*c8_14 + M_f1*c8_99 + c8_106
+    # --- stage: c8_108, c8_109
     c8_108 = c8_36*(c8_107 + c8_33*(-c8_107 + c8_21*(M_f0 + M_f1*c8_24 + M_f2*c8_25 + M_f3*c8_26)))
     c8_109 = -M_ftp05
+    # --- stage: c8_110, c8_111
     c8_110 = M_ftp00*c8_14 + c8_104*(-M_ftm05 - c8_109) + c8_106
     c8_111 = -c8_72*x_fs
+    # --- stage: c8_112
     c8_112 = N_f0*c8_14 + N_f1*c8_74 + c8_111
+    # --- stage: c8_113, c8_114
     c8_113 = c8_36*(c8_112 + c8_33*(-c8_112 + c8_21*(N_f0 + N_f1*c8_69 + N_f2*c8_70 + N_f3*c8_71)))
     c8_114 = -N_ftp05
+    # --- stage: c8_115, c8_116, c8_117
     c8_115 = N_ftp00*c8_14 + c8_111 + c8_95*(-N_ftm05 - c8_114)
     c8_116 = h_R - h_tp
     c8_117 = -l_tp + x_cg
+    # --- stage: c8_118
     c8_118 = -c8_0*c8_117 + c8_116*c8_5
+    # --- stage: c8_119
     c8_119 = k_tp/(c8_11 + ((c8_10*(c8_118*c8_118) + ((c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))*(c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))))*(c8_10*(c8_118*c8_118) + ((c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))*(c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))))*(c8_10*(c8_118*c8_118) + ((c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))*(c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))))*(c8_10*(c8_118*c8_118) + ((c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))*(c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))))))
+    # --- stage: c8_120, c8_121, c8_122, c8_123
     c8_120 = c8_119*c8_4 - h_tp*q + u
     c8_121 = -c8_119*c8_17 + l_tp*q + w
     c8_122 = math.sin(alpha_0tp)
     c8_123 = math.cos(alpha_0tp)
+    # --- stage: c8_124, c8_125
     c8_124 = c8_120*c8_122 + c8_121*c8_123
     c8_125 = c8_120*c8_123 - c8_121*c8_122
+    # --- stage: c8_126
     c8_126 = (c8_124*c8_124) + (c8_125*c8_125)
+    # --- stage: c8_127
     c8_127 = math.sqrt(c8_126 + math.exp(-c8_126))
+    # --- stage: c8_128
     c8_128 = 0.76604444311897801*c8_127
+    # --- stage: c8_129, c8_130
     c8_129 = math.atan2(c8_124, ((c8_125) if (c8_125 > c8_128) else (c8_128)))
     c8_130 = 1.0/(c8_127)
+    # --- stage: c8_131, c8_132
     c8_131 = C_Ntp*c8_124*c8_130
     c8_132 = c8_125*c8_130
+    # --- stage: c8_133, c8_134
     c8_133 = 5.7587704831436314*c8_132 - 4.411474127809771
     c8_134 = (1.0/2.0)*rho
+    # --- stage: c8_135, c8_136, c8_137, c8_138, c8_139
     c8_135 = S_tp*c8_134*((c8_120*c8_120) + (c8_121*c8_121))*(c8_131 + (a_tp*((c8_129*c8_129*c8_129)*c_tp3 + c8_129) - c8_131)*((1.0) if (c8_132 >= 0.93969262078590843) else (0.0) if (c8_132 <= 0.76604444311897801) else ((c8_133*c8_133*c8_133)*(-86.38155724715447*c8_132 + 6.0*(c8_133*c8_133) + 76.172111917146566))))
     c8_136 = -h_fn*q + u
     c8_137 = h_fn*p - l_fn*r + v
     c8_138 = math.sin(beta_0fn)
     c8_139 = math.cos(beta_0fn)
+    # --- stage: c8_140, c8_141
     c8_140 = c8_136*c8_138 + c8_137*c8_139
     c8_141 = c8_136*c8_139 - c8_137*c8_138
+    # --- stage: c8_142
     c8_142 = (c8_140*c8_140) + (c8_141*c8_141)
+    # --- stage: c8_143
     c8_143 = math.sqrt(c8_142 + math.exp(-c8_142))
+    # --- stage: c8_144
     c8_144 = 0.76604444311897801*c8_143
+    # --- stage: c8_145, c8_146
     c8_145 = math.atan2(c8_140, ((c8_141) if (c8_141 > c8_144) else (c8_144)))
     c8_146 = 1.0/(c8_143)
+    # --- stage: c8_147, c8_148
     c8_147 = C_Nfn*c8_140*c8_146
     c8_148 = c8_141*c8_146
+    # --- stage: c8_149
     c8_149 = 5.7587704831436314*c8_148 - 4.411474127809771
+    # --- stage: c8_150
     c8_150 = S_fn*c8_134*((c8_136*c8_136) + (c8_137*c8_137))*(c8_147 + (a_fn*((c8_145*c8_145*c8_145)*c_fn3 + c8_145) - c8_147)*((1.0) if (c8_148 >= 0.93969262078590843) else (0.0) if (c8_148 <= 0.76604444311897801) else ((c8_149*c8_149*c8_149)*(-86.38155724715447*c8_148 + 6.0*(c8_149*c8_149) + 76.172111917146566))))
+    # --- stage: d_c8_1__u, d_c8_1__w, d_c8_1__q, d_c8_1__lambda_0, d_c8_1__Omega
     d_c8_1__u = -d_mu_z__u
     d_c8_1__w = -d_mu_z__w
     d_c8_1__q = -d_mu_z__q
     d_c8_1__lambda_0 = 1.0
     d_c8_1__Omega = -d_mu_z__Omega
+    # --- stage: d_c8_2__u, d_c8_2__w, d_c8_2__q, d_c8_2__lambda_0, d_c8_2__Omega
     tmp331 = 8.0*c8_1**7.0
     d_c8_2__u = d_c8_1__u*tmp331
     d_c8_2__w = d_c8_1__w*tmp331
     d_c8_2__q = d_c8_1__q*tmp331
     d_c8_2__lambda_0 = d_c8_1__lambda_0*tmp331
     d_c8_2__Omega = d_c8_1__Omega*tmp331
+    # --- stage: d_c8_3__u, d_c8_3__w, d_c8_3__q, d_c8_3__lambda_0, d_c8_3__Omega
     tmp332 = Omega*R*lambda_0
     tmp333 = R*c8_2
     d_c8_3__u = d_c8_2__u*tmp332
@@ -7904,6 +7285,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_3__q = d_c8_2__q*tmp332
     d_c8_3__lambda_0 = Omega*tmp333 + d_c8_2__lambda_0*tmp332
     d_c8_3__Omega = d_c8_2__Omega*tmp332 + lambda_0*tmp333
+    # --- stage: d_c8_4__u, d_c8_4__w, d_c8_4__q, d_c8_4__lambda_0, d_c8_4__Omega, d_c8_8__u, ... (23 entries)
     tmp334 = 2.0*mu_y/(R*R)
     d_c8_4__u = c8_0*d_c8_3__u
     d_c8_4__w = c8_0*d_c8_3__w
@@ -7928,6 +7310,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_11__q = d_c8_2__q
     d_c8_11__lambda_0 = d_c8_2__lambda_0
     d_c8_11__Omega = d_c8_2__Omega
+    # --- stage: d_c8_12__u, d_c8_12__v, d_c8_12__w, d_c8_12__p, d_c8_12__q, d_c8_12__r, ... (8 entries)
     tmp335 = c8_0*h_R
     tmp336 = c8_5*x_cg
     tmp337 = c8_6*c8_8 + c8_9*(tmp335 + tmp336)
@@ -7947,6 +7330,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_12__r = -d_c8_10__r*tmp345
     d_c8_12__lambda_0 = -d_c8_11__lambda_0*tmp340 - d_c8_9__lambda_0*tmp343
     d_c8_12__Omega = -d_c8_10__Omega*tmp345 - d_c8_11__Omega*tmp340 - d_c8_8__Omega*tmp344 - d_c8_9__Omega*tmp343
+    # --- stage: d_c8_13__u, d_c8_13__v, d_c8_13__w, d_c8_13__p, d_c8_13__q, d_c8_13__r, ... (8 entries)
     d_c8_13__u = c8_12*d_c8_4__u + c8_4*d_c8_12__u + 1.0
     d_c8_13__v = c8_4*d_c8_12__v
     d_c8_13__w = c8_12*d_c8_4__w + c8_4*d_c8_12__w
@@ -7955,6 +7339,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_13__r = c8_4*d_c8_12__r
     d_c8_13__lambda_0 = c8_12*d_c8_4__lambda_0 + c8_4*d_c8_12__lambda_0
     d_c8_13__Omega = c8_12*d_c8_4__Omega + c8_4*d_c8_12__Omega
+    # --- stage: d_c8_14__u, d_c8_14__v, d_c8_14__w, d_c8_14__p, d_c8_14__q, d_c8_14__r, ... (8 entries)
     tmp346 = c8_13*(0.0 if c8_13 == 0 else math.copysign(1, c8_13)) + abs(c8_13)
     d_c8_14__u = d_c8_13__u*tmp346
     d_c8_14__v = d_c8_13__v*tmp346
@@ -7964,6 +7349,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_14__r = d_c8_13__r*tmp346
     d_c8_14__lambda_0 = d_c8_13__lambda_0*tmp346
     d_c8_14__Omega = d_c8_13__Omega*tmp346
+    # --- stage: d_c8_15__u, d_c8_15__v, d_c8_15__w, d_c8_15__p, d_c8_15__q, d_c8_15__r, ... (14 entries)
     d_c8_15__u = X_f0*d_c8_14__u
     d_c8_15__v = X_f0*d_c8_14__v
     d_c8_15__w = X_f0*d_c8_14__w
@@ -7978,6 +7364,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_17__q = c8_5*d_c8_3__q
     d_c8_17__lambda_0 = c8_5*d_c8_3__lambda_0
     d_c8_17__Omega = c8_5*d_c8_3__Omega
+    # --- stage: d_c8_18__u, d_c8_18__v, d_c8_18__w, d_c8_18__p, d_c8_18__q, d_c8_18__r, ... (8 entries)
     d_c8_18__u = c8_12*d_c8_17__u + c8_17*d_c8_12__u
     d_c8_18__v = c8_17*d_c8_12__v
     d_c8_18__w = c8_12*d_c8_17__w + c8_17*d_c8_12__w - 1.0
@@ -7986,6 +7373,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_18__r = c8_17*d_c8_12__r
     d_c8_18__lambda_0 = c8_12*d_c8_17__lambda_0 + c8_17*d_c8_12__lambda_0
     d_c8_18__Omega = c8_12*d_c8_17__Omega + c8_17*d_c8_12__Omega
+    # --- stage: d_c8_19__u, d_c8_19__v, d_c8_19__w, d_c8_19__p, d_c8_19__q, d_c8_19__r, ... (8 entries)
     d_c8_19__u = -d_c8_18__u
     d_c8_19__v = -d_c8_18__v
     d_c8_19__w = -d_c8_18__w
@@ -7994,6 +7382,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_19__r = -d_c8_18__r
     d_c8_19__lambda_0 = -d_c8_18__lambda_0
     d_c8_19__Omega = -d_c8_18__Omega
+    # --- stage: d_c8_20__u, d_c8_20__v, d_c8_20__w, d_c8_20__p, d_c8_20__q, d_c8_20__r, ... (8 entries)
     tmp347 = 2.0*c8_13
     tmp348 = 2.0*c8_19
     d_c8_20__u = d_c8_13__u*tmp347 + d_c8_19__u*tmp348
@@ -8004,6 +7393,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_20__r = d_c8_13__r*tmp347 + d_c8_19__r*tmp348
     d_c8_20__lambda_0 = d_c8_13__lambda_0*tmp347 + d_c8_19__lambda_0*tmp348
     d_c8_20__Omega = d_c8_13__Omega*tmp347 + d_c8_19__Omega*tmp348
+    # --- stage: d_c8_21__u, d_c8_21__v, d_c8_21__w, d_c8_21__p, d_c8_21__q, d_c8_21__r, ... (16 entries)
     tmp349 = math.exp(-c8_20)
     tmp350 = (1.0/2.0 - 1.0/2.0*tmp349)/math.sqrt(c8_20 + tmp349)
     d_c8_21__u = d_c8_20__u
@@ -8022,6 +7412,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_22__r = d_c8_20__r*tmp350
     d_c8_22__lambda_0 = d_c8_20__lambda_0*tmp350
     d_c8_22__Omega = d_c8_20__Omega*tmp350
+    # --- stage: d_c8_23__u, d_c8_23__v, d_c8_23__w, d_c8_23__p, d_c8_23__q, d_c8_23__r, ... (8 entries)
     d_c8_23__u = 0.76604444311897801*d_c8_22__u
     d_c8_23__v = 0.76604444311897801*d_c8_22__v
     d_c8_23__w = 0.76604444311897801*d_c8_22__w
@@ -8030,6 +7421,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_23__r = 0.76604444311897801*d_c8_22__r
     d_c8_23__lambda_0 = 0.76604444311897801*d_c8_22__lambda_0
     d_c8_23__Omega = 0.76604444311897801*d_c8_22__Omega
+    # --- stage: d_c8_24__u, d_c8_24__v, d_c8_24__w, d_c8_24__p, d_c8_24__q, d_c8_24__r, ... (8 entries)
     tmp351 = (c8_13 > c8_23)
     tmp352 = 1.0/(((c8_19*c8_19) + (((c8_13*c8_13)) if tmp351 else ((c8_23*c8_23)))))
     tmp353 = ((c8_13) if tmp351 else (c8_23))
@@ -8044,6 +7436,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_24__r = -d_c8_13__r*tmp355 + d_c8_19__r*tmp352*tmp353 - d_c8_23__r*tmp356
     d_c8_24__lambda_0 = -d_c8_13__lambda_0*tmp355 + d_c8_19__lambda_0*tmp352*tmp353 - d_c8_23__lambda_0*tmp356
     d_c8_24__Omega = -d_c8_13__Omega*tmp355 + d_c8_19__Omega*tmp352*tmp353 - d_c8_23__Omega*tmp356
+    # --- stage: d_c8_25__u, d_c8_25__v, d_c8_25__w, d_c8_25__p, d_c8_25__q, d_c8_25__r, ... (24 entries)
     tmp357 = 2.0*c8_24
     tmp358 = 3.0*(c8_24*c8_24)
     tmp359 = 1.0/(c8_22*c8_22)
@@ -8071,6 +7464,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_27__r = -d_c8_22__r*tmp359
     d_c8_27__lambda_0 = -d_c8_22__lambda_0*tmp359
     d_c8_27__Omega = -d_c8_22__Omega*tmp359
+    # --- stage: d_c8_28__u, d_c8_28__v, d_c8_28__w, d_c8_28__p, d_c8_28__q, d_c8_28__r, ... (8 entries)
     d_c8_28__u = c8_13*d_c8_27__u + c8_27*d_c8_13__u
     d_c8_28__v = c8_13*d_c8_27__v + c8_27*d_c8_13__v
     d_c8_28__w = c8_13*d_c8_27__w + c8_27*d_c8_13__w
@@ -8079,6 +7473,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_28__r = c8_13*d_c8_27__r + c8_27*d_c8_13__r
     d_c8_28__lambda_0 = c8_13*d_c8_27__lambda_0 + c8_27*d_c8_13__lambda_0
     d_c8_28__Omega = c8_13*d_c8_27__Omega + c8_27*d_c8_13__Omega
+    # --- stage: d_c8_29__u, d_c8_29__v, d_c8_29__w, d_c8_29__p, d_c8_29__q, d_c8_29__r, ... (16 entries)
     tmp360 = 1.0 - math.exp(-c8_21)
     d_c8_29__u = 5.7587704831436314*d_c8_28__u
     d_c8_29__v = 5.7587704831436314*d_c8_28__v
@@ -8096,6 +7491,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_30__r = d_c8_21__r*tmp360
     d_c8_30__lambda_0 = d_c8_21__lambda_0*tmp360
     d_c8_30__Omega = d_c8_21__Omega*tmp360
+    # --- stage: d_c8_31__u, d_c8_31__v, d_c8_31__w, d_c8_31__p, d_c8_31__q, d_c8_31__r, ... (8 entries)
     tmp361 = c8_16/(c8_30*c8_30)
     d_c8_31__u = -d_c8_30__u*tmp361
     d_c8_31__v = -d_c8_30__v*tmp361 + d_c8_16__v/c8_30
@@ -8105,6 +7501,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_31__r = -d_c8_30__r*tmp361
     d_c8_31__lambda_0 = -d_c8_30__lambda_0*tmp361
     d_c8_31__Omega = -d_c8_30__Omega*tmp361
+    # --- stage: d_c8_32__u, d_c8_32__v, d_c8_32__w, d_c8_32__p, d_c8_32__q, d_c8_32__r, ... (8 entries)
     d_c8_32__u = -3.3761185149839424*d_c8_31__u
     d_c8_32__v = -3.3761185149839424*d_c8_31__v
     d_c8_32__w = -3.3761185149839424*d_c8_31__w
@@ -8113,6 +7510,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_32__r = -3.3761185149839424*d_c8_31__r
     d_c8_32__lambda_0 = -3.3761185149839424*d_c8_31__lambda_0
     d_c8_32__Omega = -3.3761185149839424*d_c8_31__Omega
+    # --- stage: d_c8_33__u, d_c8_33__v, d_c8_33__w, d_c8_33__p, d_c8_33__q, d_c8_33__r, ... (9 entries)
     tmp362 = (c8_28 >= 0.93969262078590843)
     tmp363 = (c8_28 <= 0.76604444311897801)
     tmp364 = tmp362 or tmp363
@@ -8140,6 +7538,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_33__lambda_0 = d_c8_28__lambda_0*tmp372 + d_c8_29__lambda_0*tmp375 + d_c8_31__lambda_0*tmp378 + d_c8_32__lambda_0*tmp379
     d_c8_33__Omega = d_c8_28__Omega*tmp372 + d_c8_29__Omega*tmp375 + d_c8_31__Omega*tmp378 + d_c8_32__Omega*tmp379
     d_c8_36__z_E = c8_34*c8_35*d_rho__z_E
+    # --- stage: d_c8_37__u, d_c8_37__v, d_c8_37__w, d_c8_37__p, d_c8_37__q, d_c8_37__r, ... (41 entries)
     tmp380 = c8_36*(1.0 - c8_33)
     tmp381 = X_f0 + X_f1*c8_24 + X_f2*c8_25 + X_f3*c8_26
     tmp382 = -c8_15 + c8_21*tmp381
@@ -8191,6 +7590,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_44__r = c8_19*d_c8_27__r + c8_27*d_c8_19__r
     d_c8_44__lambda_0 = c8_19*d_c8_27__lambda_0 + c8_27*d_c8_19__lambda_0
     d_c8_44__Omega = c8_19*d_c8_27__Omega + c8_27*d_c8_19__Omega
+    # --- stage: d_c8_45__u, d_c8_45__v, d_c8_45__w, d_c8_45__p, d_c8_45__q, d_c8_45__r, ... (88 entries)
     tmp390 = c8_41*d_c8_24__u
     tmp391 = c8_41*d_c8_24__v
     tmp392 = c8_41*d_c8_24__w
@@ -8288,6 +7688,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_68__r = -d_c8_30__r*tmp398
     d_c8_68__lambda_0 = -d_c8_30__lambda_0*tmp398
     d_c8_68__Omega = -d_c8_30__Omega*tmp398
+    # --- stage: d_c8_69__u, d_c8_69__v, d_c8_69__w, d_c8_69__p, d_c8_69__q, d_c8_69__r, ... (8 entries)
     tmp399 = (c8_68 > 0.64278760968653925) or (c8_68 < -0.64278760968653925)
     tmp400 = ((0.0) if tmp399 else (1.0))/math.sqrt(1.0 - ((0.41317591116653473) if tmp399 else ((c8_68*c8_68))))
     d_c8_69__u = d_c8_68__u*tmp400
@@ -8298,6 +7699,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_69__r = d_c8_68__r*tmp400
     d_c8_69__lambda_0 = d_c8_68__lambda_0*tmp400
     d_c8_69__Omega = d_c8_68__Omega*tmp400
+    # --- stage: d_c8_70__u, d_c8_70__v, d_c8_70__w, d_c8_70__p, d_c8_70__q, d_c8_70__r, ... (17 entries)
     tmp401 = 2.0*c8_69
     tmp402 = 3.0*(c8_69*c8_69)
     d_c8_70__u = d_c8_69__u*tmp401
@@ -8317,6 +7719,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_71__lambda_0 = d_c8_69__lambda_0*tmp402
     d_c8_71__Omega = d_c8_69__Omega*tmp402
     d_c8_72__v = Y_f90*v*(0.0 if v == 0 else math.copysign(1, v)) + Y_f90*abs(v)
+    # --- stage: d_c8_73__v, d_c8_74__u, d_c8_74__v, d_c8_74__w, d_c8_74__p, d_c8_74__q, ... (9 entries)
     d_c8_73__v = -d_c8_72__v
     d_c8_74__u = d_c8_13__u*v
     d_c8_74__v = c8_13 + d_c8_13__v*v
@@ -8326,6 +7729,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_74__r = d_c8_13__r*v
     d_c8_74__lambda_0 = d_c8_13__lambda_0*v
     d_c8_74__Omega = d_c8_13__Omega*v
+    # --- stage: d_c8_75__u, d_c8_75__v, d_c8_75__w, d_c8_75__p, d_c8_75__q, d_c8_75__r, ... (8 entries)
     d_c8_75__u = Y_f0*d_c8_14__u + Y_f1*d_c8_74__u
     d_c8_75__v = Y_f0*d_c8_14__v + Y_f1*d_c8_74__v + d_c8_73__v
     d_c8_75__w = Y_f0*d_c8_14__w + Y_f1*d_c8_74__w
@@ -8334,6 +7738,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_75__r = Y_f0*d_c8_14__r + Y_f1*d_c8_74__r
     d_c8_75__lambda_0 = Y_f0*d_c8_14__lambda_0 + Y_f1*d_c8_74__lambda_0
     d_c8_75__Omega = Y_f0*d_c8_14__Omega + Y_f1*d_c8_74__Omega
+    # --- stage: d_c8_76__u, d_c8_76__v, d_c8_76__w, d_c8_76__p, d_c8_76__q, d_c8_76__r, ... (89 entries)
     tmp403 = Y_f0 + Y_f1*c8_69 + Y_f2*c8_70 + Y_f3*c8_71
     tmp404 = c8_21*tmp403 - c8_75
     tmp405 = c8_36*tmp404
@@ -8441,6 +7846,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_95__r = c8_94*d_c8_74__r
     d_c8_95__lambda_0 = c8_94*d_c8_74__lambda_0
     d_c8_95__Omega = c8_94*d_c8_74__Omega
+    # --- stage: d_c8_96__u, d_c8_96__v, d_c8_96__w, d_c8_96__p, d_c8_96__q, d_c8_96__r, ... (16 entries)
     tmp421 = -Y_ftm05 - c8_86
     tmp422 = Z_f90*abs(c8_18)
     tmp423 = Z_f90*c8_19*(0.0 if c8_18 == 0 else math.copysign(1, c8_18))
@@ -8460,6 +7866,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_97__r = d_c8_18__r*tmp423 + d_c8_19__r*tmp422
     d_c8_97__lambda_0 = d_c8_18__lambda_0*tmp423 + d_c8_19__lambda_0*tmp422
     d_c8_97__Omega = d_c8_18__Omega*tmp423 + d_c8_19__Omega*tmp422
+    # --- stage: d_c8_98__u, d_c8_98__v, d_c8_98__w, d_c8_98__p, d_c8_98__q, d_c8_98__r, ... (16 entries)
     d_c8_98__u = -d_c8_97__u
     d_c8_98__v = -d_c8_97__v
     d_c8_98__w = -d_c8_97__w
@@ -8476,6 +7883,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_99__r = c8_13*d_c8_19__r + c8_19*d_c8_13__r
     d_c8_99__lambda_0 = c8_13*d_c8_19__lambda_0 + c8_19*d_c8_13__lambda_0
     d_c8_99__Omega = c8_13*d_c8_19__Omega + c8_19*d_c8_13__Omega
+    # --- stage: d_c8_100__u, d_c8_100__v, d_c8_100__w, d_c8_100__p, d_c8_100__q, d_c8_100__r, ... (8 entries)
     d_c8_100__u = Z_f0*d_c8_14__u + Z_f1*d_c8_99__u + d_c8_98__u
     d_c8_100__v = Z_f0*d_c8_14__v + Z_f1*d_c8_99__v + d_c8_98__v
     d_c8_100__w = Z_f0*d_c8_14__w + Z_f1*d_c8_99__w + d_c8_98__w
@@ -8484,6 +7892,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_100__r = Z_f0*d_c8_14__r + Z_f1*d_c8_99__r + d_c8_98__r
     d_c8_100__lambda_0 = Z_f0*d_c8_14__lambda_0 + Z_f1*d_c8_99__lambda_0 + d_c8_98__lambda_0
     d_c8_100__Omega = Z_f0*d_c8_14__Omega + Z_f1*d_c8_99__Omega + d_c8_98__Omega
+    # --- stage: d_c8_101__u, d_c8_101__v, d_c8_101__w, d_c8_101__p, d_c8_101__q, d_c8_101__r, ... (25 entries)
     tmp424 = c8_36*(1.0 - c8_33)
     tmp425 = Z_f0 + Z_f1*c8_24 + Z_f2*c8_25 + Z_f3*c8_26
     tmp426 = -c8_100 + c8_21*tmp425
@@ -8519,6 +7928,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_104__r = c8_94*d_c8_99__r
     d_c8_104__lambda_0 = c8_94*d_c8_99__lambda_0
     d_c8_104__Omega = c8_94*d_c8_99__Omega
+    # --- stage: d_c8_105__u, d_c8_105__v, d_c8_105__w, d_c8_105__p, d_c8_105__q, d_c8_105__r, ... (16 entries)
     tmp434 = -Z_ftm05 - c8_103
     d_c8_105__u = d_c8_104__u*tmp434
     d_c8_105__v = d_c8_104__v*tmp434
@@ -8536,6 +7946,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_106__r = d_c8_97__r*x_fp
     d_c8_106__lambda_0 = d_c8_97__lambda_0*x_fp
     d_c8_106__Omega = d_c8_97__Omega*x_fp
+    # --- stage: d_c8_107__u, d_c8_107__v, d_c8_107__w, d_c8_107__p, d_c8_107__q, d_c8_107__r, ... (8 entries)
     d_c8_107__u = M_f0*d_c8_14__u + M_f1*d_c8_99__u + d_c8_106__u
     d_c8_107__v = M_f0*d_c8_14__v + M_f1*d_c8_99__v + d_c8_106__v
     d_c8_107__w = M_f0*d_c8_14__w + M_f1*d_c8_99__w + d_c8_106__w
@@ -8544,6 +7955,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_107__r = M_f0*d_c8_14__r + M_f1*d_c8_99__r + d_c8_106__r
     d_c8_107__lambda_0 = M_f0*d_c8_14__lambda_0 + M_f1*d_c8_99__lambda_0 + d_c8_106__lambda_0
     d_c8_107__Omega = M_f0*d_c8_14__Omega + M_f1*d_c8_99__Omega + d_c8_106__Omega
+    # --- stage: d_c8_108__u, d_c8_108__v, d_c8_108__w, d_c8_108__p, d_c8_108__q, d_c8_108__r, ... (19 entries)
     tmp435 = c8_36*(1.0 - c8_33)
     tmp436 = M_f0 + M_f1*c8_24 + M_f2*c8_25 + M_f3*c8_26
     tmp437 = -c8_107 + c8_21*tmp436
@@ -8574,6 +7986,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_110__Omega = M_ftp00*d_c8_14__Omega + d_c8_104__Omega*tmp445 + d_c8_106__Omega
     d_c8_111__v = -d_c8_72__v*x_fs
     d_c8_112__u = N_f0*d_c8_14__u + N_f1*d_c8_74__u
+    # --- stage: d_c8_112__v, d_c8_112__w, d_c8_112__p, d_c8_112__q, d_c8_112__r, d_c8_112__lambda_0, ... (8 entries)
     tmp446 = N_f0 + N_f1*c8_69 + N_f2*c8_70 + N_f3*c8_71
     tmp447 = c8_33*c8_36
     tmp448 = c8_21*tmp447
@@ -8585,6 +7998,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_112__lambda_0 = N_f0*d_c8_14__lambda_0 + N_f1*d_c8_74__lambda_0
     d_c8_112__Omega = N_f0*d_c8_14__Omega + N_f1*d_c8_74__Omega
     d_c8_113__u = N_f1*d_c8_69__u*tmp448 + N_f2*d_c8_70__u*tmp448 + N_f3*d_c8_71__u*tmp448 + c8_36*d_c8_112__u*(1.0 - c8_33) + c8_36*d_c8_33__u*(-c8_112 + c8_21*tmp446) + d_c8_21__u*tmp446*tmp447
+    # --- stage: d_c8_113__v, d_c8_113__w, d_c8_113__p, d_c8_113__q, d_c8_113__r, d_c8_113__z_E, ... (24 entries)
     tmp449 = c8_36*(1.0 - c8_33)
     tmp450 = N_f0 + N_f1*c8_69 + N_f2*c8_70 + N_f3*c8_71
     tmp451 = -c8_112 + c8_21*tmp450
@@ -8631,6 +8045,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_119__r = -d_c8_10__r*tmp470
     d_c8_119__lambda_0 = -d_c8_11__lambda_0*tmp465 - d_c8_9__lambda_0*tmp468
     d_c8_119__Omega = -d_c8_10__Omega*tmp470 - d_c8_11__Omega*tmp465 - d_c8_8__Omega*tmp469 - d_c8_9__Omega*tmp468
+    # --- stage: d_c8_120__u, d_c8_120__v, d_c8_120__w, d_c8_120__p, d_c8_120__q, d_c8_120__r, ... (16 entries)
     d_c8_120__u = c8_119*d_c8_4__u + c8_4*d_c8_119__u + 1.0
     d_c8_120__v = c8_4*d_c8_119__v
     d_c8_120__w = c8_119*d_c8_4__w + c8_4*d_c8_119__w
@@ -8647,6 +8062,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_121__r = -c8_17*d_c8_119__r
     d_c8_121__lambda_0 = -c8_119*d_c8_17__lambda_0 - c8_17*d_c8_119__lambda_0
     d_c8_121__Omega = -c8_119*d_c8_17__Omega - c8_17*d_c8_119__Omega
+    # --- stage: d_c8_124__u, d_c8_124__v, d_c8_124__w, d_c8_124__p, d_c8_124__q, d_c8_124__r, ... (16 entries)
     d_c8_124__u = c8_122*d_c8_120__u + c8_123*d_c8_121__u
     d_c8_124__v = c8_122*d_c8_120__v + c8_123*d_c8_121__v
     d_c8_124__w = c8_122*d_c8_120__w + c8_123*d_c8_121__w
@@ -8663,6 +8079,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_125__r = -c8_122*d_c8_121__r + c8_123*d_c8_120__r
     d_c8_125__lambda_0 = -c8_122*d_c8_121__lambda_0 + c8_123*d_c8_120__lambda_0
     d_c8_125__Omega = -c8_122*d_c8_121__Omega + c8_123*d_c8_120__Omega
+    # --- stage: d_c8_126__u, d_c8_126__v, d_c8_126__w, d_c8_126__p, d_c8_126__q, d_c8_126__r, ... (8 entries)
     tmp471 = 2.0*c8_124
     tmp472 = 2.0*c8_125
     d_c8_126__u = d_c8_124__u*tmp471 + d_c8_125__u*tmp472
@@ -8673,6 +8090,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_126__r = d_c8_124__r*tmp471 + d_c8_125__r*tmp472
     d_c8_126__lambda_0 = d_c8_124__lambda_0*tmp471 + d_c8_125__lambda_0*tmp472
     d_c8_126__Omega = d_c8_124__Omega*tmp471 + d_c8_125__Omega*tmp472
+    # --- stage: d_c8_127__u, d_c8_127__v, d_c8_127__w, d_c8_127__p, d_c8_127__q, d_c8_127__r, ... (8 entries)
     tmp473 = math.exp(-c8_126)
     tmp474 = (1.0/2.0 - 1.0/2.0*tmp473)/math.sqrt(c8_126 + tmp473)
     d_c8_127__u = d_c8_126__u*tmp474
@@ -8683,6 +8101,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_127__r = d_c8_126__r*tmp474
     d_c8_127__lambda_0 = d_c8_126__lambda_0*tmp474
     d_c8_127__Omega = d_c8_126__Omega*tmp474
+    # --- stage: d_c8_128__u, d_c8_128__v, d_c8_128__w, d_c8_128__p, d_c8_128__q, d_c8_128__r, ... (8 entries)
     d_c8_128__u = 0.76604444311897801*d_c8_127__u
     d_c8_128__v = 0.76604444311897801*d_c8_127__v
     d_c8_128__w = 0.76604444311897801*d_c8_127__w
@@ -8691,6 +8110,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_128__r = 0.76604444311897801*d_c8_127__r
     d_c8_128__lambda_0 = 0.76604444311897801*d_c8_127__lambda_0
     d_c8_128__Omega = 0.76604444311897801*d_c8_127__Omega
+    # --- stage: d_c8_129__u, d_c8_129__v, d_c8_129__w, d_c8_129__p, d_c8_129__q, d_c8_129__r, ... (16 entries)
     tmp475 = (c8_125 > c8_128)
     tmp476 = 1.0/(((c8_124*c8_124) + (((c8_125*c8_125)) if tmp475 else ((c8_128*c8_128)))))
     tmp477 = ((c8_125) if tmp475 else (c8_128))
@@ -8714,6 +8134,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_130__r = -d_c8_127__r*tmp481
     d_c8_130__lambda_0 = -d_c8_127__lambda_0*tmp481
     d_c8_130__Omega = -d_c8_127__Omega*tmp481
+    # --- stage: d_c8_131__u, d_c8_131__v, d_c8_131__w, d_c8_131__p, d_c8_131__q, d_c8_131__r, ... (16 entries)
     tmp482 = C_Ntp*c8_124
     tmp483 = C_Ntp*c8_130
     d_c8_131__u = d_c8_124__u*tmp483 + d_c8_130__u*tmp482
@@ -8732,6 +8153,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_132__r = c8_125*d_c8_130__r + c8_130*d_c8_125__r
     d_c8_132__lambda_0 = c8_125*d_c8_130__lambda_0 + c8_130*d_c8_125__lambda_0
     d_c8_132__Omega = c8_125*d_c8_130__Omega + c8_130*d_c8_125__Omega
+    # --- stage: d_c8_133__u, d_c8_133__v, d_c8_133__w, d_c8_133__p, d_c8_133__q, d_c8_133__r, ... (9 entries)
     d_c8_133__u = 5.7587704831436314*d_c8_132__u
     d_c8_133__v = 5.7587704831436314*d_c8_132__v
     d_c8_133__w = 5.7587704831436314*d_c8_132__w
@@ -8741,6 +8163,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_133__lambda_0 = 5.7587704831436314*d_c8_132__lambda_0
     d_c8_133__Omega = 5.7587704831436314*d_c8_132__Omega
     d_c8_134__z_E = (1.0/2.0)*d_rho__z_E
+    # --- stage: d_c8_135__u, d_c8_135__v, d_c8_135__w, d_c8_135__p, d_c8_135__q, d_c8_135__r, ... (14 entries)
     tmp484 = (c8_132 >= 0.93969262078590843)
     tmp485 = (c8_132 <= 0.76604444311897801)
     tmp486 = (c8_133*c8_133*c8_133)
@@ -8774,6 +8197,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_137__v = 1.0
     d_c8_137__p = h_fn
     d_c8_137__r = -l_fn
+    # --- stage: d_c8_140__u, d_c8_140__v, d_c8_140__p, d_c8_140__q, d_c8_140__r, d_c8_141__u, ... (10 entries)
     d_c8_140__u = c8_138*d_c8_136__u
     d_c8_140__v = c8_139*d_c8_137__v
     d_c8_140__p = c8_139*d_c8_137__p
@@ -8784,6 +8208,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_141__p = -c8_138*d_c8_137__p
     d_c8_141__q = c8_139*d_c8_136__q
     d_c8_141__r = -c8_138*d_c8_137__r
+    # --- stage: d_c8_142__u, d_c8_142__v, d_c8_142__p, d_c8_142__q, d_c8_142__r
     tmp503 = 2.0*c8_140
     tmp504 = 2.0*c8_141
     d_c8_142__u = d_c8_140__u*tmp503 + d_c8_141__u*tmp504
@@ -8791,6 +8216,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_142__p = d_c8_140__p*tmp503 + d_c8_141__p*tmp504
     d_c8_142__q = d_c8_140__q*tmp503 + d_c8_141__q*tmp504
     d_c8_142__r = d_c8_140__r*tmp503 + d_c8_141__r*tmp504
+    # --- stage: d_c8_143__u, d_c8_143__v, d_c8_143__p, d_c8_143__q, d_c8_143__r
     tmp505 = math.exp(-c8_142)
     tmp506 = (1.0/2.0 - 1.0/2.0*tmp505)/math.sqrt(c8_142 + tmp505)
     d_c8_143__u = d_c8_142__u*tmp506
@@ -8798,11 +8224,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_143__p = d_c8_142__p*tmp506
     d_c8_143__q = d_c8_142__q*tmp506
     d_c8_143__r = d_c8_142__r*tmp506
+    # --- stage: d_c8_144__u, d_c8_144__v, d_c8_144__p, d_c8_144__q, d_c8_144__r
     d_c8_144__u = 0.76604444311897801*d_c8_143__u
     d_c8_144__v = 0.76604444311897801*d_c8_143__v
     d_c8_144__p = 0.76604444311897801*d_c8_143__p
     d_c8_144__q = 0.76604444311897801*d_c8_143__q
     d_c8_144__r = 0.76604444311897801*d_c8_143__r
+    # --- stage: d_c8_145__u, d_c8_145__v, d_c8_145__p, d_c8_145__q, d_c8_145__r, d_c8_146__u, ... (10 entries)
     tmp507 = (c8_141 > c8_144)
     tmp508 = 1.0/(((c8_140*c8_140) + (((c8_141*c8_141)) if tmp507 else ((c8_144*c8_144)))))
     tmp509 = ((c8_141) if tmp507 else (c8_144))
@@ -8820,6 +8248,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_146__p = -d_c8_143__p*tmp513
     d_c8_146__q = -d_c8_143__q*tmp513
     d_c8_146__r = -d_c8_143__r*tmp513
+    # --- stage: d_c8_147__u, d_c8_147__v, d_c8_147__p, d_c8_147__q, d_c8_147__r, d_c8_148__u, ... (10 entries)
     tmp514 = C_Nfn*c8_140
     tmp515 = C_Nfn*c8_146
     d_c8_147__u = d_c8_140__u*tmp515 + d_c8_146__u*tmp514
@@ -8832,11 +8261,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_148__p = c8_141*d_c8_146__p + c8_146*d_c8_141__p
     d_c8_148__q = c8_141*d_c8_146__q + c8_146*d_c8_141__q
     d_c8_148__r = c8_141*d_c8_146__r + c8_146*d_c8_141__r
+    # --- stage: d_c8_149__u, d_c8_149__v, d_c8_149__p, d_c8_149__q, d_c8_149__r
     d_c8_149__u = 5.7587704831436314*d_c8_148__u
     d_c8_149__v = 5.7587704831436314*d_c8_148__v
     d_c8_149__p = 5.7587704831436314*d_c8_148__p
     d_c8_149__q = 5.7587704831436314*d_c8_148__q
     d_c8_149__r = 5.7587704831436314*d_c8_148__r
+    # --- stage: d_c8_150__u, d_c8_150__v, d_c8_150__p, d_c8_150__q, d_c8_150__r, d_c8_150__z_E
     tmp516 = (c8_148 >= 0.93969262078590843)
     tmp517 = (c8_148 <= 0.76604444311897801)
     tmp518 = (c8_149*c8_149*c8_149)
@@ -8862,6 +8293,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_150__q = d_c8_136__q*tmp528 + d_c8_145__q*tmp533 + d_c8_147__q*tmp524 + d_c8_148__q*tmp531 + d_c8_149__q*tmp532
     d_c8_150__r = d_c8_137__r*tmp534 + d_c8_145__r*tmp533 + d_c8_147__r*tmp524 + d_c8_148__r*tmp531 + d_c8_149__r*tmp532
     d_c8_150__z_E = d_c8_134__z_E*tmp522*tmp526
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
     tmp535 = c8_34*c8_35*rho
     tmp536 = c8_102 + c8_105
     X_fuselage = c8_37 + s_ft*(-c8_37 + tmp535*(c8_33*(c8_21*((X_ftm20 + c8_42*(X_ftm15 - X_ftm20)) if c8_46 else (X_ftm15 + c8_48*(X_ftm10 - X_ftm15)) if c8_50 else (X_ftm10 + c8_52*(X_ftm05 - X_ftm10)) if c8_54 else (X_ftm05 + c8_56*(-X_ftm05 + X_ftp00)) if c8_57 else (X_ftp00 + c8_58*(-X_ftp00 + X_ftp05)) if c8_59 else (X_ftp05 + c8_61*(-X_ftp05 + X_ftp10)) if c8_62 else (X_ftp10 + c8_64*(-X_ftp10 + X_ftp15)) if c8_65 else (X_ftp15 + c8_67*(-X_ftp15 + X_ftp20))) - c8_38) + c8_38))
@@ -8882,6 +8314,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     L_fin = -c8_150*h_fn
     M_fin = 0.0
     N_fin = c8_150*l_fn
+    # --- stage: d_X_fuselage__u, d_X_fuselage__v, d_X_fuselage__w, d_X_fuselage__p, d_X_fuselage__q, d_X_fuselage__r, ... (81 entries)
     tmp537 = 1.0 - s_ft
     tmp538 = X_ftm15 - X_ftm20
     tmp539 = X_ftm10 - X_ftm15
@@ -9083,26 +8516,36 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_N_fin__q = d_c8_150__q*l_fn
     d_N_fin__r = d_c8_150__r*l_fn
     d_N_fin__z_E = d_c8_150__z_E*l_fn
+    # --- stage: c9_0, c9_1, c9_2
     c9_0 = math.sin(gamma_s)
     c9_1 = (R*R*R*R)
     c9_2 = (Omega*Omega)
+    # --- stage: c9_3
     c9_3 = math.pi*c9_2*rho
+    # --- stage: c9_4
     c9_4 = c9_1*c9_3
+    # --- stage: c9_5, c9_6
     c9_5 = c9_0*c9_4
     c9_6 = math.cos(gamma_s)
+    # --- stage: c9_7
     c9_7 = c9_4*c9_6
+    # --- stage: c9_8, c9_9, c9_10, c9_11, c9_12, c9_13
     c9_8 = C_H*c9_7
     c9_9 = C_Y*c9_4
     c9_10 = C_TT*(R_T*R_T*R_T*R_T)*c9_3*(g_T*g_T)*s_Omega*(1.0 - k_fin)
     c9_11 = C_H*c9_5
     c9_12 = C_T*c9_7
     c9_13 = s_Omega*(-Q_T*g_T + Q_e)
+    # --- stage: d_c9_2__Omega, d_c9_3__z_E
     d_c9_2__Omega = 2.0*Omega
     d_c9_3__z_E = math.pi*c9_2*d_rho__z_E
+    # --- stage: d_c9_3__Omega, d_c9_4__z_E
     d_c9_3__Omega = math.pi*d_c9_2__Omega*rho
     d_c9_4__z_E = c9_1*d_c9_3__z_E
+    # --- stage: d_c9_4__Omega, d_c9_5__z_E
     d_c9_4__Omega = c9_1*d_c9_3__Omega
     d_c9_5__z_E = c9_0*d_c9_4__z_E
+    # --- stage: d_c9_5__Omega, d_c9_7__z_E, d_c9_7__Omega, d_c9_8__u, d_c9_8__v, d_c9_8__w, ... (9 entries)
     d_c9_5__Omega = c9_0*d_c9_4__Omega
     d_c9_7__z_E = c9_6*d_c9_4__z_E
     d_c9_7__Omega = c9_6*d_c9_4__Omega
@@ -9112,6 +8555,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c9_8__p = c9_7*d_C_H__p
     d_c9_8__q = c9_7*d_C_H__q
     d_c9_8__r = c9_7*d_C_H__r
+    # --- stage: d_c9_8__z_E, d_c9_8__beta_0, d_c9_8__beta_1c, d_c9_8__beta_1s, d_c9_8__beta_0_dot, d_c9_8__beta_1c_dot, ... (92 entries)
     tmp657 = (R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*(1.0 - k_fin)
     tmp658 = c9_3*tmp657
     tmp659 = C_TT*tmp657
@@ -9208,6 +8652,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c9_13__Omega = -d_Q_T__Omega*tmp660
     d_c9_13__Q_e = s_Omega
     d_c9_13__theta_0T = -d_Q_T__theta_0T*tmp660
+    # --- stage: X, Y, Z, L, M, N
     tmp661 = -c9_8
     X = C_T*c9_5 + X_fin + X_fuselage + X_tailplane + tmp661
     Y = Y_fin + Y_fuselage + Y_tailplane + c9_10 + c9_9
@@ -9215,6 +8660,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     L = L_fin + L_fuselage + L_h*c9_6 + L_tailplane - c9_0*c9_13 + c9_10*h_T + c9_9*h_R
     M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*c9_0*c9_1*c9_2*rho + tmp661) + x_cg*(-c9_11 - c9_12)
     N = L_h*c9_0 + N_fin + N_fuselage + N_tailplane - c9_10*l_T + c9_13*c9_6 - c9_9*x_cg
+    # --- stage: d_X__u, d_X__v, d_X__w, d_X__p, d_X__q, d_X__r, ... (128 entries)
     tmp662 = math.pi*c9_0*c9_1*c9_2*h_R
     tmp663 = rho*tmp662
     d_X__u = c9_5*d_C_T__u + d_X_fuselage__u - d_c9_8__u
@@ -9345,32 +8791,39 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_N__theta_1s = -d_c9_9__theta_1s*x_cg
     d_N__theta_1c = -d_c9_9__theta_1c*x_cg
     d_N__theta_0T = c9_6*d_c9_13__theta_0T - d_c9_10__theta_0T*l_T
+    # --- stage: c10_0, c10_1, c10_2
     c10_0 = 1.0/(M_a)
     c10_1 = g*math.cos(Theta)
     c10_2 = (I_xz*I_xz)
+    # --- stage: c10_3, c10_4, c10_5
     c10_3 = 1.0/((I_xx*I_zz - c10_2))
     c10_4 = q*r
     c10_5 = p*q
+    # --- stage: c10_6, c10_7, c10_8
     c10_6 = I_xz*c10_5
     c10_7 = I_yy*c10_4
     c10_8 = I_xz*c10_4
+    # --- stage: d_c10_1__Theta, d_c10_4__q, d_c10_4__r, d_c10_5__p, d_c10_5__q
     d_c10_1__Theta = -g*math.sin(Theta)
     d_c10_4__q = r
     d_c10_4__r = q
     d_c10_5__p = q
     d_c10_5__q = p
+    # --- stage: d_c10_6__p, d_c10_6__q, d_c10_7__q, d_c10_7__r, d_c10_8__q, d_c10_8__r
     d_c10_6__p = I_xz*d_c10_5__p
     d_c10_6__q = I_xz*d_c10_5__q
     d_c10_7__q = I_yy*d_c10_4__q
     d_c10_7__r = I_yy*d_c10_4__r
     d_c10_8__q = I_xz*d_c10_4__q
     d_c10_8__r = I_xz*d_c10_4__r
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
     u_dot = X*c10_0 - g*math.sin(Theta) - q*w + r*v
     v_dot = Y*c10_0 + c10_1*math.sin(Phi) + p*w - r*u
     w_dot = Z*c10_0 + c10_1*math.cos(Phi) - p*v + q*u
     p_dot = c10_3*(I_xx*c10_6 + I_xz*N - I_yy*c10_6 - (I_zz*I_zz)*c10_4 + I_zz*L + I_zz*c10_6 + I_zz*c10_7 - c10_2*c10_4)
     q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
     r_dot = c10_3*((I_xx*I_xx)*c10_5 - I_xx*I_yy*c10_5 + I_xx*N - I_xx*c10_8 + I_xz*L + I_xz*c10_7 - I_zz*c10_8 + c10_2*c10_5)
+    # --- stage: d_u_dot__u, d_u_dot__v, d_u_dot__w, d_u_dot__p, d_u_dot__q, d_u_dot__r, ... (133 entries)
     tmp664 = math.cos(Phi)
     tmp665 = math.sin(Phi)
     tmp666 = I_xz*c10_3
@@ -9516,10 +8969,14 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_r_dot__theta_1s = d_L__theta_1s*tmp666 + d_N__theta_1s*tmp673
     d_r_dot__theta_1c = d_L__theta_1c*tmp666 + d_N__theta_1c*tmp673
     d_r_dot__theta_0T = d_L__theta_0T*tmp666 + d_N__theta_0T*tmp673
+    # --- stage: c11_0
     c11_0 = 1.0/(Omega*Omega)
+    # --- stage: d_c11_0__Omega
     d_c11_0__Omega = -2.0/(Omega*Omega*Omega)
+    # --- stage: p_bar_h_p, q_bar_h_p
     p_bar_h_p = c11_0*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
     q_bar_h_p = c11_0*q_dot
+    # --- stage: d_p_bar_h_p__u, d_p_bar_h_p__v, d_p_bar_h_p__w, d_p_bar_h_p__p, d_p_bar_h_p__q, d_p_bar_h_p__r, ... (43 entries)
     tmp676 = math.cos(gamma_s)
     tmp677 = c11_0*tmp676
     tmp678 = math.sin(gamma_s)
@@ -9567,6 +9024,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_q_bar_h_p__theta_0 = c11_0*d_q_dot__theta_0
     d_q_bar_h_p__theta_1s = c11_0*d_q_dot__theta_1s
     d_q_bar_h_p__theta_1c = c11_0*d_q_dot__theta_1c
+    # --- outputs
     tmp680 = math.sin(Phi)
     tmp681 = math.tan(Theta)
     tmp682 = tmp680*tmp681
@@ -11013,1220 +10471,239 @@ def aircraft_static_inflow(state, demand, params, out):
     Phi = state[6]  # roll_attitude [rad]
     Theta = state[7]  # pitch_attitude [rad]
     z_E = state[11]  # down_position [m]
-    beta_0 = state[12]  # coning [rad]
-    beta_1c = state[13]  # longitudinal_flapping [rad]
-    beta_1s = state[14]  # lateral_flapping [rad]
     beta_0_dot = state[15]  # coning_rate [rad/s]
     beta_1c_dot = state[16]  # longitudinal_flapping_rate [rad/s]
     beta_1s_dot = state[17]  # lateral_flapping_rate [rad/s]
     Omega = state[18]  # rotor_speed [rad/s]
-    theta_0 = state[21]  # collective_pitch [rad]
-    theta_1s = state[22]  # longitudinal_cyclic [rad]
-    theta_1c = state[23]  # lateral_cyclic [rad]
-    theta_0T = state[24]  # tail_rotor_collective [rad]
-    h_G = params[6]  # ground_elevation [m]
-    R = params[7]  # rotor_radius [m]
-    N_b = params[9]  # blade_count [1]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    tmp11 = s_Omega*tmp10
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp11*(l_T*q + w)
-    mu_zT = -tmp11*(h_T*p - l_T*r + v)
-    tmp12 = math.tan(delta_3T)
-    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp14 = (1.0/8.0)*tmp13
-    tmp15 = tmp12*tmp14
-    tmp16 = (mu_xT*mu_xT)
-    tmp17 = (mu_yT*mu_yT)
-    tmp18 = (1.0/6.0)*tmp13
-    tmp19 = mu_yT*s_Omega
-    tmp20 = tmp18*tmp19
-    tmp21 = mu_xT*tmp18
-    tmp22 = tmp12*tmp13
-    tmp23 = (1.0/3.0)*tmp22
-    tmp24 = (1.0/16.0)*tmp13
-    tmp25 = tmp16*tmp24
-    tmp26 = (3.0/16.0)*tmp22
-    tmp27 = mu_xT*tmp19
-    tmp28 = tmp14*tmp27
-    tmp29 = tmp17*tmp24
-    tmp30 = tmp15*tmp27 + tmp25 - tmp29
-    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
-    K_T01 = tmp12*tmp20
-    K_T02 = tmp12*tmp21
-    K_T10 = tmp19*tmp23 + tmp21
-    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
-    K_T12 = tmp14 + tmp30
-    K_T20 = mu_xT*tmp23 - tmp20
-    K_T21 = -tmp14 + tmp30
-    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
-    tmp31 = 1.0/(math.pi)
-    tmp32 = 1.0/(R)
-    tmp33 = N_b*a_0*c*tmp32
-    tmp34 = tmp31*tmp33
-    tmp35 = (1.0/6.0)*tmp34
-    tmp36 = (1.0/4.0)*tmp31
-    tmp37 = tmp33*tmp36
-    tmp38 = theta_0*tmp35
-    tmp39 = (1.0/8.0)*tmp34
-    tmp40 = theta_tw*tmp39
-    tmp41 = mu_x*tmp39
-    tmp42 = mu_x*theta_1s
-    tmp43 = (mu_x*mu_x)
-    tmp44 = theta_0*tmp37
-    tmp45 = (mu_y*mu_y)
-    tmp46 = mu_y*s_Omega
-    tmp47 = tmp39*tmp46
-    tmp48 = s_Omega*tmp41
-    tmp49 = (1.0/16.0)*tmp34
-    tmp50 = s_Omega*tmp49
-    tmp51 = mu_x*s_Omega
-    tmp52 = mu_x*mu_y
-    tmp53 = theta_1c*tmp49
-    tmp54 = tmp34*tmp45
-    tmp55 = (1.0/32.0)*tmp54
-    tmp56 = s_Omega*theta_1s
-    tmp57 = tmp34*tmp43
-    tmp58 = 1.0/(R_T)
-    tmp59 = (mu_xT*mu_xT)
-    tmp60 = (mu_yT*mu_yT)
-    tmp61 = K_T12*K_T21
-    tmp62 = (R_T*R_T*R_T*R_T)
-    tmp63 = a_0T*c_T
-    tmp64 = rho*tmp62*tmp63
-    tmp65 = 4.0*tmp64
-    tmp66 = theta_0T*tmp64
-    tmp67 = 3.0*tmp66
-    tmp68 = tmp61*tmp67
-    tmp69 = K_T11*K_T22
-    tmp70 = tmp67*tmp69
-    tmp71 = tmp65*tmp69
-    tmp72 = 8.0*tmp66
-    tmp73 = mu_xT*tmp72
-    tmp74 = K_T11*tmp73
-    tmp75 = 6.0*tmp64
-    tmp76 = mu_xT*tmp75
-    tmp77 = K_T11*tmp76
-    tmp78 = K_T01*mu_xT
-    tmp79 = K_T12*tmp78
-    tmp80 = tmp75*tmp79
-    tmp81 = mu_yT*s_Omega
-    tmp82 = tmp72*tmp81
-    tmp83 = K_T01*tmp82
-    tmp84 = tmp75*tmp81
-    tmp85 = K_T01*tmp84
-    tmp86 = K_T21*tmp84
-    tmp87 = K_T02*tmp86
-    tmp88 = K_T21*tmp82
-    tmp89 = -K_T02*mu_zT*tmp77 - K_T02*tmp74 + K_T02*tmp88 - K_T22*mu_zT*tmp85 - K_T22*tmp83 - mu_zT*tmp61*tmp65 + mu_zT*tmp71 + mu_zT*tmp80 + mu_zT*tmp87 - tmp59*tmp68 + tmp59*tmp70 - tmp60*tmp68 + tmp60*tmp70 - tmp68 + tmp70 + tmp72*tmp79
-    tmp90 = K_T12*K_T20
-    tmp91 = K_T10*K_T21
-    tmp92 = K_T10*K_T22
-    tmp93 = K_T11*K_T20
-    tmp94 = N_bT*tmp58*tmp63
-    tmp95 = tmp31*tmp94*math.tan(delta_3T)/(I_betaT*(-K_T00*tmp61 + K_T00*tmp69 + K_T01*tmp90 - K_T01*tmp92 + K_T02*tmp91 - K_T02*tmp93))
-    tmp96 = (1.0/144.0)*tmp95
-    tmp97 = tmp67*tmp93
-    tmp98 = tmp67*tmp91
-    tmp99 = tmp65*tmp91
-    tmp100 = K_T10*tmp78
-    tmp101 = K_T00*tmp77
-    tmp102 = K_T20*tmp85
-    tmp103 = (1.0/96.0)*tmp95
-    tmp104 = mu_xT*tmp103
-    tmp105 = tmp103*tmp89
-    tmp106 = tmp67*tmp92
-    tmp107 = tmp65*tmp92
-    tmp108 = K_T00*K_T12
-    tmp109 = tmp108*tmp76
-    tmp110 = K_T02*K_T20
-    tmp111 = tmp110*tmp84
-    tmp112 = tmp103*tmp81
-    tmp113 = 6.0*K_T01*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*tmp62 + 6.0*K_T02*K_T11*a_0T*c_T*mu_xT*rho*tmp62 + 4.0*K_T12*K_T21*a_0T*c_T*rho*tmp62 - tmp71 - tmp80 - tmp87
-    tmp114 = tmp103*tmp113
-    C_T_at_0 = -beta_0_p*tmp35 - beta_1c_p*tmp47 - beta_1s_p*tmp41 + mu_z*tmp37 + p_bar_h*tmp48 + q_bar_h*tmp47 + theta_1c*tmp37*tmp46 + tmp37*tmp42 + tmp38 + tmp40*tmp43 + tmp40*tmp45 + tmp40 + tmp43*tmp44 + tmp44*tmp45
-    dC_T_dlambda_0 = -tmp37
-    dC_T_dlambda_1s = -tmp41
-    dC_T_dlambda_1c = -tmp47
-    C_L_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp31*tmp32 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp31*tmp32*tmp43 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp31*tmp32 - 1.0/12.0*beta_0*mu_y*tmp34 - beta_1c*s_Omega*tmp55 - beta_1c*tmp50 - beta_1s*tmp49*tmp52 - mu_z*tmp48 - p_bar_h*tmp49 - theta_1s*tmp50 - tmp38*tmp51 - tmp40*tmp51 - tmp52*tmp53 - tmp55*tmp56 - 3.0/32.0*tmp56*tmp57
-    dC_L_aero_dlambda_0 = tmp48
-    dC_L_aero_dlambda_1s = tmp50
-    dC_L_aero_dlambda_1c = 0.0
-    C_M_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp31*tmp32 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp31*tmp32 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp31*tmp32 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp31*tmp32 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp31*tmp32*tmp43 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp31*tmp32 - 1.0/32.0*beta_1s*tmp54 - mu_y*tmp42*tmp50 - mu_z*tmp47 - q_bar_h*tmp49 - 3.0/32.0*theta_1c*tmp54 - 1.0/32.0*theta_1c*tmp57 - tmp38*tmp46 - tmp40*tmp46 - tmp53
-    dC_M_aero_dlambda_0 = tmp47
-    dC_M_aero_dlambda_1s = 0.0
-    dC_M_aero_dlambda_1c = tmp49
-    C_TT_at_0 = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp31*tmp58 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp31*tmp58*tmp59 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp31*tmp58*tmp60 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp31*tmp58 - tmp104*(-K_T00*mu_zT*tmp86 + K_T00*tmp74 - K_T00*tmp88 + K_T20*tmp83 - mu_zT*tmp100*tmp75 + mu_zT*tmp101 + mu_zT*tmp102 - mu_zT*tmp65*tmp93 + mu_zT*tmp99 - tmp100*tmp72 - tmp59*tmp97 + tmp59*tmp98 - tmp60*tmp97 + tmp60*tmp98 - tmp97 + tmp98) - tmp105*tmp59 - tmp105*tmp60 - tmp112*(6.0*K_T00*K_T22*a_0T*c_T*mu_yT*mu_zT*rho*s_Omega*tmp62 + 8.0*K_T00*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*theta_0T*tmp62 + 6.0*K_T02*K_T10*a_0T*c_T*mu_xT*mu_zT*rho*tmp62 + 8.0*K_T02*K_T10*a_0T*c_T*mu_xT*rho*theta_0T*tmp62 + 4.0*K_T12*K_T20*a_0T*c_T*mu_zT*rho*tmp62 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp59*tmp62 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp60*tmp62 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp62 - mu_zT*tmp107 - mu_zT*tmp109 - mu_zT*tmp111 - tmp106*tmp59 - tmp106*tmp60 - tmp106 - tmp108*tmp73 - tmp110*tmp82) - tmp89*tmp96
-    dC_TT_dlambda_0T = -tmp104*(6.0*K_T00*K_T21*a_0T*c_T*mu_yT*rho*s_Omega*tmp62 + 6.0*K_T01*K_T10*a_0T*c_T*mu_xT*rho*tmp62 + 4.0*K_T11*K_T20*a_0T*c_T*rho*tmp62 - tmp101 - tmp102 - tmp99) - tmp112*(-K_T00*K_T22*tmp84 - K_T02*K_T10*tmp76 + tmp107 + tmp109 + tmp111 - tmp65*tmp90) - tmp113*tmp96 - tmp114*tmp59 - tmp114*tmp60 - tmp36*tmp94
-    lambda_0_it0 = (1.0/2.0)*mu_z + (1.0/2.0)*math.sqrt((mu_z*mu_z) + 2.0*abs(C_T_at_0))*(0.0 if C_T_at_0 == 0 else math.copysign(1, C_T_at_0))
-    lambda_1s_it0 = 0.0
-    lambda_1c_it0 = 0.0
-    lambda_0T_it0 = (1.0/2.0)*mu_zT + (1.0/2.0)*math.sqrt((mu_zT*mu_zT) + 2.0*abs(C_TT_at_0))*(0.0 if C_TT_at_0 == 0 else math.copysign(1, C_TT_at_0))
-    tmp115 = (R_over_h*R_over_h)
-    tmp116 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it0 + dC_T_dlambda_1c*lambda_1c_it0 + dC_T_dlambda_1s*lambda_1s_it0
-    tmp117 = tmp115*tmp116
-    tmp118 = (lambda_0_it0*lambda_0_it0)
-    tmp119 = (mu_x*mu_x)
-    tmp120 = (mu_y*mu_y)
-    tmp121 = 16.0*tmp118 + 16.0*tmp119 + 16.0*tmp120 + 1.0/62500000000000000000000.0
-    tmp122 = 1.0/(tmp121)
-    tmp123 = tmp118*tmp122
-    tmp124 = lambda_0_it0 - mu_z
-    tmp125 = tmp119 + tmp120 + (tmp124*tmp124) + 1.0/1000000000000000000000000.0
-    tmp126 = math.sqrt(tmp125)
-    tmp127 = abs(tmp124)
-    tmp128 = tmp126 + tmp127
-    tmp129 = 1.0/(tmp128*tmp128)
-    tmp130 = tmp119*tmp129
-    tmp131 = tmp120*tmp129
-    tmp132 = tmp130 + tmp131
-    tmp133 = tmp132 - 1.0
-    tmp134 = 4096.0*tmp130
-    tmp135 = (math.pi*math.pi)
-    tmp136 = 225.0*tmp135
-    tmp137 = tmp130*tmp136 - tmp134 + 4096.0
-    tmp138 = 4096.0*tmp131
-    tmp139 = tmp131*tmp136 - tmp138
-    tmp140 = tmp137 + tmp139
-    tmp141 = 1.0/(tmp140)
-    tmp142 = tmp126*tmp141
-    tmp143 = 8192.0*tmp142
-    tmp144 = tmp133*tmp143
-    tmp145 = 960.0*math.pi
-    tmp146 = tmp145/tmp128
-    tmp147 = mu_x*tmp146
-    tmp148 = tmp142*tmp147
-    tmp149 = mu_y*s_Omega
-    tmp150 = tmp146*tmp149
-    tmp151 = tmp142*tmp150
-    tmp152 = (3.0/8.0)*math.pi
-    tmp153 = tmp137 + tmp138
-    tmp154 = 1.0/(tmp126)
-    tmp155 = tmp127*tmp154
-    tmp156 = lambda_0_it0*tmp155 + tmp126
-    tmp157 = tmp141*tmp156
-    tmp158 = tmp132 + 1.0
-    tmp159 = (1.0/2.0)/tmp158
-    tmp160 = tmp157*tmp159
-    tmp161 = tmp153*tmp160
-    tmp162 = tmp150*tmp157
-    tmp163 = lambda_1c_it0*tmp160
-    tmp164 = mu_x*tmp129
-    tmp165 = tmp149*(225.0*tmp135 - 8192.0)
-    tmp166 = tmp164*tmp165
-    tmp167 = (45.0/16.0)*math.pi
-    tmp168 = tmp134 + tmp139 + 4096.0
-    tmp169 = tmp160*tmp168
-    tmp170 = tmp147*tmp157
-    tmp171 = lambda_1s_it0*tmp160
-    tmp172 = lambda_0T_it0 - mu_zT
-    tmp173 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp172*tmp172) + 1.0/1000000000000000000000000.0)
-    tmp174 = 2.0*tmp173
-    tmp175 = tmp115*tmp123
-    tmp176 = (0.0 if tmp124 == 0 else math.copysign(1, tmp124))
-    tmp177 = tmp124*tmp154
-    tmp178 = (-2.0*tmp176 - 2.0*tmp177)/(tmp128*tmp128*tmp128)
-    tmp179 = tmp119*tmp178
-    tmp180 = tmp120*tmp178
-    tmp181 = tmp179 + tmp180
-    tmp182 = 8192.0*lambda_0_it0*tmp133
-    tmp183 = 4096.0*tmp179
-    tmp184 = 4096.0*tmp180
-    tmp185 = tmp136*tmp179
-    tmp186 = tmp136*tmp180
-    tmp187 = (tmp183 + tmp184 - tmp185 - tmp186)/(tmp140*tmp140)
-    tmp188 = tmp126*tmp187
-    tmp189 = tmp141*tmp177
-    tmp190 = lambda_1c_it0*tmp147
-    tmp191 = lambda_1c_it0*tmp164
-    tmp192 = tmp145*(-tmp176 - tmp177)
-    tmp193 = tmp142*tmp192
-    tmp194 = lambda_1s_it0*tmp150
-    tmp195 = tmp129*tmp149
-    tmp196 = lambda_1s_it0*tmp153
-    tmp197 = tmp141*(-lambda_0_it0*tmp124*tmp127/tmp125**(3.0/2.0) + lambda_0_it0*tmp154*tmp176 + tmp155 + tmp177)
-    tmp198 = tmp159*tmp197
-    tmp199 = tmp156*tmp187
-    tmp200 = tmp159*tmp199
-    tmp201 = -1.0/2.0*tmp157*tmp181/(tmp158*tmp158)
-    tmp202 = lambda_0_it0*tmp197
-    tmp203 = lambda_0_it0*tmp199
-    tmp204 = lambda_0_it0*tmp157*tmp192
-    tmp205 = tmp165*tmp191
-    tmp206 = mu_x*tmp165*tmp178
-    tmp207 = tmp160*tmp166
-    tmp208 = lambda_1c_it0*tmp168
-    tmp209 = lambda_1s_it0*tmp166
-    r_0_it0 = tmp152*(lambda_0_it0*tmp144 - lambda_1c_it0*tmp148 + lambda_1s_it0*tmp151 + tmp116 - tmp117*tmp123)
-    r_1_it0 = -tmp167*(lambda_0_it0*tmp162 + lambda_1s_it0*tmp161 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it0 + dC_L_aero_dlambda_1c*lambda_1c_it0 + dC_L_aero_dlambda_1s*lambda_1s_it0) + tmp163*tmp166)
-    r_2_it0 = -tmp167*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it0 + dC_M_aero_dlambda_1c*lambda_1c_it0 + dC_M_aero_dlambda_1s*lambda_1s_it0 - lambda_0_it0*tmp170 + lambda_1c_it0*tmp169 + tmp166*tmp171)
-    r_3_it0 = tmp152*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it0 - lambda_0T_it0*tmp174)
-    J_00_it0 = tmp152*(-dC_T_dlambda_0*tmp175 + dC_T_dlambda_0 + 32.0*(lambda_0_it0*lambda_0_it0*lambda_0_it0)*tmp117/(tmp121*tmp121) - 2.0*lambda_0_it0*tmp117*tmp122 + lambda_0_it0*tmp143*tmp181 + lambda_1s_it0*tmp193*tmp195 + tmp144 + tmp182*tmp188 + tmp182*tmp189 - tmp188*tmp190 + tmp188*tmp194 - tmp189*tmp190 + tmp189*tmp194 - tmp191*tmp193)
-    J_01_it0 = tmp152*(-dC_T_dlambda_1s*tmp175 + dC_T_dlambda_1s + tmp151)
-    J_02_it0 = tmp152*(-dC_T_dlambda_1c*tmp175 + dC_T_dlambda_1c - tmp148)
-    J_10_it0 = -tmp167*(dC_L_aero_dlambda_0*s_Omega + tmp150*tmp202 + tmp150*tmp203 + tmp162 + tmp163*tmp206 + tmp171*(-tmp183 + tmp184 + tmp185) + tmp195*tmp204 + tmp196*tmp198 + tmp196*tmp200 + tmp196*tmp201 + tmp198*tmp205 + tmp200*tmp205 + tmp201*tmp205)
-    J_11_it0 = -tmp167*(dC_L_aero_dlambda_1s*s_Omega + tmp161)
-    J_12_it0 = -tmp167*(dC_L_aero_dlambda_1c*s_Omega + tmp207)
-    J_20_it0 = -tmp167*(dC_M_aero_dlambda_0 - tmp147*tmp202 - tmp147*tmp203 + tmp163*(tmp183 - tmp184 + tmp186) - tmp164*tmp204 - tmp170 + tmp171*tmp206 + tmp198*tmp208 + tmp198*tmp209 + tmp200*tmp208 + tmp200*tmp209 + tmp201*tmp208 + tmp201*tmp209)
-    J_21_it0 = -tmp167*(dC_M_aero_dlambda_1s + tmp207)
-    J_22_it0 = -tmp167*(dC_M_aero_dlambda_1c + tmp169)
-    J_33_it0 = tmp152*(dC_TT_dlambda_0T - 2.0*lambda_0T_it0*tmp172/tmp173 - tmp174)
-    tmp210 = J_11_it0*J_22_it0
-    tmp211 = J_01_it0*J_12_it0
-    tmp212 = J_02_it0*J_21_it0
-    tmp213 = J_12_it0*J_21_it0
-    tmp214 = J_01_it0*J_22_it0
-    tmp215 = J_02_it0*J_11_it0
-    tmp216 = 1.0/((J_00_it0*tmp210 - J_00_it0*tmp213 + J_10_it0*tmp212 - J_10_it0*tmp214 + J_20_it0*tmp211 - J_20_it0*tmp215))
-    tmp217 = J_00_it0*r_2_it0
-    tmp218 = J_20_it0*r_1_it0
-    tmp219 = J_10_it0*r_0_it0
-    lambda_0_it1 = lambda_0_it0 - tmp216*(r_0_it0*tmp210 - r_0_it0*tmp213 + r_1_it0*tmp212 - r_1_it0*tmp214 + r_2_it0*tmp211 - r_2_it0*tmp215)
-    lambda_1s_it1 = lambda_1s_it0 - tmp216*(J_00_it0*J_22_it0*r_1_it0 + J_02_it0*J_10_it0*r_2_it0 - J_02_it0*tmp218 + J_12_it0*J_20_it0*r_0_it0 - J_12_it0*tmp217 - J_22_it0*tmp219)
-    lambda_1c_it1 = lambda_1c_it0 - tmp216*(-J_00_it0*J_21_it0*r_1_it0 - J_01_it0*J_10_it0*r_2_it0 + J_01_it0*tmp218 - J_11_it0*J_20_it0*r_0_it0 + J_11_it0*tmp217 + J_21_it0*tmp219)
-    lambda_0T_it1 = lambda_0T_it0 - r_3_it0/J_33_it0
-    tmp220 = (R_over_h*R_over_h)
-    tmp221 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it1 + dC_T_dlambda_1c*lambda_1c_it1 + dC_T_dlambda_1s*lambda_1s_it1
-    tmp222 = tmp220*tmp221
-    tmp223 = (lambda_0_it1*lambda_0_it1)
-    tmp224 = (mu_x*mu_x)
-    tmp225 = (mu_y*mu_y)
-    tmp226 = 16.0*tmp223 + 16.0*tmp224 + 16.0*tmp225 + 1.0/62500000000000000000000.0
-    tmp227 = 1.0/(tmp226)
-    tmp228 = tmp223*tmp227
-    tmp229 = lambda_0_it1 - mu_z
-    tmp230 = tmp224 + tmp225 + (tmp229*tmp229) + 1.0/1000000000000000000000000.0
-    tmp231 = math.sqrt(tmp230)
-    tmp232 = abs(tmp229)
-    tmp233 = tmp231 + tmp232
-    tmp234 = 1.0/(tmp233*tmp233)
-    tmp235 = tmp224*tmp234
-    tmp236 = tmp225*tmp234
-    tmp237 = tmp235 + tmp236
-    tmp238 = tmp237 - 1.0
-    tmp239 = 4096.0*tmp235
-    tmp240 = (math.pi*math.pi)
-    tmp241 = 225.0*tmp240
-    tmp242 = tmp235*tmp241 - tmp239 + 4096.0
-    tmp243 = 4096.0*tmp236
-    tmp244 = tmp236*tmp241 - tmp243
-    tmp245 = tmp242 + tmp244
-    tmp246 = 1.0/(tmp245)
-    tmp247 = tmp231*tmp246
-    tmp248 = 8192.0*tmp247
-    tmp249 = tmp238*tmp248
-    tmp250 = 960.0*math.pi
-    tmp251 = tmp250/tmp233
-    tmp252 = mu_x*tmp251
-    tmp253 = tmp247*tmp252
-    tmp254 = mu_y*s_Omega
-    tmp255 = tmp251*tmp254
-    tmp256 = tmp247*tmp255
-    tmp257 = (3.0/8.0)*math.pi
-    tmp258 = tmp242 + tmp243
-    tmp259 = 1.0/(tmp231)
-    tmp260 = tmp232*tmp259
-    tmp261 = lambda_0_it1*tmp260 + tmp231
-    tmp262 = tmp246*tmp261
-    tmp263 = tmp237 + 1.0
-    tmp264 = (1.0/2.0)/tmp263
-    tmp265 = tmp262*tmp264
-    tmp266 = tmp258*tmp265
-    tmp267 = tmp255*tmp262
-    tmp268 = lambda_1c_it1*tmp265
-    tmp269 = mu_x*tmp234
-    tmp270 = tmp254*(225.0*tmp240 - 8192.0)
-    tmp271 = tmp269*tmp270
-    tmp272 = (45.0/16.0)*math.pi
-    tmp273 = tmp239 + tmp244 + 4096.0
-    tmp274 = tmp265*tmp273
-    tmp275 = tmp252*tmp262
-    tmp276 = lambda_1s_it1*tmp265
-    tmp277 = lambda_0T_it1 - mu_zT
-    tmp278 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp277*tmp277) + 1.0/1000000000000000000000000.0)
-    tmp279 = 2.0*tmp278
-    tmp280 = tmp220*tmp228
-    tmp281 = (0.0 if tmp229 == 0 else math.copysign(1, tmp229))
-    tmp282 = tmp229*tmp259
-    tmp283 = (-2.0*tmp281 - 2.0*tmp282)/(tmp233*tmp233*tmp233)
-    tmp284 = tmp224*tmp283
-    tmp285 = tmp225*tmp283
-    tmp286 = tmp284 + tmp285
-    tmp287 = 8192.0*lambda_0_it1*tmp238
-    tmp288 = 4096.0*tmp284
-    tmp289 = 4096.0*tmp285
-    tmp290 = tmp241*tmp284
-    tmp291 = tmp241*tmp285
-    tmp292 = (tmp288 + tmp289 - tmp290 - tmp291)/(tmp245*tmp245)
-    tmp293 = tmp231*tmp292
-    tmp294 = tmp246*tmp282
-    tmp295 = lambda_1c_it1*tmp252
-    tmp296 = lambda_1c_it1*tmp269
-    tmp297 = tmp250*(-tmp281 - tmp282)
-    tmp298 = tmp247*tmp297
-    tmp299 = lambda_1s_it1*tmp255
-    tmp300 = tmp234*tmp254
-    tmp301 = lambda_1s_it1*tmp258
-    tmp302 = tmp246*(-lambda_0_it1*tmp229*tmp232/tmp230**(3.0/2.0) + lambda_0_it1*tmp259*tmp281 + tmp260 + tmp282)
-    tmp303 = tmp264*tmp302
-    tmp304 = tmp261*tmp292
-    tmp305 = tmp264*tmp304
-    tmp306 = -1.0/2.0*tmp262*tmp286/(tmp263*tmp263)
-    tmp307 = lambda_0_it1*tmp302
-    tmp308 = lambda_0_it1*tmp304
-    tmp309 = lambda_0_it1*tmp262*tmp297
-    tmp310 = tmp270*tmp296
-    tmp311 = mu_x*tmp270*tmp283
-    tmp312 = tmp265*tmp271
-    tmp313 = lambda_1c_it1*tmp273
-    tmp314 = lambda_1s_it1*tmp271
-    r_0_it1 = tmp257*(lambda_0_it1*tmp249 - lambda_1c_it1*tmp253 + lambda_1s_it1*tmp256 + tmp221 - tmp222*tmp228)
-    r_1_it1 = -tmp272*(lambda_0_it1*tmp267 + lambda_1s_it1*tmp266 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it1 + dC_L_aero_dlambda_1c*lambda_1c_it1 + dC_L_aero_dlambda_1s*lambda_1s_it1) + tmp268*tmp271)
-    r_2_it1 = -tmp272*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it1 + dC_M_aero_dlambda_1c*lambda_1c_it1 + dC_M_aero_dlambda_1s*lambda_1s_it1 - lambda_0_it1*tmp275 + lambda_1c_it1*tmp274 + tmp271*tmp276)
-    r_3_it1 = tmp257*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it1 - lambda_0T_it1*tmp279)
-    J_00_it1 = tmp257*(-dC_T_dlambda_0*tmp280 + dC_T_dlambda_0 + 32.0*(lambda_0_it1*lambda_0_it1*lambda_0_it1)*tmp222/(tmp226*tmp226) - 2.0*lambda_0_it1*tmp222*tmp227 + lambda_0_it1*tmp248*tmp286 + lambda_1s_it1*tmp298*tmp300 + tmp249 + tmp287*tmp293 + tmp287*tmp294 - tmp293*tmp295 + tmp293*tmp299 - tmp294*tmp295 + tmp294*tmp299 - tmp296*tmp298)
-    J_01_it1 = tmp257*(-dC_T_dlambda_1s*tmp280 + dC_T_dlambda_1s + tmp256)
-    J_02_it1 = tmp257*(-dC_T_dlambda_1c*tmp280 + dC_T_dlambda_1c - tmp253)
-    J_10_it1 = -tmp272*(dC_L_aero_dlambda_0*s_Omega + tmp255*tmp307 + tmp255*tmp308 + tmp267 + tmp268*tmp311 + tmp276*(-tmp288 + tmp289 + tmp290) + tmp300*tmp309 + tmp301*tmp303 + tmp301*tmp305 + tmp301*tmp306 + tmp303*tmp310 + tmp305*tmp310 + tmp306*tmp310)
-    J_11_it1 = -tmp272*(dC_L_aero_dlambda_1s*s_Omega + tmp266)
-    J_12_it1 = -tmp272*(dC_L_aero_dlambda_1c*s_Omega + tmp312)
-    J_20_it1 = -tmp272*(dC_M_aero_dlambda_0 - tmp252*tmp307 - tmp252*tmp308 + tmp268*(tmp288 - tmp289 + tmp291) - tmp269*tmp309 - tmp275 + tmp276*tmp311 + tmp303*tmp313 + tmp303*tmp314 + tmp305*tmp313 + tmp305*tmp314 + tmp306*tmp313 + tmp306*tmp314)
-    J_21_it1 = -tmp272*(dC_M_aero_dlambda_1s + tmp312)
-    J_22_it1 = -tmp272*(dC_M_aero_dlambda_1c + tmp274)
-    J_33_it1 = tmp257*(dC_TT_dlambda_0T - 2.0*lambda_0T_it1*tmp277/tmp278 - tmp279)
-    tmp315 = J_11_it1*J_22_it1
-    tmp316 = J_01_it1*J_12_it1
-    tmp317 = J_02_it1*J_21_it1
-    tmp318 = J_12_it1*J_21_it1
-    tmp319 = J_01_it1*J_22_it1
-    tmp320 = J_02_it1*J_11_it1
-    tmp321 = 1.0/((J_00_it1*tmp315 - J_00_it1*tmp318 + J_10_it1*tmp317 - J_10_it1*tmp319 + J_20_it1*tmp316 - J_20_it1*tmp320))
-    tmp322 = J_00_it1*r_2_it1
-    tmp323 = J_20_it1*r_1_it1
-    tmp324 = J_10_it1*r_0_it1
-    lambda_0_it2 = lambda_0_it1 - tmp321*(r_0_it1*tmp315 - r_0_it1*tmp318 + r_1_it1*tmp317 - r_1_it1*tmp319 + r_2_it1*tmp316 - r_2_it1*tmp320)
-    lambda_1s_it2 = lambda_1s_it1 - tmp321*(J_00_it1*J_22_it1*r_1_it1 + J_02_it1*J_10_it1*r_2_it1 - J_02_it1*tmp323 + J_12_it1*J_20_it1*r_0_it1 - J_12_it1*tmp322 - J_22_it1*tmp324)
-    lambda_1c_it2 = lambda_1c_it1 - tmp321*(-J_00_it1*J_21_it1*r_1_it1 - J_01_it1*J_10_it1*r_2_it1 + J_01_it1*tmp323 - J_11_it1*J_20_it1*r_0_it1 + J_11_it1*tmp322 + J_21_it1*tmp324)
-    lambda_0T_it2 = lambda_0T_it1 - r_3_it1/J_33_it1
-    tmp325 = (R_over_h*R_over_h)
-    tmp326 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it2 + dC_T_dlambda_1c*lambda_1c_it2 + dC_T_dlambda_1s*lambda_1s_it2
-    tmp327 = tmp325*tmp326
-    tmp328 = (lambda_0_it2*lambda_0_it2)
-    tmp329 = (mu_x*mu_x)
-    tmp330 = (mu_y*mu_y)
-    tmp331 = 16.0*tmp328 + 16.0*tmp329 + 16.0*tmp330 + 1.0/62500000000000000000000.0
-    tmp332 = 1.0/(tmp331)
-    tmp333 = tmp328*tmp332
-    tmp334 = lambda_0_it2 - mu_z
-    tmp335 = tmp329 + tmp330 + (tmp334*tmp334) + 1.0/1000000000000000000000000.0
-    tmp336 = math.sqrt(tmp335)
-    tmp337 = abs(tmp334)
-    tmp338 = tmp336 + tmp337
-    tmp339 = 1.0/(tmp338*tmp338)
-    tmp340 = tmp329*tmp339
-    tmp341 = tmp330*tmp339
-    tmp342 = tmp340 + tmp341
-    tmp343 = tmp342 - 1.0
-    tmp344 = 4096.0*tmp340
-    tmp345 = (math.pi*math.pi)
-    tmp346 = 225.0*tmp345
-    tmp347 = tmp340*tmp346 - tmp344 + 4096.0
-    tmp348 = 4096.0*tmp341
-    tmp349 = tmp341*tmp346 - tmp348
-    tmp350 = tmp347 + tmp349
-    tmp351 = 1.0/(tmp350)
-    tmp352 = tmp336*tmp351
-    tmp353 = 8192.0*tmp352
-    tmp354 = tmp343*tmp353
-    tmp355 = 960.0*math.pi
-    tmp356 = tmp355/tmp338
-    tmp357 = mu_x*tmp356
-    tmp358 = tmp352*tmp357
-    tmp359 = mu_y*s_Omega
-    tmp360 = tmp356*tmp359
-    tmp361 = tmp352*tmp360
-    tmp362 = (3.0/8.0)*math.pi
-    tmp363 = tmp347 + tmp348
-    tmp364 = 1.0/(tmp336)
-    tmp365 = tmp337*tmp364
-    tmp366 = lambda_0_it2*tmp365 + tmp336
-    tmp367 = tmp351*tmp366
-    tmp368 = tmp342 + 1.0
-    tmp369 = (1.0/2.0)/tmp368
-    tmp370 = tmp367*tmp369
-    tmp371 = tmp363*tmp370
-    tmp372 = tmp360*tmp367
-    tmp373 = lambda_1c_it2*tmp370
-    tmp374 = mu_x*tmp339
-    tmp375 = tmp359*(225.0*tmp345 - 8192.0)
-    tmp376 = tmp374*tmp375
-    tmp377 = (45.0/16.0)*math.pi
-    tmp378 = tmp344 + tmp349 + 4096.0
-    tmp379 = tmp370*tmp378
-    tmp380 = tmp357*tmp367
-    tmp381 = lambda_1s_it2*tmp370
-    tmp382 = lambda_0T_it2 - mu_zT
-    tmp383 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp382*tmp382) + 1.0/1000000000000000000000000.0)
-    tmp384 = 2.0*tmp383
-    tmp385 = tmp325*tmp333
-    tmp386 = (0.0 if tmp334 == 0 else math.copysign(1, tmp334))
-    tmp387 = tmp334*tmp364
-    tmp388 = (-2.0*tmp386 - 2.0*tmp387)/(tmp338*tmp338*tmp338)
-    tmp389 = tmp329*tmp388
-    tmp390 = tmp330*tmp388
-    tmp391 = tmp389 + tmp390
-    tmp392 = 8192.0*lambda_0_it2*tmp343
-    tmp393 = 4096.0*tmp389
-    tmp394 = 4096.0*tmp390
-    tmp395 = tmp346*tmp389
-    tmp396 = tmp346*tmp390
-    tmp397 = (tmp393 + tmp394 - tmp395 - tmp396)/(tmp350*tmp350)
-    tmp398 = tmp336*tmp397
-    tmp399 = tmp351*tmp387
-    tmp400 = lambda_1c_it2*tmp357
-    tmp401 = lambda_1c_it2*tmp374
-    tmp402 = tmp355*(-tmp386 - tmp387)
-    tmp403 = tmp352*tmp402
-    tmp404 = lambda_1s_it2*tmp360
-    tmp405 = tmp339*tmp359
-    tmp406 = lambda_1s_it2*tmp363
-    tmp407 = tmp351*(-lambda_0_it2*tmp334*tmp337/tmp335**(3.0/2.0) + lambda_0_it2*tmp364*tmp386 + tmp365 + tmp387)
-    tmp408 = tmp369*tmp407
-    tmp409 = tmp366*tmp397
-    tmp410 = tmp369*tmp409
-    tmp411 = -1.0/2.0*tmp367*tmp391/(tmp368*tmp368)
-    tmp412 = lambda_0_it2*tmp407
-    tmp413 = lambda_0_it2*tmp409
-    tmp414 = lambda_0_it2*tmp367*tmp402
-    tmp415 = tmp375*tmp401
-    tmp416 = mu_x*tmp375*tmp388
-    tmp417 = tmp370*tmp376
-    tmp418 = lambda_1c_it2*tmp378
-    tmp419 = lambda_1s_it2*tmp376
-    r_0_it2 = tmp362*(lambda_0_it2*tmp354 - lambda_1c_it2*tmp358 + lambda_1s_it2*tmp361 + tmp326 - tmp327*tmp333)
-    r_1_it2 = -tmp377*(lambda_0_it2*tmp372 + lambda_1s_it2*tmp371 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it2 + dC_L_aero_dlambda_1c*lambda_1c_it2 + dC_L_aero_dlambda_1s*lambda_1s_it2) + tmp373*tmp376)
-    r_2_it2 = -tmp377*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it2 + dC_M_aero_dlambda_1c*lambda_1c_it2 + dC_M_aero_dlambda_1s*lambda_1s_it2 - lambda_0_it2*tmp380 + lambda_1c_it2*tmp379 + tmp376*tmp381)
-    r_3_it2 = tmp362*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it2 - lambda_0T_it2*tmp384)
-    J_00_it2 = tmp362*(-dC_T_dlambda_0*tmp385 + dC_T_dlambda_0 + 32.0*(lambda_0_it2*lambda_0_it2*lambda_0_it2)*tmp327/(tmp331*tmp331) - 2.0*lambda_0_it2*tmp327*tmp332 + lambda_0_it2*tmp353*tmp391 + lambda_1s_it2*tmp403*tmp405 + tmp354 + tmp392*tmp398 + tmp392*tmp399 - tmp398*tmp400 + tmp398*tmp404 - tmp399*tmp400 + tmp399*tmp404 - tmp401*tmp403)
-    J_01_it2 = tmp362*(-dC_T_dlambda_1s*tmp385 + dC_T_dlambda_1s + tmp361)
-    J_02_it2 = tmp362*(-dC_T_dlambda_1c*tmp385 + dC_T_dlambda_1c - tmp358)
-    J_10_it2 = -tmp377*(dC_L_aero_dlambda_0*s_Omega + tmp360*tmp412 + tmp360*tmp413 + tmp372 + tmp373*tmp416 + tmp381*(-tmp393 + tmp394 + tmp395) + tmp405*tmp414 + tmp406*tmp408 + tmp406*tmp410 + tmp406*tmp411 + tmp408*tmp415 + tmp410*tmp415 + tmp411*tmp415)
-    J_11_it2 = -tmp377*(dC_L_aero_dlambda_1s*s_Omega + tmp371)
-    J_12_it2 = -tmp377*(dC_L_aero_dlambda_1c*s_Omega + tmp417)
-    J_20_it2 = -tmp377*(dC_M_aero_dlambda_0 - tmp357*tmp412 - tmp357*tmp413 + tmp373*(tmp393 - tmp394 + tmp396) - tmp374*tmp414 - tmp380 + tmp381*tmp416 + tmp408*tmp418 + tmp408*tmp419 + tmp410*tmp418 + tmp410*tmp419 + tmp411*tmp418 + tmp411*tmp419)
-    J_21_it2 = -tmp377*(dC_M_aero_dlambda_1s + tmp417)
-    J_22_it2 = -tmp377*(dC_M_aero_dlambda_1c + tmp379)
-    J_33_it2 = tmp362*(dC_TT_dlambda_0T - 2.0*lambda_0T_it2*tmp382/tmp383 - tmp384)
-    tmp420 = J_11_it2*J_22_it2
-    tmp421 = J_01_it2*J_12_it2
-    tmp422 = J_02_it2*J_21_it2
-    tmp423 = J_12_it2*J_21_it2
-    tmp424 = J_01_it2*J_22_it2
-    tmp425 = J_02_it2*J_11_it2
-    tmp426 = 1.0/((J_00_it2*tmp420 - J_00_it2*tmp423 + J_10_it2*tmp422 - J_10_it2*tmp424 + J_20_it2*tmp421 - J_20_it2*tmp425))
-    tmp427 = J_00_it2*r_2_it2
-    tmp428 = J_20_it2*r_1_it2
-    tmp429 = J_10_it2*r_0_it2
-    lambda_0_it3 = lambda_0_it2 - tmp426*(r_0_it2*tmp420 - r_0_it2*tmp423 + r_1_it2*tmp422 - r_1_it2*tmp424 + r_2_it2*tmp421 - r_2_it2*tmp425)
-    lambda_1s_it3 = lambda_1s_it2 - tmp426*(J_00_it2*J_22_it2*r_1_it2 + J_02_it2*J_10_it2*r_2_it2 - J_02_it2*tmp428 + J_12_it2*J_20_it2*r_0_it2 - J_12_it2*tmp427 - J_22_it2*tmp429)
-    lambda_1c_it3 = lambda_1c_it2 - tmp426*(-J_00_it2*J_21_it2*r_1_it2 - J_01_it2*J_10_it2*r_2_it2 + J_01_it2*tmp428 - J_11_it2*J_20_it2*r_0_it2 + J_11_it2*tmp427 + J_21_it2*tmp429)
-    lambda_0T_it3 = lambda_0T_it2 - r_3_it2/J_33_it2
-    tmp430 = (R_over_h*R_over_h)
-    tmp431 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it3 + dC_T_dlambda_1c*lambda_1c_it3 + dC_T_dlambda_1s*lambda_1s_it3
-    tmp432 = tmp430*tmp431
-    tmp433 = (lambda_0_it3*lambda_0_it3)
-    tmp434 = (mu_x*mu_x)
-    tmp435 = (mu_y*mu_y)
-    tmp436 = 16.0*tmp433 + 16.0*tmp434 + 16.0*tmp435 + 1.0/62500000000000000000000.0
-    tmp437 = 1.0/(tmp436)
-    tmp438 = tmp433*tmp437
-    tmp439 = lambda_0_it3 - mu_z
-    tmp440 = tmp434 + tmp435 + (tmp439*tmp439) + 1.0/1000000000000000000000000.0
-    tmp441 = math.sqrt(tmp440)
-    tmp442 = abs(tmp439)
-    tmp443 = tmp441 + tmp442
-    tmp444 = 1.0/(tmp443*tmp443)
-    tmp445 = tmp434*tmp444
-    tmp446 = tmp435*tmp444
-    tmp447 = tmp445 + tmp446
-    tmp448 = tmp447 - 1.0
-    tmp449 = 4096.0*tmp445
-    tmp450 = (math.pi*math.pi)
-    tmp451 = 225.0*tmp450
-    tmp452 = tmp445*tmp451 - tmp449 + 4096.0
-    tmp453 = 4096.0*tmp446
-    tmp454 = tmp446*tmp451 - tmp453
-    tmp455 = tmp452 + tmp454
-    tmp456 = 1.0/(tmp455)
-    tmp457 = tmp441*tmp456
-    tmp458 = 8192.0*tmp457
-    tmp459 = tmp448*tmp458
-    tmp460 = 960.0*math.pi
-    tmp461 = tmp460/tmp443
-    tmp462 = mu_x*tmp461
-    tmp463 = tmp457*tmp462
-    tmp464 = mu_y*s_Omega
-    tmp465 = tmp461*tmp464
-    tmp466 = tmp457*tmp465
-    tmp467 = (3.0/8.0)*math.pi
-    tmp468 = tmp452 + tmp453
-    tmp469 = 1.0/(tmp441)
-    tmp470 = tmp442*tmp469
-    tmp471 = lambda_0_it3*tmp470 + tmp441
-    tmp472 = tmp456*tmp471
-    tmp473 = tmp447 + 1.0
-    tmp474 = (1.0/2.0)/tmp473
-    tmp475 = tmp472*tmp474
-    tmp476 = tmp468*tmp475
-    tmp477 = tmp465*tmp472
-    tmp478 = lambda_1c_it3*tmp475
-    tmp479 = mu_x*tmp444
-    tmp480 = tmp464*(225.0*tmp450 - 8192.0)
-    tmp481 = tmp479*tmp480
-    tmp482 = (45.0/16.0)*math.pi
-    tmp483 = tmp449 + tmp454 + 4096.0
-    tmp484 = tmp475*tmp483
-    tmp485 = tmp462*tmp472
-    tmp486 = lambda_1s_it3*tmp475
-    tmp487 = lambda_0T_it3 - mu_zT
-    tmp488 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp487*tmp487) + 1.0/1000000000000000000000000.0)
-    tmp489 = 2.0*tmp488
-    tmp490 = tmp430*tmp438
-    tmp491 = (0.0 if tmp439 == 0 else math.copysign(1, tmp439))
-    tmp492 = tmp439*tmp469
-    tmp493 = (-2.0*tmp491 - 2.0*tmp492)/(tmp443*tmp443*tmp443)
-    tmp494 = tmp434*tmp493
-    tmp495 = tmp435*tmp493
-    tmp496 = tmp494 + tmp495
-    tmp497 = 8192.0*lambda_0_it3*tmp448
-    tmp498 = 4096.0*tmp494
-    tmp499 = 4096.0*tmp495
-    tmp500 = tmp451*tmp494
-    tmp501 = tmp451*tmp495
-    tmp502 = (tmp498 + tmp499 - tmp500 - tmp501)/(tmp455*tmp455)
-    tmp503 = tmp441*tmp502
-    tmp504 = tmp456*tmp492
-    tmp505 = lambda_1c_it3*tmp462
-    tmp506 = lambda_1c_it3*tmp479
-    tmp507 = tmp460*(-tmp491 - tmp492)
-    tmp508 = tmp457*tmp507
-    tmp509 = lambda_1s_it3*tmp465
-    tmp510 = tmp444*tmp464
-    tmp511 = lambda_1s_it3*tmp468
-    tmp512 = tmp456*(-lambda_0_it3*tmp439*tmp442/tmp440**(3.0/2.0) + lambda_0_it3*tmp469*tmp491 + tmp470 + tmp492)
-    tmp513 = tmp474*tmp512
-    tmp514 = tmp471*tmp502
-    tmp515 = tmp474*tmp514
-    tmp516 = -1.0/2.0*tmp472*tmp496/(tmp473*tmp473)
-    tmp517 = lambda_0_it3*tmp512
-    tmp518 = lambda_0_it3*tmp514
-    tmp519 = lambda_0_it3*tmp472*tmp507
-    tmp520 = tmp480*tmp506
-    tmp521 = mu_x*tmp480*tmp493
-    tmp522 = tmp475*tmp481
-    tmp523 = lambda_1c_it3*tmp483
-    tmp524 = lambda_1s_it3*tmp481
-    r_0_it3 = tmp467*(lambda_0_it3*tmp459 - lambda_1c_it3*tmp463 + lambda_1s_it3*tmp466 + tmp431 - tmp432*tmp438)
-    r_1_it3 = -tmp482*(lambda_0_it3*tmp477 + lambda_1s_it3*tmp476 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it3 + dC_L_aero_dlambda_1c*lambda_1c_it3 + dC_L_aero_dlambda_1s*lambda_1s_it3) + tmp478*tmp481)
-    r_2_it3 = -tmp482*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it3 + dC_M_aero_dlambda_1c*lambda_1c_it3 + dC_M_aero_dlambda_1s*lambda_1s_it3 - lambda_0_it3*tmp485 + lambda_1c_it3*tmp484 + tmp481*tmp486)
-    r_3_it3 = tmp467*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it3 - lambda_0T_it3*tmp489)
-    J_00_it3 = tmp467*(-dC_T_dlambda_0*tmp490 + dC_T_dlambda_0 + 32.0*(lambda_0_it3*lambda_0_it3*lambda_0_it3)*tmp432/(tmp436*tmp436) - 2.0*lambda_0_it3*tmp432*tmp437 + lambda_0_it3*tmp458*tmp496 + lambda_1s_it3*tmp508*tmp510 + tmp459 + tmp497*tmp503 + tmp497*tmp504 - tmp503*tmp505 + tmp503*tmp509 - tmp504*tmp505 + tmp504*tmp509 - tmp506*tmp508)
-    J_01_it3 = tmp467*(-dC_T_dlambda_1s*tmp490 + dC_T_dlambda_1s + tmp466)
-    J_02_it3 = tmp467*(-dC_T_dlambda_1c*tmp490 + dC_T_dlambda_1c - tmp463)
-    J_10_it3 = -tmp482*(dC_L_aero_dlambda_0*s_Omega + tmp465*tmp517 + tmp465*tmp518 + tmp477 + tmp478*tmp521 + tmp486*(-tmp498 + tmp499 + tmp500) + tmp510*tmp519 + tmp511*tmp513 + tmp511*tmp515 + tmp511*tmp516 + tmp513*tmp520 + tmp515*tmp520 + tmp516*tmp520)
-    J_11_it3 = -tmp482*(dC_L_aero_dlambda_1s*s_Omega + tmp476)
-    J_12_it3 = -tmp482*(dC_L_aero_dlambda_1c*s_Omega + tmp522)
-    J_20_it3 = -tmp482*(dC_M_aero_dlambda_0 - tmp462*tmp517 - tmp462*tmp518 + tmp478*(tmp498 - tmp499 + tmp501) - tmp479*tmp519 - tmp485 + tmp486*tmp521 + tmp513*tmp523 + tmp513*tmp524 + tmp515*tmp523 + tmp515*tmp524 + tmp516*tmp523 + tmp516*tmp524)
-    J_21_it3 = -tmp482*(dC_M_aero_dlambda_1s + tmp522)
-    J_22_it3 = -tmp482*(dC_M_aero_dlambda_1c + tmp484)
-    J_33_it3 = tmp467*(dC_TT_dlambda_0T - 2.0*lambda_0T_it3*tmp487/tmp488 - tmp489)
-    tmp525 = J_11_it3*J_22_it3
-    tmp526 = J_01_it3*J_12_it3
-    tmp527 = J_02_it3*J_21_it3
-    tmp528 = J_12_it3*J_21_it3
-    tmp529 = J_01_it3*J_22_it3
-    tmp530 = J_02_it3*J_11_it3
-    tmp531 = 1.0/((J_00_it3*tmp525 - J_00_it3*tmp528 + J_10_it3*tmp527 - J_10_it3*tmp529 + J_20_it3*tmp526 - J_20_it3*tmp530))
-    tmp532 = J_00_it3*r_2_it3
-    tmp533 = J_20_it3*r_1_it3
-    tmp534 = J_10_it3*r_0_it3
-    lambda_0_it4 = lambda_0_it3 - tmp531*(r_0_it3*tmp525 - r_0_it3*tmp528 + r_1_it3*tmp527 - r_1_it3*tmp529 + r_2_it3*tmp526 - r_2_it3*tmp530)
-    lambda_1s_it4 = lambda_1s_it3 - tmp531*(J_00_it3*J_22_it3*r_1_it3 + J_02_it3*J_10_it3*r_2_it3 - J_02_it3*tmp533 + J_12_it3*J_20_it3*r_0_it3 - J_12_it3*tmp532 - J_22_it3*tmp534)
-    lambda_1c_it4 = lambda_1c_it3 - tmp531*(-J_00_it3*J_21_it3*r_1_it3 - J_01_it3*J_10_it3*r_2_it3 + J_01_it3*tmp533 - J_11_it3*J_20_it3*r_0_it3 + J_11_it3*tmp532 + J_21_it3*tmp534)
-    lambda_0T_it4 = lambda_0T_it3 - r_3_it3/J_33_it3
-    tmp535 = (R_over_h*R_over_h)
-    tmp536 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it4 + dC_T_dlambda_1c*lambda_1c_it4 + dC_T_dlambda_1s*lambda_1s_it4
-    tmp537 = tmp535*tmp536
-    tmp538 = (lambda_0_it4*lambda_0_it4)
-    tmp539 = (mu_x*mu_x)
-    tmp540 = (mu_y*mu_y)
-    tmp541 = 16.0*tmp538 + 16.0*tmp539 + 16.0*tmp540 + 1.0/62500000000000000000000.0
-    tmp542 = 1.0/(tmp541)
-    tmp543 = tmp538*tmp542
-    tmp544 = lambda_0_it4 - mu_z
-    tmp545 = tmp539 + tmp540 + (tmp544*tmp544) + 1.0/1000000000000000000000000.0
-    tmp546 = math.sqrt(tmp545)
-    tmp547 = abs(tmp544)
-    tmp548 = tmp546 + tmp547
-    tmp549 = 1.0/(tmp548*tmp548)
-    tmp550 = tmp539*tmp549
-    tmp551 = tmp540*tmp549
-    tmp552 = tmp550 + tmp551
-    tmp553 = tmp552 - 1.0
-    tmp554 = 4096.0*tmp550
-    tmp555 = (math.pi*math.pi)
-    tmp556 = 225.0*tmp555
-    tmp557 = tmp550*tmp556 - tmp554 + 4096.0
-    tmp558 = 4096.0*tmp551
-    tmp559 = tmp551*tmp556 - tmp558
-    tmp560 = tmp557 + tmp559
-    tmp561 = 1.0/(tmp560)
-    tmp562 = tmp546*tmp561
-    tmp563 = 8192.0*tmp562
-    tmp564 = tmp553*tmp563
-    tmp565 = 960.0*math.pi
-    tmp566 = tmp565/tmp548
-    tmp567 = mu_x*tmp566
-    tmp568 = tmp562*tmp567
-    tmp569 = mu_y*s_Omega
-    tmp570 = tmp566*tmp569
-    tmp571 = tmp562*tmp570
-    tmp572 = (3.0/8.0)*math.pi
-    tmp573 = tmp557 + tmp558
-    tmp574 = 1.0/(tmp546)
-    tmp575 = tmp547*tmp574
-    tmp576 = lambda_0_it4*tmp575 + tmp546
-    tmp577 = tmp561*tmp576
-    tmp578 = tmp552 + 1.0
-    tmp579 = (1.0/2.0)/tmp578
-    tmp580 = tmp577*tmp579
-    tmp581 = tmp573*tmp580
-    tmp582 = tmp570*tmp577
-    tmp583 = lambda_1c_it4*tmp580
-    tmp584 = mu_x*tmp549
-    tmp585 = tmp569*(225.0*tmp555 - 8192.0)
-    tmp586 = tmp584*tmp585
-    tmp587 = (45.0/16.0)*math.pi
-    tmp588 = tmp554 + tmp559 + 4096.0
-    tmp589 = tmp580*tmp588
-    tmp590 = tmp567*tmp577
-    tmp591 = lambda_1s_it4*tmp580
-    tmp592 = lambda_0T_it4 - mu_zT
-    tmp593 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp592*tmp592) + 1.0/1000000000000000000000000.0)
-    tmp594 = 2.0*tmp593
-    tmp595 = tmp535*tmp543
-    tmp596 = (0.0 if tmp544 == 0 else math.copysign(1, tmp544))
-    tmp597 = tmp544*tmp574
-    tmp598 = (-2.0*tmp596 - 2.0*tmp597)/(tmp548*tmp548*tmp548)
-    tmp599 = tmp539*tmp598
-    tmp600 = tmp540*tmp598
-    tmp601 = tmp599 + tmp600
-    tmp602 = 8192.0*lambda_0_it4*tmp553
-    tmp603 = 4096.0*tmp599
-    tmp604 = 4096.0*tmp600
-    tmp605 = tmp556*tmp599
-    tmp606 = tmp556*tmp600
-    tmp607 = (tmp603 + tmp604 - tmp605 - tmp606)/(tmp560*tmp560)
-    tmp608 = tmp546*tmp607
-    tmp609 = tmp561*tmp597
-    tmp610 = lambda_1c_it4*tmp567
-    tmp611 = lambda_1c_it4*tmp584
-    tmp612 = tmp565*(-tmp596 - tmp597)
-    tmp613 = tmp562*tmp612
-    tmp614 = lambda_1s_it4*tmp570
-    tmp615 = tmp549*tmp569
-    tmp616 = lambda_1s_it4*tmp573
-    tmp617 = tmp561*(-lambda_0_it4*tmp544*tmp547/tmp545**(3.0/2.0) + lambda_0_it4*tmp574*tmp596 + tmp575 + tmp597)
-    tmp618 = tmp579*tmp617
-    tmp619 = tmp576*tmp607
-    tmp620 = tmp579*tmp619
-    tmp621 = -1.0/2.0*tmp577*tmp601/(tmp578*tmp578)
-    tmp622 = lambda_0_it4*tmp617
-    tmp623 = lambda_0_it4*tmp619
-    tmp624 = lambda_0_it4*tmp577*tmp612
-    tmp625 = tmp585*tmp611
-    tmp626 = mu_x*tmp585*tmp598
-    tmp627 = tmp580*tmp586
-    tmp628 = lambda_1c_it4*tmp588
-    tmp629 = lambda_1s_it4*tmp586
-    r_0_it4 = tmp572*(lambda_0_it4*tmp564 - lambda_1c_it4*tmp568 + lambda_1s_it4*tmp571 + tmp536 - tmp537*tmp543)
-    r_1_it4 = -tmp587*(lambda_0_it4*tmp582 + lambda_1s_it4*tmp581 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it4 + dC_L_aero_dlambda_1c*lambda_1c_it4 + dC_L_aero_dlambda_1s*lambda_1s_it4) + tmp583*tmp586)
-    r_2_it4 = -tmp587*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it4 + dC_M_aero_dlambda_1c*lambda_1c_it4 + dC_M_aero_dlambda_1s*lambda_1s_it4 - lambda_0_it4*tmp590 + lambda_1c_it4*tmp589 + tmp586*tmp591)
-    r_3_it4 = tmp572*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it4 - lambda_0T_it4*tmp594)
-    J_00_it4 = tmp572*(-dC_T_dlambda_0*tmp595 + dC_T_dlambda_0 + 32.0*(lambda_0_it4*lambda_0_it4*lambda_0_it4)*tmp537/(tmp541*tmp541) - 2.0*lambda_0_it4*tmp537*tmp542 + lambda_0_it4*tmp563*tmp601 + lambda_1s_it4*tmp613*tmp615 + tmp564 + tmp602*tmp608 + tmp602*tmp609 - tmp608*tmp610 + tmp608*tmp614 - tmp609*tmp610 + tmp609*tmp614 - tmp611*tmp613)
-    J_01_it4 = tmp572*(-dC_T_dlambda_1s*tmp595 + dC_T_dlambda_1s + tmp571)
-    J_02_it4 = tmp572*(-dC_T_dlambda_1c*tmp595 + dC_T_dlambda_1c - tmp568)
-    J_10_it4 = -tmp587*(dC_L_aero_dlambda_0*s_Omega + tmp570*tmp622 + tmp570*tmp623 + tmp582 + tmp583*tmp626 + tmp591*(-tmp603 + tmp604 + tmp605) + tmp615*tmp624 + tmp616*tmp618 + tmp616*tmp620 + tmp616*tmp621 + tmp618*tmp625 + tmp620*tmp625 + tmp621*tmp625)
-    J_11_it4 = -tmp587*(dC_L_aero_dlambda_1s*s_Omega + tmp581)
-    J_12_it4 = -tmp587*(dC_L_aero_dlambda_1c*s_Omega + tmp627)
-    J_20_it4 = -tmp587*(dC_M_aero_dlambda_0 - tmp567*tmp622 - tmp567*tmp623 + tmp583*(tmp603 - tmp604 + tmp606) - tmp584*tmp624 - tmp590 + tmp591*tmp626 + tmp618*tmp628 + tmp618*tmp629 + tmp620*tmp628 + tmp620*tmp629 + tmp621*tmp628 + tmp621*tmp629)
-    J_21_it4 = -tmp587*(dC_M_aero_dlambda_1s + tmp627)
-    J_22_it4 = -tmp587*(dC_M_aero_dlambda_1c + tmp589)
-    J_33_it4 = tmp572*(dC_TT_dlambda_0T - 2.0*lambda_0T_it4*tmp592/tmp593 - tmp594)
-    tmp630 = J_11_it4*J_22_it4
-    tmp631 = J_01_it4*J_12_it4
-    tmp632 = J_02_it4*J_21_it4
-    tmp633 = J_12_it4*J_21_it4
-    tmp634 = J_01_it4*J_22_it4
-    tmp635 = J_02_it4*J_11_it4
-    tmp636 = 1.0/((J_00_it4*tmp630 - J_00_it4*tmp633 + J_10_it4*tmp632 - J_10_it4*tmp634 + J_20_it4*tmp631 - J_20_it4*tmp635))
-    tmp637 = J_00_it4*r_2_it4
-    tmp638 = J_20_it4*r_1_it4
-    tmp639 = J_10_it4*r_0_it4
-    lambda_0_it5 = lambda_0_it4 - tmp636*(r_0_it4*tmp630 - r_0_it4*tmp633 + r_1_it4*tmp632 - r_1_it4*tmp634 + r_2_it4*tmp631 - r_2_it4*tmp635)
-    lambda_1s_it5 = lambda_1s_it4 - tmp636*(J_00_it4*J_22_it4*r_1_it4 + J_02_it4*J_10_it4*r_2_it4 - J_02_it4*tmp638 + J_12_it4*J_20_it4*r_0_it4 - J_12_it4*tmp637 - J_22_it4*tmp639)
-    lambda_1c_it5 = lambda_1c_it4 - tmp636*(-J_00_it4*J_21_it4*r_1_it4 - J_01_it4*J_10_it4*r_2_it4 + J_01_it4*tmp638 - J_11_it4*J_20_it4*r_0_it4 + J_11_it4*tmp637 + J_21_it4*tmp639)
-    lambda_0T_it5 = lambda_0T_it4 - r_3_it4/J_33_it4
-    tmp640 = (R_over_h*R_over_h)
-    tmp641 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it5 + dC_T_dlambda_1c*lambda_1c_it5 + dC_T_dlambda_1s*lambda_1s_it5
-    tmp642 = tmp640*tmp641
-    tmp643 = (lambda_0_it5*lambda_0_it5)
-    tmp644 = (mu_x*mu_x)
-    tmp645 = (mu_y*mu_y)
-    tmp646 = 16.0*tmp643 + 16.0*tmp644 + 16.0*tmp645 + 1.0/62500000000000000000000.0
-    tmp647 = 1.0/(tmp646)
-    tmp648 = tmp643*tmp647
-    tmp649 = lambda_0_it5 - mu_z
-    tmp650 = tmp644 + tmp645 + (tmp649*tmp649) + 1.0/1000000000000000000000000.0
-    tmp651 = math.sqrt(tmp650)
-    tmp652 = abs(tmp649)
-    tmp653 = tmp651 + tmp652
-    tmp654 = 1.0/(tmp653*tmp653)
-    tmp655 = tmp644*tmp654
-    tmp656 = tmp645*tmp654
-    tmp657 = tmp655 + tmp656
-    tmp658 = tmp657 - 1.0
-    tmp659 = 4096.0*tmp655
-    tmp660 = (math.pi*math.pi)
-    tmp661 = 225.0*tmp660
-    tmp662 = tmp655*tmp661 - tmp659 + 4096.0
-    tmp663 = 4096.0*tmp656
-    tmp664 = tmp656*tmp661 - tmp663
-    tmp665 = tmp662 + tmp664
-    tmp666 = 1.0/(tmp665)
-    tmp667 = tmp651*tmp666
-    tmp668 = 8192.0*tmp667
-    tmp669 = tmp658*tmp668
-    tmp670 = 960.0*math.pi
-    tmp671 = tmp670/tmp653
-    tmp672 = mu_x*tmp671
-    tmp673 = tmp667*tmp672
-    tmp674 = mu_y*s_Omega
-    tmp675 = tmp671*tmp674
-    tmp676 = tmp667*tmp675
-    tmp677 = (3.0/8.0)*math.pi
-    tmp678 = tmp662 + tmp663
-    tmp679 = 1.0/(tmp651)
-    tmp680 = tmp652*tmp679
-    tmp681 = lambda_0_it5*tmp680 + tmp651
-    tmp682 = tmp666*tmp681
-    tmp683 = tmp657 + 1.0
-    tmp684 = (1.0/2.0)/tmp683
-    tmp685 = tmp682*tmp684
-    tmp686 = tmp678*tmp685
-    tmp687 = tmp675*tmp682
-    tmp688 = lambda_1c_it5*tmp685
-    tmp689 = mu_x*tmp654
-    tmp690 = tmp674*(225.0*tmp660 - 8192.0)
-    tmp691 = tmp689*tmp690
-    tmp692 = (45.0/16.0)*math.pi
-    tmp693 = tmp659 + tmp664 + 4096.0
-    tmp694 = tmp685*tmp693
-    tmp695 = tmp672*tmp682
-    tmp696 = lambda_1s_it5*tmp685
-    tmp697 = lambda_0T_it5 - mu_zT
-    tmp698 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp697*tmp697) + 1.0/1000000000000000000000000.0)
-    tmp699 = 2.0*tmp698
-    tmp700 = tmp640*tmp648
-    tmp701 = (0.0 if tmp649 == 0 else math.copysign(1, tmp649))
-    tmp702 = tmp649*tmp679
-    tmp703 = (-2.0*tmp701 - 2.0*tmp702)/(tmp653*tmp653*tmp653)
-    tmp704 = tmp644*tmp703
-    tmp705 = tmp645*tmp703
-    tmp706 = tmp704 + tmp705
-    tmp707 = 8192.0*lambda_0_it5*tmp658
-    tmp708 = 4096.0*tmp704
-    tmp709 = 4096.0*tmp705
-    tmp710 = tmp661*tmp704
-    tmp711 = tmp661*tmp705
-    tmp712 = (tmp708 + tmp709 - tmp710 - tmp711)/(tmp665*tmp665)
-    tmp713 = tmp651*tmp712
-    tmp714 = tmp666*tmp702
-    tmp715 = lambda_1c_it5*tmp672
-    tmp716 = lambda_1c_it5*tmp689
-    tmp717 = tmp670*(-tmp701 - tmp702)
-    tmp718 = tmp667*tmp717
-    tmp719 = lambda_1s_it5*tmp675
-    tmp720 = tmp654*tmp674
-    tmp721 = lambda_1s_it5*tmp678
-    tmp722 = tmp666*(-lambda_0_it5*tmp649*tmp652/tmp650**(3.0/2.0) + lambda_0_it5*tmp679*tmp701 + tmp680 + tmp702)
-    tmp723 = tmp684*tmp722
-    tmp724 = tmp681*tmp712
-    tmp725 = tmp684*tmp724
-    tmp726 = -1.0/2.0*tmp682*tmp706/(tmp683*tmp683)
-    tmp727 = lambda_0_it5*tmp722
-    tmp728 = lambda_0_it5*tmp724
-    tmp729 = lambda_0_it5*tmp682*tmp717
-    tmp730 = tmp690*tmp716
-    tmp731 = mu_x*tmp690*tmp703
-    tmp732 = tmp685*tmp691
-    tmp733 = lambda_1c_it5*tmp693
-    tmp734 = lambda_1s_it5*tmp691
-    r_0_it5 = tmp677*(lambda_0_it5*tmp669 - lambda_1c_it5*tmp673 + lambda_1s_it5*tmp676 + tmp641 - tmp642*tmp648)
-    r_1_it5 = -tmp692*(lambda_0_it5*tmp687 + lambda_1s_it5*tmp686 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it5 + dC_L_aero_dlambda_1c*lambda_1c_it5 + dC_L_aero_dlambda_1s*lambda_1s_it5) + tmp688*tmp691)
-    r_2_it5 = -tmp692*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it5 + dC_M_aero_dlambda_1c*lambda_1c_it5 + dC_M_aero_dlambda_1s*lambda_1s_it5 - lambda_0_it5*tmp695 + lambda_1c_it5*tmp694 + tmp691*tmp696)
-    r_3_it5 = tmp677*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it5 - lambda_0T_it5*tmp699)
-    J_00_it5 = tmp677*(-dC_T_dlambda_0*tmp700 + dC_T_dlambda_0 + 32.0*(lambda_0_it5*lambda_0_it5*lambda_0_it5)*tmp642/(tmp646*tmp646) - 2.0*lambda_0_it5*tmp642*tmp647 + lambda_0_it5*tmp668*tmp706 + lambda_1s_it5*tmp718*tmp720 + tmp669 + tmp707*tmp713 + tmp707*tmp714 - tmp713*tmp715 + tmp713*tmp719 - tmp714*tmp715 + tmp714*tmp719 - tmp716*tmp718)
-    J_01_it5 = tmp677*(-dC_T_dlambda_1s*tmp700 + dC_T_dlambda_1s + tmp676)
-    J_02_it5 = tmp677*(-dC_T_dlambda_1c*tmp700 + dC_T_dlambda_1c - tmp673)
-    J_10_it5 = -tmp692*(dC_L_aero_dlambda_0*s_Omega + tmp675*tmp727 + tmp675*tmp728 + tmp687 + tmp688*tmp731 + tmp696*(-tmp708 + tmp709 + tmp710) + tmp720*tmp729 + tmp721*tmp723 + tmp721*tmp725 + tmp721*tmp726 + tmp723*tmp730 + tmp725*tmp730 + tmp726*tmp730)
-    J_11_it5 = -tmp692*(dC_L_aero_dlambda_1s*s_Omega + tmp686)
-    J_12_it5 = -tmp692*(dC_L_aero_dlambda_1c*s_Omega + tmp732)
-    J_20_it5 = -tmp692*(dC_M_aero_dlambda_0 - tmp672*tmp727 - tmp672*tmp728 + tmp688*(tmp708 - tmp709 + tmp711) - tmp689*tmp729 - tmp695 + tmp696*tmp731 + tmp723*tmp733 + tmp723*tmp734 + tmp725*tmp733 + tmp725*tmp734 + tmp726*tmp733 + tmp726*tmp734)
-    J_21_it5 = -tmp692*(dC_M_aero_dlambda_1s + tmp732)
-    J_22_it5 = -tmp692*(dC_M_aero_dlambda_1c + tmp694)
-    J_33_it5 = tmp677*(dC_TT_dlambda_0T - 2.0*lambda_0T_it5*tmp697/tmp698 - tmp699)
-    tmp735 = J_11_it5*J_22_it5
-    tmp736 = J_01_it5*J_12_it5
-    tmp737 = J_02_it5*J_21_it5
-    tmp738 = J_12_it5*J_21_it5
-    tmp739 = J_01_it5*J_22_it5
-    tmp740 = J_02_it5*J_11_it5
-    tmp741 = 1.0/((J_00_it5*tmp735 - J_00_it5*tmp738 + J_10_it5*tmp737 - J_10_it5*tmp739 + J_20_it5*tmp736 - J_20_it5*tmp740))
-    tmp742 = J_00_it5*r_2_it5
-    tmp743 = J_20_it5*r_1_it5
-    tmp744 = J_10_it5*r_0_it5
-    lambda_0_it6 = lambda_0_it5 - tmp741*(r_0_it5*tmp735 - r_0_it5*tmp738 + r_1_it5*tmp737 - r_1_it5*tmp739 + r_2_it5*tmp736 - r_2_it5*tmp740)
-    lambda_1s_it6 = lambda_1s_it5 - tmp741*(J_00_it5*J_22_it5*r_1_it5 + J_02_it5*J_10_it5*r_2_it5 - J_02_it5*tmp743 + J_12_it5*J_20_it5*r_0_it5 - J_12_it5*tmp742 - J_22_it5*tmp744)
-    lambda_1c_it6 = lambda_1c_it5 - tmp741*(-J_00_it5*J_21_it5*r_1_it5 - J_01_it5*J_10_it5*r_2_it5 + J_01_it5*tmp743 - J_11_it5*J_20_it5*r_0_it5 + J_11_it5*tmp742 + J_21_it5*tmp744)
-    lambda_0T_it6 = lambda_0T_it5 - r_3_it5/J_33_it5
-    tmp745 = (R_over_h*R_over_h)
-    tmp746 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it6 + dC_T_dlambda_1c*lambda_1c_it6 + dC_T_dlambda_1s*lambda_1s_it6
-    tmp747 = tmp745*tmp746
-    tmp748 = (lambda_0_it6*lambda_0_it6)
-    tmp749 = (mu_x*mu_x)
-    tmp750 = (mu_y*mu_y)
-    tmp751 = 16.0*tmp748 + 16.0*tmp749 + 16.0*tmp750 + 1.0/62500000000000000000000.0
-    tmp752 = 1.0/(tmp751)
-    tmp753 = tmp748*tmp752
-    tmp754 = lambda_0_it6 - mu_z
-    tmp755 = tmp749 + tmp750 + (tmp754*tmp754) + 1.0/1000000000000000000000000.0
-    tmp756 = math.sqrt(tmp755)
-    tmp757 = abs(tmp754)
-    tmp758 = tmp756 + tmp757
-    tmp759 = 1.0/(tmp758*tmp758)
-    tmp760 = tmp749*tmp759
-    tmp761 = tmp750*tmp759
-    tmp762 = tmp760 + tmp761
-    tmp763 = tmp762 - 1.0
-    tmp764 = 4096.0*tmp760
-    tmp765 = (math.pi*math.pi)
-    tmp766 = 225.0*tmp765
-    tmp767 = tmp760*tmp766 - tmp764 + 4096.0
-    tmp768 = 4096.0*tmp761
-    tmp769 = tmp761*tmp766 - tmp768
-    tmp770 = tmp767 + tmp769
-    tmp771 = 1.0/(tmp770)
-    tmp772 = tmp756*tmp771
-    tmp773 = 8192.0*tmp772
-    tmp774 = tmp763*tmp773
-    tmp775 = 960.0*math.pi
-    tmp776 = tmp775/tmp758
-    tmp777 = mu_x*tmp776
-    tmp778 = tmp772*tmp777
-    tmp779 = mu_y*s_Omega
-    tmp780 = tmp776*tmp779
-    tmp781 = tmp772*tmp780
-    tmp782 = (3.0/8.0)*math.pi
-    tmp783 = tmp767 + tmp768
-    tmp784 = 1.0/(tmp756)
-    tmp785 = tmp757*tmp784
-    tmp786 = lambda_0_it6*tmp785 + tmp756
-    tmp787 = tmp771*tmp786
-    tmp788 = tmp762 + 1.0
-    tmp789 = (1.0/2.0)/tmp788
-    tmp790 = tmp787*tmp789
-    tmp791 = tmp783*tmp790
-    tmp792 = tmp780*tmp787
-    tmp793 = lambda_1c_it6*tmp790
-    tmp794 = mu_x*tmp759
-    tmp795 = tmp779*(225.0*tmp765 - 8192.0)
-    tmp796 = tmp794*tmp795
-    tmp797 = (45.0/16.0)*math.pi
-    tmp798 = tmp764 + tmp769 + 4096.0
-    tmp799 = tmp790*tmp798
-    tmp800 = tmp777*tmp787
-    tmp801 = lambda_1s_it6*tmp790
-    tmp802 = lambda_0T_it6 - mu_zT
-    tmp803 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp802*tmp802) + 1.0/1000000000000000000000000.0)
-    tmp804 = 2.0*tmp803
-    tmp805 = tmp745*tmp753
-    tmp806 = (0.0 if tmp754 == 0 else math.copysign(1, tmp754))
-    tmp807 = tmp754*tmp784
-    tmp808 = (-2.0*tmp806 - 2.0*tmp807)/(tmp758*tmp758*tmp758)
-    tmp809 = tmp749*tmp808
-    tmp810 = tmp750*tmp808
-    tmp811 = tmp809 + tmp810
-    tmp812 = 8192.0*lambda_0_it6*tmp763
-    tmp813 = 4096.0*tmp809
-    tmp814 = 4096.0*tmp810
-    tmp815 = tmp766*tmp809
-    tmp816 = tmp766*tmp810
-    tmp817 = (tmp813 + tmp814 - tmp815 - tmp816)/(tmp770*tmp770)
-    tmp818 = tmp756*tmp817
-    tmp819 = tmp771*tmp807
-    tmp820 = lambda_1c_it6*tmp777
-    tmp821 = lambda_1c_it6*tmp794
-    tmp822 = tmp775*(-tmp806 - tmp807)
-    tmp823 = tmp772*tmp822
-    tmp824 = lambda_1s_it6*tmp780
-    tmp825 = tmp759*tmp779
-    tmp826 = lambda_1s_it6*tmp783
-    tmp827 = tmp771*(-lambda_0_it6*tmp754*tmp757/tmp755**(3.0/2.0) + lambda_0_it6*tmp784*tmp806 + tmp785 + tmp807)
-    tmp828 = tmp789*tmp827
-    tmp829 = tmp786*tmp817
-    tmp830 = tmp789*tmp829
-    tmp831 = -1.0/2.0*tmp787*tmp811/(tmp788*tmp788)
-    tmp832 = lambda_0_it6*tmp827
-    tmp833 = lambda_0_it6*tmp829
-    tmp834 = lambda_0_it6*tmp787*tmp822
-    tmp835 = tmp795*tmp821
-    tmp836 = mu_x*tmp795*tmp808
-    tmp837 = tmp790*tmp796
-    tmp838 = lambda_1c_it6*tmp798
-    tmp839 = lambda_1s_it6*tmp796
-    r_0_it6 = tmp782*(lambda_0_it6*tmp774 - lambda_1c_it6*tmp778 + lambda_1s_it6*tmp781 + tmp746 - tmp747*tmp753)
-    r_1_it6 = -tmp797*(lambda_0_it6*tmp792 + lambda_1s_it6*tmp791 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it6 + dC_L_aero_dlambda_1c*lambda_1c_it6 + dC_L_aero_dlambda_1s*lambda_1s_it6) + tmp793*tmp796)
-    r_2_it6 = -tmp797*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it6 + dC_M_aero_dlambda_1c*lambda_1c_it6 + dC_M_aero_dlambda_1s*lambda_1s_it6 - lambda_0_it6*tmp800 + lambda_1c_it6*tmp799 + tmp796*tmp801)
-    r_3_it6 = tmp782*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it6 - lambda_0T_it6*tmp804)
-    J_00_it6 = tmp782*(-dC_T_dlambda_0*tmp805 + dC_T_dlambda_0 + 32.0*(lambda_0_it6*lambda_0_it6*lambda_0_it6)*tmp747/(tmp751*tmp751) - 2.0*lambda_0_it6*tmp747*tmp752 + lambda_0_it6*tmp773*tmp811 + lambda_1s_it6*tmp823*tmp825 + tmp774 + tmp812*tmp818 + tmp812*tmp819 - tmp818*tmp820 + tmp818*tmp824 - tmp819*tmp820 + tmp819*tmp824 - tmp821*tmp823)
-    J_01_it6 = tmp782*(-dC_T_dlambda_1s*tmp805 + dC_T_dlambda_1s + tmp781)
-    J_02_it6 = tmp782*(-dC_T_dlambda_1c*tmp805 + dC_T_dlambda_1c - tmp778)
-    J_10_it6 = -tmp797*(dC_L_aero_dlambda_0*s_Omega + tmp780*tmp832 + tmp780*tmp833 + tmp792 + tmp793*tmp836 + tmp801*(-tmp813 + tmp814 + tmp815) + tmp825*tmp834 + tmp826*tmp828 + tmp826*tmp830 + tmp826*tmp831 + tmp828*tmp835 + tmp830*tmp835 + tmp831*tmp835)
-    J_11_it6 = -tmp797*(dC_L_aero_dlambda_1s*s_Omega + tmp791)
-    J_12_it6 = -tmp797*(dC_L_aero_dlambda_1c*s_Omega + tmp837)
-    J_20_it6 = -tmp797*(dC_M_aero_dlambda_0 - tmp777*tmp832 - tmp777*tmp833 + tmp793*(tmp813 - tmp814 + tmp816) - tmp794*tmp834 - tmp800 + tmp801*tmp836 + tmp828*tmp838 + tmp828*tmp839 + tmp830*tmp838 + tmp830*tmp839 + tmp831*tmp838 + tmp831*tmp839)
-    J_21_it6 = -tmp797*(dC_M_aero_dlambda_1s + tmp837)
-    J_22_it6 = -tmp797*(dC_M_aero_dlambda_1c + tmp799)
-    J_33_it6 = tmp782*(dC_TT_dlambda_0T - 2.0*lambda_0T_it6*tmp802/tmp803 - tmp804)
-    tmp840 = J_11_it6*J_22_it6
-    tmp841 = J_01_it6*J_12_it6
-    tmp842 = J_02_it6*J_21_it6
-    tmp843 = J_12_it6*J_21_it6
-    tmp844 = J_01_it6*J_22_it6
-    tmp845 = J_02_it6*J_11_it6
-    tmp846 = 1.0/((J_00_it6*tmp840 - J_00_it6*tmp843 + J_10_it6*tmp842 - J_10_it6*tmp844 + J_20_it6*tmp841 - J_20_it6*tmp845))
-    tmp847 = J_00_it6*r_2_it6
-    tmp848 = J_20_it6*r_1_it6
-    tmp849 = J_10_it6*r_0_it6
-    lambda_0_it7 = lambda_0_it6 - tmp846*(r_0_it6*tmp840 - r_0_it6*tmp843 + r_1_it6*tmp842 - r_1_it6*tmp844 + r_2_it6*tmp841 - r_2_it6*tmp845)
-    lambda_1s_it7 = lambda_1s_it6 - tmp846*(J_00_it6*J_22_it6*r_1_it6 + J_02_it6*J_10_it6*r_2_it6 - J_02_it6*tmp848 + J_12_it6*J_20_it6*r_0_it6 - J_12_it6*tmp847 - J_22_it6*tmp849)
-    lambda_1c_it7 = lambda_1c_it6 - tmp846*(-J_00_it6*J_21_it6*r_1_it6 - J_01_it6*J_10_it6*r_2_it6 + J_01_it6*tmp848 - J_11_it6*J_20_it6*r_0_it6 + J_11_it6*tmp847 + J_21_it6*tmp849)
-    lambda_0T_it7 = lambda_0T_it6 - r_3_it6/J_33_it6
-    tmp850 = (R_over_h*R_over_h)
-    tmp851 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it7 + dC_T_dlambda_1c*lambda_1c_it7 + dC_T_dlambda_1s*lambda_1s_it7
-    tmp852 = tmp850*tmp851
-    tmp853 = (lambda_0_it7*lambda_0_it7)
-    tmp854 = (mu_x*mu_x)
-    tmp855 = (mu_y*mu_y)
-    tmp856 = 16.0*tmp853 + 16.0*tmp854 + 16.0*tmp855 + 1.0/62500000000000000000000.0
-    tmp857 = 1.0/(tmp856)
-    tmp858 = tmp853*tmp857
-    tmp859 = lambda_0_it7 - mu_z
-    tmp860 = tmp854 + tmp855 + (tmp859*tmp859) + 1.0/1000000000000000000000000.0
-    tmp861 = math.sqrt(tmp860)
-    tmp862 = abs(tmp859)
-    tmp863 = tmp861 + tmp862
-    tmp864 = 1.0/(tmp863*tmp863)
-    tmp865 = tmp854*tmp864
-    tmp866 = tmp855*tmp864
-    tmp867 = tmp865 + tmp866
-    tmp868 = tmp867 - 1.0
-    tmp869 = 4096.0*tmp865
-    tmp870 = (math.pi*math.pi)
-    tmp871 = 225.0*tmp870
-    tmp872 = tmp865*tmp871 - tmp869 + 4096.0
-    tmp873 = 4096.0*tmp866
-    tmp874 = tmp866*tmp871 - tmp873
-    tmp875 = tmp872 + tmp874
-    tmp876 = 1.0/(tmp875)
-    tmp877 = tmp861*tmp876
-    tmp878 = 8192.0*tmp877
-    tmp879 = tmp868*tmp878
-    tmp880 = 960.0*math.pi
-    tmp881 = tmp880/tmp863
-    tmp882 = mu_x*tmp881
-    tmp883 = tmp877*tmp882
-    tmp884 = mu_y*s_Omega
-    tmp885 = tmp881*tmp884
-    tmp886 = tmp877*tmp885
-    tmp887 = (3.0/8.0)*math.pi
-    tmp888 = tmp872 + tmp873
-    tmp889 = 1.0/(tmp861)
-    tmp890 = tmp862*tmp889
-    tmp891 = lambda_0_it7*tmp890 + tmp861
-    tmp892 = tmp876*tmp891
-    tmp893 = tmp867 + 1.0
-    tmp894 = (1.0/2.0)/tmp893
-    tmp895 = tmp892*tmp894
-    tmp896 = tmp888*tmp895
-    tmp897 = tmp885*tmp892
-    tmp898 = lambda_1c_it7*tmp895
-    tmp899 = mu_x*tmp864
-    tmp900 = tmp884*(225.0*tmp870 - 8192.0)
-    tmp901 = tmp899*tmp900
-    tmp902 = (45.0/16.0)*math.pi
-    tmp903 = tmp869 + tmp874 + 4096.0
-    tmp904 = tmp895*tmp903
-    tmp905 = tmp882*tmp892
-    tmp906 = lambda_1s_it7*tmp895
-    tmp907 = lambda_0T_it7 - mu_zT
-    tmp908 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp907*tmp907) + 1.0/1000000000000000000000000.0)
-    tmp909 = 2.0*tmp908
-    tmp910 = tmp850*tmp858
-    tmp911 = (0.0 if tmp859 == 0 else math.copysign(1, tmp859))
-    tmp912 = tmp859*tmp889
-    tmp913 = (-2.0*tmp911 - 2.0*tmp912)/(tmp863*tmp863*tmp863)
-    tmp914 = tmp854*tmp913
-    tmp915 = tmp855*tmp913
-    tmp916 = tmp914 + tmp915
-    tmp917 = 8192.0*lambda_0_it7*tmp868
-    tmp918 = 4096.0*tmp914
-    tmp919 = 4096.0*tmp915
-    tmp920 = tmp871*tmp914
-    tmp921 = tmp871*tmp915
-    tmp922 = (tmp918 + tmp919 - tmp920 - tmp921)/(tmp875*tmp875)
-    tmp923 = tmp861*tmp922
-    tmp924 = tmp876*tmp912
-    tmp925 = lambda_1c_it7*tmp882
-    tmp926 = lambda_1c_it7*tmp899
-    tmp927 = tmp880*(-tmp911 - tmp912)
-    tmp928 = tmp877*tmp927
-    tmp929 = lambda_1s_it7*tmp885
-    tmp930 = tmp864*tmp884
-    tmp931 = lambda_1s_it7*tmp888
-    tmp932 = tmp876*(-lambda_0_it7*tmp859*tmp862/tmp860**(3.0/2.0) + lambda_0_it7*tmp889*tmp911 + tmp890 + tmp912)
-    tmp933 = tmp894*tmp932
-    tmp934 = tmp891*tmp922
-    tmp935 = tmp894*tmp934
-    tmp936 = -1.0/2.0*tmp892*tmp916/(tmp893*tmp893)
-    tmp937 = lambda_0_it7*tmp932
-    tmp938 = lambda_0_it7*tmp934
-    tmp939 = lambda_0_it7*tmp892*tmp927
-    tmp940 = tmp900*tmp926
-    tmp941 = mu_x*tmp900*tmp913
-    tmp942 = tmp895*tmp901
-    tmp943 = lambda_1c_it7*tmp903
-    tmp944 = lambda_1s_it7*tmp901
-    r_0_it7 = tmp887*(lambda_0_it7*tmp879 - lambda_1c_it7*tmp883 + lambda_1s_it7*tmp886 + tmp851 - tmp852*tmp858)
-    r_1_it7 = -tmp902*(lambda_0_it7*tmp897 + lambda_1s_it7*tmp896 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it7 + dC_L_aero_dlambda_1c*lambda_1c_it7 + dC_L_aero_dlambda_1s*lambda_1s_it7) + tmp898*tmp901)
-    r_2_it7 = -tmp902*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it7 + dC_M_aero_dlambda_1c*lambda_1c_it7 + dC_M_aero_dlambda_1s*lambda_1s_it7 - lambda_0_it7*tmp905 + lambda_1c_it7*tmp904 + tmp901*tmp906)
-    r_3_it7 = tmp887*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it7 - lambda_0T_it7*tmp909)
-    J_00_it7 = tmp887*(-dC_T_dlambda_0*tmp910 + dC_T_dlambda_0 + 32.0*(lambda_0_it7*lambda_0_it7*lambda_0_it7)*tmp852/(tmp856*tmp856) - 2.0*lambda_0_it7*tmp852*tmp857 + lambda_0_it7*tmp878*tmp916 + lambda_1s_it7*tmp928*tmp930 + tmp879 + tmp917*tmp923 + tmp917*tmp924 - tmp923*tmp925 + tmp923*tmp929 - tmp924*tmp925 + tmp924*tmp929 - tmp926*tmp928)
-    J_01_it7 = tmp887*(-dC_T_dlambda_1s*tmp910 + dC_T_dlambda_1s + tmp886)
-    J_02_it7 = tmp887*(-dC_T_dlambda_1c*tmp910 + dC_T_dlambda_1c - tmp883)
-    J_10_it7 = -tmp902*(dC_L_aero_dlambda_0*s_Omega + tmp885*tmp937 + tmp885*tmp938 + tmp897 + tmp898*tmp941 + tmp906*(-tmp918 + tmp919 + tmp920) + tmp930*tmp939 + tmp931*tmp933 + tmp931*tmp935 + tmp931*tmp936 + tmp933*tmp940 + tmp935*tmp940 + tmp936*tmp940)
-    J_11_it7 = -tmp902*(dC_L_aero_dlambda_1s*s_Omega + tmp896)
-    J_12_it7 = -tmp902*(dC_L_aero_dlambda_1c*s_Omega + tmp942)
-    J_20_it7 = -tmp902*(dC_M_aero_dlambda_0 - tmp882*tmp937 - tmp882*tmp938 + tmp898*(tmp918 - tmp919 + tmp921) - tmp899*tmp939 - tmp905 + tmp906*tmp941 + tmp933*tmp943 + tmp933*tmp944 + tmp935*tmp943 + tmp935*tmp944 + tmp936*tmp943 + tmp936*tmp944)
-    J_21_it7 = -tmp902*(dC_M_aero_dlambda_1s + tmp942)
-    J_22_it7 = -tmp902*(dC_M_aero_dlambda_1c + tmp904)
-    J_33_it7 = tmp887*(dC_TT_dlambda_0T - 2.0*lambda_0T_it7*tmp907/tmp908 - tmp909)
-    tmp945 = J_11_it7*J_22_it7
-    tmp946 = J_01_it7*J_12_it7
-    tmp947 = J_02_it7*J_21_it7
-    tmp948 = J_12_it7*J_21_it7
-    tmp949 = J_01_it7*J_22_it7
-    tmp950 = J_02_it7*J_11_it7
-    tmp951 = 1.0/((J_00_it7*tmp945 - J_00_it7*tmp948 + J_10_it7*tmp947 - J_10_it7*tmp949 + J_20_it7*tmp946 - J_20_it7*tmp950))
-    tmp952 = J_00_it7*r_2_it7
-    tmp953 = J_20_it7*r_1_it7
-    tmp954 = J_10_it7*r_0_it7
-    lambda_0_it8 = lambda_0_it7 - tmp951*(r_0_it7*tmp945 - r_0_it7*tmp948 + r_1_it7*tmp947 - r_1_it7*tmp949 + r_2_it7*tmp946 - r_2_it7*tmp950)
-    lambda_1s_it8 = lambda_1s_it7 - tmp951*(J_00_it7*J_22_it7*r_1_it7 + J_02_it7*J_10_it7*r_2_it7 - J_02_it7*tmp953 + J_12_it7*J_20_it7*r_0_it7 - J_12_it7*tmp952 - J_22_it7*tmp954)
-    lambda_1c_it8 = lambda_1c_it7 - tmp951*(-J_00_it7*J_21_it7*r_1_it7 - J_01_it7*J_10_it7*r_2_it7 + J_01_it7*tmp953 - J_11_it7*J_20_it7*r_0_it7 + J_11_it7*tmp952 + J_21_it7*tmp954)
-    lambda_0T_it8 = lambda_0T_it7 - r_3_it7/J_33_it7
-    lambda_0 = lambda_0_it8
-    lambda_1s = lambda_1s_it8
-    lambda_1c = lambda_1c_it8
-    lambda_0T = lambda_0T_it8
-    tmp955 = (lambda_0_it8*lambda_0_it8)
-    tmp956 = (mu_x*mu_x)
-    tmp957 = (mu_y*mu_y)
-    tmp958 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it8 + dC_T_dlambda_1c*lambda_1c_it8 + dC_T_dlambda_1s*lambda_1s_it8
-    tmp959 = lambda_0_it8 - mu_z
-    tmp960 = math.sqrt(tmp956 + tmp957 + (tmp959*tmp959) + 1.0/1000000000000000000000000.0)
-    tmp961 = abs(tmp959)
-    tmp962 = tmp960 + tmp961
-    tmp963 = 1.0/(tmp962*tmp962)
-    tmp964 = tmp956*tmp963
-    tmp965 = tmp957*tmp963
-    tmp966 = tmp964 + tmp965
-    tmp967 = 4096.0*tmp964
-    tmp968 = (math.pi*math.pi)
-    tmp969 = 225.0*tmp968
-    tmp970 = tmp964*tmp969 - tmp967 + 4096.0
-    tmp971 = 4096.0*tmp965
-    tmp972 = tmp965*tmp969 - tmp971
-    tmp973 = 1.0/((tmp970 + tmp972))
-    tmp974 = tmp960*tmp973
-    tmp975 = 960.0*math.pi/tmp962
-    tmp976 = mu_x*tmp975
-    tmp977 = mu_y*s_Omega
-    tmp978 = tmp975*tmp977
-    tmp979 = (3.0/8.0)*math.pi
-    tmp980 = tmp973*(lambda_0_it8*tmp961/tmp960 + tmp960)
-    tmp981 = (1.0/2.0)*tmp980/(tmp966 + 1.0)
-    tmp982 = lambda_1s_it8*tmp981
-    tmp983 = lambda_0_it8*tmp980
-    tmp984 = lambda_1c_it8*tmp981
-    tmp985 = mu_x*tmp963*tmp977*(225.0*tmp968 - 8192.0)
-    tmp986 = (45.0/16.0)*math.pi
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0, dC_L_aero_dlambda_0, ... (14 entries)
+    (
+        C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0,
+        dC_L_aero_dlambda_0, dC_L_aero_dlambda_1s, dC_L_aero_dlambda_1c, C_M_aero_at_0,
+        dC_M_aero_dlambda_0, dC_M_aero_dlambda_1s, dC_M_aero_dlambda_1c, C_TT_at_0,
+        dC_TT_dlambda_0T,
+    ) = _stage_C_T_at_0(
+        state, params, K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, beta_0_p,
+        beta_1c_p, beta_1s_p, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, rho,
+    )
+    # --- stage: lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0
+    (
+        lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0,
+    ) = _stage_lambda_0_it0(
+        C_TT_at_0, C_T_at_0, mu_z, mu_zT,
+    )
+    # --- stage: r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, ... (14 entries)
+    (
+        r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0,
+        J_12_it0, J_20_it0, J_21_it0, J_22_it0, J_33_it0,
+    ) = _stage_r_0_it0(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1
+    (
+        lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1,
+    ) = _stage_lambda_0_it1(
+        J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0, J_12_it0, J_20_it0, J_21_it0, J_22_it0,
+        J_33_it0, lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, r_0_it0, r_1_it0,
+        r_2_it0, r_3_it0,
+    )
+    # --- stage: r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, ... (14 entries)
+    (
+        r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1,
+        J_12_it1, J_20_it1, J_21_it1, J_22_it1, J_33_it1,
+    ) = _stage_r_0_it1(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2
+    (
+        lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2,
+    ) = _stage_lambda_0_it2(
+        J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1, J_12_it1, J_20_it1, J_21_it1, J_22_it1,
+        J_33_it1, lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, r_0_it1, r_1_it1,
+        r_2_it1, r_3_it1,
+    )
+    # --- stage: r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, ... (14 entries)
+    (
+        r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2,
+        J_12_it2, J_20_it2, J_21_it2, J_22_it2, J_33_it2,
+    ) = _stage_r_0_it2(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3
+    (
+        lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3,
+    ) = _stage_lambda_0_it3(
+        J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2, J_12_it2, J_20_it2, J_21_it2, J_22_it2,
+        J_33_it2, lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, r_0_it2, r_1_it2,
+        r_2_it2, r_3_it2,
+    )
+    # --- stage: r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, ... (14 entries)
+    (
+        r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3,
+        J_12_it3, J_20_it3, J_21_it3, J_22_it3, J_33_it3,
+    ) = _stage_r_0_it3(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4
+    (
+        lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4,
+    ) = _stage_lambda_0_it4(
+        J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3, J_12_it3, J_20_it3, J_21_it3, J_22_it3,
+        J_33_it3, lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, r_0_it3, r_1_it3,
+        r_2_it3, r_3_it3,
+    )
+    # --- stage: r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, ... (14 entries)
+    (
+        r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4,
+        J_12_it4, J_20_it4, J_21_it4, J_22_it4, J_33_it4,
+    ) = _stage_r_0_it4(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5
+    (
+        lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5,
+    ) = _stage_lambda_0_it5(
+        J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4, J_12_it4, J_20_it4, J_21_it4, J_22_it4,
+        J_33_it4, lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, r_0_it4, r_1_it4,
+        r_2_it4, r_3_it4,
+    )
+    # --- stage: r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, ... (14 entries)
+    (
+        r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5,
+        J_12_it5, J_20_it5, J_21_it5, J_22_it5, J_33_it5,
+    ) = _stage_r_0_it5(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6
+    (
+        lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6,
+    ) = _stage_lambda_0_it6(
+        J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5, J_12_it5, J_20_it5, J_21_it5, J_22_it5,
+        J_33_it5, lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, r_0_it5, r_1_it5,
+        r_2_it5, r_3_it5,
+    )
+    # --- stage: r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, ... (14 entries)
+    (
+        r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6,
+        J_12_it6, J_20_it6, J_21_it6, J_22_it6, J_33_it6,
+    ) = _stage_r_0_it6(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7
+    (
+        lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7,
+    ) = _stage_lambda_0_it7(
+        J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6, J_12_it6, J_20_it6, J_21_it6, J_22_it6,
+        J_33_it6, lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, r_0_it6, r_1_it6,
+        r_2_it6, r_3_it6,
+    )
+    # --- stage: r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, ... (14 entries)
+    (
+        r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7,
+        J_12_it7, J_20_it7, J_21_it7, J_22_it7, J_33_it7,
+    ) = _stage_r_0_it7(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8
+    (
+        lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8,
+    ) = _stage_lambda_0_it8(
+        J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7, J_12_it7, J_20_it7, J_21_it7, J_22_it7,
+        J_33_it7, lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, r_0_it7, r_1_it7,
+        r_2_it7, r_3_it7,
+    )
+    # --- stage: lambda_0, lambda_1s, lambda_1c, lambda_0T
+    (
+        lambda_0, lambda_1s, lambda_1c, lambda_0T,
+    ) = _stage_lambda_0(
+        lambda_0T_it8, lambda_0_it8, lambda_1c_it8, lambda_1s_it8,
+    )
+    # --- outputs
+    tmp0 = (lambda_0_it8*lambda_0_it8)
+    tmp1 = (mu_x*mu_x)
+    tmp2 = (mu_y*mu_y)
+    tmp3 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it8 + dC_T_dlambda_1c*lambda_1c_it8 + dC_T_dlambda_1s*lambda_1s_it8
+    tmp4 = lambda_0_it8 - mu_z
+    tmp5 = math.sqrt(tmp1 + tmp2 + (tmp4*tmp4) + 1.0/1000000000000000000000000.0)
+    tmp6 = abs(tmp4)
+    tmp7 = tmp5 + tmp6
+    tmp8 = 1.0/(tmp7*tmp7)
+    tmp9 = tmp1*tmp8
+    tmp10 = tmp2*tmp8
+    tmp11 = tmp10 + tmp9
+    tmp12 = 4096.0*tmp9
+    tmp13 = (math.pi*math.pi)
+    tmp14 = 225.0*tmp13
+    tmp15 = -tmp12 + tmp14*tmp9 + 4096.0
+    tmp16 = 4096.0*tmp10
+    tmp17 = tmp10*tmp14 - tmp16
+    tmp18 = 1.0/((tmp15 + tmp17))
+    tmp19 = tmp18*tmp5
+    tmp20 = 960.0*math.pi/tmp7
+    tmp21 = mu_x*tmp20
+    tmp22 = mu_y*s_Omega
+    tmp23 = tmp20*tmp22
+    tmp24 = (3.0/8.0)*math.pi
+    tmp25 = tmp18*(lambda_0_it8*tmp6/tmp5 + tmp5)
+    tmp26 = (1.0/2.0)*tmp25/(tmp11 + 1.0)
+    tmp27 = lambda_1s_it8*tmp26
+    tmp28 = lambda_0_it8*tmp25
+    tmp29 = lambda_1c_it8*tmp26
+    tmp30 = mu_x*tmp22*tmp8*(225.0*tmp13 - 8192.0)
+    tmp31 = (45.0/16.0)*math.pi
     out[0] = lambda_0  # lambda_0
     out[1] = lambda_1s  # lambda_1s
     out[2] = lambda_1c  # lambda_1c
     out[3] = lambda_0T  # lambda_0T
-    out[4] = tmp979*(-(R_over_h*R_over_h)*tmp955*tmp958/(16.0*tmp955 + 16.0*tmp956 + 16.0*tmp957 + 1.0/62500000000000000000000.0) + 8192.0*lambda_0_it8*tmp974*(tmp966 - 1.0) - lambda_1c_it8*tmp974*tmp976 + lambda_1s_it8*tmp974*tmp978 + tmp958)  # lambda_0_residual
-    out[5] = -tmp986*(s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it8 + dC_L_aero_dlambda_1c*lambda_1c_it8 + dC_L_aero_dlambda_1s*lambda_1s_it8) + tmp978*tmp983 + tmp982*(tmp970 + tmp971) + tmp984*tmp985)  # lambda_1s_residual
-    out[6] = -tmp986*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it8 + dC_M_aero_dlambda_1c*lambda_1c_it8 + dC_M_aero_dlambda_1s*lambda_1s_it8 - tmp976*tmp983 + tmp982*tmp985 + tmp984*(tmp967 + tmp972 + 4096.0))  # lambda_1c_residual
-    out[7] = tmp979*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it8 - 2.0*lambda_0T_it8*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T_it8 - mu_zT)*(lambda_0T_it8 - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_residual
+    out[4] = tmp24*(-(R_over_h*R_over_h)*tmp0*tmp3/(16.0*tmp0 + 16.0*tmp1 + 16.0*tmp2 + 1.0/62500000000000000000000.0) + 8192.0*lambda_0_it8*tmp19*(tmp11 - 1.0) - lambda_1c_it8*tmp19*tmp21 + lambda_1s_it8*tmp19*tmp23 + tmp3)  # lambda_0_residual
+    out[5] = -tmp31*(s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it8 + dC_L_aero_dlambda_1c*lambda_1c_it8 + dC_L_aero_dlambda_1s*lambda_1s_it8) + tmp23*tmp28 + tmp27*(tmp15 + tmp16) + tmp29*tmp30)  # lambda_1s_residual
+    out[6] = -tmp31*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it8 + dC_M_aero_dlambda_1c*lambda_1c_it8 + dC_M_aero_dlambda_1s*lambda_1s_it8 - tmp21*tmp28 + tmp27*tmp30 + tmp29*(tmp12 + tmp17 + 4096.0))  # lambda_1c_residual
+    out[7] = tmp24*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it8 - 2.0*lambda_0T_it8*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T_it8 - mu_zT)*(lambda_0T_it8 - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_residual
 
 
 @njit(cache=True, fastmath=True)
@@ -12278,151 +10755,32 @@ def aircraft_quasi_steady_flap(state, demand, params, out):
 
     Operations after cse: 303
     """
-    u = state[0]  # forward_velocity [m/s]
-    v = state[1]  # lateral_velocity [m/s]
-    w = state[2]  # vertical_velocity [m/s]
-    p = state[3]  # roll_rate [rad/s]
-    q = state[4]  # pitch_rate [rad/s]
-    r = state[5]  # yaw_rate [rad/s]
-    Phi = state[6]  # roll_attitude [rad]
-    Theta = state[7]  # pitch_attitude [rad]
-    z_E = state[11]  # down_position [m]
-    lambda_0 = state[12]  # uniform_inflow [1]
-    lambda_1s = state[13]  # lateral_inflow [1]
-    lambda_1c = state[14]  # longitudinal_inflow [1]
-    Omega = state[16]  # rotor_speed [rad/s]
-    theta_0 = state[19]  # collective_pitch [rad]
-    theta_1s = state[20]  # longitudinal_cyclic [rad]
-    theta_1c = state[21]  # lateral_cyclic [rad]
-    h_G = params[6]  # ground_elevation [m]
-    R = params[7]  # rotor_radius [m]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    tmp11 = s_Omega*tmp10
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = 0.0
-    beta_1c_p = 0.0
-    beta_1s_p = 0.0
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp11*(l_T*q + w)
-    mu_zT = -tmp11*(h_T*p - l_T*r + v)
-    tmp12 = math.tan(delta_3T)
-    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp14 = (1.0/8.0)*tmp13
-    tmp15 = tmp12*tmp14
-    tmp16 = (mu_xT*mu_xT)
-    tmp17 = (mu_yT*mu_yT)
-    tmp18 = (1.0/6.0)*tmp13
-    tmp19 = mu_yT*s_Omega
-    tmp20 = tmp18*tmp19
-    tmp21 = mu_xT*tmp18
-    tmp22 = tmp12*tmp13
-    tmp23 = (1.0/3.0)*tmp22
-    tmp24 = (1.0/16.0)*tmp13
-    tmp25 = tmp16*tmp24
-    tmp26 = (3.0/16.0)*tmp22
-    tmp27 = mu_xT*tmp19
-    tmp28 = tmp14*tmp27
-    tmp29 = tmp17*tmp24
-    tmp30 = tmp15*tmp27 + tmp25 - tmp29
-    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
-    K_T01 = tmp12*tmp20
-    K_T02 = tmp12*tmp21
-    K_T10 = tmp19*tmp23 + tmp21
-    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
-    K_T12 = tmp14 + tmp30
-    K_T20 = mu_xT*tmp23 - tmp20
-    K_T21 = -tmp14 + tmp30
-    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
-    tmp31 = 1.0/(I_beta)
-    tmp32 = K_beta*tmp31/(Omega*Omega)
-    tmp33 = (R*R*R*R)
-    tmp34 = a_0*c*rho*tmp31*tmp33
-    tmp35 = (1.0/6.0)*tmp34
-    tmp36 = mu_x*tmp35
-    tmp37 = (1.0/8.0)*tmp34
-    tmp38 = mu_y*s_Omega
-    tmp39 = mu_x*tmp38
-    tmp40 = tmp37*tmp39
-    tmp41 = (mu_y*mu_y)
-    tmp42 = (1.0/16.0)*tmp34
-    tmp43 = tmp41*tmp42
-    tmp44 = (mu_x*mu_x)
-    tmp45 = tmp42*tmp44
-    tmp46 = tmp35*tmp38
-    tmp47 = theta_0*tmp37
-    tmp48 = theta_tw*tmp34
-    tmp49 = mu_x*tmp34
-    tmp50 = (1.0/12.0)*tmp49
-    tmp51 = (1.0/12.0)*tmp48
-    tmp52 = tmp34*tmp38
-    tmp53 = (1.0/12.0)*tmp52
-    tmp54 = p_bar_h*s_Omega
-    tmp55 = theta_1c*tmp37
-    tmp56 = (3.0/16.0)*tmp34
-    tmp57 = (1.0/4.0)*tmp52
-    tmp58 = (1.0/3.0)*theta_0
-    tmp59 = (1.0/4.0)*tmp48
-    tmp60 = theta_1s*tmp37
-    tmp61 = (1.0/4.0)*tmp49
-    K_00 = tmp32 + 1.0
-    K_01 = 0.0
-    K_02 = 0.0
-    K_10 = tmp36
-    K_11 = tmp32 + tmp40
-    K_12 = tmp37 - tmp43 + tmp45
-    K_20 = -tmp46
-    K_21 = (1.0/16.0)*a_0*c*rho*tmp31*tmp33*tmp44 - tmp37 - tmp43
-    K_22 = tmp32 - tmp40
-    f_0 = -lambda_0*tmp35 - lambda_1c*tmp53 - lambda_1s*tmp50 + mu_z*tmp35 + q_bar_h*tmp53 + theta_1c*tmp46 + theta_1s*tmp36 + tmp41*tmp47 + tmp41*tmp51 + tmp44*tmp47 + tmp44*tmp51 + tmp47 + (1.0/10.0)*tmp48 + tmp50*tmp54
-    f_1 = -lambda_0*tmp57 - lambda_1c*tmp37 + mu_z*tmp57 + q_bar_h*tmp37 + theta_1c*tmp41*tmp56 + theta_1c*tmp45 + tmp38*tmp59 + tmp39*tmp60 + tmp52*tmp58 + 2.0*tmp54 + tmp55
-    f_2 = -lambda_0*tmp61 - lambda_1s*tmp37 + mu_x*tmp59 + mu_z*tmp61 - 2.0*q_bar_h + theta_1s*tmp43 + theta_1s*tmp44*tmp56 + tmp37*tmp54 + tmp39*tmp55 + tmp49*tmp58 + tmp60
-    tmp62 = K_11*K_22
-    tmp63 = K_01*K_12
-    tmp64 = K_02*K_21
-    tmp65 = K_12*K_21
-    tmp66 = K_01*K_22
-    tmp67 = K_02*K_11
-    tmp68 = 1.0/((K_00*tmp62 - K_00*tmp65 + K_10*tmp64 - K_10*tmp66 + K_20*tmp63 - K_20*tmp67))
-    tmp69 = K_00*f_2
-    tmp70 = K_20*f_1
-    tmp71 = K_10*f_0
-    beta_0 = tmp68*(f_0*tmp62 - f_0*tmp65 + f_1*tmp64 - f_1*tmp66 + f_2*tmp63 - f_2*tmp67)
-    beta_1c = tmp68*(K_00*K_22*f_1 + K_02*K_10*f_2 - K_02*tmp70 + K_12*K_20*f_0 - K_12*tmp69 - K_22*tmp71)
-    beta_1s = tmp68*(-K_00*K_21*f_1 - K_01*K_10*f_2 + K_01*tmp70 - K_11*K_20*f_0 + K_11*tmp69 + K_21*tmp71)
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho_2(
+        state, params,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: K_00, K_01, K_02, K_10, K_11, K_12, ... (12 entries)
+    (
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    ) = _stage_K_00(
+        state, params, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, rho,
+    )
+    # --- stage: beta_0, beta_1c, beta_1s
+    (
+        beta_0, beta_1c, beta_1s,
+    ) = _stage_beta_0(
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    )
+    # --- outputs
     out[0] = beta_0  # beta_0
     out[1] = beta_1c  # beta_1c
     out[2] = beta_1s  # beta_1s
@@ -12610,587 +10968,82 @@ def aircraft_outputs(state, demand, params, out):
     theta_0T = state[28]  # tail_rotor_collective [rad]
     M_a = params[0]  # mass [kg]
     g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
-    N_b = params[9]  # blade_count [1]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
     k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     P_max = params[128]  # engine_power_available [W]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    tmp11 = s_Omega*tmp10
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp11*(l_T*q + w)
-    mu_zT = -tmp11*(h_T*p - l_T*r + v)
-    tmp12 = math.tan(delta_3T)
-    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp14 = (1.0/8.0)*tmp13
-    tmp15 = tmp12*tmp14
-    tmp16 = (mu_xT*mu_xT)
-    tmp17 = (mu_yT*mu_yT)
-    tmp18 = (1.0/6.0)*tmp13
-    tmp19 = mu_yT*s_Omega
-    tmp20 = tmp18*tmp19
-    tmp21 = mu_xT*tmp18
-    tmp22 = tmp12*tmp13
-    tmp23 = (1.0/3.0)*tmp22
-    tmp24 = (1.0/16.0)*tmp13
-    tmp25 = tmp16*tmp24
-    tmp26 = (3.0/16.0)*tmp22
-    tmp27 = mu_xT*tmp19
-    tmp28 = tmp14*tmp27
-    tmp29 = tmp17*tmp24
-    tmp30 = tmp15*tmp27 + tmp25 - tmp29
-    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
-    K_T01 = tmp12*tmp20
-    K_T02 = tmp12*tmp21
-    K_T10 = tmp19*tmp23 + tmp21
-    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
-    K_T12 = tmp14 + tmp30
-    K_T20 = mu_xT*tmp23 - tmp20
-    K_T21 = -tmp14 + tmp30
-    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
-    tmp31 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp32 = (1.0/6.0)*tmp31
-    tmp33 = theta_0T*tmp31
-    tmp34 = (1.0/8.0)*tmp33
-    tmp35 = (1.0/4.0)*tmp31
-    tmp36 = mu_yT*s_Omega
-    tmp37 = tmp35*tmp36
-    tmp38 = (1.0/3.0)*tmp33
-    tmp39 = mu_xT*tmp35
-    f_T0 = -lambda_0T*tmp32 + (mu_xT*mu_xT)*tmp34 + (mu_yT*mu_yT)*tmp34 + mu_zT*tmp32 + tmp34
-    f_T1 = -lambda_0T*tmp37 + mu_zT*tmp37 + tmp36*tmp38
-    f_T2 = -lambda_0T*tmp39 + mu_xT*tmp38 + mu_zT*tmp39
-    tmp40 = K_T11*K_T22
-    tmp41 = K_T01*K_T12
-    tmp42 = K_T02*K_T21
-    tmp43 = K_T12*K_T21
-    tmp44 = K_T01*K_T22
-    tmp45 = K_T02*K_T11
-    tmp46 = 1.0/((K_T00*tmp40 - K_T00*tmp43 + K_T10*tmp42 - K_T10*tmp44 + K_T20*tmp41 - K_T20*tmp45))
-    tmp47 = K_T00*f_T2
-    tmp48 = K_T20*f_T1
-    tmp49 = K_T10*f_T0
-    beta_0T = tmp46*(f_T0*tmp40 - f_T0*tmp43 + f_T1*tmp42 - f_T1*tmp44 + f_T2*tmp41 - f_T2*tmp45)
-    beta_1cT = tmp46*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp48 + K_T12*K_T20*f_T0 - K_T12*tmp47 - K_T22*tmp49)
-    beta_1sT = tmp46*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp48 - K_T11*K_T20*f_T0 + K_T11*tmp47 + K_T21*tmp49)
-    tmp50 = 1.0/(math.pi)
-    tmp51 = (1.0/4.0)*tmp50
-    tmp52 = N_b*a_0*c/R
-    tmp53 = tmp51*tmp52
-    tmp54 = tmp50*tmp52
-    tmp55 = (1.0/6.0)*tmp54
-    tmp56 = (1.0/8.0)*tmp54
-    tmp57 = theta_tw*tmp56
-    tmp58 = mu_x*tmp56
-    tmp59 = (mu_x*mu_x)
-    tmp60 = theta_0*tmp53
-    tmp61 = (mu_y*mu_y)
-    tmp62 = mu_y*s_Omega
-    tmp63 = tmp56*tmp62
-    tmp64 = 1.0/(R_T)
-    tmp65 = N_bT*a_0T*c_T*tmp64
-    tmp66 = tmp51*tmp65
-    tmp67 = (mu_xT*mu_xT)
-    tmp68 = (mu_yT*mu_yT)
-    tmp69 = math.tan(delta_3T)
-    tmp70 = beta_0T*tmp69
-    tmp71 = tmp66*tmp70
-    tmp72 = tmp66*tmp69
-    C_T = -beta_0_p*tmp55 - beta_1c_p*tmp63 - beta_1s_p*tmp58 - lambda_0*tmp53 - lambda_1c*tmp63 - lambda_1s*tmp58 + mu_x*theta_1s*tmp53 + mu_z*tmp53 + p_bar_h*s_Omega*tmp58 + q_bar_h*tmp63 + theta_0*tmp55 + theta_1c*tmp53*tmp62 + tmp57*tmp59 + tmp57*tmp61 + tmp57 + tmp59*tmp60 + tmp60*tmp61
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp50*tmp64 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp67 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp68 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64 - beta_1cT*mu_yT*s_Omega*tmp72 - beta_1sT*mu_xT*tmp72 - lambda_0T*tmp66 - 1.0/6.0*tmp50*tmp65*tmp70 - tmp67*tmp71 - tmp68*tmp71
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp73 = 1.0/(math.pi)
-    tmp74 = (1.0/16.0)*tmp73
-    tmp75 = 1.0/(R)
-    tmp76 = c*tmp75
-    tmp77 = N_b*tmp76
-    tmp78 = a_0*tmp77
-    tmp79 = p_bar_h*tmp78
-    tmp80 = tmp74*tmp79
-    tmp81 = beta_0*mu_y
-    tmp82 = tmp73*tmp78
-    tmp83 = (1.0/12.0)*tmp82
-    tmp84 = tmp81*tmp83
-    tmp85 = N_b*beta_1c
-    tmp86 = a_0*tmp76
-    tmp87 = tmp74*tmp86
-    tmp88 = tmp85*tmp87
-    tmp89 = tmp74*tmp78
-    tmp90 = s_Omega*theta_1s*tmp89
-    tmp91 = (mu_x*mu_x)
-    tmp92 = (1.0/6.0)*theta_0
-    tmp93 = tmp82*tmp92
-    tmp94 = mu_x*s_Omega
-    tmp95 = (1.0/8.0)*tmp73
-    tmp96 = tmp78*tmp95
-    tmp97 = mu_x*tmp96
-    tmp98 = s_Omega*tmp97
-    tmp99 = N_b*beta_1s
-    tmp100 = mu_x*mu_y
-    tmp101 = theta_1c*tmp89
-    tmp102 = (mu_y*mu_y)
-    tmp103 = (1.0/32.0)*tmp102
-    tmp104 = tmp73*tmp86
-    tmp105 = tmp104*tmp85
-    tmp106 = s_Omega*tmp105
-    tmp107 = theta_1s*tmp82
-    tmp108 = s_Omega*tmp107
-    tmp109 = (3.0/32.0)*tmp91
-    tmp110 = q_bar_h*tmp89
-    tmp111 = tmp104*tmp99
-    tmp112 = tmp103*tmp111
-    tmp113 = theta_1c*tmp82
-    tmp114 = (1.0/32.0)*tmp91
-    tmp115 = (3.0/32.0)*tmp102
-    tmp116 = mu_y*s_Omega
-    tmp117 = mu_y*tmp96
-    tmp118 = s_Omega*tmp117
-    tmp119 = mu_z*tmp118
-    tmp120 = (1.0/4.0)*tmp73
-    tmp121 = delta*tmp120*tmp77
-    tmp122 = (3.0/8.0)*tmp105
-    tmp123 = tmp120*tmp78
-    tmp124 = lambda_0*tmp123
-    tmp125 = beta_0_p*tmp82
-    tmp126 = (1.0/6.0)*tmp125
-    tmp127 = tmp85*tmp86
-    tmp128 = tmp127*tmp95
-    tmp129 = theta_tw*tmp128
-    tmp130 = theta_1s*tmp96
-    tmp131 = mu_z*tmp130
-    tmp132 = beta_0*tmp83
-    tmp133 = tmp120*tmp127
-    tmp134 = mu_z*tmp123
-    tmp135 = (beta_0*beta_0)
-    tmp136 = (beta_1c*beta_1c)
-    tmp137 = (1.0/12.0)*beta_0
-    tmp138 = beta_0_p*tmp83
-    tmp139 = theta_0*tmp83
-    tmp140 = theta_tw*tmp89
-    tmp141 = p_bar_h*tmp111
-    tmp142 = (7.0/32.0)*mu_y
-    tmp143 = beta_0*tmp102
-    tmp144 = (1.0/2.0)*tmp111
-    tmp145 = theta_1c*tmp123
-    tmp146 = theta_0*tmp133
-    tmp147 = mu_x*theta_0
-    tmp148 = tmp120*tmp79
-    tmp149 = mu_x*theta_1s
-    tmp150 = theta_tw*tmp97
-    tmp151 = tmp73*tmp79
-    tmp152 = s_Omega*tmp151
-    tmp153 = (1.0/12.0)*theta_0
-    tmp154 = s_Omega*theta_tw
-    tmp155 = (1.0/32.0)*mu_x
-    tmp156 = tmp105*tmp155
-    tmp157 = tmp111*tmp155
-    tmp158 = tmp113*tmp155
-    tmp159 = mu_y*theta_1c
-    tmp160 = lambda_0*s_Omega
-    tmp161 = (1.0/6.0)*beta_0_p
-    tmp162 = beta_0_p*theta_0
-    tmp163 = theta_tw*tmp138
-    tmp164 = beta_1s_p*tmp107
-    tmp165 = (3.0/32.0)*mu_x
-    tmp166 = lambda_1s*tmp107
-    tmp167 = (5.0/32.0)*tmp106
-    tmp168 = s_Omega*tmp81
-    tmp169 = mu_z*tmp82
-    tmp170 = (3.0/4.0)*tmp169
-    tmp171 = (3.0/8.0)*tmp168
-    tmp172 = tmp151*tmp94
-    tmp173 = tmp123*tmp81
-    tmp174 = s_Omega*tmp99
-    tmp175 = tmp86*tmp95
-    tmp176 = tmp174*tmp175
-    tmp177 = (1.0/32.0)*mu_y
-    tmp178 = tmp105*tmp94
-    tmp179 = beta_1c_p*mu_y
-    tmp180 = (1.0/32.0)*tmp108
-    tmp181 = (1.0/32.0)*tmp113
-    tmp182 = tmp116*tmp181
-    tmp183 = lambda_1c*mu_y
-    tmp184 = tmp104*tmp174
-    tmp185 = tmp142*tmp184
-    tmp186 = tmp120*tmp174*tmp86
-    tmp187 = theta_0*tmp186
-    tmp188 = theta_tw*tmp176
-    tmp189 = (beta_1s*beta_1s)
-    tmp190 = s_Omega*tmp134
-    tmp191 = q_bar_h*s_Omega
-    tmp192 = tmp175*tmp99
-    tmp193 = s_Omega*tmp139
-    tmp194 = tmp105*tmp177
-    tmp195 = (1.0/32.0)*tmp111
-    tmp196 = (3.0/32.0)*tmp113
-    tmp197 = mu_x*tmp81
-    tmp198 = beta_0*tmp94
-    tmp199 = s_Omega*theta_1s
-    tmp200 = tmp108*tmp155
-    tmp201 = tmp181*tmp94
-    tmp202 = beta_0*tmp82
-    tmp203 = tmp135*tmp96
-    tmp204 = tmp136*tmp82
-    tmp205 = tmp189*tmp82
-    tmp206 = (1.0/6.0)*mu_x
-    tmp207 = tmp202*tmp206
-    tmp208 = (1.0/6.0)*tmp81
-    tmp209 = (1.0/2.0)*K_beta
-    tmp210 = 1.0/(R_T)
-    tmp211 = (mu_xT*mu_xT)
-    tmp212 = (mu_yT*mu_yT)
-    tmp213 = N_bT*c_T*tmp210
-    tmp214 = a_0T*tmp213
-    tmp215 = tmp120*tmp214
-    tmp216 = (beta_1cT*beta_1cT)
-    tmp217 = tmp214*tmp74
-    tmp218 = tmp216*tmp217
-    tmp219 = (beta_1sT*beta_1sT)
-    tmp220 = tmp214*tmp73
-    tmp221 = a_0T*tmp213*tmp95
-    tmp222 = (beta_0T*beta_0T)*tmp221
-    tmp223 = (1.0/32.0)*tmp220
-    tmp224 = (3.0/32.0)*tmp220
-    tmp225 = math.tan(delta_3T)
-    tmp226 = lambda_0T*mu_xT
-    tmp227 = (1.0/6.0)*beta_0T
-    tmp228 = tmp220*tmp227
-    tmp229 = mu_yT*s_Omega
-    tmp230 = beta_1cT*tmp229
-    tmp231 = beta_1sT*tmp225
-    tmp232 = mu_xT*tmp225
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp73*tmp75 - mu_z*tmp98 - s_Omega*tmp88 - theta_tw*tmp98 - tmp100*tmp101 - tmp100*tmp87*tmp99 - tmp103*tmp106 - tmp103*tmp108 - tmp108*tmp109 - tmp80 - tmp84 - tmp90 - tmp93*tmp94
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp73*tmp75 - theta_tw*tmp118 - tmp100*tmp90 - tmp101 - tmp110 - tmp112 - tmp113*tmp114 - tmp113*tmp115 - tmp116*tmp93 - tmp119
-    C_H = beta_0_p*tmp133 + beta_1c_p*tmp132 - beta_1c_p*tmp157 + beta_1c_p*tmp158 - beta_1s*tmp116*tmp128 - beta_1s_p*tmp124 - beta_1s_p*tmp126 + beta_1s_p*tmp134 + beta_1s_p*tmp139 + beta_1s_p*tmp140 - beta_1s_p*tmp156 + beta_1s_p*tmp182 + beta_1s_p*tmp185 + lambda_0*tmp122 + lambda_0*tmp130 + lambda_0*tmp150 + lambda_1c*tmp132 - lambda_1c*tmp157 + lambda_1c*tmp158 - lambda_1s*tmp124 - lambda_1s*tmp126 + lambda_1s*tmp134 + lambda_1s*tmp139 + lambda_1s*tmp140 - lambda_1s*tmp156 + lambda_1s*tmp182 + lambda_1s*tmp185 + mu_x*tmp121 + mu_x*tmp163 - mu_y*q_bar_h*tmp167 - mu_y*theta_1s*tmp176 - mu_z*s_Omega*tmp148 - mu_z*tmp122 - mu_z*tmp150 + (1.0/32.0)*p_bar_h*tmp178 - q_bar_h*tmp108*tmp177 - q_bar_h*tmp132 + q_bar_h*tmp157 - q_bar_h*tmp158 - theta_0*tmp171*tmp82 - theta_1c*tmp116*tmp133 - theta_1c*tmp132 + theta_1s*tmp138 - 3.0/32.0*theta_1s*tmp172 - theta_1s*tmp173*tmp94 - tmp100*tmp187 - tmp100*tmp188 - tmp102*tmp129 - tmp102*tmp146 - tmp105*tmp92 + tmp111*tmp137 + tmp124*tmp147 + tmp125*tmp171 - tmp128*tmp149 - tmp129 - tmp131 - tmp134*tmp147 + tmp135*tmp97 + tmp136*tmp97 - tmp141*tmp142 - tmp143*tmp144 - tmp143*tmp145 + tmp148*tmp160 - 1.0/32.0*tmp151*tmp159 - tmp152*tmp153 + tmp152*tmp161 - tmp154*tmp173 - tmp154*tmp80 + (3.0/4.0)*tmp160*tmp81*tmp82 + tmp162*tmp97 + tmp164*tmp165 + tmp165*tmp166 + tmp167*tmp179 + tmp167*tmp183 - tmp168*tmp170 + (1.0/2.0)*tmp178*tmp81 + tmp179*tmp180 + tmp180*tmp183
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp73*tmp75 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp73*tmp75 - beta_0*tmp123*tmp199*tmp91 - beta_1c_p*tmp154*tmp89 - beta_1c_p*tmp190 - beta_1c_p*tmp193 - beta_1c_p*tmp200 - beta_1s_p*tmp194 - beta_1s_p*tmp201 - lambda_0*theta_tw*tmp117 - lambda_1c*tmp154*tmp89 - lambda_1c*tmp190 - lambda_1c*tmp193 - lambda_1c*tmp200 - lambda_1s*tmp194 - lambda_1s*tmp201 - 5.0/32.0*mu_x*tmp141 - mu_y*theta_0*tmp124 - mu_y*tmp121 - mu_y*tmp163 - 3.0/8.0*mu_z*tmp184 - 7.0/32.0*q_bar_h*tmp178 - s_Omega*theta_1c*tmp138 - s_Omega*theta_1s*tmp132 - 3.0/8.0*theta_0*tmp202*tmp94 - theta_1c*tmp128*tmp94 - theta_1c*tmp160*tmp96 - theta_tw*tmp123*tmp198 - tmp100*tmp129 - tmp100*tmp146 - tmp106*tmp137 - tmp117*tmp135 - tmp117*tmp162 - tmp117*tmp189 - tmp124*tmp191 - tmp126*tmp191 - tmp137*tmp151 - tmp144*tmp197 - tmp145*tmp197 - tmp149*tmp186 - tmp159*tmp192 - tmp164*tmp177 - tmp166*tmp177 - tmp170*tmp198 - tmp179*tmp195 - tmp179*tmp196 - tmp183*tmp195 - tmp183*tmp196 - tmp184*tmp92 - tmp187*tmp91 - tmp188*tmp91 - tmp188
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp73*tmp75 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp102*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75*tmp91 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75 - beta_0*tmp111*tmp206 - (beta_0_p*beta_0_p)*tmp96 - (beta_1c_p*beta_1c_p)*tmp89 - beta_1c_p*lambda_1c*tmp96 - beta_1c_p*tmp192 - beta_1c_p*tmp207 - (beta_1s_p*beta_1s_p)*tmp89 - beta_1s_p*lambda_1s*tmp96 - (lambda_0*lambda_0)*tmp123 - lambda_0*mu_x*tmp133 - 1.0/3.0*lambda_0*tmp125 - (lambda_1c*lambda_1c)*tmp89 - lambda_1c*tmp192 - lambda_1c*tmp207 - (lambda_1s*lambda_1s)*tmp89 - mu_x*tmp105*tmp161 - mu_x*tmp131 - mu_y*mu_z*tmp186 - (mu_z*mu_z)*tmp123 - mu_z*theta_tw*tmp96 - (p_bar_h*p_bar_h)*tmp89 - p_bar_h*s_Omega*tmp128 - (q_bar_h*q_bar_h)*tmp89 - q_bar_h*tmp116*tmp139 - theta_1c*tmp110 - theta_1c*tmp112 - theta_1c*tmp119 - theta_1s*tmp100*tmp174*tmp87 - theta_1s*tmp103*tmp105 - theta_1s*tmp88 - theta_tw*tmp110*tmp116 - theta_tw*tmp80*tmp94 - tmp102*tmp203 - tmp103*tmp204 - tmp106*tmp208 - tmp109*tmp204 - tmp114*tmp205 - tmp115*tmp205 - tmp136*tmp89 - tmp151*tmp208 - tmp153*tmp172 - tmp169*tmp92 - tmp189*tmp89 - tmp199*tmp80 - tmp199*tmp84 - tmp203*tmp91
-    L_h = -tmp174*tmp209
-    M_h = -tmp209*tmp85
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp210*tmp225*tmp73 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp210*tmp225*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp210*tmp212*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp210*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp210*tmp225*tmp73 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp210*tmp73 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp219*tmp225*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp211*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp212*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp73 - 1.0/12.0*beta_0T*beta_1cT*tmp220*tmp232 - beta_1cT*tmp211*tmp217*tmp231 - beta_1cT*tmp215*tmp226 - beta_1sT*mu_xT*tmp228 - beta_1sT*mu_zT*tmp215*tmp229 - (lambda_0T*lambda_0T)*tmp215 - lambda_0T*tmp220*tmp225*tmp227 - lambda_0T*tmp221*tmp225*tmp230 - (mu_zT*mu_zT)*tmp215 - 1.0/6.0*mu_zT*theta_0T*tmp220 - tmp211*tmp216*tmp224 - tmp211*tmp219*tmp223 - tmp211*tmp222 - tmp212*tmp216*tmp223 - tmp212*tmp219*tmp224 - tmp212*tmp222 - tmp217*tmp219 - tmp218*tmp229*tmp232 - tmp218 - tmp221*tmp226*tmp231 - tmp228*tmp230
-    tmp233 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp233
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp233
-    tmp234 = math.sin(gamma_s)
-    tmp235 = lambda_0 - mu_z
-    tmp236 = tmp235**8.0
-    tmp237 = Omega*R*lambda_0*tmp236
-    tmp238 = tmp234*tmp237
-    tmp239 = math.cos(gamma_s)
-    tmp240 = h_R*tmp239 - tmp234*x_cg
-    tmp241 = 1.0/(R)
-    tmp242 = mu_x*tmp241
-    tmp243 = tmp235*tmp241
-    tmp244 = (mu_y*mu_y)/(R*R)
-    tmp245 = tmp236 + 1.0e-40
-    tmp246 = k_f/(tmp245 + (((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))))
-    tmp247 = tmp238*tmp246 + u
-    tmp248 = tmp247*abs(tmp247)
-    tmp249 = X_f0*tmp248
-    tmp250 = (v*v)
-    tmp251 = tmp237*tmp239
-    tmp252 = tmp246*tmp251 - w
-    tmp253 = -tmp252
-    tmp254 = (tmp247*tmp247) + (tmp253*tmp253)
-    tmp255 = tmp250 + tmp254
-    tmp256 = math.sqrt(tmp254 + math.exp(-tmp254))
-    tmp257 = 0.76604444311897801*tmp256
-    tmp258 = math.atan2(tmp253, ((tmp247) if (tmp247 > tmp257) else (tmp257)))
-    tmp259 = (tmp258*tmp258)
-    tmp260 = (tmp258*tmp258*tmp258)
-    tmp261 = 1.0/(tmp256)
-    tmp262 = tmp247*tmp261
-    tmp263 = 5.7587704831436314*tmp262 - 4.411474127809771
-    tmp264 = tmp255 + math.exp(-tmp255)
-    tmp265 = tmp250/tmp264
-    tmp266 = 1.3949308436346985 - 3.3761185149839424*tmp265
-    tmp267 = ((1.0) if (tmp262 >= 0.93969262078590843) else (0.0) if (tmp262 <= 0.76604444311897801) else ((tmp263*tmp263*tmp263)*(-86.38155724715447*tmp262 + 6.0*(tmp263*tmp263) + 76.172111917146566)))*((1.0) if (tmp265 <= 0.11697777844051097) else (0.0) if (tmp265 >= 0.41317591116653473) else ((tmp266*tmp266*tmp266)*(50.641777724759135*tmp265 + 6.0*(tmp266*tmp266) - 10.923962654520478)))
-    tmp268 = 1.0/(V_ref_f*V_ref_f)
-    tmp269 = 1.0/(rho_ref_f)
-    tmp270 = rho*tmp268*tmp269
-    tmp271 = tmp270*(tmp249 + tmp267*(-tmp249 + tmp255*(X_f0 + X_f1*tmp258 + X_f2*tmp259 + X_f3*tmp260)))
-    tmp272 = X_ftp00*tmp248
-    tmp273 = (1.0/9.0)*math.pi
-    tmp274 = 1.0/(math.pi)
-    tmp275 = 36.0*tmp274
-    tmp276 = tmp275*(tmp258 + tmp273)
-    tmp277 = 0.2679491924311227*tmp262
-    tmp278 = tmp253*tmp261
-    tmp279 = -tmp278
-    tmp280 = (tmp277 < tmp279)
-    tmp281 = (1.0/12.0)*math.pi
-    tmp282 = tmp275*(tmp258 + tmp281)
-    tmp283 = 0.17632698070846498*tmp262
-    tmp284 = (tmp283 < tmp279)
-    tmp285 = (1.0/18.0)*math.pi
-    tmp286 = tmp275*(tmp258 + tmp285)
-    tmp287 = 0.087488663525924007*tmp262
-    tmp288 = (tmp287 < tmp279)
-    tmp289 = (1.0/36.0)*math.pi
-    tmp290 = tmp275*(tmp258 + tmp289)
-    tmp291 = (tmp278 < 0.0)
-    tmp292 = tmp258*tmp275
-    tmp293 = (tmp287 > tmp278)
-    tmp294 = -tmp289
-    tmp295 = tmp275*(tmp258 + tmp294)
-    tmp296 = (tmp283 > tmp278)
-    tmp297 = -tmp285
-    tmp298 = tmp275*(tmp258 + tmp297)
-    tmp299 = (tmp277 > tmp278)
-    tmp300 = -tmp281
-    tmp301 = tmp275*(tmp258 + tmp300)
-    tmp302 = v/math.sqrt(tmp264)
-    tmp303 = math.asin(((-0.64278760968653925) if (tmp302 < -0.64278760968653925) else (0.64278760968653925) if (tmp302 > 0.64278760968653925) else (tmp302)))
-    tmp304 = (tmp303*tmp303)
-    tmp305 = (tmp303*tmp303*tmp303)
-    tmp306 = Y_f90*v*abs(v)
-    tmp307 = -tmp306
-    tmp308 = tmp247*v
-    tmp309 = Y_f0*tmp248 + Y_f1*tmp308 + tmp307
-    tmp310 = tmp270*(tmp267*(tmp255*(Y_f0 + Y_f1*tmp303 + Y_f2*tmp304 + Y_f3*tmp305) - tmp309) + tmp309)
-    tmp311 = Y_ftp00*tmp248
-    tmp312 = tmp275*(tmp273 + tmp303)
-    tmp313 = (tmp302 < -0.25881904510252074)
-    tmp314 = tmp275*(tmp281 + tmp303)
-    tmp315 = (tmp302 < -0.17364817766693033)
-    tmp316 = tmp275*(tmp285 + tmp303)
-    tmp317 = (tmp302 < -0.087155742747658166)
-    tmp318 = tmp275*(tmp289 + tmp303)
-    tmp319 = (tmp302 < 0.0)
-    tmp320 = -Y_ftp05
-    tmp321 = tmp275*tmp303
-    tmp322 = (tmp302 < 0.087155742747658166)
-    tmp323 = tmp275*(tmp294 + tmp303)
-    tmp324 = (tmp302 < 0.17364817766693033)
-    tmp325 = tmp275*(tmp297 + tmp303)
-    tmp326 = (tmp302 < 0.25881904510252074)
-    tmp327 = tmp275*(tmp300 + tmp303)
-    tmp328 = 18.0*tmp274
-    tmp329 = tmp308*tmp328
-    tmp330 = tmp329*(-Y_ftm05 - tmp320)
-    tmp331 = Z_f90*tmp253*abs(tmp252)
-    tmp332 = -tmp331
-    tmp333 = tmp247*tmp253
-    tmp334 = Z_f0*tmp248 + Z_f1*tmp333 + tmp332
-    tmp335 = tmp270*(tmp267*(tmp255*(Z_f0 + Z_f1*tmp258 + Z_f2*tmp259 + Z_f3*tmp260) - tmp334) + tmp334)
-    tmp336 = Z_ftp00*tmp248
-    tmp337 = -Z_ftp05
-    tmp338 = tmp328*tmp333
-    tmp339 = tmp338*(-Z_ftm05 - tmp337)
-    tmp340 = tmp331*x_fp
-    tmp341 = M_f0*tmp248 + M_f1*tmp333 + tmp340
-    tmp342 = tmp270*(tmp267*(tmp255*(M_f0 + M_f1*tmp258 + M_f2*tmp259 + M_f3*tmp260) - tmp341) + tmp341)
-    tmp343 = -M_ftp05
-    tmp344 = M_ftp00*tmp248 + tmp338*(-M_ftm05 - tmp343) + tmp340
-    tmp345 = -tmp306*x_fs
-    tmp346 = N_f0*tmp248 + N_f1*tmp308 + tmp345
-    tmp347 = tmp270*(tmp267*(tmp255*(N_f0 + N_f1*tmp303 + N_f2*tmp304 + N_f3*tmp305) - tmp346) + tmp346)
-    tmp348 = -N_ftp05
-    tmp349 = N_ftp00*tmp248 + tmp329*(-N_ftm05 - tmp348) + tmp345
-    tmp350 = h_R - h_tp
-    tmp351 = -l_tp + x_cg
-    tmp352 = -tmp234*tmp351 + tmp239*tmp350
-    tmp353 = k_tp/(tmp245 + ((tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))))
-    tmp354 = -h_tp*q + tmp238*tmp353 + u
-    tmp355 = l_tp*q - tmp251*tmp353 + w
-    tmp356 = math.sin(alpha_0tp)
-    tmp357 = math.cos(alpha_0tp)
-    tmp358 = tmp354*tmp356 + tmp355*tmp357
-    tmp359 = tmp354*tmp357 - tmp355*tmp356
-    tmp360 = (tmp358*tmp358) + (tmp359*tmp359)
-    tmp361 = math.sqrt(tmp360 + math.exp(-tmp360))
-    tmp362 = 0.76604444311897801*tmp361
-    tmp363 = math.atan2(tmp358, ((tmp359) if (tmp359 > tmp362) else (tmp362)))
-    tmp364 = 1.0/(tmp361)
-    tmp365 = C_Ntp*tmp358*tmp364
-    tmp366 = tmp359*tmp364
-    tmp367 = 5.7587704831436314*tmp366 - 4.411474127809771
-    tmp368 = (1.0/2.0)*rho
-    tmp369 = S_tp*tmp368*((tmp354*tmp354) + (tmp355*tmp355))*(tmp365 + (a_tp*(c_tp3*(tmp363*tmp363*tmp363) + tmp363) - tmp365)*((1.0) if (tmp366 >= 0.93969262078590843) else (0.0) if (tmp366 <= 0.76604444311897801) else ((tmp367*tmp367*tmp367)*(-86.38155724715447*tmp366 + 6.0*(tmp367*tmp367) + 76.172111917146566))))
-    tmp370 = -h_fn*q + u
-    tmp371 = h_fn*p - l_fn*r + v
-    tmp372 = math.sin(beta_0fn)
-    tmp373 = math.cos(beta_0fn)
-    tmp374 = tmp370*tmp372 + tmp371*tmp373
-    tmp375 = tmp370*tmp373 - tmp371*tmp372
-    tmp376 = (tmp374*tmp374) + (tmp375*tmp375)
-    tmp377 = math.sqrt(tmp376 + math.exp(-tmp376))
-    tmp378 = 0.76604444311897801*tmp377
-    tmp379 = math.atan2(tmp374, ((tmp375) if (tmp375 > tmp378) else (tmp378)))
-    tmp380 = 1.0/(tmp377)
-    tmp381 = C_Nfn*tmp374*tmp380
-    tmp382 = tmp375*tmp380
-    tmp383 = 5.7587704831436314*tmp382 - 4.411474127809771
-    tmp384 = S_fn*tmp368*((tmp370*tmp370) + (tmp371*tmp371))*(tmp381 + (a_fn*(c_fn3*(tmp379*tmp379*tmp379) + tmp379) - tmp381)*((1.0) if (tmp382 >= 0.93969262078590843) else (0.0) if (tmp382 <= 0.76604444311897801) else ((tmp383*tmp383*tmp383)*(-86.38155724715447*tmp382 + 6.0*(tmp383*tmp383) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((X_ftm20 + tmp276*(X_ftm15 - X_ftm20)) if tmp280 else (X_ftm15 + tmp282*(X_ftm10 - X_ftm15)) if tmp284 else (X_ftm10 + tmp286*(X_ftm05 - X_ftm10)) if tmp288 else (X_ftm05 + tmp290*(-X_ftm05 + X_ftp00)) if tmp291 else (X_ftp00 + tmp292*(-X_ftp00 + X_ftp05)) if tmp293 else (X_ftp05 + tmp295*(-X_ftp05 + X_ftp10)) if tmp296 else (X_ftp10 + tmp298*(-X_ftp10 + X_ftp15)) if tmp299 else (X_ftp15 + tmp301*(-X_ftp15 + X_ftp20))) - tmp272) + tmp272) - tmp271) + tmp271
-    Y_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Y_ftm20 + tmp312*(Y_ftm15 - Y_ftm20)) if tmp313 else (Y_ftm15 + tmp314*(Y_ftm10 - Y_ftm15)) if tmp315 else (Y_ftm10 + tmp316*(Y_ftm05 - Y_ftm10)) if tmp317 else (Y_ftm05 + tmp318*(-Y_ftm05 + Y_ftp00)) if tmp319 else (Y_ftp00 + tmp321*(-Y_ftp00 - tmp320)) if tmp322 else (Y_ftp05 + tmp323*(-Y_ftp05 + Y_ftp10)) if tmp324 else (Y_ftp10 + tmp325*(-Y_ftp10 + Y_ftp15)) if tmp326 else (Y_ftp15 + tmp327*(-Y_ftp15 + Y_ftp20))) + tmp306 - tmp311 - tmp330) + tmp307 + tmp311 + tmp330) - tmp310) + tmp310
-    Z_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Z_ftm20 + tmp276*(Z_ftm15 - Z_ftm20)) if tmp280 else (Z_ftm15 + tmp282*(Z_ftm10 - Z_ftm15)) if tmp284 else (Z_ftm10 + tmp286*(Z_ftm05 - Z_ftm10)) if tmp288 else (Z_ftm05 + tmp290*(-Z_ftm05 + Z_ftp00)) if tmp291 else (Z_ftp00 + tmp292*(-Z_ftp00 - tmp337)) if tmp293 else (Z_ftp05 + tmp295*(-Z_ftp05 + Z_ftp10)) if tmp296 else (Z_ftp10 + tmp298*(-Z_ftp10 + Z_ftp15)) if tmp299 else (Z_ftp15 + tmp301*(-Z_ftp15 + Z_ftp20))) + tmp331 - tmp336 - tmp339) + tmp332 + tmp336 + tmp339) - tmp335) + tmp335
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((M_ftm20 + tmp276*(M_ftm15 - M_ftm20)) if tmp280 else (M_ftm15 + tmp282*(M_ftm10 - M_ftm15)) if tmp284 else (M_ftm10 + tmp286*(M_ftm05 - M_ftm10)) if tmp288 else (M_ftm05 + tmp290*(-M_ftm05 + M_ftp00)) if tmp291 else (M_ftp00 + tmp292*(-M_ftp00 - tmp343)) if tmp293 else (M_ftp05 + tmp295*(-M_ftp05 + M_ftp10)) if tmp296 else (M_ftp10 + tmp298*(-M_ftp10 + M_ftp15)) if tmp299 else (M_ftp15 + tmp301*(-M_ftp15 + M_ftp20))) - tmp344) + tmp344) - tmp342) + tmp342
-    N_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((N_ftm20 + tmp312*(N_ftm15 - N_ftm20)) if tmp313 else (N_ftm15 + tmp314*(N_ftm10 - N_ftm15)) if tmp315 else (N_ftm10 + tmp316*(N_ftm05 - N_ftm10)) if tmp317 else (N_ftm05 + tmp318*(-N_ftm05 + N_ftp00)) if tmp319 else (N_ftp00 + tmp321*(-N_ftp00 - tmp348)) if tmp322 else (N_ftp05 + tmp323*(-N_ftp05 + N_ftp10)) if tmp324 else (N_ftp10 + tmp325*(-N_ftp10 + N_ftp15)) if tmp326 else (N_ftp15 + tmp327*(-N_ftp15 + N_ftp20))) - tmp349) + tmp349) - tmp347) + tmp347
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp369
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp369
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp384
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp384
-    M_fin = 0.0
-    N_fin = l_fn*tmp384
-    tmp385 = math.sin(gamma_s)
-    tmp386 = (R*R*R*R)
-    tmp387 = (Omega*Omega)
-    tmp388 = math.pi*rho*tmp387
-    tmp389 = tmp386*tmp388
-    tmp390 = tmp385*tmp389
-    tmp391 = math.cos(gamma_s)
-    tmp392 = tmp389*tmp391
-    tmp393 = C_H*tmp392
-    tmp394 = C_Y*tmp389
-    tmp395 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp388*(1.0 - k_fin)
-    tmp396 = C_H*tmp390
-    tmp397 = C_T*tmp392
-    tmp398 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp390 + X_fin + X_fuselage + X_tailplane - tmp393
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp394 + tmp395
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp396 - tmp397
-    L = L_fin + L_fuselage + L_h*tmp391 + L_tailplane + h_R*tmp394 + h_T*tmp395 - tmp385*tmp398
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp385*tmp386*tmp387 - tmp393) + x_cg*(-tmp396 - tmp397)
-    N = L_h*tmp385 + N_fin + N_fuselage + N_tailplane - l_T*tmp395 + tmp391*tmp398 - tmp394*x_cg
-    tmp399 = math.pi*(Omega*Omega)*rho
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T
+    (
+        Q_R, Q_T,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_h, L_tailplane, M_fin, M_fuselage, M_h,
+        M_tailplane, N_fin, N_fuselage, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- outputs
+    tmp0 = math.pi*(Omega*Omega)*rho
     out[0] = rho  # rho
     out[1] = mu_x  # mu_x
     out[2] = mu_y  # mu_y
@@ -13199,9 +11052,9 @@ def aircraft_outputs(state, demand, params, out):
     out[5] = C_H  # C_H
     out[6] = C_Y  # C_Y
     out[7] = C_Q  # C_Q
-    out[8] = C_T*(R*R*R*R)*tmp399  # T_mr
+    out[8] = C_T*(R*R*R*R)*tmp0  # T_mr
     out[9] = Q_R  # Q_R
-    out[10] = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp399*(1.0 - k_fin)  # T_tr
+    out[10] = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp0*(1.0 - k_fin)  # T_tr
     out[11] = Q_T  # Q_T
     out[12] = beta_0T  # beta_0T
     out[13] = beta_1cT  # beta_1cT
@@ -13389,609 +11242,110 @@ def aircraft_loads(state, demand, params, loads, total):
     theta_1s = state[26]  # longitudinal_cyclic [rad]
     theta_1c = state[27]  # lateral_cyclic [rad]
     theta_0T = state[28]  # tail_rotor_collective [rad]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
-    N_b = params[9]  # blade_count [1]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
     h_R = params[18]  # hub_height [m]
     x_cg = params[19]  # cg_forward_of_hub [m]
     gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
     l_T = params[119]  # tail_rotor_arm [m]
     h_T = params[120]  # tail_rotor_height [m]
     k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    tmp11 = s_Omega*tmp10
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp11*(l_T*q + w)
-    mu_zT = -tmp11*(h_T*p - l_T*r + v)
-    tmp12 = math.tan(delta_3T)
-    tmp13 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp14 = (1.0/8.0)*tmp13
-    tmp15 = tmp12*tmp14
-    tmp16 = (mu_xT*mu_xT)
-    tmp17 = (mu_yT*mu_yT)
-    tmp18 = (1.0/6.0)*tmp13
-    tmp19 = mu_yT*s_Omega
-    tmp20 = tmp18*tmp19
-    tmp21 = mu_xT*tmp18
-    tmp22 = tmp12*tmp13
-    tmp23 = (1.0/3.0)*tmp22
-    tmp24 = (1.0/16.0)*tmp13
-    tmp25 = tmp16*tmp24
-    tmp26 = (3.0/16.0)*tmp22
-    tmp27 = mu_xT*tmp19
-    tmp28 = tmp14*tmp27
-    tmp29 = tmp17*tmp24
-    tmp30 = tmp15*tmp27 + tmp25 - tmp29
-    K_T00 = tmp15*tmp16 + tmp15*tmp17 + tmp15 + 1.0
-    K_T01 = tmp12*tmp20
-    K_T02 = tmp12*tmp21
-    K_T10 = tmp19*tmp23 + tmp21
-    K_T11 = tmp12*tmp25 + tmp15 + tmp17*tmp26 + tmp28
-    K_T12 = tmp14 + tmp30
-    K_T20 = mu_xT*tmp23 - tmp20
-    K_T21 = -tmp14 + tmp30
-    K_T22 = tmp12*tmp29 + tmp15 + tmp16*tmp26 - tmp28
-    tmp31 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp32 = (1.0/6.0)*tmp31
-    tmp33 = theta_0T*tmp31
-    tmp34 = (1.0/8.0)*tmp33
-    tmp35 = (1.0/4.0)*tmp31
-    tmp36 = mu_yT*s_Omega
-    tmp37 = tmp35*tmp36
-    tmp38 = (1.0/3.0)*tmp33
-    tmp39 = mu_xT*tmp35
-    f_T0 = -lambda_0T*tmp32 + (mu_xT*mu_xT)*tmp34 + (mu_yT*mu_yT)*tmp34 + mu_zT*tmp32 + tmp34
-    f_T1 = -lambda_0T*tmp37 + mu_zT*tmp37 + tmp36*tmp38
-    f_T2 = -lambda_0T*tmp39 + mu_xT*tmp38 + mu_zT*tmp39
-    tmp40 = K_T11*K_T22
-    tmp41 = K_T01*K_T12
-    tmp42 = K_T02*K_T21
-    tmp43 = K_T12*K_T21
-    tmp44 = K_T01*K_T22
-    tmp45 = K_T02*K_T11
-    tmp46 = 1.0/((K_T00*tmp40 - K_T00*tmp43 + K_T10*tmp42 - K_T10*tmp44 + K_T20*tmp41 - K_T20*tmp45))
-    tmp47 = K_T00*f_T2
-    tmp48 = K_T20*f_T1
-    tmp49 = K_T10*f_T0
-    beta_0T = tmp46*(f_T0*tmp40 - f_T0*tmp43 + f_T1*tmp42 - f_T1*tmp44 + f_T2*tmp41 - f_T2*tmp45)
-    beta_1cT = tmp46*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp48 + K_T12*K_T20*f_T0 - K_T12*tmp47 - K_T22*tmp49)
-    beta_1sT = tmp46*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp48 - K_T11*K_T20*f_T0 + K_T11*tmp47 + K_T21*tmp49)
-    tmp50 = 1.0/(math.pi)
-    tmp51 = (1.0/4.0)*tmp50
-    tmp52 = N_b*a_0*c/R
-    tmp53 = tmp51*tmp52
-    tmp54 = tmp50*tmp52
-    tmp55 = (1.0/6.0)*tmp54
-    tmp56 = (1.0/8.0)*tmp54
-    tmp57 = theta_tw*tmp56
-    tmp58 = mu_x*tmp56
-    tmp59 = (mu_x*mu_x)
-    tmp60 = theta_0*tmp53
-    tmp61 = (mu_y*mu_y)
-    tmp62 = mu_y*s_Omega
-    tmp63 = tmp56*tmp62
-    tmp64 = 1.0/(R_T)
-    tmp65 = N_bT*a_0T*c_T*tmp64
-    tmp66 = tmp51*tmp65
-    tmp67 = (mu_xT*mu_xT)
-    tmp68 = (mu_yT*mu_yT)
-    tmp69 = math.tan(delta_3T)
-    tmp70 = beta_0T*tmp69
-    tmp71 = tmp66*tmp70
-    tmp72 = tmp66*tmp69
-    C_T = -beta_0_p*tmp55 - beta_1c_p*tmp63 - beta_1s_p*tmp58 - lambda_0*tmp53 - lambda_1c*tmp63 - lambda_1s*tmp58 + mu_x*theta_1s*tmp53 + mu_z*tmp53 + p_bar_h*s_Omega*tmp58 + q_bar_h*tmp63 + theta_0*tmp55 + theta_1c*tmp53*tmp62 + tmp57*tmp59 + tmp57*tmp61 + tmp57 + tmp59*tmp60 + tmp60*tmp61
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp50*tmp64 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp67 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp68 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64 - beta_1cT*mu_yT*s_Omega*tmp72 - beta_1sT*mu_xT*tmp72 - lambda_0T*tmp66 - 1.0/6.0*tmp50*tmp65*tmp70 - tmp67*tmp71 - tmp68*tmp71
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp73 = 1.0/(math.pi)
-    tmp74 = (1.0/16.0)*tmp73
-    tmp75 = 1.0/(R)
-    tmp76 = c*tmp75
-    tmp77 = N_b*tmp76
-    tmp78 = a_0*tmp77
-    tmp79 = p_bar_h*tmp78
-    tmp80 = tmp74*tmp79
-    tmp81 = beta_0*mu_y
-    tmp82 = tmp73*tmp78
-    tmp83 = (1.0/12.0)*tmp82
-    tmp84 = tmp81*tmp83
-    tmp85 = N_b*beta_1c
-    tmp86 = a_0*tmp76
-    tmp87 = tmp74*tmp86
-    tmp88 = tmp85*tmp87
-    tmp89 = tmp74*tmp78
-    tmp90 = s_Omega*theta_1s*tmp89
-    tmp91 = (mu_x*mu_x)
-    tmp92 = (1.0/6.0)*theta_0
-    tmp93 = tmp82*tmp92
-    tmp94 = mu_x*s_Omega
-    tmp95 = (1.0/8.0)*tmp73
-    tmp96 = tmp78*tmp95
-    tmp97 = mu_x*tmp96
-    tmp98 = s_Omega*tmp97
-    tmp99 = N_b*beta_1s
-    tmp100 = mu_x*mu_y
-    tmp101 = theta_1c*tmp89
-    tmp102 = (mu_y*mu_y)
-    tmp103 = (1.0/32.0)*tmp102
-    tmp104 = tmp73*tmp86
-    tmp105 = tmp104*tmp85
-    tmp106 = s_Omega*tmp105
-    tmp107 = theta_1s*tmp82
-    tmp108 = s_Omega*tmp107
-    tmp109 = (3.0/32.0)*tmp91
-    tmp110 = q_bar_h*tmp89
-    tmp111 = tmp104*tmp99
-    tmp112 = tmp103*tmp111
-    tmp113 = theta_1c*tmp82
-    tmp114 = (1.0/32.0)*tmp91
-    tmp115 = (3.0/32.0)*tmp102
-    tmp116 = mu_y*s_Omega
-    tmp117 = mu_y*tmp96
-    tmp118 = s_Omega*tmp117
-    tmp119 = mu_z*tmp118
-    tmp120 = (1.0/4.0)*tmp73
-    tmp121 = delta*tmp120*tmp77
-    tmp122 = (3.0/8.0)*tmp105
-    tmp123 = tmp120*tmp78
-    tmp124 = lambda_0*tmp123
-    tmp125 = beta_0_p*tmp82
-    tmp126 = (1.0/6.0)*tmp125
-    tmp127 = tmp85*tmp86
-    tmp128 = tmp127*tmp95
-    tmp129 = theta_tw*tmp128
-    tmp130 = theta_1s*tmp96
-    tmp131 = mu_z*tmp130
-    tmp132 = beta_0*tmp83
-    tmp133 = tmp120*tmp127
-    tmp134 = mu_z*tmp123
-    tmp135 = (beta_0*beta_0)
-    tmp136 = (beta_1c*beta_1c)
-    tmp137 = (1.0/12.0)*beta_0
-    tmp138 = beta_0_p*tmp83
-    tmp139 = theta_0*tmp83
-    tmp140 = theta_tw*tmp89
-    tmp141 = p_bar_h*tmp111
-    tmp142 = (7.0/32.0)*mu_y
-    tmp143 = beta_0*tmp102
-    tmp144 = (1.0/2.0)*tmp111
-    tmp145 = theta_1c*tmp123
-    tmp146 = theta_0*tmp133
-    tmp147 = mu_x*theta_0
-    tmp148 = tmp120*tmp79
-    tmp149 = mu_x*theta_1s
-    tmp150 = theta_tw*tmp97
-    tmp151 = tmp73*tmp79
-    tmp152 = s_Omega*tmp151
-    tmp153 = (1.0/12.0)*theta_0
-    tmp154 = s_Omega*theta_tw
-    tmp155 = (1.0/32.0)*mu_x
-    tmp156 = tmp105*tmp155
-    tmp157 = tmp111*tmp155
-    tmp158 = tmp113*tmp155
-    tmp159 = mu_y*theta_1c
-    tmp160 = lambda_0*s_Omega
-    tmp161 = (1.0/6.0)*beta_0_p
-    tmp162 = beta_0_p*theta_0
-    tmp163 = theta_tw*tmp138
-    tmp164 = beta_1s_p*tmp107
-    tmp165 = (3.0/32.0)*mu_x
-    tmp166 = lambda_1s*tmp107
-    tmp167 = (5.0/32.0)*tmp106
-    tmp168 = s_Omega*tmp81
-    tmp169 = mu_z*tmp82
-    tmp170 = (3.0/4.0)*tmp169
-    tmp171 = (3.0/8.0)*tmp168
-    tmp172 = tmp151*tmp94
-    tmp173 = tmp123*tmp81
-    tmp174 = s_Omega*tmp99
-    tmp175 = tmp86*tmp95
-    tmp176 = tmp174*tmp175
-    tmp177 = (1.0/32.0)*mu_y
-    tmp178 = tmp105*tmp94
-    tmp179 = beta_1c_p*mu_y
-    tmp180 = (1.0/32.0)*tmp108
-    tmp181 = (1.0/32.0)*tmp113
-    tmp182 = tmp116*tmp181
-    tmp183 = lambda_1c*mu_y
-    tmp184 = tmp104*tmp174
-    tmp185 = tmp142*tmp184
-    tmp186 = tmp120*tmp174*tmp86
-    tmp187 = theta_0*tmp186
-    tmp188 = theta_tw*tmp176
-    tmp189 = (beta_1s*beta_1s)
-    tmp190 = s_Omega*tmp134
-    tmp191 = q_bar_h*s_Omega
-    tmp192 = tmp175*tmp99
-    tmp193 = s_Omega*tmp139
-    tmp194 = tmp105*tmp177
-    tmp195 = (1.0/32.0)*tmp111
-    tmp196 = (3.0/32.0)*tmp113
-    tmp197 = mu_x*tmp81
-    tmp198 = beta_0*tmp94
-    tmp199 = s_Omega*theta_1s
-    tmp200 = tmp108*tmp155
-    tmp201 = tmp181*tmp94
-    tmp202 = beta_0*tmp82
-    tmp203 = tmp135*tmp96
-    tmp204 = tmp136*tmp82
-    tmp205 = tmp189*tmp82
-    tmp206 = (1.0/6.0)*mu_x
-    tmp207 = tmp202*tmp206
-    tmp208 = (1.0/6.0)*tmp81
-    tmp209 = (1.0/2.0)*K_beta
-    tmp210 = 1.0/(R_T)
-    tmp211 = (mu_xT*mu_xT)
-    tmp212 = (mu_yT*mu_yT)
-    tmp213 = N_bT*c_T*tmp210
-    tmp214 = a_0T*tmp213
-    tmp215 = tmp120*tmp214
-    tmp216 = (beta_1cT*beta_1cT)
-    tmp217 = tmp214*tmp74
-    tmp218 = tmp216*tmp217
-    tmp219 = (beta_1sT*beta_1sT)
-    tmp220 = tmp214*tmp73
-    tmp221 = a_0T*tmp213*tmp95
-    tmp222 = (beta_0T*beta_0T)*tmp221
-    tmp223 = (1.0/32.0)*tmp220
-    tmp224 = (3.0/32.0)*tmp220
-    tmp225 = math.tan(delta_3T)
-    tmp226 = lambda_0T*mu_xT
-    tmp227 = (1.0/6.0)*beta_0T
-    tmp228 = tmp220*tmp227
-    tmp229 = mu_yT*s_Omega
-    tmp230 = beta_1cT*tmp229
-    tmp231 = beta_1sT*tmp225
-    tmp232 = mu_xT*tmp225
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp73*tmp75 - mu_z*tmp98 - s_Omega*tmp88 - theta_tw*tmp98 - tmp100*tmp101 - tmp100*tmp87*tmp99 - tmp103*tmp106 - tmp103*tmp108 - tmp108*tmp109 - tmp80 - tmp84 - tmp90 - tmp93*tmp94
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp73*tmp75 - theta_tw*tmp118 - tmp100*tmp90 - tmp101 - tmp110 - tmp112 - tmp113*tmp114 - tmp113*tmp115 - tmp116*tmp93 - tmp119
-    C_H = beta_0_p*tmp133 + beta_1c_p*tmp132 - beta_1c_p*tmp157 + beta_1c_p*tmp158 - beta_1s*tmp116*tmp128 - beta_1s_p*tmp124 - beta_1s_p*tmp126 + beta_1s_p*tmp134 + beta_1s_p*tmp139 + beta_1s_p*tmp140 - beta_1s_p*tmp156 + beta_1s_p*tmp182 + beta_1s_p*tmp185 + lambda_0*tmp122 + lambda_0*tmp130 + lambda_0*tmp150 + lambda_1c*tmp132 - lambda_1c*tmp157 + lambda_1c*tmp158 - lambda_1s*tmp124 - lambda_1s*tmp126 + lambda_1s*tmp134 + lambda_1s*tmp139 + lambda_1s*tmp140 - lambda_1s*tmp156 + lambda_1s*tmp182 + lambda_1s*tmp185 + mu_x*tmp121 + mu_x*tmp163 - mu_y*q_bar_h*tmp167 - mu_y*theta_1s*tmp176 - mu_z*s_Omega*tmp148 - mu_z*tmp122 - mu_z*tmp150 + (1.0/32.0)*p_bar_h*tmp178 - q_bar_h*tmp108*tmp177 - q_bar_h*tmp132 + q_bar_h*tmp157 - q_bar_h*tmp158 - theta_0*tmp171*tmp82 - theta_1c*tmp116*tmp133 - theta_1c*tmp132 + theta_1s*tmp138 - 3.0/32.0*theta_1s*tmp172 - theta_1s*tmp173*tmp94 - tmp100*tmp187 - tmp100*tmp188 - tmp102*tmp129 - tmp102*tmp146 - tmp105*tmp92 + tmp111*tmp137 + tmp124*tmp147 + tmp125*tmp171 - tmp128*tmp149 - tmp129 - tmp131 - tmp134*tmp147 + tmp135*tmp97 + tmp136*tmp97 - tmp141*tmp142 - tmp143*tmp144 - tmp143*tmp145 + tmp148*tmp160 - 1.0/32.0*tmp151*tmp159 - tmp152*tmp153 + tmp152*tmp161 - tmp154*tmp173 - tmp154*tmp80 + (3.0/4.0)*tmp160*tmp81*tmp82 + tmp162*tmp97 + tmp164*tmp165 + tmp165*tmp166 + tmp167*tmp179 + tmp167*tmp183 - tmp168*tmp170 + (1.0/2.0)*tmp178*tmp81 + tmp179*tmp180 + tmp180*tmp183
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp73*tmp75 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp73*tmp75 - beta_0*tmp123*tmp199*tmp91 - beta_1c_p*tmp154*tmp89 - beta_1c_p*tmp190 - beta_1c_p*tmp193 - beta_1c_p*tmp200 - beta_1s_p*tmp194 - beta_1s_p*tmp201 - lambda_0*theta_tw*tmp117 - lambda_1c*tmp154*tmp89 - lambda_1c*tmp190 - lambda_1c*tmp193 - lambda_1c*tmp200 - lambda_1s*tmp194 - lambda_1s*tmp201 - 5.0/32.0*mu_x*tmp141 - mu_y*theta_0*tmp124 - mu_y*tmp121 - mu_y*tmp163 - 3.0/8.0*mu_z*tmp184 - 7.0/32.0*q_bar_h*tmp178 - s_Omega*theta_1c*tmp138 - s_Omega*theta_1s*tmp132 - 3.0/8.0*theta_0*tmp202*tmp94 - theta_1c*tmp128*tmp94 - theta_1c*tmp160*tmp96 - theta_tw*tmp123*tmp198 - tmp100*tmp129 - tmp100*tmp146 - tmp106*tmp137 - tmp117*tmp135 - tmp117*tmp162 - tmp117*tmp189 - tmp124*tmp191 - tmp126*tmp191 - tmp137*tmp151 - tmp144*tmp197 - tmp145*tmp197 - tmp149*tmp186 - tmp159*tmp192 - tmp164*tmp177 - tmp166*tmp177 - tmp170*tmp198 - tmp179*tmp195 - tmp179*tmp196 - tmp183*tmp195 - tmp183*tmp196 - tmp184*tmp92 - tmp187*tmp91 - tmp188*tmp91 - tmp188
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp73*tmp75 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp102*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75*tmp91 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75 - beta_0*tmp111*tmp206 - (beta_0_p*beta_0_p)*tmp96 - (beta_1c_p*beta_1c_p)*tmp89 - beta_1c_p*lambda_1c*tmp96 - beta_1c_p*tmp192 - beta_1c_p*tmp207 - (beta_1s_p*beta_1s_p)*tmp89 - beta_1s_p*lambda_1s*tmp96 - (lambda_0*lambda_0)*tmp123 - lambda_0*mu_x*tmp133 - 1.0/3.0*lambda_0*tmp125 - (lambda_1c*lambda_1c)*tmp89 - lambda_1c*tmp192 - lambda_1c*tmp207 - (lambda_1s*lambda_1s)*tmp89 - mu_x*tmp105*tmp161 - mu_x*tmp131 - mu_y*mu_z*tmp186 - (mu_z*mu_z)*tmp123 - mu_z*theta_tw*tmp96 - (p_bar_h*p_bar_h)*tmp89 - p_bar_h*s_Omega*tmp128 - (q_bar_h*q_bar_h)*tmp89 - q_bar_h*tmp116*tmp139 - theta_1c*tmp110 - theta_1c*tmp112 - theta_1c*tmp119 - theta_1s*tmp100*tmp174*tmp87 - theta_1s*tmp103*tmp105 - theta_1s*tmp88 - theta_tw*tmp110*tmp116 - theta_tw*tmp80*tmp94 - tmp102*tmp203 - tmp103*tmp204 - tmp106*tmp208 - tmp109*tmp204 - tmp114*tmp205 - tmp115*tmp205 - tmp136*tmp89 - tmp151*tmp208 - tmp153*tmp172 - tmp169*tmp92 - tmp189*tmp89 - tmp199*tmp80 - tmp199*tmp84 - tmp203*tmp91
-    L_h = -tmp174*tmp209
-    M_h = -tmp209*tmp85
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp210*tmp225*tmp73 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp210*tmp225*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp210*tmp212*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp210*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp210*tmp225*tmp73 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp210*tmp73 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp219*tmp225*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp211*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp212*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp73 - 1.0/12.0*beta_0T*beta_1cT*tmp220*tmp232 - beta_1cT*tmp211*tmp217*tmp231 - beta_1cT*tmp215*tmp226 - beta_1sT*mu_xT*tmp228 - beta_1sT*mu_zT*tmp215*tmp229 - (lambda_0T*lambda_0T)*tmp215 - lambda_0T*tmp220*tmp225*tmp227 - lambda_0T*tmp221*tmp225*tmp230 - (mu_zT*mu_zT)*tmp215 - 1.0/6.0*mu_zT*theta_0T*tmp220 - tmp211*tmp216*tmp224 - tmp211*tmp219*tmp223 - tmp211*tmp222 - tmp212*tmp216*tmp223 - tmp212*tmp219*tmp224 - tmp212*tmp222 - tmp217*tmp219 - tmp218*tmp229*tmp232 - tmp218 - tmp221*tmp226*tmp231 - tmp228*tmp230
-    tmp233 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp233
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp233
-    tmp234 = math.sin(gamma_s)
-    tmp235 = lambda_0 - mu_z
-    tmp236 = tmp235**8.0
-    tmp237 = Omega*R*lambda_0*tmp236
-    tmp238 = tmp234*tmp237
-    tmp239 = math.cos(gamma_s)
-    tmp240 = h_R*tmp239 - tmp234*x_cg
-    tmp241 = 1.0/(R)
-    tmp242 = mu_x*tmp241
-    tmp243 = tmp235*tmp241
-    tmp244 = (mu_y*mu_y)/(R*R)
-    tmp245 = tmp236 + 1.0e-40
-    tmp246 = k_f/(tmp245 + (((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))))
-    tmp247 = tmp238*tmp246 + u
-    tmp248 = tmp247*abs(tmp247)
-    tmp249 = X_f0*tmp248
-    tmp250 = (v*v)
-    tmp251 = tmp237*tmp239
-    tmp252 = tmp246*tmp251 - w
-    tmp253 = -tmp252
-    tmp254 = (tmp247*tmp247) + (tmp253*tmp253)
-    tmp255 = tmp250 + tmp254
-    tmp256 = math.sqrt(tmp254 + math.exp(-tmp254))
-    tmp257 = 0.76604444311897801*tmp256
-    tmp258 = math.atan2(tmp253, ((tmp247) if (tmp247 > tmp257) else (tmp257)))
-    tmp259 = (tmp258*tmp258)
-    tmp260 = (tmp258*tmp258*tmp258)
-    tmp261 = 1.0/(tmp256)
-    tmp262 = tmp247*tmp261
-    tmp263 = 5.7587704831436314*tmp262 - 4.411474127809771
-    tmp264 = tmp255 + math.exp(-tmp255)
-    tmp265 = tmp250/tmp264
-    tmp266 = 1.3949308436346985 - 3.3761185149839424*tmp265
-    tmp267 = ((1.0) if (tmp262 >= 0.93969262078590843) else (0.0) if (tmp262 <= 0.76604444311897801) else ((tmp263*tmp263*tmp263)*(-86.38155724715447*tmp262 + 6.0*(tmp263*tmp263) + 76.172111917146566)))*((1.0) if (tmp265 <= 0.11697777844051097) else (0.0) if (tmp265 >= 0.41317591116653473) else ((tmp266*tmp266*tmp266)*(50.641777724759135*tmp265 + 6.0*(tmp266*tmp266) - 10.923962654520478)))
-    tmp268 = 1.0/(V_ref_f*V_ref_f)
-    tmp269 = 1.0/(rho_ref_f)
-    tmp270 = rho*tmp268*tmp269
-    tmp271 = tmp270*(tmp249 + tmp267*(-tmp249 + tmp255*(X_f0 + X_f1*tmp258 + X_f2*tmp259 + X_f3*tmp260)))
-    tmp272 = X_ftp00*tmp248
-    tmp273 = (1.0/9.0)*math.pi
-    tmp274 = 1.0/(math.pi)
-    tmp275 = 36.0*tmp274
-    tmp276 = tmp275*(tmp258 + tmp273)
-    tmp277 = 0.2679491924311227*tmp262
-    tmp278 = tmp253*tmp261
-    tmp279 = -tmp278
-    tmp280 = (tmp277 < tmp279)
-    tmp281 = (1.0/12.0)*math.pi
-    tmp282 = tmp275*(tmp258 + tmp281)
-    tmp283 = 0.17632698070846498*tmp262
-    tmp284 = (tmp283 < tmp279)
-    tmp285 = (1.0/18.0)*math.pi
-    tmp286 = tmp275*(tmp258 + tmp285)
-    tmp287 = 0.087488663525924007*tmp262
-    tmp288 = (tmp287 < tmp279)
-    tmp289 = (1.0/36.0)*math.pi
-    tmp290 = tmp275*(tmp258 + tmp289)
-    tmp291 = (tmp278 < 0.0)
-    tmp292 = tmp258*tmp275
-    tmp293 = (tmp287 > tmp278)
-    tmp294 = -tmp289
-    tmp295 = tmp275*(tmp258 + tmp294)
-    tmp296 = (tmp283 > tmp278)
-    tmp297 = -tmp285
-    tmp298 = tmp275*(tmp258 + tmp297)
-    tmp299 = (tmp277 > tmp278)
-    tmp300 = -tmp281
-    tmp301 = tmp275*(tmp258 + tmp300)
-    tmp302 = v/math.sqrt(tmp264)
-    tmp303 = math.asin(((-0.64278760968653925) if (tmp302 < -0.64278760968653925) else (0.64278760968653925) if (tmp302 > 0.64278760968653925) else (tmp302)))
-    tmp304 = (tmp303*tmp303)
-    tmp305 = (tmp303*tmp303*tmp303)
-    tmp306 = Y_f90*v*abs(v)
-    tmp307 = -tmp306
-    tmp308 = tmp247*v
-    tmp309 = Y_f0*tmp248 + Y_f1*tmp308 + tmp307
-    tmp310 = tmp270*(tmp267*(tmp255*(Y_f0 + Y_f1*tmp303 + Y_f2*tmp304 + Y_f3*tmp305) - tmp309) + tmp309)
-    tmp311 = Y_ftp00*tmp248
-    tmp312 = tmp275*(tmp273 + tmp303)
-    tmp313 = (tmp302 < -0.25881904510252074)
-    tmp314 = tmp275*(tmp281 + tmp303)
-    tmp315 = (tmp302 < -0.17364817766693033)
-    tmp316 = tmp275*(tmp285 + tmp303)
-    tmp317 = (tmp302 < -0.087155742747658166)
-    tmp318 = tmp275*(tmp289 + tmp303)
-    tmp319 = (tmp302 < 0.0)
-    tmp320 = -Y_ftp05
-    tmp321 = tmp275*tmp303
-    tmp322 = (tmp302 < 0.087155742747658166)
-    tmp323 = tmp275*(tmp294 + tmp303)
-    tmp324 = (tmp302 < 0.17364817766693033)
-    tmp325 = tmp275*(tmp297 + tmp303)
-    tmp326 = (tmp302 < 0.25881904510252074)
-    tmp327 = tmp275*(tmp300 + tmp303)
-    tmp328 = 18.0*tmp274
-    tmp329 = tmp308*tmp328
-    tmp330 = tmp329*(-Y_ftm05 - tmp320)
-    tmp331 = Z_f90*tmp253*abs(tmp252)
-    tmp332 = -tmp331
-    tmp333 = tmp247*tmp253
-    tmp334 = Z_f0*tmp248 + Z_f1*tmp333 + tmp332
-    tmp335 = tmp270*(tmp267*(tmp255*(Z_f0 + Z_f1*tmp258 + Z_f2*tmp259 + Z_f3*tmp260) - tmp334) + tmp334)
-    tmp336 = Z_ftp00*tmp248
-    tmp337 = -Z_ftp05
-    tmp338 = tmp328*tmp333
-    tmp339 = tmp338*(-Z_ftm05 - tmp337)
-    tmp340 = tmp331*x_fp
-    tmp341 = M_f0*tmp248 + M_f1*tmp333 + tmp340
-    tmp342 = tmp270*(tmp267*(tmp255*(M_f0 + M_f1*tmp258 + M_f2*tmp259 + M_f3*tmp260) - tmp341) + tmp341)
-    tmp343 = -M_ftp05
-    tmp344 = M_ftp00*tmp248 + tmp338*(-M_ftm05 - tmp343) + tmp340
-    tmp345 = -tmp306*x_fs
-    tmp346 = N_f0*tmp248 + N_f1*tmp308 + tmp345
-    tmp347 = tmp270*(tmp267*(tmp255*(N_f0 + N_f1*tmp303 + N_f2*tmp304 + N_f3*tmp305) - tmp346) + tmp346)
-    tmp348 = -N_ftp05
-    tmp349 = N_ftp00*tmp248 + tmp329*(-N_ftm05 - tmp348) + tmp345
-    tmp350 = h_R - h_tp
-    tmp351 = -l_tp + x_cg
-    tmp352 = -tmp234*tmp351 + tmp239*tmp350
-    tmp353 = k_tp/(tmp245 + ((tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))))
-    tmp354 = -h_tp*q + tmp238*tmp353 + u
-    tmp355 = l_tp*q - tmp251*tmp353 + w
-    tmp356 = math.sin(alpha_0tp)
-    tmp357 = math.cos(alpha_0tp)
-    tmp358 = tmp354*tmp356 + tmp355*tmp357
-    tmp359 = tmp354*tmp357 - tmp355*tmp356
-    tmp360 = (tmp358*tmp358) + (tmp359*tmp359)
-    tmp361 = math.sqrt(tmp360 + math.exp(-tmp360))
-    tmp362 = 0.76604444311897801*tmp361
-    tmp363 = math.atan2(tmp358, ((tmp359) if (tmp359 > tmp362) else (tmp362)))
-    tmp364 = 1.0/(tmp361)
-    tmp365 = C_Ntp*tmp358*tmp364
-    tmp366 = tmp359*tmp364
-    tmp367 = 5.7587704831436314*tmp366 - 4.411474127809771
-    tmp368 = (1.0/2.0)*rho
-    tmp369 = S_tp*tmp368*((tmp354*tmp354) + (tmp355*tmp355))*(tmp365 + (a_tp*(c_tp3*(tmp363*tmp363*tmp363) + tmp363) - tmp365)*((1.0) if (tmp366 >= 0.93969262078590843) else (0.0) if (tmp366 <= 0.76604444311897801) else ((tmp367*tmp367*tmp367)*(-86.38155724715447*tmp366 + 6.0*(tmp367*tmp367) + 76.172111917146566))))
-    tmp370 = -h_fn*q + u
-    tmp371 = h_fn*p - l_fn*r + v
-    tmp372 = math.sin(beta_0fn)
-    tmp373 = math.cos(beta_0fn)
-    tmp374 = tmp370*tmp372 + tmp371*tmp373
-    tmp375 = tmp370*tmp373 - tmp371*tmp372
-    tmp376 = (tmp374*tmp374) + (tmp375*tmp375)
-    tmp377 = math.sqrt(tmp376 + math.exp(-tmp376))
-    tmp378 = 0.76604444311897801*tmp377
-    tmp379 = math.atan2(tmp374, ((tmp375) if (tmp375 > tmp378) else (tmp378)))
-    tmp380 = 1.0/(tmp377)
-    tmp381 = C_Nfn*tmp374*tmp380
-    tmp382 = tmp375*tmp380
-    tmp383 = 5.7587704831436314*tmp382 - 4.411474127809771
-    tmp384 = S_fn*tmp368*((tmp370*tmp370) + (tmp371*tmp371))*(tmp381 + (a_fn*(c_fn3*(tmp379*tmp379*tmp379) + tmp379) - tmp381)*((1.0) if (tmp382 >= 0.93969262078590843) else (0.0) if (tmp382 <= 0.76604444311897801) else ((tmp383*tmp383*tmp383)*(-86.38155724715447*tmp382 + 6.0*(tmp383*tmp383) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((X_ftm20 + tmp276*(X_ftm15 - X_ftm20)) if tmp280 else (X_ftm15 + tmp282*(X_ftm10 - X_ftm15)) if tmp284 else (X_ftm10 + tmp286*(X_ftm05 - X_ftm10)) if tmp288 else (X_ftm05 + tmp290*(-X_ftm05 + X_ftp00)) if tmp291 else (X_ftp00 + tmp292*(-X_ftp00 + X_ftp05)) if tmp293 else (X_ftp05 + tmp295*(-X_ftp05 + X_ftp10)) if tmp296 else (X_ftp10 + tmp298*(-X_ftp10 + X_ftp15)) if tmp299 else (X_ftp15 + tmp301*(-X_ftp15 + X_ftp20))) - tmp272) + tmp272) - tmp271) + tmp271
-    Y_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Y_ftm20 + tmp312*(Y_ftm15 - Y_ftm20)) if tmp313 else (Y_ftm15 + tmp314*(Y_ftm10 - Y_ftm15)) if tmp315 else (Y_ftm10 + tmp316*(Y_ftm05 - Y_ftm10)) if tmp317 else (Y_ftm05 + tmp318*(-Y_ftm05 + Y_ftp00)) if tmp319 else (Y_ftp00 + tmp321*(-Y_ftp00 - tmp320)) if tmp322 else (Y_ftp05 + tmp323*(-Y_ftp05 + Y_ftp10)) if tmp324 else (Y_ftp10 + tmp325*(-Y_ftp10 + Y_ftp15)) if tmp326 else (Y_ftp15 + tmp327*(-Y_ftp15 + Y_ftp20))) + tmp306 - tmp311 - tmp330) + tmp307 + tmp311 + tmp330) - tmp310) + tmp310
-    Z_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Z_ftm20 + tmp276*(Z_ftm15 - Z_ftm20)) if tmp280 else (Z_ftm15 + tmp282*(Z_ftm10 - Z_ftm15)) if tmp284 else (Z_ftm10 + tmp286*(Z_ftm05 - Z_ftm10)) if tmp288 else (Z_ftm05 + tmp290*(-Z_ftm05 + Z_ftp00)) if tmp291 else (Z_ftp00 + tmp292*(-Z_ftp00 - tmp337)) if tmp293 else (Z_ftp05 + tmp295*(-Z_ftp05 + Z_ftp10)) if tmp296 else (Z_ftp10 + tmp298*(-Z_ftp10 + Z_ftp15)) if tmp299 else (Z_ftp15 + tmp301*(-Z_ftp15 + Z_ftp20))) + tmp331 - tmp336 - tmp339) + tmp332 + tmp336 + tmp339) - tmp335) + tmp335
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((M_ftm20 + tmp276*(M_ftm15 - M_ftm20)) if tmp280 else (M_ftm15 + tmp282*(M_ftm10 - M_ftm15)) if tmp284 else (M_ftm10 + tmp286*(M_ftm05 - M_ftm10)) if tmp288 else (M_ftm05 + tmp290*(-M_ftm05 + M_ftp00)) if tmp291 else (M_ftp00 + tmp292*(-M_ftp00 - tmp343)) if tmp293 else (M_ftp05 + tmp295*(-M_ftp05 + M_ftp10)) if tmp296 else (M_ftp10 + tmp298*(-M_ftp10 + M_ftp15)) if tmp299 else (M_ftp15 + tmp301*(-M_ftp15 + M_ftp20))) - tmp344) + tmp344) - tmp342) + tmp342
-    N_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((N_ftm20 + tmp312*(N_ftm15 - N_ftm20)) if tmp313 else (N_ftm15 + tmp314*(N_ftm10 - N_ftm15)) if tmp315 else (N_ftm10 + tmp316*(N_ftm05 - N_ftm10)) if tmp317 else (N_ftm05 + tmp318*(-N_ftm05 + N_ftp00)) if tmp319 else (N_ftp00 + tmp321*(-N_ftp00 - tmp348)) if tmp322 else (N_ftp05 + tmp323*(-N_ftp05 + N_ftp10)) if tmp324 else (N_ftp10 + tmp325*(-N_ftp10 + N_ftp15)) if tmp326 else (N_ftp15 + tmp327*(-N_ftp15 + N_ftp20))) - tmp349) + tmp349) - tmp347) + tmp347
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp369
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp369
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp384
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp384
-    M_fin = 0.0
-    N_fin = l_fn*tmp384
-    tmp385 = math.sin(gamma_s)
-    tmp386 = (R*R*R*R)
-    tmp387 = (Omega*Omega)
-    tmp388 = math.pi*rho*tmp387
-    tmp389 = tmp386*tmp388
-    tmp390 = tmp385*tmp389
-    tmp391 = math.cos(gamma_s)
-    tmp392 = tmp389*tmp391
-    tmp393 = C_H*tmp392
-    tmp394 = C_Y*tmp389
-    tmp395 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp388*(1.0 - k_fin)
-    tmp396 = C_H*tmp390
-    tmp397 = C_T*tmp392
-    tmp398 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp390 + X_fin + X_fuselage + X_tailplane - tmp393
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp394 + tmp395
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp396 - tmp397
-    L = L_fin + L_fuselage + L_h*tmp391 + L_tailplane + h_R*tmp394 + h_T*tmp395 - tmp385*tmp398
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*(math.pi*C_T*rho*tmp385*tmp386*tmp387 - tmp393) + x_cg*(-tmp396 - tmp397)
-    N = L_h*tmp385 + N_fin + N_fuselage + N_tailplane - l_T*tmp395 + tmp391*tmp398 - tmp394*x_cg
-    tmp399 = math.cos(gamma_s)
-    tmp400 = (R*R*R*R)
-    tmp401 = (Omega*Omega)
-    tmp402 = math.pi*rho*tmp401
-    tmp403 = tmp400*tmp402
-    tmp404 = tmp399*tmp403
-    tmp405 = math.sin(gamma_s)
-    tmp406 = -C_H*tmp404 + math.pi*C_T*rho*tmp400*tmp401*tmp405
-    tmp407 = C_Y*tmp403
-    tmp408 = -C_H*tmp403*tmp405 - C_T*tmp404
-    tmp409 = s_Omega*(-Q_T*g_T + Q_e)
-    tmp410 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp402*(1.0 - k_fin)
-    loads[0, 0] = tmp406
-    loads[0, 1] = tmp407
-    loads[0, 2] = tmp408
-    loads[0, 3] = L_h*tmp399 + h_R*tmp407 - tmp405*tmp409
-    loads[0, 4] = M_h - h_R*tmp406 + tmp408*x_cg
-    loads[0, 5] = L_h*tmp405 + tmp399*tmp409 - tmp407*x_cg
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T
+    (
+        Q_R, Q_T,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_h, L_tailplane, M_fin, M_fuselage, M_h,
+        M_tailplane, N_fin, N_fuselage, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- outputs
+    tmp0 = math.cos(gamma_s)
+    tmp1 = (R*R*R*R)
+    tmp2 = (Omega*Omega)
+    tmp3 = math.pi*rho*tmp2
+    tmp4 = tmp1*tmp3
+    tmp5 = tmp0*tmp4
+    tmp6 = math.sin(gamma_s)
+    tmp7 = -C_H*tmp5 + math.pi*C_T*rho*tmp1*tmp2*tmp6
+    tmp8 = C_Y*tmp4
+    tmp9 = -C_H*tmp4*tmp6 - C_T*tmp5
+    tmp10 = s_Omega*(-Q_T*g_T + Q_e)
+    tmp11 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*s_Omega*tmp3*(1.0 - k_fin)
+    loads[0, 0] = tmp7
+    loads[0, 1] = tmp8
+    loads[0, 2] = tmp9
+    loads[0, 3] = L_h*tmp0 + h_R*tmp8 - tmp10*tmp6
+    loads[0, 4] = M_h - h_R*tmp7 + tmp9*x_cg
+    loads[0, 5] = L_h*tmp6 + tmp0*tmp10 - tmp8*x_cg
     loads[1, 0] = 0.0
-    loads[1, 1] = tmp410
+    loads[1, 1] = tmp11
     loads[1, 2] = 0.0
-    loads[1, 3] = h_T*tmp410
+    loads[1, 3] = h_T*tmp11
     loads[1, 4] = 0.0
-    loads[1, 5] = -l_T*tmp410
+    loads[1, 5] = -l_T*tmp11
     loads[2, 0] = X_fuselage
     loads[2, 1] = Y_fuselage
     loads[2, 2] = Z_fuselage

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module controls)
-# Derivation sources sha256: 994e1783594b60f7411bb6cc94d813646770d65b5a4f7be52f42a9b319d42df0
+# Derivation sources sha256: c83d94bad3bc467552d3144622c824759b48968a7f5c36180014a38b02e3aa9a
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,10 +13,11 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "994e1783594b60f7411bb6cc94d813646770d65b5a4f7be52f42a9b319d42df0"
+DERIVATION_SHA256 = "c83d94bad3bc467552d3144622c824759b48968a7f5c36180014a38b02e3aa9a"
 SYMPY_VERSION = "1.14.0"
 
-# Operations per function after common-subexpression elimination.
+# Operations per function after common-subexpression elimination (with the stage
+# kernels each calls).
 OPERATION_COUNTS = {
     'blade_pitch_from_pilot': 13,
     'pilot_from_blade_pitch': 24,
