@@ -20,14 +20,23 @@ demo: $(STAMP)
 	$(PY) -m heliflight demo --out out
 
 # The suite regenerates generated/ once and compares it with the committed files (the check of
-# check-generated, not run twice). Coverage: the whole suite for the runtime, then the nojit tests
-# with numba's JIT off so that it also sees the generated code, appended into one report.
-COV := --cov=heliflight --cov=generated
+# check-generated, not run twice). Coverage: the whole suite for the runtime, and beside it (the
+# second core) the nojit tests with numba's JIT off so that coverage also sees the generated
+# code; the two are combined into one report. TESTS narrows the main suite (default: all).
+COV := --cov=heliflight --cov=generated --cov-report=
+TESTS ?=
 
 test: $(STAMP)
-	$(PY) -m pytest $(COV) --cov-report=
-	NUMBA_DISABLE_JIT=1 $(PY) -m pytest -m nojit -q -p no:cacheprovider $(COV) --cov-append \
-		--cov-report=term
+	mkdir -p build && rm -f build/.coverage.jit build/.coverage.nojit
+	NUMBA_DISABLE_JIT=1 COVERAGE_FILE=build/.coverage.nojit $(PY) -m pytest -m nojit -q \
+		-p no:cacheprovider $(COV) > build/nojit.log 2>&1 & nojit=$$!; \
+	COVERAGE_FILE=build/.coverage.jit $(PY) -m pytest $(COV) $(TESTS); main=$$?; \
+	wait $$nojit; other=$$?; \
+	echo "--- NUMBA_DISABLE_JIT=1 pass (build/nojit.log):"; \
+	if [ $$other -eq 0 ]; then tail -n 1 build/nojit.log; else cat build/nojit.log; fi; \
+	$(PY) -m coverage combine --keep build/.coverage.jit build/.coverage.nojit >/dev/null \
+		&& $(PY) -m coverage report; \
+	test $$main -eq 0 && test $$other -eq 0
 
 # The quick loop while editing: everything but the regeneration and the subprocess tests.
 test-quick: $(STAMP)
