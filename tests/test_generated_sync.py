@@ -244,3 +244,29 @@ def test_importing_heliflight_points_numba_at_the_keyed_cache(tmp_path):
         Path(heliflight.__file__).parent, Path(heliflight.generated.__file__).parent
     )
     assert result.stdout.strip() == str(tmp_path / "heliflight" / "numba" / digest)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("python", ["python3.11", "python3.12", "python3.13"])
+def test_the_source_hash_is_the_same_under_every_supported_python(python):
+    """ast.dump's output differs between 3.11, 3.12 and 3.13; the hash's canonical form must not
+    (the runtime may run under another Python than the one that generated)."""
+    code = (
+        "import importlib.util, sys; "
+        "spec = importlib.util.spec_from_file_location('h', sys.argv[1]); "
+        "m = importlib.util.module_from_spec(spec); spec.loader.exec_module(m); "
+        "print(m.derivation_sha256(sys.argv[2], memo=False))"
+    )
+    executable = shutil.which(python)
+    if executable is None:
+        pytest.skip(f"{python} not installed")
+    derivation = ROOT / "derivation"
+    result = subprocess.run(
+        [executable, "-c", code, str(derivation / "source_hash.py"), str(derivation)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    if result.returncode != 0:
+        pytest.skip(f"{python} does not run here: {result.stderr.strip()[-200:]}")
+    assert result.stdout.strip() == derivation_sha256(derivation, memo=False)
