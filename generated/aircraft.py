@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae
+# Derivation sources sha256: a26588926dce3267a79b05f0accf40905f5862301f31e23042b4fa05e99c5e80
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,10 +12,11 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae"
+DERIVATION_SHA256 = "a26588926dce3267a79b05f0accf40905f5862301f31e23042b4fa05e99c5e80"
 SYMPY_VERSION = "1.14.0"
 
-# Operations per function after common-subexpression elimination.
+# Operations per function after common-subexpression elimination (with the stage
+# kernels each calls).
 OPERATION_COUNTS = {
     'aircraft_rhs': 3016,
     'aircraft_rhs_fixed_speed': 2997,
@@ -29,6 +30,2420 @@ OPERATION_COUNTS = {
     'aircraft_outputs': 2591,
     'aircraft_loads': 2618,
 }
+
+# Stage kernels: runs of stage entries that several functions below evaluate
+# identically, emitted once (derivation.emit.shared_kernels).
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_rho(
+    params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+):
+    """Stage entries rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p,
+    beta_1s_p, mu_xT, mu_yT, mu_zT, shared by aircraft_rhs, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow, aircraft_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 73"""
+    h_G = params[6]  # ground_elevation [m]
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    R_T = params[112]  # tail_rotor_radius [m]
+    g_T = params[113]  # tail_rotor_gear_ratio [1]
+    l_T = params[119]  # tail_rotor_arm [m]
+    h_T = params[120]  # tail_rotor_height [m]
+    tmp0 = x_cg*math.sin(Theta)
+    tmp1 = math.cos(Phi)
+    tmp2 = math.cos(Theta)
+    tmp3 = -u
+    tmp4 = -h_R*q - tmp3
+    tmp5 = math.cos(gamma_s)
+    tmp6 = q*x_cg + w
+    tmp7 = math.sin(gamma_s)
+    tmp8 = 1.0/(Omega)
+    tmp9 = tmp8/R
+    tmp10 = tmp8/(R_T*g_T)
+    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
+    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
+    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
+    mu_y = tmp9*(h_R*p - r*x_cg + v)
+    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
+    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
+    q_bar_h = q*tmp8
+    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
+    beta_0_p = beta_0_dot*tmp8
+    beta_1c_p = beta_1c_dot*tmp8
+    beta_1s_p = beta_1s_dot*tmp8
+    mu_xT = tmp10*(-h_T*q - tmp3)
+    mu_yT = tmp10*(l_T*q + w)
+    mu_zT = tmp10*(-h_T*p + l_T*r - v)
+    return (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_K_T00(
+    params, mu_xT, mu_yT, rho,
+):
+    """Stage entries K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, shared by
+    aircraft_rhs, aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield,
+    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_static_inflow,
+    aircraft_quasi_steady_flap, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 49"""
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
+    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    tmp0 = math.tan(delta_3T)
+    tmp1 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
+    tmp2 = (1.0/8.0)*tmp1
+    tmp3 = tmp0*tmp2
+    tmp4 = (mu_xT*mu_xT)
+    tmp5 = (mu_yT*mu_yT)
+    tmp6 = (1.0/6.0)*tmp1
+    tmp7 = mu_yT*s_Omega
+    tmp8 = tmp6*tmp7
+    tmp9 = mu_xT*tmp6
+    tmp10 = tmp0*tmp1
+    tmp11 = (1.0/3.0)*tmp10
+    tmp12 = (1.0/16.0)*tmp1
+    tmp13 = tmp12*tmp4
+    tmp14 = (3.0/16.0)*tmp10
+    tmp15 = mu_xT*tmp7
+    tmp16 = tmp15*tmp2
+    tmp17 = tmp12*tmp5
+    tmp18 = tmp13 + tmp15*tmp3 - tmp17
+    K_T00 = tmp3*tmp4 + tmp3*tmp5 + tmp3 + 1.0
+    K_T01 = tmp0*tmp8
+    K_T02 = tmp0*tmp9
+    K_T10 = tmp11*tmp7 + tmp9
+    K_T11 = tmp0*tmp13 + tmp14*tmp5 + tmp16 + tmp3
+    K_T12 = tmp18 + tmp2
+    K_T20 = mu_xT*tmp11 - tmp8
+    K_T21 = tmp18 - tmp2
+    K_T22 = tmp0*tmp17 + tmp14*tmp4 - tmp16 + tmp3
+    return (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_f_T0(
+    params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+):
+    """Stage entries f_T0, f_T1, f_T2, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 33"""
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
+    tmp0 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
+    tmp1 = (1.0/6.0)*tmp0
+    tmp2 = theta_0T*tmp0
+    tmp3 = (1.0/8.0)*tmp2
+    tmp4 = (1.0/4.0)*tmp0
+    tmp5 = mu_yT*s_Omega
+    tmp6 = tmp4*tmp5
+    tmp7 = (1.0/3.0)*tmp2
+    tmp8 = mu_xT*tmp4
+    f_T0 = -lambda_0T*tmp1 + (mu_xT*mu_xT)*tmp3 + (mu_yT*mu_yT)*tmp3 + mu_zT*tmp1 + tmp3
+    f_T1 = -lambda_0T*tmp6 + mu_zT*tmp6 + tmp5*tmp7
+    f_T2 = -lambda_0T*tmp8 + mu_xT*tmp7 + mu_zT*tmp8
+    return (
+        f_T0, f_T1, f_T2,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_beta_0T(
+    K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+):
+    """Stage entries beta_0T, beta_1cT, beta_1sT, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 63"""
+    tmp0 = K_T11*K_T22
+    tmp1 = K_T01*K_T12
+    tmp2 = K_T02*K_T21
+    tmp3 = K_T12*K_T21
+    tmp4 = K_T01*K_T22
+    tmp5 = K_T02*K_T11
+    tmp6 = 1.0/((K_T00*tmp0 - K_T00*tmp3 + K_T10*tmp2 - K_T10*tmp4 + K_T20*tmp1 - K_T20*tmp5))
+    tmp7 = K_T00*f_T2
+    tmp8 = K_T20*f_T1
+    tmp9 = K_T10*f_T0
+    beta_0T = tmp6*(f_T0*tmp0 - f_T0*tmp3 + f_T1*tmp2 - f_T1*tmp4 + f_T2*tmp1 - f_T2*tmp5)
+    beta_1cT = tmp6*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp8 + K_T12*K_T20*f_T0 - K_T12*tmp7 - K_T22*tmp9)
+    beta_1sT = tmp6*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp8 - K_T11*K_T20*f_T0 + K_T11*tmp7 + K_T21*tmp9)
+    return (
+        beta_0T, beta_1cT, beta_1sT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_C_T(
+    params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+    lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+    theta_0T, theta_1c, theta_1s,
+):
+    """Stage entries C_T, C_TT, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_outputs,
+    aircraft_loads.
+
+    Operations after cse: 108"""
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    N_bT = params[114]  # tail_rotor_blade_count [1]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    tmp0 = 1.0/(math.pi)
+    tmp1 = (1.0/4.0)*tmp0
+    tmp2 = N_b*a_0*c/R
+    tmp3 = tmp1*tmp2
+    tmp4 = tmp0*tmp2
+    tmp5 = (1.0/6.0)*tmp4
+    tmp6 = (1.0/8.0)*tmp4
+    tmp7 = theta_tw*tmp6
+    tmp8 = mu_x*tmp6
+    tmp9 = (mu_x*mu_x)
+    tmp10 = theta_0*tmp3
+    tmp11 = (mu_y*mu_y)
+    tmp12 = mu_y*s_Omega
+    tmp13 = tmp12*tmp6
+    tmp14 = 1.0/(R_T)
+    tmp15 = N_bT*a_0T*c_T*tmp14
+    tmp16 = tmp1*tmp15
+    tmp17 = (mu_xT*mu_xT)
+    tmp18 = (mu_yT*mu_yT)
+    tmp19 = math.tan(delta_3T)
+    tmp20 = beta_0T*tmp19
+    tmp21 = tmp16*tmp20
+    tmp22 = tmp16*tmp19
+    C_T = -beta_0_p*tmp5 - beta_1c_p*tmp13 - beta_1s_p*tmp8 - lambda_0*tmp3 - lambda_1c*tmp13 - lambda_1s*tmp8 + mu_x*theta_1s*tmp3 + mu_z*tmp3 + p_bar_h*s_Omega*tmp8 + q_bar_h*tmp13 + theta_0*tmp5 + theta_1c*tmp12*tmp3 + tmp10*tmp11 + tmp10*tmp9 + tmp11*tmp7 + tmp7*tmp9 + tmp7
+    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp0*tmp14 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp14*tmp17 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp14*tmp18 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp14 - beta_1cT*mu_yT*s_Omega*tmp22 - beta_1sT*mu_xT*tmp22 - lambda_0T*tmp16 - 1.0/6.0*tmp0*tmp15*tmp20 - tmp17*tmp21 - tmp18*tmp21
+    return (
+        C_T, C_TT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_delta(
+    params, C_T, C_TT,
+):
+    """Stage entries delta, delta_T, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow, aircraft_jacobian, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 6"""
+    delta_0 = params[13]  # profile_drag [1]
+    delta_2 = params[14]  # profile_drag_thrust_factor [1]
+    delta_0T = params[117]  # tail_rotor_profile_drag [1]
+    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
+    delta = (C_T*C_T)*delta_2 + delta_0
+    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
+    return (
+        delta, delta_T,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_C_L_aero(
+    params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT, beta_1s_p,
+    delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+):
+    """Stage entries C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT, shared by aircraft_rhs,
+    aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 1573"""
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    K_beta = params[16]  # hub_stiffness [N*m/rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    N_bT = params[114]  # tail_rotor_blade_count [1]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    tmp0 = 1.0/(math.pi)
+    tmp1 = (1.0/16.0)*tmp0
+    tmp2 = 1.0/(R)
+    tmp3 = c*tmp2
+    tmp4 = N_b*tmp3
+    tmp5 = a_0*tmp4
+    tmp6 = p_bar_h*tmp5
+    tmp7 = tmp1*tmp6
+    tmp8 = beta_0*mu_y
+    tmp9 = tmp0*tmp5
+    tmp10 = (1.0/12.0)*tmp9
+    tmp11 = tmp10*tmp8
+    tmp12 = N_b*beta_1c
+    tmp13 = a_0*tmp3
+    tmp14 = tmp1*tmp13
+    tmp15 = tmp12*tmp14
+    tmp16 = tmp1*tmp5
+    tmp17 = s_Omega*theta_1s*tmp16
+    tmp18 = (mu_x*mu_x)
+    tmp19 = (1.0/6.0)*theta_0
+    tmp20 = tmp19*tmp9
+    tmp21 = mu_x*s_Omega
+    tmp22 = (1.0/8.0)*tmp0
+    tmp23 = tmp22*tmp5
+    tmp24 = mu_x*tmp23
+    tmp25 = s_Omega*tmp24
+    tmp26 = N_b*beta_1s
+    tmp27 = mu_x*mu_y
+    tmp28 = theta_1c*tmp16
+    tmp29 = (mu_y*mu_y)
+    tmp30 = (1.0/32.0)*tmp29
+    tmp31 = tmp0*tmp13
+    tmp32 = tmp12*tmp31
+    tmp33 = s_Omega*tmp32
+    tmp34 = theta_1s*tmp9
+    tmp35 = s_Omega*tmp34
+    tmp36 = (3.0/32.0)*tmp18
+    tmp37 = q_bar_h*tmp16
+    tmp38 = tmp26*tmp31
+    tmp39 = tmp30*tmp38
+    tmp40 = theta_1c*tmp9
+    tmp41 = (1.0/32.0)*tmp18
+    tmp42 = (3.0/32.0)*tmp29
+    tmp43 = mu_y*s_Omega
+    tmp44 = mu_y*tmp23
+    tmp45 = s_Omega*tmp44
+    tmp46 = mu_z*tmp45
+    tmp47 = (1.0/4.0)*tmp0
+    tmp48 = delta*tmp4*tmp47
+    tmp49 = (3.0/8.0)*tmp32
+    tmp50 = tmp47*tmp5
+    tmp51 = lambda_0*tmp50
+    tmp52 = beta_0_p*tmp9
+    tmp53 = (1.0/6.0)*tmp52
+    tmp54 = tmp12*tmp13
+    tmp55 = tmp22*tmp54
+    tmp56 = theta_tw*tmp55
+    tmp57 = theta_1s*tmp23
+    tmp58 = mu_z*tmp57
+    tmp59 = beta_0*tmp10
+    tmp60 = tmp47*tmp54
+    tmp61 = mu_z*tmp50
+    tmp62 = (beta_0*beta_0)
+    tmp63 = (beta_1c*beta_1c)
+    tmp64 = (1.0/12.0)*beta_0
+    tmp65 = beta_0_p*tmp10
+    tmp66 = theta_0*tmp10
+    tmp67 = theta_tw*tmp16
+    tmp68 = p_bar_h*tmp38
+    tmp69 = (7.0/32.0)*mu_y
+    tmp70 = beta_0*tmp29
+    tmp71 = (1.0/2.0)*tmp38
+    tmp72 = theta_1c*tmp50
+    tmp73 = theta_0*tmp60
+    tmp74 = mu_x*theta_0
+    tmp75 = tmp47*tmp6
+    tmp76 = mu_x*theta_1s
+    tmp77 = theta_tw*tmp24
+    tmp78 = tmp0*tmp6
+    tmp79 = s_Omega*tmp78
+    tmp80 = (1.0/12.0)*theta_0
+    tmp81 = s_Omega*theta_tw
+    tmp82 = (1.0/32.0)*mu_x
+    tmp83 = tmp32*tmp82
+    tmp84 = tmp38*tmp82
+    tmp85 = tmp40*tmp82
+    tmp86 = mu_y*theta_1c
+    tmp87 = lambda_0*s_Omega
+    tmp88 = (1.0/6.0)*beta_0_p
+    tmp89 = beta_0_p*theta_0
+    tmp90 = theta_tw*tmp65
+    tmp91 = beta_1s_p*tmp34
+    tmp92 = (3.0/32.0)*mu_x
+    tmp93 = lambda_1s*tmp34
+    tmp94 = (5.0/32.0)*tmp33
+    tmp95 = s_Omega*tmp8
+    tmp96 = mu_z*tmp9
+    tmp97 = (3.0/4.0)*tmp96
+    tmp98 = (3.0/8.0)*tmp95
+    tmp99 = tmp21*tmp78
+    tmp100 = tmp50*tmp8
+    tmp101 = s_Omega*tmp26
+    tmp102 = tmp13*tmp22
+    tmp103 = tmp101*tmp102
+    tmp104 = (1.0/32.0)*mu_y
+    tmp105 = tmp21*tmp32
+    tmp106 = beta_1c_p*mu_y
+    tmp107 = (1.0/32.0)*tmp35
+    tmp108 = (1.0/32.0)*tmp40
+    tmp109 = tmp108*tmp43
+    tmp110 = lambda_1c*mu_y
+    tmp111 = tmp101*tmp31
+    tmp112 = tmp111*tmp69
+    tmp113 = tmp101*tmp13*tmp47
+    tmp114 = theta_0*tmp113
+    tmp115 = theta_tw*tmp103
+    tmp116 = (beta_1s*beta_1s)
+    tmp117 = s_Omega*tmp61
+    tmp118 = q_bar_h*s_Omega
+    tmp119 = tmp102*tmp26
+    tmp120 = s_Omega*tmp66
+    tmp121 = tmp104*tmp32
+    tmp122 = (1.0/32.0)*tmp38
+    tmp123 = (3.0/32.0)*tmp40
+    tmp124 = mu_x*tmp8
+    tmp125 = beta_0*tmp21
+    tmp126 = s_Omega*theta_1s
+    tmp127 = tmp35*tmp82
+    tmp128 = tmp108*tmp21
+    tmp129 = beta_0*tmp9
+    tmp130 = tmp23*tmp62
+    tmp131 = tmp63*tmp9
+    tmp132 = tmp116*tmp9
+    tmp133 = (1.0/6.0)*mu_x
+    tmp134 = tmp129*tmp133
+    tmp135 = (1.0/6.0)*tmp8
+    tmp136 = (1.0/2.0)*K_beta
+    tmp137 = 1.0/(R_T)
+    tmp138 = (mu_xT*mu_xT)
+    tmp139 = (mu_yT*mu_yT)
+    tmp140 = N_bT*c_T*tmp137
+    tmp141 = a_0T*tmp140
+    tmp142 = tmp141*tmp47
+    tmp143 = (beta_1cT*beta_1cT)
+    tmp144 = tmp1*tmp141
+    tmp145 = tmp143*tmp144
+    tmp146 = (beta_1sT*beta_1sT)
+    tmp147 = tmp0*tmp141
+    tmp148 = a_0T*tmp140*tmp22
+    tmp149 = (beta_0T*beta_0T)*tmp148
+    tmp150 = (1.0/32.0)*tmp147
+    tmp151 = (3.0/32.0)*tmp147
+    tmp152 = math.tan(delta_3T)
+    tmp153 = lambda_0T*mu_xT
+    tmp154 = (1.0/6.0)*beta_0T
+    tmp155 = tmp147*tmp154
+    tmp156 = mu_yT*s_Omega
+    tmp157 = beta_1cT*tmp156
+    tmp158 = beta_1sT*tmp152
+    tmp159 = mu_xT*tmp152
+    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp0*tmp18*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp0*tmp2 - mu_z*tmp25 - s_Omega*tmp15 - theta_tw*tmp25 - tmp11 - tmp14*tmp26*tmp27 - tmp17 - tmp20*tmp21 - tmp27*tmp28 - tmp30*tmp33 - tmp30*tmp35 - tmp35*tmp36 - tmp7
+    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp0*tmp18*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp0*tmp2 - theta_tw*tmp45 - tmp17*tmp27 - tmp20*tmp43 - tmp28 - tmp37 - tmp39 - tmp40*tmp41 - tmp40*tmp42 - tmp46
+    C_H = beta_0_p*tmp60 + beta_1c_p*tmp59 - beta_1c_p*tmp84 + beta_1c_p*tmp85 - beta_1s*tmp43*tmp55 + beta_1s_p*tmp109 + beta_1s_p*tmp112 - beta_1s_p*tmp51 - beta_1s_p*tmp53 + beta_1s_p*tmp61 + beta_1s_p*tmp66 + beta_1s_p*tmp67 - beta_1s_p*tmp83 + lambda_0*tmp49 + lambda_0*tmp57 + lambda_0*tmp77 + lambda_1c*tmp59 - lambda_1c*tmp84 + lambda_1c*tmp85 + lambda_1s*tmp109 + lambda_1s*tmp112 - lambda_1s*tmp51 - lambda_1s*tmp53 + lambda_1s*tmp61 + lambda_1s*tmp66 + lambda_1s*tmp67 - lambda_1s*tmp83 + mu_x*tmp48 + mu_x*tmp90 - mu_y*q_bar_h*tmp94 - mu_y*theta_1s*tmp103 - mu_z*s_Omega*tmp75 - mu_z*tmp49 - mu_z*tmp77 + (1.0/32.0)*p_bar_h*tmp105 - q_bar_h*tmp104*tmp35 - q_bar_h*tmp59 + q_bar_h*tmp84 - q_bar_h*tmp85 - theta_0*tmp9*tmp98 - theta_1c*tmp43*tmp60 - theta_1c*tmp59 - theta_1s*tmp100*tmp21 + theta_1s*tmp65 - 3.0/32.0*theta_1s*tmp99 - tmp100*tmp81 + (1.0/2.0)*tmp105*tmp8 + tmp106*tmp107 + tmp106*tmp94 + tmp107*tmp110 + tmp110*tmp94 - tmp114*tmp27 - tmp115*tmp27 - tmp19*tmp32 + tmp24*tmp62 + tmp24*tmp63 + tmp24*tmp89 - tmp29*tmp56 - tmp29*tmp73 + tmp38*tmp64 + tmp51*tmp74 + tmp52*tmp98 - tmp55*tmp76 - tmp56 - tmp58 - tmp61*tmp74 - tmp68*tmp69 - tmp7*tmp81 - tmp70*tmp71 - tmp70*tmp72 + tmp75*tmp87 - 1.0/32.0*tmp78*tmp86 - tmp79*tmp80 + tmp79*tmp88 + (3.0/4.0)*tmp8*tmp87*tmp9 + tmp91*tmp92 + tmp92*tmp93 - tmp95*tmp97
+    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp0*tmp2 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp0*tmp18*tmp2 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp0*tmp2 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp0*tmp2 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp0*tmp2 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp0*tmp2 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp0*tmp2 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp0*tmp2 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp0*tmp2 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp0*tmp2 - beta_0*tmp126*tmp18*tmp50 - beta_1c_p*tmp117 - beta_1c_p*tmp120 - beta_1c_p*tmp127 - beta_1c_p*tmp16*tmp81 - beta_1s_p*tmp121 - beta_1s_p*tmp128 - lambda_0*theta_tw*tmp44 - lambda_1c*tmp117 - lambda_1c*tmp120 - lambda_1c*tmp127 - lambda_1c*tmp16*tmp81 - lambda_1s*tmp121 - lambda_1s*tmp128 - 5.0/32.0*mu_x*tmp68 - mu_y*theta_0*tmp51 - mu_y*tmp48 - mu_y*tmp90 - 3.0/8.0*mu_z*tmp111 - 7.0/32.0*q_bar_h*tmp105 - s_Omega*theta_1c*tmp65 - s_Omega*theta_1s*tmp59 - 3.0/8.0*theta_0*tmp129*tmp21 - theta_1c*tmp21*tmp55 - theta_1c*tmp23*tmp87 - theta_tw*tmp125*tmp50 - tmp104*tmp91 - tmp104*tmp93 - tmp106*tmp122 - tmp106*tmp123 - tmp110*tmp122 - tmp110*tmp123 - tmp111*tmp19 - tmp113*tmp76 - tmp114*tmp18 - tmp115*tmp18 - tmp115 - tmp116*tmp44 - tmp118*tmp51 - tmp118*tmp53 - tmp119*tmp86 - tmp124*tmp71 - tmp124*tmp72 - tmp125*tmp97 - tmp27*tmp56 - tmp27*tmp73 - tmp33*tmp64 - tmp44*tmp62 - tmp44*tmp89 - tmp64*tmp78
+    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp0*tmp2 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp0*tmp2 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp0*tmp18*tmp2 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp0*tmp2 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp0*tmp2 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp0*tmp18*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp0*tmp2 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp0*tmp2 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp0*tmp2 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp0*tmp2 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp0*tmp2 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp0*tmp2 + (1.0/8.0)*N_b*c*delta*tmp0*tmp18*tmp2 + (1.0/8.0)*N_b*c*delta*tmp0*tmp2*tmp29 + (1.0/8.0)*N_b*c*delta*tmp0*tmp2 - beta_0*tmp133*tmp38 - (beta_0_p*beta_0_p)*tmp23 - (beta_1c_p*beta_1c_p)*tmp16 - beta_1c_p*lambda_1c*tmp23 - beta_1c_p*tmp119 - beta_1c_p*tmp134 - (beta_1s_p*beta_1s_p)*tmp16 - beta_1s_p*lambda_1s*tmp23 - (lambda_0*lambda_0)*tmp50 - lambda_0*mu_x*tmp60 - 1.0/3.0*lambda_0*tmp52 - (lambda_1c*lambda_1c)*tmp16 - lambda_1c*tmp119 - lambda_1c*tmp134 - (lambda_1s*lambda_1s)*tmp16 - mu_x*tmp32*tmp88 - mu_x*tmp58 - mu_y*mu_z*tmp113 - (mu_z*mu_z)*tmp50 - mu_z*theta_tw*tmp23 - (p_bar_h*p_bar_h)*tmp16 - p_bar_h*s_Omega*tmp55 - (q_bar_h*q_bar_h)*tmp16 - q_bar_h*tmp43*tmp66 - theta_1c*tmp37 - theta_1c*tmp39 - theta_1c*tmp46 - theta_1s*tmp101*tmp14*tmp27 - theta_1s*tmp15 - theta_1s*tmp30*tmp32 - theta_tw*tmp21*tmp7 - theta_tw*tmp37*tmp43 - tmp11*tmp126 - tmp116*tmp16 - tmp126*tmp7 - tmp130*tmp18 - tmp130*tmp29 - tmp131*tmp30 - tmp131*tmp36 - tmp132*tmp41 - tmp132*tmp42 - tmp135*tmp33 - tmp135*tmp78 - tmp16*tmp63 - tmp19*tmp96 - tmp80*tmp99
+    L_h = -tmp101*tmp136
+    M_h = -tmp12*tmp136
+    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp0*tmp137*tmp152 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp0*tmp137*tmp152 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp0*tmp137 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp0*tmp137*tmp139*tmp152 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp0*tmp137 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp0*tmp137*tmp152 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp0*tmp137 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp0*tmp137*tmp152 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp0*tmp137 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp0*tmp137 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp0*tmp137*tmp146*tmp152 + (1.0/8.0)*N_bT*c_T*delta_T*tmp0*tmp137*tmp138 + (1.0/8.0)*N_bT*c_T*delta_T*tmp0*tmp137*tmp139 + (1.0/8.0)*N_bT*c_T*delta_T*tmp0*tmp137 - 1.0/12.0*beta_0T*beta_1cT*tmp147*tmp159 - beta_1cT*tmp138*tmp144*tmp158 - beta_1cT*tmp142*tmp153 - beta_1sT*mu_xT*tmp155 - beta_1sT*mu_zT*tmp142*tmp156 - (lambda_0T*lambda_0T)*tmp142 - lambda_0T*tmp147*tmp152*tmp154 - lambda_0T*tmp148*tmp152*tmp157 - (mu_zT*mu_zT)*tmp142 - 1.0/6.0*mu_zT*theta_0T*tmp147 - tmp138*tmp143*tmp151 - tmp138*tmp146*tmp150 - tmp138*tmp149 - tmp139*tmp143*tmp150 - tmp139*tmp146*tmp151 - tmp139*tmp149 - tmp144*tmp146 - tmp145*tmp156*tmp159 - tmp145 - tmp148*tmp153*tmp158 - tmp155*tmp157
+    return (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_Q_R(
+    params, C_Q, C_QT, L_h, M_h, Omega, rho,
+):
+    """Stage entries Q_R, Q_T, L_hb, M_hb, N_hb, shared by aircraft_rhs,
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
+    aircraft_rhs_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 15"""
+    R = params[7]  # rotor_radius [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    R_T = params[112]  # tail_rotor_radius [m]
+    g_T = params[113]  # tail_rotor_gear_ratio [1]
+    tmp0 = math.pi*(Omega*Omega)*rho
+    Q_R = C_Q*R**5.0*tmp0
+    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp0
+    L_hb = L_h*math.cos(gamma_s)
+    M_hb = M_h
+    N_hb = L_h*math.sin(gamma_s)
+    return (
+        Q_R, Q_T, L_hb, M_hb, N_hb,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_X_fuselage(
+    params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+):
+    """Stage entries X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage,
+    X_tailplane, Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin,
+    Z_fin, L_fin, M_fin, N_fin, shared by aircraft_rhs, aircraft_rhs_quasi_steady_flap,
+    aircraft_rhs_padfield, aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_outputs,
+    aircraft_loads.
+
+    Operations after cse: 583"""
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
+    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
+    X_f0 = params[24]  # fuselage_x_force_c0 [N]
+    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
+    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
+    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
+    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
+    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
+    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
+    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
+    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
+    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
+    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
+    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
+    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
+    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
+    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
+    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
+    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
+    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
+    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
+    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
+    Z_f90 = params[44]  # fuselage_vertical_drag [N]
+    Y_f90 = params[45]  # fuselage_side_drag [N]
+    x_fp = params[46]  # fuselage_plan_centre_forward [m]
+    x_fs = params[47]  # fuselage_side_centre_forward [m]
+    k_f = params[48]  # fuselage_downwash_factor [1]
+    s_ft = params[49]  # fuselage_data_form [1]
+    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
+    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
+    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
+    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
+    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
+    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
+    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
+    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
+    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
+    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
+    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
+    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
+    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
+    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
+    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
+    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
+    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
+    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
+    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
+    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
+    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
+    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
+    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
+    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
+    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
+    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
+    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
+    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
+    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
+    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
+    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
+    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
+    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
+    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
+    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
+    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
+    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
+    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
+    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
+    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
+    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
+    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
+    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
+    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
+    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
+    S_tp = params[95]  # tailplane_area [m^2]
+    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
+    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
+    alpha_0tp = params[98]  # tailplane_incidence [rad]
+    l_tp = params[99]  # tailplane_arm [m]
+    h_tp = params[100]  # tailplane_height [m]
+    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
+    k_tp = params[102]  # tailplane_downwash_factor [1]
+    S_fn = params[103]  # fin_area [m^2]
+    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
+    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
+    beta_0fn = params[106]  # fin_incidence [rad]
+    l_fn = params[107]  # fin_arm [m]
+    h_fn = params[108]  # fin_height [m]
+    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
+    tmp0 = math.sin(gamma_s)
+    tmp1 = lambda_0 - mu_z
+    tmp2 = tmp1**8.0
+    tmp3 = Omega*R*lambda_0*tmp2
+    tmp4 = tmp0*tmp3
+    tmp5 = math.cos(gamma_s)
+    tmp6 = h_R*tmp5 - tmp0*x_cg
+    tmp7 = 1.0/(R)
+    tmp8 = mu_x*tmp7
+    tmp9 = tmp1*tmp7
+    tmp10 = (mu_y*mu_y)/(R*R)
+    tmp11 = tmp2 + 1.0e-40
+    tmp12 = k_f/(tmp11 + ((tmp10*(tmp6*tmp6) + ((tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))*(tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))))*(tmp10*(tmp6*tmp6) + ((tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))*(tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))))*(tmp10*(tmp6*tmp6) + ((tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))*(tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))))*(tmp10*(tmp6*tmp6) + ((tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))*(tmp6*tmp8 + tmp9*(h_R*tmp0 + tmp5*x_cg))))))
+    tmp13 = tmp12*tmp4 + u
+    tmp14 = tmp13*abs(tmp13)
+    tmp15 = X_f0*tmp14
+    tmp16 = (v*v)
+    tmp17 = tmp3*tmp5
+    tmp18 = tmp12*tmp17 - w
+    tmp19 = -tmp18
+    tmp20 = (tmp13*tmp13) + (tmp19*tmp19)
+    tmp21 = tmp16 + tmp20
+    tmp22 = math.sqrt(tmp20 + math.exp(-tmp20))
+    tmp23 = 0.76604444311897801*tmp22
+    tmp24 = math.atan2(tmp19, ((tmp13) if (tmp13 > tmp23) else (tmp23)))
+    tmp25 = (tmp24*tmp24)
+    tmp26 = (tmp24*tmp24*tmp24)
+    tmp27 = 1.0/(tmp22)
+    tmp28 = tmp13*tmp27
+    tmp29 = 5.7587704831436314*tmp28 - 4.411474127809771
+    tmp30 = tmp21 + math.exp(-tmp21)
+    tmp31 = tmp16/tmp30
+    tmp32 = 1.3949308436346985 - 3.3761185149839424*tmp31
+    tmp33 = ((1.0) if (tmp28 >= 0.93969262078590843) else (0.0) if (tmp28 <= 0.76604444311897801) else ((tmp29*tmp29*tmp29)*(-86.38155724715447*tmp28 + 6.0*(tmp29*tmp29) + 76.172111917146566)))*((1.0) if (tmp31 <= 0.11697777844051097) else (0.0) if (tmp31 >= 0.41317591116653473) else ((tmp32*tmp32*tmp32)*(50.641777724759135*tmp31 + 6.0*(tmp32*tmp32) - 10.923962654520478)))
+    tmp34 = 1.0/(V_ref_f*V_ref_f)
+    tmp35 = 1.0/(rho_ref_f)
+    tmp36 = rho*tmp34*tmp35
+    tmp37 = tmp36*(tmp15 + tmp33*(-tmp15 + tmp21*(X_f0 + X_f1*tmp24 + X_f2*tmp25 + X_f3*tmp26)))
+    tmp38 = X_ftp00*tmp14
+    tmp39 = (1.0/9.0)*math.pi
+    tmp40 = 1.0/(math.pi)
+    tmp41 = 36.0*tmp40
+    tmp42 = tmp41*(tmp24 + tmp39)
+    tmp43 = 0.2679491924311227*tmp28
+    tmp44 = tmp19*tmp27
+    tmp45 = -tmp44
+    tmp46 = (tmp43 < tmp45)
+    tmp47 = (1.0/12.0)*math.pi
+    tmp48 = tmp41*(tmp24 + tmp47)
+    tmp49 = 0.17632698070846498*tmp28
+    tmp50 = (tmp49 < tmp45)
+    tmp51 = (1.0/18.0)*math.pi
+    tmp52 = tmp41*(tmp24 + tmp51)
+    tmp53 = 0.087488663525924007*tmp28
+    tmp54 = (tmp53 < tmp45)
+    tmp55 = (1.0/36.0)*math.pi
+    tmp56 = tmp41*(tmp24 + tmp55)
+    tmp57 = (tmp44 < 0.0)
+    tmp58 = tmp24*tmp41
+    tmp59 = (tmp53 > tmp44)
+    tmp60 = -tmp55
+    tmp61 = tmp41*(tmp24 + tmp60)
+    tmp62 = (tmp49 > tmp44)
+    tmp63 = -tmp51
+    tmp64 = tmp41*(tmp24 + tmp63)
+    tmp65 = (tmp43 > tmp44)
+    tmp66 = -tmp47
+    tmp67 = tmp41*(tmp24 + tmp66)
+    tmp68 = v/math.sqrt(tmp30)
+    tmp69 = math.asin(((-0.64278760968653925) if (tmp68 < -0.64278760968653925) else (0.64278760968653925) if (tmp68 > 0.64278760968653925) else (tmp68)))
+    tmp70 = (tmp69*tmp69)
+    tmp71 = (tmp69*tmp69*tmp69)
+    tmp72 = Y_f90*v*abs(v)
+    tmp73 = -tmp72
+    tmp74 = tmp13*v
+    tmp75 = Y_f0*tmp14 + Y_f1*tmp74 + tmp73
+    tmp76 = tmp36*(tmp33*(tmp21*(Y_f0 + Y_f1*tmp69 + Y_f2*tmp70 + Y_f3*tmp71) - tmp75) + tmp75)
+    tmp77 = Y_ftp00*tmp14
+    tmp78 = tmp41*(tmp39 + tmp69)
+    tmp79 = (tmp68 < -0.25881904510252074)
+    tmp80 = tmp41*(tmp47 + tmp69)
+    tmp81 = (tmp68 < -0.17364817766693033)
+    tmp82 = tmp41*(tmp51 + tmp69)
+    tmp83 = (tmp68 < -0.087155742747658166)
+    tmp84 = tmp41*(tmp55 + tmp69)
+    tmp85 = (tmp68 < 0.0)
+    tmp86 = -Y_ftp05
+    tmp87 = tmp41*tmp69
+    tmp88 = (tmp68 < 0.087155742747658166)
+    tmp89 = tmp41*(tmp60 + tmp69)
+    tmp90 = (tmp68 < 0.17364817766693033)
+    tmp91 = tmp41*(tmp63 + tmp69)
+    tmp92 = (tmp68 < 0.25881904510252074)
+    tmp93 = tmp41*(tmp66 + tmp69)
+    tmp94 = 18.0*tmp40
+    tmp95 = tmp74*tmp94
+    tmp96 = tmp95*(-Y_ftm05 - tmp86)
+    tmp97 = Z_f90*tmp19*abs(tmp18)
+    tmp98 = -tmp97
+    tmp99 = tmp13*tmp19
+    tmp100 = Z_f0*tmp14 + Z_f1*tmp99 + tmp98
+    tmp101 = tmp36*(tmp100 + tmp33*(-tmp100 + tmp21*(Z_f0 + Z_f1*tmp24 + Z_f2*tmp25 + Z_f3*tmp26)))
+    tmp102 = Z_ftp00*tmp14
+    tmp103 = -Z_ftp05
+    tmp104 = tmp94*tmp99
+    tmp105 = tmp104*(-Z_ftm05 - tmp103)
+    tmp106 = tmp97*x_fp
+    tmp107 = M_f0*tmp14 + M_f1*tmp99 + tmp106
+    tmp108 = tmp36*(tmp107 + tmp33*(-tmp107 + tmp21*(M_f0 + M_f1*tmp24 + M_f2*tmp25 + M_f3*tmp26)))
+    tmp109 = -M_ftp05
+    tmp110 = M_ftp00*tmp14 + tmp104*(-M_ftm05 - tmp109) + tmp106
+    tmp111 = -tmp72*x_fs
+    tmp112 = N_f0*tmp14 + N_f1*tmp74 + tmp111
+    tmp113 = tmp36*(tmp112 + tmp33*(-tmp112 + tmp21*(N_f0 + N_f1*tmp69 + N_f2*tmp70 + N_f3*tmp71)))
+    tmp114 = -N_ftp05
+    tmp115 = N_ftp00*tmp14 + tmp111 + tmp95*(-N_ftm05 - tmp114)
+    tmp116 = h_R - h_tp
+    tmp117 = -l_tp + x_cg
+    tmp118 = -tmp0*tmp117 + tmp116*tmp5
+    tmp119 = k_tp/(tmp11 + ((tmp10*(tmp118*tmp118) + ((tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))*(tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))))*(tmp10*(tmp118*tmp118) + ((tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))*(tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))))*(tmp10*(tmp118*tmp118) + ((tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))*(tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))))*(tmp10*(tmp118*tmp118) + ((tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))*(tmp118*tmp8 + tmp9*(tmp0*tmp116 + tmp117*tmp5))))))
+    tmp120 = -h_tp*q + tmp119*tmp4 + u
+    tmp121 = l_tp*q - tmp119*tmp17 + w
+    tmp122 = math.sin(alpha_0tp)
+    tmp123 = math.cos(alpha_0tp)
+    tmp124 = tmp120*tmp122 + tmp121*tmp123
+    tmp125 = tmp120*tmp123 - tmp121*tmp122
+    tmp126 = (tmp124*tmp124) + (tmp125*tmp125)
+    tmp127 = math.sqrt(tmp126 + math.exp(-tmp126))
+    tmp128 = 0.76604444311897801*tmp127
+    tmp129 = math.atan2(tmp124, ((tmp125) if (tmp125 > tmp128) else (tmp128)))
+    tmp130 = 1.0/(tmp127)
+    tmp131 = C_Ntp*tmp124*tmp130
+    tmp132 = tmp125*tmp130
+    tmp133 = 5.7587704831436314*tmp132 - 4.411474127809771
+    tmp134 = (1.0/2.0)*rho
+    tmp135 = S_tp*tmp134*((tmp120*tmp120) + (tmp121*tmp121))*(tmp131 + (a_tp*(c_tp3*(tmp129*tmp129*tmp129) + tmp129) - tmp131)*((1.0) if (tmp132 >= 0.93969262078590843) else (0.0) if (tmp132 <= 0.76604444311897801) else ((tmp133*tmp133*tmp133)*(-86.38155724715447*tmp132 + 6.0*(tmp133*tmp133) + 76.172111917146566))))
+    tmp136 = -h_fn*q + u
+    tmp137 = h_fn*p - l_fn*r + v
+    tmp138 = math.sin(beta_0fn)
+    tmp139 = math.cos(beta_0fn)
+    tmp140 = tmp136*tmp138 + tmp137*tmp139
+    tmp141 = tmp136*tmp139 - tmp137*tmp138
+    tmp142 = (tmp140*tmp140) + (tmp141*tmp141)
+    tmp143 = math.sqrt(tmp142 + math.exp(-tmp142))
+    tmp144 = 0.76604444311897801*tmp143
+    tmp145 = math.atan2(tmp140, ((tmp141) if (tmp141 > tmp144) else (tmp144)))
+    tmp146 = 1.0/(tmp143)
+    tmp147 = C_Nfn*tmp140*tmp146
+    tmp148 = tmp141*tmp146
+    tmp149 = 5.7587704831436314*tmp148 - 4.411474127809771
+    tmp150 = S_fn*tmp134*((tmp136*tmp136) + (tmp137*tmp137))*(tmp147 + (a_fn*(c_fn3*(tmp145*tmp145*tmp145) + tmp145) - tmp147)*((1.0) if (tmp148 >= 0.93969262078590843) else (0.0) if (tmp148 <= 0.76604444311897801) else ((tmp149*tmp149*tmp149)*(-86.38155724715447*tmp148 + 6.0*(tmp149*tmp149) + 76.172111917146566))))
+    X_fuselage = s_ft*(rho*tmp34*tmp35*(tmp33*(tmp21*((X_ftm20 + tmp42*(X_ftm15 - X_ftm20)) if tmp46 else (X_ftm15 + tmp48*(X_ftm10 - X_ftm15)) if tmp50 else (X_ftm10 + tmp52*(X_ftm05 - X_ftm10)) if tmp54 else (X_ftm05 + tmp56*(-X_ftm05 + X_ftp00)) if tmp57 else (X_ftp00 + tmp58*(-X_ftp00 + X_ftp05)) if tmp59 else (X_ftp05 + tmp61*(-X_ftp05 + X_ftp10)) if tmp62 else (X_ftp10 + tmp64*(-X_ftp10 + X_ftp15)) if tmp65 else (X_ftp15 + tmp67*(-X_ftp15 + X_ftp20))) - tmp38) + tmp38) - tmp37) + tmp37
+    Y_fuselage = s_ft*(rho*tmp34*tmp35*(tmp33*(tmp21*((Y_ftm20 + tmp78*(Y_ftm15 - Y_ftm20)) if tmp79 else (Y_ftm15 + tmp80*(Y_ftm10 - Y_ftm15)) if tmp81 else (Y_ftm10 + tmp82*(Y_ftm05 - Y_ftm10)) if tmp83 else (Y_ftm05 + tmp84*(-Y_ftm05 + Y_ftp00)) if tmp85 else (Y_ftp00 + tmp87*(-Y_ftp00 - tmp86)) if tmp88 else (Y_ftp05 + tmp89*(-Y_ftp05 + Y_ftp10)) if tmp90 else (Y_ftp10 + tmp91*(-Y_ftp10 + Y_ftp15)) if tmp92 else (Y_ftp15 + tmp93*(-Y_ftp15 + Y_ftp20))) + tmp72 - tmp77 - tmp96) + tmp73 + tmp77 + tmp96) - tmp76) + tmp76
+    Z_fuselage = s_ft*(rho*tmp34*tmp35*(tmp102 + tmp105 + tmp33*(-tmp102 - tmp105 + tmp21*((Z_ftm20 + tmp42*(Z_ftm15 - Z_ftm20)) if tmp46 else (Z_ftm15 + tmp48*(Z_ftm10 - Z_ftm15)) if tmp50 else (Z_ftm10 + tmp52*(Z_ftm05 - Z_ftm10)) if tmp54 else (Z_ftm05 + tmp56*(-Z_ftm05 + Z_ftp00)) if tmp57 else (Z_ftp00 + tmp58*(-Z_ftp00 - tmp103)) if tmp59 else (Z_ftp05 + tmp61*(-Z_ftp05 + Z_ftp10)) if tmp62 else (Z_ftp10 + tmp64*(-Z_ftp10 + Z_ftp15)) if tmp65 else (Z_ftp15 + tmp67*(-Z_ftp15 + Z_ftp20))) + tmp97) + tmp98) - tmp101) + tmp101
+    L_fuselage = 0.0
+    M_fuselage = s_ft*(rho*tmp34*tmp35*(tmp110 + tmp33*(-tmp110 + tmp21*((M_ftm20 + tmp42*(M_ftm15 - M_ftm20)) if tmp46 else (M_ftm15 + tmp48*(M_ftm10 - M_ftm15)) if tmp50 else (M_ftm10 + tmp52*(M_ftm05 - M_ftm10)) if tmp54 else (M_ftm05 + tmp56*(-M_ftm05 + M_ftp00)) if tmp57 else (M_ftp00 + tmp58*(-M_ftp00 - tmp109)) if tmp59 else (M_ftp05 + tmp61*(-M_ftp05 + M_ftp10)) if tmp62 else (M_ftp10 + tmp64*(-M_ftp10 + M_ftp15)) if tmp65 else (M_ftp15 + tmp67*(-M_ftp15 + M_ftp20))))) - tmp108) + tmp108
+    N_fuselage = s_ft*(rho*tmp34*tmp35*(tmp115 + tmp33*(-tmp115 + tmp21*((N_ftm20 + tmp78*(N_ftm15 - N_ftm20)) if tmp79 else (N_ftm15 + tmp80*(N_ftm10 - N_ftm15)) if tmp81 else (N_ftm10 + tmp82*(N_ftm05 - N_ftm10)) if tmp83 else (N_ftm05 + tmp84*(-N_ftm05 + N_ftp00)) if tmp85 else (N_ftp00 + tmp87*(-N_ftp00 - tmp114)) if tmp88 else (N_ftp05 + tmp89*(-N_ftp05 + N_ftp10)) if tmp90 else (N_ftp10 + tmp91*(-N_ftp10 + N_ftp15)) if tmp92 else (N_ftp15 + tmp93*(-N_ftp15 + N_ftp20))))) - tmp113) + tmp113
+    X_tailplane = 0.0
+    Y_tailplane = 0.0
+    Z_tailplane = -tmp135
+    L_tailplane = 0.0
+    M_tailplane = -l_tp*tmp135
+    N_tailplane = 0.0
+    X_fin = 0.0
+    Y_fin = -tmp150
+    Z_fin = 0.0
+    L_fin = -h_fn*tmp150
+    M_fin = 0.0
+    N_fin = l_fn*tmp150
+    return (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_X(
+    params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_hb, L_tailplane, M_fin, M_fuselage, M_hb,
+    M_tailplane, N_fin, N_fuselage, N_hb, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+    X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+):
+    """Stage entries X, Y, Z, L, M, N, shared by aircraft_rhs, aircraft_rhs_quasi_steady_flap,
+    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_outputs, aircraft_loads.
+
+    Operations after cse: 69"""
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    g_T = params[113]  # tail_rotor_gear_ratio [1]
+    l_T = params[119]  # tail_rotor_arm [m]
+    h_T = params[120]  # tail_rotor_height [m]
+    k_fin = params[121]  # fin_blockage [1]
+    tmp0 = math.sin(gamma_s)
+    tmp1 = (R*R*R*R)
+    tmp2 = (Omega*Omega)
+    tmp3 = math.pi*rho*tmp2
+    tmp4 = tmp1*tmp3
+    tmp5 = tmp0*tmp4
+    tmp6 = math.cos(gamma_s)
+    tmp7 = tmp4*tmp6
+    tmp8 = C_H*tmp7
+    tmp9 = C_Y*tmp4
+    tmp10 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp3*(1.0 - k_fin)
+    tmp11 = C_H*tmp5
+    tmp12 = C_T*tmp7
+    tmp13 = s_Omega*(-Q_T*g_T + Q_e)
+    X = C_T*tmp5 + X_fin + X_fuselage + X_tailplane - tmp8
+    Y = Y_fin + Y_fuselage + Y_tailplane + tmp10 + tmp9
+    Z = Z_fin + Z_fuselage + Z_tailplane - tmp11 - tmp12
+    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp9 + h_T*tmp10 - tmp0*tmp13
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp0*tmp1*tmp2 - tmp8) + x_cg*(-tmp11 - tmp12)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp10 + tmp13*tmp6 - tmp9*x_cg
+    return (
+        X, Y, Z, L, M, N,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_u_dot(
+    params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+):
+    """Stage entries u_dot, v_dot, w_dot, p_dot, q_dot, r_dot, shared by aircraft_rhs,
+    aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield,
+    aircraft_rhs_lag, aircraft_rhs_static_inflow.
+
+    Operations after cse: 85"""
+    M_a = params[0]  # mass [kg]
+    I_xx = params[1]  # roll_inertia [kg*m^2]
+    I_yy = params[2]  # pitch_inertia [kg*m^2]
+    I_zz = params[3]  # yaw_inertia [kg*m^2]
+    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
+    g = params[5]  # gravity [m/s^2]
+    tmp0 = 1.0/(M_a)
+    tmp1 = g*math.cos(Theta)
+    tmp2 = (I_xz*I_xz)
+    tmp3 = 1.0/((I_xx*I_zz - tmp2))
+    tmp4 = q*r
+    tmp5 = p*q
+    tmp6 = I_xz*tmp5
+    tmp7 = I_yy*tmp4
+    tmp8 = I_xz*tmp4
+    u_dot = X*tmp0 - g*math.sin(Theta) - q*w + r*v
+    v_dot = Y*tmp0 + p*w - r*u + tmp1*math.sin(Phi)
+    w_dot = Z*tmp0 - p*v + q*u + tmp1*math.cos(Phi)
+    p_dot = tmp3*(I_xx*tmp6 + I_xz*N - I_yy*tmp6 - (I_zz*I_zz)*tmp4 + I_zz*L + I_zz*tmp6 + I_zz*tmp7 - tmp2*tmp4)
+    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
+    r_dot = tmp3*((I_xx*I_xx)*tmp5 - I_xx*I_yy*tmp5 + I_xx*N - I_xx*tmp8 + I_xz*L + I_xz*tmp7 - I_zz*tmp8 + tmp2*tmp5)
+    return (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_p_bar_h_p(
+    params, Omega, p_dot, q_dot, r_dot,
+):
+    """Stage entries p_bar_h_p, q_bar_h_p, shared by aircraft_rhs, aircraft_rhs_static_inflow.
+
+    Operations after cse: 9"""
+    gamma_s = params[20]  # shaft_tilt [rad]
+    tmp0 = 1.0/(Omega*Omega)
+    p_bar_h_p = tmp0*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
+    q_bar_h_p = q_dot*tmp0
+    return (
+        p_bar_h_p, q_bar_h_p,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_rho_2(
+    state, params,
+):
+    """Stage entries rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p,
+    beta_1s_p, mu_xT, mu_yT, mu_zT, shared by aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield,
+    aircraft_quasi_steady_flap.
+
+    Operations after cse: 70"""
+    u = state[0]  # forward_velocity [m/s]
+    v = state[1]  # lateral_velocity [m/s]
+    w = state[2]  # vertical_velocity [m/s]
+    p = state[3]  # roll_rate [rad/s]
+    q = state[4]  # pitch_rate [rad/s]
+    r = state[5]  # yaw_rate [rad/s]
+    Phi = state[6]  # roll_attitude [rad]
+    Theta = state[7]  # pitch_attitude [rad]
+    z_E = state[11]  # down_position [m]
+    Omega = state[16]  # rotor_speed [rad/s]
+    h_G = params[6]  # ground_elevation [m]
+    R = params[7]  # rotor_radius [m]
+    h_R = params[18]  # hub_height [m]
+    x_cg = params[19]  # cg_forward_of_hub [m]
+    gamma_s = params[20]  # shaft_tilt [rad]
+    R_T = params[112]  # tail_rotor_radius [m]
+    g_T = params[113]  # tail_rotor_gear_ratio [1]
+    l_T = params[119]  # tail_rotor_arm [m]
+    h_T = params[120]  # tail_rotor_height [m]
+    tmp0 = x_cg*math.sin(Theta)
+    tmp1 = math.cos(Phi)
+    tmp2 = math.cos(Theta)
+    tmp3 = -u
+    tmp4 = -h_R*q - tmp3
+    tmp5 = math.cos(gamma_s)
+    tmp6 = q*x_cg + w
+    tmp7 = math.sin(gamma_s)
+    tmp8 = 1.0/(Omega)
+    tmp9 = tmp8/R
+    tmp10 = tmp8/(R_T*g_T)
+    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
+    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
+    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
+    mu_y = tmp9*(h_R*p - r*x_cg + v)
+    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
+    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
+    q_bar_h = q*tmp8
+    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
+    beta_0_p = 0.0
+    beta_1c_p = 0.0
+    beta_1s_p = 0.0
+    mu_xT = tmp10*(-h_T*q - tmp3)
+    mu_yT = tmp10*(l_T*q + w)
+    mu_zT = tmp10*(-h_T*p + l_T*r - v)
+    return (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_K_00(
+    state, params, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, rho,
+):
+    """Stage entries K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2, shared by
+    aircraft_rhs_quasi_steady_flap, aircraft_quasi_steady_flap.
+
+    Operations after cse: 119"""
+    lambda_0 = state[12]  # uniform_inflow [1]
+    lambda_1s = state[13]  # lateral_inflow [1]
+    lambda_1c = state[14]  # longitudinal_inflow [1]
+    Omega = state[16]  # rotor_speed [rad/s]
+    theta_0 = state[19]  # collective_pitch [rad]
+    theta_1s = state[20]  # longitudinal_cyclic [rad]
+    theta_1c = state[21]  # lateral_cyclic [rad]
+    R = params[7]  # rotor_radius [m]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
+    K_beta = params[16]  # hub_stiffness [N*m/rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = 1.0/(I_beta)
+    tmp1 = K_beta*tmp0/(Omega*Omega)
+    tmp2 = (R*R*R*R)
+    tmp3 = a_0*c*rho*tmp0*tmp2
+    tmp4 = (1.0/6.0)*tmp3
+    tmp5 = mu_x*tmp4
+    tmp6 = (1.0/8.0)*tmp3
+    tmp7 = mu_y*s_Omega
+    tmp8 = mu_x*tmp7
+    tmp9 = tmp6*tmp8
+    tmp10 = (mu_y*mu_y)
+    tmp11 = (1.0/16.0)*tmp3
+    tmp12 = tmp10*tmp11
+    tmp13 = (mu_x*mu_x)
+    tmp14 = tmp11*tmp13
+    tmp15 = tmp4*tmp7
+    tmp16 = theta_0*tmp6
+    tmp17 = theta_tw*tmp3
+    tmp18 = mu_x*tmp3
+    tmp19 = (1.0/12.0)*tmp18
+    tmp20 = (1.0/12.0)*tmp17
+    tmp21 = tmp3*tmp7
+    tmp22 = (1.0/12.0)*tmp21
+    tmp23 = p_bar_h*s_Omega
+    tmp24 = theta_1c*tmp6
+    tmp25 = (3.0/16.0)*tmp3
+    tmp26 = (1.0/4.0)*tmp21
+    tmp27 = (1.0/3.0)*theta_0
+    tmp28 = (1.0/4.0)*tmp17
+    tmp29 = theta_1s*tmp6
+    tmp30 = (1.0/4.0)*tmp18
+    K_00 = tmp1 + 1.0
+    K_01 = 0.0
+    K_02 = 0.0
+    K_10 = tmp5
+    K_11 = tmp1 + tmp9
+    K_12 = -tmp12 + tmp14 + tmp6
+    K_20 = -tmp15
+    K_21 = (1.0/16.0)*a_0*c*rho*tmp0*tmp13*tmp2 - tmp12 - tmp6
+    K_22 = tmp1 - tmp9
+    f_0 = -lambda_0*tmp4 - lambda_1c*tmp22 - lambda_1s*tmp19 + mu_z*tmp4 + q_bar_h*tmp22 + theta_1c*tmp15 + theta_1s*tmp5 + tmp10*tmp16 + tmp10*tmp20 + tmp13*tmp16 + tmp13*tmp20 + tmp16 + (1.0/10.0)*tmp17 + tmp19*tmp23
+    f_1 = -lambda_0*tmp26 - lambda_1c*tmp6 + mu_z*tmp26 + q_bar_h*tmp6 + theta_1c*tmp10*tmp25 + theta_1c*tmp14 + tmp21*tmp27 + 2.0*tmp23 + tmp24 + tmp28*tmp7 + tmp29*tmp8
+    f_2 = -lambda_0*tmp30 - lambda_1s*tmp6 + mu_x*tmp28 + mu_z*tmp30 - 2.0*q_bar_h + theta_1s*tmp12 + theta_1s*tmp13*tmp25 + tmp18*tmp27 + tmp23*tmp6 + tmp24*tmp8 + tmp29
+    return (
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_beta_0(
+    K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+):
+    """Stage entries beta_0, beta_1c, beta_1s, shared by aircraft_rhs_quasi_steady_flap,
+    aircraft_rhs_padfield, aircraft_quasi_steady_flap.
+
+    Operations after cse: 63"""
+    tmp0 = K_11*K_22
+    tmp1 = K_01*K_12
+    tmp2 = K_02*K_21
+    tmp3 = K_12*K_21
+    tmp4 = K_01*K_22
+    tmp5 = K_02*K_11
+    tmp6 = 1.0/((K_00*tmp0 - K_00*tmp3 + K_10*tmp2 - K_10*tmp4 + K_20*tmp1 - K_20*tmp5))
+    tmp7 = K_00*f_2
+    tmp8 = K_20*f_1
+    tmp9 = K_10*f_0
+    beta_0 = tmp6*(f_0*tmp0 - f_0*tmp3 + f_1*tmp2 - f_1*tmp4 + f_2*tmp1 - f_2*tmp5)
+    beta_1c = tmp6*(K_00*K_22*f_1 + K_02*K_10*f_2 - K_02*tmp8 + K_12*K_20*f_0 - K_12*tmp7 - K_22*tmp9)
+    beta_1s = tmp6*(-K_00*K_21*f_1 - K_01*K_10*f_2 + K_01*tmp8 - K_11*K_20*f_0 + K_11*tmp7 + K_21*tmp9)
+    return (
+        beta_0, beta_1c, beta_1s,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_C_T_at_0(
+    state, params, K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, beta_0_p,
+    beta_1c_p, beta_1s_p, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, rho,
+):
+    """Stage entries C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0,
+    dC_L_aero_dlambda_0, dC_L_aero_dlambda_1s, dC_L_aero_dlambda_1c, C_M_aero_at_0,
+    dC_M_aero_dlambda_0, dC_M_aero_dlambda_1s, dC_M_aero_dlambda_1c, C_TT_at_0, dC_TT_dlambda_0T,
+    shared by aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 518"""
+    beta_0 = state[12]  # coning [rad]
+    beta_1c = state[13]  # longitudinal_flapping [rad]
+    beta_1s = state[14]  # lateral_flapping [rad]
+    theta_0 = state[21]  # collective_pitch [rad]
+    theta_1s = state[22]  # longitudinal_cyclic [rad]
+    theta_1c = state[23]  # lateral_cyclic [rad]
+    theta_0T = state[24]  # tail_rotor_collective [rad]
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    s_Omega = params[21]  # rotation_sense [1]
+    R_T = params[112]  # tail_rotor_radius [m]
+    N_bT = params[114]  # tail_rotor_blade_count [1]
+    c_T = params[115]  # tail_rotor_chord [m]
+    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
+    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
+    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    tmp0 = 1.0/(math.pi)
+    tmp1 = 1.0/(R)
+    tmp2 = N_b*a_0*c*tmp1
+    tmp3 = tmp0*tmp2
+    tmp4 = (1.0/6.0)*tmp3
+    tmp5 = (1.0/4.0)*tmp0
+    tmp6 = tmp2*tmp5
+    tmp7 = theta_0*tmp4
+    tmp8 = (1.0/8.0)*tmp3
+    tmp9 = theta_tw*tmp8
+    tmp10 = mu_x*tmp8
+    tmp11 = mu_x*theta_1s
+    tmp12 = (mu_x*mu_x)
+    tmp13 = theta_0*tmp6
+    tmp14 = (mu_y*mu_y)
+    tmp15 = mu_y*s_Omega
+    tmp16 = tmp15*tmp8
+    tmp17 = s_Omega*tmp10
+    tmp18 = (1.0/16.0)*tmp3
+    tmp19 = s_Omega*tmp18
+    tmp20 = mu_x*s_Omega
+    tmp21 = mu_x*mu_y
+    tmp22 = theta_1c*tmp18
+    tmp23 = tmp14*tmp3
+    tmp24 = (1.0/32.0)*tmp23
+    tmp25 = s_Omega*theta_1s
+    tmp26 = tmp12*tmp3
+    tmp27 = 1.0/(R_T)
+    tmp28 = (mu_xT*mu_xT)
+    tmp29 = (mu_yT*mu_yT)
+    tmp30 = K_T12*K_T21
+    tmp31 = (R_T*R_T*R_T*R_T)
+    tmp32 = a_0T*c_T
+    tmp33 = rho*tmp31*tmp32
+    tmp34 = 4.0*tmp33
+    tmp35 = theta_0T*tmp33
+    tmp36 = 3.0*tmp35
+    tmp37 = tmp30*tmp36
+    tmp38 = K_T11*K_T22
+    tmp39 = tmp36*tmp38
+    tmp40 = tmp34*tmp38
+    tmp41 = 8.0*tmp35
+    tmp42 = mu_xT*tmp41
+    tmp43 = K_T11*tmp42
+    tmp44 = 6.0*tmp33
+    tmp45 = mu_xT*tmp44
+    tmp46 = K_T11*tmp45
+    tmp47 = K_T01*mu_xT
+    tmp48 = K_T12*tmp47
+    tmp49 = tmp44*tmp48
+    tmp50 = mu_yT*s_Omega
+    tmp51 = tmp41*tmp50
+    tmp52 = K_T01*tmp51
+    tmp53 = tmp44*tmp50
+    tmp54 = K_T01*tmp53
+    tmp55 = K_T21*tmp53
+    tmp56 = K_T02*tmp55
+    tmp57 = K_T21*tmp51
+    tmp58 = -K_T02*mu_zT*tmp46 - K_T02*tmp43 + K_T02*tmp57 - K_T22*mu_zT*tmp54 - K_T22*tmp52 - mu_zT*tmp30*tmp34 + mu_zT*tmp40 + mu_zT*tmp49 + mu_zT*tmp56 - tmp28*tmp37 + tmp28*tmp39 - tmp29*tmp37 + tmp29*tmp39 - tmp37 + tmp39 + tmp41*tmp48
+    tmp59 = K_T12*K_T20
+    tmp60 = K_T10*K_T21
+    tmp61 = K_T10*K_T22
+    tmp62 = K_T11*K_T20
+    tmp63 = N_bT*tmp27*tmp32
+    tmp64 = tmp0*tmp63*math.tan(delta_3T)/(I_betaT*(-K_T00*tmp30 + K_T00*tmp38 + K_T01*tmp59 - K_T01*tmp61 + K_T02*tmp60 - K_T02*tmp62))
+    tmp65 = (1.0/144.0)*tmp64
+    tmp66 = tmp36*tmp62
+    tmp67 = tmp36*tmp60
+    tmp68 = tmp34*tmp60
+    tmp69 = K_T10*tmp47
+    tmp70 = K_T00*tmp46
+    tmp71 = K_T20*tmp54
+    tmp72 = (1.0/96.0)*tmp64
+    tmp73 = mu_xT*tmp72
+    tmp74 = tmp58*tmp72
+    tmp75 = tmp36*tmp61
+    tmp76 = tmp34*tmp61
+    tmp77 = K_T00*K_T12
+    tmp78 = tmp45*tmp77
+    tmp79 = K_T02*K_T20
+    tmp80 = tmp53*tmp79
+    tmp81 = tmp50*tmp72
+    tmp82 = 6.0*K_T01*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*tmp31 + 6.0*K_T02*K_T11*a_0T*c_T*mu_xT*rho*tmp31 + 4.0*K_T12*K_T21*a_0T*c_T*rho*tmp31 - tmp40 - tmp49 - tmp56
+    tmp83 = tmp72*tmp82
+    C_T_at_0 = -beta_0_p*tmp4 - beta_1c_p*tmp16 - beta_1s_p*tmp10 + mu_z*tmp6 + p_bar_h*tmp17 + q_bar_h*tmp16 + theta_1c*tmp15*tmp6 + tmp11*tmp6 + tmp12*tmp13 + tmp12*tmp9 + tmp13*tmp14 + tmp14*tmp9 + tmp7 + tmp9
+    dC_T_dlambda_0 = -tmp6
+    dC_T_dlambda_1s = -tmp10
+    dC_T_dlambda_1c = -tmp16
+    C_L_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp0*tmp1 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp0*tmp1*tmp12 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp0*tmp1 - 1.0/12.0*beta_0*mu_y*tmp3 - beta_1c*s_Omega*tmp24 - beta_1c*tmp19 - beta_1s*tmp18*tmp21 - mu_z*tmp17 - p_bar_h*tmp18 - theta_1s*tmp19 - tmp20*tmp7 - tmp20*tmp9 - tmp21*tmp22 - tmp24*tmp25 - 3.0/32.0*tmp25*tmp26
+    dC_L_aero_dlambda_0 = tmp17
+    dC_L_aero_dlambda_1s = tmp19
+    dC_L_aero_dlambda_1c = 0.0
+    C_M_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp0*tmp1 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp0*tmp1 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp0*tmp1 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp0*tmp1 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp0*tmp1*tmp12 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp0*tmp1 - 1.0/32.0*beta_1s*tmp23 - mu_y*tmp11*tmp19 - mu_z*tmp16 - q_bar_h*tmp18 - 3.0/32.0*theta_1c*tmp23 - 1.0/32.0*theta_1c*tmp26 - tmp15*tmp7 - tmp15*tmp9 - tmp22
+    dC_M_aero_dlambda_0 = tmp16
+    dC_M_aero_dlambda_1s = 0.0
+    dC_M_aero_dlambda_1c = tmp18
+    C_TT_at_0 = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp0*tmp27 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp27*tmp28 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp27*tmp29 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp27 - tmp28*tmp74 - tmp29*tmp74 - tmp58*tmp65 - tmp73*(-K_T00*mu_zT*tmp55 + K_T00*tmp43 - K_T00*tmp57 + K_T20*tmp52 - mu_zT*tmp34*tmp62 - mu_zT*tmp44*tmp69 + mu_zT*tmp68 + mu_zT*tmp70 + mu_zT*tmp71 - tmp28*tmp66 + tmp28*tmp67 - tmp29*tmp66 + tmp29*tmp67 - tmp41*tmp69 - tmp66 + tmp67) - tmp81*(6.0*K_T00*K_T22*a_0T*c_T*mu_yT*mu_zT*rho*s_Omega*tmp31 + 8.0*K_T00*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*theta_0T*tmp31 + 6.0*K_T02*K_T10*a_0T*c_T*mu_xT*mu_zT*rho*tmp31 + 8.0*K_T02*K_T10*a_0T*c_T*mu_xT*rho*theta_0T*tmp31 + 4.0*K_T12*K_T20*a_0T*c_T*mu_zT*rho*tmp31 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp28*tmp31 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp29*tmp31 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp31 - mu_zT*tmp76 - mu_zT*tmp78 - mu_zT*tmp80 - tmp28*tmp75 - tmp29*tmp75 - tmp42*tmp77 - tmp51*tmp79 - tmp75)
+    dC_TT_dlambda_0T = -tmp28*tmp83 - tmp29*tmp83 - tmp5*tmp63 - tmp65*tmp82 - tmp73*(6.0*K_T00*K_T21*a_0T*c_T*mu_yT*rho*s_Omega*tmp31 + 6.0*K_T01*K_T10*a_0T*c_T*mu_xT*rho*tmp31 + 4.0*K_T11*K_T20*a_0T*c_T*rho*tmp31 - tmp68 - tmp70 - tmp71) - tmp81*(-K_T00*K_T22*tmp53 - K_T02*K_T10*tmp45 - tmp34*tmp59 + tmp76 + tmp78 + tmp80)
+    return (
+        C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0,
+        dC_L_aero_dlambda_0, dC_L_aero_dlambda_1s, dC_L_aero_dlambda_1c, C_M_aero_at_0,
+        dC_M_aero_dlambda_0, dC_M_aero_dlambda_1s, dC_M_aero_dlambda_1c, C_TT_at_0,
+        dC_TT_dlambda_0T,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it0(
+    C_TT_at_0, C_T_at_0, mu_z, mu_zT,
+):
+    """Stage entries lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 22"""
+    lambda_0_it0 = (1.0/2.0)*mu_z + (1.0/2.0)*math.sqrt((mu_z*mu_z) + 2.0*abs(C_T_at_0))*(0.0 if C_T_at_0 == 0 else math.copysign(1, C_T_at_0))
+    lambda_1s_it0 = 0.0
+    lambda_1c_it0 = 0.0
+    lambda_0T_it0 = (1.0/2.0)*mu_zT + (1.0/2.0)*math.sqrt((mu_zT*mu_zT) + 2.0*abs(C_TT_at_0))*(0.0 if C_TT_at_0 == 0 else math.copysign(1, C_TT_at_0))
+    return (
+        lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it0(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, J_02_it0, J_10_it0,
+    J_11_it0, J_12_it0, J_20_it0, J_21_it0, J_22_it0, J_33_it0, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it0 + dC_T_dlambda_1c*lambda_1c_it0 + dC_T_dlambda_1s*lambda_1s_it0
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it0*lambda_0_it0)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it0 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it0*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it0*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it0*tmp45
+    tmp57 = lambda_0T_it0 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it0*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it0*tmp32
+    tmp76 = lambda_1c_it0*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it0*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it0*tmp38
+    tmp82 = tmp26*(lambda_0_it0*tmp39*tmp61 - lambda_0_it0*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it0*tmp82
+    tmp88 = lambda_0_it0*tmp84
+    tmp89 = lambda_0_it0*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it0*tmp53
+    tmp94 = lambda_1s_it0*tmp51
+    r_0_it0 = tmp37*(lambda_0_it0*tmp29 - lambda_1c_it0*tmp33 + lambda_1s_it0*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it0 = -tmp52*(lambda_0_it0*tmp47 + lambda_1s_it0*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it0 + dC_L_aero_dlambda_1c*lambda_1c_it0 + dC_L_aero_dlambda_1s*lambda_1s_it0) + tmp48*tmp51)
+    r_2_it0 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it0 + dC_M_aero_dlambda_1c*lambda_1c_it0 + dC_M_aero_dlambda_1s*lambda_1s_it0 - lambda_0_it0*tmp55 + lambda_1c_it0*tmp54 + tmp51*tmp56)
+    r_3_it0 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it0 - lambda_0T_it0*tmp59)
+    J_00_it0 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it0*lambda_0_it0*lambda_0_it0)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it0*tmp2*tmp7 + lambda_0_it0*tmp28*tmp66 + lambda_1s_it0*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it0 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it0 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it0 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it0 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it0 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it0 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it0 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it0 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it0 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it0*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0,
+        J_12_it0, J_20_it0, J_21_it0, J_22_it0, J_33_it0,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it1(
+    J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0, J_12_it0, J_20_it0, J_21_it0, J_22_it0,
+    J_33_it0, lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, r_0_it0, r_1_it0, r_2_it0,
+    r_3_it0,
+):
+    """Stage entries lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it0*J_22_it0
+    tmp1 = J_01_it0*J_12_it0
+    tmp2 = J_02_it0*J_21_it0
+    tmp3 = J_12_it0*J_21_it0
+    tmp4 = J_01_it0*J_22_it0
+    tmp5 = J_02_it0*J_11_it0
+    tmp6 = 1.0/((J_00_it0*tmp0 - J_00_it0*tmp3 + J_10_it0*tmp2 - J_10_it0*tmp4 + J_20_it0*tmp1 - J_20_it0*tmp5))
+    tmp7 = J_00_it0*r_2_it0
+    tmp8 = J_20_it0*r_1_it0
+    tmp9 = J_10_it0*r_0_it0
+    lambda_0_it1 = lambda_0_it0 - tmp6*(r_0_it0*tmp0 - r_0_it0*tmp3 + r_1_it0*tmp2 - r_1_it0*tmp4 + r_2_it0*tmp1 - r_2_it0*tmp5)
+    lambda_1s_it1 = lambda_1s_it0 - tmp6*(J_00_it0*J_22_it0*r_1_it0 + J_02_it0*J_10_it0*r_2_it0 - J_02_it0*tmp8 + J_12_it0*J_20_it0*r_0_it0 - J_12_it0*tmp7 - J_22_it0*tmp9)
+    lambda_1c_it1 = lambda_1c_it0 - tmp6*(-J_00_it0*J_21_it0*r_1_it0 - J_01_it0*J_10_it0*r_2_it0 + J_01_it0*tmp8 - J_11_it0*J_20_it0*r_0_it0 + J_11_it0*tmp7 + J_21_it0*tmp9)
+    lambda_0T_it1 = lambda_0T_it0 - r_3_it0/J_33_it0
+    return (
+        lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it1(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, J_02_it1, J_10_it1,
+    J_11_it1, J_12_it1, J_20_it1, J_21_it1, J_22_it1, J_33_it1, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it1 + dC_T_dlambda_1c*lambda_1c_it1 + dC_T_dlambda_1s*lambda_1s_it1
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it1*lambda_0_it1)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it1 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it1*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it1*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it1*tmp45
+    tmp57 = lambda_0T_it1 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it1*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it1*tmp32
+    tmp76 = lambda_1c_it1*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it1*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it1*tmp38
+    tmp82 = tmp26*(lambda_0_it1*tmp39*tmp61 - lambda_0_it1*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it1*tmp82
+    tmp88 = lambda_0_it1*tmp84
+    tmp89 = lambda_0_it1*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it1*tmp53
+    tmp94 = lambda_1s_it1*tmp51
+    r_0_it1 = tmp37*(lambda_0_it1*tmp29 - lambda_1c_it1*tmp33 + lambda_1s_it1*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it1 = -tmp52*(lambda_0_it1*tmp47 + lambda_1s_it1*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it1 + dC_L_aero_dlambda_1c*lambda_1c_it1 + dC_L_aero_dlambda_1s*lambda_1s_it1) + tmp48*tmp51)
+    r_2_it1 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it1 + dC_M_aero_dlambda_1c*lambda_1c_it1 + dC_M_aero_dlambda_1s*lambda_1s_it1 - lambda_0_it1*tmp55 + lambda_1c_it1*tmp54 + tmp51*tmp56)
+    r_3_it1 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it1 - lambda_0T_it1*tmp59)
+    J_00_it1 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it1*lambda_0_it1*lambda_0_it1)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it1*tmp2*tmp7 + lambda_0_it1*tmp28*tmp66 + lambda_1s_it1*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it1 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it1 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it1 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it1 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it1 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it1 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it1 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it1 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it1 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it1*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1,
+        J_12_it1, J_20_it1, J_21_it1, J_22_it1, J_33_it1,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it2(
+    J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1, J_12_it1, J_20_it1, J_21_it1, J_22_it1,
+    J_33_it1, lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, r_0_it1, r_1_it1, r_2_it1,
+    r_3_it1,
+):
+    """Stage entries lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it1*J_22_it1
+    tmp1 = J_01_it1*J_12_it1
+    tmp2 = J_02_it1*J_21_it1
+    tmp3 = J_12_it1*J_21_it1
+    tmp4 = J_01_it1*J_22_it1
+    tmp5 = J_02_it1*J_11_it1
+    tmp6 = 1.0/((J_00_it1*tmp0 - J_00_it1*tmp3 + J_10_it1*tmp2 - J_10_it1*tmp4 + J_20_it1*tmp1 - J_20_it1*tmp5))
+    tmp7 = J_00_it1*r_2_it1
+    tmp8 = J_20_it1*r_1_it1
+    tmp9 = J_10_it1*r_0_it1
+    lambda_0_it2 = lambda_0_it1 - tmp6*(r_0_it1*tmp0 - r_0_it1*tmp3 + r_1_it1*tmp2 - r_1_it1*tmp4 + r_2_it1*tmp1 - r_2_it1*tmp5)
+    lambda_1s_it2 = lambda_1s_it1 - tmp6*(J_00_it1*J_22_it1*r_1_it1 + J_02_it1*J_10_it1*r_2_it1 - J_02_it1*tmp8 + J_12_it1*J_20_it1*r_0_it1 - J_12_it1*tmp7 - J_22_it1*tmp9)
+    lambda_1c_it2 = lambda_1c_it1 - tmp6*(-J_00_it1*J_21_it1*r_1_it1 - J_01_it1*J_10_it1*r_2_it1 + J_01_it1*tmp8 - J_11_it1*J_20_it1*r_0_it1 + J_11_it1*tmp7 + J_21_it1*tmp9)
+    lambda_0T_it2 = lambda_0T_it1 - r_3_it1/J_33_it1
+    return (
+        lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it2(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, J_02_it2, J_10_it2,
+    J_11_it2, J_12_it2, J_20_it2, J_21_it2, J_22_it2, J_33_it2, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it2 + dC_T_dlambda_1c*lambda_1c_it2 + dC_T_dlambda_1s*lambda_1s_it2
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it2*lambda_0_it2)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it2 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it2*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it2*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it2*tmp45
+    tmp57 = lambda_0T_it2 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it2*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it2*tmp32
+    tmp76 = lambda_1c_it2*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it2*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it2*tmp38
+    tmp82 = tmp26*(lambda_0_it2*tmp39*tmp61 - lambda_0_it2*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it2*tmp82
+    tmp88 = lambda_0_it2*tmp84
+    tmp89 = lambda_0_it2*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it2*tmp53
+    tmp94 = lambda_1s_it2*tmp51
+    r_0_it2 = tmp37*(lambda_0_it2*tmp29 - lambda_1c_it2*tmp33 + lambda_1s_it2*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it2 = -tmp52*(lambda_0_it2*tmp47 + lambda_1s_it2*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it2 + dC_L_aero_dlambda_1c*lambda_1c_it2 + dC_L_aero_dlambda_1s*lambda_1s_it2) + tmp48*tmp51)
+    r_2_it2 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it2 + dC_M_aero_dlambda_1c*lambda_1c_it2 + dC_M_aero_dlambda_1s*lambda_1s_it2 - lambda_0_it2*tmp55 + lambda_1c_it2*tmp54 + tmp51*tmp56)
+    r_3_it2 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it2 - lambda_0T_it2*tmp59)
+    J_00_it2 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it2*lambda_0_it2*lambda_0_it2)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it2*tmp2*tmp7 + lambda_0_it2*tmp28*tmp66 + lambda_1s_it2*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it2 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it2 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it2 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it2 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it2 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it2 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it2 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it2 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it2 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it2*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2,
+        J_12_it2, J_20_it2, J_21_it2, J_22_it2, J_33_it2,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it3(
+    J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2, J_12_it2, J_20_it2, J_21_it2, J_22_it2,
+    J_33_it2, lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, r_0_it2, r_1_it2, r_2_it2,
+    r_3_it2,
+):
+    """Stage entries lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it2*J_22_it2
+    tmp1 = J_01_it2*J_12_it2
+    tmp2 = J_02_it2*J_21_it2
+    tmp3 = J_12_it2*J_21_it2
+    tmp4 = J_01_it2*J_22_it2
+    tmp5 = J_02_it2*J_11_it2
+    tmp6 = 1.0/((J_00_it2*tmp0 - J_00_it2*tmp3 + J_10_it2*tmp2 - J_10_it2*tmp4 + J_20_it2*tmp1 - J_20_it2*tmp5))
+    tmp7 = J_00_it2*r_2_it2
+    tmp8 = J_20_it2*r_1_it2
+    tmp9 = J_10_it2*r_0_it2
+    lambda_0_it3 = lambda_0_it2 - tmp6*(r_0_it2*tmp0 - r_0_it2*tmp3 + r_1_it2*tmp2 - r_1_it2*tmp4 + r_2_it2*tmp1 - r_2_it2*tmp5)
+    lambda_1s_it3 = lambda_1s_it2 - tmp6*(J_00_it2*J_22_it2*r_1_it2 + J_02_it2*J_10_it2*r_2_it2 - J_02_it2*tmp8 + J_12_it2*J_20_it2*r_0_it2 - J_12_it2*tmp7 - J_22_it2*tmp9)
+    lambda_1c_it3 = lambda_1c_it2 - tmp6*(-J_00_it2*J_21_it2*r_1_it2 - J_01_it2*J_10_it2*r_2_it2 + J_01_it2*tmp8 - J_11_it2*J_20_it2*r_0_it2 + J_11_it2*tmp7 + J_21_it2*tmp9)
+    lambda_0T_it3 = lambda_0T_it2 - r_3_it2/J_33_it2
+    return (
+        lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it3(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, J_02_it3, J_10_it3,
+    J_11_it3, J_12_it3, J_20_it3, J_21_it3, J_22_it3, J_33_it3, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it3 + dC_T_dlambda_1c*lambda_1c_it3 + dC_T_dlambda_1s*lambda_1s_it3
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it3*lambda_0_it3)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it3 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it3*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it3*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it3*tmp45
+    tmp57 = lambda_0T_it3 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it3*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it3*tmp32
+    tmp76 = lambda_1c_it3*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it3*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it3*tmp38
+    tmp82 = tmp26*(lambda_0_it3*tmp39*tmp61 - lambda_0_it3*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it3*tmp82
+    tmp88 = lambda_0_it3*tmp84
+    tmp89 = lambda_0_it3*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it3*tmp53
+    tmp94 = lambda_1s_it3*tmp51
+    r_0_it3 = tmp37*(lambda_0_it3*tmp29 - lambda_1c_it3*tmp33 + lambda_1s_it3*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it3 = -tmp52*(lambda_0_it3*tmp47 + lambda_1s_it3*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it3 + dC_L_aero_dlambda_1c*lambda_1c_it3 + dC_L_aero_dlambda_1s*lambda_1s_it3) + tmp48*tmp51)
+    r_2_it3 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it3 + dC_M_aero_dlambda_1c*lambda_1c_it3 + dC_M_aero_dlambda_1s*lambda_1s_it3 - lambda_0_it3*tmp55 + lambda_1c_it3*tmp54 + tmp51*tmp56)
+    r_3_it3 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it3 - lambda_0T_it3*tmp59)
+    J_00_it3 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it3*lambda_0_it3*lambda_0_it3)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it3*tmp2*tmp7 + lambda_0_it3*tmp28*tmp66 + lambda_1s_it3*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it3 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it3 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it3 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it3 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it3 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it3 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it3 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it3 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it3 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it3*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3,
+        J_12_it3, J_20_it3, J_21_it3, J_22_it3, J_33_it3,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it4(
+    J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3, J_12_it3, J_20_it3, J_21_it3, J_22_it3,
+    J_33_it3, lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, r_0_it3, r_1_it3, r_2_it3,
+    r_3_it3,
+):
+    """Stage entries lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it3*J_22_it3
+    tmp1 = J_01_it3*J_12_it3
+    tmp2 = J_02_it3*J_21_it3
+    tmp3 = J_12_it3*J_21_it3
+    tmp4 = J_01_it3*J_22_it3
+    tmp5 = J_02_it3*J_11_it3
+    tmp6 = 1.0/((J_00_it3*tmp0 - J_00_it3*tmp3 + J_10_it3*tmp2 - J_10_it3*tmp4 + J_20_it3*tmp1 - J_20_it3*tmp5))
+    tmp7 = J_00_it3*r_2_it3
+    tmp8 = J_20_it3*r_1_it3
+    tmp9 = J_10_it3*r_0_it3
+    lambda_0_it4 = lambda_0_it3 - tmp6*(r_0_it3*tmp0 - r_0_it3*tmp3 + r_1_it3*tmp2 - r_1_it3*tmp4 + r_2_it3*tmp1 - r_2_it3*tmp5)
+    lambda_1s_it4 = lambda_1s_it3 - tmp6*(J_00_it3*J_22_it3*r_1_it3 + J_02_it3*J_10_it3*r_2_it3 - J_02_it3*tmp8 + J_12_it3*J_20_it3*r_0_it3 - J_12_it3*tmp7 - J_22_it3*tmp9)
+    lambda_1c_it4 = lambda_1c_it3 - tmp6*(-J_00_it3*J_21_it3*r_1_it3 - J_01_it3*J_10_it3*r_2_it3 + J_01_it3*tmp8 - J_11_it3*J_20_it3*r_0_it3 + J_11_it3*tmp7 + J_21_it3*tmp9)
+    lambda_0T_it4 = lambda_0T_it3 - r_3_it3/J_33_it3
+    return (
+        lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it4(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, J_02_it4, J_10_it4,
+    J_11_it4, J_12_it4, J_20_it4, J_21_it4, J_22_it4, J_33_it4, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it4 + dC_T_dlambda_1c*lambda_1c_it4 + dC_T_dlambda_1s*lambda_1s_it4
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it4*lambda_0_it4)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it4 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it4*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it4*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it4*tmp45
+    tmp57 = lambda_0T_it4 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it4*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it4*tmp32
+    tmp76 = lambda_1c_it4*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it4*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it4*tmp38
+    tmp82 = tmp26*(lambda_0_it4*tmp39*tmp61 - lambda_0_it4*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it4*tmp82
+    tmp88 = lambda_0_it4*tmp84
+    tmp89 = lambda_0_it4*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it4*tmp53
+    tmp94 = lambda_1s_it4*tmp51
+    r_0_it4 = tmp37*(lambda_0_it4*tmp29 - lambda_1c_it4*tmp33 + lambda_1s_it4*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it4 = -tmp52*(lambda_0_it4*tmp47 + lambda_1s_it4*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it4 + dC_L_aero_dlambda_1c*lambda_1c_it4 + dC_L_aero_dlambda_1s*lambda_1s_it4) + tmp48*tmp51)
+    r_2_it4 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it4 + dC_M_aero_dlambda_1c*lambda_1c_it4 + dC_M_aero_dlambda_1s*lambda_1s_it4 - lambda_0_it4*tmp55 + lambda_1c_it4*tmp54 + tmp51*tmp56)
+    r_3_it4 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it4 - lambda_0T_it4*tmp59)
+    J_00_it4 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it4*lambda_0_it4*lambda_0_it4)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it4*tmp2*tmp7 + lambda_0_it4*tmp28*tmp66 + lambda_1s_it4*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it4 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it4 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it4 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it4 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it4 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it4 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it4 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it4 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it4 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it4*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4,
+        J_12_it4, J_20_it4, J_21_it4, J_22_it4, J_33_it4,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it5(
+    J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4, J_12_it4, J_20_it4, J_21_it4, J_22_it4,
+    J_33_it4, lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, r_0_it4, r_1_it4, r_2_it4,
+    r_3_it4,
+):
+    """Stage entries lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it4*J_22_it4
+    tmp1 = J_01_it4*J_12_it4
+    tmp2 = J_02_it4*J_21_it4
+    tmp3 = J_12_it4*J_21_it4
+    tmp4 = J_01_it4*J_22_it4
+    tmp5 = J_02_it4*J_11_it4
+    tmp6 = 1.0/((J_00_it4*tmp0 - J_00_it4*tmp3 + J_10_it4*tmp2 - J_10_it4*tmp4 + J_20_it4*tmp1 - J_20_it4*tmp5))
+    tmp7 = J_00_it4*r_2_it4
+    tmp8 = J_20_it4*r_1_it4
+    tmp9 = J_10_it4*r_0_it4
+    lambda_0_it5 = lambda_0_it4 - tmp6*(r_0_it4*tmp0 - r_0_it4*tmp3 + r_1_it4*tmp2 - r_1_it4*tmp4 + r_2_it4*tmp1 - r_2_it4*tmp5)
+    lambda_1s_it5 = lambda_1s_it4 - tmp6*(J_00_it4*J_22_it4*r_1_it4 + J_02_it4*J_10_it4*r_2_it4 - J_02_it4*tmp8 + J_12_it4*J_20_it4*r_0_it4 - J_12_it4*tmp7 - J_22_it4*tmp9)
+    lambda_1c_it5 = lambda_1c_it4 - tmp6*(-J_00_it4*J_21_it4*r_1_it4 - J_01_it4*J_10_it4*r_2_it4 + J_01_it4*tmp8 - J_11_it4*J_20_it4*r_0_it4 + J_11_it4*tmp7 + J_21_it4*tmp9)
+    lambda_0T_it5 = lambda_0T_it4 - r_3_it4/J_33_it4
+    return (
+        lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it5(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, J_02_it5, J_10_it5,
+    J_11_it5, J_12_it5, J_20_it5, J_21_it5, J_22_it5, J_33_it5, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it5 + dC_T_dlambda_1c*lambda_1c_it5 + dC_T_dlambda_1s*lambda_1s_it5
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it5*lambda_0_it5)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it5 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it5*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it5*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it5*tmp45
+    tmp57 = lambda_0T_it5 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it5*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it5*tmp32
+    tmp76 = lambda_1c_it5*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it5*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it5*tmp38
+    tmp82 = tmp26*(lambda_0_it5*tmp39*tmp61 - lambda_0_it5*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it5*tmp82
+    tmp88 = lambda_0_it5*tmp84
+    tmp89 = lambda_0_it5*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it5*tmp53
+    tmp94 = lambda_1s_it5*tmp51
+    r_0_it5 = tmp37*(lambda_0_it5*tmp29 - lambda_1c_it5*tmp33 + lambda_1s_it5*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it5 = -tmp52*(lambda_0_it5*tmp47 + lambda_1s_it5*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it5 + dC_L_aero_dlambda_1c*lambda_1c_it5 + dC_L_aero_dlambda_1s*lambda_1s_it5) + tmp48*tmp51)
+    r_2_it5 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it5 + dC_M_aero_dlambda_1c*lambda_1c_it5 + dC_M_aero_dlambda_1s*lambda_1s_it5 - lambda_0_it5*tmp55 + lambda_1c_it5*tmp54 + tmp51*tmp56)
+    r_3_it5 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it5 - lambda_0T_it5*tmp59)
+    J_00_it5 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it5*lambda_0_it5*lambda_0_it5)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it5*tmp2*tmp7 + lambda_0_it5*tmp28*tmp66 + lambda_1s_it5*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it5 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it5 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it5 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it5 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it5 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it5 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it5 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it5 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it5 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it5*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5,
+        J_12_it5, J_20_it5, J_21_it5, J_22_it5, J_33_it5,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it6(
+    J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5, J_12_it5, J_20_it5, J_21_it5, J_22_it5,
+    J_33_it5, lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, r_0_it5, r_1_it5, r_2_it5,
+    r_3_it5,
+):
+    """Stage entries lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it5*J_22_it5
+    tmp1 = J_01_it5*J_12_it5
+    tmp2 = J_02_it5*J_21_it5
+    tmp3 = J_12_it5*J_21_it5
+    tmp4 = J_01_it5*J_22_it5
+    tmp5 = J_02_it5*J_11_it5
+    tmp6 = 1.0/((J_00_it5*tmp0 - J_00_it5*tmp3 + J_10_it5*tmp2 - J_10_it5*tmp4 + J_20_it5*tmp1 - J_20_it5*tmp5))
+    tmp7 = J_00_it5*r_2_it5
+    tmp8 = J_20_it5*r_1_it5
+    tmp9 = J_10_it5*r_0_it5
+    lambda_0_it6 = lambda_0_it5 - tmp6*(r_0_it5*tmp0 - r_0_it5*tmp3 + r_1_it5*tmp2 - r_1_it5*tmp4 + r_2_it5*tmp1 - r_2_it5*tmp5)
+    lambda_1s_it6 = lambda_1s_it5 - tmp6*(J_00_it5*J_22_it5*r_1_it5 + J_02_it5*J_10_it5*r_2_it5 - J_02_it5*tmp8 + J_12_it5*J_20_it5*r_0_it5 - J_12_it5*tmp7 - J_22_it5*tmp9)
+    lambda_1c_it6 = lambda_1c_it5 - tmp6*(-J_00_it5*J_21_it5*r_1_it5 - J_01_it5*J_10_it5*r_2_it5 + J_01_it5*tmp8 - J_11_it5*J_20_it5*r_0_it5 + J_11_it5*tmp7 + J_21_it5*tmp9)
+    lambda_0T_it6 = lambda_0T_it5 - r_3_it5/J_33_it5
+    return (
+        lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it6(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, J_02_it6, J_10_it6,
+    J_11_it6, J_12_it6, J_20_it6, J_21_it6, J_22_it6, J_33_it6, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it6 + dC_T_dlambda_1c*lambda_1c_it6 + dC_T_dlambda_1s*lambda_1s_it6
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it6*lambda_0_it6)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it6 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it6*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it6*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it6*tmp45
+    tmp57 = lambda_0T_it6 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it6*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it6*tmp32
+    tmp76 = lambda_1c_it6*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it6*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it6*tmp38
+    tmp82 = tmp26*(lambda_0_it6*tmp39*tmp61 - lambda_0_it6*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it6*tmp82
+    tmp88 = lambda_0_it6*tmp84
+    tmp89 = lambda_0_it6*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it6*tmp53
+    tmp94 = lambda_1s_it6*tmp51
+    r_0_it6 = tmp37*(lambda_0_it6*tmp29 - lambda_1c_it6*tmp33 + lambda_1s_it6*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it6 = -tmp52*(lambda_0_it6*tmp47 + lambda_1s_it6*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it6 + dC_L_aero_dlambda_1c*lambda_1c_it6 + dC_L_aero_dlambda_1s*lambda_1s_it6) + tmp48*tmp51)
+    r_2_it6 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it6 + dC_M_aero_dlambda_1c*lambda_1c_it6 + dC_M_aero_dlambda_1s*lambda_1s_it6 - lambda_0_it6*tmp55 + lambda_1c_it6*tmp54 + tmp51*tmp56)
+    r_3_it6 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it6 - lambda_0T_it6*tmp59)
+    J_00_it6 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it6*lambda_0_it6*lambda_0_it6)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it6*tmp2*tmp7 + lambda_0_it6*tmp28*tmp66 + lambda_1s_it6*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it6 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it6 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it6 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it6 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it6 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it6 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it6 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it6 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it6 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it6*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6,
+        J_12_it6, J_20_it6, J_21_it6, J_22_it6, J_33_it6,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it7(
+    J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6, J_12_it6, J_20_it6, J_21_it6, J_22_it6,
+    J_33_it6, lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, r_0_it6, r_1_it6, r_2_it6,
+    r_3_it6,
+):
+    """Stage entries lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it6*J_22_it6
+    tmp1 = J_01_it6*J_12_it6
+    tmp2 = J_02_it6*J_21_it6
+    tmp3 = J_12_it6*J_21_it6
+    tmp4 = J_01_it6*J_22_it6
+    tmp5 = J_02_it6*J_11_it6
+    tmp6 = 1.0/((J_00_it6*tmp0 - J_00_it6*tmp3 + J_10_it6*tmp2 - J_10_it6*tmp4 + J_20_it6*tmp1 - J_20_it6*tmp5))
+    tmp7 = J_00_it6*r_2_it6
+    tmp8 = J_20_it6*r_1_it6
+    tmp9 = J_10_it6*r_0_it6
+    lambda_0_it7 = lambda_0_it6 - tmp6*(r_0_it6*tmp0 - r_0_it6*tmp3 + r_1_it6*tmp2 - r_1_it6*tmp4 + r_2_it6*tmp1 - r_2_it6*tmp5)
+    lambda_1s_it7 = lambda_1s_it6 - tmp6*(J_00_it6*J_22_it6*r_1_it6 + J_02_it6*J_10_it6*r_2_it6 - J_02_it6*tmp8 + J_12_it6*J_20_it6*r_0_it6 - J_12_it6*tmp7 - J_22_it6*tmp9)
+    lambda_1c_it7 = lambda_1c_it6 - tmp6*(-J_00_it6*J_21_it6*r_1_it6 - J_01_it6*J_10_it6*r_2_it6 + J_01_it6*tmp8 - J_11_it6*J_20_it6*r_0_it6 + J_11_it6*tmp7 + J_21_it6*tmp9)
+    lambda_0T_it7 = lambda_0T_it6 - r_3_it6/J_33_it6
+    return (
+        lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_r_0_it7(
+    params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+    dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+    dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+    lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+    mu_zT,
+):
+    """Stage entries r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, J_02_it7, J_10_it7,
+    J_11_it7, J_12_it7, J_20_it7, J_21_it7, J_22_it7, J_33_it7, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 318"""
+    s_Omega = params[21]  # rotation_sense [1]
+    tmp0 = (R_over_h*R_over_h)
+    tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it7 + dC_T_dlambda_1c*lambda_1c_it7 + dC_T_dlambda_1s*lambda_1s_it7
+    tmp2 = tmp0*tmp1
+    tmp3 = (lambda_0_it7*lambda_0_it7)
+    tmp4 = (mu_x*mu_x)
+    tmp5 = (mu_y*mu_y)
+    tmp6 = 16.0*tmp3 + 16.0*tmp4 + 16.0*tmp5 + 1.0/62500000000000000000000.0
+    tmp7 = 1.0/(tmp6)
+    tmp8 = tmp3*tmp7
+    tmp9 = lambda_0_it7 - mu_z
+    tmp10 = tmp4 + tmp5 + (tmp9*tmp9) + 1.0/1000000000000000000000000.0
+    tmp11 = math.sqrt(tmp10)
+    tmp12 = abs(tmp9)
+    tmp13 = tmp11 + tmp12
+    tmp14 = 1.0/(tmp13*tmp13)
+    tmp15 = tmp14*tmp4
+    tmp16 = tmp14*tmp5
+    tmp17 = tmp15 + tmp16
+    tmp18 = tmp17 - 1.0
+    tmp19 = 4096.0*tmp15
+    tmp20 = (math.pi*math.pi)
+    tmp21 = 225.0*tmp20
+    tmp22 = tmp15*tmp21 - tmp19 + 4096.0
+    tmp23 = 4096.0*tmp16
+    tmp24 = tmp16*tmp21 - tmp23
+    tmp25 = tmp22 + tmp24
+    tmp26 = 1.0/(tmp25)
+    tmp27 = tmp11*tmp26
+    tmp28 = 8192.0*tmp27
+    tmp29 = tmp18*tmp28
+    tmp30 = 960.0*math.pi
+    tmp31 = tmp30/tmp13
+    tmp32 = mu_x*tmp31
+    tmp33 = tmp27*tmp32
+    tmp34 = mu_y*s_Omega
+    tmp35 = tmp31*tmp34
+    tmp36 = tmp27*tmp35
+    tmp37 = (3.0/8.0)*math.pi
+    tmp38 = tmp22 + tmp23
+    tmp39 = 1.0/(tmp11)
+    tmp40 = tmp12*tmp39
+    tmp41 = lambda_0_it7*tmp40 + tmp11
+    tmp42 = tmp26*tmp41
+    tmp43 = tmp17 + 1.0
+    tmp44 = (1.0/2.0)/tmp43
+    tmp45 = tmp42*tmp44
+    tmp46 = tmp38*tmp45
+    tmp47 = tmp35*tmp42
+    tmp48 = lambda_1c_it7*tmp45
+    tmp49 = mu_x*tmp14
+    tmp50 = tmp34*(225.0*tmp20 - 8192.0)
+    tmp51 = tmp49*tmp50
+    tmp52 = (45.0/16.0)*math.pi
+    tmp53 = tmp19 + tmp24 + 4096.0
+    tmp54 = tmp45*tmp53
+    tmp55 = tmp32*tmp42
+    tmp56 = lambda_1s_it7*tmp45
+    tmp57 = lambda_0T_it7 - mu_zT
+    tmp58 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp57*tmp57) + 1.0/1000000000000000000000000.0)
+    tmp59 = 2.0*tmp58
+    tmp60 = tmp0*tmp8
+    tmp61 = (0.0 if tmp9 == 0 else math.copysign(1, tmp9))
+    tmp62 = tmp39*tmp9
+    tmp63 = (-2.0*tmp61 - 2.0*tmp62)/(tmp13*tmp13*tmp13)
+    tmp64 = tmp4*tmp63
+    tmp65 = tmp5*tmp63
+    tmp66 = tmp64 + tmp65
+    tmp67 = 8192.0*lambda_0_it7*tmp18
+    tmp68 = 4096.0*tmp64
+    tmp69 = 4096.0*tmp65
+    tmp70 = tmp21*tmp64
+    tmp71 = tmp21*tmp65
+    tmp72 = (tmp68 + tmp69 - tmp70 - tmp71)/(tmp25*tmp25)
+    tmp73 = tmp11*tmp72
+    tmp74 = tmp26*tmp62
+    tmp75 = lambda_1c_it7*tmp32
+    tmp76 = lambda_1c_it7*tmp49
+    tmp77 = tmp30*(-tmp61 - tmp62)
+    tmp78 = tmp27*tmp77
+    tmp79 = lambda_1s_it7*tmp35
+    tmp80 = tmp14*tmp34
+    tmp81 = lambda_1s_it7*tmp38
+    tmp82 = tmp26*(lambda_0_it7*tmp39*tmp61 - lambda_0_it7*tmp12*tmp9/tmp10**(3.0/2.0) + tmp40 + tmp62)
+    tmp83 = tmp44*tmp82
+    tmp84 = tmp41*tmp72
+    tmp85 = tmp44*tmp84
+    tmp86 = -1.0/2.0*tmp42*tmp66/(tmp43*tmp43)
+    tmp87 = lambda_0_it7*tmp82
+    tmp88 = lambda_0_it7*tmp84
+    tmp89 = lambda_0_it7*tmp42*tmp77
+    tmp90 = tmp50*tmp76
+    tmp91 = mu_x*tmp50*tmp63
+    tmp92 = tmp45*tmp51
+    tmp93 = lambda_1c_it7*tmp53
+    tmp94 = lambda_1s_it7*tmp51
+    r_0_it7 = tmp37*(lambda_0_it7*tmp29 - lambda_1c_it7*tmp33 + lambda_1s_it7*tmp36 + tmp1 - tmp2*tmp8)
+    r_1_it7 = -tmp52*(lambda_0_it7*tmp47 + lambda_1s_it7*tmp46 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it7 + dC_L_aero_dlambda_1c*lambda_1c_it7 + dC_L_aero_dlambda_1s*lambda_1s_it7) + tmp48*tmp51)
+    r_2_it7 = -tmp52*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it7 + dC_M_aero_dlambda_1c*lambda_1c_it7 + dC_M_aero_dlambda_1s*lambda_1s_it7 - lambda_0_it7*tmp55 + lambda_1c_it7*tmp54 + tmp51*tmp56)
+    r_3_it7 = tmp37*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it7 - lambda_0T_it7*tmp59)
+    J_00_it7 = tmp37*(-dC_T_dlambda_0*tmp60 + dC_T_dlambda_0 + 32.0*(lambda_0_it7*lambda_0_it7*lambda_0_it7)*tmp2/(tmp6*tmp6) - 2.0*lambda_0_it7*tmp2*tmp7 + lambda_0_it7*tmp28*tmp66 + lambda_1s_it7*tmp78*tmp80 + tmp29 + tmp67*tmp73 + tmp67*tmp74 - tmp73*tmp75 + tmp73*tmp79 - tmp74*tmp75 + tmp74*tmp79 - tmp76*tmp78)
+    J_01_it7 = tmp37*(-dC_T_dlambda_1s*tmp60 + dC_T_dlambda_1s + tmp36)
+    J_02_it7 = tmp37*(-dC_T_dlambda_1c*tmp60 + dC_T_dlambda_1c - tmp33)
+    J_10_it7 = -tmp52*(dC_L_aero_dlambda_0*s_Omega + tmp35*tmp87 + tmp35*tmp88 + tmp47 + tmp48*tmp91 + tmp56*(-tmp68 + tmp69 + tmp70) + tmp80*tmp89 + tmp81*tmp83 + tmp81*tmp85 + tmp81*tmp86 + tmp83*tmp90 + tmp85*tmp90 + tmp86*tmp90)
+    J_11_it7 = -tmp52*(dC_L_aero_dlambda_1s*s_Omega + tmp46)
+    J_12_it7 = -tmp52*(dC_L_aero_dlambda_1c*s_Omega + tmp92)
+    J_20_it7 = -tmp52*(dC_M_aero_dlambda_0 - tmp32*tmp87 - tmp32*tmp88 + tmp48*(tmp68 - tmp69 + tmp71) - tmp49*tmp89 - tmp55 + tmp56*tmp91 + tmp83*tmp93 + tmp83*tmp94 + tmp85*tmp93 + tmp85*tmp94 + tmp86*tmp93 + tmp86*tmp94)
+    J_21_it7 = -tmp52*(dC_M_aero_dlambda_1s + tmp92)
+    J_22_it7 = -tmp52*(dC_M_aero_dlambda_1c + tmp54)
+    J_33_it7 = tmp37*(dC_TT_dlambda_0T - 2.0*lambda_0T_it7*tmp57/tmp58 - tmp59)
+    return (
+        r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7,
+        J_12_it7, J_20_it7, J_21_it7, J_22_it7, J_33_it7,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0_it8(
+    J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7, J_12_it7, J_20_it7, J_21_it7, J_22_it7,
+    J_33_it7, lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, r_0_it7, r_1_it7, r_2_it7,
+    r_3_it7,
+):
+    """Stage entries lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8, shared by
+    aircraft_rhs_static_inflow, aircraft_static_inflow.
+
+    Operations after cse: 68"""
+    tmp0 = J_11_it7*J_22_it7
+    tmp1 = J_01_it7*J_12_it7
+    tmp2 = J_02_it7*J_21_it7
+    tmp3 = J_12_it7*J_21_it7
+    tmp4 = J_01_it7*J_22_it7
+    tmp5 = J_02_it7*J_11_it7
+    tmp6 = 1.0/((J_00_it7*tmp0 - J_00_it7*tmp3 + J_10_it7*tmp2 - J_10_it7*tmp4 + J_20_it7*tmp1 - J_20_it7*tmp5))
+    tmp7 = J_00_it7*r_2_it7
+    tmp8 = J_20_it7*r_1_it7
+    tmp9 = J_10_it7*r_0_it7
+    lambda_0_it8 = lambda_0_it7 - tmp6*(r_0_it7*tmp0 - r_0_it7*tmp3 + r_1_it7*tmp2 - r_1_it7*tmp4 + r_2_it7*tmp1 - r_2_it7*tmp5)
+    lambda_1s_it8 = lambda_1s_it7 - tmp6*(J_00_it7*J_22_it7*r_1_it7 + J_02_it7*J_10_it7*r_2_it7 - J_02_it7*tmp8 + J_12_it7*J_20_it7*r_0_it7 - J_12_it7*tmp7 - J_22_it7*tmp9)
+    lambda_1c_it8 = lambda_1c_it7 - tmp6*(-J_00_it7*J_21_it7*r_1_it7 - J_01_it7*J_10_it7*r_2_it7 + J_01_it7*tmp8 - J_11_it7*J_20_it7*r_0_it7 + J_11_it7*tmp7 + J_21_it7*tmp9)
+    lambda_0T_it8 = lambda_0T_it7 - r_3_it7/J_33_it7
+    return (
+        lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_lambda_0(
+    lambda_0T_it8, lambda_0_it8, lambda_1c_it8, lambda_1s_it8,
+):
+    """Stage entries lambda_0, lambda_1s, lambda_1c, lambda_0T, shared by aircraft_rhs_static_inflow,
+    aircraft_static_inflow.
+
+    Operations after cse: 0"""
+    lambda_0 = lambda_0_it8
+    lambda_1s = lambda_1s_it8
+    lambda_1c = lambda_1c_it8
+    lambda_0T = lambda_0T_it8
+    return (
+        lambda_0, lambda_1s, lambda_1c, lambda_0T,
+    )
 
 
 @njit(cache=True, fastmath=True)
@@ -236,127 +2651,15 @@ def aircraft_rhs(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
-    R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     I_R = params[124]  # drivetrain_inertia [kg*m^2]
     tau_e = params[125]  # engine_time_constant [s]
     omega_gov = params[126]  # governor_bandwidth [rad/s]
@@ -365,599 +2668,195 @@ def aircraft_rhs(state, demand, params, x_dot):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp10*(l_T*q + w)
-    mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
-    tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp31 = (1.0/6.0)*tmp30
-    tmp32 = theta_0T*tmp30
-    tmp33 = (1.0/8.0)*tmp32
-    tmp34 = (1.0/4.0)*tmp30
-    tmp35 = mu_yT*s_Omega
-    tmp36 = tmp34*tmp35
-    tmp37 = (1.0/3.0)*tmp32
-    tmp38 = mu_xT*tmp34
-    f_T0 = -lambda_0T*tmp31 + (mu_xT*mu_xT)*tmp33 + (mu_yT*mu_yT)*tmp33 + mu_zT*tmp31 + tmp33
-    f_T1 = -lambda_0T*tmp36 + mu_zT*tmp36 + tmp35*tmp37
-    f_T2 = -lambda_0T*tmp38 + mu_xT*tmp37 + mu_zT*tmp38
-    tmp39 = K_T11*K_T22
-    tmp40 = K_T01*K_T12
-    tmp41 = K_T02*K_T21
-    tmp42 = K_T12*K_T21
-    tmp43 = K_T01*K_T22
-    tmp44 = K_T02*K_T11
-    tmp45 = 1.0/((K_T00*tmp39 - K_T00*tmp42 + K_T10*tmp41 - K_T10*tmp43 + K_T20*tmp40 - K_T20*tmp44))
-    tmp46 = K_T00*f_T2
-    tmp47 = K_T20*f_T1
-    tmp48 = K_T10*f_T0
-    beta_0T = tmp45*(f_T0*tmp39 - f_T0*tmp42 + f_T1*tmp41 - f_T1*tmp43 + f_T2*tmp40 - f_T2*tmp44)
-    beta_1cT = tmp45*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp47 + K_T12*K_T20*f_T0 - K_T12*tmp46 - K_T22*tmp48)
-    beta_1sT = tmp45*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp47 - K_T11*K_T20*f_T0 + K_T11*tmp46 + K_T21*tmp48)
-    tmp49 = 1.0/(math.pi)
-    tmp50 = (1.0/4.0)*tmp49
-    tmp51 = N_b*a_0*c/R
-    tmp52 = tmp50*tmp51
-    tmp53 = tmp49*tmp51
-    tmp54 = (1.0/6.0)*tmp53
-    tmp55 = (1.0/8.0)*tmp53
-    tmp56 = theta_tw*tmp55
-    tmp57 = mu_x*tmp55
-    tmp58 = (mu_x*mu_x)
-    tmp59 = theta_0*tmp52
-    tmp60 = (mu_y*mu_y)
-    tmp61 = mu_y*s_Omega
-    tmp62 = tmp55*tmp61
-    tmp63 = 1.0/(R_T)
-    tmp64 = N_bT*a_0T*c_T*tmp63
-    tmp65 = tmp50*tmp64
-    tmp66 = (mu_xT*mu_xT)
-    tmp67 = (mu_yT*mu_yT)
-    tmp68 = math.tan(delta_3T)
-    tmp69 = beta_0T*tmp68
-    tmp70 = tmp65*tmp69
-    tmp71 = tmp65*tmp68
-    C_T = -beta_0_p*tmp54 - beta_1c_p*tmp62 - beta_1s_p*tmp57 - lambda_0*tmp52 - lambda_1c*tmp62 - lambda_1s*tmp57 + mu_x*theta_1s*tmp52 + mu_z*tmp52 + p_bar_h*s_Omega*tmp57 + q_bar_h*tmp62 + theta_0*tmp54 + theta_1c*tmp52*tmp61 + tmp56*tmp58 + tmp56*tmp60 + tmp56 + tmp58*tmp59 + tmp59*tmp60
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp49*tmp63 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63*tmp66 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63*tmp67 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63 - beta_1cT*mu_yT*s_Omega*tmp71 - beta_1sT*mu_xT*tmp71 - lambda_0T*tmp65 - 1.0/6.0*tmp49*tmp64*tmp69 - tmp66*tmp70 - tmp67*tmp70
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp72 = 1.0/(math.pi)
-    tmp73 = (1.0/16.0)*tmp72
-    tmp74 = 1.0/(R)
-    tmp75 = c*tmp74
-    tmp76 = N_b*tmp75
-    tmp77 = a_0*tmp76
-    tmp78 = p_bar_h*tmp77
-    tmp79 = tmp73*tmp78
-    tmp80 = beta_0*mu_y
-    tmp81 = tmp72*tmp77
-    tmp82 = (1.0/12.0)*tmp81
-    tmp83 = tmp80*tmp82
-    tmp84 = N_b*beta_1c
-    tmp85 = a_0*tmp75
-    tmp86 = tmp73*tmp85
-    tmp87 = tmp84*tmp86
-    tmp88 = tmp73*tmp77
-    tmp89 = s_Omega*theta_1s*tmp88
-    tmp90 = (mu_x*mu_x)
-    tmp91 = (1.0/6.0)*theta_0
-    tmp92 = tmp81*tmp91
-    tmp93 = mu_x*s_Omega
-    tmp94 = (1.0/8.0)*tmp72
-    tmp95 = tmp77*tmp94
-    tmp96 = mu_x*tmp95
-    tmp97 = s_Omega*tmp96
-    tmp98 = N_b*beta_1s
-    tmp99 = mu_x*mu_y
-    tmp100 = theta_1c*tmp88
-    tmp101 = (mu_y*mu_y)
-    tmp102 = (1.0/32.0)*tmp101
-    tmp103 = tmp72*tmp85
-    tmp104 = tmp103*tmp84
-    tmp105 = s_Omega*tmp104
-    tmp106 = theta_1s*tmp81
-    tmp107 = s_Omega*tmp106
-    tmp108 = (3.0/32.0)*tmp90
-    tmp109 = q_bar_h*tmp88
-    tmp110 = tmp103*tmp98
-    tmp111 = tmp102*tmp110
-    tmp112 = theta_1c*tmp81
-    tmp113 = (1.0/32.0)*tmp90
-    tmp114 = (3.0/32.0)*tmp101
-    tmp115 = mu_y*s_Omega
-    tmp116 = mu_y*tmp95
-    tmp117 = s_Omega*tmp116
-    tmp118 = mu_z*tmp117
-    tmp119 = (1.0/4.0)*tmp72
-    tmp120 = delta*tmp119*tmp76
-    tmp121 = (3.0/8.0)*tmp104
-    tmp122 = tmp119*tmp77
-    tmp123 = lambda_0*tmp122
-    tmp124 = beta_0_p*tmp81
-    tmp125 = (1.0/6.0)*tmp124
-    tmp126 = tmp84*tmp85
-    tmp127 = tmp126*tmp94
-    tmp128 = theta_tw*tmp127
-    tmp129 = theta_1s*tmp95
-    tmp130 = mu_z*tmp129
-    tmp131 = beta_0*tmp82
-    tmp132 = tmp119*tmp126
-    tmp133 = mu_z*tmp122
-    tmp134 = (beta_0*beta_0)
-    tmp135 = (beta_1c*beta_1c)
-    tmp136 = (1.0/12.0)*beta_0
-    tmp137 = beta_0_p*tmp82
-    tmp138 = theta_0*tmp82
-    tmp139 = theta_tw*tmp88
-    tmp140 = p_bar_h*tmp110
-    tmp141 = (7.0/32.0)*mu_y
-    tmp142 = beta_0*tmp101
-    tmp143 = (1.0/2.0)*tmp110
-    tmp144 = theta_1c*tmp122
-    tmp145 = theta_0*tmp132
-    tmp146 = mu_x*theta_0
-    tmp147 = tmp119*tmp78
-    tmp148 = mu_x*theta_1s
-    tmp149 = theta_tw*tmp96
-    tmp150 = tmp72*tmp78
-    tmp151 = s_Omega*tmp150
-    tmp152 = (1.0/12.0)*theta_0
-    tmp153 = s_Omega*theta_tw
-    tmp154 = (1.0/32.0)*mu_x
-    tmp155 = tmp104*tmp154
-    tmp156 = tmp110*tmp154
-    tmp157 = tmp112*tmp154
-    tmp158 = mu_y*theta_1c
-    tmp159 = lambda_0*s_Omega
-    tmp160 = (1.0/6.0)*beta_0_p
-    tmp161 = beta_0_p*theta_0
-    tmp162 = theta_tw*tmp137
-    tmp163 = beta_1s_p*tmp106
-    tmp164 = (3.0/32.0)*mu_x
-    tmp165 = lambda_1s*tmp106
-    tmp166 = (5.0/32.0)*tmp105
-    tmp167 = s_Omega*tmp80
-    tmp168 = mu_z*tmp81
-    tmp169 = (3.0/4.0)*tmp168
-    tmp170 = (3.0/8.0)*tmp167
-    tmp171 = tmp150*tmp93
-    tmp172 = tmp122*tmp80
-    tmp173 = s_Omega*tmp98
-    tmp174 = tmp85*tmp94
-    tmp175 = tmp173*tmp174
-    tmp176 = (1.0/32.0)*mu_y
-    tmp177 = tmp104*tmp93
-    tmp178 = beta_1c_p*mu_y
-    tmp179 = (1.0/32.0)*tmp107
-    tmp180 = (1.0/32.0)*tmp112
-    tmp181 = tmp115*tmp180
-    tmp182 = lambda_1c*mu_y
-    tmp183 = tmp103*tmp173
-    tmp184 = tmp141*tmp183
-    tmp185 = tmp119*tmp173*tmp85
-    tmp186 = theta_0*tmp185
-    tmp187 = theta_tw*tmp175
-    tmp188 = (beta_1s*beta_1s)
-    tmp189 = s_Omega*tmp133
-    tmp190 = q_bar_h*s_Omega
-    tmp191 = tmp174*tmp98
-    tmp192 = s_Omega*tmp138
-    tmp193 = tmp104*tmp176
-    tmp194 = (1.0/32.0)*tmp110
-    tmp195 = (3.0/32.0)*tmp112
-    tmp196 = mu_x*tmp80
-    tmp197 = beta_0*tmp93
-    tmp198 = s_Omega*theta_1s
-    tmp199 = tmp107*tmp154
-    tmp200 = tmp180*tmp93
-    tmp201 = beta_0*tmp81
-    tmp202 = tmp134*tmp95
-    tmp203 = tmp135*tmp81
-    tmp204 = tmp188*tmp81
-    tmp205 = (1.0/6.0)*mu_x
-    tmp206 = tmp201*tmp205
-    tmp207 = (1.0/6.0)*tmp80
-    tmp208 = (1.0/2.0)*K_beta
-    tmp209 = 1.0/(R_T)
-    tmp210 = (mu_xT*mu_xT)
-    tmp211 = (mu_yT*mu_yT)
-    tmp212 = N_bT*c_T*tmp209
-    tmp213 = a_0T*tmp212
-    tmp214 = tmp119*tmp213
-    tmp215 = (beta_1cT*beta_1cT)
-    tmp216 = tmp213*tmp73
-    tmp217 = tmp215*tmp216
-    tmp218 = (beta_1sT*beta_1sT)
-    tmp219 = tmp213*tmp72
-    tmp220 = a_0T*tmp212*tmp94
-    tmp221 = (beta_0T*beta_0T)*tmp220
-    tmp222 = (1.0/32.0)*tmp219
-    tmp223 = (3.0/32.0)*tmp219
-    tmp224 = math.tan(delta_3T)
-    tmp225 = lambda_0T*mu_xT
-    tmp226 = (1.0/6.0)*beta_0T
-    tmp227 = tmp219*tmp226
-    tmp228 = mu_yT*s_Omega
-    tmp229 = beta_1cT*tmp228
-    tmp230 = beta_1sT*tmp224
-    tmp231 = mu_xT*tmp224
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp72*tmp74 - mu_z*tmp97 - s_Omega*tmp87 - theta_tw*tmp97 - tmp100*tmp99 - tmp102*tmp105 - tmp102*tmp107 - tmp107*tmp108 - tmp79 - tmp83 - tmp86*tmp98*tmp99 - tmp89 - tmp92*tmp93
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp72*tmp74 - theta_tw*tmp117 - tmp100 - tmp109 - tmp111 - tmp112*tmp113 - tmp112*tmp114 - tmp115*tmp92 - tmp118 - tmp89*tmp99
-    C_H = beta_0_p*tmp132 + beta_1c_p*tmp131 - beta_1c_p*tmp156 + beta_1c_p*tmp157 - beta_1s*tmp115*tmp127 - beta_1s_p*tmp123 - beta_1s_p*tmp125 + beta_1s_p*tmp133 + beta_1s_p*tmp138 + beta_1s_p*tmp139 - beta_1s_p*tmp155 + beta_1s_p*tmp181 + beta_1s_p*tmp184 + lambda_0*tmp121 + lambda_0*tmp129 + lambda_0*tmp149 + lambda_1c*tmp131 - lambda_1c*tmp156 + lambda_1c*tmp157 - lambda_1s*tmp123 - lambda_1s*tmp125 + lambda_1s*tmp133 + lambda_1s*tmp138 + lambda_1s*tmp139 - lambda_1s*tmp155 + lambda_1s*tmp181 + lambda_1s*tmp184 + mu_x*tmp120 + mu_x*tmp162 - mu_y*q_bar_h*tmp166 - mu_y*theta_1s*tmp175 - mu_z*s_Omega*tmp147 - mu_z*tmp121 - mu_z*tmp149 + (1.0/32.0)*p_bar_h*tmp177 - q_bar_h*tmp107*tmp176 - q_bar_h*tmp131 + q_bar_h*tmp156 - q_bar_h*tmp157 - theta_0*tmp170*tmp81 - theta_1c*tmp115*tmp132 - theta_1c*tmp131 + theta_1s*tmp137 - 3.0/32.0*theta_1s*tmp171 - theta_1s*tmp172*tmp93 - tmp101*tmp128 - tmp101*tmp145 - tmp104*tmp91 + tmp110*tmp136 + tmp123*tmp146 + tmp124*tmp170 - tmp127*tmp148 - tmp128 - tmp130 - tmp133*tmp146 + tmp134*tmp96 + tmp135*tmp96 - tmp140*tmp141 - tmp142*tmp143 - tmp142*tmp144 + tmp147*tmp159 - 1.0/32.0*tmp150*tmp158 - tmp151*tmp152 + tmp151*tmp160 - tmp153*tmp172 - tmp153*tmp79 + (3.0/4.0)*tmp159*tmp80*tmp81 + tmp161*tmp96 + tmp163*tmp164 + tmp164*tmp165 + tmp166*tmp178 + tmp166*tmp182 - tmp167*tmp169 + (1.0/2.0)*tmp177*tmp80 + tmp178*tmp179 + tmp179*tmp182 - tmp186*tmp99 - tmp187*tmp99
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp72*tmp74*tmp90 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp72*tmp74 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp72*tmp74 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp72*tmp74 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp72*tmp74 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp72*tmp74 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp72*tmp74 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp72*tmp74 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp72*tmp74 - beta_0*tmp122*tmp198*tmp90 - beta_1c_p*tmp153*tmp88 - beta_1c_p*tmp189 - beta_1c_p*tmp192 - beta_1c_p*tmp199 - beta_1s_p*tmp193 - beta_1s_p*tmp200 - lambda_0*theta_tw*tmp116 - lambda_1c*tmp153*tmp88 - lambda_1c*tmp189 - lambda_1c*tmp192 - lambda_1c*tmp199 - lambda_1s*tmp193 - lambda_1s*tmp200 - 5.0/32.0*mu_x*tmp140 - mu_y*theta_0*tmp123 - mu_y*tmp120 - mu_y*tmp162 - 3.0/8.0*mu_z*tmp183 - 7.0/32.0*q_bar_h*tmp177 - s_Omega*theta_1c*tmp137 - s_Omega*theta_1s*tmp131 - 3.0/8.0*theta_0*tmp201*tmp93 - theta_1c*tmp127*tmp93 - theta_1c*tmp159*tmp95 - theta_tw*tmp122*tmp197 - tmp105*tmp136 - tmp116*tmp134 - tmp116*tmp161 - tmp116*tmp188 - tmp123*tmp190 - tmp125*tmp190 - tmp128*tmp99 - tmp136*tmp150 - tmp143*tmp196 - tmp144*tmp196 - tmp145*tmp99 - tmp148*tmp185 - tmp158*tmp191 - tmp163*tmp176 - tmp165*tmp176 - tmp169*tmp197 - tmp178*tmp194 - tmp178*tmp195 - tmp182*tmp194 - tmp182*tmp195 - tmp183*tmp91 - tmp186*tmp90 - tmp187*tmp90 - tmp187
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp72*tmp74 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp72*tmp74*tmp90 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*c*delta*tmp101*tmp72*tmp74 + (1.0/8.0)*N_b*c*delta*tmp72*tmp74*tmp90 + (1.0/8.0)*N_b*c*delta*tmp72*tmp74 - beta_0*tmp110*tmp205 - (beta_0_p*beta_0_p)*tmp95 - (beta_1c_p*beta_1c_p)*tmp88 - beta_1c_p*lambda_1c*tmp95 - beta_1c_p*tmp191 - beta_1c_p*tmp206 - (beta_1s_p*beta_1s_p)*tmp88 - beta_1s_p*lambda_1s*tmp95 - (lambda_0*lambda_0)*tmp122 - lambda_0*mu_x*tmp132 - 1.0/3.0*lambda_0*tmp124 - (lambda_1c*lambda_1c)*tmp88 - lambda_1c*tmp191 - lambda_1c*tmp206 - (lambda_1s*lambda_1s)*tmp88 - mu_x*tmp104*tmp160 - mu_x*tmp130 - mu_y*mu_z*tmp185 - (mu_z*mu_z)*tmp122 - mu_z*theta_tw*tmp95 - (p_bar_h*p_bar_h)*tmp88 - p_bar_h*s_Omega*tmp127 - (q_bar_h*q_bar_h)*tmp88 - q_bar_h*tmp115*tmp138 - theta_1c*tmp109 - theta_1c*tmp111 - theta_1c*tmp118 - theta_1s*tmp102*tmp104 - theta_1s*tmp173*tmp86*tmp99 - theta_1s*tmp87 - theta_tw*tmp109*tmp115 - theta_tw*tmp79*tmp93 - tmp101*tmp202 - tmp102*tmp203 - tmp105*tmp207 - tmp108*tmp203 - tmp113*tmp204 - tmp114*tmp204 - tmp135*tmp88 - tmp150*tmp207 - tmp152*tmp171 - tmp168*tmp91 - tmp188*tmp88 - tmp198*tmp79 - tmp198*tmp83 - tmp202*tmp90
-    L_h = -tmp173*tmp208
-    M_h = -tmp208*tmp84
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp209*tmp224*tmp72 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp209*tmp224*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp209*tmp72 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp209*tmp211*tmp224*tmp72 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp209*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp209*tmp224*tmp72 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp209*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp209*tmp224*tmp72 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp209*tmp72 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp209*tmp72 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp209*tmp218*tmp224*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp210*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp211*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp72 - 1.0/12.0*beta_0T*beta_1cT*tmp219*tmp231 - beta_1cT*tmp210*tmp216*tmp230 - beta_1cT*tmp214*tmp225 - beta_1sT*mu_xT*tmp227 - beta_1sT*mu_zT*tmp214*tmp228 - (lambda_0T*lambda_0T)*tmp214 - lambda_0T*tmp219*tmp224*tmp226 - lambda_0T*tmp220*tmp224*tmp229 - (mu_zT*mu_zT)*tmp214 - 1.0/6.0*mu_zT*theta_0T*tmp219 - tmp210*tmp215*tmp223 - tmp210*tmp218*tmp222 - tmp210*tmp221 - tmp211*tmp215*tmp222 - tmp211*tmp218*tmp223 - tmp211*tmp221 - tmp216*tmp218 - tmp217*tmp228*tmp231 - tmp217 - tmp220*tmp225*tmp230 - tmp227*tmp229
-    tmp232 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp232
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp232
-    L_hb = L_h*math.cos(gamma_s)
-    M_hb = M_h
-    N_hb = L_h*math.sin(gamma_s)
-    tmp233 = math.sin(gamma_s)
-    tmp234 = lambda_0 - mu_z
-    tmp235 = tmp234**8.0
-    tmp236 = Omega*R*lambda_0*tmp235
-    tmp237 = tmp233*tmp236
-    tmp238 = math.cos(gamma_s)
-    tmp239 = h_R*tmp238 - tmp233*x_cg
-    tmp240 = 1.0/(R)
-    tmp241 = mu_x*tmp240
-    tmp242 = tmp234*tmp240
-    tmp243 = (mu_y*mu_y)/(R*R)
-    tmp244 = tmp235 + 1.0e-40
-    tmp245 = k_f/(tmp244 + (((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))))
-    tmp246 = tmp237*tmp245 + u
-    tmp247 = tmp246*abs(tmp246)
-    tmp248 = X_f0*tmp247
-    tmp249 = (v*v)
-    tmp250 = tmp236*tmp238
-    tmp251 = tmp245*tmp250 - w
-    tmp252 = -tmp251
-    tmp253 = (tmp246*tmp246) + (tmp252*tmp252)
-    tmp254 = tmp249 + tmp253
-    tmp255 = math.sqrt(tmp253 + math.exp(-tmp253))
-    tmp256 = 0.76604444311897801*tmp255
-    tmp257 = math.atan2(tmp252, ((tmp246) if (tmp246 > tmp256) else (tmp256)))
-    tmp258 = (tmp257*tmp257)
-    tmp259 = (tmp257*tmp257*tmp257)
-    tmp260 = 1.0/(tmp255)
-    tmp261 = tmp246*tmp260
-    tmp262 = 5.7587704831436314*tmp261 - 4.411474127809771
-    tmp263 = tmp254 + math.exp(-tmp254)
-    tmp264 = tmp249/tmp263
-    tmp265 = 1.3949308436346985 - 3.3761185149839424*tmp264
-    tmp266 = ((1.0) if (tmp261 >= 0.93969262078590843) else (0.0) if (tmp261 <= 0.76604444311897801) else ((tmp262*tmp262*tmp262)*(-86.38155724715447*tmp261 + 6.0*(tmp262*tmp262) + 76.172111917146566)))*((1.0) if (tmp264 <= 0.11697777844051097) else (0.0) if (tmp264 >= 0.41317591116653473) else ((tmp265*tmp265*tmp265)*(50.641777724759135*tmp264 + 6.0*(tmp265*tmp265) - 10.923962654520478)))
-    tmp267 = 1.0/(V_ref_f*V_ref_f)
-    tmp268 = 1.0/(rho_ref_f)
-    tmp269 = rho*tmp267*tmp268
-    tmp270 = tmp269*(tmp248 + tmp266*(-tmp248 + tmp254*(X_f0 + X_f1*tmp257 + X_f2*tmp258 + X_f3*tmp259)))
-    tmp271 = X_ftp00*tmp247
-    tmp272 = (1.0/9.0)*math.pi
-    tmp273 = 1.0/(math.pi)
-    tmp274 = 36.0*tmp273
-    tmp275 = tmp274*(tmp257 + tmp272)
-    tmp276 = 0.2679491924311227*tmp261
-    tmp277 = tmp252*tmp260
-    tmp278 = -tmp277
-    tmp279 = (tmp276 < tmp278)
-    tmp280 = (1.0/12.0)*math.pi
-    tmp281 = tmp274*(tmp257 + tmp280)
-    tmp282 = 0.17632698070846498*tmp261
-    tmp283 = (tmp282 < tmp278)
-    tmp284 = (1.0/18.0)*math.pi
-    tmp285 = tmp274*(tmp257 + tmp284)
-    tmp286 = 0.087488663525924007*tmp261
-    tmp287 = (tmp286 < tmp278)
-    tmp288 = (1.0/36.0)*math.pi
-    tmp289 = tmp274*(tmp257 + tmp288)
-    tmp290 = (tmp277 < 0.0)
-    tmp291 = tmp257*tmp274
-    tmp292 = (tmp286 > tmp277)
-    tmp293 = -tmp288
-    tmp294 = tmp274*(tmp257 + tmp293)
-    tmp295 = (tmp282 > tmp277)
-    tmp296 = -tmp284
-    tmp297 = tmp274*(tmp257 + tmp296)
-    tmp298 = (tmp276 > tmp277)
-    tmp299 = -tmp280
-    tmp300 = tmp274*(tmp257 + tmp299)
-    tmp301 = v/math.sqrt(tmp263)
-    tmp302 = math.asin(((-0.64278760968653925) if (tmp301 < -0.64278760968653925) else (0.64278760968653925) if (tmp301 > 0.64278760968653925) else (tmp301)))
-    tmp303 = (tmp302*tmp302)
-    tmp304 = (tmp302*tmp302*tmp302)
-    tmp305 = Y_f90*v*abs(v)
-    tmp306 = -tmp305
-    tmp307 = tmp246*v
-    tmp308 = Y_f0*tmp247 + Y_f1*tmp307 + tmp306
-    tmp309 = tmp269*(tmp266*(tmp254*(Y_f0 + Y_f1*tmp302 + Y_f2*tmp303 + Y_f3*tmp304) - tmp308) + tmp308)
-    tmp310 = Y_ftp00*tmp247
-    tmp311 = tmp274*(tmp272 + tmp302)
-    tmp312 = (tmp301 < -0.25881904510252074)
-    tmp313 = tmp274*(tmp280 + tmp302)
-    tmp314 = (tmp301 < -0.17364817766693033)
-    tmp315 = tmp274*(tmp284 + tmp302)
-    tmp316 = (tmp301 < -0.087155742747658166)
-    tmp317 = tmp274*(tmp288 + tmp302)
-    tmp318 = (tmp301 < 0.0)
-    tmp319 = -Y_ftp05
-    tmp320 = tmp274*tmp302
-    tmp321 = (tmp301 < 0.087155742747658166)
-    tmp322 = tmp274*(tmp293 + tmp302)
-    tmp323 = (tmp301 < 0.17364817766693033)
-    tmp324 = tmp274*(tmp296 + tmp302)
-    tmp325 = (tmp301 < 0.25881904510252074)
-    tmp326 = tmp274*(tmp299 + tmp302)
-    tmp327 = 18.0*tmp273
-    tmp328 = tmp307*tmp327
-    tmp329 = tmp328*(-Y_ftm05 - tmp319)
-    tmp330 = Z_f90*tmp252*abs(tmp251)
-    tmp331 = -tmp330
-    tmp332 = tmp246*tmp252
-    tmp333 = Z_f0*tmp247 + Z_f1*tmp332 + tmp331
-    tmp334 = tmp269*(tmp266*(tmp254*(Z_f0 + Z_f1*tmp257 + Z_f2*tmp258 + Z_f3*tmp259) - tmp333) + tmp333)
-    tmp335 = Z_ftp00*tmp247
-    tmp336 = -Z_ftp05
-    tmp337 = tmp327*tmp332
-    tmp338 = tmp337*(-Z_ftm05 - tmp336)
-    tmp339 = tmp330*x_fp
-    tmp340 = M_f0*tmp247 + M_f1*tmp332 + tmp339
-    tmp341 = tmp269*(tmp266*(tmp254*(M_f0 + M_f1*tmp257 + M_f2*tmp258 + M_f3*tmp259) - tmp340) + tmp340)
-    tmp342 = -M_ftp05
-    tmp343 = M_ftp00*tmp247 + tmp337*(-M_ftm05 - tmp342) + tmp339
-    tmp344 = -tmp305*x_fs
-    tmp345 = N_f0*tmp247 + N_f1*tmp307 + tmp344
-    tmp346 = tmp269*(tmp266*(tmp254*(N_f0 + N_f1*tmp302 + N_f2*tmp303 + N_f3*tmp304) - tmp345) + tmp345)
-    tmp347 = -N_ftp05
-    tmp348 = N_ftp00*tmp247 + tmp328*(-N_ftm05 - tmp347) + tmp344
-    tmp349 = h_R - h_tp
-    tmp350 = -l_tp + x_cg
-    tmp351 = -tmp233*tmp350 + tmp238*tmp349
-    tmp352 = k_tp/(tmp244 + ((tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))))
-    tmp353 = -h_tp*q + tmp237*tmp352 + u
-    tmp354 = l_tp*q - tmp250*tmp352 + w
-    tmp355 = math.sin(alpha_0tp)
-    tmp356 = math.cos(alpha_0tp)
-    tmp357 = tmp353*tmp355 + tmp354*tmp356
-    tmp358 = tmp353*tmp356 - tmp354*tmp355
-    tmp359 = (tmp357*tmp357) + (tmp358*tmp358)
-    tmp360 = math.sqrt(tmp359 + math.exp(-tmp359))
-    tmp361 = 0.76604444311897801*tmp360
-    tmp362 = math.atan2(tmp357, ((tmp358) if (tmp358 > tmp361) else (tmp361)))
-    tmp363 = 1.0/(tmp360)
-    tmp364 = C_Ntp*tmp357*tmp363
-    tmp365 = tmp358*tmp363
-    tmp366 = 5.7587704831436314*tmp365 - 4.411474127809771
-    tmp367 = (1.0/2.0)*rho
-    tmp368 = S_tp*tmp367*((tmp353*tmp353) + (tmp354*tmp354))*(tmp364 + (a_tp*(c_tp3*(tmp362*tmp362*tmp362) + tmp362) - tmp364)*((1.0) if (tmp365 >= 0.93969262078590843) else (0.0) if (tmp365 <= 0.76604444311897801) else ((tmp366*tmp366*tmp366)*(-86.38155724715447*tmp365 + 6.0*(tmp366*tmp366) + 76.172111917146566))))
-    tmp369 = -h_fn*q + u
-    tmp370 = h_fn*p - l_fn*r + v
-    tmp371 = math.sin(beta_0fn)
-    tmp372 = math.cos(beta_0fn)
-    tmp373 = tmp369*tmp371 + tmp370*tmp372
-    tmp374 = tmp369*tmp372 - tmp370*tmp371
-    tmp375 = (tmp373*tmp373) + (tmp374*tmp374)
-    tmp376 = math.sqrt(tmp375 + math.exp(-tmp375))
-    tmp377 = 0.76604444311897801*tmp376
-    tmp378 = math.atan2(tmp373, ((tmp374) if (tmp374 > tmp377) else (tmp377)))
-    tmp379 = 1.0/(tmp376)
-    tmp380 = C_Nfn*tmp373*tmp379
-    tmp381 = tmp374*tmp379
-    tmp382 = 5.7587704831436314*tmp381 - 4.411474127809771
-    tmp383 = S_fn*tmp367*((tmp369*tmp369) + (tmp370*tmp370))*(tmp380 + (a_fn*(c_fn3*(tmp378*tmp378*tmp378) + tmp378) - tmp380)*((1.0) if (tmp381 >= 0.93969262078590843) else (0.0) if (tmp381 <= 0.76604444311897801) else ((tmp382*tmp382*tmp382)*(-86.38155724715447*tmp381 + 6.0*(tmp382*tmp382) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((X_ftm20 + tmp275*(X_ftm15 - X_ftm20)) if tmp279 else (X_ftm15 + tmp281*(X_ftm10 - X_ftm15)) if tmp283 else (X_ftm10 + tmp285*(X_ftm05 - X_ftm10)) if tmp287 else (X_ftm05 + tmp289*(-X_ftm05 + X_ftp00)) if tmp290 else (X_ftp00 + tmp291*(-X_ftp00 + X_ftp05)) if tmp292 else (X_ftp05 + tmp294*(-X_ftp05 + X_ftp10)) if tmp295 else (X_ftp10 + tmp297*(-X_ftp10 + X_ftp15)) if tmp298 else (X_ftp15 + tmp300*(-X_ftp15 + X_ftp20))) - tmp271) + tmp271) - tmp270) + tmp270
-    Y_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((Y_ftm20 + tmp311*(Y_ftm15 - Y_ftm20)) if tmp312 else (Y_ftm15 + tmp313*(Y_ftm10 - Y_ftm15)) if tmp314 else (Y_ftm10 + tmp315*(Y_ftm05 - Y_ftm10)) if tmp316 else (Y_ftm05 + tmp317*(-Y_ftm05 + Y_ftp00)) if tmp318 else (Y_ftp00 + tmp320*(-Y_ftp00 - tmp319)) if tmp321 else (Y_ftp05 + tmp322*(-Y_ftp05 + Y_ftp10)) if tmp323 else (Y_ftp10 + tmp324*(-Y_ftp10 + Y_ftp15)) if tmp325 else (Y_ftp15 + tmp326*(-Y_ftp15 + Y_ftp20))) + tmp305 - tmp310 - tmp329) + tmp306 + tmp310 + tmp329) - tmp309) + tmp309
-    Z_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((Z_ftm20 + tmp275*(Z_ftm15 - Z_ftm20)) if tmp279 else (Z_ftm15 + tmp281*(Z_ftm10 - Z_ftm15)) if tmp283 else (Z_ftm10 + tmp285*(Z_ftm05 - Z_ftm10)) if tmp287 else (Z_ftm05 + tmp289*(-Z_ftm05 + Z_ftp00)) if tmp290 else (Z_ftp00 + tmp291*(-Z_ftp00 - tmp336)) if tmp292 else (Z_ftp05 + tmp294*(-Z_ftp05 + Z_ftp10)) if tmp295 else (Z_ftp10 + tmp297*(-Z_ftp10 + Z_ftp15)) if tmp298 else (Z_ftp15 + tmp300*(-Z_ftp15 + Z_ftp20))) + tmp330 - tmp335 - tmp338) + tmp331 + tmp335 + tmp338) - tmp334) + tmp334
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((M_ftm20 + tmp275*(M_ftm15 - M_ftm20)) if tmp279 else (M_ftm15 + tmp281*(M_ftm10 - M_ftm15)) if tmp283 else (M_ftm10 + tmp285*(M_ftm05 - M_ftm10)) if tmp287 else (M_ftm05 + tmp289*(-M_ftm05 + M_ftp00)) if tmp290 else (M_ftp00 + tmp291*(-M_ftp00 - tmp342)) if tmp292 else (M_ftp05 + tmp294*(-M_ftp05 + M_ftp10)) if tmp295 else (M_ftp10 + tmp297*(-M_ftp10 + M_ftp15)) if tmp298 else (M_ftp15 + tmp300*(-M_ftp15 + M_ftp20))) - tmp343) + tmp343) - tmp341) + tmp341
-    N_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((N_ftm20 + tmp311*(N_ftm15 - N_ftm20)) if tmp312 else (N_ftm15 + tmp313*(N_ftm10 - N_ftm15)) if tmp314 else (N_ftm10 + tmp315*(N_ftm05 - N_ftm10)) if tmp316 else (N_ftm05 + tmp317*(-N_ftm05 + N_ftp00)) if tmp318 else (N_ftp00 + tmp320*(-N_ftp00 - tmp347)) if tmp321 else (N_ftp05 + tmp322*(-N_ftp05 + N_ftp10)) if tmp323 else (N_ftp10 + tmp324*(-N_ftp10 + N_ftp15)) if tmp325 else (N_ftp15 + tmp326*(-N_ftp15 + N_ftp20))) - tmp348) + tmp348) - tmp346) + tmp346
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp368
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp368
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp383
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp383
-    M_fin = 0.0
-    N_fin = l_fn*tmp383
-    tmp384 = math.sin(gamma_s)
-    tmp385 = (R*R*R*R)
-    tmp386 = (Omega*Omega)
-    tmp387 = math.pi*rho*tmp386
-    tmp388 = tmp385*tmp387
-    tmp389 = tmp384*tmp388
-    tmp390 = math.cos(gamma_s)
-    tmp391 = tmp388*tmp390
-    tmp392 = C_H*tmp391
-    tmp393 = C_Y*tmp388
-    tmp394 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp387*(1.0 - k_fin)
-    tmp395 = C_H*tmp389
-    tmp396 = C_T*tmp391
-    tmp397 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp389 + X_fin + X_fuselage + X_tailplane - tmp392
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp393 + tmp394
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp395 - tmp396
-    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
-    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
-    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
-    tmp398 = 1.0/(M_a)
-    tmp399 = g*math.cos(Theta)
-    tmp400 = (I_xz*I_xz)
-    tmp401 = 1.0/((I_xx*I_zz - tmp400))
-    tmp402 = q*r
-    tmp403 = p*q
-    tmp404 = I_xz*tmp403
-    tmp405 = I_yy*tmp402
-    tmp406 = I_xz*tmp402
-    u_dot = X*tmp398 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp398 + p*w - r*u + tmp399*math.sin(Phi)
-    w_dot = Z*tmp398 - p*v + q*u + tmp399*math.cos(Phi)
-    p_dot = tmp401*(I_xx*tmp404 + I_xz*N - I_yy*tmp404 - (I_zz*I_zz)*tmp402 + I_zz*L + I_zz*tmp404 + I_zz*tmp405 - tmp400*tmp402)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp401*((I_xx*I_xx)*tmp403 - I_xx*I_yy*tmp403 + I_xx*N - I_xx*tmp406 + I_xz*L + I_xz*tmp405 - I_zz*tmp406 + tmp400*tmp403)
-    tmp407 = 1.0/(Omega*Omega)
-    p_bar_h_p = tmp407*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
-    q_bar_h_p = q_dot*tmp407
-    tmp408 = math.tan(Theta)
-    tmp409 = math.sin(Phi)
-    tmp410 = q*tmp409
-    tmp411 = math.cos(Phi)
-    tmp412 = r*tmp411
-    tmp413 = math.cos(Theta)
-    tmp414 = 1.0/(tmp413)
-    tmp415 = math.sin(Psi)
-    tmp416 = math.sin(Theta)
-    tmp417 = math.cos(Psi)
-    tmp418 = tmp409*tmp417
-    tmp419 = tmp409*tmp415
-    tmp420 = tmp411*tmp417
-    tmp421 = tmp413*u
-    tmp422 = (Omega*Omega)
-    tmp423 = 1.0/(I_beta)
-    tmp424 = K_beta*tmp423/tmp422
-    tmp425 = (R*R*R*R)
-    tmp426 = a_0*c*rho*tmp423*tmp425
-    tmp427 = (1.0/6.0)*tmp426
-    tmp428 = (1.0/8.0)*tmp426
-    tmp429 = theta_0*tmp428
-    tmp430 = theta_tw*tmp426
-    tmp431 = mu_x*tmp426
-    tmp432 = (1.0/12.0)*tmp431
-    tmp433 = mu_x*tmp427
-    tmp434 = (mu_x*mu_x)
-    tmp435 = (mu_y*mu_y)
-    tmp436 = (1.0/12.0)*tmp430
-    tmp437 = mu_y*s_Omega
-    tmp438 = tmp426*tmp437
-    tmp439 = (1.0/12.0)*tmp438
-    tmp440 = tmp427*tmp437
-    tmp441 = p_bar_h*s_Omega
-    tmp442 = mu_x*tmp437
-    tmp443 = tmp428*tmp442
-    tmp444 = (1.0/16.0)*tmp426
-    tmp445 = tmp435*tmp444
-    tmp446 = tmp434*tmp444
-    tmp447 = theta_1c*tmp428
-    tmp448 = (3.0/16.0)*tmp426
-    tmp449 = (1.0/4.0)*tmp438
-    tmp450 = (1.0/3.0)*theta_0
-    tmp451 = (1.0/4.0)*tmp430
-    tmp452 = theta_1s*tmp428
-    tmp453 = (1.0/4.0)*tmp431
-    tmp454 = (lambda_0*lambda_0)
-    tmp455 = lambda_0 - mu_z
-    tmp456 = math.sqrt(tmp434 + tmp435 + (tmp455*tmp455) + 1.0/1000000000000000000000000.0)
-    tmp457 = abs(tmp455)
-    tmp458 = tmp456 + tmp457
-    tmp459 = 1.0/(tmp458*tmp458)
-    tmp460 = tmp434*tmp459
-    tmp461 = tmp435*tmp459
-    tmp462 = tmp460 + tmp461
-    tmp463 = 4096.0*tmp460
-    tmp464 = (math.pi*math.pi)
-    tmp465 = 225.0*tmp464
-    tmp466 = tmp460*tmp465 - tmp463 + 4096.0
-    tmp467 = 4096.0*tmp461
-    tmp468 = tmp461*tmp465 - tmp467
-    tmp469 = 1.0/((tmp466 + tmp468))
-    tmp470 = tmp456*tmp469
-    tmp471 = 960.0*math.pi/tmp458
-    tmp472 = mu_x*tmp471
-    tmp473 = tmp437*tmp471
-    tmp474 = math.pi*Omega
-    tmp475 = (3.0/8.0)*tmp474
-    tmp476 = tmp469*(lambda_0*tmp457/tmp456 + tmp456)
-    tmp477 = (1.0/2.0)*tmp476/(tmp462 + 1.0)
-    tmp478 = lambda_1s*tmp477
-    tmp479 = lambda_0*tmp476
-    tmp480 = lambda_1c*tmp477
-    tmp481 = tmp442*tmp459*(225.0*tmp464 - 8192.0)
-    tmp482 = (45.0/16.0)*tmp474
-    tmp483 = -Q_e
-    tmp484 = -Omega + Omega_0
-    tmp485 = 1.0/(tau_act)
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T, L_hb, M_hb, N_hb
+    (
+        Q_R, Q_T, L_hb, M_hb, N_hb,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, L_h, M_h, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_hb, L_tailplane, M_fin, M_fuselage, M_hb,
+        M_tailplane, N_fin, N_fuselage, N_hb, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- stage: p_bar_h_p, q_bar_h_p
+    (
+        p_bar_h_p, q_bar_h_p,
+    ) = _stage_p_bar_h_p(
+        params, Omega, p_dot, q_dot, r_dot,
+    )
+    # --- outputs
+    tmp0 = math.tan(Theta)
+    tmp1 = math.sin(Phi)
+    tmp2 = q*tmp1
+    tmp3 = math.cos(Phi)
+    tmp4 = r*tmp3
+    tmp5 = math.cos(Theta)
+    tmp6 = 1.0/(tmp5)
+    tmp7 = math.sin(Psi)
+    tmp8 = math.sin(Theta)
+    tmp9 = math.cos(Psi)
+    tmp10 = tmp1*tmp9
+    tmp11 = tmp1*tmp7
+    tmp12 = tmp3*tmp9
+    tmp13 = tmp5*u
+    tmp14 = (Omega*Omega)
+    tmp15 = 1.0/(I_beta)
+    tmp16 = K_beta*tmp15/tmp14
+    tmp17 = (R*R*R*R)
+    tmp18 = a_0*c*rho*tmp15*tmp17
+    tmp19 = (1.0/6.0)*tmp18
+    tmp20 = (1.0/8.0)*tmp18
+    tmp21 = theta_0*tmp20
+    tmp22 = theta_tw*tmp18
+    tmp23 = mu_x*tmp18
+    tmp24 = (1.0/12.0)*tmp23
+    tmp25 = mu_x*tmp19
+    tmp26 = (mu_x*mu_x)
+    tmp27 = (mu_y*mu_y)
+    tmp28 = (1.0/12.0)*tmp22
+    tmp29 = mu_y*s_Omega
+    tmp30 = tmp18*tmp29
+    tmp31 = (1.0/12.0)*tmp30
+    tmp32 = tmp19*tmp29
+    tmp33 = p_bar_h*s_Omega
+    tmp34 = mu_x*tmp29
+    tmp35 = tmp20*tmp34
+    tmp36 = (1.0/16.0)*tmp18
+    tmp37 = tmp27*tmp36
+    tmp38 = tmp26*tmp36
+    tmp39 = theta_1c*tmp20
+    tmp40 = (3.0/16.0)*tmp18
+    tmp41 = (1.0/4.0)*tmp30
+    tmp42 = (1.0/3.0)*theta_0
+    tmp43 = (1.0/4.0)*tmp22
+    tmp44 = theta_1s*tmp20
+    tmp45 = (1.0/4.0)*tmp23
+    tmp46 = (lambda_0*lambda_0)
+    tmp47 = lambda_0 - mu_z
+    tmp48 = math.sqrt(tmp26 + tmp27 + (tmp47*tmp47) + 1.0/1000000000000000000000000.0)
+    tmp49 = abs(tmp47)
+    tmp50 = tmp48 + tmp49
+    tmp51 = 1.0/(tmp50*tmp50)
+    tmp52 = tmp26*tmp51
+    tmp53 = tmp27*tmp51
+    tmp54 = tmp52 + tmp53
+    tmp55 = 4096.0*tmp52
+    tmp56 = (math.pi*math.pi)
+    tmp57 = 225.0*tmp56
+    tmp58 = tmp52*tmp57 - tmp55 + 4096.0
+    tmp59 = 4096.0*tmp53
+    tmp60 = tmp53*tmp57 - tmp59
+    tmp61 = 1.0/((tmp58 + tmp60))
+    tmp62 = tmp48*tmp61
+    tmp63 = 960.0*math.pi/tmp50
+    tmp64 = mu_x*tmp63
+    tmp65 = tmp29*tmp63
+    tmp66 = math.pi*Omega
+    tmp67 = (3.0/8.0)*tmp66
+    tmp68 = tmp61*(lambda_0*tmp49/tmp48 + tmp48)
+    tmp69 = (1.0/2.0)*tmp68/(tmp54 + 1.0)
+    tmp70 = lambda_1s*tmp69
+    tmp71 = lambda_0*tmp68
+    tmp72 = lambda_1c*tmp69
+    tmp73 = tmp34*tmp51*(225.0*tmp56 - 8192.0)
+    tmp74 = (45.0/16.0)*tmp66
+    tmp75 = -Q_e
+    tmp76 = -Omega + Omega_0
+    tmp77 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp408*tmp410 + tmp408*tmp412  # Phi_dot
-    x_dot[7] = q*tmp411 - r*tmp409  # Theta_dot
-    x_dot[8] = tmp410*tmp414 + tmp412*tmp414  # Psi_dot
-    x_dot[9] = tmp417*tmp421 + v*(-tmp411*tmp415 + tmp416*tmp418) + w*(tmp416*tmp420 + tmp419)  # x_E_dot
-    x_dot[10] = tmp415*tmp421 + v*(tmp416*tmp419 + tmp420) + w*(tmp411*tmp415*tmp416 - tmp418)  # y_E_dot
-    x_dot[11] = tmp409*tmp413*v + tmp411*tmp413*w - tmp416*u  # z_E_dot
+    x_dot[6] = p + tmp0*tmp2 + tmp0*tmp4  # Phi_dot
+    x_dot[7] = q*tmp3 - r*tmp1  # Theta_dot
+    x_dot[8] = tmp2*tmp6 + tmp4*tmp6  # Psi_dot
+    x_dot[9] = tmp13*tmp9 + v*(tmp10*tmp8 - tmp3*tmp7) + w*(tmp11 + tmp12*tmp8)  # x_E_dot
+    x_dot[10] = tmp13*tmp7 + v*(tmp11*tmp8 + tmp12) + w*(-tmp10 + tmp3*tmp7*tmp8)  # y_E_dot
+    x_dot[11] = tmp1*tmp5*v + tmp3*tmp5*w - tmp8*u  # z_E_dot
     x_dot[12] = beta_0_dot  # beta_0_dot
     x_dot[13] = beta_1c_dot  # beta_1c_dot
     x_dot[14] = beta_1s_dot  # beta_1s_dot
-    x_dot[15] = tmp422*(-beta_0*(tmp424 + 1.0) - beta_0_p*tmp428 - beta_1c_p*tmp439 - beta_1s_p*tmp432 - lambda_0*tmp427 - lambda_1c*tmp439 - lambda_1s*tmp432 + mu_z*tmp427 + q_bar_h*tmp439 + theta_1c*tmp440 + theta_1s*tmp433 + tmp429*tmp434 + tmp429*tmp435 + tmp429 + (1.0/10.0)*tmp430 + tmp432*tmp441 + tmp434*tmp436 + tmp435*tmp436)  # beta_0_dot_dot
-    x_dot[16] = tmp422*(-beta_0*tmp433 - beta_0_p*tmp440 - beta_1c*(tmp424 + tmp443) - beta_1c_p*tmp428 - beta_1s*(tmp428 - tmp445 + tmp446) - 2.0*beta_1s_p - lambda_0*tmp449 - lambda_1c*tmp428 + mu_z*tmp449 + q_bar_h*tmp428 + q_bar_h_p + theta_1c*tmp435*tmp448 + theta_1c*tmp446 + tmp437*tmp451 + tmp438*tmp450 + 2.0*tmp441 + tmp442*tmp452 + tmp447)  # beta_1c_dot_dot
-    x_dot[17] = tmp422*(beta_0*tmp440 - beta_0_p*tmp433 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp423*tmp425*tmp434 - tmp428 - tmp445) + 2.0*beta_1c_p - beta_1s*(tmp424 - tmp443) - beta_1s_p*tmp428 - lambda_0*tmp453 - lambda_1s*tmp428 + mu_x*tmp451 + mu_z*tmp453 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp434*tmp448 + theta_1s*tmp445 + tmp428*tmp441 + tmp431*tmp450 + tmp442*tmp447 + tmp452)  # beta_1s_dot_dot
-    x_dot[18] = tmp475*(-C_T*(R_over_h*R_over_h)*tmp454/(16.0*tmp434 + 16.0*tmp435 + 16.0*tmp454 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp470*(tmp462 - 1.0) - lambda_1c*tmp470*tmp472 + lambda_1s*tmp470*tmp473)  # lambda_0_dot
-    x_dot[19] = -tmp482*(C_L_aero*s_Omega + tmp473*tmp479 + tmp478*(tmp466 + tmp467) + tmp480*tmp481)  # lambda_1s_dot
-    x_dot[20] = -tmp482*(C_M_aero - tmp472*tmp479 + tmp478*tmp481 + tmp480*(tmp463 + tmp468 + 4096.0))  # lambda_1c_dot
-    x_dot[21] = g_T*tmp475*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
-    x_dot[22] = (-Q_R - Q_T*g_T - tmp483)/I_R  # Omega_dot
-    x_dot[23] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp484*zeta_gov + tmp483)/tau_e  # Q_e_dot
-    x_dot[24] = tmp484  # x_gov_dot
-    x_dot[25] = tmp485*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[26] = tmp485*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[27] = tmp485*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[28] = tmp485*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[15] = tmp14*(-beta_0*(tmp16 + 1.0) - beta_0_p*tmp20 - beta_1c_p*tmp31 - beta_1s_p*tmp24 - lambda_0*tmp19 - lambda_1c*tmp31 - lambda_1s*tmp24 + mu_z*tmp19 + q_bar_h*tmp31 + theta_1c*tmp32 + theta_1s*tmp25 + tmp21*tmp26 + tmp21*tmp27 + tmp21 + (1.0/10.0)*tmp22 + tmp24*tmp33 + tmp26*tmp28 + tmp27*tmp28)  # beta_0_dot_dot
+    x_dot[16] = tmp14*(-beta_0*tmp25 - beta_0_p*tmp32 - beta_1c*(tmp16 + tmp35) - beta_1c_p*tmp20 - beta_1s*(tmp20 - tmp37 + tmp38) - 2.0*beta_1s_p - lambda_0*tmp41 - lambda_1c*tmp20 + mu_z*tmp41 + q_bar_h*tmp20 + q_bar_h_p + theta_1c*tmp27*tmp40 + theta_1c*tmp38 + tmp29*tmp43 + tmp30*tmp42 + 2.0*tmp33 + tmp34*tmp44 + tmp39)  # beta_1c_dot_dot
+    x_dot[17] = tmp14*(beta_0*tmp32 - beta_0_p*tmp25 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp15*tmp17*tmp26 - tmp20 - tmp37) + 2.0*beta_1c_p - beta_1s*(tmp16 - tmp35) - beta_1s_p*tmp20 - lambda_0*tmp45 - lambda_1s*tmp20 + mu_x*tmp43 + mu_z*tmp45 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp26*tmp40 + theta_1s*tmp37 + tmp20*tmp33 + tmp23*tmp42 + tmp34*tmp39 + tmp44)  # beta_1s_dot_dot
+    x_dot[18] = tmp67*(-C_T*(R_over_h*R_over_h)*tmp46/(16.0*tmp26 + 16.0*tmp27 + 16.0*tmp46 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp62*(tmp54 - 1.0) - lambda_1c*tmp62*tmp64 + lambda_1s*tmp62*tmp65)  # lambda_0_dot
+    x_dot[19] = -tmp74*(C_L_aero*s_Omega + tmp65*tmp71 + tmp70*(tmp58 + tmp59) + tmp72*tmp73)  # lambda_1s_dot
+    x_dot[20] = -tmp74*(C_M_aero - tmp64*tmp71 + tmp70*tmp73 + tmp72*(tmp55 + tmp60 + 4096.0))  # lambda_1c_dot
+    x_dot[21] = g_T*tmp67*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[22] = (-Q_R - Q_T*g_T - tmp75)/I_R  # Omega_dot
+    x_dot[23] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp76*zeta_gov + tmp75)/tau_e  # Q_e_dot
+    x_dot[24] = tmp76  # x_gov_dot
+    x_dot[25] = tmp77*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[26] = tmp77*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[27] = tmp77*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[28] = tmp77*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -1155,21 +3054,12 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
     h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
     h_R = params[18]  # hub_height [m]
@@ -1266,20 +3156,14 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
     C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
     l_T = params[119]  # tail_rotor_arm [m]
     h_T = params[120]  # tail_rotor_height [m]
     k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     tau_act = params[129]  # actuator_time_constant [s]
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
     tmp0 = x_cg*math.sin(Theta)
     tmp1 = math.cos(Phi)
     tmp2 = math.cos(Theta)
@@ -1305,569 +3189,357 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
     mu_xT = tmp10*(-h_T*q - tmp3)
     mu_yT = tmp10*(l_T*q + w)
     mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
-    tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp31 = (1.0/6.0)*tmp30
-    tmp32 = theta_0T*tmp30
-    tmp33 = (1.0/8.0)*tmp32
-    tmp34 = (1.0/4.0)*tmp30
-    tmp35 = mu_yT*s_Omega
-    tmp36 = tmp34*tmp35
-    tmp37 = (1.0/3.0)*tmp32
-    tmp38 = mu_xT*tmp34
-    f_T0 = -lambda_0T*tmp31 + (mu_xT*mu_xT)*tmp33 + (mu_yT*mu_yT)*tmp33 + mu_zT*tmp31 + tmp33
-    f_T1 = -lambda_0T*tmp36 + mu_zT*tmp36 + tmp35*tmp37
-    f_T2 = -lambda_0T*tmp38 + mu_xT*tmp37 + mu_zT*tmp38
-    tmp39 = K_T11*K_T22
-    tmp40 = K_T01*K_T12
-    tmp41 = K_T02*K_T21
-    tmp42 = K_T12*K_T21
-    tmp43 = K_T01*K_T22
-    tmp44 = K_T02*K_T11
-    tmp45 = 1.0/((K_T00*tmp39 - K_T00*tmp42 + K_T10*tmp41 - K_T10*tmp43 + K_T20*tmp40 - K_T20*tmp44))
-    tmp46 = K_T00*f_T2
-    tmp47 = K_T20*f_T1
-    tmp48 = K_T10*f_T0
-    beta_0T = tmp45*(f_T0*tmp39 - f_T0*tmp42 + f_T1*tmp41 - f_T1*tmp43 + f_T2*tmp40 - f_T2*tmp44)
-    beta_1cT = tmp45*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp47 + K_T12*K_T20*f_T0 - K_T12*tmp46 - K_T22*tmp48)
-    beta_1sT = tmp45*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp47 - K_T11*K_T20*f_T0 + K_T11*tmp46 + K_T21*tmp48)
-    tmp49 = 1.0/(math.pi)
-    tmp50 = (1.0/4.0)*tmp49
-    tmp51 = N_b*a_0*c/R
-    tmp52 = tmp50*tmp51
-    tmp53 = tmp49*tmp51
-    tmp54 = (1.0/6.0)*tmp53
-    tmp55 = (1.0/8.0)*tmp53
-    tmp56 = theta_tw*tmp55
-    tmp57 = mu_x*tmp55
-    tmp58 = (mu_x*mu_x)
-    tmp59 = theta_0*tmp52
-    tmp60 = (mu_y*mu_y)
-    tmp61 = mu_y*s_Omega
-    tmp62 = tmp55*tmp61
-    tmp63 = 1.0/(R_T)
-    tmp64 = N_bT*a_0T*c_T*tmp63
-    tmp65 = tmp50*tmp64
-    tmp66 = (mu_xT*mu_xT)
-    tmp67 = (mu_yT*mu_yT)
-    tmp68 = math.tan(delta_3T)
-    tmp69 = beta_0T*tmp68
-    tmp70 = tmp65*tmp69
-    tmp71 = tmp65*tmp68
-    C_T = -beta_0_p*tmp54 - beta_1c_p*tmp62 - beta_1s_p*tmp57 - lambda_0*tmp52 - lambda_1c*tmp62 - lambda_1s*tmp57 + mu_x*theta_1s*tmp52 + mu_z*tmp52 + p_bar_h*s_Omega*tmp57 + q_bar_h*tmp62 + theta_0*tmp54 + theta_1c*tmp52*tmp61 + tmp56*tmp58 + tmp56*tmp60 + tmp56 + tmp58*tmp59 + tmp59*tmp60
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp49*tmp63 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63*tmp66 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63*tmp67 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63 - beta_1cT*mu_yT*s_Omega*tmp71 - beta_1sT*mu_xT*tmp71 - lambda_0T*tmp65 - 1.0/6.0*tmp49*tmp64*tmp69 - tmp66*tmp70 - tmp67*tmp70
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp72 = 1.0/(math.pi)
-    tmp73 = (1.0/16.0)*tmp72
-    tmp74 = 1.0/(R)
-    tmp75 = c*tmp74
-    tmp76 = N_b*tmp75
-    tmp77 = a_0*tmp76
-    tmp78 = p_bar_h*tmp77
-    tmp79 = tmp73*tmp78
-    tmp80 = beta_0*mu_y
-    tmp81 = tmp72*tmp77
-    tmp82 = (1.0/12.0)*tmp81
-    tmp83 = tmp80*tmp82
-    tmp84 = N_b*beta_1c
-    tmp85 = a_0*tmp75
-    tmp86 = tmp73*tmp85
-    tmp87 = tmp84*tmp86
-    tmp88 = tmp73*tmp77
-    tmp89 = s_Omega*theta_1s*tmp88
-    tmp90 = (mu_x*mu_x)
-    tmp91 = (1.0/6.0)*theta_0
-    tmp92 = tmp81*tmp91
-    tmp93 = mu_x*s_Omega
-    tmp94 = (1.0/8.0)*tmp72
-    tmp95 = tmp77*tmp94
-    tmp96 = mu_x*tmp95
-    tmp97 = s_Omega*tmp96
-    tmp98 = N_b*beta_1s
-    tmp99 = mu_x*mu_y
-    tmp100 = theta_1c*tmp88
-    tmp101 = (mu_y*mu_y)
-    tmp102 = (1.0/32.0)*tmp101
-    tmp103 = tmp72*tmp85
-    tmp104 = tmp103*tmp84
-    tmp105 = s_Omega*tmp104
-    tmp106 = theta_1s*tmp81
-    tmp107 = s_Omega*tmp106
-    tmp108 = (3.0/32.0)*tmp90
-    tmp109 = q_bar_h*tmp88
-    tmp110 = tmp103*tmp98
-    tmp111 = tmp102*tmp110
-    tmp112 = theta_1c*tmp81
-    tmp113 = (1.0/32.0)*tmp90
-    tmp114 = (3.0/32.0)*tmp101
-    tmp115 = mu_y*s_Omega
-    tmp116 = mu_y*tmp95
-    tmp117 = s_Omega*tmp116
-    tmp118 = mu_z*tmp117
-    tmp119 = (1.0/4.0)*tmp72
-    tmp120 = delta*tmp119*tmp76
-    tmp121 = (3.0/8.0)*tmp104
-    tmp122 = tmp119*tmp77
-    tmp123 = lambda_0*tmp122
-    tmp124 = beta_0_p*tmp81
-    tmp125 = (1.0/6.0)*tmp124
-    tmp126 = tmp84*tmp85
-    tmp127 = tmp126*tmp94
-    tmp128 = theta_tw*tmp127
-    tmp129 = theta_1s*tmp95
-    tmp130 = mu_z*tmp129
-    tmp131 = beta_0*tmp82
-    tmp132 = tmp119*tmp126
-    tmp133 = mu_z*tmp122
-    tmp134 = (beta_0*beta_0)
-    tmp135 = (beta_1c*beta_1c)
-    tmp136 = (1.0/12.0)*beta_0
-    tmp137 = beta_0_p*tmp82
-    tmp138 = theta_0*tmp82
-    tmp139 = theta_tw*tmp88
-    tmp140 = p_bar_h*tmp110
-    tmp141 = (7.0/32.0)*mu_y
-    tmp142 = beta_0*tmp101
-    tmp143 = (1.0/2.0)*tmp110
-    tmp144 = theta_1c*tmp122
-    tmp145 = theta_0*tmp132
-    tmp146 = mu_x*theta_0
-    tmp147 = tmp119*tmp78
-    tmp148 = mu_x*theta_1s
-    tmp149 = theta_tw*tmp96
-    tmp150 = tmp72*tmp78
-    tmp151 = s_Omega*tmp150
-    tmp152 = (1.0/12.0)*theta_0
-    tmp153 = s_Omega*theta_tw
-    tmp154 = (1.0/32.0)*mu_x
-    tmp155 = tmp104*tmp154
-    tmp156 = tmp110*tmp154
-    tmp157 = tmp112*tmp154
-    tmp158 = mu_y*theta_1c
-    tmp159 = lambda_0*s_Omega
-    tmp160 = (1.0/6.0)*beta_0_p
-    tmp161 = beta_0_p*theta_0
-    tmp162 = theta_tw*tmp137
-    tmp163 = beta_1s_p*tmp106
-    tmp164 = (3.0/32.0)*mu_x
-    tmp165 = lambda_1s*tmp106
-    tmp166 = (5.0/32.0)*tmp105
-    tmp167 = s_Omega*tmp80
-    tmp168 = mu_z*tmp81
-    tmp169 = (3.0/4.0)*tmp168
-    tmp170 = (3.0/8.0)*tmp167
-    tmp171 = tmp150*tmp93
-    tmp172 = tmp122*tmp80
-    tmp173 = s_Omega*tmp98
-    tmp174 = tmp85*tmp94
-    tmp175 = tmp173*tmp174
-    tmp176 = (1.0/32.0)*mu_y
-    tmp177 = tmp104*tmp93
-    tmp178 = beta_1c_p*mu_y
-    tmp179 = (1.0/32.0)*tmp107
-    tmp180 = (1.0/32.0)*tmp112
-    tmp181 = tmp115*tmp180
-    tmp182 = lambda_1c*mu_y
-    tmp183 = tmp103*tmp173
-    tmp184 = tmp141*tmp183
-    tmp185 = tmp119*tmp173*tmp85
-    tmp186 = theta_0*tmp185
-    tmp187 = theta_tw*tmp175
-    tmp188 = (beta_1s*beta_1s)
-    tmp189 = s_Omega*tmp133
-    tmp190 = q_bar_h*s_Omega
-    tmp191 = tmp174*tmp98
-    tmp192 = s_Omega*tmp138
-    tmp193 = tmp104*tmp176
-    tmp194 = (1.0/32.0)*tmp110
-    tmp195 = (3.0/32.0)*tmp112
-    tmp196 = mu_x*tmp80
-    tmp197 = beta_0*tmp93
-    tmp198 = s_Omega*theta_1s
-    tmp199 = tmp107*tmp154
-    tmp200 = tmp180*tmp93
-    tmp201 = beta_0*tmp81
-    tmp202 = tmp134*tmp95
-    tmp203 = tmp135*tmp81
-    tmp204 = tmp188*tmp81
-    tmp205 = (1.0/6.0)*mu_x
-    tmp206 = tmp201*tmp205
-    tmp207 = (1.0/6.0)*tmp80
-    tmp208 = (1.0/2.0)*K_beta
-    tmp209 = 1.0/(R_T)
-    tmp210 = (mu_xT*mu_xT)
-    tmp211 = (mu_yT*mu_yT)
-    tmp212 = N_bT*c_T*tmp209
-    tmp213 = a_0T*tmp212
-    tmp214 = tmp119*tmp213
-    tmp215 = (beta_1cT*beta_1cT)
-    tmp216 = tmp213*tmp73
-    tmp217 = tmp215*tmp216
-    tmp218 = (beta_1sT*beta_1sT)
-    tmp219 = tmp213*tmp72
-    tmp220 = a_0T*tmp212*tmp94
-    tmp221 = (beta_0T*beta_0T)*tmp220
-    tmp222 = (1.0/32.0)*tmp219
-    tmp223 = (3.0/32.0)*tmp219
-    tmp224 = math.tan(delta_3T)
-    tmp225 = lambda_0T*mu_xT
-    tmp226 = (1.0/6.0)*beta_0T
-    tmp227 = tmp219*tmp226
-    tmp228 = mu_yT*s_Omega
-    tmp229 = beta_1cT*tmp228
-    tmp230 = beta_1sT*tmp224
-    tmp231 = mu_xT*tmp224
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp72*tmp74 - mu_z*tmp97 - s_Omega*tmp87 - theta_tw*tmp97 - tmp100*tmp99 - tmp102*tmp105 - tmp102*tmp107 - tmp107*tmp108 - tmp79 - tmp83 - tmp86*tmp98*tmp99 - tmp89 - tmp92*tmp93
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp72*tmp74 - theta_tw*tmp117 - tmp100 - tmp109 - tmp111 - tmp112*tmp113 - tmp112*tmp114 - tmp115*tmp92 - tmp118 - tmp89*tmp99
-    C_H = beta_0_p*tmp132 + beta_1c_p*tmp131 - beta_1c_p*tmp156 + beta_1c_p*tmp157 - beta_1s*tmp115*tmp127 - beta_1s_p*tmp123 - beta_1s_p*tmp125 + beta_1s_p*tmp133 + beta_1s_p*tmp138 + beta_1s_p*tmp139 - beta_1s_p*tmp155 + beta_1s_p*tmp181 + beta_1s_p*tmp184 + lambda_0*tmp121 + lambda_0*tmp129 + lambda_0*tmp149 + lambda_1c*tmp131 - lambda_1c*tmp156 + lambda_1c*tmp157 - lambda_1s*tmp123 - lambda_1s*tmp125 + lambda_1s*tmp133 + lambda_1s*tmp138 + lambda_1s*tmp139 - lambda_1s*tmp155 + lambda_1s*tmp181 + lambda_1s*tmp184 + mu_x*tmp120 + mu_x*tmp162 - mu_y*q_bar_h*tmp166 - mu_y*theta_1s*tmp175 - mu_z*s_Omega*tmp147 - mu_z*tmp121 - mu_z*tmp149 + (1.0/32.0)*p_bar_h*tmp177 - q_bar_h*tmp107*tmp176 - q_bar_h*tmp131 + q_bar_h*tmp156 - q_bar_h*tmp157 - theta_0*tmp170*tmp81 - theta_1c*tmp115*tmp132 - theta_1c*tmp131 + theta_1s*tmp137 - 3.0/32.0*theta_1s*tmp171 - theta_1s*tmp172*tmp93 - tmp101*tmp128 - tmp101*tmp145 - tmp104*tmp91 + tmp110*tmp136 + tmp123*tmp146 + tmp124*tmp170 - tmp127*tmp148 - tmp128 - tmp130 - tmp133*tmp146 + tmp134*tmp96 + tmp135*tmp96 - tmp140*tmp141 - tmp142*tmp143 - tmp142*tmp144 + tmp147*tmp159 - 1.0/32.0*tmp150*tmp158 - tmp151*tmp152 + tmp151*tmp160 - tmp153*tmp172 - tmp153*tmp79 + (3.0/4.0)*tmp159*tmp80*tmp81 + tmp161*tmp96 + tmp163*tmp164 + tmp164*tmp165 + tmp166*tmp178 + tmp166*tmp182 - tmp167*tmp169 + (1.0/2.0)*tmp177*tmp80 + tmp178*tmp179 + tmp179*tmp182 - tmp186*tmp99 - tmp187*tmp99
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp72*tmp74*tmp90 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp72*tmp74 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp72*tmp74 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp72*tmp74 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp72*tmp74 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp72*tmp74 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp72*tmp74 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp72*tmp74 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp72*tmp74 - beta_0*tmp122*tmp198*tmp90 - beta_1c_p*tmp153*tmp88 - beta_1c_p*tmp189 - beta_1c_p*tmp192 - beta_1c_p*tmp199 - beta_1s_p*tmp193 - beta_1s_p*tmp200 - lambda_0*theta_tw*tmp116 - lambda_1c*tmp153*tmp88 - lambda_1c*tmp189 - lambda_1c*tmp192 - lambda_1c*tmp199 - lambda_1s*tmp193 - lambda_1s*tmp200 - 5.0/32.0*mu_x*tmp140 - mu_y*theta_0*tmp123 - mu_y*tmp120 - mu_y*tmp162 - 3.0/8.0*mu_z*tmp183 - 7.0/32.0*q_bar_h*tmp177 - s_Omega*theta_1c*tmp137 - s_Omega*theta_1s*tmp131 - 3.0/8.0*theta_0*tmp201*tmp93 - theta_1c*tmp127*tmp93 - theta_1c*tmp159*tmp95 - theta_tw*tmp122*tmp197 - tmp105*tmp136 - tmp116*tmp134 - tmp116*tmp161 - tmp116*tmp188 - tmp123*tmp190 - tmp125*tmp190 - tmp128*tmp99 - tmp136*tmp150 - tmp143*tmp196 - tmp144*tmp196 - tmp145*tmp99 - tmp148*tmp185 - tmp158*tmp191 - tmp163*tmp176 - tmp165*tmp176 - tmp169*tmp197 - tmp178*tmp194 - tmp178*tmp195 - tmp182*tmp194 - tmp182*tmp195 - tmp183*tmp91 - tmp186*tmp90 - tmp187*tmp90 - tmp187
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp72*tmp74 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp72*tmp74*tmp90 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*c*delta*tmp101*tmp72*tmp74 + (1.0/8.0)*N_b*c*delta*tmp72*tmp74*tmp90 + (1.0/8.0)*N_b*c*delta*tmp72*tmp74 - beta_0*tmp110*tmp205 - (beta_0_p*beta_0_p)*tmp95 - (beta_1c_p*beta_1c_p)*tmp88 - beta_1c_p*lambda_1c*tmp95 - beta_1c_p*tmp191 - beta_1c_p*tmp206 - (beta_1s_p*beta_1s_p)*tmp88 - beta_1s_p*lambda_1s*tmp95 - (lambda_0*lambda_0)*tmp122 - lambda_0*mu_x*tmp132 - 1.0/3.0*lambda_0*tmp124 - (lambda_1c*lambda_1c)*tmp88 - lambda_1c*tmp191 - lambda_1c*tmp206 - (lambda_1s*lambda_1s)*tmp88 - mu_x*tmp104*tmp160 - mu_x*tmp130 - mu_y*mu_z*tmp185 - (mu_z*mu_z)*tmp122 - mu_z*theta_tw*tmp95 - (p_bar_h*p_bar_h)*tmp88 - p_bar_h*s_Omega*tmp127 - (q_bar_h*q_bar_h)*tmp88 - q_bar_h*tmp115*tmp138 - theta_1c*tmp109 - theta_1c*tmp111 - theta_1c*tmp118 - theta_1s*tmp102*tmp104 - theta_1s*tmp173*tmp86*tmp99 - theta_1s*tmp87 - theta_tw*tmp109*tmp115 - theta_tw*tmp79*tmp93 - tmp101*tmp202 - tmp102*tmp203 - tmp105*tmp207 - tmp108*tmp203 - tmp113*tmp204 - tmp114*tmp204 - tmp135*tmp88 - tmp150*tmp207 - tmp152*tmp171 - tmp168*tmp91 - tmp188*tmp88 - tmp198*tmp79 - tmp198*tmp83 - tmp202*tmp90
-    L_h = -tmp173*tmp208
-    M_h = -tmp208*tmp84
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp209*tmp224*tmp72 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp209*tmp224*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp209*tmp72 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp209*tmp211*tmp224*tmp72 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp209*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp209*tmp224*tmp72 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp209*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp209*tmp224*tmp72 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp209*tmp72 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp209*tmp72 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp209*tmp218*tmp224*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp210*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp211*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp72 - 1.0/12.0*beta_0T*beta_1cT*tmp219*tmp231 - beta_1cT*tmp210*tmp216*tmp230 - beta_1cT*tmp214*tmp225 - beta_1sT*mu_xT*tmp227 - beta_1sT*mu_zT*tmp214*tmp228 - (lambda_0T*lambda_0T)*tmp214 - lambda_0T*tmp219*tmp224*tmp226 - lambda_0T*tmp220*tmp224*tmp229 - (mu_zT*mu_zT)*tmp214 - 1.0/6.0*mu_zT*theta_0T*tmp219 - tmp210*tmp215*tmp223 - tmp210*tmp218*tmp222 - tmp210*tmp221 - tmp211*tmp215*tmp222 - tmp211*tmp218*tmp223 - tmp211*tmp221 - tmp216*tmp218 - tmp217*tmp228*tmp231 - tmp217 - tmp220*tmp225*tmp230 - tmp227*tmp229
-    tmp232 = math.pi*(Omega_0*Omega_0)*rho
-    Q_R = C_Q*R**5.0*tmp232
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp232
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T, L_hb, M_hb, N_hb
+    tmp11 = math.pi*(Omega_0*Omega_0)*rho
+    Q_R = C_Q*R**5.0*tmp11
+    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp11
     L_hb = L_h*math.cos(gamma_s)
     M_hb = M_h
     N_hb = L_h*math.sin(gamma_s)
-    tmp233 = math.sin(gamma_s)
-    tmp234 = lambda_0 - mu_z
-    tmp235 = tmp234**8.0
-    tmp236 = Omega_0*R*lambda_0*tmp235
-    tmp237 = tmp233*tmp236
-    tmp238 = math.cos(gamma_s)
-    tmp239 = h_R*tmp238 - tmp233*x_cg
-    tmp240 = 1.0/(R)
-    tmp241 = mu_x*tmp240
-    tmp242 = tmp234*tmp240
-    tmp243 = (mu_y*mu_y)/(R*R)
-    tmp244 = tmp235 + 1.0e-40
-    tmp245 = k_f/(tmp244 + (((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))))
-    tmp246 = tmp237*tmp245 + u
-    tmp247 = tmp246*abs(tmp246)
-    tmp248 = X_f0*tmp247
-    tmp249 = (v*v)
-    tmp250 = tmp236*tmp238
-    tmp251 = tmp245*tmp250 - w
-    tmp252 = -tmp251
-    tmp253 = (tmp246*tmp246) + (tmp252*tmp252)
-    tmp254 = tmp249 + tmp253
-    tmp255 = math.sqrt(tmp253 + math.exp(-tmp253))
-    tmp256 = 0.76604444311897801*tmp255
-    tmp257 = math.atan2(tmp252, ((tmp246) if (tmp246 > tmp256) else (tmp256)))
-    tmp258 = (tmp257*tmp257)
-    tmp259 = (tmp257*tmp257*tmp257)
-    tmp260 = 1.0/(tmp255)
-    tmp261 = tmp246*tmp260
-    tmp262 = 5.7587704831436314*tmp261 - 4.411474127809771
-    tmp263 = tmp254 + math.exp(-tmp254)
-    tmp264 = tmp249/tmp263
-    tmp265 = 1.3949308436346985 - 3.3761185149839424*tmp264
-    tmp266 = ((1.0) if (tmp261 >= 0.93969262078590843) else (0.0) if (tmp261 <= 0.76604444311897801) else ((tmp262*tmp262*tmp262)*(-86.38155724715447*tmp261 + 6.0*(tmp262*tmp262) + 76.172111917146566)))*((1.0) if (tmp264 <= 0.11697777844051097) else (0.0) if (tmp264 >= 0.41317591116653473) else ((tmp265*tmp265*tmp265)*(50.641777724759135*tmp264 + 6.0*(tmp265*tmp265) - 10.923962654520478)))
-    tmp267 = 1.0/(V_ref_f*V_ref_f)
-    tmp268 = 1.0/(rho_ref_f)
-    tmp269 = rho*tmp267*tmp268
-    tmp270 = tmp269*(tmp248 + tmp266*(-tmp248 + tmp254*(X_f0 + X_f1*tmp257 + X_f2*tmp258 + X_f3*tmp259)))
-    tmp271 = X_ftp00*tmp247
-    tmp272 = (1.0/9.0)*math.pi
-    tmp273 = 1.0/(math.pi)
-    tmp274 = 36.0*tmp273
-    tmp275 = tmp274*(tmp257 + tmp272)
-    tmp276 = 0.2679491924311227*tmp261
-    tmp277 = tmp252*tmp260
-    tmp278 = -tmp277
-    tmp279 = (tmp276 < tmp278)
-    tmp280 = (1.0/12.0)*math.pi
-    tmp281 = tmp274*(tmp257 + tmp280)
-    tmp282 = 0.17632698070846498*tmp261
-    tmp283 = (tmp282 < tmp278)
-    tmp284 = (1.0/18.0)*math.pi
-    tmp285 = tmp274*(tmp257 + tmp284)
-    tmp286 = 0.087488663525924007*tmp261
-    tmp287 = (tmp286 < tmp278)
-    tmp288 = (1.0/36.0)*math.pi
-    tmp289 = tmp274*(tmp257 + tmp288)
-    tmp290 = (tmp277 < 0.0)
-    tmp291 = tmp257*tmp274
-    tmp292 = (tmp286 > tmp277)
-    tmp293 = -tmp288
-    tmp294 = tmp274*(tmp257 + tmp293)
-    tmp295 = (tmp282 > tmp277)
-    tmp296 = -tmp284
-    tmp297 = tmp274*(tmp257 + tmp296)
-    tmp298 = (tmp276 > tmp277)
-    tmp299 = -tmp280
-    tmp300 = tmp274*(tmp257 + tmp299)
-    tmp301 = v/math.sqrt(tmp263)
-    tmp302 = math.asin(((-0.64278760968653925) if (tmp301 < -0.64278760968653925) else (0.64278760968653925) if (tmp301 > 0.64278760968653925) else (tmp301)))
-    tmp303 = (tmp302*tmp302)
-    tmp304 = (tmp302*tmp302*tmp302)
-    tmp305 = Y_f90*v*abs(v)
-    tmp306 = -tmp305
-    tmp307 = tmp246*v
-    tmp308 = Y_f0*tmp247 + Y_f1*tmp307 + tmp306
-    tmp309 = tmp269*(tmp266*(tmp254*(Y_f0 + Y_f1*tmp302 + Y_f2*tmp303 + Y_f3*tmp304) - tmp308) + tmp308)
-    tmp310 = Y_ftp00*tmp247
-    tmp311 = tmp274*(tmp272 + tmp302)
-    tmp312 = (tmp301 < -0.25881904510252074)
-    tmp313 = tmp274*(tmp280 + tmp302)
-    tmp314 = (tmp301 < -0.17364817766693033)
-    tmp315 = tmp274*(tmp284 + tmp302)
-    tmp316 = (tmp301 < -0.087155742747658166)
-    tmp317 = tmp274*(tmp288 + tmp302)
-    tmp318 = (tmp301 < 0.0)
-    tmp319 = -Y_ftp05
-    tmp320 = tmp274*tmp302
-    tmp321 = (tmp301 < 0.087155742747658166)
-    tmp322 = tmp274*(tmp293 + tmp302)
-    tmp323 = (tmp301 < 0.17364817766693033)
-    tmp324 = tmp274*(tmp296 + tmp302)
-    tmp325 = (tmp301 < 0.25881904510252074)
-    tmp326 = tmp274*(tmp299 + tmp302)
-    tmp327 = 18.0*tmp273
-    tmp328 = tmp307*tmp327
-    tmp329 = tmp328*(-Y_ftm05 - tmp319)
-    tmp330 = Z_f90*tmp252*abs(tmp251)
-    tmp331 = -tmp330
-    tmp332 = tmp246*tmp252
-    tmp333 = Z_f0*tmp247 + Z_f1*tmp332 + tmp331
-    tmp334 = tmp269*(tmp266*(tmp254*(Z_f0 + Z_f1*tmp257 + Z_f2*tmp258 + Z_f3*tmp259) - tmp333) + tmp333)
-    tmp335 = Z_ftp00*tmp247
-    tmp336 = -Z_ftp05
-    tmp337 = tmp327*tmp332
-    tmp338 = tmp337*(-Z_ftm05 - tmp336)
-    tmp339 = tmp330*x_fp
-    tmp340 = M_f0*tmp247 + M_f1*tmp332 + tmp339
-    tmp341 = tmp269*(tmp266*(tmp254*(M_f0 + M_f1*tmp257 + M_f2*tmp258 + M_f3*tmp259) - tmp340) + tmp340)
-    tmp342 = -M_ftp05
-    tmp343 = M_ftp00*tmp247 + tmp337*(-M_ftm05 - tmp342) + tmp339
-    tmp344 = -tmp305*x_fs
-    tmp345 = N_f0*tmp247 + N_f1*tmp307 + tmp344
-    tmp346 = tmp269*(tmp266*(tmp254*(N_f0 + N_f1*tmp302 + N_f2*tmp303 + N_f3*tmp304) - tmp345) + tmp345)
-    tmp347 = -N_ftp05
-    tmp348 = N_ftp00*tmp247 + tmp328*(-N_ftm05 - tmp347) + tmp344
-    tmp349 = h_R - h_tp
-    tmp350 = -l_tp + x_cg
-    tmp351 = -tmp233*tmp350 + tmp238*tmp349
-    tmp352 = k_tp/(tmp244 + ((tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))))
-    tmp353 = -h_tp*q + tmp237*tmp352 + u
-    tmp354 = l_tp*q - tmp250*tmp352 + w
-    tmp355 = math.sin(alpha_0tp)
-    tmp356 = math.cos(alpha_0tp)
-    tmp357 = tmp353*tmp355 + tmp354*tmp356
-    tmp358 = tmp353*tmp356 - tmp354*tmp355
-    tmp359 = (tmp357*tmp357) + (tmp358*tmp358)
-    tmp360 = math.sqrt(tmp359 + math.exp(-tmp359))
-    tmp361 = 0.76604444311897801*tmp360
-    tmp362 = math.atan2(tmp357, ((tmp358) if (tmp358 > tmp361) else (tmp361)))
-    tmp363 = 1.0/(tmp360)
-    tmp364 = C_Ntp*tmp357*tmp363
-    tmp365 = tmp358*tmp363
-    tmp366 = 5.7587704831436314*tmp365 - 4.411474127809771
-    tmp367 = (1.0/2.0)*rho
-    tmp368 = S_tp*tmp367*((tmp353*tmp353) + (tmp354*tmp354))*(tmp364 + (a_tp*(c_tp3*(tmp362*tmp362*tmp362) + tmp362) - tmp364)*((1.0) if (tmp365 >= 0.93969262078590843) else (0.0) if (tmp365 <= 0.76604444311897801) else ((tmp366*tmp366*tmp366)*(-86.38155724715447*tmp365 + 6.0*(tmp366*tmp366) + 76.172111917146566))))
-    tmp369 = -h_fn*q + u
-    tmp370 = h_fn*p - l_fn*r + v
-    tmp371 = math.sin(beta_0fn)
-    tmp372 = math.cos(beta_0fn)
-    tmp373 = tmp369*tmp371 + tmp370*tmp372
-    tmp374 = tmp369*tmp372 - tmp370*tmp371
-    tmp375 = (tmp373*tmp373) + (tmp374*tmp374)
-    tmp376 = math.sqrt(tmp375 + math.exp(-tmp375))
-    tmp377 = 0.76604444311897801*tmp376
-    tmp378 = math.atan2(tmp373, ((tmp374) if (tmp374 > tmp377) else (tmp377)))
-    tmp379 = 1.0/(tmp376)
-    tmp380 = C_Nfn*tmp373*tmp379
-    tmp381 = tmp374*tmp379
-    tmp382 = 5.7587704831436314*tmp381 - 4.411474127809771
-    tmp383 = S_fn*tmp367*((tmp369*tmp369) + (tmp370*tmp370))*(tmp380 + (a_fn*(c_fn3*(tmp378*tmp378*tmp378) + tmp378) - tmp380)*((1.0) if (tmp381 >= 0.93969262078590843) else (0.0) if (tmp381 <= 0.76604444311897801) else ((tmp382*tmp382*tmp382)*(-86.38155724715447*tmp381 + 6.0*(tmp382*tmp382) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((X_ftm20 + tmp275*(X_ftm15 - X_ftm20)) if tmp279 else (X_ftm15 + tmp281*(X_ftm10 - X_ftm15)) if tmp283 else (X_ftm10 + tmp285*(X_ftm05 - X_ftm10)) if tmp287 else (X_ftm05 + tmp289*(-X_ftm05 + X_ftp00)) if tmp290 else (X_ftp00 + tmp291*(-X_ftp00 + X_ftp05)) if tmp292 else (X_ftp05 + tmp294*(-X_ftp05 + X_ftp10)) if tmp295 else (X_ftp10 + tmp297*(-X_ftp10 + X_ftp15)) if tmp298 else (X_ftp15 + tmp300*(-X_ftp15 + X_ftp20))) - tmp271) + tmp271) - tmp270) + tmp270
-    Y_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((Y_ftm20 + tmp311*(Y_ftm15 - Y_ftm20)) if tmp312 else (Y_ftm15 + tmp313*(Y_ftm10 - Y_ftm15)) if tmp314 else (Y_ftm10 + tmp315*(Y_ftm05 - Y_ftm10)) if tmp316 else (Y_ftm05 + tmp317*(-Y_ftm05 + Y_ftp00)) if tmp318 else (Y_ftp00 + tmp320*(-Y_ftp00 - tmp319)) if tmp321 else (Y_ftp05 + tmp322*(-Y_ftp05 + Y_ftp10)) if tmp323 else (Y_ftp10 + tmp324*(-Y_ftp10 + Y_ftp15)) if tmp325 else (Y_ftp15 + tmp326*(-Y_ftp15 + Y_ftp20))) + tmp305 - tmp310 - tmp329) + tmp306 + tmp310 + tmp329) - tmp309) + tmp309
-    Z_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((Z_ftm20 + tmp275*(Z_ftm15 - Z_ftm20)) if tmp279 else (Z_ftm15 + tmp281*(Z_ftm10 - Z_ftm15)) if tmp283 else (Z_ftm10 + tmp285*(Z_ftm05 - Z_ftm10)) if tmp287 else (Z_ftm05 + tmp289*(-Z_ftm05 + Z_ftp00)) if tmp290 else (Z_ftp00 + tmp291*(-Z_ftp00 - tmp336)) if tmp292 else (Z_ftp05 + tmp294*(-Z_ftp05 + Z_ftp10)) if tmp295 else (Z_ftp10 + tmp297*(-Z_ftp10 + Z_ftp15)) if tmp298 else (Z_ftp15 + tmp300*(-Z_ftp15 + Z_ftp20))) + tmp330 - tmp335 - tmp338) + tmp331 + tmp335 + tmp338) - tmp334) + tmp334
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    tmp12 = math.sin(gamma_s)
+    tmp13 = lambda_0 - mu_z
+    tmp14 = tmp13**8.0
+    tmp15 = Omega_0*R*lambda_0*tmp14
+    tmp16 = tmp12*tmp15
+    tmp17 = math.cos(gamma_s)
+    tmp18 = h_R*tmp17 - tmp12*x_cg
+    tmp19 = 1.0/(R)
+    tmp20 = mu_x*tmp19
+    tmp21 = tmp13*tmp19
+    tmp22 = (mu_y*mu_y)/(R*R)
+    tmp23 = tmp14 + 1.0e-40
+    tmp24 = k_f/(tmp23 + (((tmp18*tmp18)*tmp22 + ((tmp18*tmp20 + tmp21*(h_R*tmp12 + tmp17*x_cg))*(tmp18*tmp20 + tmp21*(h_R*tmp12 + tmp17*x_cg))))*((tmp18*tmp18)*tmp22 + ((tmp18*tmp20 + tmp21*(h_R*tmp12 + tmp17*x_cg))*(tmp18*tmp20 + tmp21*(h_R*tmp12 + tmp17*x_cg))))*((tmp18*tmp18)*tmp22 + ((tmp18*tmp20 + tmp21*(h_R*tmp12 + tmp17*x_cg))*(tmp18*tmp20 + tmp21*(h_R*tmp12 + tmp17*x_cg))))*((tmp18*tmp18)*tmp22 + ((tmp18*tmp20 + tmp21*(h_R*tmp12 + tmp17*x_cg))*(tmp18*tmp20 + tmp21*(h_R*tmp12 + tmp17*x_cg))))))
+    tmp25 = tmp16*tmp24 + u
+    tmp26 = tmp25*abs(tmp25)
+    tmp27 = X_f0*tmp26
+    tmp28 = (v*v)
+    tmp29 = tmp15*tmp17
+    tmp30 = tmp24*tmp29 - w
+    tmp31 = -tmp30
+    tmp32 = (tmp25*tmp25) + (tmp31*tmp31)
+    tmp33 = tmp28 + tmp32
+    tmp34 = math.sqrt(tmp32 + math.exp(-tmp32))
+    tmp35 = 0.76604444311897801*tmp34
+    tmp36 = math.atan2(tmp31, ((tmp25) if (tmp25 > tmp35) else (tmp35)))
+    tmp37 = (tmp36*tmp36)
+    tmp38 = (tmp36*tmp36*tmp36)
+    tmp39 = 1.0/(tmp34)
+    tmp40 = tmp25*tmp39
+    tmp41 = 5.7587704831436314*tmp40 - 4.411474127809771
+    tmp42 = tmp33 + math.exp(-tmp33)
+    tmp43 = tmp28/tmp42
+    tmp44 = 1.3949308436346985 - 3.3761185149839424*tmp43
+    tmp45 = ((1.0) if (tmp40 >= 0.93969262078590843) else (0.0) if (tmp40 <= 0.76604444311897801) else ((tmp41*tmp41*tmp41)*(-86.38155724715447*tmp40 + 6.0*(tmp41*tmp41) + 76.172111917146566)))*((1.0) if (tmp43 <= 0.11697777844051097) else (0.0) if (tmp43 >= 0.41317591116653473) else ((tmp44*tmp44*tmp44)*(50.641777724759135*tmp43 + 6.0*(tmp44*tmp44) - 10.923962654520478)))
+    tmp46 = 1.0/(V_ref_f*V_ref_f)
+    tmp47 = 1.0/(rho_ref_f)
+    tmp48 = rho*tmp46*tmp47
+    tmp49 = tmp48*(tmp27 + tmp45*(-tmp27 + tmp33*(X_f0 + X_f1*tmp36 + X_f2*tmp37 + X_f3*tmp38)))
+    tmp50 = X_ftp00*tmp26
+    tmp51 = (1.0/9.0)*math.pi
+    tmp52 = 1.0/(math.pi)
+    tmp53 = 36.0*tmp52
+    tmp54 = tmp53*(tmp36 + tmp51)
+    tmp55 = 0.2679491924311227*tmp40
+    tmp56 = tmp31*tmp39
+    tmp57 = -tmp56
+    tmp58 = (tmp55 < tmp57)
+    tmp59 = (1.0/12.0)*math.pi
+    tmp60 = tmp53*(tmp36 + tmp59)
+    tmp61 = 0.17632698070846498*tmp40
+    tmp62 = (tmp61 < tmp57)
+    tmp63 = (1.0/18.0)*math.pi
+    tmp64 = tmp53*(tmp36 + tmp63)
+    tmp65 = 0.087488663525924007*tmp40
+    tmp66 = (tmp65 < tmp57)
+    tmp67 = (1.0/36.0)*math.pi
+    tmp68 = tmp53*(tmp36 + tmp67)
+    tmp69 = (tmp56 < 0.0)
+    tmp70 = tmp36*tmp53
+    tmp71 = (tmp65 > tmp56)
+    tmp72 = -tmp67
+    tmp73 = tmp53*(tmp36 + tmp72)
+    tmp74 = (tmp61 > tmp56)
+    tmp75 = -tmp63
+    tmp76 = tmp53*(tmp36 + tmp75)
+    tmp77 = (tmp55 > tmp56)
+    tmp78 = -tmp59
+    tmp79 = tmp53*(tmp36 + tmp78)
+    tmp80 = v/math.sqrt(tmp42)
+    tmp81 = math.asin(((-0.64278760968653925) if (tmp80 < -0.64278760968653925) else (0.64278760968653925) if (tmp80 > 0.64278760968653925) else (tmp80)))
+    tmp82 = (tmp81*tmp81)
+    tmp83 = (tmp81*tmp81*tmp81)
+    tmp84 = Y_f90*v*abs(v)
+    tmp85 = -tmp84
+    tmp86 = tmp25*v
+    tmp87 = Y_f0*tmp26 + Y_f1*tmp86 + tmp85
+    tmp88 = tmp48*(tmp45*(tmp33*(Y_f0 + Y_f1*tmp81 + Y_f2*tmp82 + Y_f3*tmp83) - tmp87) + tmp87)
+    tmp89 = Y_ftp00*tmp26
+    tmp90 = tmp53*(tmp51 + tmp81)
+    tmp91 = (tmp80 < -0.25881904510252074)
+    tmp92 = tmp53*(tmp59 + tmp81)
+    tmp93 = (tmp80 < -0.17364817766693033)
+    tmp94 = tmp53*(tmp63 + tmp81)
+    tmp95 = (tmp80 < -0.087155742747658166)
+    tmp96 = tmp53*(tmp67 + tmp81)
+    tmp97 = (tmp80 < 0.0)
+    tmp98 = -Y_ftp05
+    tmp99 = tmp53*tmp81
+    tmp100 = (tmp80 < 0.087155742747658166)
+    tmp101 = tmp53*(tmp72 + tmp81)
+    tmp102 = (tmp80 < 0.17364817766693033)
+    tmp103 = tmp53*(tmp75 + tmp81)
+    tmp104 = (tmp80 < 0.25881904510252074)
+    tmp105 = tmp53*(tmp78 + tmp81)
+    tmp106 = 18.0*tmp52
+    tmp107 = tmp106*tmp86
+    tmp108 = tmp107*(-Y_ftm05 - tmp98)
+    tmp109 = Z_f90*tmp31*abs(tmp30)
+    tmp110 = -tmp109
+    tmp111 = tmp25*tmp31
+    tmp112 = Z_f0*tmp26 + Z_f1*tmp111 + tmp110
+    tmp113 = tmp48*(tmp112 + tmp45*(-tmp112 + tmp33*(Z_f0 + Z_f1*tmp36 + Z_f2*tmp37 + Z_f3*tmp38)))
+    tmp114 = Z_ftp00*tmp26
+    tmp115 = -Z_ftp05
+    tmp116 = tmp106*tmp111
+    tmp117 = tmp116*(-Z_ftm05 - tmp115)
+    tmp118 = tmp109*x_fp
+    tmp119 = M_f0*tmp26 + M_f1*tmp111 + tmp118
+    tmp120 = tmp48*(tmp119 + tmp45*(-tmp119 + tmp33*(M_f0 + M_f1*tmp36 + M_f2*tmp37 + M_f3*tmp38)))
+    tmp121 = -M_ftp05
+    tmp122 = M_ftp00*tmp26 + tmp116*(-M_ftm05 - tmp121) + tmp118
+    tmp123 = -tmp84*x_fs
+    tmp124 = N_f0*tmp26 + N_f1*tmp86 + tmp123
+    tmp125 = tmp48*(tmp124 + tmp45*(-tmp124 + tmp33*(N_f0 + N_f1*tmp81 + N_f2*tmp82 + N_f3*tmp83)))
+    tmp126 = -N_ftp05
+    tmp127 = N_ftp00*tmp26 + tmp107*(-N_ftm05 - tmp126) + tmp123
+    tmp128 = h_R - h_tp
+    tmp129 = -l_tp + x_cg
+    tmp130 = -tmp12*tmp129 + tmp128*tmp17
+    tmp131 = k_tp/(tmp23 + (((tmp130*tmp130)*tmp22 + ((tmp130*tmp20 + tmp21*(tmp12*tmp128 + tmp129*tmp17))*(tmp130*tmp20 + tmp21*(tmp12*tmp128 + tmp129*tmp17))))*((tmp130*tmp130)*tmp22 + ((tmp130*tmp20 + tmp21*(tmp12*tmp128 + tmp129*tmp17))*(tmp130*tmp20 + tmp21*(tmp12*tmp128 + tmp129*tmp17))))*((tmp130*tmp130)*tmp22 + ((tmp130*tmp20 + tmp21*(tmp12*tmp128 + tmp129*tmp17))*(tmp130*tmp20 + tmp21*(tmp12*tmp128 + tmp129*tmp17))))*((tmp130*tmp130)*tmp22 + ((tmp130*tmp20 + tmp21*(tmp12*tmp128 + tmp129*tmp17))*(tmp130*tmp20 + tmp21*(tmp12*tmp128 + tmp129*tmp17))))))
+    tmp132 = -h_tp*q + tmp131*tmp16 + u
+    tmp133 = l_tp*q - tmp131*tmp29 + w
+    tmp134 = math.sin(alpha_0tp)
+    tmp135 = math.cos(alpha_0tp)
+    tmp136 = tmp132*tmp134 + tmp133*tmp135
+    tmp137 = tmp132*tmp135 - tmp133*tmp134
+    tmp138 = (tmp136*tmp136) + (tmp137*tmp137)
+    tmp139 = math.sqrt(tmp138 + math.exp(-tmp138))
+    tmp140 = 0.76604444311897801*tmp139
+    tmp141 = math.atan2(tmp136, ((tmp137) if (tmp137 > tmp140) else (tmp140)))
+    tmp142 = 1.0/(tmp139)
+    tmp143 = C_Ntp*tmp136*tmp142
+    tmp144 = tmp137*tmp142
+    tmp145 = 5.7587704831436314*tmp144 - 4.411474127809771
+    tmp146 = (1.0/2.0)*rho
+    tmp147 = S_tp*tmp146*((tmp132*tmp132) + (tmp133*tmp133))*(tmp143 + (a_tp*(c_tp3*(tmp141*tmp141*tmp141) + tmp141) - tmp143)*((1.0) if (tmp144 >= 0.93969262078590843) else (0.0) if (tmp144 <= 0.76604444311897801) else ((tmp145*tmp145*tmp145)*(-86.38155724715447*tmp144 + 6.0*(tmp145*tmp145) + 76.172111917146566))))
+    tmp148 = -h_fn*q + u
+    tmp149 = h_fn*p - l_fn*r + v
+    tmp150 = math.sin(beta_0fn)
+    tmp151 = math.cos(beta_0fn)
+    tmp152 = tmp148*tmp150 + tmp149*tmp151
+    tmp153 = tmp148*tmp151 - tmp149*tmp150
+    tmp154 = (tmp152*tmp152) + (tmp153*tmp153)
+    tmp155 = math.sqrt(tmp154 + math.exp(-tmp154))
+    tmp156 = 0.76604444311897801*tmp155
+    tmp157 = math.atan2(tmp152, ((tmp153) if (tmp153 > tmp156) else (tmp156)))
+    tmp158 = 1.0/(tmp155)
+    tmp159 = C_Nfn*tmp152*tmp158
+    tmp160 = tmp153*tmp158
+    tmp161 = 5.7587704831436314*tmp160 - 4.411474127809771
+    tmp162 = S_fn*tmp146*((tmp148*tmp148) + (tmp149*tmp149))*(tmp159 + (a_fn*(c_fn3*(tmp157*tmp157*tmp157) + tmp157) - tmp159)*((1.0) if (tmp160 >= 0.93969262078590843) else (0.0) if (tmp160 <= 0.76604444311897801) else ((tmp161*tmp161*tmp161)*(-86.38155724715447*tmp160 + 6.0*(tmp161*tmp161) + 76.172111917146566))))
+    X_fuselage = s_ft*(rho*tmp46*tmp47*(tmp45*(tmp33*((X_ftm20 + tmp54*(X_ftm15 - X_ftm20)) if tmp58 else (X_ftm15 + tmp60*(X_ftm10 - X_ftm15)) if tmp62 else (X_ftm10 + tmp64*(X_ftm05 - X_ftm10)) if tmp66 else (X_ftm05 + tmp68*(-X_ftm05 + X_ftp00)) if tmp69 else (X_ftp00 + tmp70*(-X_ftp00 + X_ftp05)) if tmp71 else (X_ftp05 + tmp73*(-X_ftp05 + X_ftp10)) if tmp74 else (X_ftp10 + tmp76*(-X_ftp10 + X_ftp15)) if tmp77 else (X_ftp15 + tmp79*(-X_ftp15 + X_ftp20))) - tmp50) + tmp50) - tmp49) + tmp49
+    Y_fuselage = s_ft*(rho*tmp46*tmp47*(tmp108 + tmp45*(-tmp108 + tmp33*((Y_ftm20 + tmp90*(Y_ftm15 - Y_ftm20)) if tmp91 else (Y_ftm15 + tmp92*(Y_ftm10 - Y_ftm15)) if tmp93 else (Y_ftm10 + tmp94*(Y_ftm05 - Y_ftm10)) if tmp95 else (Y_ftm05 + tmp96*(-Y_ftm05 + Y_ftp00)) if tmp97 else (Y_ftp00 + tmp99*(-Y_ftp00 - tmp98)) if tmp100 else (Y_ftp05 + tmp101*(-Y_ftp05 + Y_ftp10)) if tmp102 else (Y_ftp10 + tmp103*(-Y_ftp10 + Y_ftp15)) if tmp104 else (Y_ftp15 + tmp105*(-Y_ftp15 + Y_ftp20))) + tmp84 - tmp89) + tmp85 + tmp89) - tmp88) + tmp88
+    Z_fuselage = s_ft*(rho*tmp46*tmp47*(tmp110 + tmp114 + tmp117 + tmp45*(tmp109 - tmp114 - tmp117 + tmp33*((Z_ftm20 + tmp54*(Z_ftm15 - Z_ftm20)) if tmp58 else (Z_ftm15 + tmp60*(Z_ftm10 - Z_ftm15)) if tmp62 else (Z_ftm10 + tmp64*(Z_ftm05 - Z_ftm10)) if tmp66 else (Z_ftm05 + tmp68*(-Z_ftm05 + Z_ftp00)) if tmp69 else (Z_ftp00 + tmp70*(-Z_ftp00 - tmp115)) if tmp71 else (Z_ftp05 + tmp73*(-Z_ftp05 + Z_ftp10)) if tmp74 else (Z_ftp10 + tmp76*(-Z_ftp10 + Z_ftp15)) if tmp77 else (Z_ftp15 + tmp79*(-Z_ftp15 + Z_ftp20))))) - tmp113) + tmp113
     L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((M_ftm20 + tmp275*(M_ftm15 - M_ftm20)) if tmp279 else (M_ftm15 + tmp281*(M_ftm10 - M_ftm15)) if tmp283 else (M_ftm10 + tmp285*(M_ftm05 - M_ftm10)) if tmp287 else (M_ftm05 + tmp289*(-M_ftm05 + M_ftp00)) if tmp290 else (M_ftp00 + tmp291*(-M_ftp00 - tmp342)) if tmp292 else (M_ftp05 + tmp294*(-M_ftp05 + M_ftp10)) if tmp295 else (M_ftp10 + tmp297*(-M_ftp10 + M_ftp15)) if tmp298 else (M_ftp15 + tmp300*(-M_ftp15 + M_ftp20))) - tmp343) + tmp343) - tmp341) + tmp341
-    N_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((N_ftm20 + tmp311*(N_ftm15 - N_ftm20)) if tmp312 else (N_ftm15 + tmp313*(N_ftm10 - N_ftm15)) if tmp314 else (N_ftm10 + tmp315*(N_ftm05 - N_ftm10)) if tmp316 else (N_ftm05 + tmp317*(-N_ftm05 + N_ftp00)) if tmp318 else (N_ftp00 + tmp320*(-N_ftp00 - tmp347)) if tmp321 else (N_ftp05 + tmp322*(-N_ftp05 + N_ftp10)) if tmp323 else (N_ftp10 + tmp324*(-N_ftp10 + N_ftp15)) if tmp325 else (N_ftp15 + tmp326*(-N_ftp15 + N_ftp20))) - tmp348) + tmp348) - tmp346) + tmp346
+    M_fuselage = s_ft*(rho*tmp46*tmp47*(tmp122 + tmp45*(-tmp122 + tmp33*((M_ftm20 + tmp54*(M_ftm15 - M_ftm20)) if tmp58 else (M_ftm15 + tmp60*(M_ftm10 - M_ftm15)) if tmp62 else (M_ftm10 + tmp64*(M_ftm05 - M_ftm10)) if tmp66 else (M_ftm05 + tmp68*(-M_ftm05 + M_ftp00)) if tmp69 else (M_ftp00 + tmp70*(-M_ftp00 - tmp121)) if tmp71 else (M_ftp05 + tmp73*(-M_ftp05 + M_ftp10)) if tmp74 else (M_ftp10 + tmp76*(-M_ftp10 + M_ftp15)) if tmp77 else (M_ftp15 + tmp79*(-M_ftp15 + M_ftp20))))) - tmp120) + tmp120
+    N_fuselage = s_ft*(rho*tmp46*tmp47*(tmp127 + tmp45*(-tmp127 + tmp33*((N_ftm20 + tmp90*(N_ftm15 - N_ftm20)) if tmp91 else (N_ftm15 + tmp92*(N_ftm10 - N_ftm15)) if tmp93 else (N_ftm10 + tmp94*(N_ftm05 - N_ftm10)) if tmp95 else (N_ftm05 + tmp96*(-N_ftm05 + N_ftp00)) if tmp97 else (N_ftp00 + tmp99*(-N_ftp00 - tmp126)) if tmp100 else (N_ftp05 + tmp101*(-N_ftp05 + N_ftp10)) if tmp102 else (N_ftp10 + tmp103*(-N_ftp10 + N_ftp15)) if tmp104 else (N_ftp15 + tmp105*(-N_ftp15 + N_ftp20))))) - tmp125) + tmp125
     X_tailplane = 0.0
     Y_tailplane = 0.0
-    Z_tailplane = -tmp368
+    Z_tailplane = -tmp147
     L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp368
+    M_tailplane = -l_tp*tmp147
     N_tailplane = 0.0
     X_fin = 0.0
-    Y_fin = -tmp383
+    Y_fin = -tmp162
     Z_fin = 0.0
-    L_fin = -h_fn*tmp383
+    L_fin = -h_fn*tmp162
     M_fin = 0.0
-    N_fin = l_fn*tmp383
-    tmp384 = math.sin(gamma_s)
-    tmp385 = (R*R*R*R)
-    tmp386 = (Omega_0*Omega_0)
-    tmp387 = math.pi*rho*tmp386
-    tmp388 = tmp385*tmp387
-    tmp389 = tmp384*tmp388
-    tmp390 = math.cos(gamma_s)
-    tmp391 = tmp388*tmp390
-    tmp392 = C_H*tmp391
-    tmp393 = C_Y*tmp388
-    tmp394 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp387*(1.0 - k_fin)
-    tmp395 = C_H*tmp389
-    tmp396 = C_T*tmp391
-    tmp397 = Q_R*s_Omega
-    X = C_T*tmp389 + X_fin + X_fuselage + X_tailplane - tmp392
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp393 + tmp394
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp395 - tmp396
-    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
-    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
-    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
-    tmp398 = 1.0/(M_a)
-    tmp399 = g*math.cos(Theta)
-    tmp400 = (I_xz*I_xz)
-    tmp401 = 1.0/((I_xx*I_zz - tmp400))
-    tmp402 = q*r
-    tmp403 = p*q
-    tmp404 = I_xz*tmp403
-    tmp405 = I_yy*tmp402
-    tmp406 = I_xz*tmp402
-    u_dot = X*tmp398 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp398 + p*w - r*u + tmp399*math.sin(Phi)
-    w_dot = Z*tmp398 - p*v + q*u + tmp399*math.cos(Phi)
-    p_dot = tmp401*(I_xx*tmp404 + I_xz*N - I_yy*tmp404 - (I_zz*I_zz)*tmp402 + I_zz*L + I_zz*tmp404 + I_zz*tmp405 - tmp400*tmp402)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp401*((I_xx*I_xx)*tmp403 - I_xx*I_yy*tmp403 + I_xx*N - I_xx*tmp406 + I_xz*L + I_xz*tmp405 - I_zz*tmp406 + tmp400*tmp403)
-    tmp407 = 1.0/(Omega_0*Omega_0)
-    p_bar_h_p = tmp407*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
-    q_bar_h_p = q_dot*tmp407
-    tmp408 = math.tan(Theta)
-    tmp409 = math.sin(Phi)
-    tmp410 = q*tmp409
-    tmp411 = math.cos(Phi)
-    tmp412 = r*tmp411
-    tmp413 = math.cos(Theta)
-    tmp414 = 1.0/(tmp413)
-    tmp415 = math.sin(Psi)
-    tmp416 = math.sin(Theta)
-    tmp417 = math.cos(Psi)
-    tmp418 = tmp409*tmp417
-    tmp419 = tmp409*tmp415
-    tmp420 = tmp411*tmp417
-    tmp421 = tmp413*u
-    tmp422 = (Omega_0*Omega_0)
-    tmp423 = 1.0/(I_beta)
-    tmp424 = K_beta*tmp423/tmp422
-    tmp425 = (R*R*R*R)
-    tmp426 = a_0*c*rho*tmp423*tmp425
-    tmp427 = (1.0/6.0)*tmp426
-    tmp428 = (1.0/8.0)*tmp426
-    tmp429 = theta_0*tmp428
-    tmp430 = theta_tw*tmp426
-    tmp431 = mu_x*tmp426
-    tmp432 = (1.0/12.0)*tmp431
-    tmp433 = mu_x*tmp427
-    tmp434 = (mu_x*mu_x)
-    tmp435 = (mu_y*mu_y)
-    tmp436 = (1.0/12.0)*tmp430
-    tmp437 = mu_y*s_Omega
-    tmp438 = tmp426*tmp437
-    tmp439 = (1.0/12.0)*tmp438
-    tmp440 = tmp427*tmp437
-    tmp441 = p_bar_h*s_Omega
-    tmp442 = mu_x*tmp437
-    tmp443 = tmp428*tmp442
-    tmp444 = (1.0/16.0)*tmp426
-    tmp445 = tmp435*tmp444
-    tmp446 = tmp434*tmp444
-    tmp447 = theta_1c*tmp428
-    tmp448 = (3.0/16.0)*tmp426
-    tmp449 = (1.0/4.0)*tmp438
-    tmp450 = (1.0/3.0)*theta_0
-    tmp451 = (1.0/4.0)*tmp430
-    tmp452 = theta_1s*tmp428
-    tmp453 = (1.0/4.0)*tmp431
-    tmp454 = (lambda_0*lambda_0)
-    tmp455 = lambda_0 - mu_z
-    tmp456 = math.sqrt(tmp434 + tmp435 + (tmp455*tmp455) + 1.0/1000000000000000000000000.0)
-    tmp457 = abs(tmp455)
-    tmp458 = tmp456 + tmp457
-    tmp459 = 1.0/(tmp458*tmp458)
-    tmp460 = tmp434*tmp459
-    tmp461 = tmp435*tmp459
-    tmp462 = tmp460 + tmp461
-    tmp463 = 4096.0*tmp460
-    tmp464 = (math.pi*math.pi)
-    tmp465 = 225.0*tmp464
-    tmp466 = tmp460*tmp465 - tmp463 + 4096.0
-    tmp467 = 4096.0*tmp461
-    tmp468 = tmp461*tmp465 - tmp467
-    tmp469 = 1.0/((tmp466 + tmp468))
-    tmp470 = tmp456*tmp469
-    tmp471 = 960.0*math.pi/tmp458
-    tmp472 = mu_x*tmp471
-    tmp473 = tmp437*tmp471
-    tmp474 = math.pi*Omega_0
-    tmp475 = (3.0/8.0)*tmp474
-    tmp476 = tmp469*(lambda_0*tmp457/tmp456 + tmp456)
-    tmp477 = (1.0/2.0)*tmp476/(tmp462 + 1.0)
-    tmp478 = lambda_1s*tmp477
-    tmp479 = lambda_0*tmp476
-    tmp480 = lambda_1c*tmp477
-    tmp481 = tmp442*tmp459*(225.0*tmp464 - 8192.0)
-    tmp482 = (45.0/16.0)*tmp474
-    tmp483 = 1.0/(tau_act)
+    N_fin = l_fn*tmp162
+    # --- stage: X, Y, Z, L, M, N
+    tmp163 = math.sin(gamma_s)
+    tmp164 = (R*R*R*R)
+    tmp165 = (Omega_0*Omega_0)
+    tmp166 = math.pi*rho*tmp165
+    tmp167 = tmp164*tmp166
+    tmp168 = tmp163*tmp167
+    tmp169 = math.cos(gamma_s)
+    tmp170 = tmp167*tmp169
+    tmp171 = C_H*tmp170
+    tmp172 = C_Y*tmp167
+    tmp173 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp166*(1.0 - k_fin)
+    tmp174 = C_H*tmp168
+    tmp175 = C_T*tmp170
+    tmp176 = Q_R*s_Omega
+    X = C_T*tmp168 + X_fin + X_fuselage + X_tailplane - tmp171
+    Y = Y_fin + Y_fuselage + Y_tailplane + tmp172 + tmp173
+    Z = Z_fin + Z_fuselage + Z_tailplane - tmp174 - tmp175
+    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp172 + h_T*tmp173 - tmp163*tmp176
+    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp163*tmp164*tmp165 - tmp171) + x_cg*(-tmp174 - tmp175)
+    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp173 + tmp169*tmp176 - tmp172*x_cg
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- stage: p_bar_h_p, q_bar_h_p
+    tmp177 = 1.0/(Omega_0*Omega_0)
+    p_bar_h_p = tmp177*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
+    q_bar_h_p = q_dot*tmp177
+    # --- outputs
+    tmp178 = math.tan(Theta)
+    tmp179 = math.sin(Phi)
+    tmp180 = q*tmp179
+    tmp181 = math.cos(Phi)
+    tmp182 = r*tmp181
+    tmp183 = math.cos(Theta)
+    tmp184 = 1.0/(tmp183)
+    tmp185 = math.sin(Psi)
+    tmp186 = math.sin(Theta)
+    tmp187 = math.cos(Psi)
+    tmp188 = tmp179*tmp187
+    tmp189 = tmp179*tmp185
+    tmp190 = tmp181*tmp187
+    tmp191 = tmp183*u
+    tmp192 = (Omega_0*Omega_0)
+    tmp193 = 1.0/(I_beta)
+    tmp194 = K_beta*tmp193/tmp192
+    tmp195 = (R*R*R*R)
+    tmp196 = a_0*c*rho*tmp193*tmp195
+    tmp197 = (1.0/6.0)*tmp196
+    tmp198 = (1.0/8.0)*tmp196
+    tmp199 = theta_0*tmp198
+    tmp200 = theta_tw*tmp196
+    tmp201 = mu_x*tmp196
+    tmp202 = (1.0/12.0)*tmp201
+    tmp203 = mu_x*tmp197
+    tmp204 = (mu_x*mu_x)
+    tmp205 = (mu_y*mu_y)
+    tmp206 = (1.0/12.0)*tmp200
+    tmp207 = mu_y*s_Omega
+    tmp208 = tmp196*tmp207
+    tmp209 = (1.0/12.0)*tmp208
+    tmp210 = tmp197*tmp207
+    tmp211 = p_bar_h*s_Omega
+    tmp212 = mu_x*tmp207
+    tmp213 = tmp198*tmp212
+    tmp214 = (1.0/16.0)*tmp196
+    tmp215 = tmp205*tmp214
+    tmp216 = tmp204*tmp214
+    tmp217 = theta_1c*tmp198
+    tmp218 = (3.0/16.0)*tmp196
+    tmp219 = (1.0/4.0)*tmp208
+    tmp220 = (1.0/3.0)*theta_0
+    tmp221 = (1.0/4.0)*tmp200
+    tmp222 = theta_1s*tmp198
+    tmp223 = (1.0/4.0)*tmp201
+    tmp224 = (lambda_0*lambda_0)
+    tmp225 = lambda_0 - mu_z
+    tmp226 = math.sqrt(tmp204 + tmp205 + (tmp225*tmp225) + 1.0/1000000000000000000000000.0)
+    tmp227 = abs(tmp225)
+    tmp228 = tmp226 + tmp227
+    tmp229 = 1.0/(tmp228*tmp228)
+    tmp230 = tmp204*tmp229
+    tmp231 = tmp205*tmp229
+    tmp232 = tmp230 + tmp231
+    tmp233 = 4096.0*tmp230
+    tmp234 = (math.pi*math.pi)
+    tmp235 = 225.0*tmp234
+    tmp236 = tmp230*tmp235 - tmp233 + 4096.0
+    tmp237 = 4096.0*tmp231
+    tmp238 = tmp231*tmp235 - tmp237
+    tmp239 = 1.0/((tmp236 + tmp238))
+    tmp240 = tmp226*tmp239
+    tmp241 = 960.0*math.pi/tmp228
+    tmp242 = mu_x*tmp241
+    tmp243 = tmp207*tmp241
+    tmp244 = math.pi*Omega_0
+    tmp245 = (3.0/8.0)*tmp244
+    tmp246 = tmp239*(lambda_0*tmp227/tmp226 + tmp226)
+    tmp247 = (1.0/2.0)*tmp246/(tmp232 + 1.0)
+    tmp248 = lambda_1s*tmp247
+    tmp249 = lambda_0*tmp246
+    tmp250 = lambda_1c*tmp247
+    tmp251 = tmp212*tmp229*(225.0*tmp234 - 8192.0)
+    tmp252 = (45.0/16.0)*tmp244
+    tmp253 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp408*tmp410 + tmp408*tmp412  # Phi_dot
-    x_dot[7] = q*tmp411 - r*tmp409  # Theta_dot
-    x_dot[8] = tmp410*tmp414 + tmp412*tmp414  # Psi_dot
-    x_dot[9] = tmp417*tmp421 + v*(-tmp411*tmp415 + tmp416*tmp418) + w*(tmp416*tmp420 + tmp419)  # x_E_dot
-    x_dot[10] = tmp415*tmp421 + v*(tmp416*tmp419 + tmp420) + w*(tmp411*tmp415*tmp416 - tmp418)  # y_E_dot
-    x_dot[11] = tmp409*tmp413*v + tmp411*tmp413*w - tmp416*u  # z_E_dot
+    x_dot[6] = p + tmp178*tmp180 + tmp178*tmp182  # Phi_dot
+    x_dot[7] = q*tmp181 - r*tmp179  # Theta_dot
+    x_dot[8] = tmp180*tmp184 + tmp182*tmp184  # Psi_dot
+    x_dot[9] = tmp187*tmp191 + v*(-tmp181*tmp185 + tmp186*tmp188) + w*(tmp186*tmp190 + tmp189)  # x_E_dot
+    x_dot[10] = tmp185*tmp191 + v*(tmp186*tmp189 + tmp190) + w*(tmp181*tmp185*tmp186 - tmp188)  # y_E_dot
+    x_dot[11] = tmp179*tmp183*v + tmp181*tmp183*w - tmp186*u  # z_E_dot
     x_dot[12] = beta_0_dot  # beta_0_dot
     x_dot[13] = beta_1c_dot  # beta_1c_dot
     x_dot[14] = beta_1s_dot  # beta_1s_dot
-    x_dot[15] = tmp422*(-beta_0*(tmp424 + 1.0) - beta_0_p*tmp428 - beta_1c_p*tmp439 - beta_1s_p*tmp432 - lambda_0*tmp427 - lambda_1c*tmp439 - lambda_1s*tmp432 + mu_z*tmp427 + q_bar_h*tmp439 + theta_1c*tmp440 + theta_1s*tmp433 + tmp429*tmp434 + tmp429*tmp435 + tmp429 + (1.0/10.0)*tmp430 + tmp432*tmp441 + tmp434*tmp436 + tmp435*tmp436)  # beta_0_dot_dot
-    x_dot[16] = tmp422*(-beta_0*tmp433 - beta_0_p*tmp440 - beta_1c*(tmp424 + tmp443) - beta_1c_p*tmp428 - beta_1s*(tmp428 - tmp445 + tmp446) - 2.0*beta_1s_p - lambda_0*tmp449 - lambda_1c*tmp428 + mu_z*tmp449 + q_bar_h*tmp428 + q_bar_h_p + theta_1c*tmp435*tmp448 + theta_1c*tmp446 + tmp437*tmp451 + tmp438*tmp450 + 2.0*tmp441 + tmp442*tmp452 + tmp447)  # beta_1c_dot_dot
-    x_dot[17] = tmp422*(beta_0*tmp440 - beta_0_p*tmp433 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp423*tmp425*tmp434 - tmp428 - tmp445) + 2.0*beta_1c_p - beta_1s*(tmp424 - tmp443) - beta_1s_p*tmp428 - lambda_0*tmp453 - lambda_1s*tmp428 + mu_x*tmp451 + mu_z*tmp453 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp434*tmp448 + theta_1s*tmp445 + tmp428*tmp441 + tmp431*tmp450 + tmp442*tmp447 + tmp452)  # beta_1s_dot_dot
-    x_dot[18] = tmp475*(-C_T*(R_over_h*R_over_h)*tmp454/(16.0*tmp434 + 16.0*tmp435 + 16.0*tmp454 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp470*(tmp462 - 1.0) - lambda_1c*tmp470*tmp472 + lambda_1s*tmp470*tmp473)  # lambda_0_dot
-    x_dot[19] = -tmp482*(C_L_aero*s_Omega + tmp473*tmp479 + tmp478*(tmp466 + tmp467) + tmp480*tmp481)  # lambda_1s_dot
-    x_dot[20] = -tmp482*(C_M_aero - tmp472*tmp479 + tmp478*tmp481 + tmp480*(tmp463 + tmp468 + 4096.0))  # lambda_1c_dot
-    x_dot[21] = g_T*tmp475*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
-    x_dot[22] = tmp483*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[23] = tmp483*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[24] = tmp483*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[25] = tmp483*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[15] = tmp192*(-beta_0*(tmp194 + 1.0) - beta_0_p*tmp198 - beta_1c_p*tmp209 - beta_1s_p*tmp202 - lambda_0*tmp197 - lambda_1c*tmp209 - lambda_1s*tmp202 + mu_z*tmp197 + q_bar_h*tmp209 + theta_1c*tmp210 + theta_1s*tmp203 + tmp199*tmp204 + tmp199*tmp205 + tmp199 + (1.0/10.0)*tmp200 + tmp202*tmp211 + tmp204*tmp206 + tmp205*tmp206)  # beta_0_dot_dot
+    x_dot[16] = tmp192*(-beta_0*tmp203 - beta_0_p*tmp210 - beta_1c*(tmp194 + tmp213) - beta_1c_p*tmp198 - beta_1s*(tmp198 - tmp215 + tmp216) - 2.0*beta_1s_p - lambda_0*tmp219 - lambda_1c*tmp198 + mu_z*tmp219 + q_bar_h*tmp198 + q_bar_h_p + theta_1c*tmp205*tmp218 + theta_1c*tmp216 + tmp207*tmp221 + tmp208*tmp220 + 2.0*tmp211 + tmp212*tmp222 + tmp217)  # beta_1c_dot_dot
+    x_dot[17] = tmp192*(beta_0*tmp210 - beta_0_p*tmp203 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp193*tmp195*tmp204 - tmp198 - tmp215) + 2.0*beta_1c_p - beta_1s*(tmp194 - tmp213) - beta_1s_p*tmp198 - lambda_0*tmp223 - lambda_1s*tmp198 + mu_x*tmp221 + mu_z*tmp223 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp204*tmp218 + theta_1s*tmp215 + tmp198*tmp211 + tmp201*tmp220 + tmp212*tmp217 + tmp222)  # beta_1s_dot_dot
+    x_dot[18] = tmp245*(-C_T*(R_over_h*R_over_h)*tmp224/(16.0*tmp204 + 16.0*tmp205 + 16.0*tmp224 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp240*(tmp232 - 1.0) - lambda_1c*tmp240*tmp242 + lambda_1s*tmp240*tmp243)  # lambda_0_dot
+    x_dot[19] = -tmp252*(C_L_aero*s_Omega + tmp243*tmp249 + tmp248*(tmp236 + tmp237) + tmp250*tmp251)  # lambda_1s_dot
+    x_dot[20] = -tmp252*(C_M_aero - tmp242*tmp249 + tmp248*tmp251 + tmp250*(tmp233 + tmp238 + 4096.0))  # lambda_1c_dot
+    x_dot[21] = g_T*tmp245*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[22] = tmp253*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[23] = tmp253*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[24] = tmp253*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[25] = tmp253*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -2047,7 +3719,6 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     Phi = state[6]  # roll_attitude [rad]
     Theta = state[7]  # pitch_attitude [rad]
     Psi = state[8]  # heading [rad]
-    z_E = state[11]  # down_position [m]
     lambda_0 = state[12]  # uniform_inflow [1]
     lambda_1s = state[13]  # lateral_inflow [1]
     lambda_1c = state[14]  # longitudinal_inflow [1]
@@ -2063,127 +3734,9 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
-    R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    N_b = params[9]  # blade_count [1]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
-    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
-    R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     I_R = params[124]  # drivetrain_inertia [kg*m^2]
     tau_e = params[125]  # engine_time_constant [s]
     omega_gov = params[126]  # governor_bandwidth [rad/s]
@@ -2192,617 +3745,166 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = 0.0
-    beta_1c_p = 0.0
-    beta_1s_p = 0.0
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp10*(l_T*q + w)
-    mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
-    tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = 1.0/(I_beta)
-    tmp31 = K_beta*tmp30/(Omega*Omega)
-    tmp32 = (R*R*R*R)
-    tmp33 = a_0*c*rho*tmp30*tmp32
-    tmp34 = (1.0/6.0)*tmp33
-    tmp35 = mu_x*tmp34
-    tmp36 = (1.0/8.0)*tmp33
-    tmp37 = mu_y*s_Omega
-    tmp38 = mu_x*tmp37
-    tmp39 = tmp36*tmp38
-    tmp40 = (mu_y*mu_y)
-    tmp41 = (1.0/16.0)*tmp33
-    tmp42 = tmp40*tmp41
-    tmp43 = (mu_x*mu_x)
-    tmp44 = tmp41*tmp43
-    tmp45 = tmp34*tmp37
-    tmp46 = theta_0*tmp36
-    tmp47 = theta_tw*tmp33
-    tmp48 = mu_x*tmp33
-    tmp49 = (1.0/12.0)*tmp48
-    tmp50 = (1.0/12.0)*tmp47
-    tmp51 = tmp33*tmp37
-    tmp52 = (1.0/12.0)*tmp51
-    tmp53 = p_bar_h*s_Omega
-    tmp54 = theta_1c*tmp36
-    tmp55 = (3.0/16.0)*tmp33
-    tmp56 = (1.0/4.0)*tmp51
-    tmp57 = (1.0/3.0)*theta_0
-    tmp58 = (1.0/4.0)*tmp47
-    tmp59 = theta_1s*tmp36
-    tmp60 = (1.0/4.0)*tmp48
-    K_00 = tmp31 + 1.0
-    K_01 = 0.0
-    K_02 = 0.0
-    K_10 = tmp35
-    K_11 = tmp31 + tmp39
-    K_12 = tmp36 - tmp42 + tmp44
-    K_20 = -tmp45
-    K_21 = (1.0/16.0)*a_0*c*rho*tmp30*tmp32*tmp43 - tmp36 - tmp42
-    K_22 = tmp31 - tmp39
-    f_0 = -lambda_0*tmp34 - lambda_1c*tmp52 - lambda_1s*tmp49 + mu_z*tmp34 + q_bar_h*tmp52 + theta_1c*tmp45 + theta_1s*tmp35 + tmp40*tmp46 + tmp40*tmp50 + tmp43*tmp46 + tmp43*tmp50 + tmp46 + (1.0/10.0)*tmp47 + tmp49*tmp53
-    f_1 = -lambda_0*tmp56 - lambda_1c*tmp36 + mu_z*tmp56 + q_bar_h*tmp36 + theta_1c*tmp40*tmp55 + theta_1c*tmp44 + tmp37*tmp58 + tmp38*tmp59 + tmp51*tmp57 + 2.0*tmp53 + tmp54
-    f_2 = -lambda_0*tmp60 - lambda_1s*tmp36 + mu_x*tmp58 + mu_z*tmp60 - 2.0*q_bar_h + theta_1s*tmp42 + theta_1s*tmp43*tmp55 + tmp36*tmp53 + tmp38*tmp54 + tmp48*tmp57 + tmp59
-    tmp61 = K_11*K_22
-    tmp62 = K_01*K_12
-    tmp63 = K_02*K_21
-    tmp64 = K_12*K_21
-    tmp65 = K_01*K_22
-    tmp66 = K_02*K_11
-    tmp67 = 1.0/((K_00*tmp61 - K_00*tmp64 + K_10*tmp63 - K_10*tmp65 + K_20*tmp62 - K_20*tmp66))
-    tmp68 = K_00*f_2
-    tmp69 = K_20*f_1
-    tmp70 = K_10*f_0
-    beta_0 = tmp67*(f_0*tmp61 - f_0*tmp64 + f_1*tmp63 - f_1*tmp65 + f_2*tmp62 - f_2*tmp66)
-    beta_1c = tmp67*(K_00*K_22*f_1 + K_02*K_10*f_2 - K_02*tmp69 + K_12*K_20*f_0 - K_12*tmp68 - K_22*tmp70)
-    beta_1s = tmp67*(-K_00*K_21*f_1 - K_01*K_10*f_2 + K_01*tmp69 - K_11*K_20*f_0 + K_11*tmp68 + K_21*tmp70)
-    tmp71 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp72 = (1.0/6.0)*tmp71
-    tmp73 = theta_0T*tmp71
-    tmp74 = (1.0/8.0)*tmp73
-    tmp75 = (1.0/4.0)*tmp71
-    tmp76 = mu_yT*s_Omega
-    tmp77 = tmp75*tmp76
-    tmp78 = (1.0/3.0)*tmp73
-    tmp79 = mu_xT*tmp75
-    f_T0 = -lambda_0T*tmp72 + (mu_xT*mu_xT)*tmp74 + (mu_yT*mu_yT)*tmp74 + mu_zT*tmp72 + tmp74
-    f_T1 = -lambda_0T*tmp77 + mu_zT*tmp77 + tmp76*tmp78
-    f_T2 = -lambda_0T*tmp79 + mu_xT*tmp78 + mu_zT*tmp79
-    tmp80 = K_T11*K_T22
-    tmp81 = K_T01*K_T12
-    tmp82 = K_T02*K_T21
-    tmp83 = K_T12*K_T21
-    tmp84 = K_T01*K_T22
-    tmp85 = K_T02*K_T11
-    tmp86 = 1.0/((K_T00*tmp80 - K_T00*tmp83 + K_T10*tmp82 - K_T10*tmp84 + K_T20*tmp81 - K_T20*tmp85))
-    tmp87 = K_T00*f_T2
-    tmp88 = K_T20*f_T1
-    tmp89 = K_T10*f_T0
-    beta_0T = tmp86*(f_T0*tmp80 - f_T0*tmp83 + f_T1*tmp82 - f_T1*tmp84 + f_T2*tmp81 - f_T2*tmp85)
-    beta_1cT = tmp86*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp88 + K_T12*K_T20*f_T0 - K_T12*tmp87 - K_T22*tmp89)
-    beta_1sT = tmp86*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp88 - K_T11*K_T20*f_T0 + K_T11*tmp87 + K_T21*tmp89)
-    tmp90 = 1.0/(math.pi)
-    tmp91 = (1.0/4.0)*tmp90
-    tmp92 = N_b*a_0*c/R
-    tmp93 = tmp91*tmp92
-    tmp94 = tmp90*tmp92
-    tmp95 = (1.0/6.0)*tmp94
-    tmp96 = (1.0/8.0)*tmp94
-    tmp97 = theta_tw*tmp96
-    tmp98 = mu_x*tmp96
-    tmp99 = (mu_x*mu_x)
-    tmp100 = theta_0*tmp93
-    tmp101 = (mu_y*mu_y)
-    tmp102 = mu_y*s_Omega
-    tmp103 = tmp102*tmp96
-    tmp104 = 1.0/(R_T)
-    tmp105 = N_bT*a_0T*c_T*tmp104
-    tmp106 = tmp105*tmp91
-    tmp107 = (mu_xT*mu_xT)
-    tmp108 = (mu_yT*mu_yT)
-    tmp109 = math.tan(delta_3T)
-    tmp110 = beta_0T*tmp109
-    tmp111 = tmp106*tmp110
-    tmp112 = tmp106*tmp109
-    C_T = -beta_0_p*tmp95 - beta_1c_p*tmp103 - beta_1s_p*tmp98 - lambda_0*tmp93 - lambda_1c*tmp103 - lambda_1s*tmp98 + mu_x*theta_1s*tmp93 + mu_z*tmp93 + p_bar_h*s_Omega*tmp98 + q_bar_h*tmp103 + theta_0*tmp95 + theta_1c*tmp102*tmp93 + tmp100*tmp101 + tmp100*tmp99 + tmp101*tmp97 + tmp97*tmp99 + tmp97
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp104*tmp90 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp104*tmp107*tmp90 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp104*tmp108*tmp90 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp104*tmp90 - beta_1cT*mu_yT*s_Omega*tmp112 - beta_1sT*mu_xT*tmp112 - lambda_0T*tmp106 - 1.0/6.0*tmp105*tmp110*tmp90 - tmp107*tmp111 - tmp108*tmp111
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp113 = 1.0/(math.pi)
-    tmp114 = (1.0/16.0)*tmp113
-    tmp115 = 1.0/(R)
-    tmp116 = c*tmp115
-    tmp117 = N_b*tmp116
-    tmp118 = a_0*tmp117
-    tmp119 = p_bar_h*tmp118
-    tmp120 = tmp114*tmp119
-    tmp121 = beta_0*mu_y
-    tmp122 = tmp113*tmp118
-    tmp123 = (1.0/12.0)*tmp122
-    tmp124 = tmp121*tmp123
-    tmp125 = N_b*beta_1c
-    tmp126 = a_0*tmp116
-    tmp127 = tmp114*tmp126
-    tmp128 = tmp125*tmp127
-    tmp129 = tmp114*tmp118
-    tmp130 = s_Omega*theta_1s*tmp129
-    tmp131 = (mu_x*mu_x)
-    tmp132 = (1.0/6.0)*theta_0
-    tmp133 = tmp122*tmp132
-    tmp134 = mu_x*s_Omega
-    tmp135 = (1.0/8.0)*tmp113
-    tmp136 = tmp118*tmp135
-    tmp137 = mu_x*tmp136
-    tmp138 = s_Omega*tmp137
-    tmp139 = N_b*beta_1s
-    tmp140 = mu_x*mu_y
-    tmp141 = theta_1c*tmp129
-    tmp142 = (mu_y*mu_y)
-    tmp143 = (1.0/32.0)*tmp142
-    tmp144 = tmp113*tmp126
-    tmp145 = tmp125*tmp144
-    tmp146 = s_Omega*tmp145
-    tmp147 = theta_1s*tmp122
-    tmp148 = s_Omega*tmp147
-    tmp149 = (3.0/32.0)*tmp131
-    tmp150 = q_bar_h*tmp129
-    tmp151 = tmp139*tmp144
-    tmp152 = tmp143*tmp151
-    tmp153 = theta_1c*tmp122
-    tmp154 = (1.0/32.0)*tmp131
-    tmp155 = (3.0/32.0)*tmp142
-    tmp156 = mu_y*s_Omega
-    tmp157 = mu_y*tmp136
-    tmp158 = s_Omega*tmp157
-    tmp159 = mu_z*tmp158
-    tmp160 = (1.0/4.0)*tmp113
-    tmp161 = delta*tmp117*tmp160
-    tmp162 = (3.0/8.0)*tmp145
-    tmp163 = tmp118*tmp160
-    tmp164 = lambda_0*tmp163
-    tmp165 = beta_0_p*tmp122
-    tmp166 = (1.0/6.0)*tmp165
-    tmp167 = tmp125*tmp126
-    tmp168 = tmp135*tmp167
-    tmp169 = theta_tw*tmp168
-    tmp170 = theta_1s*tmp136
-    tmp171 = mu_z*tmp170
-    tmp172 = beta_0*tmp123
-    tmp173 = tmp160*tmp167
-    tmp174 = mu_z*tmp163
-    tmp175 = (beta_0*beta_0)
-    tmp176 = (beta_1c*beta_1c)
-    tmp177 = (1.0/12.0)*beta_0
-    tmp178 = beta_0_p*tmp123
-    tmp179 = theta_0*tmp123
-    tmp180 = theta_tw*tmp129
-    tmp181 = p_bar_h*tmp151
-    tmp182 = (7.0/32.0)*mu_y
-    tmp183 = beta_0*tmp142
-    tmp184 = (1.0/2.0)*tmp151
-    tmp185 = theta_1c*tmp163
-    tmp186 = theta_0*tmp173
-    tmp187 = mu_x*theta_0
-    tmp188 = tmp119*tmp160
-    tmp189 = mu_x*theta_1s
-    tmp190 = theta_tw*tmp137
-    tmp191 = tmp113*tmp119
-    tmp192 = s_Omega*tmp191
-    tmp193 = (1.0/12.0)*theta_0
-    tmp194 = s_Omega*theta_tw
-    tmp195 = (1.0/32.0)*mu_x
-    tmp196 = tmp145*tmp195
-    tmp197 = tmp151*tmp195
-    tmp198 = tmp153*tmp195
-    tmp199 = mu_y*theta_1c
-    tmp200 = lambda_0*s_Omega
-    tmp201 = (1.0/6.0)*beta_0_p
-    tmp202 = beta_0_p*theta_0
-    tmp203 = theta_tw*tmp178
-    tmp204 = beta_1s_p*tmp147
-    tmp205 = (3.0/32.0)*mu_x
-    tmp206 = lambda_1s*tmp147
-    tmp207 = (5.0/32.0)*tmp146
-    tmp208 = s_Omega*tmp121
-    tmp209 = mu_z*tmp122
-    tmp210 = (3.0/4.0)*tmp209
-    tmp211 = (3.0/8.0)*tmp208
-    tmp212 = tmp134*tmp191
-    tmp213 = tmp121*tmp163
-    tmp214 = s_Omega*tmp139
-    tmp215 = tmp126*tmp135
-    tmp216 = tmp214*tmp215
-    tmp217 = (1.0/32.0)*mu_y
-    tmp218 = tmp134*tmp145
-    tmp219 = beta_1c_p*mu_y
-    tmp220 = (1.0/32.0)*tmp148
-    tmp221 = (1.0/32.0)*tmp153
-    tmp222 = tmp156*tmp221
-    tmp223 = lambda_1c*mu_y
-    tmp224 = tmp144*tmp214
-    tmp225 = tmp182*tmp224
-    tmp226 = tmp126*tmp160*tmp214
-    tmp227 = theta_0*tmp226
-    tmp228 = theta_tw*tmp216
-    tmp229 = (beta_1s*beta_1s)
-    tmp230 = s_Omega*tmp174
-    tmp231 = q_bar_h*s_Omega
-    tmp232 = tmp139*tmp215
-    tmp233 = s_Omega*tmp179
-    tmp234 = tmp145*tmp217
-    tmp235 = (1.0/32.0)*tmp151
-    tmp236 = (3.0/32.0)*tmp153
-    tmp237 = mu_x*tmp121
-    tmp238 = beta_0*tmp134
-    tmp239 = s_Omega*theta_1s
-    tmp240 = tmp148*tmp195
-    tmp241 = tmp134*tmp221
-    tmp242 = beta_0*tmp122
-    tmp243 = tmp136*tmp175
-    tmp244 = tmp122*tmp176
-    tmp245 = tmp122*tmp229
-    tmp246 = (1.0/6.0)*mu_x
-    tmp247 = tmp242*tmp246
-    tmp248 = (1.0/6.0)*tmp121
-    tmp249 = (1.0/2.0)*K_beta
-    tmp250 = 1.0/(R_T)
-    tmp251 = (mu_xT*mu_xT)
-    tmp252 = (mu_yT*mu_yT)
-    tmp253 = N_bT*c_T*tmp250
-    tmp254 = a_0T*tmp253
-    tmp255 = tmp160*tmp254
-    tmp256 = (beta_1cT*beta_1cT)
-    tmp257 = tmp114*tmp254
-    tmp258 = tmp256*tmp257
-    tmp259 = (beta_1sT*beta_1sT)
-    tmp260 = tmp113*tmp254
-    tmp261 = a_0T*tmp135*tmp253
-    tmp262 = (beta_0T*beta_0T)*tmp261
-    tmp263 = (1.0/32.0)*tmp260
-    tmp264 = (3.0/32.0)*tmp260
-    tmp265 = math.tan(delta_3T)
-    tmp266 = lambda_0T*mu_xT
-    tmp267 = (1.0/6.0)*beta_0T
-    tmp268 = tmp260*tmp267
-    tmp269 = mu_yT*s_Omega
-    tmp270 = beta_1cT*tmp269
-    tmp271 = beta_1sT*tmp265
-    tmp272 = mu_xT*tmp265
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp113*tmp115 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp113*tmp115*tmp131 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp113*tmp115 - mu_z*tmp138 - s_Omega*tmp128 - theta_tw*tmp138 - tmp120 - tmp124 - tmp127*tmp139*tmp140 - tmp130 - tmp133*tmp134 - tmp140*tmp141 - tmp143*tmp146 - tmp143*tmp148 - tmp148*tmp149
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp113*tmp115 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp113*tmp115 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp113*tmp115*tmp131 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp113*tmp115 - theta_tw*tmp158 - tmp130*tmp140 - tmp133*tmp156 - tmp141 - tmp150 - tmp152 - tmp153*tmp154 - tmp153*tmp155 - tmp159
-    C_H = beta_0_p*tmp173 + beta_1c_p*tmp172 - beta_1c_p*tmp197 + beta_1c_p*tmp198 - beta_1s*tmp156*tmp168 - beta_1s_p*tmp164 - beta_1s_p*tmp166 + beta_1s_p*tmp174 + beta_1s_p*tmp179 + beta_1s_p*tmp180 - beta_1s_p*tmp196 + beta_1s_p*tmp222 + beta_1s_p*tmp225 + lambda_0*tmp162 + lambda_0*tmp170 + lambda_0*tmp190 + lambda_1c*tmp172 - lambda_1c*tmp197 + lambda_1c*tmp198 - lambda_1s*tmp164 - lambda_1s*tmp166 + lambda_1s*tmp174 + lambda_1s*tmp179 + lambda_1s*tmp180 - lambda_1s*tmp196 + lambda_1s*tmp222 + lambda_1s*tmp225 + mu_x*tmp161 + mu_x*tmp203 - mu_y*q_bar_h*tmp207 - mu_y*theta_1s*tmp216 - mu_z*s_Omega*tmp188 - mu_z*tmp162 - mu_z*tmp190 + (1.0/32.0)*p_bar_h*tmp218 - q_bar_h*tmp148*tmp217 - q_bar_h*tmp172 + q_bar_h*tmp197 - q_bar_h*tmp198 - theta_0*tmp122*tmp211 - theta_1c*tmp156*tmp173 - theta_1c*tmp172 - theta_1s*tmp134*tmp213 + theta_1s*tmp178 - 3.0/32.0*theta_1s*tmp212 - tmp120*tmp194 + (3.0/4.0)*tmp121*tmp122*tmp200 + (1.0/2.0)*tmp121*tmp218 - tmp132*tmp145 + tmp137*tmp175 + tmp137*tmp176 + tmp137*tmp202 - tmp140*tmp227 - tmp140*tmp228 - tmp142*tmp169 - tmp142*tmp186 + tmp151*tmp177 + tmp164*tmp187 + tmp165*tmp211 - tmp168*tmp189 - tmp169 - tmp171 - tmp174*tmp187 - tmp181*tmp182 - tmp183*tmp184 - tmp183*tmp185 + tmp188*tmp200 - 1.0/32.0*tmp191*tmp199 - tmp192*tmp193 + tmp192*tmp201 - tmp194*tmp213 + tmp204*tmp205 + tmp205*tmp206 + tmp207*tmp219 + tmp207*tmp223 - tmp208*tmp210 + tmp219*tmp220 + tmp220*tmp223
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp113*tmp115 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp113*tmp115*tmp131 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp113*tmp115 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp113*tmp115 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp113*tmp115 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp113*tmp115 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp113*tmp115 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp113*tmp115 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp113*tmp115 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp113*tmp115 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp113*tmp115 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp113*tmp115 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp113*tmp115 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp113*tmp115 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp113*tmp115 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp113*tmp115 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp113*tmp115 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp113*tmp115 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp113*tmp115 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp113*tmp115 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp113*tmp115 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp113*tmp115 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp113*tmp115 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp113*tmp115 - beta_0*tmp131*tmp163*tmp239 - beta_1c_p*tmp129*tmp194 - beta_1c_p*tmp230 - beta_1c_p*tmp233 - beta_1c_p*tmp240 - beta_1s_p*tmp234 - beta_1s_p*tmp241 - lambda_0*theta_tw*tmp157 - lambda_1c*tmp129*tmp194 - lambda_1c*tmp230 - lambda_1c*tmp233 - lambda_1c*tmp240 - lambda_1s*tmp234 - lambda_1s*tmp241 - 5.0/32.0*mu_x*tmp181 - mu_y*theta_0*tmp164 - mu_y*tmp161 - mu_y*tmp203 - 3.0/8.0*mu_z*tmp224 - 7.0/32.0*q_bar_h*tmp218 - s_Omega*theta_1c*tmp178 - s_Omega*theta_1s*tmp172 - 3.0/8.0*theta_0*tmp134*tmp242 - theta_1c*tmp134*tmp168 - theta_1c*tmp136*tmp200 - theta_tw*tmp163*tmp238 - tmp131*tmp227 - tmp131*tmp228 - tmp132*tmp224 - tmp140*tmp169 - tmp140*tmp186 - tmp146*tmp177 - tmp157*tmp175 - tmp157*tmp202 - tmp157*tmp229 - tmp164*tmp231 - tmp166*tmp231 - tmp177*tmp191 - tmp184*tmp237 - tmp185*tmp237 - tmp189*tmp226 - tmp199*tmp232 - tmp204*tmp217 - tmp206*tmp217 - tmp210*tmp238 - tmp219*tmp235 - tmp219*tmp236 - tmp223*tmp235 - tmp223*tmp236 - tmp228
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp113*tmp115 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp113*tmp115 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp113*tmp115 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp113*tmp115 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp113*tmp115 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp113*tmp115 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp113*tmp115 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp113*tmp115 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp113*tmp115 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp113*tmp115 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp113*tmp115*tmp131 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp113*tmp115 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp113*tmp115 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp113*tmp115*tmp131 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp113*tmp115 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp113*tmp115 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp113*tmp115 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp113*tmp115 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp113*tmp115 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp113*tmp115 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp113*tmp115 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp113*tmp115 + (1.0/8.0)*N_b*c*delta*tmp113*tmp115*tmp131 + (1.0/8.0)*N_b*c*delta*tmp113*tmp115*tmp142 + (1.0/8.0)*N_b*c*delta*tmp113*tmp115 - beta_0*tmp151*tmp246 - (beta_0_p*beta_0_p)*tmp136 - (beta_1c_p*beta_1c_p)*tmp129 - beta_1c_p*lambda_1c*tmp136 - beta_1c_p*tmp232 - beta_1c_p*tmp247 - (beta_1s_p*beta_1s_p)*tmp129 - beta_1s_p*lambda_1s*tmp136 - (lambda_0*lambda_0)*tmp163 - lambda_0*mu_x*tmp173 - 1.0/3.0*lambda_0*tmp165 - (lambda_1c*lambda_1c)*tmp129 - lambda_1c*tmp232 - lambda_1c*tmp247 - (lambda_1s*lambda_1s)*tmp129 - mu_x*tmp145*tmp201 - mu_x*tmp171 - mu_y*mu_z*tmp226 - (mu_z*mu_z)*tmp163 - mu_z*theta_tw*tmp136 - (p_bar_h*p_bar_h)*tmp129 - p_bar_h*s_Omega*tmp168 - (q_bar_h*q_bar_h)*tmp129 - q_bar_h*tmp156*tmp179 - theta_1c*tmp150 - theta_1c*tmp152 - theta_1c*tmp159 - theta_1s*tmp127*tmp140*tmp214 - theta_1s*tmp128 - theta_1s*tmp143*tmp145 - theta_tw*tmp120*tmp134 - theta_tw*tmp150*tmp156 - tmp120*tmp239 - tmp124*tmp239 - tmp129*tmp176 - tmp129*tmp229 - tmp131*tmp243 - tmp132*tmp209 - tmp142*tmp243 - tmp143*tmp244 - tmp146*tmp248 - tmp149*tmp244 - tmp154*tmp245 - tmp155*tmp245 - tmp191*tmp248 - tmp193*tmp212
-    L_h = -tmp214*tmp249
-    M_h = -tmp125*tmp249
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp113*tmp250*tmp265 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp113*tmp250*tmp265 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp113*tmp250 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp113*tmp250*tmp252*tmp265 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp113*tmp250 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp113*tmp250*tmp265 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp113*tmp250 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp113*tmp250*tmp265 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp113*tmp250 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp113*tmp250 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp113*tmp250*tmp259*tmp265 + (1.0/8.0)*N_bT*c_T*delta_T*tmp113*tmp250*tmp251 + (1.0/8.0)*N_bT*c_T*delta_T*tmp113*tmp250*tmp252 + (1.0/8.0)*N_bT*c_T*delta_T*tmp113*tmp250 - 1.0/12.0*beta_0T*beta_1cT*tmp260*tmp272 - beta_1cT*tmp251*tmp257*tmp271 - beta_1cT*tmp255*tmp266 - beta_1sT*mu_xT*tmp268 - beta_1sT*mu_zT*tmp255*tmp269 - (lambda_0T*lambda_0T)*tmp255 - lambda_0T*tmp260*tmp265*tmp267 - lambda_0T*tmp261*tmp265*tmp270 - (mu_zT*mu_zT)*tmp255 - 1.0/6.0*mu_zT*theta_0T*tmp260 - tmp251*tmp256*tmp264 - tmp251*tmp259*tmp263 - tmp251*tmp262 - tmp252*tmp256*tmp263 - tmp252*tmp259*tmp264 - tmp252*tmp262 - tmp257*tmp259 - tmp258*tmp269*tmp272 - tmp258 - tmp261*tmp266*tmp271 - tmp268*tmp270
-    tmp273 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp273
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp273
-    L_hb = L_h*math.cos(gamma_s)
-    M_hb = M_h
-    N_hb = L_h*math.sin(gamma_s)
-    tmp274 = math.sin(gamma_s)
-    tmp275 = lambda_0 - mu_z
-    tmp276 = tmp275**8.0
-    tmp277 = Omega*R*lambda_0*tmp276
-    tmp278 = tmp274*tmp277
-    tmp279 = math.cos(gamma_s)
-    tmp280 = h_R*tmp279 - tmp274*x_cg
-    tmp281 = 1.0/(R)
-    tmp282 = mu_x*tmp281
-    tmp283 = tmp275*tmp281
-    tmp284 = (mu_y*mu_y)/(R*R)
-    tmp285 = tmp276 + 1.0e-40
-    tmp286 = k_f/(tmp285 + (((tmp280*tmp280)*tmp284 + ((tmp280*tmp282 + tmp283*(h_R*tmp274 + tmp279*x_cg))*(tmp280*tmp282 + tmp283*(h_R*tmp274 + tmp279*x_cg))))*((tmp280*tmp280)*tmp284 + ((tmp280*tmp282 + tmp283*(h_R*tmp274 + tmp279*x_cg))*(tmp280*tmp282 + tmp283*(h_R*tmp274 + tmp279*x_cg))))*((tmp280*tmp280)*tmp284 + ((tmp280*tmp282 + tmp283*(h_R*tmp274 + tmp279*x_cg))*(tmp280*tmp282 + tmp283*(h_R*tmp274 + tmp279*x_cg))))*((tmp280*tmp280)*tmp284 + ((tmp280*tmp282 + tmp283*(h_R*tmp274 + tmp279*x_cg))*(tmp280*tmp282 + tmp283*(h_R*tmp274 + tmp279*x_cg))))))
-    tmp287 = tmp278*tmp286 + u
-    tmp288 = tmp287*abs(tmp287)
-    tmp289 = X_f0*tmp288
-    tmp290 = (v*v)
-    tmp291 = tmp277*tmp279
-    tmp292 = tmp286*tmp291 - w
-    tmp293 = -tmp292
-    tmp294 = (tmp287*tmp287) + (tmp293*tmp293)
-    tmp295 = tmp290 + tmp294
-    tmp296 = math.sqrt(tmp294 + math.exp(-tmp294))
-    tmp297 = 0.76604444311897801*tmp296
-    tmp298 = math.atan2(tmp293, ((tmp287) if (tmp287 > tmp297) else (tmp297)))
-    tmp299 = (tmp298*tmp298)
-    tmp300 = (tmp298*tmp298*tmp298)
-    tmp301 = 1.0/(tmp296)
-    tmp302 = tmp287*tmp301
-    tmp303 = 5.7587704831436314*tmp302 - 4.411474127809771
-    tmp304 = tmp295 + math.exp(-tmp295)
-    tmp305 = tmp290/tmp304
-    tmp306 = 1.3949308436346985 - 3.3761185149839424*tmp305
-    tmp307 = ((1.0) if (tmp302 >= 0.93969262078590843) else (0.0) if (tmp302 <= 0.76604444311897801) else ((tmp303*tmp303*tmp303)*(-86.38155724715447*tmp302 + 6.0*(tmp303*tmp303) + 76.172111917146566)))*((1.0) if (tmp305 <= 0.11697777844051097) else (0.0) if (tmp305 >= 0.41317591116653473) else ((tmp306*tmp306*tmp306)*(50.641777724759135*tmp305 + 6.0*(tmp306*tmp306) - 10.923962654520478)))
-    tmp308 = 1.0/(V_ref_f*V_ref_f)
-    tmp309 = 1.0/(rho_ref_f)
-    tmp310 = rho*tmp308*tmp309
-    tmp311 = tmp310*(tmp289 + tmp307*(-tmp289 + tmp295*(X_f0 + X_f1*tmp298 + X_f2*tmp299 + X_f3*tmp300)))
-    tmp312 = X_ftp00*tmp288
-    tmp313 = (1.0/9.0)*math.pi
-    tmp314 = 1.0/(math.pi)
-    tmp315 = 36.0*tmp314
-    tmp316 = tmp315*(tmp298 + tmp313)
-    tmp317 = 0.2679491924311227*tmp302
-    tmp318 = tmp293*tmp301
-    tmp319 = -tmp318
-    tmp320 = (tmp317 < tmp319)
-    tmp321 = (1.0/12.0)*math.pi
-    tmp322 = tmp315*(tmp298 + tmp321)
-    tmp323 = 0.17632698070846498*tmp302
-    tmp324 = (tmp323 < tmp319)
-    tmp325 = (1.0/18.0)*math.pi
-    tmp326 = tmp315*(tmp298 + tmp325)
-    tmp327 = 0.087488663525924007*tmp302
-    tmp328 = (tmp327 < tmp319)
-    tmp329 = (1.0/36.0)*math.pi
-    tmp330 = tmp315*(tmp298 + tmp329)
-    tmp331 = (tmp318 < 0.0)
-    tmp332 = tmp298*tmp315
-    tmp333 = (tmp327 > tmp318)
-    tmp334 = -tmp329
-    tmp335 = tmp315*(tmp298 + tmp334)
-    tmp336 = (tmp323 > tmp318)
-    tmp337 = -tmp325
-    tmp338 = tmp315*(tmp298 + tmp337)
-    tmp339 = (tmp317 > tmp318)
-    tmp340 = -tmp321
-    tmp341 = tmp315*(tmp298 + tmp340)
-    tmp342 = v/math.sqrt(tmp304)
-    tmp343 = math.asin(((-0.64278760968653925) if (tmp342 < -0.64278760968653925) else (0.64278760968653925) if (tmp342 > 0.64278760968653925) else (tmp342)))
-    tmp344 = (tmp343*tmp343)
-    tmp345 = (tmp343*tmp343*tmp343)
-    tmp346 = Y_f90*v*abs(v)
-    tmp347 = -tmp346
-    tmp348 = tmp287*v
-    tmp349 = Y_f0*tmp288 + Y_f1*tmp348 + tmp347
-    tmp350 = tmp310*(tmp307*(tmp295*(Y_f0 + Y_f1*tmp343 + Y_f2*tmp344 + Y_f3*tmp345) - tmp349) + tmp349)
-    tmp351 = Y_ftp00*tmp288
-    tmp352 = tmp315*(tmp313 + tmp343)
-    tmp353 = (tmp342 < -0.25881904510252074)
-    tmp354 = tmp315*(tmp321 + tmp343)
-    tmp355 = (tmp342 < -0.17364817766693033)
-    tmp356 = tmp315*(tmp325 + tmp343)
-    tmp357 = (tmp342 < -0.087155742747658166)
-    tmp358 = tmp315*(tmp329 + tmp343)
-    tmp359 = (tmp342 < 0.0)
-    tmp360 = -Y_ftp05
-    tmp361 = tmp315*tmp343
-    tmp362 = (tmp342 < 0.087155742747658166)
-    tmp363 = tmp315*(tmp334 + tmp343)
-    tmp364 = (tmp342 < 0.17364817766693033)
-    tmp365 = tmp315*(tmp337 + tmp343)
-    tmp366 = (tmp342 < 0.25881904510252074)
-    tmp367 = tmp315*(tmp340 + tmp343)
-    tmp368 = 18.0*tmp314
-    tmp369 = tmp348*tmp368
-    tmp370 = tmp369*(-Y_ftm05 - tmp360)
-    tmp371 = Z_f90*tmp293*abs(tmp292)
-    tmp372 = -tmp371
-    tmp373 = tmp287*tmp293
-    tmp374 = Z_f0*tmp288 + Z_f1*tmp373 + tmp372
-    tmp375 = tmp310*(tmp307*(tmp295*(Z_f0 + Z_f1*tmp298 + Z_f2*tmp299 + Z_f3*tmp300) - tmp374) + tmp374)
-    tmp376 = Z_ftp00*tmp288
-    tmp377 = -Z_ftp05
-    tmp378 = tmp368*tmp373
-    tmp379 = tmp378*(-Z_ftm05 - tmp377)
-    tmp380 = tmp371*x_fp
-    tmp381 = M_f0*tmp288 + M_f1*tmp373 + tmp380
-    tmp382 = tmp310*(tmp307*(tmp295*(M_f0 + M_f1*tmp298 + M_f2*tmp299 + M_f3*tmp300) - tmp381) + tmp381)
-    tmp383 = -M_ftp05
-    tmp384 = M_ftp00*tmp288 + tmp378*(-M_ftm05 - tmp383) + tmp380
-    tmp385 = -tmp346*x_fs
-    tmp386 = N_f0*tmp288 + N_f1*tmp348 + tmp385
-    tmp387 = tmp310*(tmp307*(tmp295*(N_f0 + N_f1*tmp343 + N_f2*tmp344 + N_f3*tmp345) - tmp386) + tmp386)
-    tmp388 = -N_ftp05
-    tmp389 = N_ftp00*tmp288 + tmp369*(-N_ftm05 - tmp388) + tmp385
-    tmp390 = h_R - h_tp
-    tmp391 = -l_tp + x_cg
-    tmp392 = -tmp274*tmp391 + tmp279*tmp390
-    tmp393 = k_tp/(tmp285 + ((tmp284*(tmp392*tmp392) + ((tmp282*tmp392 + tmp283*(tmp274*tmp390 + tmp279*tmp391))*(tmp282*tmp392 + tmp283*(tmp274*tmp390 + tmp279*tmp391))))*(tmp284*(tmp392*tmp392) + ((tmp282*tmp392 + tmp283*(tmp274*tmp390 + tmp279*tmp391))*(tmp282*tmp392 + tmp283*(tmp274*tmp390 + tmp279*tmp391))))*(tmp284*(tmp392*tmp392) + ((tmp282*tmp392 + tmp283*(tmp274*tmp390 + tmp279*tmp391))*(tmp282*tmp392 + tmp283*(tmp274*tmp390 + tmp279*tmp391))))*(tmp284*(tmp392*tmp392) + ((tmp282*tmp392 + tmp283*(tmp274*tmp390 + tmp279*tmp391))*(tmp282*tmp392 + tmp283*(tmp274*tmp390 + tmp279*tmp391))))))
-    tmp394 = -h_tp*q + tmp278*tmp393 + u
-    tmp395 = l_tp*q - tmp291*tmp393 + w
-    tmp396 = math.sin(alpha_0tp)
-    tmp397 = math.cos(alpha_0tp)
-    tmp398 = tmp394*tmp396 + tmp395*tmp397
-    tmp399 = tmp394*tmp397 - tmp395*tmp396
-    tmp400 = (tmp398*tmp398) + (tmp399*tmp399)
-    tmp401 = math.sqrt(tmp400 + math.exp(-tmp400))
-    tmp402 = 0.76604444311897801*tmp401
-    tmp403 = math.atan2(tmp398, ((tmp399) if (tmp399 > tmp402) else (tmp402)))
-    tmp404 = 1.0/(tmp401)
-    tmp405 = C_Ntp*tmp398*tmp404
-    tmp406 = tmp399*tmp404
-    tmp407 = 5.7587704831436314*tmp406 - 4.411474127809771
-    tmp408 = (1.0/2.0)*rho
-    tmp409 = S_tp*tmp408*((tmp394*tmp394) + (tmp395*tmp395))*(tmp405 + (a_tp*(c_tp3*(tmp403*tmp403*tmp403) + tmp403) - tmp405)*((1.0) if (tmp406 >= 0.93969262078590843) else (0.0) if (tmp406 <= 0.76604444311897801) else ((tmp407*tmp407*tmp407)*(-86.38155724715447*tmp406 + 6.0*(tmp407*tmp407) + 76.172111917146566))))
-    tmp410 = -h_fn*q + u
-    tmp411 = h_fn*p - l_fn*r + v
-    tmp412 = math.sin(beta_0fn)
-    tmp413 = math.cos(beta_0fn)
-    tmp414 = tmp410*tmp412 + tmp411*tmp413
-    tmp415 = tmp410*tmp413 - tmp411*tmp412
-    tmp416 = (tmp414*tmp414) + (tmp415*tmp415)
-    tmp417 = math.sqrt(tmp416 + math.exp(-tmp416))
-    tmp418 = 0.76604444311897801*tmp417
-    tmp419 = math.atan2(tmp414, ((tmp415) if (tmp415 > tmp418) else (tmp418)))
-    tmp420 = 1.0/(tmp417)
-    tmp421 = C_Nfn*tmp414*tmp420
-    tmp422 = tmp415*tmp420
-    tmp423 = 5.7587704831436314*tmp422 - 4.411474127809771
-    tmp424 = S_fn*tmp408*((tmp410*tmp410) + (tmp411*tmp411))*(tmp421 + (a_fn*(c_fn3*(tmp419*tmp419*tmp419) + tmp419) - tmp421)*((1.0) if (tmp422 >= 0.93969262078590843) else (0.0) if (tmp422 <= 0.76604444311897801) else ((tmp423*tmp423*tmp423)*(-86.38155724715447*tmp422 + 6.0*(tmp423*tmp423) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp308*tmp309*(tmp307*(tmp295*((X_ftm20 + tmp316*(X_ftm15 - X_ftm20)) if tmp320 else (X_ftm15 + tmp322*(X_ftm10 - X_ftm15)) if tmp324 else (X_ftm10 + tmp326*(X_ftm05 - X_ftm10)) if tmp328 else (X_ftm05 + tmp330*(-X_ftm05 + X_ftp00)) if tmp331 else (X_ftp00 + tmp332*(-X_ftp00 + X_ftp05)) if tmp333 else (X_ftp05 + tmp335*(-X_ftp05 + X_ftp10)) if tmp336 else (X_ftp10 + tmp338*(-X_ftp10 + X_ftp15)) if tmp339 else (X_ftp15 + tmp341*(-X_ftp15 + X_ftp20))) - tmp312) + tmp312) - tmp311) + tmp311
-    Y_fuselage = s_ft*(rho*tmp308*tmp309*(tmp307*(tmp295*((Y_ftm20 + tmp352*(Y_ftm15 - Y_ftm20)) if tmp353 else (Y_ftm15 + tmp354*(Y_ftm10 - Y_ftm15)) if tmp355 else (Y_ftm10 + tmp356*(Y_ftm05 - Y_ftm10)) if tmp357 else (Y_ftm05 + tmp358*(-Y_ftm05 + Y_ftp00)) if tmp359 else (Y_ftp00 + tmp361*(-Y_ftp00 - tmp360)) if tmp362 else (Y_ftp05 + tmp363*(-Y_ftp05 + Y_ftp10)) if tmp364 else (Y_ftp10 + tmp365*(-Y_ftp10 + Y_ftp15)) if tmp366 else (Y_ftp15 + tmp367*(-Y_ftp15 + Y_ftp20))) + tmp346 - tmp351 - tmp370) + tmp347 + tmp351 + tmp370) - tmp350) + tmp350
-    Z_fuselage = s_ft*(rho*tmp308*tmp309*(tmp307*(tmp295*((Z_ftm20 + tmp316*(Z_ftm15 - Z_ftm20)) if tmp320 else (Z_ftm15 + tmp322*(Z_ftm10 - Z_ftm15)) if tmp324 else (Z_ftm10 + tmp326*(Z_ftm05 - Z_ftm10)) if tmp328 else (Z_ftm05 + tmp330*(-Z_ftm05 + Z_ftp00)) if tmp331 else (Z_ftp00 + tmp332*(-Z_ftp00 - tmp377)) if tmp333 else (Z_ftp05 + tmp335*(-Z_ftp05 + Z_ftp10)) if tmp336 else (Z_ftp10 + tmp338*(-Z_ftp10 + Z_ftp15)) if tmp339 else (Z_ftp15 + tmp341*(-Z_ftp15 + Z_ftp20))) + tmp371 - tmp376 - tmp379) + tmp372 + tmp376 + tmp379) - tmp375) + tmp375
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp308*tmp309*(tmp307*(tmp295*((M_ftm20 + tmp316*(M_ftm15 - M_ftm20)) if tmp320 else (M_ftm15 + tmp322*(M_ftm10 - M_ftm15)) if tmp324 else (M_ftm10 + tmp326*(M_ftm05 - M_ftm10)) if tmp328 else (M_ftm05 + tmp330*(-M_ftm05 + M_ftp00)) if tmp331 else (M_ftp00 + tmp332*(-M_ftp00 - tmp383)) if tmp333 else (M_ftp05 + tmp335*(-M_ftp05 + M_ftp10)) if tmp336 else (M_ftp10 + tmp338*(-M_ftp10 + M_ftp15)) if tmp339 else (M_ftp15 + tmp341*(-M_ftp15 + M_ftp20))) - tmp384) + tmp384) - tmp382) + tmp382
-    N_fuselage = s_ft*(rho*tmp308*tmp309*(tmp307*(tmp295*((N_ftm20 + tmp352*(N_ftm15 - N_ftm20)) if tmp353 else (N_ftm15 + tmp354*(N_ftm10 - N_ftm15)) if tmp355 else (N_ftm10 + tmp356*(N_ftm05 - N_ftm10)) if tmp357 else (N_ftm05 + tmp358*(-N_ftm05 + N_ftp00)) if tmp359 else (N_ftp00 + tmp361*(-N_ftp00 - tmp388)) if tmp362 else (N_ftp05 + tmp363*(-N_ftp05 + N_ftp10)) if tmp364 else (N_ftp10 + tmp365*(-N_ftp10 + N_ftp15)) if tmp366 else (N_ftp15 + tmp367*(-N_ftp15 + N_ftp20))) - tmp389) + tmp389) - tmp387) + tmp387
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp409
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp409
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp424
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp424
-    M_fin = 0.0
-    N_fin = l_fn*tmp424
-    tmp425 = math.sin(gamma_s)
-    tmp426 = (R*R*R*R)
-    tmp427 = (Omega*Omega)
-    tmp428 = math.pi*rho*tmp427
-    tmp429 = tmp426*tmp428
-    tmp430 = tmp425*tmp429
-    tmp431 = math.cos(gamma_s)
-    tmp432 = tmp429*tmp431
-    tmp433 = C_H*tmp432
-    tmp434 = C_Y*tmp429
-    tmp435 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp428*(1.0 - k_fin)
-    tmp436 = C_H*tmp430
-    tmp437 = C_T*tmp432
-    tmp438 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp430 + X_fin + X_fuselage + X_tailplane - tmp433
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp434 + tmp435
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp436 - tmp437
-    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp434 + h_T*tmp435 - tmp425*tmp438
-    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp425*tmp426*tmp427 - tmp433) + x_cg*(-tmp436 - tmp437)
-    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp435 + tmp431*tmp438 - tmp434*x_cg
-    tmp439 = 1.0/(M_a)
-    tmp440 = g*math.cos(Theta)
-    tmp441 = (I_xz*I_xz)
-    tmp442 = 1.0/((I_xx*I_zz - tmp441))
-    tmp443 = q*r
-    tmp444 = p*q
-    tmp445 = I_xz*tmp444
-    tmp446 = I_yy*tmp443
-    tmp447 = I_xz*tmp443
-    u_dot = X*tmp439 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp439 + p*w - r*u + tmp440*math.sin(Phi)
-    w_dot = Z*tmp439 - p*v + q*u + tmp440*math.cos(Phi)
-    p_dot = tmp442*(I_xx*tmp445 + I_xz*N - I_yy*tmp445 - (I_zz*I_zz)*tmp443 + I_zz*L + I_zz*tmp445 + I_zz*tmp446 - tmp441*tmp443)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp442*((I_xx*I_xx)*tmp444 - I_xx*I_yy*tmp444 + I_xx*N - I_xx*tmp447 + I_xz*L + I_xz*tmp446 - I_zz*tmp447 + tmp441*tmp444)
-    tmp448 = math.tan(Theta)
-    tmp449 = math.sin(Phi)
-    tmp450 = q*tmp449
-    tmp451 = math.cos(Phi)
-    tmp452 = r*tmp451
-    tmp453 = math.cos(Theta)
-    tmp454 = 1.0/(tmp453)
-    tmp455 = math.sin(Psi)
-    tmp456 = math.sin(Theta)
-    tmp457 = math.cos(Psi)
-    tmp458 = tmp449*tmp457
-    tmp459 = tmp449*tmp455
-    tmp460 = tmp451*tmp457
-    tmp461 = tmp453*u
-    tmp462 = (lambda_0*lambda_0)
-    tmp463 = (mu_x*mu_x)
-    tmp464 = (mu_y*mu_y)
-    tmp465 = lambda_0 - mu_z
-    tmp466 = math.sqrt(tmp463 + tmp464 + (tmp465*tmp465) + 1.0/1000000000000000000000000.0)
-    tmp467 = abs(tmp465)
-    tmp468 = tmp466 + tmp467
-    tmp469 = 1.0/(tmp468*tmp468)
-    tmp470 = tmp463*tmp469
-    tmp471 = tmp464*tmp469
-    tmp472 = tmp470 + tmp471
-    tmp473 = 4096.0*tmp470
-    tmp474 = (math.pi*math.pi)
-    tmp475 = 225.0*tmp474
-    tmp476 = tmp470*tmp475 - tmp473 + 4096.0
-    tmp477 = 4096.0*tmp471
-    tmp478 = tmp471*tmp475 - tmp477
-    tmp479 = 1.0/((tmp476 + tmp478))
-    tmp480 = tmp466*tmp479
-    tmp481 = 960.0*math.pi/tmp468
-    tmp482 = mu_x*tmp481
-    tmp483 = mu_y*s_Omega
-    tmp484 = tmp481*tmp483
-    tmp485 = math.pi*Omega
-    tmp486 = (3.0/8.0)*tmp485
-    tmp487 = tmp479*(lambda_0*tmp467/tmp466 + tmp466)
-    tmp488 = (1.0/2.0)*tmp487/(tmp472 + 1.0)
-    tmp489 = lambda_1s*tmp488
-    tmp490 = lambda_0*tmp487
-    tmp491 = lambda_1c*tmp488
-    tmp492 = mu_x*tmp469*tmp483*(225.0*tmp474 - 8192.0)
-    tmp493 = (45.0/16.0)*tmp485
-    tmp494 = -Q_e
-    tmp495 = -Omega + Omega_0
-    tmp496 = 1.0/(tau_act)
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho_2(
+        state, params,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: K_00, K_01, K_02, K_10, K_11, K_12, ... (12 entries)
+    (
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    ) = _stage_K_00(
+        state, params, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, rho,
+    )
+    # --- stage: beta_0, beta_1c, beta_1s
+    (
+        beta_0, beta_1c, beta_1s,
+    ) = _stage_beta_0(
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T, L_hb, M_hb, N_hb
+    (
+        Q_R, Q_T, L_hb, M_hb, N_hb,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, L_h, M_h, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_hb, L_tailplane, M_fin, M_fuselage, M_hb,
+        M_tailplane, N_fin, N_fuselage, N_hb, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- outputs
+    tmp0 = math.tan(Theta)
+    tmp1 = math.sin(Phi)
+    tmp2 = q*tmp1
+    tmp3 = math.cos(Phi)
+    tmp4 = r*tmp3
+    tmp5 = math.cos(Theta)
+    tmp6 = 1.0/(tmp5)
+    tmp7 = math.sin(Psi)
+    tmp8 = math.sin(Theta)
+    tmp9 = math.cos(Psi)
+    tmp10 = tmp1*tmp9
+    tmp11 = tmp1*tmp7
+    tmp12 = tmp3*tmp9
+    tmp13 = tmp5*u
+    tmp14 = (lambda_0*lambda_0)
+    tmp15 = (mu_x*mu_x)
+    tmp16 = (mu_y*mu_y)
+    tmp17 = lambda_0 - mu_z
+    tmp18 = math.sqrt(tmp15 + tmp16 + (tmp17*tmp17) + 1.0/1000000000000000000000000.0)
+    tmp19 = abs(tmp17)
+    tmp20 = tmp18 + tmp19
+    tmp21 = 1.0/(tmp20*tmp20)
+    tmp22 = tmp15*tmp21
+    tmp23 = tmp16*tmp21
+    tmp24 = tmp22 + tmp23
+    tmp25 = 4096.0*tmp22
+    tmp26 = (math.pi*math.pi)
+    tmp27 = 225.0*tmp26
+    tmp28 = tmp22*tmp27 - tmp25 + 4096.0
+    tmp29 = 4096.0*tmp23
+    tmp30 = tmp23*tmp27 - tmp29
+    tmp31 = 1.0/((tmp28 + tmp30))
+    tmp32 = tmp18*tmp31
+    tmp33 = 960.0*math.pi/tmp20
+    tmp34 = mu_x*tmp33
+    tmp35 = mu_y*s_Omega
+    tmp36 = tmp33*tmp35
+    tmp37 = math.pi*Omega
+    tmp38 = (3.0/8.0)*tmp37
+    tmp39 = tmp31*(lambda_0*tmp19/tmp18 + tmp18)
+    tmp40 = (1.0/2.0)*tmp39/(tmp24 + 1.0)
+    tmp41 = lambda_1s*tmp40
+    tmp42 = lambda_0*tmp39
+    tmp43 = lambda_1c*tmp40
+    tmp44 = mu_x*tmp21*tmp35*(225.0*tmp26 - 8192.0)
+    tmp45 = (45.0/16.0)*tmp37
+    tmp46 = -Q_e
+    tmp47 = -Omega + Omega_0
+    tmp48 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp448*tmp450 + tmp448*tmp452  # Phi_dot
-    x_dot[7] = q*tmp451 - r*tmp449  # Theta_dot
-    x_dot[8] = tmp450*tmp454 + tmp452*tmp454  # Psi_dot
-    x_dot[9] = tmp457*tmp461 + v*(-tmp451*tmp455 + tmp456*tmp458) + w*(tmp456*tmp460 + tmp459)  # x_E_dot
-    x_dot[10] = tmp455*tmp461 + v*(tmp456*tmp459 + tmp460) + w*(tmp451*tmp455*tmp456 - tmp458)  # y_E_dot
-    x_dot[11] = tmp449*tmp453*v + tmp451*tmp453*w - tmp456*u  # z_E_dot
-    x_dot[12] = tmp486*(-C_T*(R_over_h*R_over_h)*tmp462/(16.0*tmp462 + 16.0*tmp463 + 16.0*tmp464 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp480*(tmp472 - 1.0) - lambda_1c*tmp480*tmp482 + lambda_1s*tmp480*tmp484)  # lambda_0_dot
-    x_dot[13] = -tmp493*(C_L_aero*s_Omega + tmp484*tmp490 + tmp489*(tmp476 + tmp477) + tmp491*tmp492)  # lambda_1s_dot
-    x_dot[14] = -tmp493*(C_M_aero - tmp482*tmp490 + tmp489*tmp492 + tmp491*(tmp473 + tmp478 + 4096.0))  # lambda_1c_dot
-    x_dot[15] = g_T*tmp486*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
-    x_dot[16] = (-Q_R - Q_T*g_T - tmp494)/I_R  # Omega_dot
-    x_dot[17] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp495*zeta_gov + tmp494)/tau_e  # Q_e_dot
-    x_dot[18] = tmp495  # x_gov_dot
-    x_dot[19] = tmp496*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[20] = tmp496*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[21] = tmp496*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[22] = tmp496*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[6] = p + tmp0*tmp2 + tmp0*tmp4  # Phi_dot
+    x_dot[7] = q*tmp3 - r*tmp1  # Theta_dot
+    x_dot[8] = tmp2*tmp6 + tmp4*tmp6  # Psi_dot
+    x_dot[9] = tmp13*tmp9 + v*(tmp10*tmp8 - tmp3*tmp7) + w*(tmp11 + tmp12*tmp8)  # x_E_dot
+    x_dot[10] = tmp13*tmp7 + v*(tmp11*tmp8 + tmp12) + w*(-tmp10 + tmp3*tmp7*tmp8)  # y_E_dot
+    x_dot[11] = tmp1*tmp5*v + tmp3*tmp5*w - tmp8*u  # z_E_dot
+    x_dot[12] = tmp38*(-C_T*(R_over_h*R_over_h)*tmp14/(16.0*tmp14 + 16.0*tmp15 + 16.0*tmp16 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp32*(tmp24 - 1.0) - lambda_1c*tmp32*tmp34 + lambda_1s*tmp32*tmp36)  # lambda_0_dot
+    x_dot[13] = -tmp45*(C_L_aero*s_Omega + tmp36*tmp42 + tmp41*(tmp28 + tmp29) + tmp43*tmp44)  # lambda_1s_dot
+    x_dot[14] = -tmp45*(C_M_aero - tmp34*tmp42 + tmp41*tmp44 + tmp43*(tmp25 + tmp30 + 4096.0))  # lambda_1c_dot
+    x_dot[15] = g_T*tmp38*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[16] = (-Q_R - Q_T*g_T - tmp46)/I_R  # Omega_dot
+    x_dot[17] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp47*zeta_gov + tmp46)/tau_e  # Q_e_dot
+    x_dot[18] = tmp47  # x_gov_dot
+    x_dot[19] = tmp48*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[20] = tmp48*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[21] = tmp48*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[22] = tmp48*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -2982,7 +4084,6 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
     Phi = state[6]  # roll_attitude [rad]
     Theta = state[7]  # pitch_attitude [rad]
     Psi = state[8]  # heading [rad]
-    z_E = state[11]  # down_position [m]
     lambda_0 = state[12]  # uniform_inflow [1]
     lambda_1s = state[13]  # lateral_inflow [1]
     lambda_1c = state[14]  # longitudinal_inflow [1]
@@ -2998,126 +4099,26 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
     N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
     h_R = params[18]  # hub_height [m]
     x_cg = params[19]  # cg_forward_of_hub [m]
     gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
     N_bT = params[114]  # tail_rotor_blade_count [1]
     c_T = params[115]  # tail_rotor_chord [m]
     a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
     l_T = params[119]  # tail_rotor_arm [m]
     h_T = params[120]  # tail_rotor_height [m]
     k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
     delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     I_R = params[124]  # drivetrain_inertia [kg*m^2]
     tau_e = params[125]  # engine_time_constant [s]
@@ -3127,615 +4128,394 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = 0.0
-    beta_1c_p = 0.0
-    beta_1s_p = 0.0
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp10*(l_T*q + w)
-    mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho_2(
+        state, params,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: K_00, K_01, K_02, K_10, K_11, K_12, ... (12 entries)
+    tmp0 = 1.0/(I_beta)
+    tmp1 = K_beta*tmp0/(Omega*Omega)
+    tmp2 = (R*R*R*R)
+    tmp3 = a_0*c*rho*tmp0*tmp2
+    tmp4 = (1.0/6.0)*tmp3
+    tmp5 = mu_x*tmp4
+    tmp6 = (1.0/8.0)*tmp3
+    tmp7 = mu_y*s_Omega
+    tmp8 = mu_x*tmp7
+    tmp9 = tmp6*tmp8
+    tmp10 = (mu_y*mu_y)
+    tmp11 = (1.0/16.0)*tmp3
+    tmp12 = tmp10*tmp11
+    tmp13 = (mu_x*mu_x)
     tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = 1.0/(I_beta)
-    tmp31 = K_beta*tmp30/(Omega*Omega)
-    tmp32 = (R*R*R*R)
-    tmp33 = a_0*c*rho*tmp30*tmp32
-    tmp34 = (1.0/6.0)*tmp33
-    tmp35 = mu_x*tmp34
-    tmp36 = (1.0/8.0)*tmp33
-    tmp37 = mu_y*s_Omega
-    tmp38 = mu_x*tmp37
-    tmp39 = tmp36*tmp38
-    tmp40 = (mu_y*mu_y)
-    tmp41 = (1.0/16.0)*tmp33
-    tmp42 = tmp40*tmp41
-    tmp43 = (mu_x*mu_x)
-    tmp44 = tmp41*tmp43
-    tmp45 = tmp34*tmp37
-    tmp46 = theta_0*tmp36
-    tmp47 = theta_tw*tmp33
-    tmp48 = mu_x*tmp33
-    tmp49 = (1.0/12.0)*tmp48
-    tmp50 = (1.0/12.0)*tmp47
-    tmp51 = tmp33*tmp37
-    tmp52 = (1.0/12.0)*tmp51
-    tmp53 = p*s_Omega*math.cos(gamma_s)/Omega
-    tmp54 = theta_1c*tmp36
-    tmp55 = (3.0/16.0)*tmp33
-    tmp56 = (1.0/4.0)*tmp51
-    tmp57 = (1.0/3.0)*theta_0
-    tmp58 = (1.0/4.0)*tmp47
-    tmp59 = theta_1s*tmp36
-    tmp60 = (1.0/4.0)*tmp48
-    K_00 = tmp31 + 1.0
+    tmp15 = tmp4*tmp7
+    tmp16 = theta_0*tmp6
+    tmp17 = theta_tw*tmp3
+    tmp18 = mu_x*tmp3
+    tmp19 = (1.0/12.0)*tmp18
+    tmp20 = (1.0/12.0)*tmp17
+    tmp21 = tmp3*tmp7
+    tmp22 = (1.0/12.0)*tmp21
+    tmp23 = p*s_Omega*math.cos(gamma_s)/Omega
+    tmp24 = theta_1c*tmp6
+    tmp25 = (3.0/16.0)*tmp3
+    tmp26 = (1.0/4.0)*tmp21
+    tmp27 = (1.0/3.0)*theta_0
+    tmp28 = (1.0/4.0)*tmp17
+    tmp29 = theta_1s*tmp6
+    tmp30 = (1.0/4.0)*tmp18
+    K_00 = tmp1 + 1.0
     K_01 = 0.0
     K_02 = 0.0
-    K_10 = tmp35
-    K_11 = tmp31 + tmp39
-    K_12 = tmp36 - tmp42 + tmp44
-    K_20 = -tmp45
-    K_21 = (1.0/16.0)*a_0*c*rho*tmp30*tmp32*tmp43 - tmp36 - tmp42
-    K_22 = tmp31 - tmp39
-    f_0 = -lambda_0*tmp34 - lambda_1c*tmp52 - lambda_1s*tmp49 + mu_z*tmp34 + q_bar_h*tmp52 + theta_1c*tmp45 + theta_1s*tmp35 + tmp40*tmp46 + tmp40*tmp50 + tmp43*tmp46 + tmp43*tmp50 + tmp46 + (1.0/10.0)*tmp47 + tmp49*tmp53
-    f_1 = -lambda_0*tmp56 - lambda_1c*tmp36 + mu_z*tmp56 + q_bar_h*tmp36 + theta_1c*tmp40*tmp55 + theta_1c*tmp44 + tmp37*tmp58 + tmp38*tmp59 + tmp51*tmp57 + 2.0*tmp53 + tmp54
-    f_2 = -lambda_0*tmp60 - lambda_1s*tmp36 + mu_x*tmp58 + mu_z*tmp60 - 2.0*q_bar_h + theta_1s*tmp42 + theta_1s*tmp43*tmp55 + tmp36*tmp53 + tmp38*tmp54 + tmp48*tmp57 + tmp59
-    tmp61 = K_11*K_22
-    tmp62 = K_01*K_12
-    tmp63 = K_02*K_21
-    tmp64 = K_12*K_21
-    tmp65 = K_01*K_22
-    tmp66 = K_02*K_11
-    tmp67 = 1.0/((K_00*tmp61 - K_00*tmp64 + K_10*tmp63 - K_10*tmp65 + K_20*tmp62 - K_20*tmp66))
-    tmp68 = K_00*f_2
-    tmp69 = K_20*f_1
-    tmp70 = K_10*f_0
-    beta_0 = tmp67*(f_0*tmp61 - f_0*tmp64 + f_1*tmp63 - f_1*tmp65 + f_2*tmp62 - f_2*tmp66)
-    beta_1c = tmp67*(K_00*K_22*f_1 + K_02*K_10*f_2 - K_02*tmp69 + K_12*K_20*f_0 - K_12*tmp68 - K_22*tmp70)
-    beta_1s = tmp67*(-K_00*K_21*f_1 - K_01*K_10*f_2 + K_01*tmp69 - K_11*K_20*f_0 + K_11*tmp68 + K_21*tmp70)
-    tmp71 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp72 = (1.0/6.0)*tmp71
-    tmp73 = theta_0T*tmp71
-    tmp74 = (1.0/8.0)*tmp73
-    tmp75 = (1.0/4.0)*tmp71
-    tmp76 = mu_yT*s_Omega
-    tmp77 = tmp75*tmp76
-    tmp78 = (1.0/3.0)*tmp73
-    tmp79 = mu_xT*tmp75
-    f_T0 = -lambda_0T*tmp72 + (mu_xT*mu_xT)*tmp74 + (mu_yT*mu_yT)*tmp74 + mu_zT*tmp72 + tmp74
-    f_T1 = -lambda_0T*tmp77 + mu_zT*tmp77 + tmp76*tmp78
-    f_T2 = -lambda_0T*tmp79 + mu_xT*tmp78 + mu_zT*tmp79
-    tmp80 = K_T11*K_T22
-    tmp81 = K_T01*K_T12
-    tmp82 = K_T02*K_T21
-    tmp83 = K_T12*K_T21
-    tmp84 = K_T01*K_T22
-    tmp85 = K_T02*K_T11
-    tmp86 = 1.0/((K_T00*tmp80 - K_T00*tmp83 + K_T10*tmp82 - K_T10*tmp84 + K_T20*tmp81 - K_T20*tmp85))
-    tmp87 = K_T00*f_T2
-    tmp88 = K_T20*f_T1
-    tmp89 = K_T10*f_T0
-    beta_0T = tmp86*(f_T0*tmp80 - f_T0*tmp83 + f_T1*tmp82 - f_T1*tmp84 + f_T2*tmp81 - f_T2*tmp85)
-    beta_1cT = tmp86*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp88 + K_T12*K_T20*f_T0 - K_T12*tmp87 - K_T22*tmp89)
-    beta_1sT = tmp86*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp88 - K_T11*K_T20*f_T0 + K_T11*tmp87 + K_T21*tmp89)
-    tmp90 = 1.0/(math.pi)
-    tmp91 = (1.0/4.0)*tmp90
-    tmp92 = N_b*a_0*c/R
-    tmp93 = tmp91*tmp92
-    tmp94 = tmp90*tmp92
-    tmp95 = (1.0/6.0)*tmp94
-    tmp96 = (1.0/8.0)*tmp94
-    tmp97 = theta_tw*tmp96
-    tmp98 = mu_x*tmp96
-    tmp99 = (mu_x*mu_x)
-    tmp100 = theta_0*tmp93
-    tmp101 = (mu_y*mu_y)
-    tmp102 = mu_y*s_Omega
-    tmp103 = tmp102*tmp96
-    tmp104 = 1.0/(R_T)
-    tmp105 = N_bT*a_0T*c_T*tmp104
-    tmp106 = tmp105*tmp91
-    tmp107 = (mu_xT*mu_xT)
-    tmp108 = (mu_yT*mu_yT)
-    tmp109 = math.tan(delta_3T)
-    tmp110 = beta_0T*tmp109
-    tmp111 = tmp106*tmp110
-    tmp112 = tmp106*tmp109
-    C_T = -beta_0_p*tmp95 - beta_1c_p*tmp103 - beta_1s_p*tmp98 - lambda_0*tmp93 - lambda_1c*tmp103 - lambda_1s*tmp98 + mu_x*theta_1s*tmp93 + mu_z*tmp93 + q_bar_h*tmp103 + theta_0*tmp95 + theta_1c*tmp102*tmp93 + tmp100*tmp101 + tmp100*tmp99 + tmp101*tmp97 + tmp97*tmp99 + tmp97 + p*s_Omega*tmp98*math.cos(gamma_s)/Omega
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp104*tmp90 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp104*tmp107*tmp90 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp104*tmp108*tmp90 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp104*tmp90 - beta_1cT*mu_yT*s_Omega*tmp112 - beta_1sT*mu_xT*tmp112 - lambda_0T*tmp106 - 1.0/6.0*tmp105*tmp110*tmp90 - tmp107*tmp111 - tmp108*tmp111
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp113 = 1.0/(math.pi)
-    tmp114 = 1.0/(R)
-    tmp115 = beta_0*mu_y
-    tmp116 = c*tmp114
-    tmp117 = N_b*tmp116
-    tmp118 = a_0*tmp117
-    tmp119 = tmp113*tmp118
-    tmp120 = (1.0/12.0)*tmp119
-    tmp121 = tmp115*tmp120
-    tmp122 = N_b*beta_1c
-    tmp123 = (1.0/16.0)*tmp113
-    tmp124 = a_0*tmp116
-    tmp125 = tmp123*tmp124
-    tmp126 = tmp122*tmp125
-    tmp127 = tmp118*tmp123
-    tmp128 = s_Omega*tmp127
-    tmp129 = theta_1s*tmp128
-    tmp130 = (mu_x*mu_x)
-    tmp131 = (1.0/6.0)*theta_0
-    tmp132 = tmp119*tmp131
-    tmp133 = mu_x*s_Omega
-    tmp134 = (1.0/8.0)*tmp113
-    tmp135 = tmp118*tmp134
-    tmp136 = mu_x*tmp135
-    tmp137 = s_Omega*tmp136
-    tmp138 = N_b*beta_1s
-    tmp139 = mu_x*mu_y
-    tmp140 = theta_1c*tmp127
-    tmp141 = 1.0/(Omega)
-    tmp142 = math.cos(gamma_s)
-    tmp143 = p*tmp141*tmp142
-    tmp144 = (mu_y*mu_y)
-    tmp145 = (1.0/32.0)*tmp144
-    tmp146 = tmp113*tmp124
-    tmp147 = tmp122*tmp146
-    tmp148 = s_Omega*tmp147
-    tmp149 = theta_1s*tmp119
-    tmp150 = s_Omega*tmp149
-    tmp151 = (3.0/32.0)*tmp130
-    tmp152 = q_bar_h*tmp118
-    tmp153 = tmp123*tmp152
-    tmp154 = tmp138*tmp146
-    tmp155 = tmp145*tmp154
-    tmp156 = theta_1c*tmp119
-    tmp157 = (1.0/32.0)*tmp130
-    tmp158 = (3.0/32.0)*tmp144
-    tmp159 = mu_y*s_Omega
-    tmp160 = mu_y*tmp135
-    tmp161 = s_Omega*tmp160
-    tmp162 = mu_z*tmp161
-    tmp163 = (1.0/4.0)*tmp113
-    tmp164 = delta*tmp117*tmp163
-    tmp165 = (3.0/8.0)*tmp147
-    tmp166 = tmp118*tmp163
-    tmp167 = lambda_0*tmp166
-    tmp168 = beta_0_p*tmp119
-    tmp169 = (1.0/6.0)*tmp168
-    tmp170 = tmp122*tmp124
-    tmp171 = tmp134*tmp170
-    tmp172 = theta_tw*tmp171
-    tmp173 = theta_1s*tmp135
-    tmp174 = mu_z*tmp173
-    tmp175 = (1.0/12.0)*beta_0
-    tmp176 = tmp113*tmp152
-    tmp177 = beta_0*tmp120
-    tmp178 = tmp163*tmp170
-    tmp179 = mu_z*tmp166
-    tmp180 = (beta_0*beta_0)
-    tmp181 = (beta_1c*beta_1c)
-    tmp182 = beta_0_p*tmp120
-    tmp183 = theta_0*tmp120
-    tmp184 = theta_tw*tmp127
-    tmp185 = beta_0*tmp144
-    tmp186 = (1.0/2.0)*tmp154
-    tmp187 = theta_1c*tmp166
-    tmp188 = theta_0*tmp178
-    tmp189 = mu_x*theta_0
-    tmp190 = mu_x*theta_1s
-    tmp191 = theta_tw*tmp136
-    tmp192 = (1.0/32.0)*mu_x
-    tmp193 = tmp147*tmp192
-    tmp194 = tmp154*tmp192
-    tmp195 = beta_0_p*theta_0
-    tmp196 = theta_tw*tmp182
-    tmp197 = tmp156*tmp192
-    tmp198 = beta_1s_p*tmp149
-    tmp199 = (3.0/32.0)*mu_x
-    tmp200 = lambda_1s*tmp149
-    tmp201 = (5.0/32.0)*tmp148
-    tmp202 = s_Omega*tmp115
-    tmp203 = mu_z*tmp119
-    tmp204 = (3.0/4.0)*tmp203
-    tmp205 = (3.0/8.0)*tmp202
-    tmp206 = s_Omega*theta_tw
-    tmp207 = tmp115*tmp166
-    tmp208 = s_Omega*tmp138
-    tmp209 = tmp124*tmp208
-    tmp210 = tmp134*tmp209
-    tmp211 = (1.0/32.0)*tmp159
-    tmp212 = beta_1c_p*mu_y
-    tmp213 = (1.0/32.0)*tmp150
-    tmp214 = tmp156*tmp211
-    tmp215 = lambda_1c*mu_y
-    tmp216 = lambda_0*s_Omega
-    tmp217 = tmp115*tmp119
-    tmp218 = tmp146*tmp208
-    tmp219 = (7.0/32.0)*mu_y
-    tmp220 = tmp133*tmp147
-    tmp221 = tmp143*tmp154
-    tmp222 = tmp163*tmp209
-    tmp223 = theta_0*tmp222
-    tmp224 = s_Omega*tmp179
-    tmp225 = theta_tw*tmp210
-    tmp226 = s_Omega*tmp183
-    tmp227 = theta_tw*tmp128*tmp143
-    tmp228 = (1.0/32.0)*mu_y
-    tmp229 = (beta_1s*beta_1s)
-    tmp230 = (1.0/6.0)*beta_0_p
-    tmp231 = tmp124*tmp138
-    tmp232 = tmp134*tmp231
-    tmp233 = tmp147*tmp228
-    tmp234 = (1.0/32.0)*tmp154
-    tmp235 = (3.0/32.0)*tmp156
-    tmp236 = mu_x*tmp115
-    tmp237 = beta_0*tmp133
-    tmp238 = s_Omega*theta_1s
-    tmp239 = tmp150*tmp192
-    tmp240 = (1.0/32.0)*tmp133*tmp156
-    tmp241 = beta_0*tmp119
-    tmp242 = tmp135*tmp180
-    tmp243 = tmp119*tmp181
-    tmp244 = tmp119*tmp229
-    tmp245 = (1.0/6.0)*mu_x
-    tmp246 = tmp241*tmp245
-    tmp247 = (1.0/2.0)*K_beta
-    tmp248 = 1.0/(R_T)
-    tmp249 = (mu_xT*mu_xT)
-    tmp250 = (mu_yT*mu_yT)
-    tmp251 = N_bT*c_T*tmp248
-    tmp252 = a_0T*tmp251
-    tmp253 = tmp163*tmp252
-    tmp254 = (beta_1cT*beta_1cT)
-    tmp255 = tmp123*tmp252
-    tmp256 = tmp254*tmp255
-    tmp257 = (beta_1sT*beta_1sT)
-    tmp258 = tmp113*tmp252
-    tmp259 = a_0T*tmp134*tmp251
-    tmp260 = (beta_0T*beta_0T)*tmp259
-    tmp261 = (1.0/32.0)*tmp258
-    tmp262 = (3.0/32.0)*tmp258
-    tmp263 = math.tan(delta_3T)
-    tmp264 = lambda_0T*mu_xT
-    tmp265 = (1.0/6.0)*beta_0T
-    tmp266 = tmp258*tmp265
-    tmp267 = mu_yT*s_Omega
-    tmp268 = beta_1cT*tmp267
-    tmp269 = beta_1sT*tmp263
-    tmp270 = mu_xT*tmp263
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp113*tmp114 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp113*tmp114*tmp130 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp113*tmp114 - mu_z*tmp137 - s_Omega*tmp126 - theta_tw*tmp137 - tmp121 - tmp125*tmp138*tmp139 - tmp127*tmp143 - tmp129 - tmp132*tmp133 - tmp139*tmp140 - tmp145*tmp148 - tmp145*tmp150 - tmp150*tmp151
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp113*tmp114 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp113*tmp114 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp113*tmp114*tmp130 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp113*tmp114 - theta_tw*tmp161 - tmp129*tmp139 - tmp132*tmp159 - tmp140 - tmp153 - tmp155 - tmp156*tmp157 - tmp156*tmp158 - tmp162
-    C_H = beta_0_p*tmp178 + beta_1c_p*tmp177 - beta_1c_p*tmp194 + beta_1c_p*tmp197 - beta_1s*tmp159*tmp171 - beta_1s_p*tmp167 - beta_1s_p*tmp169 + beta_1s_p*tmp179 + beta_1s_p*tmp183 + beta_1s_p*tmp184 - beta_1s_p*tmp193 + beta_1s_p*tmp214 + beta_1s_p*tmp218*tmp219 + lambda_0*tmp165 + lambda_0*tmp173 + lambda_0*tmp191 + lambda_1c*tmp177 - lambda_1c*tmp194 + lambda_1c*tmp197 - lambda_1s*tmp167 - lambda_1s*tmp169 + lambda_1s*tmp179 + lambda_1s*tmp183 + lambda_1s*tmp184 - lambda_1s*tmp193 + lambda_1s*tmp214 + lambda_1s*tmp218*tmp219 + mu_x*tmp164 + mu_x*tmp196 - mu_y*q_bar_h*tmp201 - mu_y*theta_1s*tmp210 - mu_z*tmp165 - mu_z*tmp191 + q_bar_h*tmp194 + s_Omega*tmp143*tmp167 + s_Omega*tmp143*tmp169 - theta_0*tmp119*tmp205 - theta_1c*tmp159*tmp178 - theta_1c*tmp176*tmp192 - theta_1c*tmp177 - theta_1s*tmp133*tmp207 - theta_1s*tmp176*tmp211 + theta_1s*tmp182 + (1.0/2.0)*tmp115*tmp220 - tmp131*tmp147 + tmp136*tmp180 + tmp136*tmp181 + tmp136*tmp195 - tmp139*tmp223 - tmp139*tmp225 - tmp143*tmp150*tmp199 - tmp143*tmp156*tmp228 + (1.0/32.0)*tmp143*tmp220 - tmp143*tmp224 - tmp143*tmp226 - tmp144*tmp172 - tmp144*tmp188 + tmp154*tmp175 + tmp167*tmp189 + tmp168*tmp205 - tmp171*tmp190 - tmp172 - tmp174 - tmp175*tmp176 - tmp179*tmp189 - tmp185*tmp186 - tmp185*tmp187 + tmp198*tmp199 + tmp199*tmp200 + tmp201*tmp212 + tmp201*tmp215 - tmp202*tmp204 - tmp206*tmp207 + tmp212*tmp213 + tmp213*tmp215 + (3.0/4.0)*tmp216*tmp217 - tmp219*tmp221 - tmp227
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp113*tmp114 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp113*tmp114*tmp130 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp113*tmp114 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp113*tmp114 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp113*tmp114 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp113*tmp114 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp113*tmp114 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp113*tmp114 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp113*tmp114 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp113*tmp114 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p*s_Omega*tmp113*tmp114*tmp141*tmp142 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp113*tmp114 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp113*tmp114 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp113*tmp114 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp113*tmp114 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp113*tmp114 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp113*tmp114 + (1.0/32.0)*N_b*a_0*c*mu_x*p*theta_1c*tmp113*tmp114*tmp141*tmp142 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp113*tmp114 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp113*tmp114 + (1.0/32.0)*N_b*a_0*c*mu_y*p*s_Omega*theta_1s*tmp113*tmp114*tmp141*tmp142 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp113*tmp114 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp113*tmp114 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp113*tmp114 - beta_0*tmp130*tmp166*tmp238 - beta_1c_p*tmp127*tmp206 - beta_1c_p*tmp224 - beta_1c_p*tmp226 - beta_1c_p*tmp239 - beta_1s_p*tmp233 - beta_1s_p*tmp240 - lambda_0*theta_tw*tmp160 - lambda_1c*tmp127*tmp206 - lambda_1c*tmp224 - lambda_1c*tmp226 - lambda_1c*tmp239 - lambda_1s*tmp233 - lambda_1s*tmp240 - 5.0/32.0*mu_x*tmp221 - mu_y*theta_0*tmp167 - mu_y*theta_1c*tmp232 - mu_y*tmp164 - mu_y*tmp196 - 3.0/8.0*mu_z*tmp218 - 7.0/32.0*q_bar_h*tmp220 - s_Omega*theta_1c*tmp182 - s_Omega*theta_1s*tmp177 - s_Omega*tmp176*tmp230 - 3.0/8.0*theta_0*tmp133*tmp241 - theta_1c*tmp133*tmp171 - theta_1c*tmp135*tmp216 - theta_tw*tmp166*tmp237 - tmp130*tmp223 - tmp130*tmp225 - tmp131*tmp218 - tmp139*tmp172 - tmp139*tmp188 - tmp143*tmp177 - tmp148*tmp175 - tmp152*tmp163*tmp216 - tmp160*tmp180 - tmp160*tmp195 - tmp160*tmp229 - tmp186*tmp236 - tmp187*tmp236 - tmp190*tmp222 - tmp198*tmp228 - tmp200*tmp228 - tmp204*tmp237 - tmp212*tmp234 - tmp212*tmp235 - tmp215*tmp234 - tmp215*tmp235 - tmp225
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp113*tmp114 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp113*tmp114 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp113*tmp114 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp113*tmp114 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp113*tmp114 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp113*tmp114 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp113*tmp114 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp113*tmp114 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp113*tmp114 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp113*tmp114 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp113*tmp114*tmp130 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp113*tmp114 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp113*tmp114 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp113*tmp114*tmp130 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp113*tmp114 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p*s_Omega*tmp113*tmp114*tmp141*tmp142 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp113*tmp114 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp113*tmp114 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp113*tmp114 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp113*tmp114 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp113*tmp114 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp113*tmp114 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p*s_Omega*tmp113*tmp114*tmp141*tmp142 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp113*tmp114 + (1.0/8.0)*N_b*c*delta*tmp113*tmp114*tmp130 + (1.0/8.0)*N_b*c*delta*tmp113*tmp114*tmp144 + (1.0/8.0)*N_b*c*delta*tmp113*tmp114 - beta_0*tmp154*tmp245 - (beta_0_p*beta_0_p)*tmp135 - (beta_1c_p*beta_1c_p)*tmp127 - beta_1c_p*lambda_1c*tmp135 - beta_1c_p*tmp134*tmp231 - beta_1c_p*tmp246 - (beta_1s_p*beta_1s_p)*tmp127 - beta_1s_p*lambda_1s*tmp135 - (lambda_0*lambda_0)*tmp166 - lambda_0*mu_x*tmp178 - 1.0/3.0*lambda_0*tmp168 - (lambda_1c*lambda_1c)*tmp127 - lambda_1c*tmp232 - lambda_1c*tmp246 - (lambda_1s*lambda_1s)*tmp127 - mu_x*tmp147*tmp230 - mu_x*tmp174 - mu_x*tmp227 - mu_y*mu_z*tmp222 - (mu_z*mu_z)*tmp166 - mu_z*theta_tw*tmp135 - (q_bar_h*q_bar_h)*tmp127 - s_Omega*tmp143*tmp171 - 1.0/12.0*theta_0*tmp159*tmp176 - theta_1c*tmp153 - theta_1c*tmp155 - theta_1c*tmp162 - theta_1s*tmp125*tmp139*tmp208 - theta_1s*tmp126 - theta_1s*tmp145*tmp147 - theta_tw*tmp153*tmp159 - 1.0/6.0*tmp115*tmp148 - tmp121*tmp238 - tmp127*tmp181 - tmp127*tmp229 - tmp129*tmp143 - tmp130*tmp242 - tmp131*tmp203 - tmp133*tmp143*tmp183 - 1.0/6.0*tmp143*tmp217 - tmp144*tmp242 - tmp145*tmp243 - tmp151*tmp243 - tmp157*tmp244 - tmp158*tmp244 - (p*p)*tmp127*(tmp142*tmp142)/(Omega*Omega)
-    L_h = -tmp208*tmp247
-    M_h = -tmp122*tmp247
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp113*tmp248*tmp263 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp113*tmp248*tmp263 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp113*tmp248 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp113*tmp248*tmp250*tmp263 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp113*tmp248 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp113*tmp248*tmp263 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp113*tmp248 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp113*tmp248*tmp263 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp113*tmp248 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp113*tmp248 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp113*tmp248*tmp257*tmp263 + (1.0/8.0)*N_bT*c_T*delta_T*tmp113*tmp248*tmp249 + (1.0/8.0)*N_bT*c_T*delta_T*tmp113*tmp248*tmp250 + (1.0/8.0)*N_bT*c_T*delta_T*tmp113*tmp248 - 1.0/12.0*beta_0T*beta_1cT*tmp258*tmp270 - beta_1cT*tmp249*tmp255*tmp269 - beta_1cT*tmp253*tmp264 - beta_1sT*mu_xT*tmp266 - beta_1sT*mu_zT*tmp253*tmp267 - (lambda_0T*lambda_0T)*tmp253 - lambda_0T*tmp258*tmp263*tmp265 - lambda_0T*tmp259*tmp263*tmp268 - (mu_zT*mu_zT)*tmp253 - 1.0/6.0*mu_zT*theta_0T*tmp258 - tmp249*tmp254*tmp262 - tmp249*tmp257*tmp261 - tmp249*tmp260 - tmp250*tmp254*tmp261 - tmp250*tmp257*tmp262 - tmp250*tmp260 - tmp255*tmp257 - tmp256*tmp267*tmp270 - tmp256 - tmp259*tmp264*tmp269 - tmp266*tmp268
-    tmp271 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp271
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp271
-    L_hb = L_h*math.cos(gamma_s)
-    M_hb = M_h
-    N_hb = L_h*math.sin(gamma_s)
-    tmp272 = math.sin(gamma_s)
-    tmp273 = lambda_0 - mu_z
-    tmp274 = tmp273**8.0
-    tmp275 = Omega*R*lambda_0*tmp274
-    tmp276 = tmp272*tmp275
-    tmp277 = math.cos(gamma_s)
-    tmp278 = h_R*tmp277 - tmp272*x_cg
-    tmp279 = 1.0/(R)
-    tmp280 = mu_x*tmp279
-    tmp281 = tmp273*tmp279
-    tmp282 = (mu_y*mu_y)/(R*R)
-    tmp283 = tmp274 + 1.0e-40
-    tmp284 = k_f/(tmp283 + (((tmp278*tmp278)*tmp282 + ((tmp278*tmp280 + tmp281*(h_R*tmp272 + tmp277*x_cg))*(tmp278*tmp280 + tmp281*(h_R*tmp272 + tmp277*x_cg))))*((tmp278*tmp278)*tmp282 + ((tmp278*tmp280 + tmp281*(h_R*tmp272 + tmp277*x_cg))*(tmp278*tmp280 + tmp281*(h_R*tmp272 + tmp277*x_cg))))*((tmp278*tmp278)*tmp282 + ((tmp278*tmp280 + tmp281*(h_R*tmp272 + tmp277*x_cg))*(tmp278*tmp280 + tmp281*(h_R*tmp272 + tmp277*x_cg))))*((tmp278*tmp278)*tmp282 + ((tmp278*tmp280 + tmp281*(h_R*tmp272 + tmp277*x_cg))*(tmp278*tmp280 + tmp281*(h_R*tmp272 + tmp277*x_cg))))))
-    tmp285 = tmp276*tmp284 + u
-    tmp286 = tmp285*abs(tmp285)
-    tmp287 = X_f0*tmp286
-    tmp288 = (v*v)
-    tmp289 = tmp275*tmp277
-    tmp290 = tmp284*tmp289 - w
-    tmp291 = -tmp290
-    tmp292 = (tmp285*tmp285) + (tmp291*tmp291)
-    tmp293 = tmp288 + tmp292
-    tmp294 = math.sqrt(tmp292 + math.exp(-tmp292))
-    tmp295 = 0.76604444311897801*tmp294
-    tmp296 = math.atan2(tmp291, ((tmp285) if (tmp285 > tmp295) else (tmp295)))
-    tmp297 = (tmp296*tmp296)
-    tmp298 = (tmp296*tmp296*tmp296)
-    tmp299 = 1.0/(tmp294)
-    tmp300 = tmp285*tmp299
-    tmp301 = 5.7587704831436314*tmp300 - 4.411474127809771
-    tmp302 = tmp293 + math.exp(-tmp293)
-    tmp303 = tmp288/tmp302
-    tmp304 = 1.3949308436346985 - 3.3761185149839424*tmp303
-    tmp305 = ((1.0) if (tmp300 >= 0.93969262078590843) else (0.0) if (tmp300 <= 0.76604444311897801) else ((tmp301*tmp301*tmp301)*(-86.38155724715447*tmp300 + 6.0*(tmp301*tmp301) + 76.172111917146566)))*((1.0) if (tmp303 <= 0.11697777844051097) else (0.0) if (tmp303 >= 0.41317591116653473) else ((tmp304*tmp304*tmp304)*(50.641777724759135*tmp303 + 6.0*(tmp304*tmp304) - 10.923962654520478)))
-    tmp306 = 1.0/(V_ref_f*V_ref_f)
-    tmp307 = 1.0/(rho_ref_f)
-    tmp308 = rho*tmp306*tmp307
-    tmp309 = tmp308*(tmp287 + tmp305*(-tmp287 + tmp293*(X_f0 + X_f1*tmp296 + X_f2*tmp297 + X_f3*tmp298)))
-    tmp310 = X_ftp00*tmp286
-    tmp311 = (1.0/9.0)*math.pi
-    tmp312 = 1.0/(math.pi)
-    tmp313 = 36.0*tmp312
-    tmp314 = tmp313*(tmp296 + tmp311)
-    tmp315 = 0.2679491924311227*tmp300
-    tmp316 = tmp291*tmp299
-    tmp317 = -tmp316
-    tmp318 = (tmp315 < tmp317)
-    tmp319 = (1.0/12.0)*math.pi
-    tmp320 = tmp313*(tmp296 + tmp319)
-    tmp321 = 0.17632698070846498*tmp300
-    tmp322 = (tmp321 < tmp317)
-    tmp323 = (1.0/18.0)*math.pi
-    tmp324 = tmp313*(tmp296 + tmp323)
-    tmp325 = 0.087488663525924007*tmp300
-    tmp326 = (tmp325 < tmp317)
-    tmp327 = (1.0/36.0)*math.pi
-    tmp328 = tmp313*(tmp296 + tmp327)
-    tmp329 = (tmp316 < 0.0)
-    tmp330 = tmp296*tmp313
-    tmp331 = (tmp325 > tmp316)
-    tmp332 = -tmp327
-    tmp333 = tmp313*(tmp296 + tmp332)
-    tmp334 = (tmp321 > tmp316)
-    tmp335 = -tmp323
-    tmp336 = tmp313*(tmp296 + tmp335)
-    tmp337 = (tmp315 > tmp316)
-    tmp338 = -tmp319
-    tmp339 = tmp313*(tmp296 + tmp338)
-    tmp340 = v/math.sqrt(tmp302)
-    tmp341 = math.asin(((-0.64278760968653925) if (tmp340 < -0.64278760968653925) else (0.64278760968653925) if (tmp340 > 0.64278760968653925) else (tmp340)))
-    tmp342 = (tmp341*tmp341)
-    tmp343 = (tmp341*tmp341*tmp341)
-    tmp344 = Y_f90*v*abs(v)
-    tmp345 = -tmp344
-    tmp346 = tmp285*v
-    tmp347 = Y_f0*tmp286 + Y_f1*tmp346 + tmp345
-    tmp348 = tmp308*(tmp305*(tmp293*(Y_f0 + Y_f1*tmp341 + Y_f2*tmp342 + Y_f3*tmp343) - tmp347) + tmp347)
-    tmp349 = Y_ftp00*tmp286
-    tmp350 = tmp313*(tmp311 + tmp341)
-    tmp351 = (tmp340 < -0.25881904510252074)
-    tmp352 = tmp313*(tmp319 + tmp341)
-    tmp353 = (tmp340 < -0.17364817766693033)
-    tmp354 = tmp313*(tmp323 + tmp341)
-    tmp355 = (tmp340 < -0.087155742747658166)
-    tmp356 = tmp313*(tmp327 + tmp341)
-    tmp357 = (tmp340 < 0.0)
-    tmp358 = -Y_ftp05
-    tmp359 = tmp313*tmp341
-    tmp360 = (tmp340 < 0.087155742747658166)
-    tmp361 = tmp313*(tmp332 + tmp341)
-    tmp362 = (tmp340 < 0.17364817766693033)
-    tmp363 = tmp313*(tmp335 + tmp341)
-    tmp364 = (tmp340 < 0.25881904510252074)
-    tmp365 = tmp313*(tmp338 + tmp341)
-    tmp366 = 18.0*tmp312
-    tmp367 = tmp346*tmp366
-    tmp368 = tmp367*(-Y_ftm05 - tmp358)
-    tmp369 = Z_f90*tmp291*abs(tmp290)
-    tmp370 = -tmp369
-    tmp371 = tmp285*tmp291
-    tmp372 = Z_f0*tmp286 + Z_f1*tmp371 + tmp370
-    tmp373 = tmp308*(tmp305*(tmp293*(Z_f0 + Z_f1*tmp296 + Z_f2*tmp297 + Z_f3*tmp298) - tmp372) + tmp372)
-    tmp374 = Z_ftp00*tmp286
-    tmp375 = -Z_ftp05
-    tmp376 = tmp366*tmp371
-    tmp377 = tmp376*(-Z_ftm05 - tmp375)
-    tmp378 = tmp369*x_fp
-    tmp379 = M_f0*tmp286 + M_f1*tmp371 + tmp378
-    tmp380 = tmp308*(tmp305*(tmp293*(M_f0 + M_f1*tmp296 + M_f2*tmp297 + M_f3*tmp298) - tmp379) + tmp379)
-    tmp381 = -M_ftp05
-    tmp382 = M_ftp00*tmp286 + tmp376*(-M_ftm05 - tmp381) + tmp378
-    tmp383 = -tmp344*x_fs
-    tmp384 = N_f0*tmp286 + N_f1*tmp346 + tmp383
-    tmp385 = tmp308*(tmp305*(tmp293*(N_f0 + N_f1*tmp341 + N_f2*tmp342 + N_f3*tmp343) - tmp384) + tmp384)
-    tmp386 = -N_ftp05
-    tmp387 = N_ftp00*tmp286 + tmp367*(-N_ftm05 - tmp386) + tmp383
-    tmp388 = h_R - h_tp
-    tmp389 = -l_tp + x_cg
-    tmp390 = -tmp272*tmp389 + tmp277*tmp388
-    tmp391 = k_tp/(tmp283 + ((tmp282*(tmp390*tmp390) + ((tmp280*tmp390 + tmp281*(tmp272*tmp388 + tmp277*tmp389))*(tmp280*tmp390 + tmp281*(tmp272*tmp388 + tmp277*tmp389))))*(tmp282*(tmp390*tmp390) + ((tmp280*tmp390 + tmp281*(tmp272*tmp388 + tmp277*tmp389))*(tmp280*tmp390 + tmp281*(tmp272*tmp388 + tmp277*tmp389))))*(tmp282*(tmp390*tmp390) + ((tmp280*tmp390 + tmp281*(tmp272*tmp388 + tmp277*tmp389))*(tmp280*tmp390 + tmp281*(tmp272*tmp388 + tmp277*tmp389))))*(tmp282*(tmp390*tmp390) + ((tmp280*tmp390 + tmp281*(tmp272*tmp388 + tmp277*tmp389))*(tmp280*tmp390 + tmp281*(tmp272*tmp388 + tmp277*tmp389))))))
-    tmp392 = -h_tp*q + tmp276*tmp391 + u
-    tmp393 = l_tp*q - tmp289*tmp391 + w
-    tmp394 = math.sin(alpha_0tp)
-    tmp395 = math.cos(alpha_0tp)
-    tmp396 = tmp392*tmp394 + tmp393*tmp395
-    tmp397 = tmp392*tmp395 - tmp393*tmp394
-    tmp398 = (tmp396*tmp396) + (tmp397*tmp397)
-    tmp399 = math.sqrt(tmp398 + math.exp(-tmp398))
-    tmp400 = 0.76604444311897801*tmp399
-    tmp401 = math.atan2(tmp396, ((tmp397) if (tmp397 > tmp400) else (tmp400)))
-    tmp402 = 1.0/(tmp399)
-    tmp403 = C_Ntp*tmp396*tmp402
-    tmp404 = tmp397*tmp402
-    tmp405 = 5.7587704831436314*tmp404 - 4.411474127809771
-    tmp406 = (1.0/2.0)*rho
-    tmp407 = S_tp*tmp406*((tmp392*tmp392) + (tmp393*tmp393))*(tmp403 + (a_tp*(c_tp3*(tmp401*tmp401*tmp401) + tmp401) - tmp403)*((1.0) if (tmp404 >= 0.93969262078590843) else (0.0) if (tmp404 <= 0.76604444311897801) else ((tmp405*tmp405*tmp405)*(-86.38155724715447*tmp404 + 6.0*(tmp405*tmp405) + 76.172111917146566))))
-    tmp408 = -h_fn*q + u
-    tmp409 = h_fn*p - l_fn*r + v
-    tmp410 = math.sin(beta_0fn)
-    tmp411 = math.cos(beta_0fn)
-    tmp412 = tmp408*tmp410 + tmp409*tmp411
-    tmp413 = tmp408*tmp411 - tmp409*tmp410
-    tmp414 = (tmp412*tmp412) + (tmp413*tmp413)
-    tmp415 = math.sqrt(tmp414 + math.exp(-tmp414))
-    tmp416 = 0.76604444311897801*tmp415
-    tmp417 = math.atan2(tmp412, ((tmp413) if (tmp413 > tmp416) else (tmp416)))
-    tmp418 = 1.0/(tmp415)
-    tmp419 = C_Nfn*tmp412*tmp418
-    tmp420 = tmp413*tmp418
-    tmp421 = 5.7587704831436314*tmp420 - 4.411474127809771
-    tmp422 = S_fn*tmp406*((tmp408*tmp408) + (tmp409*tmp409))*(tmp419 + (a_fn*(c_fn3*(tmp417*tmp417*tmp417) + tmp417) - tmp419)*((1.0) if (tmp420 >= 0.93969262078590843) else (0.0) if (tmp420 <= 0.76604444311897801) else ((tmp421*tmp421*tmp421)*(-86.38155724715447*tmp420 + 6.0*(tmp421*tmp421) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp306*tmp307*(tmp305*(tmp293*((X_ftm20 + tmp314*(X_ftm15 - X_ftm20)) if tmp318 else (X_ftm15 + tmp320*(X_ftm10 - X_ftm15)) if tmp322 else (X_ftm10 + tmp324*(X_ftm05 - X_ftm10)) if tmp326 else (X_ftm05 + tmp328*(-X_ftm05 + X_ftp00)) if tmp329 else (X_ftp00 + tmp330*(-X_ftp00 + X_ftp05)) if tmp331 else (X_ftp05 + tmp333*(-X_ftp05 + X_ftp10)) if tmp334 else (X_ftp10 + tmp336*(-X_ftp10 + X_ftp15)) if tmp337 else (X_ftp15 + tmp339*(-X_ftp15 + X_ftp20))) - tmp310) + tmp310) - tmp309) + tmp309
-    Y_fuselage = s_ft*(rho*tmp306*tmp307*(tmp305*(tmp293*((Y_ftm20 + tmp350*(Y_ftm15 - Y_ftm20)) if tmp351 else (Y_ftm15 + tmp352*(Y_ftm10 - Y_ftm15)) if tmp353 else (Y_ftm10 + tmp354*(Y_ftm05 - Y_ftm10)) if tmp355 else (Y_ftm05 + tmp356*(-Y_ftm05 + Y_ftp00)) if tmp357 else (Y_ftp00 + tmp359*(-Y_ftp00 - tmp358)) if tmp360 else (Y_ftp05 + tmp361*(-Y_ftp05 + Y_ftp10)) if tmp362 else (Y_ftp10 + tmp363*(-Y_ftp10 + Y_ftp15)) if tmp364 else (Y_ftp15 + tmp365*(-Y_ftp15 + Y_ftp20))) + tmp344 - tmp349 - tmp368) + tmp345 + tmp349 + tmp368) - tmp348) + tmp348
-    Z_fuselage = s_ft*(rho*tmp306*tmp307*(tmp305*(tmp293*((Z_ftm20 + tmp314*(Z_ftm15 - Z_ftm20)) if tmp318 else (Z_ftm15 + tmp320*(Z_ftm10 - Z_ftm15)) if tmp322 else (Z_ftm10 + tmp324*(Z_ftm05 - Z_ftm10)) if tmp326 else (Z_ftm05 + tmp328*(-Z_ftm05 + Z_ftp00)) if tmp329 else (Z_ftp00 + tmp330*(-Z_ftp00 - tmp375)) if tmp331 else (Z_ftp05 + tmp333*(-Z_ftp05 + Z_ftp10)) if tmp334 else (Z_ftp10 + tmp336*(-Z_ftp10 + Z_ftp15)) if tmp337 else (Z_ftp15 + tmp339*(-Z_ftp15 + Z_ftp20))) + tmp369 - tmp374 - tmp377) + tmp370 + tmp374 + tmp377) - tmp373) + tmp373
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp306*tmp307*(tmp305*(tmp293*((M_ftm20 + tmp314*(M_ftm15 - M_ftm20)) if tmp318 else (M_ftm15 + tmp320*(M_ftm10 - M_ftm15)) if tmp322 else (M_ftm10 + tmp324*(M_ftm05 - M_ftm10)) if tmp326 else (M_ftm05 + tmp328*(-M_ftm05 + M_ftp00)) if tmp329 else (M_ftp00 + tmp330*(-M_ftp00 - tmp381)) if tmp331 else (M_ftp05 + tmp333*(-M_ftp05 + M_ftp10)) if tmp334 else (M_ftp10 + tmp336*(-M_ftp10 + M_ftp15)) if tmp337 else (M_ftp15 + tmp339*(-M_ftp15 + M_ftp20))) - tmp382) + tmp382) - tmp380) + tmp380
-    N_fuselage = s_ft*(rho*tmp306*tmp307*(tmp305*(tmp293*((N_ftm20 + tmp350*(N_ftm15 - N_ftm20)) if tmp351 else (N_ftm15 + tmp352*(N_ftm10 - N_ftm15)) if tmp353 else (N_ftm10 + tmp354*(N_ftm05 - N_ftm10)) if tmp355 else (N_ftm05 + tmp356*(-N_ftm05 + N_ftp00)) if tmp357 else (N_ftp00 + tmp359*(-N_ftp00 - tmp386)) if tmp360 else (N_ftp05 + tmp361*(-N_ftp05 + N_ftp10)) if tmp362 else (N_ftp10 + tmp363*(-N_ftp10 + N_ftp15)) if tmp364 else (N_ftp15 + tmp365*(-N_ftp15 + N_ftp20))) - tmp387) + tmp387) - tmp385) + tmp385
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp407
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp407
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp422
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp422
-    M_fin = 0.0
-    N_fin = l_fn*tmp422
-    tmp423 = math.sin(gamma_s)
-    tmp424 = math.pi*(Omega*Omega)*rho
-    tmp425 = (R*R*R*R)*tmp424
-    tmp426 = C_T*tmp425
-    tmp427 = math.cos(gamma_s)
-    tmp428 = 1.0/(math.pi)
-    tmp429 = 1.0/(R)
-    tmp430 = tmp425*(-C_T*beta_1c + (1.0/4.0)*N_b*c*delta*mu_x*tmp428*tmp429)
-    tmp431 = tmp423*tmp426 - tmp427*tmp430
-    tmp432 = tmp425*(-C_T*beta_1s*s_Omega - 1.0/4.0*N_b*c*delta*mu_y*tmp428*tmp429)
-    tmp433 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp424*(1.0 - k_fin)
-    tmp434 = tmp426*tmp427
-    tmp435 = tmp423*tmp430
-    tmp436 = s_Omega*(-Q_T*g_T + Q_e)
-    X = X_fin + X_fuselage + X_tailplane + tmp431
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp432 + tmp433
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp434 - tmp435
-    L = L_fin + L_fuselage + L_h + L_tailplane + h_R*tmp432 + h_T*tmp433 - tmp423*tmp436
-    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*tmp431 + x_cg*(-tmp434 - tmp435)
-    N = N_fin + N_fuselage + N_tailplane - l_T*tmp433 + tmp427*tmp436 - tmp432*x_cg
-    tmp437 = 1.0/(M_a)
-    tmp438 = g*math.cos(Theta)
-    tmp439 = (I_xz*I_xz)
-    tmp440 = 1.0/((I_xx*I_zz - tmp439))
-    tmp441 = q*r
-    tmp442 = p*q
-    tmp443 = I_xz*tmp442
-    tmp444 = I_yy*tmp441
-    tmp445 = I_xz*tmp441
-    u_dot = X*tmp437 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp437 + p*w - r*u + tmp438*math.sin(Phi)
-    w_dot = Z*tmp437 - p*v + q*u + tmp438*math.cos(Phi)
-    p_dot = tmp440*(I_xx*tmp443 + I_xz*N - I_yy*tmp443 - (I_zz*I_zz)*tmp441 + I_zz*L + I_zz*tmp443 + I_zz*tmp444 - tmp439*tmp441)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp440*((I_xx*I_xx)*tmp442 - I_xx*I_yy*tmp442 + I_xx*N - I_xx*tmp445 + I_xz*L + I_xz*tmp444 - I_zz*tmp445 + tmp439*tmp442)
-    tmp446 = math.tan(Theta)
-    tmp447 = math.sin(Phi)
-    tmp448 = q*tmp447
-    tmp449 = math.cos(Phi)
-    tmp450 = r*tmp449
-    tmp451 = math.cos(Theta)
-    tmp452 = 1.0/(tmp451)
-    tmp453 = math.sin(Psi)
-    tmp454 = math.sin(Theta)
-    tmp455 = math.cos(Psi)
-    tmp456 = tmp447*tmp455
-    tmp457 = tmp447*tmp453
-    tmp458 = tmp449*tmp455
-    tmp459 = tmp451*u
-    tmp460 = (lambda_0*lambda_0)
-    tmp461 = (mu_x*mu_x)
-    tmp462 = (mu_y*mu_y)
-    tmp463 = lambda_0 - mu_z
-    tmp464 = math.sqrt(tmp461 + tmp462 + (tmp463*tmp463) + 1.0/1000000000000000000000000.0)
-    tmp465 = abs(tmp463)
-    tmp466 = tmp464 + tmp465
-    tmp467 = 1.0/(tmp466*tmp466)
-    tmp468 = tmp461*tmp467
-    tmp469 = tmp462*tmp467
-    tmp470 = tmp468 + tmp469
-    tmp471 = 4096.0*tmp468
-    tmp472 = (math.pi*math.pi)
-    tmp473 = 225.0*tmp472
-    tmp474 = tmp468*tmp473 - tmp471 + 4096.0
-    tmp475 = 4096.0*tmp469
-    tmp476 = tmp469*tmp473 - tmp475
-    tmp477 = 1.0/((tmp474 + tmp476))
-    tmp478 = tmp464*tmp477
-    tmp479 = 960.0*math.pi/tmp466
-    tmp480 = mu_x*tmp479
-    tmp481 = mu_y*s_Omega
-    tmp482 = tmp479*tmp481
-    tmp483 = math.pi*Omega
-    tmp484 = (3.0/8.0)*tmp483
-    tmp485 = tmp477*(lambda_0*tmp465/tmp464 + tmp464)
-    tmp486 = (1.0/2.0)*tmp485/(tmp470 + 1.0)
-    tmp487 = lambda_1s*tmp486
-    tmp488 = lambda_0*tmp485
-    tmp489 = lambda_1c*tmp486
-    tmp490 = mu_x*tmp467*tmp481*(225.0*tmp472 - 8192.0)
-    tmp491 = (45.0/16.0)*tmp483
-    tmp492 = -Q_e
-    tmp493 = -Omega + Omega_0
-    tmp494 = 1.0/(tau_act)
+    K_10 = tmp5
+    K_11 = tmp1 + tmp9
+    K_12 = -tmp12 + tmp14 + tmp6
+    K_20 = -tmp15
+    K_21 = (1.0/16.0)*a_0*c*rho*tmp0*tmp13*tmp2 - tmp12 - tmp6
+    K_22 = tmp1 - tmp9
+    f_0 = -lambda_0*tmp4 - lambda_1c*tmp22 - lambda_1s*tmp19 + mu_z*tmp4 + q_bar_h*tmp22 + theta_1c*tmp15 + theta_1s*tmp5 + tmp10*tmp16 + tmp10*tmp20 + tmp13*tmp16 + tmp13*tmp20 + tmp16 + (1.0/10.0)*tmp17 + tmp19*tmp23
+    f_1 = -lambda_0*tmp26 - lambda_1c*tmp6 + mu_z*tmp26 + q_bar_h*tmp6 + theta_1c*tmp10*tmp25 + theta_1c*tmp14 + tmp21*tmp27 + 2.0*tmp23 + tmp24 + tmp28*tmp7 + tmp29*tmp8
+    f_2 = -lambda_0*tmp30 - lambda_1s*tmp6 + mu_x*tmp28 + mu_z*tmp30 - 2.0*q_bar_h + theta_1s*tmp12 + theta_1s*tmp13*tmp25 + tmp18*tmp27 + tmp23*tmp6 + tmp24*tmp8 + tmp29
+    # --- stage: beta_0, beta_1c, beta_1s
+    (
+        beta_0, beta_1c, beta_1s,
+    ) = _stage_beta_0(
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    tmp31 = 1.0/(math.pi)
+    tmp32 = (1.0/4.0)*tmp31
+    tmp33 = N_b*a_0*c/R
+    tmp34 = tmp32*tmp33
+    tmp35 = tmp31*tmp33
+    tmp36 = (1.0/6.0)*tmp35
+    tmp37 = (1.0/8.0)*tmp35
+    tmp38 = theta_tw*tmp37
+    tmp39 = mu_x*tmp37
+    tmp40 = (mu_x*mu_x)
+    tmp41 = theta_0*tmp34
+    tmp42 = (mu_y*mu_y)
+    tmp43 = mu_y*s_Omega
+    tmp44 = tmp37*tmp43
+    tmp45 = 1.0/(R_T)
+    tmp46 = N_bT*a_0T*c_T*tmp45
+    tmp47 = tmp32*tmp46
+    tmp48 = (mu_xT*mu_xT)
+    tmp49 = (mu_yT*mu_yT)
+    tmp50 = math.tan(delta_3T)
+    tmp51 = beta_0T*tmp50
+    tmp52 = tmp47*tmp51
+    tmp53 = tmp47*tmp50
+    C_T = -beta_0_p*tmp36 - beta_1c_p*tmp44 - beta_1s_p*tmp39 - lambda_0*tmp34 - lambda_1c*tmp44 - lambda_1s*tmp39 + mu_x*theta_1s*tmp34 + mu_z*tmp34 + q_bar_h*tmp44 + theta_0*tmp36 + theta_1c*tmp34*tmp43 + tmp38*tmp40 + tmp38*tmp42 + tmp38 + tmp40*tmp41 + tmp41*tmp42 + p*s_Omega*tmp39*math.cos(gamma_s)/Omega
+    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp31*tmp45 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp31*tmp45*tmp48 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp31*tmp45*tmp49 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp31*tmp45 - beta_1cT*mu_yT*s_Omega*tmp53 - beta_1sT*mu_xT*tmp53 - lambda_0T*tmp47 - 1.0/6.0*tmp31*tmp46*tmp51 - tmp48*tmp52 - tmp49*tmp52
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    tmp54 = 1.0/(math.pi)
+    tmp55 = 1.0/(R)
+    tmp56 = beta_0*mu_y
+    tmp57 = c*tmp55
+    tmp58 = N_b*tmp57
+    tmp59 = a_0*tmp58
+    tmp60 = tmp54*tmp59
+    tmp61 = (1.0/12.0)*tmp60
+    tmp62 = tmp56*tmp61
+    tmp63 = N_b*beta_1c
+    tmp64 = (1.0/16.0)*tmp54
+    tmp65 = a_0*tmp57
+    tmp66 = tmp64*tmp65
+    tmp67 = tmp63*tmp66
+    tmp68 = tmp59*tmp64
+    tmp69 = s_Omega*tmp68
+    tmp70 = theta_1s*tmp69
+    tmp71 = (mu_x*mu_x)
+    tmp72 = (1.0/6.0)*theta_0
+    tmp73 = tmp60*tmp72
+    tmp74 = mu_x*s_Omega
+    tmp75 = (1.0/8.0)*tmp54
+    tmp76 = tmp59*tmp75
+    tmp77 = mu_x*tmp76
+    tmp78 = s_Omega*tmp77
+    tmp79 = N_b*beta_1s
+    tmp80 = mu_x*mu_y
+    tmp81 = theta_1c*tmp68
+    tmp82 = 1.0/(Omega)
+    tmp83 = math.cos(gamma_s)
+    tmp84 = p*tmp82*tmp83
+    tmp85 = (mu_y*mu_y)
+    tmp86 = (1.0/32.0)*tmp85
+    tmp87 = tmp54*tmp65
+    tmp88 = tmp63*tmp87
+    tmp89 = s_Omega*tmp88
+    tmp90 = theta_1s*tmp60
+    tmp91 = s_Omega*tmp90
+    tmp92 = (3.0/32.0)*tmp71
+    tmp93 = q_bar_h*tmp59
+    tmp94 = tmp64*tmp93
+    tmp95 = tmp79*tmp87
+    tmp96 = tmp86*tmp95
+    tmp97 = theta_1c*tmp60
+    tmp98 = (1.0/32.0)*tmp71
+    tmp99 = (3.0/32.0)*tmp85
+    tmp100 = mu_y*s_Omega
+    tmp101 = mu_y*tmp76
+    tmp102 = s_Omega*tmp101
+    tmp103 = mu_z*tmp102
+    tmp104 = (1.0/4.0)*tmp54
+    tmp105 = delta*tmp104*tmp58
+    tmp106 = (3.0/8.0)*tmp88
+    tmp107 = tmp104*tmp59
+    tmp108 = lambda_0*tmp107
+    tmp109 = beta_0_p*tmp60
+    tmp110 = (1.0/6.0)*tmp109
+    tmp111 = tmp63*tmp65
+    tmp112 = tmp111*tmp75
+    tmp113 = theta_tw*tmp112
+    tmp114 = theta_1s*tmp76
+    tmp115 = mu_z*tmp114
+    tmp116 = (1.0/12.0)*beta_0
+    tmp117 = tmp54*tmp93
+    tmp118 = beta_0*tmp61
+    tmp119 = tmp104*tmp111
+    tmp120 = mu_z*tmp107
+    tmp121 = (beta_0*beta_0)
+    tmp122 = (beta_1c*beta_1c)
+    tmp123 = beta_0_p*tmp61
+    tmp124 = theta_0*tmp61
+    tmp125 = theta_tw*tmp68
+    tmp126 = beta_0*tmp85
+    tmp127 = (1.0/2.0)*tmp95
+    tmp128 = theta_1c*tmp107
+    tmp129 = theta_0*tmp119
+    tmp130 = mu_x*theta_0
+    tmp131 = mu_x*theta_1s
+    tmp132 = theta_tw*tmp77
+    tmp133 = (1.0/32.0)*mu_x
+    tmp134 = tmp133*tmp88
+    tmp135 = tmp133*tmp95
+    tmp136 = beta_0_p*theta_0
+    tmp137 = theta_tw*tmp123
+    tmp138 = tmp133*tmp97
+    tmp139 = beta_1s_p*tmp90
+    tmp140 = (3.0/32.0)*mu_x
+    tmp141 = lambda_1s*tmp90
+    tmp142 = (5.0/32.0)*tmp89
+    tmp143 = s_Omega*tmp56
+    tmp144 = mu_z*tmp60
+    tmp145 = (3.0/4.0)*tmp144
+    tmp146 = (3.0/8.0)*tmp143
+    tmp147 = s_Omega*theta_tw
+    tmp148 = tmp107*tmp56
+    tmp149 = s_Omega*tmp79
+    tmp150 = tmp149*tmp65
+    tmp151 = tmp150*tmp75
+    tmp152 = (1.0/32.0)*tmp100
+    tmp153 = beta_1c_p*mu_y
+    tmp154 = (1.0/32.0)*tmp91
+    tmp155 = tmp152*tmp97
+    tmp156 = lambda_1c*mu_y
+    tmp157 = lambda_0*s_Omega
+    tmp158 = tmp56*tmp60
+    tmp159 = tmp149*tmp87
+    tmp160 = (7.0/32.0)*mu_y
+    tmp161 = tmp74*tmp88
+    tmp162 = tmp84*tmp95
+    tmp163 = tmp104*tmp150
+    tmp164 = theta_0*tmp163
+    tmp165 = s_Omega*tmp120
+    tmp166 = theta_tw*tmp151
+    tmp167 = s_Omega*tmp124
+    tmp168 = theta_tw*tmp69*tmp84
+    tmp169 = (1.0/32.0)*mu_y
+    tmp170 = (beta_1s*beta_1s)
+    tmp171 = (1.0/6.0)*beta_0_p
+    tmp172 = tmp65*tmp79
+    tmp173 = tmp172*tmp75
+    tmp174 = tmp169*tmp88
+    tmp175 = (1.0/32.0)*tmp95
+    tmp176 = (3.0/32.0)*tmp97
+    tmp177 = mu_x*tmp56
+    tmp178 = beta_0*tmp74
+    tmp179 = s_Omega*theta_1s
+    tmp180 = tmp133*tmp91
+    tmp181 = (1.0/32.0)*tmp74*tmp97
+    tmp182 = beta_0*tmp60
+    tmp183 = tmp121*tmp76
+    tmp184 = tmp122*tmp60
+    tmp185 = tmp170*tmp60
+    tmp186 = (1.0/6.0)*mu_x
+    tmp187 = tmp182*tmp186
+    tmp188 = (1.0/2.0)*K_beta
+    tmp189 = 1.0/(R_T)
+    tmp190 = (mu_xT*mu_xT)
+    tmp191 = (mu_yT*mu_yT)
+    tmp192 = N_bT*c_T*tmp189
+    tmp193 = a_0T*tmp192
+    tmp194 = tmp104*tmp193
+    tmp195 = (beta_1cT*beta_1cT)
+    tmp196 = tmp193*tmp64
+    tmp197 = tmp195*tmp196
+    tmp198 = (beta_1sT*beta_1sT)
+    tmp199 = tmp193*tmp54
+    tmp200 = a_0T*tmp192*tmp75
+    tmp201 = (beta_0T*beta_0T)*tmp200
+    tmp202 = (1.0/32.0)*tmp199
+    tmp203 = (3.0/32.0)*tmp199
+    tmp204 = math.tan(delta_3T)
+    tmp205 = lambda_0T*mu_xT
+    tmp206 = (1.0/6.0)*beta_0T
+    tmp207 = tmp199*tmp206
+    tmp208 = mu_yT*s_Omega
+    tmp209 = beta_1cT*tmp208
+    tmp210 = beta_1sT*tmp204
+    tmp211 = mu_xT*tmp204
+    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp54*tmp55 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp54*tmp55*tmp71 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp54*tmp55 - mu_z*tmp78 - s_Omega*tmp67 - theta_tw*tmp78 - tmp62 - tmp66*tmp79*tmp80 - tmp68*tmp84 - tmp70 - tmp73*tmp74 - tmp80*tmp81 - tmp86*tmp89 - tmp86*tmp91 - tmp91*tmp92
+    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp54*tmp55 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp54*tmp55 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp54*tmp55*tmp71 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp54*tmp55 - theta_tw*tmp102 - tmp100*tmp73 - tmp103 - tmp70*tmp80 - tmp81 - tmp94 - tmp96 - tmp97*tmp98 - tmp97*tmp99
+    C_H = beta_0_p*tmp119 + beta_1c_p*tmp118 - beta_1c_p*tmp135 + beta_1c_p*tmp138 - beta_1s*tmp100*tmp112 - beta_1s_p*tmp108 - beta_1s_p*tmp110 + beta_1s_p*tmp120 + beta_1s_p*tmp124 + beta_1s_p*tmp125 - beta_1s_p*tmp134 + beta_1s_p*tmp155 + beta_1s_p*tmp159*tmp160 + lambda_0*tmp106 + lambda_0*tmp114 + lambda_0*tmp132 + lambda_1c*tmp118 - lambda_1c*tmp135 + lambda_1c*tmp138 - lambda_1s*tmp108 - lambda_1s*tmp110 + lambda_1s*tmp120 + lambda_1s*tmp124 + lambda_1s*tmp125 - lambda_1s*tmp134 + lambda_1s*tmp155 + lambda_1s*tmp159*tmp160 + mu_x*tmp105 + mu_x*tmp137 - mu_y*q_bar_h*tmp142 - mu_y*theta_1s*tmp151 - mu_z*tmp106 - mu_z*tmp132 + q_bar_h*tmp135 + s_Omega*tmp108*tmp84 + s_Omega*tmp110*tmp84 - theta_0*tmp146*tmp60 - theta_1c*tmp100*tmp119 - theta_1c*tmp117*tmp133 - theta_1c*tmp118 - theta_1s*tmp117*tmp152 + theta_1s*tmp123 - theta_1s*tmp148*tmp74 + tmp108*tmp130 + tmp109*tmp146 - tmp112*tmp131 - tmp113*tmp85 - tmp113 - tmp115 - tmp116*tmp117 + tmp116*tmp95 - tmp120*tmp130 + tmp121*tmp77 + tmp122*tmp77 - tmp126*tmp127 - tmp126*tmp128 - tmp129*tmp85 + tmp136*tmp77 + tmp139*tmp140 + tmp140*tmp141 - tmp140*tmp84*tmp91 + tmp142*tmp153 + tmp142*tmp156 - tmp143*tmp145 - tmp147*tmp148 + tmp153*tmp154 + tmp154*tmp156 + (3.0/4.0)*tmp157*tmp158 - tmp160*tmp162 + (1.0/2.0)*tmp161*tmp56 + (1.0/32.0)*tmp161*tmp84 - tmp164*tmp80 - tmp165*tmp84 - tmp166*tmp80 - tmp167*tmp84 - tmp168 - tmp169*tmp84*tmp97 - tmp72*tmp88
+    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp54*tmp55 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp54*tmp55*tmp71 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp54*tmp55 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp54*tmp55 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp54*tmp55 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp54*tmp55 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp54*tmp55 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp54*tmp55 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp54*tmp55 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp54*tmp55 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p*s_Omega*tmp54*tmp55*tmp82*tmp83 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp54*tmp55 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp54*tmp55 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp54*tmp55 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp54*tmp55 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp54*tmp55 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp54*tmp55 + (1.0/32.0)*N_b*a_0*c*mu_x*p*theta_1c*tmp54*tmp55*tmp82*tmp83 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp54*tmp55 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp54*tmp55 + (1.0/32.0)*N_b*a_0*c*mu_y*p*s_Omega*theta_1s*tmp54*tmp55*tmp82*tmp83 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp54*tmp55 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp54*tmp55 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp54*tmp55 - beta_0*tmp107*tmp179*tmp71 - beta_1c_p*tmp147*tmp68 - beta_1c_p*tmp165 - beta_1c_p*tmp167 - beta_1c_p*tmp180 - beta_1s_p*tmp174 - beta_1s_p*tmp181 - lambda_0*theta_tw*tmp101 - lambda_1c*tmp147*tmp68 - lambda_1c*tmp165 - lambda_1c*tmp167 - lambda_1c*tmp180 - lambda_1s*tmp174 - lambda_1s*tmp181 - 5.0/32.0*mu_x*tmp162 - mu_y*theta_0*tmp108 - mu_y*theta_1c*tmp173 - mu_y*tmp105 - mu_y*tmp137 - 3.0/8.0*mu_z*tmp159 - 7.0/32.0*q_bar_h*tmp161 - s_Omega*theta_1c*tmp123 - s_Omega*theta_1s*tmp118 - s_Omega*tmp117*tmp171 - 3.0/8.0*theta_0*tmp182*tmp74 - theta_1c*tmp112*tmp74 - theta_1c*tmp157*tmp76 - theta_tw*tmp107*tmp178 - tmp101*tmp121 - tmp101*tmp136 - tmp101*tmp170 - tmp104*tmp157*tmp93 - tmp113*tmp80 - tmp116*tmp89 - tmp118*tmp84 - tmp127*tmp177 - tmp128*tmp177 - tmp129*tmp80 - tmp131*tmp163 - tmp139*tmp169 - tmp141*tmp169 - tmp145*tmp178 - tmp153*tmp175 - tmp153*tmp176 - tmp156*tmp175 - tmp156*tmp176 - tmp159*tmp72 - tmp164*tmp71 - tmp166*tmp71 - tmp166
+    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp54*tmp55 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp54*tmp55 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp54*tmp55 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp54*tmp55 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp54*tmp55 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp54*tmp55 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp54*tmp55 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp54*tmp55 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp54*tmp55 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp54*tmp55 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp54*tmp55*tmp71 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp54*tmp55 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp54*tmp55 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp54*tmp55*tmp71 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp54*tmp55 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p*s_Omega*tmp54*tmp55*tmp82*tmp83 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp54*tmp55 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp54*tmp55 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp54*tmp55 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp54*tmp55 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp54*tmp55 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp54*tmp55 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p*s_Omega*tmp54*tmp55*tmp82*tmp83 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp54*tmp55 + (1.0/8.0)*N_b*c*delta*tmp54*tmp55*tmp71 + (1.0/8.0)*N_b*c*delta*tmp54*tmp55*tmp85 + (1.0/8.0)*N_b*c*delta*tmp54*tmp55 - beta_0*tmp186*tmp95 - (beta_0_p*beta_0_p)*tmp76 - (beta_1c_p*beta_1c_p)*tmp68 - beta_1c_p*lambda_1c*tmp76 - beta_1c_p*tmp172*tmp75 - beta_1c_p*tmp187 - (beta_1s_p*beta_1s_p)*tmp68 - beta_1s_p*lambda_1s*tmp76 - (lambda_0*lambda_0)*tmp107 - lambda_0*mu_x*tmp119 - 1.0/3.0*lambda_0*tmp109 - (lambda_1c*lambda_1c)*tmp68 - lambda_1c*tmp173 - lambda_1c*tmp187 - (lambda_1s*lambda_1s)*tmp68 - mu_x*tmp115 - mu_x*tmp168 - mu_x*tmp171*tmp88 - mu_y*mu_z*tmp163 - (mu_z*mu_z)*tmp107 - mu_z*theta_tw*tmp76 - (q_bar_h*q_bar_h)*tmp68 - s_Omega*tmp112*tmp84 - 1.0/12.0*theta_0*tmp100*tmp117 - theta_1c*tmp103 - theta_1c*tmp94 - theta_1c*tmp96 - theta_1s*tmp149*tmp66*tmp80 - theta_1s*tmp67 - theta_1s*tmp86*tmp88 - theta_tw*tmp100*tmp94 - tmp122*tmp68 - tmp124*tmp74*tmp84 - tmp144*tmp72 - 1.0/6.0*tmp158*tmp84 - tmp170*tmp68 - tmp179*tmp62 - tmp183*tmp71 - tmp183*tmp85 - tmp184*tmp86 - tmp184*tmp92 - tmp185*tmp98 - tmp185*tmp99 - 1.0/6.0*tmp56*tmp89 - tmp70*tmp84 - (p*p)*tmp68*(tmp83*tmp83)/(Omega*Omega)
+    L_h = -tmp149*tmp188
+    M_h = -tmp188*tmp63
+    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp189*tmp204*tmp54 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp189*tmp204*tmp54 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp189*tmp54 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp189*tmp191*tmp204*tmp54 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp189*tmp54 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp189*tmp204*tmp54 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp189*tmp54 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp189*tmp204*tmp54 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp189*tmp54 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp189*tmp54 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp189*tmp198*tmp204*tmp54 + (1.0/8.0)*N_bT*c_T*delta_T*tmp189*tmp190*tmp54 + (1.0/8.0)*N_bT*c_T*delta_T*tmp189*tmp191*tmp54 + (1.0/8.0)*N_bT*c_T*delta_T*tmp189*tmp54 - 1.0/12.0*beta_0T*beta_1cT*tmp199*tmp211 - beta_1cT*tmp190*tmp196*tmp210 - beta_1cT*tmp194*tmp205 - beta_1sT*mu_xT*tmp207 - beta_1sT*mu_zT*tmp194*tmp208 - (lambda_0T*lambda_0T)*tmp194 - lambda_0T*tmp199*tmp204*tmp206 - lambda_0T*tmp200*tmp204*tmp209 - (mu_zT*mu_zT)*tmp194 - 1.0/6.0*mu_zT*theta_0T*tmp199 - tmp190*tmp195*tmp203 - tmp190*tmp198*tmp202 - tmp190*tmp201 - tmp191*tmp195*tmp202 - tmp191*tmp198*tmp203 - tmp191*tmp201 - tmp196*tmp198 - tmp197*tmp208*tmp211 - tmp197 - tmp200*tmp205*tmp210 - tmp207*tmp209
+    # --- stage: Q_R, Q_T, L_hb, M_hb, N_hb
+    (
+        Q_R, Q_T, L_hb, M_hb, N_hb,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, L_h, M_h, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    tmp212 = math.sin(gamma_s)
+    tmp213 = math.pi*(Omega*Omega)*rho
+    tmp214 = (R*R*R*R)*tmp213
+    tmp215 = C_T*tmp214
+    tmp216 = math.cos(gamma_s)
+    tmp217 = 1.0/(math.pi)
+    tmp218 = 1.0/(R)
+    tmp219 = tmp214*(-C_T*beta_1c + (1.0/4.0)*N_b*c*delta*mu_x*tmp217*tmp218)
+    tmp220 = tmp212*tmp215 - tmp216*tmp219
+    tmp221 = tmp214*(-C_T*beta_1s*s_Omega - 1.0/4.0*N_b*c*delta*mu_y*tmp217*tmp218)
+    tmp222 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp213*(1.0 - k_fin)
+    tmp223 = tmp215*tmp216
+    tmp224 = tmp212*tmp219
+    tmp225 = s_Omega*(-Q_T*g_T + Q_e)
+    X = X_fin + X_fuselage + X_tailplane + tmp220
+    Y = Y_fin + Y_fuselage + Y_tailplane + tmp221 + tmp222
+    Z = Z_fin + Z_fuselage + Z_tailplane - tmp223 - tmp224
+    L = L_fin + L_fuselage + L_h + L_tailplane + h_R*tmp221 + h_T*tmp222 - tmp212*tmp225
+    M = M_fin + M_fuselage + M_h + M_tailplane - h_R*tmp220 + x_cg*(-tmp223 - tmp224)
+    N = N_fin + N_fuselage + N_tailplane - l_T*tmp222 + tmp216*tmp225 - tmp221*x_cg
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- outputs
+    tmp226 = math.tan(Theta)
+    tmp227 = math.sin(Phi)
+    tmp228 = q*tmp227
+    tmp229 = math.cos(Phi)
+    tmp230 = r*tmp229
+    tmp231 = math.cos(Theta)
+    tmp232 = 1.0/(tmp231)
+    tmp233 = math.sin(Psi)
+    tmp234 = math.sin(Theta)
+    tmp235 = math.cos(Psi)
+    tmp236 = tmp227*tmp235
+    tmp237 = tmp227*tmp233
+    tmp238 = tmp229*tmp235
+    tmp239 = tmp231*u
+    tmp240 = (lambda_0*lambda_0)
+    tmp241 = (mu_x*mu_x)
+    tmp242 = (mu_y*mu_y)
+    tmp243 = lambda_0 - mu_z
+    tmp244 = math.sqrt(tmp241 + tmp242 + (tmp243*tmp243) + 1.0/1000000000000000000000000.0)
+    tmp245 = abs(tmp243)
+    tmp246 = tmp244 + tmp245
+    tmp247 = 1.0/(tmp246*tmp246)
+    tmp248 = tmp241*tmp247
+    tmp249 = tmp242*tmp247
+    tmp250 = tmp248 + tmp249
+    tmp251 = 4096.0*tmp248
+    tmp252 = (math.pi*math.pi)
+    tmp253 = 225.0*tmp252
+    tmp254 = tmp248*tmp253 - tmp251 + 4096.0
+    tmp255 = 4096.0*tmp249
+    tmp256 = tmp249*tmp253 - tmp255
+    tmp257 = 1.0/((tmp254 + tmp256))
+    tmp258 = tmp244*tmp257
+    tmp259 = 960.0*math.pi/tmp246
+    tmp260 = mu_x*tmp259
+    tmp261 = mu_y*s_Omega
+    tmp262 = tmp259*tmp261
+    tmp263 = math.pi*Omega
+    tmp264 = (3.0/8.0)*tmp263
+    tmp265 = tmp257*(lambda_0*tmp245/tmp244 + tmp244)
+    tmp266 = (1.0/2.0)*tmp265/(tmp250 + 1.0)
+    tmp267 = lambda_1s*tmp266
+    tmp268 = lambda_0*tmp265
+    tmp269 = lambda_1c*tmp266
+    tmp270 = mu_x*tmp247*tmp261*(225.0*tmp252 - 8192.0)
+    tmp271 = (45.0/16.0)*tmp263
+    tmp272 = -Q_e
+    tmp273 = -Omega + Omega_0
+    tmp274 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp446*tmp448 + tmp446*tmp450  # Phi_dot
-    x_dot[7] = q*tmp449 - r*tmp447  # Theta_dot
-    x_dot[8] = tmp448*tmp452 + tmp450*tmp452  # Psi_dot
-    x_dot[9] = tmp455*tmp459 + v*(-tmp449*tmp453 + tmp454*tmp456) + w*(tmp454*tmp458 + tmp457)  # x_E_dot
-    x_dot[10] = tmp453*tmp459 + v*(tmp454*tmp457 + tmp458) + w*(tmp449*tmp453*tmp454 - tmp456)  # y_E_dot
-    x_dot[11] = tmp447*tmp451*v + tmp449*tmp451*w - tmp454*u  # z_E_dot
-    x_dot[12] = tmp484*(-C_T*(R_over_h*R_over_h)*tmp460/(16.0*tmp460 + 16.0*tmp461 + 16.0*tmp462 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp478*(tmp470 - 1.0) - lambda_1c*tmp478*tmp480 + lambda_1s*tmp478*tmp482)  # lambda_0_dot
-    x_dot[13] = -tmp491*(tmp482*tmp488 + tmp487*(tmp474 + tmp475) + tmp489*tmp490)  # lambda_1s_dot
-    x_dot[14] = -tmp491*(-tmp480*tmp488 + tmp487*tmp490 + tmp489*(tmp471 + tmp476 + 4096.0))  # lambda_1c_dot
-    x_dot[15] = g_T*tmp484*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
-    x_dot[16] = (-Q_R - Q_T*g_T - tmp492)/I_R  # Omega_dot
-    x_dot[17] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp493*zeta_gov + tmp492)/tau_e  # Q_e_dot
-    x_dot[18] = tmp493  # x_gov_dot
-    x_dot[19] = tmp494*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[20] = tmp494*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[21] = tmp494*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[22] = tmp494*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[6] = p + tmp226*tmp228 + tmp226*tmp230  # Phi_dot
+    x_dot[7] = q*tmp229 - r*tmp227  # Theta_dot
+    x_dot[8] = tmp228*tmp232 + tmp230*tmp232  # Psi_dot
+    x_dot[9] = tmp235*tmp239 + v*(-tmp229*tmp233 + tmp234*tmp236) + w*(tmp234*tmp238 + tmp237)  # x_E_dot
+    x_dot[10] = tmp233*tmp239 + v*(tmp234*tmp237 + tmp238) + w*(tmp229*tmp233*tmp234 - tmp236)  # y_E_dot
+    x_dot[11] = tmp227*tmp231*v + tmp229*tmp231*w - tmp234*u  # z_E_dot
+    x_dot[12] = tmp264*(-C_T*(R_over_h*R_over_h)*tmp240/(16.0*tmp240 + 16.0*tmp241 + 16.0*tmp242 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp258*(tmp250 - 1.0) - lambda_1c*tmp258*tmp260 + lambda_1s*tmp258*tmp262)  # lambda_0_dot
+    x_dot[13] = -tmp271*(tmp262*tmp268 + tmp267*(tmp254 + tmp255) + tmp269*tmp270)  # lambda_1s_dot
+    x_dot[14] = -tmp271*(-tmp260*tmp268 + tmp267*tmp270 + tmp269*(tmp251 + tmp256 + 4096.0))  # lambda_1c_dot
+    x_dot[15] = g_T*tmp264*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[16] = (-Q_R - Q_T*g_T - tmp272)/I_R  # Omega_dot
+    x_dot[17] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp273*zeta_gov + tmp272)/tau_e  # Q_e_dot
+    x_dot[18] = tmp273  # x_gov_dot
+    x_dot[19] = tmp274*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[20] = tmp274*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[21] = tmp274*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[22] = tmp274*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -3957,129 +4737,19 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
     N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
     gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     K_zeta = params[110]  # lag_stiffness [N*m/rad]
     C_zeta = params[111]  # lag_damping [N*m*s/rad]
-    R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     I_R = params[124]  # drivetrain_inertia [kg*m^2]
     tau_e = params[125]  # engine_time_constant [s]
     omega_gov = params[126]  # governor_bandwidth [rad/s]
@@ -4088,709 +4758,306 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp10*(l_T*q + w)
-    mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
-    tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = 1.0/(Omega)
-    zeta_0_p = tmp30*zeta_0_dot
-    zeta_1c_p = tmp30*zeta_1c_dot
-    zeta_1s_p = tmp30*zeta_1s_dot
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: zeta_0_p, zeta_1c_p, zeta_1s_p
+    tmp0 = 1.0/(Omega)
+    zeta_0_p = tmp0*zeta_0_dot
+    zeta_1c_p = tmp0*zeta_1c_dot
+    zeta_1s_p = tmp0*zeta_1s_dot
+    # --- stage: Q_zeta
     Q_zeta = C_zeta*N_b*Omega*zeta_0_p + K_zeta*N_b*zeta_0
-    tmp31 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp32 = (1.0/6.0)*tmp31
-    tmp33 = theta_0T*tmp31
-    tmp34 = (1.0/8.0)*tmp33
-    tmp35 = (1.0/4.0)*tmp31
-    tmp36 = mu_yT*s_Omega
-    tmp37 = tmp35*tmp36
-    tmp38 = (1.0/3.0)*tmp33
-    tmp39 = mu_xT*tmp35
-    f_T0 = -lambda_0T*tmp32 + (mu_xT*mu_xT)*tmp34 + (mu_yT*mu_yT)*tmp34 + mu_zT*tmp32 + tmp34
-    f_T1 = -lambda_0T*tmp37 + mu_zT*tmp37 + tmp36*tmp38
-    f_T2 = -lambda_0T*tmp39 + mu_xT*tmp38 + mu_zT*tmp39
-    tmp40 = K_T11*K_T22
-    tmp41 = K_T01*K_T12
-    tmp42 = K_T02*K_T21
-    tmp43 = K_T12*K_T21
-    tmp44 = K_T01*K_T22
-    tmp45 = K_T02*K_T11
-    tmp46 = 1.0/((K_T00*tmp40 - K_T00*tmp43 + K_T10*tmp42 - K_T10*tmp44 + K_T20*tmp41 - K_T20*tmp45))
-    tmp47 = K_T00*f_T2
-    tmp48 = K_T20*f_T1
-    tmp49 = K_T10*f_T0
-    beta_0T = tmp46*(f_T0*tmp40 - f_T0*tmp43 + f_T1*tmp42 - f_T1*tmp44 + f_T2*tmp41 - f_T2*tmp45)
-    beta_1cT = tmp46*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp48 + K_T12*K_T20*f_T0 - K_T12*tmp47 - K_T22*tmp49)
-    beta_1sT = tmp46*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp48 - K_T11*K_T20*f_T0 + K_T11*tmp47 + K_T21*tmp49)
-    tmp50 = 1.0/(math.pi)
-    tmp51 = (1.0/4.0)*tmp50
-    tmp52 = N_b*a_0*c/R
-    tmp53 = tmp51*tmp52
-    tmp54 = tmp50*tmp52
-    tmp55 = (1.0/6.0)*tmp54
-    tmp56 = (1.0/8.0)*tmp54
-    tmp57 = theta_tw*tmp56
-    tmp58 = mu_x*tmp56
-    tmp59 = (mu_x*mu_x)
-    tmp60 = theta_0*tmp53
-    tmp61 = (mu_y*mu_y)
-    tmp62 = mu_y*s_Omega
-    tmp63 = tmp56*tmp62
-    tmp64 = 1.0/(R_T)
-    tmp65 = N_bT*a_0T*c_T*tmp64
-    tmp66 = tmp51*tmp65
-    tmp67 = (mu_xT*mu_xT)
-    tmp68 = (mu_yT*mu_yT)
-    tmp69 = math.tan(delta_3T)
-    tmp70 = beta_0T*tmp69
-    tmp71 = tmp66*tmp70
-    tmp72 = tmp66*tmp69
-    C_T = -beta_0_p*tmp55 - beta_1c_p*tmp63 - beta_1s_p*tmp58 - lambda_0*tmp53 - lambda_1c*tmp63 - lambda_1s*tmp58 + mu_x*theta_1s*tmp53 + mu_z*tmp53 + p_bar_h*s_Omega*tmp58 + q_bar_h*tmp63 + theta_0*tmp55 + theta_1c*tmp53*tmp62 + tmp57*tmp59 + tmp57*tmp61 + tmp57 + tmp59*tmp60 + tmp60*tmp61
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp50*tmp64 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp67 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64*tmp68 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp50*tmp64 - beta_1cT*mu_yT*s_Omega*tmp72 - beta_1sT*mu_xT*tmp72 - lambda_0T*tmp66 - 1.0/6.0*tmp50*tmp65*tmp70 - tmp67*tmp71 - tmp68*tmp71
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp73 = 1.0/(math.pi)
-    tmp74 = (1.0/16.0)*tmp73
-    tmp75 = 1.0/(R)
-    tmp76 = c*tmp75
-    tmp77 = N_b*tmp76
-    tmp78 = a_0*tmp77
-    tmp79 = p_bar_h*tmp78
-    tmp80 = tmp74*tmp79
-    tmp81 = beta_0*mu_y
-    tmp82 = tmp73*tmp78
-    tmp83 = (1.0/12.0)*tmp82
-    tmp84 = tmp81*tmp83
-    tmp85 = N_b*beta_1c
-    tmp86 = a_0*tmp76
-    tmp87 = tmp74*tmp86
-    tmp88 = tmp85*tmp87
-    tmp89 = tmp74*tmp78
-    tmp90 = s_Omega*theta_1s*tmp89
-    tmp91 = (mu_x*mu_x)
-    tmp92 = (1.0/6.0)*theta_0
-    tmp93 = tmp82*tmp92
-    tmp94 = mu_x*s_Omega
-    tmp95 = (1.0/8.0)*tmp73
-    tmp96 = tmp78*tmp95
-    tmp97 = mu_x*tmp96
-    tmp98 = s_Omega*tmp97
-    tmp99 = N_b*beta_1s
-    tmp100 = mu_x*mu_y
-    tmp101 = theta_1c*tmp89
-    tmp102 = (mu_y*mu_y)
-    tmp103 = (1.0/32.0)*tmp102
-    tmp104 = tmp73*tmp86
-    tmp105 = tmp104*tmp85
-    tmp106 = s_Omega*tmp105
-    tmp107 = theta_1s*tmp82
-    tmp108 = s_Omega*tmp107
-    tmp109 = (3.0/32.0)*tmp91
-    tmp110 = q_bar_h*tmp89
-    tmp111 = tmp104*tmp99
-    tmp112 = tmp103*tmp111
-    tmp113 = theta_1c*tmp82
-    tmp114 = (1.0/32.0)*tmp91
-    tmp115 = (3.0/32.0)*tmp102
-    tmp116 = mu_y*s_Omega
-    tmp117 = mu_y*tmp96
-    tmp118 = s_Omega*tmp117
-    tmp119 = mu_z*tmp118
-    tmp120 = (1.0/4.0)*tmp73
-    tmp121 = delta*tmp120*tmp77
-    tmp122 = (3.0/8.0)*tmp105
-    tmp123 = tmp120*tmp78
-    tmp124 = lambda_0*tmp123
-    tmp125 = beta_0_p*tmp82
-    tmp126 = (1.0/6.0)*tmp125
-    tmp127 = tmp85*tmp86
-    tmp128 = tmp127*tmp95
-    tmp129 = theta_tw*tmp128
-    tmp130 = theta_1s*tmp96
-    tmp131 = mu_z*tmp130
-    tmp132 = beta_0*tmp83
-    tmp133 = tmp120*tmp127
-    tmp134 = mu_z*tmp123
-    tmp135 = (beta_0*beta_0)
-    tmp136 = (beta_1c*beta_1c)
-    tmp137 = (1.0/12.0)*beta_0
-    tmp138 = beta_0_p*tmp83
-    tmp139 = theta_0*tmp83
-    tmp140 = theta_tw*tmp89
-    tmp141 = p_bar_h*tmp111
-    tmp142 = (7.0/32.0)*mu_y
-    tmp143 = beta_0*tmp102
-    tmp144 = (1.0/2.0)*tmp111
-    tmp145 = theta_1c*tmp123
-    tmp146 = theta_0*tmp133
-    tmp147 = mu_x*theta_0
-    tmp148 = tmp120*tmp79
-    tmp149 = mu_x*theta_1s
-    tmp150 = theta_tw*tmp97
-    tmp151 = tmp73*tmp79
-    tmp152 = s_Omega*tmp151
-    tmp153 = (1.0/12.0)*theta_0
-    tmp154 = s_Omega*theta_tw
-    tmp155 = (1.0/32.0)*mu_x
-    tmp156 = tmp105*tmp155
-    tmp157 = tmp111*tmp155
-    tmp158 = tmp113*tmp155
-    tmp159 = mu_y*theta_1c
-    tmp160 = lambda_0*s_Omega
-    tmp161 = (1.0/6.0)*beta_0_p
-    tmp162 = beta_0_p*theta_0
-    tmp163 = theta_tw*tmp138
-    tmp164 = beta_1s_p*tmp107
-    tmp165 = (3.0/32.0)*mu_x
-    tmp166 = lambda_1s*tmp107
-    tmp167 = (5.0/32.0)*tmp106
-    tmp168 = s_Omega*tmp81
-    tmp169 = mu_z*tmp82
-    tmp170 = (3.0/4.0)*tmp169
-    tmp171 = (3.0/8.0)*tmp168
-    tmp172 = tmp151*tmp94
-    tmp173 = tmp123*tmp81
-    tmp174 = s_Omega*tmp99
-    tmp175 = tmp86*tmp95
-    tmp176 = tmp174*tmp175
-    tmp177 = (1.0/32.0)*mu_y
-    tmp178 = tmp105*tmp94
-    tmp179 = beta_1c_p*mu_y
-    tmp180 = (1.0/32.0)*tmp108
-    tmp181 = (1.0/32.0)*tmp113
-    tmp182 = tmp116*tmp181
-    tmp183 = lambda_1c*mu_y
-    tmp184 = tmp104*tmp174
-    tmp185 = tmp142*tmp184
-    tmp186 = tmp120*tmp174*tmp86
-    tmp187 = theta_0*tmp186
-    tmp188 = theta_tw*tmp176
-    tmp189 = (beta_1s*beta_1s)
-    tmp190 = s_Omega*tmp134
-    tmp191 = q_bar_h*s_Omega
-    tmp192 = tmp175*tmp99
-    tmp193 = s_Omega*tmp139
-    tmp194 = tmp105*tmp177
-    tmp195 = (1.0/32.0)*tmp111
-    tmp196 = (3.0/32.0)*tmp113
-    tmp197 = mu_x*tmp81
-    tmp198 = beta_0*tmp94
-    tmp199 = s_Omega*theta_1s
-    tmp200 = tmp108*tmp155
-    tmp201 = tmp181*tmp94
-    tmp202 = beta_0*tmp82
-    tmp203 = tmp135*tmp96
-    tmp204 = tmp136*tmp82
-    tmp205 = tmp189*tmp82
-    tmp206 = (1.0/6.0)*mu_x
-    tmp207 = tmp202*tmp206
-    tmp208 = (1.0/6.0)*tmp81
-    tmp209 = (1.0/2.0)*K_beta
-    tmp210 = 1.0/(R_T)
-    tmp211 = (mu_xT*mu_xT)
-    tmp212 = (mu_yT*mu_yT)
-    tmp213 = N_bT*c_T*tmp210
-    tmp214 = a_0T*tmp213
-    tmp215 = tmp120*tmp214
-    tmp216 = (beta_1cT*beta_1cT)
-    tmp217 = tmp214*tmp74
-    tmp218 = tmp216*tmp217
-    tmp219 = (beta_1sT*beta_1sT)
-    tmp220 = tmp214*tmp73
-    tmp221 = a_0T*tmp213*tmp95
-    tmp222 = (beta_0T*beta_0T)*tmp221
-    tmp223 = (1.0/32.0)*tmp220
-    tmp224 = (3.0/32.0)*tmp220
-    tmp225 = math.tan(delta_3T)
-    tmp226 = lambda_0T*mu_xT
-    tmp227 = (1.0/6.0)*beta_0T
-    tmp228 = tmp220*tmp227
-    tmp229 = mu_yT*s_Omega
-    tmp230 = beta_1cT*tmp229
-    tmp231 = beta_1sT*tmp225
-    tmp232 = mu_xT*tmp225
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp73*tmp75 - mu_z*tmp98 - s_Omega*tmp88 - theta_tw*tmp98 - tmp100*tmp101 - tmp100*tmp87*tmp99 - tmp103*tmp106 - tmp103*tmp108 - tmp108*tmp109 - tmp80 - tmp84 - tmp90 - tmp93*tmp94
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp73*tmp75 - theta_tw*tmp118 - tmp100*tmp90 - tmp101 - tmp110 - tmp112 - tmp113*tmp114 - tmp113*tmp115 - tmp116*tmp93 - tmp119
-    C_H = beta_0_p*tmp133 + beta_1c_p*tmp132 - beta_1c_p*tmp157 + beta_1c_p*tmp158 - beta_1s*tmp116*tmp128 - beta_1s_p*tmp124 - beta_1s_p*tmp126 + beta_1s_p*tmp134 + beta_1s_p*tmp139 + beta_1s_p*tmp140 - beta_1s_p*tmp156 + beta_1s_p*tmp182 + beta_1s_p*tmp185 + lambda_0*tmp122 + lambda_0*tmp130 + lambda_0*tmp150 + lambda_1c*tmp132 - lambda_1c*tmp157 + lambda_1c*tmp158 - lambda_1s*tmp124 - lambda_1s*tmp126 + lambda_1s*tmp134 + lambda_1s*tmp139 + lambda_1s*tmp140 - lambda_1s*tmp156 + lambda_1s*tmp182 + lambda_1s*tmp185 + mu_x*tmp121 + mu_x*tmp163 - mu_y*q_bar_h*tmp167 - mu_y*theta_1s*tmp176 - mu_z*s_Omega*tmp148 - mu_z*tmp122 - mu_z*tmp150 + (1.0/32.0)*p_bar_h*tmp178 - q_bar_h*tmp108*tmp177 - q_bar_h*tmp132 + q_bar_h*tmp157 - q_bar_h*tmp158 - theta_0*tmp171*tmp82 - theta_1c*tmp116*tmp133 - theta_1c*tmp132 + theta_1s*tmp138 - 3.0/32.0*theta_1s*tmp172 - theta_1s*tmp173*tmp94 - tmp100*tmp187 - tmp100*tmp188 - tmp102*tmp129 - tmp102*tmp146 - tmp105*tmp92 + tmp111*tmp137 + tmp124*tmp147 + tmp125*tmp171 - tmp128*tmp149 - tmp129 - tmp131 - tmp134*tmp147 + tmp135*tmp97 + tmp136*tmp97 - tmp141*tmp142 - tmp143*tmp144 - tmp143*tmp145 + tmp148*tmp160 - 1.0/32.0*tmp151*tmp159 - tmp152*tmp153 + tmp152*tmp161 - tmp154*tmp173 - tmp154*tmp80 + (3.0/4.0)*tmp160*tmp81*tmp82 + tmp162*tmp97 + tmp164*tmp165 + tmp165*tmp166 + tmp167*tmp179 + tmp167*tmp183 - tmp168*tmp170 + (1.0/2.0)*tmp178*tmp81 + tmp179*tmp180 + tmp180*tmp183
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp73*tmp75 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp73*tmp75 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp73*tmp75 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp73*tmp75 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp73*tmp75 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp73*tmp75 - beta_0*tmp123*tmp199*tmp91 - beta_1c_p*tmp154*tmp89 - beta_1c_p*tmp190 - beta_1c_p*tmp193 - beta_1c_p*tmp200 - beta_1s_p*tmp194 - beta_1s_p*tmp201 - lambda_0*theta_tw*tmp117 - lambda_1c*tmp154*tmp89 - lambda_1c*tmp190 - lambda_1c*tmp193 - lambda_1c*tmp200 - lambda_1s*tmp194 - lambda_1s*tmp201 - 5.0/32.0*mu_x*tmp141 - mu_y*theta_0*tmp124 - mu_y*tmp121 - mu_y*tmp163 - 3.0/8.0*mu_z*tmp184 - 7.0/32.0*q_bar_h*tmp178 - s_Omega*theta_1c*tmp138 - s_Omega*theta_1s*tmp132 - 3.0/8.0*theta_0*tmp202*tmp94 - theta_1c*tmp128*tmp94 - theta_1c*tmp160*tmp96 - theta_tw*tmp123*tmp198 - tmp100*tmp129 - tmp100*tmp146 - tmp106*tmp137 - tmp117*tmp135 - tmp117*tmp162 - tmp117*tmp189 - tmp124*tmp191 - tmp126*tmp191 - tmp137*tmp151 - tmp144*tmp197 - tmp145*tmp197 - tmp149*tmp186 - tmp159*tmp192 - tmp164*tmp177 - tmp166*tmp177 - tmp170*tmp198 - tmp179*tmp195 - tmp179*tmp196 - tmp183*tmp195 - tmp183*tmp196 - tmp184*tmp92 - tmp187*tmp91 - tmp188*tmp91 - tmp188
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp73*tmp75 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp73*tmp75*tmp91 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp73*tmp75 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp73*tmp75 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75*tmp91 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp73*tmp75 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp73*tmp75 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp73*tmp75 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp73*tmp75 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp73*tmp75 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp102*tmp73*tmp75 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75*tmp91 + (1.0/8.0)*N_b*c*delta*tmp73*tmp75 - beta_0*tmp111*tmp206 - (beta_0_p*beta_0_p)*tmp96 - (beta_1c_p*beta_1c_p)*tmp89 - beta_1c_p*lambda_1c*tmp96 - beta_1c_p*tmp192 - beta_1c_p*tmp207 - (beta_1s_p*beta_1s_p)*tmp89 - beta_1s_p*lambda_1s*tmp96 - (lambda_0*lambda_0)*tmp123 - lambda_0*mu_x*tmp133 - 1.0/3.0*lambda_0*tmp125 - (lambda_1c*lambda_1c)*tmp89 - lambda_1c*tmp192 - lambda_1c*tmp207 - (lambda_1s*lambda_1s)*tmp89 - mu_x*tmp105*tmp161 - mu_x*tmp131 - mu_y*mu_z*tmp186 - (mu_z*mu_z)*tmp123 - mu_z*theta_tw*tmp96 - (p_bar_h*p_bar_h)*tmp89 - p_bar_h*s_Omega*tmp128 - (q_bar_h*q_bar_h)*tmp89 - q_bar_h*tmp116*tmp139 - theta_1c*tmp110 - theta_1c*tmp112 - theta_1c*tmp119 - theta_1s*tmp100*tmp174*tmp87 - theta_1s*tmp103*tmp105 - theta_1s*tmp88 - theta_tw*tmp110*tmp116 - theta_tw*tmp80*tmp94 - tmp102*tmp203 - tmp103*tmp204 - tmp106*tmp208 - tmp109*tmp204 - tmp114*tmp205 - tmp115*tmp205 - tmp136*tmp89 - tmp151*tmp208 - tmp153*tmp172 - tmp169*tmp92 - tmp189*tmp89 - tmp199*tmp80 - tmp199*tmp84 - tmp203*tmp91
-    L_h = -tmp174*tmp209
-    M_h = -tmp209*tmp85
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp210*tmp225*tmp73 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp210*tmp225*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp210*tmp212*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp210*tmp225*tmp73 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp210*tmp73 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp210*tmp225*tmp73 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp210*tmp73 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp210*tmp73 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp210*tmp219*tmp225*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp211*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp212*tmp73 + (1.0/8.0)*N_bT*c_T*delta_T*tmp210*tmp73 - 1.0/12.0*beta_0T*beta_1cT*tmp220*tmp232 - beta_1cT*tmp211*tmp217*tmp231 - beta_1cT*tmp215*tmp226 - beta_1sT*mu_xT*tmp228 - beta_1sT*mu_zT*tmp215*tmp229 - (lambda_0T*lambda_0T)*tmp215 - lambda_0T*tmp220*tmp225*tmp227 - lambda_0T*tmp221*tmp225*tmp230 - (mu_zT*mu_zT)*tmp215 - 1.0/6.0*mu_zT*theta_0T*tmp220 - tmp211*tmp216*tmp224 - tmp211*tmp219*tmp223 - tmp211*tmp222 - tmp212*tmp216*tmp223 - tmp212*tmp219*tmp224 - tmp212*tmp222 - tmp217*tmp219 - tmp218*tmp229*tmp232 - tmp218 - tmp221*tmp226*tmp231 - tmp228*tmp230
-    tmp233 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp233
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp233
-    L_hb = L_h*math.cos(gamma_s)
-    M_hb = M_h
-    N_hb = L_h*math.sin(gamma_s)
-    tmp234 = math.sin(gamma_s)
-    tmp235 = lambda_0 - mu_z
-    tmp236 = tmp235**8.0
-    tmp237 = Omega*R*lambda_0*tmp236
-    tmp238 = tmp234*tmp237
-    tmp239 = math.cos(gamma_s)
-    tmp240 = h_R*tmp239 - tmp234*x_cg
-    tmp241 = 1.0/(R)
-    tmp242 = mu_x*tmp241
-    tmp243 = tmp235*tmp241
-    tmp244 = (mu_y*mu_y)/(R*R)
-    tmp245 = tmp236 + 1.0e-40
-    tmp246 = k_f/(tmp245 + (((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))*((tmp240*tmp240)*tmp244 + ((tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))*(tmp240*tmp242 + tmp243*(h_R*tmp234 + tmp239*x_cg))))))
-    tmp247 = tmp238*tmp246 + u
-    tmp248 = tmp247*abs(tmp247)
-    tmp249 = X_f0*tmp248
-    tmp250 = (v*v)
-    tmp251 = tmp237*tmp239
-    tmp252 = tmp246*tmp251 - w
-    tmp253 = -tmp252
-    tmp254 = (tmp247*tmp247) + (tmp253*tmp253)
-    tmp255 = tmp250 + tmp254
-    tmp256 = math.sqrt(tmp254 + math.exp(-tmp254))
-    tmp257 = 0.76604444311897801*tmp256
-    tmp258 = math.atan2(tmp253, ((tmp247) if (tmp247 > tmp257) else (tmp257)))
-    tmp259 = (tmp258*tmp258)
-    tmp260 = (tmp258*tmp258*tmp258)
-    tmp261 = 1.0/(tmp256)
-    tmp262 = tmp247*tmp261
-    tmp263 = 5.7587704831436314*tmp262 - 4.411474127809771
-    tmp264 = tmp255 + math.exp(-tmp255)
-    tmp265 = tmp250/tmp264
-    tmp266 = 1.3949308436346985 - 3.3761185149839424*tmp265
-    tmp267 = ((1.0) if (tmp262 >= 0.93969262078590843) else (0.0) if (tmp262 <= 0.76604444311897801) else ((tmp263*tmp263*tmp263)*(-86.38155724715447*tmp262 + 6.0*(tmp263*tmp263) + 76.172111917146566)))*((1.0) if (tmp265 <= 0.11697777844051097) else (0.0) if (tmp265 >= 0.41317591116653473) else ((tmp266*tmp266*tmp266)*(50.641777724759135*tmp265 + 6.0*(tmp266*tmp266) - 10.923962654520478)))
-    tmp268 = 1.0/(V_ref_f*V_ref_f)
-    tmp269 = 1.0/(rho_ref_f)
-    tmp270 = rho*tmp268*tmp269
-    tmp271 = tmp270*(tmp249 + tmp267*(-tmp249 + tmp255*(X_f0 + X_f1*tmp258 + X_f2*tmp259 + X_f3*tmp260)))
-    tmp272 = X_ftp00*tmp248
-    tmp273 = (1.0/9.0)*math.pi
-    tmp274 = 1.0/(math.pi)
-    tmp275 = 36.0*tmp274
-    tmp276 = tmp275*(tmp258 + tmp273)
-    tmp277 = 0.2679491924311227*tmp262
-    tmp278 = tmp253*tmp261
-    tmp279 = -tmp278
-    tmp280 = (tmp277 < tmp279)
-    tmp281 = (1.0/12.0)*math.pi
-    tmp282 = tmp275*(tmp258 + tmp281)
-    tmp283 = 0.17632698070846498*tmp262
-    tmp284 = (tmp283 < tmp279)
-    tmp285 = (1.0/18.0)*math.pi
-    tmp286 = tmp275*(tmp258 + tmp285)
-    tmp287 = 0.087488663525924007*tmp262
-    tmp288 = (tmp287 < tmp279)
-    tmp289 = (1.0/36.0)*math.pi
-    tmp290 = tmp275*(tmp258 + tmp289)
-    tmp291 = (tmp278 < 0.0)
-    tmp292 = tmp258*tmp275
-    tmp293 = (tmp287 > tmp278)
-    tmp294 = -tmp289
-    tmp295 = tmp275*(tmp258 + tmp294)
-    tmp296 = (tmp283 > tmp278)
-    tmp297 = -tmp285
-    tmp298 = tmp275*(tmp258 + tmp297)
-    tmp299 = (tmp277 > tmp278)
-    tmp300 = -tmp281
-    tmp301 = tmp275*(tmp258 + tmp300)
-    tmp302 = v/math.sqrt(tmp264)
-    tmp303 = math.asin(((-0.64278760968653925) if (tmp302 < -0.64278760968653925) else (0.64278760968653925) if (tmp302 > 0.64278760968653925) else (tmp302)))
-    tmp304 = (tmp303*tmp303)
-    tmp305 = (tmp303*tmp303*tmp303)
-    tmp306 = Y_f90*v*abs(v)
-    tmp307 = -tmp306
-    tmp308 = tmp247*v
-    tmp309 = Y_f0*tmp248 + Y_f1*tmp308 + tmp307
-    tmp310 = tmp270*(tmp267*(tmp255*(Y_f0 + Y_f1*tmp303 + Y_f2*tmp304 + Y_f3*tmp305) - tmp309) + tmp309)
-    tmp311 = Y_ftp00*tmp248
-    tmp312 = tmp275*(tmp273 + tmp303)
-    tmp313 = (tmp302 < -0.25881904510252074)
-    tmp314 = tmp275*(tmp281 + tmp303)
-    tmp315 = (tmp302 < -0.17364817766693033)
-    tmp316 = tmp275*(tmp285 + tmp303)
-    tmp317 = (tmp302 < -0.087155742747658166)
-    tmp318 = tmp275*(tmp289 + tmp303)
-    tmp319 = (tmp302 < 0.0)
-    tmp320 = -Y_ftp05
-    tmp321 = tmp275*tmp303
-    tmp322 = (tmp302 < 0.087155742747658166)
-    tmp323 = tmp275*(tmp294 + tmp303)
-    tmp324 = (tmp302 < 0.17364817766693033)
-    tmp325 = tmp275*(tmp297 + tmp303)
-    tmp326 = (tmp302 < 0.25881904510252074)
-    tmp327 = tmp275*(tmp300 + tmp303)
-    tmp328 = 18.0*tmp274
-    tmp329 = tmp308*tmp328
-    tmp330 = tmp329*(-Y_ftm05 - tmp320)
-    tmp331 = Z_f90*tmp253*abs(tmp252)
-    tmp332 = -tmp331
-    tmp333 = tmp247*tmp253
-    tmp334 = Z_f0*tmp248 + Z_f1*tmp333 + tmp332
-    tmp335 = tmp270*(tmp267*(tmp255*(Z_f0 + Z_f1*tmp258 + Z_f2*tmp259 + Z_f3*tmp260) - tmp334) + tmp334)
-    tmp336 = Z_ftp00*tmp248
-    tmp337 = -Z_ftp05
-    tmp338 = tmp328*tmp333
-    tmp339 = tmp338*(-Z_ftm05 - tmp337)
-    tmp340 = tmp331*x_fp
-    tmp341 = M_f0*tmp248 + M_f1*tmp333 + tmp340
-    tmp342 = tmp270*(tmp267*(tmp255*(M_f0 + M_f1*tmp258 + M_f2*tmp259 + M_f3*tmp260) - tmp341) + tmp341)
-    tmp343 = -M_ftp05
-    tmp344 = M_ftp00*tmp248 + tmp338*(-M_ftm05 - tmp343) + tmp340
-    tmp345 = -tmp306*x_fs
-    tmp346 = N_f0*tmp248 + N_f1*tmp308 + tmp345
-    tmp347 = tmp270*(tmp267*(tmp255*(N_f0 + N_f1*tmp303 + N_f2*tmp304 + N_f3*tmp305) - tmp346) + tmp346)
-    tmp348 = -N_ftp05
-    tmp349 = N_ftp00*tmp248 + tmp329*(-N_ftm05 - tmp348) + tmp345
-    tmp350 = h_R - h_tp
-    tmp351 = -l_tp + x_cg
-    tmp352 = -tmp234*tmp351 + tmp239*tmp350
-    tmp353 = k_tp/(tmp245 + ((tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))*(tmp244*(tmp352*tmp352) + ((tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))*(tmp242*tmp352 + tmp243*(tmp234*tmp350 + tmp239*tmp351))))))
-    tmp354 = -h_tp*q + tmp238*tmp353 + u
-    tmp355 = l_tp*q - tmp251*tmp353 + w
-    tmp356 = math.sin(alpha_0tp)
-    tmp357 = math.cos(alpha_0tp)
-    tmp358 = tmp354*tmp356 + tmp355*tmp357
-    tmp359 = tmp354*tmp357 - tmp355*tmp356
-    tmp360 = (tmp358*tmp358) + (tmp359*tmp359)
-    tmp361 = math.sqrt(tmp360 + math.exp(-tmp360))
-    tmp362 = 0.76604444311897801*tmp361
-    tmp363 = math.atan2(tmp358, ((tmp359) if (tmp359 > tmp362) else (tmp362)))
-    tmp364 = 1.0/(tmp361)
-    tmp365 = C_Ntp*tmp358*tmp364
-    tmp366 = tmp359*tmp364
-    tmp367 = 5.7587704831436314*tmp366 - 4.411474127809771
-    tmp368 = (1.0/2.0)*rho
-    tmp369 = S_tp*tmp368*((tmp354*tmp354) + (tmp355*tmp355))*(tmp365 + (a_tp*(c_tp3*(tmp363*tmp363*tmp363) + tmp363) - tmp365)*((1.0) if (tmp366 >= 0.93969262078590843) else (0.0) if (tmp366 <= 0.76604444311897801) else ((tmp367*tmp367*tmp367)*(-86.38155724715447*tmp366 + 6.0*(tmp367*tmp367) + 76.172111917146566))))
-    tmp370 = -h_fn*q + u
-    tmp371 = h_fn*p - l_fn*r + v
-    tmp372 = math.sin(beta_0fn)
-    tmp373 = math.cos(beta_0fn)
-    tmp374 = tmp370*tmp372 + tmp371*tmp373
-    tmp375 = tmp370*tmp373 - tmp371*tmp372
-    tmp376 = (tmp374*tmp374) + (tmp375*tmp375)
-    tmp377 = math.sqrt(tmp376 + math.exp(-tmp376))
-    tmp378 = 0.76604444311897801*tmp377
-    tmp379 = math.atan2(tmp374, ((tmp375) if (tmp375 > tmp378) else (tmp378)))
-    tmp380 = 1.0/(tmp377)
-    tmp381 = C_Nfn*tmp374*tmp380
-    tmp382 = tmp375*tmp380
-    tmp383 = 5.7587704831436314*tmp382 - 4.411474127809771
-    tmp384 = S_fn*tmp368*((tmp370*tmp370) + (tmp371*tmp371))*(tmp381 + (a_fn*(c_fn3*(tmp379*tmp379*tmp379) + tmp379) - tmp381)*((1.0) if (tmp382 >= 0.93969262078590843) else (0.0) if (tmp382 <= 0.76604444311897801) else ((tmp383*tmp383*tmp383)*(-86.38155724715447*tmp382 + 6.0*(tmp383*tmp383) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((X_ftm20 + tmp276*(X_ftm15 - X_ftm20)) if tmp280 else (X_ftm15 + tmp282*(X_ftm10 - X_ftm15)) if tmp284 else (X_ftm10 + tmp286*(X_ftm05 - X_ftm10)) if tmp288 else (X_ftm05 + tmp290*(-X_ftm05 + X_ftp00)) if tmp291 else (X_ftp00 + tmp292*(-X_ftp00 + X_ftp05)) if tmp293 else (X_ftp05 + tmp295*(-X_ftp05 + X_ftp10)) if tmp296 else (X_ftp10 + tmp298*(-X_ftp10 + X_ftp15)) if tmp299 else (X_ftp15 + tmp301*(-X_ftp15 + X_ftp20))) - tmp272) + tmp272) - tmp271) + tmp271
-    Y_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Y_ftm20 + tmp312*(Y_ftm15 - Y_ftm20)) if tmp313 else (Y_ftm15 + tmp314*(Y_ftm10 - Y_ftm15)) if tmp315 else (Y_ftm10 + tmp316*(Y_ftm05 - Y_ftm10)) if tmp317 else (Y_ftm05 + tmp318*(-Y_ftm05 + Y_ftp00)) if tmp319 else (Y_ftp00 + tmp321*(-Y_ftp00 - tmp320)) if tmp322 else (Y_ftp05 + tmp323*(-Y_ftp05 + Y_ftp10)) if tmp324 else (Y_ftp10 + tmp325*(-Y_ftp10 + Y_ftp15)) if tmp326 else (Y_ftp15 + tmp327*(-Y_ftp15 + Y_ftp20))) + tmp306 - tmp311 - tmp330) + tmp307 + tmp311 + tmp330) - tmp310) + tmp310
-    Z_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((Z_ftm20 + tmp276*(Z_ftm15 - Z_ftm20)) if tmp280 else (Z_ftm15 + tmp282*(Z_ftm10 - Z_ftm15)) if tmp284 else (Z_ftm10 + tmp286*(Z_ftm05 - Z_ftm10)) if tmp288 else (Z_ftm05 + tmp290*(-Z_ftm05 + Z_ftp00)) if tmp291 else (Z_ftp00 + tmp292*(-Z_ftp00 - tmp337)) if tmp293 else (Z_ftp05 + tmp295*(-Z_ftp05 + Z_ftp10)) if tmp296 else (Z_ftp10 + tmp298*(-Z_ftp10 + Z_ftp15)) if tmp299 else (Z_ftp15 + tmp301*(-Z_ftp15 + Z_ftp20))) + tmp331 - tmp336 - tmp339) + tmp332 + tmp336 + tmp339) - tmp335) + tmp335
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((M_ftm20 + tmp276*(M_ftm15 - M_ftm20)) if tmp280 else (M_ftm15 + tmp282*(M_ftm10 - M_ftm15)) if tmp284 else (M_ftm10 + tmp286*(M_ftm05 - M_ftm10)) if tmp288 else (M_ftm05 + tmp290*(-M_ftm05 + M_ftp00)) if tmp291 else (M_ftp00 + tmp292*(-M_ftp00 - tmp343)) if tmp293 else (M_ftp05 + tmp295*(-M_ftp05 + M_ftp10)) if tmp296 else (M_ftp10 + tmp298*(-M_ftp10 + M_ftp15)) if tmp299 else (M_ftp15 + tmp301*(-M_ftp15 + M_ftp20))) - tmp344) + tmp344) - tmp342) + tmp342
-    N_fuselage = s_ft*(rho*tmp268*tmp269*(tmp267*(tmp255*((N_ftm20 + tmp312*(N_ftm15 - N_ftm20)) if tmp313 else (N_ftm15 + tmp314*(N_ftm10 - N_ftm15)) if tmp315 else (N_ftm10 + tmp316*(N_ftm05 - N_ftm10)) if tmp317 else (N_ftm05 + tmp318*(-N_ftm05 + N_ftp00)) if tmp319 else (N_ftp00 + tmp321*(-N_ftp00 - tmp348)) if tmp322 else (N_ftp05 + tmp323*(-N_ftp05 + N_ftp10)) if tmp324 else (N_ftp10 + tmp325*(-N_ftp10 + N_ftp15)) if tmp326 else (N_ftp15 + tmp327*(-N_ftp15 + N_ftp20))) - tmp349) + tmp349) - tmp347) + tmp347
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp369
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp369
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp384
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp384
-    M_fin = 0.0
-    N_fin = l_fn*tmp384
-    tmp385 = math.sin(gamma_s)
-    tmp386 = (R*R*R*R)
-    tmp387 = (Omega*Omega)
-    tmp388 = math.pi*rho*tmp387
-    tmp389 = tmp386*tmp388
-    tmp390 = tmp385*tmp389
-    tmp391 = math.cos(gamma_s)
-    tmp392 = tmp389*tmp391
-    tmp393 = C_H*tmp392
-    tmp394 = C_Y*tmp389
-    tmp395 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp388*(1.0 - k_fin)
-    tmp396 = C_H*tmp390
-    tmp397 = C_T*tmp392
-    tmp398 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp390 + X_fin + X_fuselage + X_tailplane - tmp393
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp394 + tmp395
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp396 - tmp397
-    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp394 + h_T*tmp395 - tmp385*tmp398
-    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp385*tmp386*tmp387 - tmp393) + x_cg*(-tmp396 - tmp397)
-    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp395 + tmp391*tmp398 - tmp394*x_cg
-    tmp399 = 1.0/(M_a)
-    tmp400 = g*math.cos(Theta)
-    tmp401 = (I_xz*I_xz)
-    tmp402 = 1.0/((I_xx*I_zz - tmp401))
-    tmp403 = q*r
-    tmp404 = p*q
-    tmp405 = I_xz*tmp404
-    tmp406 = I_yy*tmp403
-    tmp407 = I_xz*tmp403
-    u_dot = X*tmp399 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp399 + p*w - r*u + tmp400*math.sin(Phi)
-    w_dot = Z*tmp399 - p*v + q*u + tmp400*math.cos(Phi)
-    p_dot = tmp402*(I_xx*tmp405 + I_xz*N - I_yy*tmp405 - (I_zz*I_zz)*tmp403 + I_zz*L + I_zz*tmp405 + I_zz*tmp406 - tmp401*tmp403)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp402*((I_xx*I_xx)*tmp404 - I_xx*I_yy*tmp404 + I_xx*N - I_xx*tmp407 + I_xz*L + I_xz*tmp406 - I_zz*tmp407 + tmp401*tmp404)
-    tmp408 = 1.0/(Omega*Omega)
-    tmp409 = math.cos(gamma_s)
-    tmp410 = math.sin(gamma_s)
-    p_bar_h_p = tmp408*(p_dot*tmp409 + r_dot*tmp410)
-    q_bar_h_p = q_dot*tmp408
-    r_bar_h_p = tmp408*(-p_dot*tmp410 + r_dot*tmp409)
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T, L_hb, M_hb, N_hb
+    (
+        Q_R, Q_T, L_hb, M_hb, N_hb,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, L_h, M_h, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_hb, L_tailplane, M_fin, M_fuselage, M_hb,
+        M_tailplane, N_fin, N_fuselage, N_hb, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- stage: p_bar_h_p, q_bar_h_p, r_bar_h_p, Omega_dot
+    tmp1 = 1.0/(Omega*Omega)
+    tmp2 = math.cos(gamma_s)
+    tmp3 = math.sin(gamma_s)
+    p_bar_h_p = tmp1*(p_dot*tmp2 + r_dot*tmp3)
+    q_bar_h_p = q_dot*tmp1
+    r_bar_h_p = tmp1*(-p_dot*tmp3 + r_dot*tmp2)
     Omega_dot = (-Q_T*g_T + Q_e - Q_zeta)/(I_R - I_beta*N_b)
+    # --- stage: Omega_p
     Omega_p = Omega_dot/(Omega*Omega)
-    tmp411 = math.tan(Theta)
-    tmp412 = math.sin(Phi)
-    tmp413 = q*tmp412
-    tmp414 = math.cos(Phi)
-    tmp415 = r*tmp414
-    tmp416 = math.cos(Theta)
-    tmp417 = 1.0/(tmp416)
-    tmp418 = math.sin(Psi)
-    tmp419 = math.sin(Theta)
-    tmp420 = math.cos(Psi)
-    tmp421 = tmp412*tmp420
-    tmp422 = tmp412*tmp418
-    tmp423 = tmp414*tmp420
-    tmp424 = tmp416*u
-    tmp425 = (Omega*Omega)
-    tmp426 = 1.0/(I_beta)
-    tmp427 = 1.0/(tmp425)
-    tmp428 = tmp426*tmp427
-    tmp429 = K_beta*tmp428
-    tmp430 = (R*R*R*R)
-    tmp431 = c*rho*tmp426*tmp430
-    tmp432 = a_0*tmp431
-    tmp433 = (1.0/6.0)*tmp432
-    tmp434 = lambda_0*tmp433
-    tmp435 = (1.0/8.0)*a_0*tmp431
-    tmp436 = beta_0_p*tmp435
-    tmp437 = mu_z*tmp433
-    tmp438 = theta_0*tmp435
-    tmp439 = theta_tw*tmp432
-    tmp440 = (1.0/10.0)*tmp439
-    tmp441 = beta_1s_p*tmp432
-    tmp442 = (1.0/12.0)*mu_x
-    tmp443 = tmp441*tmp442
-    tmp444 = lambda_1s*tmp432
-    tmp445 = tmp442*tmp444
-    tmp446 = mu_x*tmp433
-    tmp447 = (mu_x*mu_x)
-    tmp448 = (mu_y*mu_y)
-    tmp449 = (1.0/12.0)*tmp439
-    tmp450 = (1.0/12.0)*tmp432
-    tmp451 = mu_y*s_Omega
-    tmp452 = beta_1c_p*tmp450*tmp451
-    tmp453 = tmp450*tmp451
-    tmp454 = lambda_1c*tmp453
-    tmp455 = tmp433*tmp451
-    tmp456 = p_bar_h*s_Omega
-    tmp457 = tmp432*tmp442
-    tmp458 = q_bar_h*tmp453
-    tmp459 = 2.0*beta_1s_p
-    tmp460 = mu_x*tmp451
-    tmp461 = tmp435*tmp460
-    tmp462 = (1.0/16.0)*tmp432
-    tmp463 = tmp448*tmp462
-    tmp464 = tmp447*tmp462
-    tmp465 = 2.0*tmp456
-    tmp466 = beta_1c_p*tmp435
-    tmp467 = lambda_1c*tmp435
-    tmp468 = q_bar_h*tmp435
-    tmp469 = theta_1c*tmp435
-    tmp470 = beta_0*tmp446
-    tmp471 = (3.0/16.0)*tmp432
-    tmp472 = theta_1c*tmp448
-    tmp473 = (1.0/4.0)*tmp432
-    tmp474 = lambda_0*tmp451
-    tmp475 = tmp473*tmp474
-    tmp476 = beta_0_p*tmp455
-    tmp477 = theta_0*tmp432
-    tmp478 = (1.0/3.0)*tmp451
-    tmp479 = mu_z*tmp473
-    tmp480 = tmp451*tmp479
-    tmp481 = (1.0/4.0)*tmp439
-    tmp482 = theta_1s*tmp435
-    tmp483 = tmp460*tmp482
-    tmp484 = 2.0*q_bar_h
-    tmp485 = 2.0*beta_1c_p
-    tmp486 = p_bar_h_p*s_Omega
-    tmp487 = beta_1s_p*tmp435
-    tmp488 = lambda_0*mu_x
-    tmp489 = tmp473*tmp488
-    tmp490 = beta_0_p*tmp446
-    tmp491 = (1.0/3.0)*mu_x
-    tmp492 = mu_x*tmp479
-    tmp493 = tmp435*tmp456
-    tmp494 = theta_1s*tmp463
-    tmp495 = beta_0*tmp455
-    tmp496 = tmp460*tmp469
-    tmp497 = (lambda_0*lambda_0)
-    tmp498 = lambda_0 - mu_z
-    tmp499 = math.sqrt(tmp447 + tmp448 + (tmp498*tmp498) + 1.0/1000000000000000000000000.0)
-    tmp500 = abs(tmp498)
-    tmp501 = tmp499 + tmp500
-    tmp502 = 1.0/(tmp501*tmp501)
-    tmp503 = tmp447*tmp502
-    tmp504 = tmp448*tmp502
-    tmp505 = tmp503 + tmp504
-    tmp506 = 4096.0*tmp503
-    tmp507 = (math.pi*math.pi)
-    tmp508 = 225.0*tmp507
-    tmp509 = tmp503*tmp508 - tmp506 + 4096.0
-    tmp510 = 4096.0*tmp504
-    tmp511 = tmp504*tmp508 - tmp510
-    tmp512 = 1.0/((tmp509 + tmp511))
-    tmp513 = tmp499*tmp512
-    tmp514 = lambda_1c*mu_x
-    tmp515 = 960.0*math.pi/tmp501
-    tmp516 = tmp513*tmp515
-    tmp517 = math.pi*Omega
-    tmp518 = (3.0/8.0)*tmp517
-    tmp519 = tmp512*(lambda_0*tmp500/tmp499 + tmp499)
-    tmp520 = (1.0/2.0)*tmp519/(tmp505 + 1.0)
-    tmp521 = lambda_1s*tmp520
-    tmp522 = tmp515*tmp519
-    tmp523 = lambda_1c*tmp520
-    tmp524 = tmp460*tmp502*(225.0*tmp507 - 8192.0)
-    tmp525 = (45.0/16.0)*tmp517
-    tmp526 = -Omega + Omega_0
-    tmp527 = 1.0/(tau_act)
-    tmp528 = beta_1c*beta_1c_p
-    tmp529 = beta_1s*beta_1s_p
-    tmp530 = C_zeta*tmp426/Omega + Omega_p
-    tmp531 = 2.0*beta_0
-    tmp532 = (beta_1c*beta_1c)
-    tmp533 = (beta_1s*beta_1s)
-    tmp534 = lambda_0*tmp432
-    tmp535 = theta_tw*tmp435
-    tmp536 = (beta_0*beta_0)*tmp435
-    tmp537 = theta_1s*tmp462
-    tmp538 = (1.0/32.0)*tmp432
-    tmp539 = tmp448*tmp538
-    tmp540 = (3.0/32.0)*tmp432
-    tmp541 = beta_0*tmp433
-    tmp542 = mu_y*p_bar_h
-    tmp543 = mu_x*tmp482
-    tmp544 = beta_1c*theta_1s
-    tmp545 = beta_0*theta_1s
-    tmp546 = q_bar_h*tmp451
-    tmp547 = (1.0/16.0)*tmp439
-    tmp548 = K_zeta*tmp426*tmp427 - 1.0
-    tmp549 = 2.0*beta_0_p
-    tmp550 = (1.0/3.0)*tmp534
-    tmp551 = (1.0/3.0)*mu_z*tmp432
-    tmp552 = beta_0_p*tmp473
-    tmp553 = beta_1s*tmp438
-    tmp554 = beta_0*tmp432
-    tmp555 = (1.0/2.0)*mu_z*tmp554
-    tmp556 = (3.0/8.0)*tmp554
-    tmp557 = mu_x*tmp473
-    tmp558 = beta_1c*beta_1s
-    tmp559 = beta_0*tmp435
-    tmp560 = beta_1c*tmp448
-    tmp561 = beta_1s*theta_0
-    tmp562 = beta_1s*tmp448
-    tmp563 = (1.0/24.0)*tmp439
-    tmp564 = (1.0/24.0)*mu_x
-    tmp565 = theta_1s*tmp432
-    tmp566 = tmp564*tmp565
-    tmp567 = (1.0/24.0)*tmp565
-    tmp568 = beta_1c*q_bar_h
-    tmp569 = beta_0*tmp535
-    tmp570 = beta_1s*tmp447
-    tmp571 = theta_1c*tmp564
-    tmp572 = theta_tw*tmp451
-    tmp573 = theta_1c*tmp451
-    tmp574 = tmp432*tmp571
-    tmp575 = tmp441*tmp451
-    tmp576 = (1.0/12.0)*beta_1c
-    tmp577 = tmp444*tmp451
-    tmp578 = (1.0/24.0)*theta_1s
-    tmp579 = beta_1s*tmp473
-    tmp580 = beta_1c*tmp438
-    tmp581 = tmp439*tmp442*tmp451
-    tmp582 = (1.0/3.0)*lambda_0
+    # --- outputs
+    tmp4 = math.tan(Theta)
+    tmp5 = math.sin(Phi)
+    tmp6 = q*tmp5
+    tmp7 = math.cos(Phi)
+    tmp8 = r*tmp7
+    tmp9 = math.cos(Theta)
+    tmp10 = 1.0/(tmp9)
+    tmp11 = math.sin(Psi)
+    tmp12 = math.sin(Theta)
+    tmp13 = math.cos(Psi)
+    tmp14 = tmp13*tmp5
+    tmp15 = tmp11*tmp5
+    tmp16 = tmp13*tmp7
+    tmp17 = tmp9*u
+    tmp18 = (Omega*Omega)
+    tmp19 = 1.0/(I_beta)
+    tmp20 = 1.0/(tmp18)
+    tmp21 = tmp19*tmp20
+    tmp22 = K_beta*tmp21
+    tmp23 = (R*R*R*R)
+    tmp24 = c*rho*tmp19*tmp23
+    tmp25 = a_0*tmp24
+    tmp26 = (1.0/6.0)*tmp25
+    tmp27 = lambda_0*tmp26
+    tmp28 = (1.0/8.0)*a_0*tmp24
+    tmp29 = beta_0_p*tmp28
+    tmp30 = mu_z*tmp26
+    tmp31 = theta_0*tmp28
+    tmp32 = theta_tw*tmp25
+    tmp33 = (1.0/10.0)*tmp32
+    tmp34 = beta_1s_p*tmp25
+    tmp35 = (1.0/12.0)*mu_x
+    tmp36 = tmp34*tmp35
+    tmp37 = lambda_1s*tmp25
+    tmp38 = tmp35*tmp37
+    tmp39 = mu_x*tmp26
+    tmp40 = (mu_x*mu_x)
+    tmp41 = (mu_y*mu_y)
+    tmp42 = (1.0/12.0)*tmp32
+    tmp43 = (1.0/12.0)*tmp25
+    tmp44 = mu_y*s_Omega
+    tmp45 = beta_1c_p*tmp43*tmp44
+    tmp46 = tmp43*tmp44
+    tmp47 = lambda_1c*tmp46
+    tmp48 = tmp26*tmp44
+    tmp49 = p_bar_h*s_Omega
+    tmp50 = tmp25*tmp35
+    tmp51 = q_bar_h*tmp46
+    tmp52 = 2.0*beta_1s_p
+    tmp53 = mu_x*tmp44
+    tmp54 = tmp28*tmp53
+    tmp55 = (1.0/16.0)*tmp25
+    tmp56 = tmp41*tmp55
+    tmp57 = tmp40*tmp55
+    tmp58 = 2.0*tmp49
+    tmp59 = beta_1c_p*tmp28
+    tmp60 = lambda_1c*tmp28
+    tmp61 = q_bar_h*tmp28
+    tmp62 = theta_1c*tmp28
+    tmp63 = beta_0*tmp39
+    tmp64 = (3.0/16.0)*tmp25
+    tmp65 = theta_1c*tmp41
+    tmp66 = (1.0/4.0)*tmp25
+    tmp67 = lambda_0*tmp44
+    tmp68 = tmp66*tmp67
+    tmp69 = beta_0_p*tmp48
+    tmp70 = theta_0*tmp25
+    tmp71 = (1.0/3.0)*tmp44
+    tmp72 = mu_z*tmp66
+    tmp73 = tmp44*tmp72
+    tmp74 = (1.0/4.0)*tmp32
+    tmp75 = theta_1s*tmp28
+    tmp76 = tmp53*tmp75
+    tmp77 = 2.0*q_bar_h
+    tmp78 = 2.0*beta_1c_p
+    tmp79 = p_bar_h_p*s_Omega
+    tmp80 = beta_1s_p*tmp28
+    tmp81 = lambda_0*mu_x
+    tmp82 = tmp66*tmp81
+    tmp83 = beta_0_p*tmp39
+    tmp84 = (1.0/3.0)*mu_x
+    tmp85 = mu_x*tmp72
+    tmp86 = tmp28*tmp49
+    tmp87 = theta_1s*tmp56
+    tmp88 = beta_0*tmp48
+    tmp89 = tmp53*tmp62
+    tmp90 = (lambda_0*lambda_0)
+    tmp91 = lambda_0 - mu_z
+    tmp92 = math.sqrt(tmp40 + tmp41 + (tmp91*tmp91) + 1.0/1000000000000000000000000.0)
+    tmp93 = abs(tmp91)
+    tmp94 = tmp92 + tmp93
+    tmp95 = 1.0/(tmp94*tmp94)
+    tmp96 = tmp40*tmp95
+    tmp97 = tmp41*tmp95
+    tmp98 = tmp96 + tmp97
+    tmp99 = 4096.0*tmp96
+    tmp100 = (math.pi*math.pi)
+    tmp101 = 225.0*tmp100
+    tmp102 = tmp101*tmp96 - tmp99 + 4096.0
+    tmp103 = 4096.0*tmp97
+    tmp104 = tmp101*tmp97 - tmp103
+    tmp105 = 1.0/((tmp102 + tmp104))
+    tmp106 = tmp105*tmp92
+    tmp107 = lambda_1c*mu_x
+    tmp108 = 960.0*math.pi/tmp94
+    tmp109 = tmp106*tmp108
+    tmp110 = math.pi*Omega
+    tmp111 = (3.0/8.0)*tmp110
+    tmp112 = tmp105*(lambda_0*tmp93/tmp92 + tmp92)
+    tmp113 = (1.0/2.0)*tmp112/(tmp98 + 1.0)
+    tmp114 = lambda_1s*tmp113
+    tmp115 = tmp108*tmp112
+    tmp116 = lambda_1c*tmp113
+    tmp117 = tmp53*tmp95*(225.0*tmp100 - 8192.0)
+    tmp118 = (45.0/16.0)*tmp110
+    tmp119 = -Omega + Omega_0
+    tmp120 = 1.0/(tau_act)
+    tmp121 = beta_1c*beta_1c_p
+    tmp122 = beta_1s*beta_1s_p
+    tmp123 = C_zeta*tmp19/Omega + Omega_p
+    tmp124 = 2.0*beta_0
+    tmp125 = (beta_1c*beta_1c)
+    tmp126 = (beta_1s*beta_1s)
+    tmp127 = lambda_0*tmp25
+    tmp128 = theta_tw*tmp28
+    tmp129 = (beta_0*beta_0)*tmp28
+    tmp130 = theta_1s*tmp55
+    tmp131 = (1.0/32.0)*tmp25
+    tmp132 = tmp131*tmp41
+    tmp133 = (3.0/32.0)*tmp25
+    tmp134 = beta_0*tmp26
+    tmp135 = mu_y*p_bar_h
+    tmp136 = mu_x*tmp75
+    tmp137 = beta_1c*theta_1s
+    tmp138 = beta_0*theta_1s
+    tmp139 = q_bar_h*tmp44
+    tmp140 = (1.0/16.0)*tmp32
+    tmp141 = K_zeta*tmp19*tmp20 - 1.0
+    tmp142 = 2.0*beta_0_p
+    tmp143 = (1.0/3.0)*tmp127
+    tmp144 = (1.0/3.0)*mu_z*tmp25
+    tmp145 = beta_0_p*tmp66
+    tmp146 = beta_1s*tmp31
+    tmp147 = beta_0*tmp25
+    tmp148 = (1.0/2.0)*mu_z*tmp147
+    tmp149 = (3.0/8.0)*tmp147
+    tmp150 = mu_x*tmp66
+    tmp151 = beta_1c*beta_1s
+    tmp152 = beta_0*tmp28
+    tmp153 = beta_1c*tmp41
+    tmp154 = beta_1s*theta_0
+    tmp155 = beta_1s*tmp41
+    tmp156 = (1.0/24.0)*tmp32
+    tmp157 = (1.0/24.0)*mu_x
+    tmp158 = theta_1s*tmp25
+    tmp159 = tmp157*tmp158
+    tmp160 = (1.0/24.0)*tmp158
+    tmp161 = beta_1c*q_bar_h
+    tmp162 = beta_0*tmp128
+    tmp163 = beta_1s*tmp40
+    tmp164 = theta_1c*tmp157
+    tmp165 = theta_tw*tmp44
+    tmp166 = theta_1c*tmp44
+    tmp167 = tmp164*tmp25
+    tmp168 = tmp34*tmp44
+    tmp169 = (1.0/12.0)*beta_1c
+    tmp170 = tmp37*tmp44
+    tmp171 = (1.0/24.0)*theta_1s
+    tmp172 = beta_1s*tmp66
+    tmp173 = beta_1c*tmp31
+    tmp174 = tmp32*tmp35*tmp44
+    tmp175 = (1.0/3.0)*lambda_0
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp411*tmp413 + tmp411*tmp415  # Phi_dot
-    x_dot[7] = q*tmp414 - r*tmp412  # Theta_dot
-    x_dot[8] = tmp413*tmp417 + tmp415*tmp417  # Psi_dot
-    x_dot[9] = tmp420*tmp424 + v*(-tmp414*tmp418 + tmp419*tmp421) + w*(tmp419*tmp423 + tmp422)  # x_E_dot
-    x_dot[10] = tmp418*tmp424 + v*(tmp419*tmp422 + tmp423) + w*(tmp414*tmp418*tmp419 - tmp421)  # y_E_dot
-    x_dot[11] = tmp412*tmp416*v + tmp414*tmp416*w - tmp419*u  # z_E_dot
+    x_dot[6] = p + tmp4*tmp6 + tmp4*tmp8  # Phi_dot
+    x_dot[7] = q*tmp7 - r*tmp5  # Theta_dot
+    x_dot[8] = tmp10*tmp6 + tmp10*tmp8  # Psi_dot
+    x_dot[9] = tmp13*tmp17 + v*(-tmp11*tmp7 + tmp12*tmp14) + w*(tmp12*tmp16 + tmp15)  # x_E_dot
+    x_dot[10] = tmp11*tmp17 + v*(tmp12*tmp15 + tmp16) + w*(tmp11*tmp12*tmp7 - tmp14)  # y_E_dot
+    x_dot[11] = -tmp12*u + tmp5*tmp9*v + tmp7*tmp9*w  # z_E_dot
     x_dot[12] = beta_0_dot  # beta_0_dot
     x_dot[13] = beta_1c_dot  # beta_1c_dot
     x_dot[14] = beta_1s_dot  # beta_1s_dot
-    x_dot[15] = tmp425*(-beta_0*(tmp429 + 1.0) + theta_1c*tmp455 + theta_1s*tmp446 - tmp434 - tmp436 + tmp437 + tmp438*tmp447 + tmp438*tmp448 + tmp438 + tmp440 - tmp443 - tmp445 + tmp447*tmp449 + tmp448*tmp449 - tmp452 - tmp454 + tmp456*tmp457 + tmp458)  # beta_0_dot_dot
-    x_dot[16] = tmp425*(-beta_1c*(tmp429 + tmp461) - beta_1s*(tmp435 - tmp463 + tmp464) + q_bar_h_p + theta_1c*tmp464 + tmp451*tmp481 - tmp459 + tmp465 - tmp466 - tmp467 + tmp468 + tmp469 - tmp470 + tmp471*tmp472 - tmp475 - tmp476 + tmp477*tmp478 + tmp480 + tmp483)  # beta_1c_dot_dot
-    x_dot[17] = tmp425*(-beta_1c*((1.0/16.0)*a_0*c*rho*tmp426*tmp430*tmp447 - tmp435 - tmp463) - beta_1s*(tmp429 - tmp461) - lambda_1s*tmp435 + mu_x*tmp481 + theta_1s*tmp447*tmp471 + tmp477*tmp491 + tmp482 - tmp484 + tmp485 + tmp486 - tmp487 - tmp489 - tmp490 + tmp492 + tmp493 + tmp494 + tmp495 + tmp496)  # beta_1s_dot_dot
-    x_dot[18] = tmp518*(-C_T*(R_over_h*R_over_h)*tmp497/(16.0*tmp447 + 16.0*tmp448 + 16.0*tmp497 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp513*(tmp505 - 1.0) + lambda_1s*tmp451*tmp516 - tmp514*tmp516)  # lambda_0_dot
-    x_dot[19] = -tmp525*(C_L_aero*s_Omega + tmp474*tmp522 + tmp521*(tmp509 + tmp510) + tmp523*tmp524)  # lambda_1s_dot
-    x_dot[20] = -tmp525*(C_M_aero - tmp488*tmp522 + tmp521*tmp524 + tmp523*(tmp506 + tmp511 + 4096.0))  # lambda_1c_dot
-    x_dot[21] = g_T*tmp518*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
+    x_dot[15] = tmp18*(-beta_0*(tmp22 + 1.0) + theta_1c*tmp48 + theta_1s*tmp39 - tmp27 - tmp29 + tmp30 + tmp31*tmp40 + tmp31*tmp41 + tmp31 + tmp33 - tmp36 - tmp38 + tmp40*tmp42 + tmp41*tmp42 - tmp45 - tmp47 + tmp49*tmp50 + tmp51)  # beta_0_dot_dot
+    x_dot[16] = tmp18*(-beta_1c*(tmp22 + tmp54) - beta_1s*(tmp28 - tmp56 + tmp57) + q_bar_h_p + theta_1c*tmp57 + tmp44*tmp74 - tmp52 + tmp58 - tmp59 - tmp60 + tmp61 + tmp62 - tmp63 + tmp64*tmp65 - tmp68 - tmp69 + tmp70*tmp71 + tmp73 + tmp76)  # beta_1c_dot_dot
+    x_dot[17] = tmp18*(-beta_1c*((1.0/16.0)*a_0*c*rho*tmp19*tmp23*tmp40 - tmp28 - tmp56) - beta_1s*(tmp22 - tmp54) - lambda_1s*tmp28 + mu_x*tmp74 + theta_1s*tmp40*tmp64 + tmp70*tmp84 + tmp75 - tmp77 + tmp78 + tmp79 - tmp80 - tmp82 - tmp83 + tmp85 + tmp86 + tmp87 + tmp88 + tmp89)  # beta_1s_dot_dot
+    x_dot[18] = tmp111*(-C_T*(R_over_h*R_over_h)*tmp90/(16.0*tmp40 + 16.0*tmp41 + 16.0*tmp90 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp106*(tmp98 - 1.0) + lambda_1s*tmp109*tmp44 - tmp107*tmp109)  # lambda_0_dot
+    x_dot[19] = -tmp118*(C_L_aero*s_Omega + tmp114*(tmp102 + tmp103) + tmp115*tmp67 + tmp116*tmp117)  # lambda_1s_dot
+    x_dot[20] = -tmp118*(C_M_aero + tmp114*tmp117 - tmp115*tmp81 + tmp116*(tmp104 + tmp99 + 4096.0))  # lambda_1c_dot
+    x_dot[21] = g_T*tmp111*(C_TT - 2.0*lambda_0T*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_dot
     x_dot[22] = Omega_dot  # Omega_dot
-    x_dot[23] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp526*zeta_gov - Q_e)/tau_e  # Q_e_dot
-    x_dot[24] = tmp526  # x_gov_dot
-    x_dot[25] = tmp527*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[26] = tmp527*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[27] = tmp527*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[28] = tmp527*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[23] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp119*zeta_gov - Q_e)/tau_e  # Q_e_dot
+    x_dot[24] = tmp119  # x_gov_dot
+    x_dot[25] = tmp120*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[26] = tmp120*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[27] = tmp120*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[28] = tmp120*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
     x_dot[29] = zeta_0_dot  # zeta_0_dot
     x_dot[30] = zeta_1c_dot  # zeta_1c_dot
     x_dot[31] = zeta_1s_dot  # zeta_1s_dot
-    x_dot[32] = tmp425*(-K_zeta*tmp428*zeta_0 + Omega_p*zeta_0_p + Omega_p + (1.0/6.0)*a_0*beta_0*beta_1s_p*c*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/6.0)*a_0*beta_0*c*lambda_1s*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/6.0)*a_0*beta_0*c*mu_x*q_bar_h*rho*tmp426*tmp430 + (1.0/12.0)*a_0*beta_0*c*mu_x*rho*theta_1c*tmp426*tmp430 + (1.0/6.0)*a_0*beta_0_p*beta_1s*c*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/12.0)*a_0*beta_0_p*c*mu_x*rho*theta_1s*tmp426*tmp430 + (1.0/12.0)*a_0*beta_0_p*c*mu_y*rho*s_Omega*theta_1c*tmp426*tmp430 + (1.0/3.0)*a_0*beta_0_p*c*mu_z*rho*tmp426*tmp430 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_0*tmp426*tmp430 + (1.0/10.0)*a_0*beta_0_p*c*rho*theta_tw*tmp426*tmp430 + (1.0/8.0)*a_0*beta_1c*beta_1s*c*mu_x*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/8.0)*a_0*beta_1c*beta_1s_p*c*rho*tmp426*tmp430 + (1.0/8.0)*a_0*beta_1c*c*lambda_1s*rho*tmp426*tmp430 + (1.0/16.0)*a_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*theta_1c*tmp426*tmp430 + (1.0/4.0)*a_0*beta_1c*c*mu_x*mu_z*rho*tmp426*tmp430 + (1.0/32.0)*a_0*beta_1c*c*rho*theta_1s*tmp426*tmp430*tmp447 + (1.0/12.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_0*tmp426*tmp430 + (1.0/16.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_tw*tmp426*tmp430 + (1.0/8.0)*a_0*beta_1c_p*c*q_bar_h*rho*tmp426*tmp430 + (1.0/16.0)*a_0*beta_1c_p*c*rho*theta_1c*tmp426*tmp430 + (1.0/4.0)*a_0*beta_1s*c*lambda_0*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/8.0)*a_0*beta_1s*c*q_bar_h*rho*tmp426*tmp430 + (1.0/32.0)*a_0*beta_1s*c*rho*theta_1c*tmp426*tmp430*tmp447 + (1.0/16.0)*a_0*beta_1s*c*rho*theta_1c*tmp426*tmp430 + (1.0/12.0)*a_0*beta_1s_p*c*mu_x*rho*theta_0*tmp426*tmp430 + (1.0/16.0)*a_0*beta_1s_p*c*mu_x*rho*theta_tw*tmp426*tmp430 + (1.0/8.0)*a_0*beta_1s_p*c*p_bar_h*rho*s_Omega*tmp426*tmp430 + (1.0/16.0)*a_0*beta_1s_p*c*rho*theta_1s*tmp426*tmp430 + (1.0/8.0)*a_0*c*lambda_0*mu_x*rho*theta_1s*tmp426*tmp430 + (1.0/8.0)*a_0*c*lambda_0*mu_y*rho*s_Omega*theta_1c*tmp426*tmp430 + (1.0/2.0)*a_0*c*lambda_0*mu_z*rho*tmp426*tmp430 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_0*tmp426*tmp430 + (1.0/8.0)*a_0*c*lambda_0*rho*theta_tw*tmp426*tmp430 + (1.0/12.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_0*tmp426*tmp430 + (1.0/16.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_tw*tmp426*tmp430 + (1.0/8.0)*a_0*c*lambda_1c*q_bar_h*rho*tmp426*tmp430 + (1.0/16.0)*a_0*c*lambda_1c*rho*theta_1c*tmp426*tmp430 + (1.0/12.0)*a_0*c*lambda_1s*mu_x*rho*theta_0*tmp426*tmp430 + (1.0/16.0)*a_0*c*lambda_1s*mu_x*rho*theta_tw*tmp426*tmp430 + (1.0/8.0)*a_0*c*lambda_1s*p_bar_h*rho*s_Omega*tmp426*tmp430 + (1.0/16.0)*a_0*c*lambda_1s*rho*theta_1s*tmp426*tmp430 - (beta_0_p*beta_0_p)*tmp435 - beta_0_p*tmp531 - 1.0/3.0*beta_0_p*tmp534 + (1.0/2.0)*beta_1c*p_bar_h_p*s_Omega + beta_1c*q_bar_h - beta_1c*tmp489 - beta_1c*tmp490 - beta_1c*tmp493 - beta_1c*tmp495 - beta_1c*tmp537 - (beta_1c_p*beta_1c_p)*tmp462 + beta_1c_p*p_bar_h*s_Omega - beta_1c_p*tmp470 + beta_1s*p_bar_h*s_Omega - 1.0/2.0*beta_1s*q_bar_h_p - beta_1s*tmp460*tmp537 - beta_1s*tmp466 - beta_1s*tmp467 - beta_1s*tmp470 - beta_1s*tmp472*tmp538 - beta_1s*tmp480 - (beta_1s_p*beta_1s_p)*tmp462 - beta_1s_p*q_bar_h + (1.0/8.0)*c*delta*rho*tmp426*tmp430*tmp447 + (1.0/8.0)*c*delta*rho*tmp426*tmp430*tmp448 + (1.0/8.0)*c*delta*rho*tmp426*tmp430 - (lambda_1c*lambda_1c)*tmp462 - lambda_1c*tmp466 - (lambda_1s*lambda_1s)*tmp462 - lambda_1s*tmp487 - mu_x*tmp456*tmp547 - (mu_z*mu_z)*tmp473 - mu_z*tmp451*tmp469 - mu_z*tmp535 - mu_z*tmp543 - (p_bar_h*p_bar_h)*tmp462 - (q_bar_h*q_bar_h)*tmp462 - q_bar_h*theta_1c*tmp462 - r_bar_h_p*s_Omega - theta_0*tmp437 - tmp442*tmp456*tmp477 - tmp447*tmp532*tmp540 - tmp447*tmp533*tmp538 - tmp447*tmp536 - tmp448*tmp533*tmp540 - tmp448*tmp536 - tmp453*tmp545 - tmp456*tmp537 - tmp462*tmp532 - tmp462*tmp533 - tmp473*tmp497 - 1.0/12.0*tmp477*tmp546 - tmp514*tmp541 - tmp528 - tmp529 - tmp530*zeta_0_p - tmp532*tmp539 - tmp539*tmp544 - tmp541*tmp542 - tmp546*tmp547)  # zeta_0_dot_dot
-    x_dot[33] = tmp425*(Omega_p*zeta_1c_p + beta_0*tmp460*tmp579 - beta_0*tmp485 + beta_0*tmp486 - beta_0*tmp494 + beta_0*tmp496 + beta_0_p*tmp465 - beta_0_p*tmp491*tmp554 + beta_1c*theta_1c*tmp457 - beta_1c*tmp447*tmp556 - beta_1c*tmp450*tmp542 - beta_1c*tmp473*tmp514 - beta_1c*tmp549 + beta_1c*tmp581 + beta_1c_p*tmp438 + beta_1c_p*tmp440 - beta_1c_p*tmp550 + beta_1c_p*tmp551 - beta_1c_p*tmp552 + beta_1c_p*tmp566 + beta_1s*theta_1c*tmp453 + beta_1s*theta_1s*tmp457 + beta_1s*tmp440 - beta_1s*tmp445 + beta_1s*tmp452 + beta_1s*tmp454 + beta_1s*tmp456*tmp457 - beta_1s*tmp458 - beta_1s*tmp531 - beta_1s*tmp550 + beta_1s*tmp551 - beta_1s*tmp552 + delta*tmp431*tmp478 + lambda_1c*tmp438 + lambda_1c*tmp440 - lambda_1c*tmp550 + lambda_1c*tmp551 - lambda_1c*tmp552 + mu_x*tmp555 + mu_x*tmp569 - q_bar_h*tmp438 - q_bar_h*tmp440 + q_bar_h*tmp550 - q_bar_h*tmp551 + q_bar_h*tmp552 - q_bar_h*tmp566 + theta_0*tmp470 + theta_0*tmp475 + theta_0*tmp476 - theta_0*tmp480 + theta_1c*tmp434 + theta_1c*tmp436 - theta_1c*tmp437 + tmp434*tmp572 + tmp436*tmp572 - tmp437*tmp572 + tmp441*tmp571 + tmp444*tmp571 - tmp446*tmp558 - tmp453*tmp532 + tmp453*tmp533 - tmp453*tmp544 - tmp456*tmp574 - tmp457*tmp529 + tmp460*tmp580 - tmp463*tmp561 + tmp464*tmp545 + tmp464*tmp561 + tmp466*tmp573 + tmp467*tmp573 - tmp468*tmp573 - 1.0/2.0*tmp488*tmp554 + tmp514*tmp567 - tmp528*tmp557 - tmp530*zeta_1c_p - tmp530*zeta_1s - tmp542*tmp567 - tmp548*zeta_1c + tmp553 + tmp557*tmp568 - tmp559*tmp560 - tmp562*tmp563 + tmp563*tmp570 + tmp575*tmp576 + tmp575*tmp578 + tmp576*tmp577 + tmp577*tmp578 - 2.0*zeta_1s_p)  # zeta_1c_dot_dot
-    x_dot[34] = tmp425*(Omega_p*zeta_1s_p + (1.0/3.0)*a_0*beta_0*beta_0_p*c*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/4.0)*a_0*beta_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/2.0)*a_0*beta_0*c*lambda_0*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/16.0)*a_0*beta_0*c*rho*theta_1c*tmp426*tmp430*tmp447 + (1.0/4.0)*a_0*beta_0_p*beta_1c*c*rho*tmp426*tmp430 + (1.0/6.0)*a_0*beta_0_p*c*mu_x*rho*theta_0*tmp426*tmp430 + (1.0/8.0)*a_0*beta_0_p*c*mu_x*rho*theta_tw*tmp426*tmp430 + (1.0/4.0)*a_0*beta_0_p*c*p_bar_h*rho*s_Omega*tmp426*tmp430 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_1s*tmp426*tmp430 + (1.0/12.0)*a_0*beta_1c*beta_1c_p*c*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/3.0)*a_0*beta_1c*c*lambda_0*rho*tmp426*tmp430 + (1.0/12.0)*a_0*beta_1c*c*lambda_1c*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/12.0)*a_0*beta_1c*c*mu_x*p_bar_h*rho*s_Omega*tmp426*tmp430 + (1.0/16.0)*a_0*beta_1c*c*rho*theta_0*tmp426*tmp430*tmp447 + (1.0/24.0)*a_0*beta_1c*c*rho*theta_tw*tmp426*tmp430*tmp447 + (1.0/24.0)*a_0*beta_1c_p*c*mu_x*rho*theta_1c*tmp426*tmp430 + (1.0/24.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_1s*tmp426*tmp430 + (1.0/4.0)*a_0*beta_1s*beta_1s_p*c*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/4.0)*a_0*beta_1s*c*lambda_1s*mu_y*rho*s_Omega*tmp426*tmp430 + (1.0/12.0)*a_0*beta_1s*c*mu_x*q_bar_h*rho*tmp426*tmp430 + (1.0/12.0)*a_0*beta_1s*c*mu_x*rho*theta_1c*tmp426*tmp430 + (1.0/8.0)*a_0*beta_1s_p*c*mu_x*rho*theta_1s*tmp426*tmp430 + (1.0/24.0)*a_0*beta_1s_p*c*mu_y*rho*s_Omega*theta_1c*tmp426*tmp430 + (1.0/3.0)*a_0*beta_1s_p*c*mu_z*rho*tmp426*tmp430 + (1.0/8.0)*a_0*beta_1s_p*c*rho*theta_0*tmp426*tmp430 + (1.0/10.0)*a_0*beta_1s_p*c*rho*theta_tw*tmp426*tmp430 + (1.0/4.0)*a_0*c*lambda_0*mu_x*rho*theta_0*tmp426*tmp430 + (1.0/6.0)*a_0*c*lambda_0*mu_x*rho*theta_tw*tmp426*tmp430 + (1.0/3.0)*a_0*c*lambda_0*p_bar_h*rho*s_Omega*tmp426*tmp430 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_1s*tmp426*tmp430 + (1.0/24.0)*a_0*c*lambda_1c*mu_x*rho*theta_1c*tmp426*tmp430 + (1.0/24.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_1s*tmp426*tmp430 + (1.0/8.0)*a_0*c*lambda_1s*mu_x*rho*theta_1s*tmp426*tmp430 + (1.0/24.0)*a_0*c*lambda_1s*mu_y*rho*s_Omega*theta_1c*tmp426*tmp430 + (1.0/3.0)*a_0*c*lambda_1s*mu_z*rho*tmp426*tmp430 + (1.0/8.0)*a_0*c*lambda_1s*rho*theta_0*tmp426*tmp430 + (1.0/10.0)*a_0*c*lambda_1s*rho*theta_tw*tmp426*tmp430 + (1.0/12.0)*a_0*c*mu_x*rho*tmp426*tmp430*tmp532 + 2.0*beta_0*beta_1c - beta_0*q_bar_h_p - beta_0*theta_1c*tmp463 - beta_0*tmp459 - beta_0*tmp483 - beta_0_p*tmp484 - beta_1c*theta_0*tmp463 - beta_1c*theta_1c*tmp453 - beta_1c*tmp440 - beta_1c*tmp443 - beta_1c*tmp445 - beta_1c*tmp551 - beta_1c_p*beta_1s*tmp457 - beta_1s*theta_1s*tmp453 - beta_1s*tmp450*tmp514 - beta_1s*tmp549 - beta_1s*tmp581 - beta_1s_p*tmp552 + (1.0/3.0)*c*delta*mu_x*rho*tmp426*tmp430 - lambda_1s*tmp552 - mu_x*theta_tw*tmp437 - q_bar_h*tmp574 - theta_0*tmp492 - theta_0*tmp495 - 1.0/24.0*theta_1c*tmp432*tmp542 - theta_1s*tmp437 - tmp438*tmp456 - tmp440*tmp456 - tmp441*tmp582 - tmp444*tmp582 - tmp451*tmp555 - tmp451*tmp569 - tmp453*tmp568 - tmp455*tmp558 - tmp456*tmp543 - tmp456*tmp551 - tmp457*tmp533 - tmp457*tmp544 - tmp460*tmp553 + tmp530*zeta_1c - tmp530*zeta_1s_p - tmp542*tmp579 - tmp546*tmp567 - tmp548*zeta_1s - tmp556*tmp562 - tmp559*tmp570 - tmp560*tmp563 - tmp580 + 2.0*zeta_1c_p)  # zeta_1s_dot_dot
+    x_dot[32] = tmp18*(-K_zeta*tmp21*zeta_0 + Omega_p*zeta_0_p + Omega_p + (1.0/6.0)*a_0*beta_0*beta_1s_p*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/6.0)*a_0*beta_0*c*lambda_1s*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/6.0)*a_0*beta_0*c*mu_x*q_bar_h*rho*tmp19*tmp23 + (1.0/12.0)*a_0*beta_0*c*mu_x*rho*theta_1c*tmp19*tmp23 + (1.0/6.0)*a_0*beta_0_p*beta_1s*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/12.0)*a_0*beta_0_p*c*mu_x*rho*theta_1s*tmp19*tmp23 + (1.0/12.0)*a_0*beta_0_p*c*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/3.0)*a_0*beta_0_p*c*mu_z*rho*tmp19*tmp23 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_0*tmp19*tmp23 + (1.0/10.0)*a_0*beta_0_p*c*rho*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1c*beta_1s*c*mu_x*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1c*beta_1s_p*c*rho*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1c*c*lambda_1s*rho*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/4.0)*a_0*beta_1c*c*mu_x*mu_z*rho*tmp19*tmp23 + (1.0/32.0)*a_0*beta_1c*c*rho*theta_1s*tmp19*tmp23*tmp40 + (1.0/12.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_0*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1c_p*c*q_bar_h*rho*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1c_p*c*rho*theta_1c*tmp19*tmp23 + (1.0/4.0)*a_0*beta_1s*c*lambda_0*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1s*c*q_bar_h*rho*tmp19*tmp23 + (1.0/32.0)*a_0*beta_1s*c*rho*theta_1c*tmp19*tmp23*tmp40 + (1.0/16.0)*a_0*beta_1s*c*rho*theta_1c*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1s_p*c*mu_x*rho*theta_0*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1s_p*c*mu_x*rho*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1s_p*c*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1s_p*c*rho*theta_1s*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_0*mu_x*rho*theta_1s*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_0*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/2.0)*a_0*c*lambda_0*mu_z*rho*tmp19*tmp23 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_0*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_0*rho*theta_tw*tmp19*tmp23 + (1.0/12.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_0*tmp19*tmp23 + (1.0/16.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_1c*q_bar_h*rho*tmp19*tmp23 + (1.0/16.0)*a_0*c*lambda_1c*rho*theta_1c*tmp19*tmp23 + (1.0/12.0)*a_0*c*lambda_1s*mu_x*rho*theta_0*tmp19*tmp23 + (1.0/16.0)*a_0*c*lambda_1s*mu_x*rho*theta_tw*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_1s*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/16.0)*a_0*c*lambda_1s*rho*theta_1s*tmp19*tmp23 - (beta_0_p*beta_0_p)*tmp28 - beta_0_p*tmp124 - 1.0/3.0*beta_0_p*tmp127 + (1.0/2.0)*beta_1c*p_bar_h_p*s_Omega + beta_1c*q_bar_h - beta_1c*tmp130 - beta_1c*tmp82 - beta_1c*tmp83 - beta_1c*tmp86 - beta_1c*tmp88 - (beta_1c_p*beta_1c_p)*tmp55 + beta_1c_p*p_bar_h*s_Omega - beta_1c_p*tmp63 + beta_1s*p_bar_h*s_Omega - 1.0/2.0*beta_1s*q_bar_h_p - beta_1s*tmp130*tmp53 - beta_1s*tmp131*tmp65 - beta_1s*tmp59 - beta_1s*tmp60 - beta_1s*tmp63 - beta_1s*tmp73 - (beta_1s_p*beta_1s_p)*tmp55 - beta_1s_p*q_bar_h + (1.0/8.0)*c*delta*rho*tmp19*tmp23*tmp40 + (1.0/8.0)*c*delta*rho*tmp19*tmp23*tmp41 + (1.0/8.0)*c*delta*rho*tmp19*tmp23 - (lambda_1c*lambda_1c)*tmp55 - lambda_1c*tmp59 - (lambda_1s*lambda_1s)*tmp55 - lambda_1s*tmp80 - mu_x*tmp140*tmp49 - (mu_z*mu_z)*tmp66 - mu_z*tmp128 - mu_z*tmp136 - mu_z*tmp44*tmp62 - (p_bar_h*p_bar_h)*tmp55 - (q_bar_h*q_bar_h)*tmp55 - q_bar_h*theta_1c*tmp55 - r_bar_h_p*s_Omega - theta_0*tmp30 - tmp107*tmp134 - tmp121 - tmp122 - tmp123*zeta_0_p - tmp125*tmp132 - tmp125*tmp133*tmp40 - tmp125*tmp55 - tmp126*tmp131*tmp40 - tmp126*tmp133*tmp41 - tmp126*tmp55 - tmp129*tmp40 - tmp129*tmp41 - tmp130*tmp49 - tmp132*tmp137 - tmp134*tmp135 - tmp138*tmp46 - tmp139*tmp140 - 1.0/12.0*tmp139*tmp70 - tmp35*tmp49*tmp70 - tmp66*tmp90)  # zeta_0_dot_dot
+    x_dot[33] = tmp18*(Omega_p*zeta_1c_p + beta_0*tmp172*tmp53 - beta_0*tmp78 + beta_0*tmp79 - beta_0*tmp87 + beta_0*tmp89 - beta_0_p*tmp147*tmp84 + beta_0_p*tmp58 + beta_1c*theta_1c*tmp50 - beta_1c*tmp107*tmp66 - beta_1c*tmp135*tmp43 - beta_1c*tmp142 - beta_1c*tmp149*tmp40 + beta_1c*tmp174 - beta_1c_p*tmp143 + beta_1c_p*tmp144 - beta_1c_p*tmp145 + beta_1c_p*tmp159 + beta_1c_p*tmp31 + beta_1c_p*tmp33 + beta_1s*theta_1c*tmp46 + beta_1s*theta_1s*tmp50 - beta_1s*tmp124 - beta_1s*tmp143 + beta_1s*tmp144 - beta_1s*tmp145 + beta_1s*tmp33 - beta_1s*tmp38 + beta_1s*tmp45 + beta_1s*tmp47 + beta_1s*tmp49*tmp50 - beta_1s*tmp51 + delta*tmp24*tmp71 - lambda_1c*tmp143 + lambda_1c*tmp144 - lambda_1c*tmp145 + lambda_1c*tmp31 + lambda_1c*tmp33 + mu_x*tmp148 + mu_x*tmp162 + q_bar_h*tmp143 - q_bar_h*tmp144 + q_bar_h*tmp145 - q_bar_h*tmp159 - q_bar_h*tmp31 - q_bar_h*tmp33 + theta_0*tmp63 + theta_0*tmp68 + theta_0*tmp69 - theta_0*tmp73 + theta_1c*tmp27 + theta_1c*tmp29 - theta_1c*tmp30 + tmp107*tmp160 - tmp121*tmp150 - tmp122*tmp50 - tmp123*zeta_1c_p - tmp123*zeta_1s - tmp125*tmp46 + tmp126*tmp46 - tmp135*tmp160 - tmp137*tmp46 + tmp138*tmp57 - tmp141*zeta_1c + tmp146 - 1.0/2.0*tmp147*tmp81 + tmp150*tmp161 - tmp151*tmp39 - tmp152*tmp153 - tmp154*tmp56 + tmp154*tmp57 - tmp155*tmp156 + tmp156*tmp163 + tmp164*tmp34 + tmp164*tmp37 + tmp165*tmp27 + tmp165*tmp29 - tmp165*tmp30 + tmp166*tmp59 + tmp166*tmp60 - tmp166*tmp61 - tmp167*tmp49 + tmp168*tmp169 + tmp168*tmp171 + tmp169*tmp170 + tmp170*tmp171 + tmp173*tmp53 - 2.0*zeta_1s_p)  # zeta_1c_dot_dot
+    x_dot[34] = tmp18*(Omega_p*zeta_1s_p + (1.0/3.0)*a_0*beta_0*beta_0_p*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/4.0)*a_0*beta_0*beta_1c*c*mu_x*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/2.0)*a_0*beta_0*c*lambda_0*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/16.0)*a_0*beta_0*c*rho*theta_1c*tmp19*tmp23*tmp40 + (1.0/4.0)*a_0*beta_0_p*beta_1c*c*rho*tmp19*tmp23 + (1.0/6.0)*a_0*beta_0_p*c*mu_x*rho*theta_0*tmp19*tmp23 + (1.0/8.0)*a_0*beta_0_p*c*mu_x*rho*theta_tw*tmp19*tmp23 + (1.0/4.0)*a_0*beta_0_p*c*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/8.0)*a_0*beta_0_p*c*rho*theta_1s*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1c*beta_1c_p*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/3.0)*a_0*beta_1c*c*lambda_0*rho*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1c*c*lambda_1c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1c*c*mu_x*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/16.0)*a_0*beta_1c*c*rho*theta_0*tmp19*tmp23*tmp40 + (1.0/24.0)*a_0*beta_1c*c*rho*theta_tw*tmp19*tmp23*tmp40 + (1.0/24.0)*a_0*beta_1c_p*c*mu_x*rho*theta_1c*tmp19*tmp23 + (1.0/24.0)*a_0*beta_1c_p*c*mu_y*rho*s_Omega*theta_1s*tmp19*tmp23 + (1.0/4.0)*a_0*beta_1s*beta_1s_p*c*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/4.0)*a_0*beta_1s*c*lambda_1s*mu_y*rho*s_Omega*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1s*c*mu_x*q_bar_h*rho*tmp19*tmp23 + (1.0/12.0)*a_0*beta_1s*c*mu_x*rho*theta_1c*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1s_p*c*mu_x*rho*theta_1s*tmp19*tmp23 + (1.0/24.0)*a_0*beta_1s_p*c*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/3.0)*a_0*beta_1s_p*c*mu_z*rho*tmp19*tmp23 + (1.0/8.0)*a_0*beta_1s_p*c*rho*theta_0*tmp19*tmp23 + (1.0/10.0)*a_0*beta_1s_p*c*rho*theta_tw*tmp19*tmp23 + (1.0/4.0)*a_0*c*lambda_0*mu_x*rho*theta_0*tmp19*tmp23 + (1.0/6.0)*a_0*c*lambda_0*mu_x*rho*theta_tw*tmp19*tmp23 + (1.0/3.0)*a_0*c*lambda_0*p_bar_h*rho*s_Omega*tmp19*tmp23 + (1.0/6.0)*a_0*c*lambda_0*rho*theta_1s*tmp19*tmp23 + (1.0/24.0)*a_0*c*lambda_1c*mu_x*rho*theta_1c*tmp19*tmp23 + (1.0/24.0)*a_0*c*lambda_1c*mu_y*rho*s_Omega*theta_1s*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_1s*mu_x*rho*theta_1s*tmp19*tmp23 + (1.0/24.0)*a_0*c*lambda_1s*mu_y*rho*s_Omega*theta_1c*tmp19*tmp23 + (1.0/3.0)*a_0*c*lambda_1s*mu_z*rho*tmp19*tmp23 + (1.0/8.0)*a_0*c*lambda_1s*rho*theta_0*tmp19*tmp23 + (1.0/10.0)*a_0*c*lambda_1s*rho*theta_tw*tmp19*tmp23 + (1.0/12.0)*a_0*c*mu_x*rho*tmp125*tmp19*tmp23 + 2.0*beta_0*beta_1c - beta_0*q_bar_h_p - beta_0*theta_1c*tmp56 - beta_0*tmp52 - beta_0*tmp76 - beta_0_p*tmp77 - beta_1c*theta_0*tmp56 - beta_1c*theta_1c*tmp46 - beta_1c*tmp144 - beta_1c*tmp33 - beta_1c*tmp36 - beta_1c*tmp38 - beta_1c_p*beta_1s*tmp50 - beta_1s*theta_1s*tmp46 - beta_1s*tmp107*tmp43 - beta_1s*tmp142 - beta_1s*tmp174 - beta_1s_p*tmp145 + (1.0/3.0)*c*delta*mu_x*rho*tmp19*tmp23 - lambda_1s*tmp145 - mu_x*theta_tw*tmp30 - q_bar_h*tmp167 - theta_0*tmp85 - theta_0*tmp88 - 1.0/24.0*theta_1c*tmp135*tmp25 - theta_1s*tmp30 + tmp123*zeta_1c - tmp123*zeta_1s_p - tmp126*tmp50 - tmp135*tmp172 - tmp136*tmp49 - tmp137*tmp50 - tmp139*tmp160 - tmp141*zeta_1s - tmp144*tmp49 - tmp146*tmp53 - tmp148*tmp44 - tmp149*tmp155 - tmp151*tmp48 - tmp152*tmp163 - tmp153*tmp156 - tmp161*tmp46 - tmp162*tmp44 - tmp173 - tmp175*tmp34 - tmp175*tmp37 - tmp31*tmp49 - tmp33*tmp49 + 2.0*zeta_1c_p)  # zeta_1s_dot_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -4990,127 +5257,15 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    M_a = params[0]  # mass [kg]
-    I_xx = params[1]  # roll_inertia [kg*m^2]
-    I_yy = params[2]  # pitch_inertia [kg*m^2]
-    I_zz = params[3]  # yaw_inertia [kg*m^2]
-    I_xz = params[4]  # roll_yaw_product_of_inertia [kg*m^2]
-    g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
-    R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     I_R = params[124]  # drivetrain_inertia [kg*m^2]
     tau_e = params[125]  # engine_time_constant [s]
     omega_gov = params[126]  # governor_bandwidth [rad/s]
@@ -5119,1656 +5274,336 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp10*(l_T*q + w)
-    mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
-    tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = 1.0/(math.pi)
-    tmp31 = 1.0/(R)
-    tmp32 = N_b*a_0*c*tmp31
-    tmp33 = tmp30*tmp32
-    tmp34 = (1.0/6.0)*tmp33
-    tmp35 = (1.0/4.0)*tmp30
-    tmp36 = tmp32*tmp35
-    tmp37 = theta_0*tmp34
-    tmp38 = (1.0/8.0)*tmp33
-    tmp39 = theta_tw*tmp38
-    tmp40 = mu_x*tmp38
-    tmp41 = mu_x*theta_1s
-    tmp42 = (mu_x*mu_x)
-    tmp43 = theta_0*tmp36
-    tmp44 = (mu_y*mu_y)
-    tmp45 = mu_y*s_Omega
-    tmp46 = tmp38*tmp45
-    tmp47 = s_Omega*tmp40
-    tmp48 = (1.0/16.0)*tmp33
-    tmp49 = s_Omega*tmp48
-    tmp50 = mu_x*s_Omega
-    tmp51 = mu_x*mu_y
-    tmp52 = theta_1c*tmp48
-    tmp53 = tmp33*tmp44
-    tmp54 = (1.0/32.0)*tmp53
-    tmp55 = s_Omega*theta_1s
-    tmp56 = tmp33*tmp42
-    tmp57 = 1.0/(R_T)
-    tmp58 = (mu_xT*mu_xT)
-    tmp59 = (mu_yT*mu_yT)
-    tmp60 = K_T12*K_T21
-    tmp61 = (R_T*R_T*R_T*R_T)
-    tmp62 = a_0T*c_T
-    tmp63 = rho*tmp61*tmp62
-    tmp64 = 4.0*tmp63
-    tmp65 = theta_0T*tmp63
-    tmp66 = 3.0*tmp65
-    tmp67 = tmp60*tmp66
-    tmp68 = K_T11*K_T22
-    tmp69 = tmp66*tmp68
-    tmp70 = tmp64*tmp68
-    tmp71 = 8.0*tmp65
-    tmp72 = mu_xT*tmp71
-    tmp73 = K_T11*tmp72
-    tmp74 = 6.0*tmp63
-    tmp75 = mu_xT*tmp74
-    tmp76 = K_T11*tmp75
-    tmp77 = K_T01*mu_xT
-    tmp78 = K_T12*tmp77
-    tmp79 = tmp74*tmp78
-    tmp80 = mu_yT*s_Omega
-    tmp81 = tmp71*tmp80
-    tmp82 = K_T01*tmp81
-    tmp83 = tmp74*tmp80
-    tmp84 = K_T01*tmp83
-    tmp85 = K_T21*tmp83
-    tmp86 = K_T02*tmp85
-    tmp87 = K_T21*tmp81
-    tmp88 = -K_T02*mu_zT*tmp76 - K_T02*tmp73 + K_T02*tmp87 - K_T22*mu_zT*tmp84 - K_T22*tmp82 - mu_zT*tmp60*tmp64 + mu_zT*tmp70 + mu_zT*tmp79 + mu_zT*tmp86 - tmp58*tmp67 + tmp58*tmp69 - tmp59*tmp67 + tmp59*tmp69 - tmp67 + tmp69 + tmp71*tmp78
-    tmp89 = K_T12*K_T20
-    tmp90 = K_T10*K_T21
-    tmp91 = K_T10*K_T22
-    tmp92 = K_T11*K_T20
-    tmp93 = N_bT*tmp57*tmp62
-    tmp94 = tmp30*tmp93*math.tan(delta_3T)/(I_betaT*(-K_T00*tmp60 + K_T00*tmp68 + K_T01*tmp89 - K_T01*tmp91 + K_T02*tmp90 - K_T02*tmp92))
-    tmp95 = (1.0/144.0)*tmp94
-    tmp96 = tmp66*tmp92
-    tmp97 = tmp66*tmp90
-    tmp98 = tmp64*tmp90
-    tmp99 = K_T10*tmp77
-    tmp100 = K_T00*tmp76
-    tmp101 = K_T20*tmp84
-    tmp102 = (1.0/96.0)*tmp94
-    tmp103 = mu_xT*tmp102
-    tmp104 = tmp102*tmp88
-    tmp105 = tmp66*tmp91
-    tmp106 = tmp64*tmp91
-    tmp107 = K_T00*K_T12
-    tmp108 = tmp107*tmp75
-    tmp109 = K_T02*K_T20
-    tmp110 = tmp109*tmp83
-    tmp111 = tmp102*tmp80
-    tmp112 = 6.0*K_T01*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*tmp61 + 6.0*K_T02*K_T11*a_0T*c_T*mu_xT*rho*tmp61 + 4.0*K_T12*K_T21*a_0T*c_T*rho*tmp61 - tmp70 - tmp79 - tmp86
-    tmp113 = tmp102*tmp112
-    C_T_at_0 = -beta_0_p*tmp34 - beta_1c_p*tmp46 - beta_1s_p*tmp40 + mu_z*tmp36 + p_bar_h*tmp47 + q_bar_h*tmp46 + theta_1c*tmp36*tmp45 + tmp36*tmp41 + tmp37 + tmp39*tmp42 + tmp39*tmp44 + tmp39 + tmp42*tmp43 + tmp43*tmp44
-    dC_T_dlambda_0 = -tmp36
-    dC_T_dlambda_1s = -tmp40
-    dC_T_dlambda_1c = -tmp46
-    C_L_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp30*tmp31 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp30*tmp31*tmp42 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp30*tmp31 - 1.0/12.0*beta_0*mu_y*tmp33 - beta_1c*s_Omega*tmp54 - beta_1c*tmp49 - beta_1s*tmp48*tmp51 - mu_z*tmp47 - p_bar_h*tmp48 - theta_1s*tmp49 - tmp37*tmp50 - tmp39*tmp50 - tmp51*tmp52 - tmp54*tmp55 - 3.0/32.0*tmp55*tmp56
-    dC_L_aero_dlambda_0 = tmp47
-    dC_L_aero_dlambda_1s = tmp49
-    dC_L_aero_dlambda_1c = 0.0
-    C_M_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp30*tmp31 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp30*tmp31 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp30*tmp31 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp30*tmp31 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp30*tmp31*tmp42 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp30*tmp31 - 1.0/32.0*beta_1s*tmp53 - mu_y*tmp41*tmp49 - mu_z*tmp46 - q_bar_h*tmp48 - 3.0/32.0*theta_1c*tmp53 - 1.0/32.0*theta_1c*tmp56 - tmp37*tmp45 - tmp39*tmp45 - tmp52
-    dC_M_aero_dlambda_0 = tmp46
-    dC_M_aero_dlambda_1s = 0.0
-    dC_M_aero_dlambda_1c = tmp48
-    C_TT_at_0 = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp30*tmp57 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp30*tmp57*tmp58 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp30*tmp57*tmp59 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp30*tmp57 - tmp103*(-K_T00*mu_zT*tmp85 + K_T00*tmp73 - K_T00*tmp87 + K_T20*tmp82 + mu_zT*tmp100 + mu_zT*tmp101 - mu_zT*tmp64*tmp92 - mu_zT*tmp74*tmp99 + mu_zT*tmp98 - tmp58*tmp96 + tmp58*tmp97 - tmp59*tmp96 + tmp59*tmp97 - tmp71*tmp99 - tmp96 + tmp97) - tmp104*tmp58 - tmp104*tmp59 - tmp111*(6.0*K_T00*K_T22*a_0T*c_T*mu_yT*mu_zT*rho*s_Omega*tmp61 + 8.0*K_T00*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*theta_0T*tmp61 + 6.0*K_T02*K_T10*a_0T*c_T*mu_xT*mu_zT*rho*tmp61 + 8.0*K_T02*K_T10*a_0T*c_T*mu_xT*rho*theta_0T*tmp61 + 4.0*K_T12*K_T20*a_0T*c_T*mu_zT*rho*tmp61 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp58*tmp61 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp59*tmp61 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp61 - mu_zT*tmp106 - mu_zT*tmp108 - mu_zT*tmp110 - tmp105*tmp58 - tmp105*tmp59 - tmp105 - tmp107*tmp72 - tmp109*tmp81) - tmp88*tmp95
-    dC_TT_dlambda_0T = -tmp103*(6.0*K_T00*K_T21*a_0T*c_T*mu_yT*rho*s_Omega*tmp61 + 6.0*K_T01*K_T10*a_0T*c_T*mu_xT*rho*tmp61 + 4.0*K_T11*K_T20*a_0T*c_T*rho*tmp61 - tmp100 - tmp101 - tmp98) - tmp111*(-K_T00*K_T22*tmp83 - K_T02*K_T10*tmp75 + tmp106 + tmp108 + tmp110 - tmp64*tmp89) - tmp112*tmp95 - tmp113*tmp58 - tmp113*tmp59 - tmp35*tmp93
-    lambda_0_it0 = (1.0/2.0)*mu_z + (1.0/2.0)*math.sqrt((mu_z*mu_z) + 2.0*abs(C_T_at_0))*(0.0 if C_T_at_0 == 0 else math.copysign(1, C_T_at_0))
-    lambda_1s_it0 = 0.0
-    lambda_1c_it0 = 0.0
-    lambda_0T_it0 = (1.0/2.0)*mu_zT + (1.0/2.0)*math.sqrt((mu_zT*mu_zT) + 2.0*abs(C_TT_at_0))*(0.0 if C_TT_at_0 == 0 else math.copysign(1, C_TT_at_0))
-    tmp114 = (R_over_h*R_over_h)
-    tmp115 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it0 + dC_T_dlambda_1c*lambda_1c_it0 + dC_T_dlambda_1s*lambda_1s_it0
-    tmp116 = tmp114*tmp115
-    tmp117 = (lambda_0_it0*lambda_0_it0)
-    tmp118 = (mu_x*mu_x)
-    tmp119 = (mu_y*mu_y)
-    tmp120 = 16.0*tmp117 + 16.0*tmp118 + 16.0*tmp119 + 1.0/62500000000000000000000.0
-    tmp121 = 1.0/(tmp120)
-    tmp122 = tmp117*tmp121
-    tmp123 = lambda_0_it0 - mu_z
-    tmp124 = tmp118 + tmp119 + (tmp123*tmp123) + 1.0/1000000000000000000000000.0
-    tmp125 = math.sqrt(tmp124)
-    tmp126 = abs(tmp123)
-    tmp127 = tmp125 + tmp126
-    tmp128 = 1.0/(tmp127*tmp127)
-    tmp129 = tmp118*tmp128
-    tmp130 = tmp119*tmp128
-    tmp131 = tmp129 + tmp130
-    tmp132 = tmp131 - 1.0
-    tmp133 = 4096.0*tmp129
-    tmp134 = (math.pi*math.pi)
-    tmp135 = 225.0*tmp134
-    tmp136 = tmp129*tmp135 - tmp133 + 4096.0
-    tmp137 = 4096.0*tmp130
-    tmp138 = tmp130*tmp135 - tmp137
-    tmp139 = tmp136 + tmp138
-    tmp140 = 1.0/(tmp139)
-    tmp141 = tmp125*tmp140
-    tmp142 = 8192.0*tmp141
-    tmp143 = tmp132*tmp142
-    tmp144 = 960.0*math.pi
-    tmp145 = tmp144/tmp127
-    tmp146 = mu_x*tmp145
-    tmp147 = tmp141*tmp146
-    tmp148 = mu_y*s_Omega
-    tmp149 = tmp145*tmp148
-    tmp150 = tmp141*tmp149
-    tmp151 = (3.0/8.0)*math.pi
-    tmp152 = tmp136 + tmp137
-    tmp153 = 1.0/(tmp125)
-    tmp154 = tmp126*tmp153
-    tmp155 = lambda_0_it0*tmp154 + tmp125
-    tmp156 = tmp140*tmp155
-    tmp157 = tmp131 + 1.0
-    tmp158 = (1.0/2.0)/tmp157
-    tmp159 = tmp156*tmp158
-    tmp160 = tmp152*tmp159
-    tmp161 = tmp149*tmp156
-    tmp162 = lambda_1c_it0*tmp159
-    tmp163 = mu_x*tmp128
-    tmp164 = tmp148*(225.0*tmp134 - 8192.0)
-    tmp165 = tmp163*tmp164
-    tmp166 = (45.0/16.0)*math.pi
-    tmp167 = tmp133 + tmp138 + 4096.0
-    tmp168 = tmp159*tmp167
-    tmp169 = tmp146*tmp156
-    tmp170 = lambda_1s_it0*tmp159
-    tmp171 = lambda_0T_it0 - mu_zT
-    tmp172 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp171*tmp171) + 1.0/1000000000000000000000000.0)
-    tmp173 = 2.0*tmp172
-    tmp174 = tmp114*tmp122
-    tmp175 = (0.0 if tmp123 == 0 else math.copysign(1, tmp123))
-    tmp176 = tmp123*tmp153
-    tmp177 = (-2.0*tmp175 - 2.0*tmp176)/(tmp127*tmp127*tmp127)
-    tmp178 = tmp118*tmp177
-    tmp179 = tmp119*tmp177
-    tmp180 = tmp178 + tmp179
-    tmp181 = 8192.0*lambda_0_it0*tmp132
-    tmp182 = 4096.0*tmp178
-    tmp183 = 4096.0*tmp179
-    tmp184 = tmp135*tmp178
-    tmp185 = tmp135*tmp179
-    tmp186 = (tmp182 + tmp183 - tmp184 - tmp185)/(tmp139*tmp139)
-    tmp187 = tmp125*tmp186
-    tmp188 = tmp140*tmp176
-    tmp189 = lambda_1c_it0*tmp146
-    tmp190 = lambda_1c_it0*tmp163
-    tmp191 = tmp144*(-tmp175 - tmp176)
-    tmp192 = tmp141*tmp191
-    tmp193 = lambda_1s_it0*tmp149
-    tmp194 = tmp128*tmp148
-    tmp195 = lambda_1s_it0*tmp152
-    tmp196 = tmp140*(-lambda_0_it0*tmp123*tmp126/tmp124**(3.0/2.0) + lambda_0_it0*tmp153*tmp175 + tmp154 + tmp176)
-    tmp197 = tmp158*tmp196
-    tmp198 = tmp155*tmp186
-    tmp199 = tmp158*tmp198
-    tmp200 = -1.0/2.0*tmp156*tmp180/(tmp157*tmp157)
-    tmp201 = lambda_0_it0*tmp196
-    tmp202 = lambda_0_it0*tmp198
-    tmp203 = lambda_0_it0*tmp156*tmp191
-    tmp204 = tmp164*tmp190
-    tmp205 = mu_x*tmp164*tmp177
-    tmp206 = tmp159*tmp165
-    tmp207 = lambda_1c_it0*tmp167
-    tmp208 = lambda_1s_it0*tmp165
-    r_0_it0 = tmp151*(lambda_0_it0*tmp143 - lambda_1c_it0*tmp147 + lambda_1s_it0*tmp150 + tmp115 - tmp116*tmp122)
-    r_1_it0 = -tmp166*(lambda_0_it0*tmp161 + lambda_1s_it0*tmp160 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it0 + dC_L_aero_dlambda_1c*lambda_1c_it0 + dC_L_aero_dlambda_1s*lambda_1s_it0) + tmp162*tmp165)
-    r_2_it0 = -tmp166*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it0 + dC_M_aero_dlambda_1c*lambda_1c_it0 + dC_M_aero_dlambda_1s*lambda_1s_it0 - lambda_0_it0*tmp169 + lambda_1c_it0*tmp168 + tmp165*tmp170)
-    r_3_it0 = tmp151*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it0 - lambda_0T_it0*tmp173)
-    J_00_it0 = tmp151*(-dC_T_dlambda_0*tmp174 + dC_T_dlambda_0 + 32.0*(lambda_0_it0*lambda_0_it0*lambda_0_it0)*tmp116/(tmp120*tmp120) - 2.0*lambda_0_it0*tmp116*tmp121 + lambda_0_it0*tmp142*tmp180 + lambda_1s_it0*tmp192*tmp194 + tmp143 + tmp181*tmp187 + tmp181*tmp188 - tmp187*tmp189 + tmp187*tmp193 - tmp188*tmp189 + tmp188*tmp193 - tmp190*tmp192)
-    J_01_it0 = tmp151*(-dC_T_dlambda_1s*tmp174 + dC_T_dlambda_1s + tmp150)
-    J_02_it0 = tmp151*(-dC_T_dlambda_1c*tmp174 + dC_T_dlambda_1c - tmp147)
-    J_10_it0 = -tmp166*(dC_L_aero_dlambda_0*s_Omega + tmp149*tmp201 + tmp149*tmp202 + tmp161 + tmp162*tmp205 + tmp170*(-tmp182 + tmp183 + tmp184) + tmp194*tmp203 + tmp195*tmp197 + tmp195*tmp199 + tmp195*tmp200 + tmp197*tmp204 + tmp199*tmp204 + tmp200*tmp204)
-    J_11_it0 = -tmp166*(dC_L_aero_dlambda_1s*s_Omega + tmp160)
-    J_12_it0 = -tmp166*(dC_L_aero_dlambda_1c*s_Omega + tmp206)
-    J_20_it0 = -tmp166*(dC_M_aero_dlambda_0 - tmp146*tmp201 - tmp146*tmp202 + tmp162*(tmp182 - tmp183 + tmp185) - tmp163*tmp203 - tmp169 + tmp170*tmp205 + tmp197*tmp207 + tmp197*tmp208 + tmp199*tmp207 + tmp199*tmp208 + tmp200*tmp207 + tmp200*tmp208)
-    J_21_it0 = -tmp166*(dC_M_aero_dlambda_1s + tmp206)
-    J_22_it0 = -tmp166*(dC_M_aero_dlambda_1c + tmp168)
-    J_33_it0 = tmp151*(dC_TT_dlambda_0T - 2.0*lambda_0T_it0*tmp171/tmp172 - tmp173)
-    tmp209 = J_11_it0*J_22_it0
-    tmp210 = J_01_it0*J_12_it0
-    tmp211 = J_02_it0*J_21_it0
-    tmp212 = J_12_it0*J_21_it0
-    tmp213 = J_01_it0*J_22_it0
-    tmp214 = J_02_it0*J_11_it0
-    tmp215 = 1.0/((J_00_it0*tmp209 - J_00_it0*tmp212 + J_10_it0*tmp211 - J_10_it0*tmp213 + J_20_it0*tmp210 - J_20_it0*tmp214))
-    tmp216 = J_00_it0*r_2_it0
-    tmp217 = J_20_it0*r_1_it0
-    tmp218 = J_10_it0*r_0_it0
-    lambda_0_it1 = lambda_0_it0 - tmp215*(r_0_it0*tmp209 - r_0_it0*tmp212 + r_1_it0*tmp211 - r_1_it0*tmp213 + r_2_it0*tmp210 - r_2_it0*tmp214)
-    lambda_1s_it1 = lambda_1s_it0 - tmp215*(J_00_it0*J_22_it0*r_1_it0 + J_02_it0*J_10_it0*r_2_it0 - J_02_it0*tmp217 + J_12_it0*J_20_it0*r_0_it0 - J_12_it0*tmp216 - J_22_it0*tmp218)
-    lambda_1c_it1 = lambda_1c_it0 - tmp215*(-J_00_it0*J_21_it0*r_1_it0 - J_01_it0*J_10_it0*r_2_it0 + J_01_it0*tmp217 - J_11_it0*J_20_it0*r_0_it0 + J_11_it0*tmp216 + J_21_it0*tmp218)
-    lambda_0T_it1 = lambda_0T_it0 - r_3_it0/J_33_it0
-    tmp219 = (R_over_h*R_over_h)
-    tmp220 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it1 + dC_T_dlambda_1c*lambda_1c_it1 + dC_T_dlambda_1s*lambda_1s_it1
-    tmp221 = tmp219*tmp220
-    tmp222 = (lambda_0_it1*lambda_0_it1)
-    tmp223 = (mu_x*mu_x)
-    tmp224 = (mu_y*mu_y)
-    tmp225 = 16.0*tmp222 + 16.0*tmp223 + 16.0*tmp224 + 1.0/62500000000000000000000.0
-    tmp226 = 1.0/(tmp225)
-    tmp227 = tmp222*tmp226
-    tmp228 = lambda_0_it1 - mu_z
-    tmp229 = tmp223 + tmp224 + (tmp228*tmp228) + 1.0/1000000000000000000000000.0
-    tmp230 = math.sqrt(tmp229)
-    tmp231 = abs(tmp228)
-    tmp232 = tmp230 + tmp231
-    tmp233 = 1.0/(tmp232*tmp232)
-    tmp234 = tmp223*tmp233
-    tmp235 = tmp224*tmp233
-    tmp236 = tmp234 + tmp235
-    tmp237 = tmp236 - 1.0
-    tmp238 = 4096.0*tmp234
-    tmp239 = (math.pi*math.pi)
-    tmp240 = 225.0*tmp239
-    tmp241 = tmp234*tmp240 - tmp238 + 4096.0
-    tmp242 = 4096.0*tmp235
-    tmp243 = tmp235*tmp240 - tmp242
-    tmp244 = tmp241 + tmp243
-    tmp245 = 1.0/(tmp244)
-    tmp246 = tmp230*tmp245
-    tmp247 = 8192.0*tmp246
-    tmp248 = tmp237*tmp247
-    tmp249 = 960.0*math.pi
-    tmp250 = tmp249/tmp232
-    tmp251 = mu_x*tmp250
-    tmp252 = tmp246*tmp251
-    tmp253 = mu_y*s_Omega
-    tmp254 = tmp250*tmp253
-    tmp255 = tmp246*tmp254
-    tmp256 = (3.0/8.0)*math.pi
-    tmp257 = tmp241 + tmp242
-    tmp258 = 1.0/(tmp230)
-    tmp259 = tmp231*tmp258
-    tmp260 = lambda_0_it1*tmp259 + tmp230
-    tmp261 = tmp245*tmp260
-    tmp262 = tmp236 + 1.0
-    tmp263 = (1.0/2.0)/tmp262
-    tmp264 = tmp261*tmp263
-    tmp265 = tmp257*tmp264
-    tmp266 = tmp254*tmp261
-    tmp267 = lambda_1c_it1*tmp264
-    tmp268 = mu_x*tmp233
-    tmp269 = tmp253*(225.0*tmp239 - 8192.0)
-    tmp270 = tmp268*tmp269
-    tmp271 = (45.0/16.0)*math.pi
-    tmp272 = tmp238 + tmp243 + 4096.0
-    tmp273 = tmp264*tmp272
-    tmp274 = tmp251*tmp261
-    tmp275 = lambda_1s_it1*tmp264
-    tmp276 = lambda_0T_it1 - mu_zT
-    tmp277 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp276*tmp276) + 1.0/1000000000000000000000000.0)
-    tmp278 = 2.0*tmp277
-    tmp279 = tmp219*tmp227
-    tmp280 = (0.0 if tmp228 == 0 else math.copysign(1, tmp228))
-    tmp281 = tmp228*tmp258
-    tmp282 = (-2.0*tmp280 - 2.0*tmp281)/(tmp232*tmp232*tmp232)
-    tmp283 = tmp223*tmp282
-    tmp284 = tmp224*tmp282
-    tmp285 = tmp283 + tmp284
-    tmp286 = 8192.0*lambda_0_it1*tmp237
-    tmp287 = 4096.0*tmp283
-    tmp288 = 4096.0*tmp284
-    tmp289 = tmp240*tmp283
-    tmp290 = tmp240*tmp284
-    tmp291 = (tmp287 + tmp288 - tmp289 - tmp290)/(tmp244*tmp244)
-    tmp292 = tmp230*tmp291
-    tmp293 = tmp245*tmp281
-    tmp294 = lambda_1c_it1*tmp251
-    tmp295 = lambda_1c_it1*tmp268
-    tmp296 = tmp249*(-tmp280 - tmp281)
-    tmp297 = tmp246*tmp296
-    tmp298 = lambda_1s_it1*tmp254
-    tmp299 = tmp233*tmp253
-    tmp300 = lambda_1s_it1*tmp257
-    tmp301 = tmp245*(-lambda_0_it1*tmp228*tmp231/tmp229**(3.0/2.0) + lambda_0_it1*tmp258*tmp280 + tmp259 + tmp281)
-    tmp302 = tmp263*tmp301
-    tmp303 = tmp260*tmp291
-    tmp304 = tmp263*tmp303
-    tmp305 = -1.0/2.0*tmp261*tmp285/(tmp262*tmp262)
-    tmp306 = lambda_0_it1*tmp301
-    tmp307 = lambda_0_it1*tmp303
-    tmp308 = lambda_0_it1*tmp261*tmp296
-    tmp309 = tmp269*tmp295
-    tmp310 = mu_x*tmp269*tmp282
-    tmp311 = tmp264*tmp270
-    tmp312 = lambda_1c_it1*tmp272
-    tmp313 = lambda_1s_it1*tmp270
-    r_0_it1 = tmp256*(lambda_0_it1*tmp248 - lambda_1c_it1*tmp252 + lambda_1s_it1*tmp255 + tmp220 - tmp221*tmp227)
-    r_1_it1 = -tmp271*(lambda_0_it1*tmp266 + lambda_1s_it1*tmp265 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it1 + dC_L_aero_dlambda_1c*lambda_1c_it1 + dC_L_aero_dlambda_1s*lambda_1s_it1) + tmp267*tmp270)
-    r_2_it1 = -tmp271*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it1 + dC_M_aero_dlambda_1c*lambda_1c_it1 + dC_M_aero_dlambda_1s*lambda_1s_it1 - lambda_0_it1*tmp274 + lambda_1c_it1*tmp273 + tmp270*tmp275)
-    r_3_it1 = tmp256*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it1 - lambda_0T_it1*tmp278)
-    J_00_it1 = tmp256*(-dC_T_dlambda_0*tmp279 + dC_T_dlambda_0 + 32.0*(lambda_0_it1*lambda_0_it1*lambda_0_it1)*tmp221/(tmp225*tmp225) - 2.0*lambda_0_it1*tmp221*tmp226 + lambda_0_it1*tmp247*tmp285 + lambda_1s_it1*tmp297*tmp299 + tmp248 + tmp286*tmp292 + tmp286*tmp293 - tmp292*tmp294 + tmp292*tmp298 - tmp293*tmp294 + tmp293*tmp298 - tmp295*tmp297)
-    J_01_it1 = tmp256*(-dC_T_dlambda_1s*tmp279 + dC_T_dlambda_1s + tmp255)
-    J_02_it1 = tmp256*(-dC_T_dlambda_1c*tmp279 + dC_T_dlambda_1c - tmp252)
-    J_10_it1 = -tmp271*(dC_L_aero_dlambda_0*s_Omega + tmp254*tmp306 + tmp254*tmp307 + tmp266 + tmp267*tmp310 + tmp275*(-tmp287 + tmp288 + tmp289) + tmp299*tmp308 + tmp300*tmp302 + tmp300*tmp304 + tmp300*tmp305 + tmp302*tmp309 + tmp304*tmp309 + tmp305*tmp309)
-    J_11_it1 = -tmp271*(dC_L_aero_dlambda_1s*s_Omega + tmp265)
-    J_12_it1 = -tmp271*(dC_L_aero_dlambda_1c*s_Omega + tmp311)
-    J_20_it1 = -tmp271*(dC_M_aero_dlambda_0 - tmp251*tmp306 - tmp251*tmp307 + tmp267*(tmp287 - tmp288 + tmp290) - tmp268*tmp308 - tmp274 + tmp275*tmp310 + tmp302*tmp312 + tmp302*tmp313 + tmp304*tmp312 + tmp304*tmp313 + tmp305*tmp312 + tmp305*tmp313)
-    J_21_it1 = -tmp271*(dC_M_aero_dlambda_1s + tmp311)
-    J_22_it1 = -tmp271*(dC_M_aero_dlambda_1c + tmp273)
-    J_33_it1 = tmp256*(dC_TT_dlambda_0T - 2.0*lambda_0T_it1*tmp276/tmp277 - tmp278)
-    tmp314 = J_11_it1*J_22_it1
-    tmp315 = J_01_it1*J_12_it1
-    tmp316 = J_02_it1*J_21_it1
-    tmp317 = J_12_it1*J_21_it1
-    tmp318 = J_01_it1*J_22_it1
-    tmp319 = J_02_it1*J_11_it1
-    tmp320 = 1.0/((J_00_it1*tmp314 - J_00_it1*tmp317 + J_10_it1*tmp316 - J_10_it1*tmp318 + J_20_it1*tmp315 - J_20_it1*tmp319))
-    tmp321 = J_00_it1*r_2_it1
-    tmp322 = J_20_it1*r_1_it1
-    tmp323 = J_10_it1*r_0_it1
-    lambda_0_it2 = lambda_0_it1 - tmp320*(r_0_it1*tmp314 - r_0_it1*tmp317 + r_1_it1*tmp316 - r_1_it1*tmp318 + r_2_it1*tmp315 - r_2_it1*tmp319)
-    lambda_1s_it2 = lambda_1s_it1 - tmp320*(J_00_it1*J_22_it1*r_1_it1 + J_02_it1*J_10_it1*r_2_it1 - J_02_it1*tmp322 + J_12_it1*J_20_it1*r_0_it1 - J_12_it1*tmp321 - J_22_it1*tmp323)
-    lambda_1c_it2 = lambda_1c_it1 - tmp320*(-J_00_it1*J_21_it1*r_1_it1 - J_01_it1*J_10_it1*r_2_it1 + J_01_it1*tmp322 - J_11_it1*J_20_it1*r_0_it1 + J_11_it1*tmp321 + J_21_it1*tmp323)
-    lambda_0T_it2 = lambda_0T_it1 - r_3_it1/J_33_it1
-    tmp324 = (R_over_h*R_over_h)
-    tmp325 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it2 + dC_T_dlambda_1c*lambda_1c_it2 + dC_T_dlambda_1s*lambda_1s_it2
-    tmp326 = tmp324*tmp325
-    tmp327 = (lambda_0_it2*lambda_0_it2)
-    tmp328 = (mu_x*mu_x)
-    tmp329 = (mu_y*mu_y)
-    tmp330 = 16.0*tmp327 + 16.0*tmp328 + 16.0*tmp329 + 1.0/62500000000000000000000.0
-    tmp331 = 1.0/(tmp330)
-    tmp332 = tmp327*tmp331
-    tmp333 = lambda_0_it2 - mu_z
-    tmp334 = tmp328 + tmp329 + (tmp333*tmp333) + 1.0/1000000000000000000000000.0
-    tmp335 = math.sqrt(tmp334)
-    tmp336 = abs(tmp333)
-    tmp337 = tmp335 + tmp336
-    tmp338 = 1.0/(tmp337*tmp337)
-    tmp339 = tmp328*tmp338
-    tmp340 = tmp329*tmp338
-    tmp341 = tmp339 + tmp340
-    tmp342 = tmp341 - 1.0
-    tmp343 = 4096.0*tmp339
-    tmp344 = (math.pi*math.pi)
-    tmp345 = 225.0*tmp344
-    tmp346 = tmp339*tmp345 - tmp343 + 4096.0
-    tmp347 = 4096.0*tmp340
-    tmp348 = tmp340*tmp345 - tmp347
-    tmp349 = tmp346 + tmp348
-    tmp350 = 1.0/(tmp349)
-    tmp351 = tmp335*tmp350
-    tmp352 = 8192.0*tmp351
-    tmp353 = tmp342*tmp352
-    tmp354 = 960.0*math.pi
-    tmp355 = tmp354/tmp337
-    tmp356 = mu_x*tmp355
-    tmp357 = tmp351*tmp356
-    tmp358 = mu_y*s_Omega
-    tmp359 = tmp355*tmp358
-    tmp360 = tmp351*tmp359
-    tmp361 = (3.0/8.0)*math.pi
-    tmp362 = tmp346 + tmp347
-    tmp363 = 1.0/(tmp335)
-    tmp364 = tmp336*tmp363
-    tmp365 = lambda_0_it2*tmp364 + tmp335
-    tmp366 = tmp350*tmp365
-    tmp367 = tmp341 + 1.0
-    tmp368 = (1.0/2.0)/tmp367
-    tmp369 = tmp366*tmp368
-    tmp370 = tmp362*tmp369
-    tmp371 = tmp359*tmp366
-    tmp372 = lambda_1c_it2*tmp369
-    tmp373 = mu_x*tmp338
-    tmp374 = tmp358*(225.0*tmp344 - 8192.0)
-    tmp375 = tmp373*tmp374
-    tmp376 = (45.0/16.0)*math.pi
-    tmp377 = tmp343 + tmp348 + 4096.0
-    tmp378 = tmp369*tmp377
-    tmp379 = tmp356*tmp366
-    tmp380 = lambda_1s_it2*tmp369
-    tmp381 = lambda_0T_it2 - mu_zT
-    tmp382 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp381*tmp381) + 1.0/1000000000000000000000000.0)
-    tmp383 = 2.0*tmp382
-    tmp384 = tmp324*tmp332
-    tmp385 = (0.0 if tmp333 == 0 else math.copysign(1, tmp333))
-    tmp386 = tmp333*tmp363
-    tmp387 = (-2.0*tmp385 - 2.0*tmp386)/(tmp337*tmp337*tmp337)
-    tmp388 = tmp328*tmp387
-    tmp389 = tmp329*tmp387
-    tmp390 = tmp388 + tmp389
-    tmp391 = 8192.0*lambda_0_it2*tmp342
-    tmp392 = 4096.0*tmp388
-    tmp393 = 4096.0*tmp389
-    tmp394 = tmp345*tmp388
-    tmp395 = tmp345*tmp389
-    tmp396 = (tmp392 + tmp393 - tmp394 - tmp395)/(tmp349*tmp349)
-    tmp397 = tmp335*tmp396
-    tmp398 = tmp350*tmp386
-    tmp399 = lambda_1c_it2*tmp356
-    tmp400 = lambda_1c_it2*tmp373
-    tmp401 = tmp354*(-tmp385 - tmp386)
-    tmp402 = tmp351*tmp401
-    tmp403 = lambda_1s_it2*tmp359
-    tmp404 = tmp338*tmp358
-    tmp405 = lambda_1s_it2*tmp362
-    tmp406 = tmp350*(-lambda_0_it2*tmp333*tmp336/tmp334**(3.0/2.0) + lambda_0_it2*tmp363*tmp385 + tmp364 + tmp386)
-    tmp407 = tmp368*tmp406
-    tmp408 = tmp365*tmp396
-    tmp409 = tmp368*tmp408
-    tmp410 = -1.0/2.0*tmp366*tmp390/(tmp367*tmp367)
-    tmp411 = lambda_0_it2*tmp406
-    tmp412 = lambda_0_it2*tmp408
-    tmp413 = lambda_0_it2*tmp366*tmp401
-    tmp414 = tmp374*tmp400
-    tmp415 = mu_x*tmp374*tmp387
-    tmp416 = tmp369*tmp375
-    tmp417 = lambda_1c_it2*tmp377
-    tmp418 = lambda_1s_it2*tmp375
-    r_0_it2 = tmp361*(lambda_0_it2*tmp353 - lambda_1c_it2*tmp357 + lambda_1s_it2*tmp360 + tmp325 - tmp326*tmp332)
-    r_1_it2 = -tmp376*(lambda_0_it2*tmp371 + lambda_1s_it2*tmp370 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it2 + dC_L_aero_dlambda_1c*lambda_1c_it2 + dC_L_aero_dlambda_1s*lambda_1s_it2) + tmp372*tmp375)
-    r_2_it2 = -tmp376*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it2 + dC_M_aero_dlambda_1c*lambda_1c_it2 + dC_M_aero_dlambda_1s*lambda_1s_it2 - lambda_0_it2*tmp379 + lambda_1c_it2*tmp378 + tmp375*tmp380)
-    r_3_it2 = tmp361*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it2 - lambda_0T_it2*tmp383)
-    J_00_it2 = tmp361*(-dC_T_dlambda_0*tmp384 + dC_T_dlambda_0 + 32.0*(lambda_0_it2*lambda_0_it2*lambda_0_it2)*tmp326/(tmp330*tmp330) - 2.0*lambda_0_it2*tmp326*tmp331 + lambda_0_it2*tmp352*tmp390 + lambda_1s_it2*tmp402*tmp404 + tmp353 + tmp391*tmp397 + tmp391*tmp398 - tmp397*tmp399 + tmp397*tmp403 - tmp398*tmp399 + tmp398*tmp403 - tmp400*tmp402)
-    J_01_it2 = tmp361*(-dC_T_dlambda_1s*tmp384 + dC_T_dlambda_1s + tmp360)
-    J_02_it2 = tmp361*(-dC_T_dlambda_1c*tmp384 + dC_T_dlambda_1c - tmp357)
-    J_10_it2 = -tmp376*(dC_L_aero_dlambda_0*s_Omega + tmp359*tmp411 + tmp359*tmp412 + tmp371 + tmp372*tmp415 + tmp380*(-tmp392 + tmp393 + tmp394) + tmp404*tmp413 + tmp405*tmp407 + tmp405*tmp409 + tmp405*tmp410 + tmp407*tmp414 + tmp409*tmp414 + tmp410*tmp414)
-    J_11_it2 = -tmp376*(dC_L_aero_dlambda_1s*s_Omega + tmp370)
-    J_12_it2 = -tmp376*(dC_L_aero_dlambda_1c*s_Omega + tmp416)
-    J_20_it2 = -tmp376*(dC_M_aero_dlambda_0 - tmp356*tmp411 - tmp356*tmp412 + tmp372*(tmp392 - tmp393 + tmp395) - tmp373*tmp413 - tmp379 + tmp380*tmp415 + tmp407*tmp417 + tmp407*tmp418 + tmp409*tmp417 + tmp409*tmp418 + tmp410*tmp417 + tmp410*tmp418)
-    J_21_it2 = -tmp376*(dC_M_aero_dlambda_1s + tmp416)
-    J_22_it2 = -tmp376*(dC_M_aero_dlambda_1c + tmp378)
-    J_33_it2 = tmp361*(dC_TT_dlambda_0T - 2.0*lambda_0T_it2*tmp381/tmp382 - tmp383)
-    tmp419 = J_11_it2*J_22_it2
-    tmp420 = J_01_it2*J_12_it2
-    tmp421 = J_02_it2*J_21_it2
-    tmp422 = J_12_it2*J_21_it2
-    tmp423 = J_01_it2*J_22_it2
-    tmp424 = J_02_it2*J_11_it2
-    tmp425 = 1.0/((J_00_it2*tmp419 - J_00_it2*tmp422 + J_10_it2*tmp421 - J_10_it2*tmp423 + J_20_it2*tmp420 - J_20_it2*tmp424))
-    tmp426 = J_00_it2*r_2_it2
-    tmp427 = J_20_it2*r_1_it2
-    tmp428 = J_10_it2*r_0_it2
-    lambda_0_it3 = lambda_0_it2 - tmp425*(r_0_it2*tmp419 - r_0_it2*tmp422 + r_1_it2*tmp421 - r_1_it2*tmp423 + r_2_it2*tmp420 - r_2_it2*tmp424)
-    lambda_1s_it3 = lambda_1s_it2 - tmp425*(J_00_it2*J_22_it2*r_1_it2 + J_02_it2*J_10_it2*r_2_it2 - J_02_it2*tmp427 + J_12_it2*J_20_it2*r_0_it2 - J_12_it2*tmp426 - J_22_it2*tmp428)
-    lambda_1c_it3 = lambda_1c_it2 - tmp425*(-J_00_it2*J_21_it2*r_1_it2 - J_01_it2*J_10_it2*r_2_it2 + J_01_it2*tmp427 - J_11_it2*J_20_it2*r_0_it2 + J_11_it2*tmp426 + J_21_it2*tmp428)
-    lambda_0T_it3 = lambda_0T_it2 - r_3_it2/J_33_it2
-    tmp429 = (R_over_h*R_over_h)
-    tmp430 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it3 + dC_T_dlambda_1c*lambda_1c_it3 + dC_T_dlambda_1s*lambda_1s_it3
-    tmp431 = tmp429*tmp430
-    tmp432 = (lambda_0_it3*lambda_0_it3)
-    tmp433 = (mu_x*mu_x)
-    tmp434 = (mu_y*mu_y)
-    tmp435 = 16.0*tmp432 + 16.0*tmp433 + 16.0*tmp434 + 1.0/62500000000000000000000.0
-    tmp436 = 1.0/(tmp435)
-    tmp437 = tmp432*tmp436
-    tmp438 = lambda_0_it3 - mu_z
-    tmp439 = tmp433 + tmp434 + (tmp438*tmp438) + 1.0/1000000000000000000000000.0
-    tmp440 = math.sqrt(tmp439)
-    tmp441 = abs(tmp438)
-    tmp442 = tmp440 + tmp441
-    tmp443 = 1.0/(tmp442*tmp442)
-    tmp444 = tmp433*tmp443
-    tmp445 = tmp434*tmp443
-    tmp446 = tmp444 + tmp445
-    tmp447 = tmp446 - 1.0
-    tmp448 = 4096.0*tmp444
-    tmp449 = (math.pi*math.pi)
-    tmp450 = 225.0*tmp449
-    tmp451 = tmp444*tmp450 - tmp448 + 4096.0
-    tmp452 = 4096.0*tmp445
-    tmp453 = tmp445*tmp450 - tmp452
-    tmp454 = tmp451 + tmp453
-    tmp455 = 1.0/(tmp454)
-    tmp456 = tmp440*tmp455
-    tmp457 = 8192.0*tmp456
-    tmp458 = tmp447*tmp457
-    tmp459 = 960.0*math.pi
-    tmp460 = tmp459/tmp442
-    tmp461 = mu_x*tmp460
-    tmp462 = tmp456*tmp461
-    tmp463 = mu_y*s_Omega
-    tmp464 = tmp460*tmp463
-    tmp465 = tmp456*tmp464
-    tmp466 = (3.0/8.0)*math.pi
-    tmp467 = tmp451 + tmp452
-    tmp468 = 1.0/(tmp440)
-    tmp469 = tmp441*tmp468
-    tmp470 = lambda_0_it3*tmp469 + tmp440
-    tmp471 = tmp455*tmp470
-    tmp472 = tmp446 + 1.0
-    tmp473 = (1.0/2.0)/tmp472
-    tmp474 = tmp471*tmp473
-    tmp475 = tmp467*tmp474
-    tmp476 = tmp464*tmp471
-    tmp477 = lambda_1c_it3*tmp474
-    tmp478 = mu_x*tmp443
-    tmp479 = tmp463*(225.0*tmp449 - 8192.0)
-    tmp480 = tmp478*tmp479
-    tmp481 = (45.0/16.0)*math.pi
-    tmp482 = tmp448 + tmp453 + 4096.0
-    tmp483 = tmp474*tmp482
-    tmp484 = tmp461*tmp471
-    tmp485 = lambda_1s_it3*tmp474
-    tmp486 = lambda_0T_it3 - mu_zT
-    tmp487 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp486*tmp486) + 1.0/1000000000000000000000000.0)
-    tmp488 = 2.0*tmp487
-    tmp489 = tmp429*tmp437
-    tmp490 = (0.0 if tmp438 == 0 else math.copysign(1, tmp438))
-    tmp491 = tmp438*tmp468
-    tmp492 = (-2.0*tmp490 - 2.0*tmp491)/(tmp442*tmp442*tmp442)
-    tmp493 = tmp433*tmp492
-    tmp494 = tmp434*tmp492
-    tmp495 = tmp493 + tmp494
-    tmp496 = 8192.0*lambda_0_it3*tmp447
-    tmp497 = 4096.0*tmp493
-    tmp498 = 4096.0*tmp494
-    tmp499 = tmp450*tmp493
-    tmp500 = tmp450*tmp494
-    tmp501 = (tmp497 + tmp498 - tmp499 - tmp500)/(tmp454*tmp454)
-    tmp502 = tmp440*tmp501
-    tmp503 = tmp455*tmp491
-    tmp504 = lambda_1c_it3*tmp461
-    tmp505 = lambda_1c_it3*tmp478
-    tmp506 = tmp459*(-tmp490 - tmp491)
-    tmp507 = tmp456*tmp506
-    tmp508 = lambda_1s_it3*tmp464
-    tmp509 = tmp443*tmp463
-    tmp510 = lambda_1s_it3*tmp467
-    tmp511 = tmp455*(-lambda_0_it3*tmp438*tmp441/tmp439**(3.0/2.0) + lambda_0_it3*tmp468*tmp490 + tmp469 + tmp491)
-    tmp512 = tmp473*tmp511
-    tmp513 = tmp470*tmp501
-    tmp514 = tmp473*tmp513
-    tmp515 = -1.0/2.0*tmp471*tmp495/(tmp472*tmp472)
-    tmp516 = lambda_0_it3*tmp511
-    tmp517 = lambda_0_it3*tmp513
-    tmp518 = lambda_0_it3*tmp471*tmp506
-    tmp519 = tmp479*tmp505
-    tmp520 = mu_x*tmp479*tmp492
-    tmp521 = tmp474*tmp480
-    tmp522 = lambda_1c_it3*tmp482
-    tmp523 = lambda_1s_it3*tmp480
-    r_0_it3 = tmp466*(lambda_0_it3*tmp458 - lambda_1c_it3*tmp462 + lambda_1s_it3*tmp465 + tmp430 - tmp431*tmp437)
-    r_1_it3 = -tmp481*(lambda_0_it3*tmp476 + lambda_1s_it3*tmp475 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it3 + dC_L_aero_dlambda_1c*lambda_1c_it3 + dC_L_aero_dlambda_1s*lambda_1s_it3) + tmp477*tmp480)
-    r_2_it3 = -tmp481*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it3 + dC_M_aero_dlambda_1c*lambda_1c_it3 + dC_M_aero_dlambda_1s*lambda_1s_it3 - lambda_0_it3*tmp484 + lambda_1c_it3*tmp483 + tmp480*tmp485)
-    r_3_it3 = tmp466*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it3 - lambda_0T_it3*tmp488)
-    J_00_it3 = tmp466*(-dC_T_dlambda_0*tmp489 + dC_T_dlambda_0 + 32.0*(lambda_0_it3*lambda_0_it3*lambda_0_it3)*tmp431/(tmp435*tmp435) - 2.0*lambda_0_it3*tmp431*tmp436 + lambda_0_it3*tmp457*tmp495 + lambda_1s_it3*tmp507*tmp509 + tmp458 + tmp496*tmp502 + tmp496*tmp503 - tmp502*tmp504 + tmp502*tmp508 - tmp503*tmp504 + tmp503*tmp508 - tmp505*tmp507)
-    J_01_it3 = tmp466*(-dC_T_dlambda_1s*tmp489 + dC_T_dlambda_1s + tmp465)
-    J_02_it3 = tmp466*(-dC_T_dlambda_1c*tmp489 + dC_T_dlambda_1c - tmp462)
-    J_10_it3 = -tmp481*(dC_L_aero_dlambda_0*s_Omega + tmp464*tmp516 + tmp464*tmp517 + tmp476 + tmp477*tmp520 + tmp485*(-tmp497 + tmp498 + tmp499) + tmp509*tmp518 + tmp510*tmp512 + tmp510*tmp514 + tmp510*tmp515 + tmp512*tmp519 + tmp514*tmp519 + tmp515*tmp519)
-    J_11_it3 = -tmp481*(dC_L_aero_dlambda_1s*s_Omega + tmp475)
-    J_12_it3 = -tmp481*(dC_L_aero_dlambda_1c*s_Omega + tmp521)
-    J_20_it3 = -tmp481*(dC_M_aero_dlambda_0 - tmp461*tmp516 - tmp461*tmp517 + tmp477*(tmp497 - tmp498 + tmp500) - tmp478*tmp518 - tmp484 + tmp485*tmp520 + tmp512*tmp522 + tmp512*tmp523 + tmp514*tmp522 + tmp514*tmp523 + tmp515*tmp522 + tmp515*tmp523)
-    J_21_it3 = -tmp481*(dC_M_aero_dlambda_1s + tmp521)
-    J_22_it3 = -tmp481*(dC_M_aero_dlambda_1c + tmp483)
-    J_33_it3 = tmp466*(dC_TT_dlambda_0T - 2.0*lambda_0T_it3*tmp486/tmp487 - tmp488)
-    tmp524 = J_11_it3*J_22_it3
-    tmp525 = J_01_it3*J_12_it3
-    tmp526 = J_02_it3*J_21_it3
-    tmp527 = J_12_it3*J_21_it3
-    tmp528 = J_01_it3*J_22_it3
-    tmp529 = J_02_it3*J_11_it3
-    tmp530 = 1.0/((J_00_it3*tmp524 - J_00_it3*tmp527 + J_10_it3*tmp526 - J_10_it3*tmp528 + J_20_it3*tmp525 - J_20_it3*tmp529))
-    tmp531 = J_00_it3*r_2_it3
-    tmp532 = J_20_it3*r_1_it3
-    tmp533 = J_10_it3*r_0_it3
-    lambda_0_it4 = lambda_0_it3 - tmp530*(r_0_it3*tmp524 - r_0_it3*tmp527 + r_1_it3*tmp526 - r_1_it3*tmp528 + r_2_it3*tmp525 - r_2_it3*tmp529)
-    lambda_1s_it4 = lambda_1s_it3 - tmp530*(J_00_it3*J_22_it3*r_1_it3 + J_02_it3*J_10_it3*r_2_it3 - J_02_it3*tmp532 + J_12_it3*J_20_it3*r_0_it3 - J_12_it3*tmp531 - J_22_it3*tmp533)
-    lambda_1c_it4 = lambda_1c_it3 - tmp530*(-J_00_it3*J_21_it3*r_1_it3 - J_01_it3*J_10_it3*r_2_it3 + J_01_it3*tmp532 - J_11_it3*J_20_it3*r_0_it3 + J_11_it3*tmp531 + J_21_it3*tmp533)
-    lambda_0T_it4 = lambda_0T_it3 - r_3_it3/J_33_it3
-    tmp534 = (R_over_h*R_over_h)
-    tmp535 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it4 + dC_T_dlambda_1c*lambda_1c_it4 + dC_T_dlambda_1s*lambda_1s_it4
-    tmp536 = tmp534*tmp535
-    tmp537 = (lambda_0_it4*lambda_0_it4)
-    tmp538 = (mu_x*mu_x)
-    tmp539 = (mu_y*mu_y)
-    tmp540 = 16.0*tmp537 + 16.0*tmp538 + 16.0*tmp539 + 1.0/62500000000000000000000.0
-    tmp541 = 1.0/(tmp540)
-    tmp542 = tmp537*tmp541
-    tmp543 = lambda_0_it4 - mu_z
-    tmp544 = tmp538 + tmp539 + (tmp543*tmp543) + 1.0/1000000000000000000000000.0
-    tmp545 = math.sqrt(tmp544)
-    tmp546 = abs(tmp543)
-    tmp547 = tmp545 + tmp546
-    tmp548 = 1.0/(tmp547*tmp547)
-    tmp549 = tmp538*tmp548
-    tmp550 = tmp539*tmp548
-    tmp551 = tmp549 + tmp550
-    tmp552 = tmp551 - 1.0
-    tmp553 = 4096.0*tmp549
-    tmp554 = (math.pi*math.pi)
-    tmp555 = 225.0*tmp554
-    tmp556 = tmp549*tmp555 - tmp553 + 4096.0
-    tmp557 = 4096.0*tmp550
-    tmp558 = tmp550*tmp555 - tmp557
-    tmp559 = tmp556 + tmp558
-    tmp560 = 1.0/(tmp559)
-    tmp561 = tmp545*tmp560
-    tmp562 = 8192.0*tmp561
-    tmp563 = tmp552*tmp562
-    tmp564 = 960.0*math.pi
-    tmp565 = tmp564/tmp547
-    tmp566 = mu_x*tmp565
-    tmp567 = tmp561*tmp566
-    tmp568 = mu_y*s_Omega
-    tmp569 = tmp565*tmp568
-    tmp570 = tmp561*tmp569
-    tmp571 = (3.0/8.0)*math.pi
-    tmp572 = tmp556 + tmp557
-    tmp573 = 1.0/(tmp545)
-    tmp574 = tmp546*tmp573
-    tmp575 = lambda_0_it4*tmp574 + tmp545
-    tmp576 = tmp560*tmp575
-    tmp577 = tmp551 + 1.0
-    tmp578 = (1.0/2.0)/tmp577
-    tmp579 = tmp576*tmp578
-    tmp580 = tmp572*tmp579
-    tmp581 = tmp569*tmp576
-    tmp582 = lambda_1c_it4*tmp579
-    tmp583 = mu_x*tmp548
-    tmp584 = tmp568*(225.0*tmp554 - 8192.0)
-    tmp585 = tmp583*tmp584
-    tmp586 = (45.0/16.0)*math.pi
-    tmp587 = tmp553 + tmp558 + 4096.0
-    tmp588 = tmp579*tmp587
-    tmp589 = tmp566*tmp576
-    tmp590 = lambda_1s_it4*tmp579
-    tmp591 = lambda_0T_it4 - mu_zT
-    tmp592 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp591*tmp591) + 1.0/1000000000000000000000000.0)
-    tmp593 = 2.0*tmp592
-    tmp594 = tmp534*tmp542
-    tmp595 = (0.0 if tmp543 == 0 else math.copysign(1, tmp543))
-    tmp596 = tmp543*tmp573
-    tmp597 = (-2.0*tmp595 - 2.0*tmp596)/(tmp547*tmp547*tmp547)
-    tmp598 = tmp538*tmp597
-    tmp599 = tmp539*tmp597
-    tmp600 = tmp598 + tmp599
-    tmp601 = 8192.0*lambda_0_it4*tmp552
-    tmp602 = 4096.0*tmp598
-    tmp603 = 4096.0*tmp599
-    tmp604 = tmp555*tmp598
-    tmp605 = tmp555*tmp599
-    tmp606 = (tmp602 + tmp603 - tmp604 - tmp605)/(tmp559*tmp559)
-    tmp607 = tmp545*tmp606
-    tmp608 = tmp560*tmp596
-    tmp609 = lambda_1c_it4*tmp566
-    tmp610 = lambda_1c_it4*tmp583
-    tmp611 = tmp564*(-tmp595 - tmp596)
-    tmp612 = tmp561*tmp611
-    tmp613 = lambda_1s_it4*tmp569
-    tmp614 = tmp548*tmp568
-    tmp615 = lambda_1s_it4*tmp572
-    tmp616 = tmp560*(-lambda_0_it4*tmp543*tmp546/tmp544**(3.0/2.0) + lambda_0_it4*tmp573*tmp595 + tmp574 + tmp596)
-    tmp617 = tmp578*tmp616
-    tmp618 = tmp575*tmp606
-    tmp619 = tmp578*tmp618
-    tmp620 = -1.0/2.0*tmp576*tmp600/(tmp577*tmp577)
-    tmp621 = lambda_0_it4*tmp616
-    tmp622 = lambda_0_it4*tmp618
-    tmp623 = lambda_0_it4*tmp576*tmp611
-    tmp624 = tmp584*tmp610
-    tmp625 = mu_x*tmp584*tmp597
-    tmp626 = tmp579*tmp585
-    tmp627 = lambda_1c_it4*tmp587
-    tmp628 = lambda_1s_it4*tmp585
-    r_0_it4 = tmp571*(lambda_0_it4*tmp563 - lambda_1c_it4*tmp567 + lambda_1s_it4*tmp570 + tmp535 - tmp536*tmp542)
-    r_1_it4 = -tmp586*(lambda_0_it4*tmp581 + lambda_1s_it4*tmp580 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it4 + dC_L_aero_dlambda_1c*lambda_1c_it4 + dC_L_aero_dlambda_1s*lambda_1s_it4) + tmp582*tmp585)
-    r_2_it4 = -tmp586*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it4 + dC_M_aero_dlambda_1c*lambda_1c_it4 + dC_M_aero_dlambda_1s*lambda_1s_it4 - lambda_0_it4*tmp589 + lambda_1c_it4*tmp588 + tmp585*tmp590)
-    r_3_it4 = tmp571*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it4 - lambda_0T_it4*tmp593)
-    J_00_it4 = tmp571*(-dC_T_dlambda_0*tmp594 + dC_T_dlambda_0 + 32.0*(lambda_0_it4*lambda_0_it4*lambda_0_it4)*tmp536/(tmp540*tmp540) - 2.0*lambda_0_it4*tmp536*tmp541 + lambda_0_it4*tmp562*tmp600 + lambda_1s_it4*tmp612*tmp614 + tmp563 + tmp601*tmp607 + tmp601*tmp608 - tmp607*tmp609 + tmp607*tmp613 - tmp608*tmp609 + tmp608*tmp613 - tmp610*tmp612)
-    J_01_it4 = tmp571*(-dC_T_dlambda_1s*tmp594 + dC_T_dlambda_1s + tmp570)
-    J_02_it4 = tmp571*(-dC_T_dlambda_1c*tmp594 + dC_T_dlambda_1c - tmp567)
-    J_10_it4 = -tmp586*(dC_L_aero_dlambda_0*s_Omega + tmp569*tmp621 + tmp569*tmp622 + tmp581 + tmp582*tmp625 + tmp590*(-tmp602 + tmp603 + tmp604) + tmp614*tmp623 + tmp615*tmp617 + tmp615*tmp619 + tmp615*tmp620 + tmp617*tmp624 + tmp619*tmp624 + tmp620*tmp624)
-    J_11_it4 = -tmp586*(dC_L_aero_dlambda_1s*s_Omega + tmp580)
-    J_12_it4 = -tmp586*(dC_L_aero_dlambda_1c*s_Omega + tmp626)
-    J_20_it4 = -tmp586*(dC_M_aero_dlambda_0 - tmp566*tmp621 - tmp566*tmp622 + tmp582*(tmp602 - tmp603 + tmp605) - tmp583*tmp623 - tmp589 + tmp590*tmp625 + tmp617*tmp627 + tmp617*tmp628 + tmp619*tmp627 + tmp619*tmp628 + tmp620*tmp627 + tmp620*tmp628)
-    J_21_it4 = -tmp586*(dC_M_aero_dlambda_1s + tmp626)
-    J_22_it4 = -tmp586*(dC_M_aero_dlambda_1c + tmp588)
-    J_33_it4 = tmp571*(dC_TT_dlambda_0T - 2.0*lambda_0T_it4*tmp591/tmp592 - tmp593)
-    tmp629 = J_11_it4*J_22_it4
-    tmp630 = J_01_it4*J_12_it4
-    tmp631 = J_02_it4*J_21_it4
-    tmp632 = J_12_it4*J_21_it4
-    tmp633 = J_01_it4*J_22_it4
-    tmp634 = J_02_it4*J_11_it4
-    tmp635 = 1.0/((J_00_it4*tmp629 - J_00_it4*tmp632 + J_10_it4*tmp631 - J_10_it4*tmp633 + J_20_it4*tmp630 - J_20_it4*tmp634))
-    tmp636 = J_00_it4*r_2_it4
-    tmp637 = J_20_it4*r_1_it4
-    tmp638 = J_10_it4*r_0_it4
-    lambda_0_it5 = lambda_0_it4 - tmp635*(r_0_it4*tmp629 - r_0_it4*tmp632 + r_1_it4*tmp631 - r_1_it4*tmp633 + r_2_it4*tmp630 - r_2_it4*tmp634)
-    lambda_1s_it5 = lambda_1s_it4 - tmp635*(J_00_it4*J_22_it4*r_1_it4 + J_02_it4*J_10_it4*r_2_it4 - J_02_it4*tmp637 + J_12_it4*J_20_it4*r_0_it4 - J_12_it4*tmp636 - J_22_it4*tmp638)
-    lambda_1c_it5 = lambda_1c_it4 - tmp635*(-J_00_it4*J_21_it4*r_1_it4 - J_01_it4*J_10_it4*r_2_it4 + J_01_it4*tmp637 - J_11_it4*J_20_it4*r_0_it4 + J_11_it4*tmp636 + J_21_it4*tmp638)
-    lambda_0T_it5 = lambda_0T_it4 - r_3_it4/J_33_it4
-    tmp639 = (R_over_h*R_over_h)
-    tmp640 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it5 + dC_T_dlambda_1c*lambda_1c_it5 + dC_T_dlambda_1s*lambda_1s_it5
-    tmp641 = tmp639*tmp640
-    tmp642 = (lambda_0_it5*lambda_0_it5)
-    tmp643 = (mu_x*mu_x)
-    tmp644 = (mu_y*mu_y)
-    tmp645 = 16.0*tmp642 + 16.0*tmp643 + 16.0*tmp644 + 1.0/62500000000000000000000.0
-    tmp646 = 1.0/(tmp645)
-    tmp647 = tmp642*tmp646
-    tmp648 = lambda_0_it5 - mu_z
-    tmp649 = tmp643 + tmp644 + (tmp648*tmp648) + 1.0/1000000000000000000000000.0
-    tmp650 = math.sqrt(tmp649)
-    tmp651 = abs(tmp648)
-    tmp652 = tmp650 + tmp651
-    tmp653 = 1.0/(tmp652*tmp652)
-    tmp654 = tmp643*tmp653
-    tmp655 = tmp644*tmp653
-    tmp656 = tmp654 + tmp655
-    tmp657 = tmp656 - 1.0
-    tmp658 = 4096.0*tmp654
-    tmp659 = (math.pi*math.pi)
-    tmp660 = 225.0*tmp659
-    tmp661 = tmp654*tmp660 - tmp658 + 4096.0
-    tmp662 = 4096.0*tmp655
-    tmp663 = tmp655*tmp660 - tmp662
-    tmp664 = tmp661 + tmp663
-    tmp665 = 1.0/(tmp664)
-    tmp666 = tmp650*tmp665
-    tmp667 = 8192.0*tmp666
-    tmp668 = tmp657*tmp667
-    tmp669 = 960.0*math.pi
-    tmp670 = tmp669/tmp652
-    tmp671 = mu_x*tmp670
-    tmp672 = tmp666*tmp671
-    tmp673 = mu_y*s_Omega
-    tmp674 = tmp670*tmp673
-    tmp675 = tmp666*tmp674
-    tmp676 = (3.0/8.0)*math.pi
-    tmp677 = tmp661 + tmp662
-    tmp678 = 1.0/(tmp650)
-    tmp679 = tmp651*tmp678
-    tmp680 = lambda_0_it5*tmp679 + tmp650
-    tmp681 = tmp665*tmp680
-    tmp682 = tmp656 + 1.0
-    tmp683 = (1.0/2.0)/tmp682
-    tmp684 = tmp681*tmp683
-    tmp685 = tmp677*tmp684
-    tmp686 = tmp674*tmp681
-    tmp687 = lambda_1c_it5*tmp684
-    tmp688 = mu_x*tmp653
-    tmp689 = tmp673*(225.0*tmp659 - 8192.0)
-    tmp690 = tmp688*tmp689
-    tmp691 = (45.0/16.0)*math.pi
-    tmp692 = tmp658 + tmp663 + 4096.0
-    tmp693 = tmp684*tmp692
-    tmp694 = tmp671*tmp681
-    tmp695 = lambda_1s_it5*tmp684
-    tmp696 = lambda_0T_it5 - mu_zT
-    tmp697 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp696*tmp696) + 1.0/1000000000000000000000000.0)
-    tmp698 = 2.0*tmp697
-    tmp699 = tmp639*tmp647
-    tmp700 = (0.0 if tmp648 == 0 else math.copysign(1, tmp648))
-    tmp701 = tmp648*tmp678
-    tmp702 = (-2.0*tmp700 - 2.0*tmp701)/(tmp652*tmp652*tmp652)
-    tmp703 = tmp643*tmp702
-    tmp704 = tmp644*tmp702
-    tmp705 = tmp703 + tmp704
-    tmp706 = 8192.0*lambda_0_it5*tmp657
-    tmp707 = 4096.0*tmp703
-    tmp708 = 4096.0*tmp704
-    tmp709 = tmp660*tmp703
-    tmp710 = tmp660*tmp704
-    tmp711 = (tmp707 + tmp708 - tmp709 - tmp710)/(tmp664*tmp664)
-    tmp712 = tmp650*tmp711
-    tmp713 = tmp665*tmp701
-    tmp714 = lambda_1c_it5*tmp671
-    tmp715 = lambda_1c_it5*tmp688
-    tmp716 = tmp669*(-tmp700 - tmp701)
-    tmp717 = tmp666*tmp716
-    tmp718 = lambda_1s_it5*tmp674
-    tmp719 = tmp653*tmp673
-    tmp720 = lambda_1s_it5*tmp677
-    tmp721 = tmp665*(-lambda_0_it5*tmp648*tmp651/tmp649**(3.0/2.0) + lambda_0_it5*tmp678*tmp700 + tmp679 + tmp701)
-    tmp722 = tmp683*tmp721
-    tmp723 = tmp680*tmp711
-    tmp724 = tmp683*tmp723
-    tmp725 = -1.0/2.0*tmp681*tmp705/(tmp682*tmp682)
-    tmp726 = lambda_0_it5*tmp721
-    tmp727 = lambda_0_it5*tmp723
-    tmp728 = lambda_0_it5*tmp681*tmp716
-    tmp729 = tmp689*tmp715
-    tmp730 = mu_x*tmp689*tmp702
-    tmp731 = tmp684*tmp690
-    tmp732 = lambda_1c_it5*tmp692
-    tmp733 = lambda_1s_it5*tmp690
-    r_0_it5 = tmp676*(lambda_0_it5*tmp668 - lambda_1c_it5*tmp672 + lambda_1s_it5*tmp675 + tmp640 - tmp641*tmp647)
-    r_1_it5 = -tmp691*(lambda_0_it5*tmp686 + lambda_1s_it5*tmp685 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it5 + dC_L_aero_dlambda_1c*lambda_1c_it5 + dC_L_aero_dlambda_1s*lambda_1s_it5) + tmp687*tmp690)
-    r_2_it5 = -tmp691*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it5 + dC_M_aero_dlambda_1c*lambda_1c_it5 + dC_M_aero_dlambda_1s*lambda_1s_it5 - lambda_0_it5*tmp694 + lambda_1c_it5*tmp693 + tmp690*tmp695)
-    r_3_it5 = tmp676*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it5 - lambda_0T_it5*tmp698)
-    J_00_it5 = tmp676*(-dC_T_dlambda_0*tmp699 + dC_T_dlambda_0 + 32.0*(lambda_0_it5*lambda_0_it5*lambda_0_it5)*tmp641/(tmp645*tmp645) - 2.0*lambda_0_it5*tmp641*tmp646 + lambda_0_it5*tmp667*tmp705 + lambda_1s_it5*tmp717*tmp719 + tmp668 + tmp706*tmp712 + tmp706*tmp713 - tmp712*tmp714 + tmp712*tmp718 - tmp713*tmp714 + tmp713*tmp718 - tmp715*tmp717)
-    J_01_it5 = tmp676*(-dC_T_dlambda_1s*tmp699 + dC_T_dlambda_1s + tmp675)
-    J_02_it5 = tmp676*(-dC_T_dlambda_1c*tmp699 + dC_T_dlambda_1c - tmp672)
-    J_10_it5 = -tmp691*(dC_L_aero_dlambda_0*s_Omega + tmp674*tmp726 + tmp674*tmp727 + tmp686 + tmp687*tmp730 + tmp695*(-tmp707 + tmp708 + tmp709) + tmp719*tmp728 + tmp720*tmp722 + tmp720*tmp724 + tmp720*tmp725 + tmp722*tmp729 + tmp724*tmp729 + tmp725*tmp729)
-    J_11_it5 = -tmp691*(dC_L_aero_dlambda_1s*s_Omega + tmp685)
-    J_12_it5 = -tmp691*(dC_L_aero_dlambda_1c*s_Omega + tmp731)
-    J_20_it5 = -tmp691*(dC_M_aero_dlambda_0 - tmp671*tmp726 - tmp671*tmp727 + tmp687*(tmp707 - tmp708 + tmp710) - tmp688*tmp728 - tmp694 + tmp695*tmp730 + tmp722*tmp732 + tmp722*tmp733 + tmp724*tmp732 + tmp724*tmp733 + tmp725*tmp732 + tmp725*tmp733)
-    J_21_it5 = -tmp691*(dC_M_aero_dlambda_1s + tmp731)
-    J_22_it5 = -tmp691*(dC_M_aero_dlambda_1c + tmp693)
-    J_33_it5 = tmp676*(dC_TT_dlambda_0T - 2.0*lambda_0T_it5*tmp696/tmp697 - tmp698)
-    tmp734 = J_11_it5*J_22_it5
-    tmp735 = J_01_it5*J_12_it5
-    tmp736 = J_02_it5*J_21_it5
-    tmp737 = J_12_it5*J_21_it5
-    tmp738 = J_01_it5*J_22_it5
-    tmp739 = J_02_it5*J_11_it5
-    tmp740 = 1.0/((J_00_it5*tmp734 - J_00_it5*tmp737 + J_10_it5*tmp736 - J_10_it5*tmp738 + J_20_it5*tmp735 - J_20_it5*tmp739))
-    tmp741 = J_00_it5*r_2_it5
-    tmp742 = J_20_it5*r_1_it5
-    tmp743 = J_10_it5*r_0_it5
-    lambda_0_it6 = lambda_0_it5 - tmp740*(r_0_it5*tmp734 - r_0_it5*tmp737 + r_1_it5*tmp736 - r_1_it5*tmp738 + r_2_it5*tmp735 - r_2_it5*tmp739)
-    lambda_1s_it6 = lambda_1s_it5 - tmp740*(J_00_it5*J_22_it5*r_1_it5 + J_02_it5*J_10_it5*r_2_it5 - J_02_it5*tmp742 + J_12_it5*J_20_it5*r_0_it5 - J_12_it5*tmp741 - J_22_it5*tmp743)
-    lambda_1c_it6 = lambda_1c_it5 - tmp740*(-J_00_it5*J_21_it5*r_1_it5 - J_01_it5*J_10_it5*r_2_it5 + J_01_it5*tmp742 - J_11_it5*J_20_it5*r_0_it5 + J_11_it5*tmp741 + J_21_it5*tmp743)
-    lambda_0T_it6 = lambda_0T_it5 - r_3_it5/J_33_it5
-    tmp744 = (R_over_h*R_over_h)
-    tmp745 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it6 + dC_T_dlambda_1c*lambda_1c_it6 + dC_T_dlambda_1s*lambda_1s_it6
-    tmp746 = tmp744*tmp745
-    tmp747 = (lambda_0_it6*lambda_0_it6)
-    tmp748 = (mu_x*mu_x)
-    tmp749 = (mu_y*mu_y)
-    tmp750 = 16.0*tmp747 + 16.0*tmp748 + 16.0*tmp749 + 1.0/62500000000000000000000.0
-    tmp751 = 1.0/(tmp750)
-    tmp752 = tmp747*tmp751
-    tmp753 = lambda_0_it6 - mu_z
-    tmp754 = tmp748 + tmp749 + (tmp753*tmp753) + 1.0/1000000000000000000000000.0
-    tmp755 = math.sqrt(tmp754)
-    tmp756 = abs(tmp753)
-    tmp757 = tmp755 + tmp756
-    tmp758 = 1.0/(tmp757*tmp757)
-    tmp759 = tmp748*tmp758
-    tmp760 = tmp749*tmp758
-    tmp761 = tmp759 + tmp760
-    tmp762 = tmp761 - 1.0
-    tmp763 = 4096.0*tmp759
-    tmp764 = (math.pi*math.pi)
-    tmp765 = 225.0*tmp764
-    tmp766 = tmp759*tmp765 - tmp763 + 4096.0
-    tmp767 = 4096.0*tmp760
-    tmp768 = tmp760*tmp765 - tmp767
-    tmp769 = tmp766 + tmp768
-    tmp770 = 1.0/(tmp769)
-    tmp771 = tmp755*tmp770
-    tmp772 = 8192.0*tmp771
-    tmp773 = tmp762*tmp772
-    tmp774 = 960.0*math.pi
-    tmp775 = tmp774/tmp757
-    tmp776 = mu_x*tmp775
-    tmp777 = tmp771*tmp776
-    tmp778 = mu_y*s_Omega
-    tmp779 = tmp775*tmp778
-    tmp780 = tmp771*tmp779
-    tmp781 = (3.0/8.0)*math.pi
-    tmp782 = tmp766 + tmp767
-    tmp783 = 1.0/(tmp755)
-    tmp784 = tmp756*tmp783
-    tmp785 = lambda_0_it6*tmp784 + tmp755
-    tmp786 = tmp770*tmp785
-    tmp787 = tmp761 + 1.0
-    tmp788 = (1.0/2.0)/tmp787
-    tmp789 = tmp786*tmp788
-    tmp790 = tmp782*tmp789
-    tmp791 = tmp779*tmp786
-    tmp792 = lambda_1c_it6*tmp789
-    tmp793 = mu_x*tmp758
-    tmp794 = tmp778*(225.0*tmp764 - 8192.0)
-    tmp795 = tmp793*tmp794
-    tmp796 = (45.0/16.0)*math.pi
-    tmp797 = tmp763 + tmp768 + 4096.0
-    tmp798 = tmp789*tmp797
-    tmp799 = tmp776*tmp786
-    tmp800 = lambda_1s_it6*tmp789
-    tmp801 = lambda_0T_it6 - mu_zT
-    tmp802 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp801*tmp801) + 1.0/1000000000000000000000000.0)
-    tmp803 = 2.0*tmp802
-    tmp804 = tmp744*tmp752
-    tmp805 = (0.0 if tmp753 == 0 else math.copysign(1, tmp753))
-    tmp806 = tmp753*tmp783
-    tmp807 = (-2.0*tmp805 - 2.0*tmp806)/(tmp757*tmp757*tmp757)
-    tmp808 = tmp748*tmp807
-    tmp809 = tmp749*tmp807
-    tmp810 = tmp808 + tmp809
-    tmp811 = 8192.0*lambda_0_it6*tmp762
-    tmp812 = 4096.0*tmp808
-    tmp813 = 4096.0*tmp809
-    tmp814 = tmp765*tmp808
-    tmp815 = tmp765*tmp809
-    tmp816 = (tmp812 + tmp813 - tmp814 - tmp815)/(tmp769*tmp769)
-    tmp817 = tmp755*tmp816
-    tmp818 = tmp770*tmp806
-    tmp819 = lambda_1c_it6*tmp776
-    tmp820 = lambda_1c_it6*tmp793
-    tmp821 = tmp774*(-tmp805 - tmp806)
-    tmp822 = tmp771*tmp821
-    tmp823 = lambda_1s_it6*tmp779
-    tmp824 = tmp758*tmp778
-    tmp825 = lambda_1s_it6*tmp782
-    tmp826 = tmp770*(-lambda_0_it6*tmp753*tmp756/tmp754**(3.0/2.0) + lambda_0_it6*tmp783*tmp805 + tmp784 + tmp806)
-    tmp827 = tmp788*tmp826
-    tmp828 = tmp785*tmp816
-    tmp829 = tmp788*tmp828
-    tmp830 = -1.0/2.0*tmp786*tmp810/(tmp787*tmp787)
-    tmp831 = lambda_0_it6*tmp826
-    tmp832 = lambda_0_it6*tmp828
-    tmp833 = lambda_0_it6*tmp786*tmp821
-    tmp834 = tmp794*tmp820
-    tmp835 = mu_x*tmp794*tmp807
-    tmp836 = tmp789*tmp795
-    tmp837 = lambda_1c_it6*tmp797
-    tmp838 = lambda_1s_it6*tmp795
-    r_0_it6 = tmp781*(lambda_0_it6*tmp773 - lambda_1c_it6*tmp777 + lambda_1s_it6*tmp780 + tmp745 - tmp746*tmp752)
-    r_1_it6 = -tmp796*(lambda_0_it6*tmp791 + lambda_1s_it6*tmp790 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it6 + dC_L_aero_dlambda_1c*lambda_1c_it6 + dC_L_aero_dlambda_1s*lambda_1s_it6) + tmp792*tmp795)
-    r_2_it6 = -tmp796*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it6 + dC_M_aero_dlambda_1c*lambda_1c_it6 + dC_M_aero_dlambda_1s*lambda_1s_it6 - lambda_0_it6*tmp799 + lambda_1c_it6*tmp798 + tmp795*tmp800)
-    r_3_it6 = tmp781*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it6 - lambda_0T_it6*tmp803)
-    J_00_it6 = tmp781*(-dC_T_dlambda_0*tmp804 + dC_T_dlambda_0 + 32.0*(lambda_0_it6*lambda_0_it6*lambda_0_it6)*tmp746/(tmp750*tmp750) - 2.0*lambda_0_it6*tmp746*tmp751 + lambda_0_it6*tmp772*tmp810 + lambda_1s_it6*tmp822*tmp824 + tmp773 + tmp811*tmp817 + tmp811*tmp818 - tmp817*tmp819 + tmp817*tmp823 - tmp818*tmp819 + tmp818*tmp823 - tmp820*tmp822)
-    J_01_it6 = tmp781*(-dC_T_dlambda_1s*tmp804 + dC_T_dlambda_1s + tmp780)
-    J_02_it6 = tmp781*(-dC_T_dlambda_1c*tmp804 + dC_T_dlambda_1c - tmp777)
-    J_10_it6 = -tmp796*(dC_L_aero_dlambda_0*s_Omega + tmp779*tmp831 + tmp779*tmp832 + tmp791 + tmp792*tmp835 + tmp800*(-tmp812 + tmp813 + tmp814) + tmp824*tmp833 + tmp825*tmp827 + tmp825*tmp829 + tmp825*tmp830 + tmp827*tmp834 + tmp829*tmp834 + tmp830*tmp834)
-    J_11_it6 = -tmp796*(dC_L_aero_dlambda_1s*s_Omega + tmp790)
-    J_12_it6 = -tmp796*(dC_L_aero_dlambda_1c*s_Omega + tmp836)
-    J_20_it6 = -tmp796*(dC_M_aero_dlambda_0 - tmp776*tmp831 - tmp776*tmp832 + tmp792*(tmp812 - tmp813 + tmp815) - tmp793*tmp833 - tmp799 + tmp800*tmp835 + tmp827*tmp837 + tmp827*tmp838 + tmp829*tmp837 + tmp829*tmp838 + tmp830*tmp837 + tmp830*tmp838)
-    J_21_it6 = -tmp796*(dC_M_aero_dlambda_1s + tmp836)
-    J_22_it6 = -tmp796*(dC_M_aero_dlambda_1c + tmp798)
-    J_33_it6 = tmp781*(dC_TT_dlambda_0T - 2.0*lambda_0T_it6*tmp801/tmp802 - tmp803)
-    tmp839 = J_11_it6*J_22_it6
-    tmp840 = J_01_it6*J_12_it6
-    tmp841 = J_02_it6*J_21_it6
-    tmp842 = J_12_it6*J_21_it6
-    tmp843 = J_01_it6*J_22_it6
-    tmp844 = J_02_it6*J_11_it6
-    tmp845 = 1.0/((J_00_it6*tmp839 - J_00_it6*tmp842 + J_10_it6*tmp841 - J_10_it6*tmp843 + J_20_it6*tmp840 - J_20_it6*tmp844))
-    tmp846 = J_00_it6*r_2_it6
-    tmp847 = J_20_it6*r_1_it6
-    tmp848 = J_10_it6*r_0_it6
-    lambda_0_it7 = lambda_0_it6 - tmp845*(r_0_it6*tmp839 - r_0_it6*tmp842 + r_1_it6*tmp841 - r_1_it6*tmp843 + r_2_it6*tmp840 - r_2_it6*tmp844)
-    lambda_1s_it7 = lambda_1s_it6 - tmp845*(J_00_it6*J_22_it6*r_1_it6 + J_02_it6*J_10_it6*r_2_it6 - J_02_it6*tmp847 + J_12_it6*J_20_it6*r_0_it6 - J_12_it6*tmp846 - J_22_it6*tmp848)
-    lambda_1c_it7 = lambda_1c_it6 - tmp845*(-J_00_it6*J_21_it6*r_1_it6 - J_01_it6*J_10_it6*r_2_it6 + J_01_it6*tmp847 - J_11_it6*J_20_it6*r_0_it6 + J_11_it6*tmp846 + J_21_it6*tmp848)
-    lambda_0T_it7 = lambda_0T_it6 - r_3_it6/J_33_it6
-    tmp849 = (R_over_h*R_over_h)
-    tmp850 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it7 + dC_T_dlambda_1c*lambda_1c_it7 + dC_T_dlambda_1s*lambda_1s_it7
-    tmp851 = tmp849*tmp850
-    tmp852 = (lambda_0_it7*lambda_0_it7)
-    tmp853 = (mu_x*mu_x)
-    tmp854 = (mu_y*mu_y)
-    tmp855 = 16.0*tmp852 + 16.0*tmp853 + 16.0*tmp854 + 1.0/62500000000000000000000.0
-    tmp856 = 1.0/(tmp855)
-    tmp857 = tmp852*tmp856
-    tmp858 = lambda_0_it7 - mu_z
-    tmp859 = tmp853 + tmp854 + (tmp858*tmp858) + 1.0/1000000000000000000000000.0
-    tmp860 = math.sqrt(tmp859)
-    tmp861 = abs(tmp858)
-    tmp862 = tmp860 + tmp861
-    tmp863 = 1.0/(tmp862*tmp862)
-    tmp864 = tmp853*tmp863
-    tmp865 = tmp854*tmp863
-    tmp866 = tmp864 + tmp865
-    tmp867 = tmp866 - 1.0
-    tmp868 = 4096.0*tmp864
-    tmp869 = (math.pi*math.pi)
-    tmp870 = 225.0*tmp869
-    tmp871 = tmp864*tmp870 - tmp868 + 4096.0
-    tmp872 = 4096.0*tmp865
-    tmp873 = tmp865*tmp870 - tmp872
-    tmp874 = tmp871 + tmp873
-    tmp875 = 1.0/(tmp874)
-    tmp876 = tmp860*tmp875
-    tmp877 = 8192.0*tmp876
-    tmp878 = tmp867*tmp877
-    tmp879 = 960.0*math.pi
-    tmp880 = tmp879/tmp862
-    tmp881 = mu_x*tmp880
-    tmp882 = tmp876*tmp881
-    tmp883 = mu_y*s_Omega
-    tmp884 = tmp880*tmp883
-    tmp885 = tmp876*tmp884
-    tmp886 = (3.0/8.0)*math.pi
-    tmp887 = tmp871 + tmp872
-    tmp888 = 1.0/(tmp860)
-    tmp889 = tmp861*tmp888
-    tmp890 = lambda_0_it7*tmp889 + tmp860
-    tmp891 = tmp875*tmp890
-    tmp892 = tmp866 + 1.0
-    tmp893 = (1.0/2.0)/tmp892
-    tmp894 = tmp891*tmp893
-    tmp895 = tmp887*tmp894
-    tmp896 = tmp884*tmp891
-    tmp897 = lambda_1c_it7*tmp894
-    tmp898 = mu_x*tmp863
-    tmp899 = tmp883*(225.0*tmp869 - 8192.0)
-    tmp900 = tmp898*tmp899
-    tmp901 = (45.0/16.0)*math.pi
-    tmp902 = tmp868 + tmp873 + 4096.0
-    tmp903 = tmp894*tmp902
-    tmp904 = tmp881*tmp891
-    tmp905 = lambda_1s_it7*tmp894
-    tmp906 = lambda_0T_it7 - mu_zT
-    tmp907 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp906*tmp906) + 1.0/1000000000000000000000000.0)
-    tmp908 = 2.0*tmp907
-    tmp909 = tmp849*tmp857
-    tmp910 = (0.0 if tmp858 == 0 else math.copysign(1, tmp858))
-    tmp911 = tmp858*tmp888
-    tmp912 = (-2.0*tmp910 - 2.0*tmp911)/(tmp862*tmp862*tmp862)
-    tmp913 = tmp853*tmp912
-    tmp914 = tmp854*tmp912
-    tmp915 = tmp913 + tmp914
-    tmp916 = 8192.0*lambda_0_it7*tmp867
-    tmp917 = 4096.0*tmp913
-    tmp918 = 4096.0*tmp914
-    tmp919 = tmp870*tmp913
-    tmp920 = tmp870*tmp914
-    tmp921 = (tmp917 + tmp918 - tmp919 - tmp920)/(tmp874*tmp874)
-    tmp922 = tmp860*tmp921
-    tmp923 = tmp875*tmp911
-    tmp924 = lambda_1c_it7*tmp881
-    tmp925 = lambda_1c_it7*tmp898
-    tmp926 = tmp879*(-tmp910 - tmp911)
-    tmp927 = tmp876*tmp926
-    tmp928 = lambda_1s_it7*tmp884
-    tmp929 = tmp863*tmp883
-    tmp930 = lambda_1s_it7*tmp887
-    tmp931 = tmp875*(-lambda_0_it7*tmp858*tmp861/tmp859**(3.0/2.0) + lambda_0_it7*tmp888*tmp910 + tmp889 + tmp911)
-    tmp932 = tmp893*tmp931
-    tmp933 = tmp890*tmp921
-    tmp934 = tmp893*tmp933
-    tmp935 = -1.0/2.0*tmp891*tmp915/(tmp892*tmp892)
-    tmp936 = lambda_0_it7*tmp931
-    tmp937 = lambda_0_it7*tmp933
-    tmp938 = lambda_0_it7*tmp891*tmp926
-    tmp939 = tmp899*tmp925
-    tmp940 = mu_x*tmp899*tmp912
-    tmp941 = tmp894*tmp900
-    tmp942 = lambda_1c_it7*tmp902
-    tmp943 = lambda_1s_it7*tmp900
-    r_0_it7 = tmp886*(lambda_0_it7*tmp878 - lambda_1c_it7*tmp882 + lambda_1s_it7*tmp885 + tmp850 - tmp851*tmp857)
-    r_1_it7 = -tmp901*(lambda_0_it7*tmp896 + lambda_1s_it7*tmp895 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it7 + dC_L_aero_dlambda_1c*lambda_1c_it7 + dC_L_aero_dlambda_1s*lambda_1s_it7) + tmp897*tmp900)
-    r_2_it7 = -tmp901*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it7 + dC_M_aero_dlambda_1c*lambda_1c_it7 + dC_M_aero_dlambda_1s*lambda_1s_it7 - lambda_0_it7*tmp904 + lambda_1c_it7*tmp903 + tmp900*tmp905)
-    r_3_it7 = tmp886*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it7 - lambda_0T_it7*tmp908)
-    J_00_it7 = tmp886*(-dC_T_dlambda_0*tmp909 + dC_T_dlambda_0 + 32.0*(lambda_0_it7*lambda_0_it7*lambda_0_it7)*tmp851/(tmp855*tmp855) - 2.0*lambda_0_it7*tmp851*tmp856 + lambda_0_it7*tmp877*tmp915 + lambda_1s_it7*tmp927*tmp929 + tmp878 + tmp916*tmp922 + tmp916*tmp923 - tmp922*tmp924 + tmp922*tmp928 - tmp923*tmp924 + tmp923*tmp928 - tmp925*tmp927)
-    J_01_it7 = tmp886*(-dC_T_dlambda_1s*tmp909 + dC_T_dlambda_1s + tmp885)
-    J_02_it7 = tmp886*(-dC_T_dlambda_1c*tmp909 + dC_T_dlambda_1c - tmp882)
-    J_10_it7 = -tmp901*(dC_L_aero_dlambda_0*s_Omega + tmp884*tmp936 + tmp884*tmp937 + tmp896 + tmp897*tmp940 + tmp905*(-tmp917 + tmp918 + tmp919) + tmp929*tmp938 + tmp930*tmp932 + tmp930*tmp934 + tmp930*tmp935 + tmp932*tmp939 + tmp934*tmp939 + tmp935*tmp939)
-    J_11_it7 = -tmp901*(dC_L_aero_dlambda_1s*s_Omega + tmp895)
-    J_12_it7 = -tmp901*(dC_L_aero_dlambda_1c*s_Omega + tmp941)
-    J_20_it7 = -tmp901*(dC_M_aero_dlambda_0 - tmp881*tmp936 - tmp881*tmp937 + tmp897*(tmp917 - tmp918 + tmp920) - tmp898*tmp938 - tmp904 + tmp905*tmp940 + tmp932*tmp942 + tmp932*tmp943 + tmp934*tmp942 + tmp934*tmp943 + tmp935*tmp942 + tmp935*tmp943)
-    J_21_it7 = -tmp901*(dC_M_aero_dlambda_1s + tmp941)
-    J_22_it7 = -tmp901*(dC_M_aero_dlambda_1c + tmp903)
-    J_33_it7 = tmp886*(dC_TT_dlambda_0T - 2.0*lambda_0T_it7*tmp906/tmp907 - tmp908)
-    tmp944 = J_11_it7*J_22_it7
-    tmp945 = J_01_it7*J_12_it7
-    tmp946 = J_02_it7*J_21_it7
-    tmp947 = J_12_it7*J_21_it7
-    tmp948 = J_01_it7*J_22_it7
-    tmp949 = J_02_it7*J_11_it7
-    tmp950 = 1.0/((J_00_it7*tmp944 - J_00_it7*tmp947 + J_10_it7*tmp946 - J_10_it7*tmp948 + J_20_it7*tmp945 - J_20_it7*tmp949))
-    tmp951 = J_00_it7*r_2_it7
-    tmp952 = J_20_it7*r_1_it7
-    tmp953 = J_10_it7*r_0_it7
-    lambda_0_it8 = lambda_0_it7 - tmp950*(r_0_it7*tmp944 - r_0_it7*tmp947 + r_1_it7*tmp946 - r_1_it7*tmp948 + r_2_it7*tmp945 - r_2_it7*tmp949)
-    lambda_1s_it8 = lambda_1s_it7 - tmp950*(J_00_it7*J_22_it7*r_1_it7 + J_02_it7*J_10_it7*r_2_it7 - J_02_it7*tmp952 + J_12_it7*J_20_it7*r_0_it7 - J_12_it7*tmp951 - J_22_it7*tmp953)
-    lambda_1c_it8 = lambda_1c_it7 - tmp950*(-J_00_it7*J_21_it7*r_1_it7 - J_01_it7*J_10_it7*r_2_it7 + J_01_it7*tmp952 - J_11_it7*J_20_it7*r_0_it7 + J_11_it7*tmp951 + J_21_it7*tmp953)
-    lambda_0T_it8 = lambda_0T_it7 - r_3_it7/J_33_it7
-    lambda_0 = lambda_0_it8
-    lambda_1s = lambda_1s_it8
-    lambda_1c = lambda_1c_it8
-    lambda_0T = lambda_0T_it8
-    tmp954 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp955 = (1.0/6.0)*tmp954
-    tmp956 = theta_0T*tmp954
-    tmp957 = (1.0/8.0)*tmp956
-    tmp958 = (1.0/4.0)*tmp954
-    tmp959 = mu_yT*s_Omega
-    tmp960 = tmp958*tmp959
-    tmp961 = (1.0/3.0)*tmp956
-    tmp962 = mu_xT*tmp958
-    f_T0 = -lambda_0T*tmp955 + (mu_xT*mu_xT)*tmp957 + (mu_yT*mu_yT)*tmp957 + mu_zT*tmp955 + tmp957
-    f_T1 = -lambda_0T*tmp960 + mu_zT*tmp960 + tmp959*tmp961
-    f_T2 = -lambda_0T*tmp962 + mu_xT*tmp961 + mu_zT*tmp962
-    tmp963 = K_T11*K_T22
-    tmp964 = K_T01*K_T12
-    tmp965 = K_T02*K_T21
-    tmp966 = K_T12*K_T21
-    tmp967 = K_T01*K_T22
-    tmp968 = K_T02*K_T11
-    tmp969 = 1.0/((K_T00*tmp963 - K_T00*tmp966 + K_T10*tmp965 - K_T10*tmp967 + K_T20*tmp964 - K_T20*tmp968))
-    tmp970 = K_T00*f_T2
-    tmp971 = K_T20*f_T1
-    tmp972 = K_T10*f_T0
-    beta_0T = tmp969*(f_T0*tmp963 - f_T0*tmp966 + f_T1*tmp965 - f_T1*tmp967 + f_T2*tmp964 - f_T2*tmp968)
-    beta_1cT = tmp969*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp971 + K_T12*K_T20*f_T0 - K_T12*tmp970 - K_T22*tmp972)
-    beta_1sT = tmp969*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp971 - K_T11*K_T20*f_T0 + K_T11*tmp970 + K_T21*tmp972)
-    tmp973 = 1.0/(math.pi)
-    tmp974 = (1.0/4.0)*tmp973
-    tmp975 = N_b*a_0*c/R
-    tmp976 = tmp974*tmp975
-    tmp977 = tmp973*tmp975
-    tmp978 = (1.0/6.0)*tmp977
-    tmp979 = (1.0/8.0)*tmp977
-    tmp980 = theta_tw*tmp979
-    tmp981 = mu_x*tmp979
-    tmp982 = (mu_x*mu_x)
-    tmp983 = theta_0*tmp976
-    tmp984 = (mu_y*mu_y)
-    tmp985 = mu_y*s_Omega
-    tmp986 = tmp979*tmp985
-    tmp987 = 1.0/(R_T)
-    tmp988 = N_bT*a_0T*c_T*tmp987
-    tmp989 = tmp974*tmp988
-    tmp990 = (mu_xT*mu_xT)
-    tmp991 = (mu_yT*mu_yT)
-    tmp992 = math.tan(delta_3T)
-    tmp993 = beta_0T*tmp992
-    tmp994 = tmp989*tmp993
-    tmp995 = tmp989*tmp992
-    C_T = -beta_0_p*tmp978 - beta_1c_p*tmp986 - beta_1s_p*tmp981 - lambda_0*tmp976 - lambda_1c*tmp986 - lambda_1s*tmp981 + mu_x*theta_1s*tmp976 + mu_z*tmp976 + p_bar_h*s_Omega*tmp981 + q_bar_h*tmp986 + theta_0*tmp978 + theta_1c*tmp976*tmp985 + tmp980*tmp982 + tmp980*tmp984 + tmp980 + tmp982*tmp983 + tmp983*tmp984
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp973*tmp987 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp973*tmp987*tmp990 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp973*tmp987*tmp991 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp973*tmp987 - beta_1cT*mu_yT*s_Omega*tmp995 - beta_1sT*mu_xT*tmp995 - lambda_0T*tmp989 - 1.0/6.0*tmp973*tmp988*tmp993 - tmp990*tmp994 - tmp991*tmp994
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp996 = 1.0/(math.pi)
-    tmp997 = (1.0/16.0)*tmp996
-    tmp998 = 1.0/(R)
-    tmp999 = c*tmp998
-    tmp1000 = N_b*tmp999
-    tmp1001 = a_0*tmp1000
-    tmp1002 = p_bar_h*tmp1001
-    tmp1003 = tmp1002*tmp997
-    tmp1004 = beta_0*mu_y
-    tmp1005 = tmp1001*tmp996
-    tmp1006 = (1.0/12.0)*tmp1005
-    tmp1007 = tmp1004*tmp1006
-    tmp1008 = N_b*beta_1c
-    tmp1009 = a_0*tmp999
-    tmp1010 = tmp1009*tmp997
-    tmp1011 = tmp1008*tmp1010
-    tmp1012 = tmp1001*tmp997
-    tmp1013 = s_Omega*theta_1s*tmp1012
-    tmp1014 = (mu_x*mu_x)
-    tmp1015 = (1.0/6.0)*theta_0
-    tmp1016 = tmp1005*tmp1015
-    tmp1017 = mu_x*s_Omega
-    tmp1018 = (1.0/8.0)*tmp996
-    tmp1019 = tmp1001*tmp1018
-    tmp1020 = mu_x*tmp1019
-    tmp1021 = s_Omega*tmp1020
-    tmp1022 = N_b*beta_1s
-    tmp1023 = mu_x*mu_y
-    tmp1024 = theta_1c*tmp1012
-    tmp1025 = (mu_y*mu_y)
-    tmp1026 = (1.0/32.0)*tmp1025
-    tmp1027 = tmp1009*tmp996
-    tmp1028 = tmp1008*tmp1027
-    tmp1029 = s_Omega*tmp1028
-    tmp1030 = theta_1s*tmp1005
-    tmp1031 = s_Omega*tmp1030
-    tmp1032 = (3.0/32.0)*tmp1014
-    tmp1033 = q_bar_h*tmp1012
-    tmp1034 = tmp1022*tmp1027
-    tmp1035 = tmp1026*tmp1034
-    tmp1036 = theta_1c*tmp1005
-    tmp1037 = (1.0/32.0)*tmp1014
-    tmp1038 = (3.0/32.0)*tmp1025
-    tmp1039 = mu_y*s_Omega
-    tmp1040 = mu_y*tmp1019
-    tmp1041 = s_Omega*tmp1040
-    tmp1042 = mu_z*tmp1041
-    tmp1043 = (1.0/4.0)*tmp996
-    tmp1044 = delta*tmp1000*tmp1043
-    tmp1045 = (3.0/8.0)*tmp1028
-    tmp1046 = tmp1001*tmp1043
-    tmp1047 = lambda_0*tmp1046
-    tmp1048 = beta_0_p*tmp1005
-    tmp1049 = (1.0/6.0)*tmp1048
-    tmp1050 = tmp1008*tmp1009
-    tmp1051 = tmp1018*tmp1050
-    tmp1052 = theta_tw*tmp1051
-    tmp1053 = theta_1s*tmp1019
-    tmp1054 = mu_z*tmp1053
-    tmp1055 = beta_0*tmp1006
-    tmp1056 = tmp1043*tmp1050
-    tmp1057 = mu_z*tmp1046
-    tmp1058 = (beta_0*beta_0)
-    tmp1059 = (beta_1c*beta_1c)
-    tmp1060 = (1.0/12.0)*beta_0
-    tmp1061 = beta_0_p*tmp1006
-    tmp1062 = theta_0*tmp1006
-    tmp1063 = theta_tw*tmp1012
-    tmp1064 = p_bar_h*tmp1034
-    tmp1065 = (7.0/32.0)*mu_y
-    tmp1066 = beta_0*tmp1025
-    tmp1067 = (1.0/2.0)*tmp1034
-    tmp1068 = theta_1c*tmp1046
-    tmp1069 = theta_0*tmp1056
-    tmp1070 = mu_x*theta_0
-    tmp1071 = tmp1002*tmp1043
-    tmp1072 = mu_x*theta_1s
-    tmp1073 = theta_tw*tmp1020
-    tmp1074 = tmp1002*tmp996
-    tmp1075 = s_Omega*tmp1074
-    tmp1076 = (1.0/12.0)*theta_0
-    tmp1077 = s_Omega*theta_tw
-    tmp1078 = (1.0/32.0)*mu_x
-    tmp1079 = tmp1028*tmp1078
-    tmp1080 = tmp1034*tmp1078
-    tmp1081 = tmp1036*tmp1078
-    tmp1082 = mu_y*theta_1c
-    tmp1083 = lambda_0*s_Omega
-    tmp1084 = (1.0/6.0)*beta_0_p
-    tmp1085 = beta_0_p*theta_0
-    tmp1086 = theta_tw*tmp1061
-    tmp1087 = beta_1s_p*tmp1030
-    tmp1088 = (3.0/32.0)*mu_x
-    tmp1089 = lambda_1s*tmp1030
-    tmp1090 = (5.0/32.0)*tmp1029
-    tmp1091 = s_Omega*tmp1004
-    tmp1092 = mu_z*tmp1005
-    tmp1093 = (3.0/4.0)*tmp1092
-    tmp1094 = (3.0/8.0)*tmp1091
-    tmp1095 = tmp1017*tmp1074
-    tmp1096 = tmp1004*tmp1046
-    tmp1097 = s_Omega*tmp1022
-    tmp1098 = tmp1009*tmp1018
-    tmp1099 = tmp1097*tmp1098
-    tmp1100 = (1.0/32.0)*mu_y
-    tmp1101 = tmp1017*tmp1028
-    tmp1102 = beta_1c_p*mu_y
-    tmp1103 = (1.0/32.0)*tmp1031
-    tmp1104 = (1.0/32.0)*tmp1036
-    tmp1105 = tmp1039*tmp1104
-    tmp1106 = lambda_1c*mu_y
-    tmp1107 = tmp1027*tmp1097
-    tmp1108 = tmp1065*tmp1107
-    tmp1109 = tmp1009*tmp1043*tmp1097
-    tmp1110 = theta_0*tmp1109
-    tmp1111 = theta_tw*tmp1099
-    tmp1112 = (beta_1s*beta_1s)
-    tmp1113 = s_Omega*tmp1057
-    tmp1114 = q_bar_h*s_Omega
-    tmp1115 = tmp1022*tmp1098
-    tmp1116 = s_Omega*tmp1062
-    tmp1117 = tmp1028*tmp1100
-    tmp1118 = (1.0/32.0)*tmp1034
-    tmp1119 = (3.0/32.0)*tmp1036
-    tmp1120 = mu_x*tmp1004
-    tmp1121 = beta_0*tmp1017
-    tmp1122 = s_Omega*theta_1s
-    tmp1123 = tmp1031*tmp1078
-    tmp1124 = tmp1017*tmp1104
-    tmp1125 = beta_0*tmp1005
-    tmp1126 = tmp1019*tmp1058
-    tmp1127 = tmp1005*tmp1059
-    tmp1128 = tmp1005*tmp1112
-    tmp1129 = (1.0/6.0)*mu_x
-    tmp1130 = tmp1125*tmp1129
-    tmp1131 = (1.0/6.0)*tmp1004
-    tmp1132 = (1.0/2.0)*K_beta
-    tmp1133 = 1.0/(R_T)
-    tmp1134 = (mu_xT*mu_xT)
-    tmp1135 = (mu_yT*mu_yT)
-    tmp1136 = N_bT*c_T*tmp1133
-    tmp1137 = a_0T*tmp1136
-    tmp1138 = tmp1043*tmp1137
-    tmp1139 = (beta_1cT*beta_1cT)
-    tmp1140 = tmp1137*tmp997
-    tmp1141 = tmp1139*tmp1140
-    tmp1142 = (beta_1sT*beta_1sT)
-    tmp1143 = tmp1137*tmp996
-    tmp1144 = a_0T*tmp1018*tmp1136
-    tmp1145 = (beta_0T*beta_0T)*tmp1144
-    tmp1146 = (1.0/32.0)*tmp1143
-    tmp1147 = (3.0/32.0)*tmp1143
-    tmp1148 = math.tan(delta_3T)
-    tmp1149 = lambda_0T*mu_xT
-    tmp1150 = (1.0/6.0)*beta_0T
-    tmp1151 = tmp1143*tmp1150
-    tmp1152 = mu_yT*s_Omega
-    tmp1153 = beta_1cT*tmp1152
-    tmp1154 = beta_1sT*tmp1148
-    tmp1155 = mu_xT*tmp1148
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp996*tmp998 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp1014*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp996*tmp998 - mu_z*tmp1021 - s_Omega*tmp1011 - theta_tw*tmp1021 - tmp1003 - tmp1007 - tmp1010*tmp1022*tmp1023 - tmp1013 - tmp1016*tmp1017 - tmp1023*tmp1024 - tmp1026*tmp1029 - tmp1026*tmp1031 - tmp1031*tmp1032
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp996*tmp998 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp1014*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp996*tmp998 - theta_tw*tmp1041 - tmp1013*tmp1023 - tmp1016*tmp1039 - tmp1024 - tmp1033 - tmp1035 - tmp1036*tmp1037 - tmp1036*tmp1038 - tmp1042
-    C_H = beta_0_p*tmp1056 + beta_1c_p*tmp1055 - beta_1c_p*tmp1080 + beta_1c_p*tmp1081 - beta_1s*tmp1039*tmp1051 - beta_1s_p*tmp1047 - beta_1s_p*tmp1049 + beta_1s_p*tmp1057 + beta_1s_p*tmp1062 + beta_1s_p*tmp1063 - beta_1s_p*tmp1079 + beta_1s_p*tmp1105 + beta_1s_p*tmp1108 + lambda_0*tmp1045 + lambda_0*tmp1053 + lambda_0*tmp1073 + lambda_1c*tmp1055 - lambda_1c*tmp1080 + lambda_1c*tmp1081 - lambda_1s*tmp1047 - lambda_1s*tmp1049 + lambda_1s*tmp1057 + lambda_1s*tmp1062 + lambda_1s*tmp1063 - lambda_1s*tmp1079 + lambda_1s*tmp1105 + lambda_1s*tmp1108 + mu_x*tmp1044 + mu_x*tmp1086 - mu_y*q_bar_h*tmp1090 - mu_y*theta_1s*tmp1099 - mu_z*s_Omega*tmp1071 - mu_z*tmp1045 - mu_z*tmp1073 + (1.0/32.0)*p_bar_h*tmp1101 - q_bar_h*tmp1031*tmp1100 - q_bar_h*tmp1055 + q_bar_h*tmp1080 - q_bar_h*tmp1081 - theta_0*tmp1005*tmp1094 - theta_1c*tmp1039*tmp1056 - theta_1c*tmp1055 - theta_1s*tmp1017*tmp1096 + theta_1s*tmp1061 - 3.0/32.0*theta_1s*tmp1095 - tmp1003*tmp1077 + (3.0/4.0)*tmp1004*tmp1005*tmp1083 + (1.0/2.0)*tmp1004*tmp1101 - tmp1015*tmp1028 + tmp1020*tmp1058 + tmp1020*tmp1059 + tmp1020*tmp1085 - tmp1023*tmp1110 - tmp1023*tmp1111 - tmp1025*tmp1052 - tmp1025*tmp1069 + tmp1034*tmp1060 + tmp1047*tmp1070 + tmp1048*tmp1094 - tmp1051*tmp1072 - tmp1052 - tmp1054 - tmp1057*tmp1070 - tmp1064*tmp1065 - tmp1066*tmp1067 - tmp1066*tmp1068 + tmp1071*tmp1083 - 1.0/32.0*tmp1074*tmp1082 - tmp1075*tmp1076 + tmp1075*tmp1084 - tmp1077*tmp1096 + tmp1087*tmp1088 + tmp1088*tmp1089 + tmp1090*tmp1102 + tmp1090*tmp1106 - tmp1091*tmp1093 + tmp1102*tmp1103 + tmp1103*tmp1106
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp996*tmp998 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp1014*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp996*tmp998 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp996*tmp998 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp996*tmp998 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp996*tmp998 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp996*tmp998 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp996*tmp998 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp996*tmp998 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp996*tmp998 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp996*tmp998 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp996*tmp998 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp996*tmp998 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp996*tmp998 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp996*tmp998 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp996*tmp998 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp996*tmp998 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp996*tmp998 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp996*tmp998 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp996*tmp998 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp996*tmp998 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp996*tmp998 - beta_0*tmp1014*tmp1046*tmp1122 - beta_1c_p*tmp1012*tmp1077 - beta_1c_p*tmp1113 - beta_1c_p*tmp1116 - beta_1c_p*tmp1123 - beta_1s_p*tmp1117 - beta_1s_p*tmp1124 - lambda_0*theta_tw*tmp1040 - lambda_1c*tmp1012*tmp1077 - lambda_1c*tmp1113 - lambda_1c*tmp1116 - lambda_1c*tmp1123 - lambda_1s*tmp1117 - lambda_1s*tmp1124 - 5.0/32.0*mu_x*tmp1064 - mu_y*theta_0*tmp1047 - mu_y*tmp1044 - mu_y*tmp1086 - 3.0/8.0*mu_z*tmp1107 - 7.0/32.0*q_bar_h*tmp1101 - s_Omega*theta_1c*tmp1061 - s_Omega*theta_1s*tmp1055 - 3.0/8.0*theta_0*tmp1017*tmp1125 - theta_1c*tmp1017*tmp1051 - theta_1c*tmp1019*tmp1083 - theta_tw*tmp1046*tmp1121 - tmp1014*tmp1110 - tmp1014*tmp1111 - tmp1015*tmp1107 - tmp1023*tmp1052 - tmp1023*tmp1069 - tmp1029*tmp1060 - tmp1040*tmp1058 - tmp1040*tmp1085 - tmp1040*tmp1112 - tmp1047*tmp1114 - tmp1049*tmp1114 - tmp1060*tmp1074 - tmp1067*tmp1120 - tmp1068*tmp1120 - tmp1072*tmp1109 - tmp1082*tmp1115 - tmp1087*tmp1100 - tmp1089*tmp1100 - tmp1093*tmp1121 - tmp1102*tmp1118 - tmp1102*tmp1119 - tmp1106*tmp1118 - tmp1106*tmp1119 - tmp1111
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp996*tmp998 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp996*tmp998 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp996*tmp998 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp996*tmp998 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp996*tmp998 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp996*tmp998 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp996*tmp998 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp1014*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp996*tmp998 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp996*tmp998 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp1014*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp996*tmp998 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp996*tmp998 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp996*tmp998 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp996*tmp998 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp996*tmp998 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp996*tmp998 + (1.0/8.0)*N_b*c*delta*tmp1014*tmp996*tmp998 + (1.0/8.0)*N_b*c*delta*tmp1025*tmp996*tmp998 + (1.0/8.0)*N_b*c*delta*tmp996*tmp998 - beta_0*tmp1034*tmp1129 - (beta_0_p*beta_0_p)*tmp1019 - (beta_1c_p*beta_1c_p)*tmp1012 - beta_1c_p*lambda_1c*tmp1019 - beta_1c_p*tmp1115 - beta_1c_p*tmp1130 - (beta_1s_p*beta_1s_p)*tmp1012 - beta_1s_p*lambda_1s*tmp1019 - (lambda_0*lambda_0)*tmp1046 - lambda_0*mu_x*tmp1056 - 1.0/3.0*lambda_0*tmp1048 - (lambda_1c*lambda_1c)*tmp1012 - lambda_1c*tmp1115 - lambda_1c*tmp1130 - (lambda_1s*lambda_1s)*tmp1012 - mu_x*tmp1028*tmp1084 - mu_x*tmp1054 - mu_y*mu_z*tmp1109 - (mu_z*mu_z)*tmp1046 - mu_z*theta_tw*tmp1019 - (p_bar_h*p_bar_h)*tmp1012 - p_bar_h*s_Omega*tmp1051 - (q_bar_h*q_bar_h)*tmp1012 - q_bar_h*tmp1039*tmp1062 - theta_1c*tmp1033 - theta_1c*tmp1035 - theta_1c*tmp1042 - theta_1s*tmp1010*tmp1023*tmp1097 - theta_1s*tmp1011 - theta_1s*tmp1026*tmp1028 - theta_tw*tmp1003*tmp1017 - theta_tw*tmp1033*tmp1039 - tmp1003*tmp1122 - tmp1007*tmp1122 - tmp1012*tmp1059 - tmp1012*tmp1112 - tmp1014*tmp1126 - tmp1015*tmp1092 - tmp1025*tmp1126 - tmp1026*tmp1127 - tmp1029*tmp1131 - tmp1032*tmp1127 - tmp1037*tmp1128 - tmp1038*tmp1128 - tmp1074*tmp1131 - tmp1076*tmp1095
-    L_h = -tmp1097*tmp1132
-    M_h = -tmp1008*tmp1132
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp1133*tmp1148*tmp996 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp1133*tmp1148*tmp996 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp1133*tmp996 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp1133*tmp1135*tmp1148*tmp996 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp1133*tmp996 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp1133*tmp1148*tmp996 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp1133*tmp996 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp1133*tmp1148*tmp996 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp1133*tmp996 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp1133*tmp996 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp1133*tmp1142*tmp1148*tmp996 + (1.0/8.0)*N_bT*c_T*delta_T*tmp1133*tmp1134*tmp996 + (1.0/8.0)*N_bT*c_T*delta_T*tmp1133*tmp1135*tmp996 + (1.0/8.0)*N_bT*c_T*delta_T*tmp1133*tmp996 - 1.0/12.0*beta_0T*beta_1cT*tmp1143*tmp1155 - beta_1cT*tmp1134*tmp1140*tmp1154 - beta_1cT*tmp1138*tmp1149 - beta_1sT*mu_xT*tmp1151 - beta_1sT*mu_zT*tmp1138*tmp1152 - (lambda_0T*lambda_0T)*tmp1138 - lambda_0T*tmp1143*tmp1148*tmp1150 - lambda_0T*tmp1144*tmp1148*tmp1153 - (mu_zT*mu_zT)*tmp1138 - 1.0/6.0*mu_zT*theta_0T*tmp1143 - tmp1134*tmp1139*tmp1147 - tmp1134*tmp1142*tmp1146 - tmp1134*tmp1145 - tmp1135*tmp1139*tmp1146 - tmp1135*tmp1142*tmp1147 - tmp1135*tmp1145 - tmp1140*tmp1142 - tmp1141*tmp1152*tmp1155 - tmp1141 - tmp1144*tmp1149*tmp1154 - tmp1151*tmp1153
-    tmp1156 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp1156
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp1156
-    L_hb = L_h*math.cos(gamma_s)
-    M_hb = M_h
-    N_hb = L_h*math.sin(gamma_s)
-    tmp1157 = math.sin(gamma_s)
-    tmp1158 = lambda_0 - mu_z
-    tmp1159 = tmp1158**8.0
-    tmp1160 = Omega*R*lambda_0*tmp1159
-    tmp1161 = tmp1157*tmp1160
-    tmp1162 = math.cos(gamma_s)
-    tmp1163 = h_R*tmp1162 - tmp1157*x_cg
-    tmp1164 = 1.0/(R)
-    tmp1165 = mu_x*tmp1164
-    tmp1166 = tmp1158*tmp1164
-    tmp1167 = (mu_y*mu_y)/(R*R)
-    tmp1168 = tmp1159 + 1.0e-40
-    tmp1169 = k_f/(tmp1168 + (((tmp1163*tmp1163)*tmp1167 + ((tmp1163*tmp1165 + tmp1166*(h_R*tmp1157 + tmp1162*x_cg))*(tmp1163*tmp1165 + tmp1166*(h_R*tmp1157 + tmp1162*x_cg))))*((tmp1163*tmp1163)*tmp1167 + ((tmp1163*tmp1165 + tmp1166*(h_R*tmp1157 + tmp1162*x_cg))*(tmp1163*tmp1165 + tmp1166*(h_R*tmp1157 + tmp1162*x_cg))))*((tmp1163*tmp1163)*tmp1167 + ((tmp1163*tmp1165 + tmp1166*(h_R*tmp1157 + tmp1162*x_cg))*(tmp1163*tmp1165 + tmp1166*(h_R*tmp1157 + tmp1162*x_cg))))*((tmp1163*tmp1163)*tmp1167 + ((tmp1163*tmp1165 + tmp1166*(h_R*tmp1157 + tmp1162*x_cg))*(tmp1163*tmp1165 + tmp1166*(h_R*tmp1157 + tmp1162*x_cg))))))
-    tmp1170 = tmp1161*tmp1169 + u
-    tmp1171 = tmp1170*abs(tmp1170)
-    tmp1172 = X_f0*tmp1171
-    tmp1173 = (v*v)
-    tmp1174 = tmp1160*tmp1162
-    tmp1175 = tmp1169*tmp1174 - w
-    tmp1176 = -tmp1175
-    tmp1177 = (tmp1170*tmp1170) + (tmp1176*tmp1176)
-    tmp1178 = tmp1173 + tmp1177
-    tmp1179 = math.sqrt(tmp1177 + math.exp(-tmp1177))
-    tmp1180 = 0.76604444311897801*tmp1179
-    tmp1181 = math.atan2(tmp1176, ((tmp1170) if (tmp1170 > tmp1180) else (tmp1180)))
-    tmp1182 = (tmp1181*tmp1181)
-    tmp1183 = (tmp1181*tmp1181*tmp1181)
-    tmp1184 = 1.0/(tmp1179)
-    tmp1185 = tmp1170*tmp1184
-    tmp1186 = 5.7587704831436314*tmp1185 - 4.411474127809771
-    tmp1187 = tmp1178 + math.exp(-tmp1178)
-    tmp1188 = tmp1173/tmp1187
-    tmp1189 = 1.3949308436346985 - 3.3761185149839424*tmp1188
-    tmp1190 = ((1.0) if (tmp1185 >= 0.93969262078590843) else (0.0) if (tmp1185 <= 0.76604444311897801) else ((tmp1186*tmp1186*tmp1186)*(-86.38155724715447*tmp1185 + 6.0*(tmp1186*tmp1186) + 76.172111917146566)))*((1.0) if (tmp1188 <= 0.11697777844051097) else (0.0) if (tmp1188 >= 0.41317591116653473) else ((tmp1189*tmp1189*tmp1189)*(50.641777724759135*tmp1188 + 6.0*(tmp1189*tmp1189) - 10.923962654520478)))
-    tmp1191 = 1.0/(V_ref_f*V_ref_f)
-    tmp1192 = 1.0/(rho_ref_f)
-    tmp1193 = rho*tmp1191*tmp1192
-    tmp1194 = tmp1193*(tmp1172 + tmp1190*(-tmp1172 + tmp1178*(X_f0 + X_f1*tmp1181 + X_f2*tmp1182 + X_f3*tmp1183)))
-    tmp1195 = X_ftp00*tmp1171
-    tmp1196 = (1.0/9.0)*math.pi
-    tmp1197 = 1.0/(math.pi)
-    tmp1198 = 36.0*tmp1197
-    tmp1199 = tmp1198*(tmp1181 + tmp1196)
-    tmp1200 = 0.2679491924311227*tmp1185
-    tmp1201 = tmp1176*tmp1184
-    tmp1202 = -tmp1201
-    tmp1203 = (tmp1200 < tmp1202)
-    tmp1204 = (1.0/12.0)*math.pi
-    tmp1205 = tmp1198*(tmp1181 + tmp1204)
-    tmp1206 = 0.17632698070846498*tmp1185
-    tmp1207 = (tmp1206 < tmp1202)
-    tmp1208 = (1.0/18.0)*math.pi
-    tmp1209 = tmp1198*(tmp1181 + tmp1208)
-    tmp1210 = 0.087488663525924007*tmp1185
-    tmp1211 = (tmp1210 < tmp1202)
-    tmp1212 = (1.0/36.0)*math.pi
-    tmp1213 = tmp1198*(tmp1181 + tmp1212)
-    tmp1214 = (tmp1201 < 0.0)
-    tmp1215 = tmp1181*tmp1198
-    tmp1216 = (tmp1210 > tmp1201)
-    tmp1217 = -tmp1212
-    tmp1218 = tmp1198*(tmp1181 + tmp1217)
-    tmp1219 = (tmp1206 > tmp1201)
-    tmp1220 = -tmp1208
-    tmp1221 = tmp1198*(tmp1181 + tmp1220)
-    tmp1222 = (tmp1200 > tmp1201)
-    tmp1223 = -tmp1204
-    tmp1224 = tmp1198*(tmp1181 + tmp1223)
-    tmp1225 = v/math.sqrt(tmp1187)
-    tmp1226 = math.asin(((-0.64278760968653925) if (tmp1225 < -0.64278760968653925) else (0.64278760968653925) if (tmp1225 > 0.64278760968653925) else (tmp1225)))
-    tmp1227 = (tmp1226*tmp1226)
-    tmp1228 = (tmp1226*tmp1226*tmp1226)
-    tmp1229 = Y_f90*v*abs(v)
-    tmp1230 = -tmp1229
-    tmp1231 = tmp1170*v
-    tmp1232 = Y_f0*tmp1171 + Y_f1*tmp1231 + tmp1230
-    tmp1233 = tmp1193*(tmp1190*(tmp1178*(Y_f0 + Y_f1*tmp1226 + Y_f2*tmp1227 + Y_f3*tmp1228) - tmp1232) + tmp1232)
-    tmp1234 = Y_ftp00*tmp1171
-    tmp1235 = tmp1198*(tmp1196 + tmp1226)
-    tmp1236 = (tmp1225 < -0.25881904510252074)
-    tmp1237 = tmp1198*(tmp1204 + tmp1226)
-    tmp1238 = (tmp1225 < -0.17364817766693033)
-    tmp1239 = tmp1198*(tmp1208 + tmp1226)
-    tmp1240 = (tmp1225 < -0.087155742747658166)
-    tmp1241 = tmp1198*(tmp1212 + tmp1226)
-    tmp1242 = (tmp1225 < 0.0)
-    tmp1243 = -Y_ftp05
-    tmp1244 = tmp1198*tmp1226
-    tmp1245 = (tmp1225 < 0.087155742747658166)
-    tmp1246 = tmp1198*(tmp1217 + tmp1226)
-    tmp1247 = (tmp1225 < 0.17364817766693033)
-    tmp1248 = tmp1198*(tmp1220 + tmp1226)
-    tmp1249 = (tmp1225 < 0.25881904510252074)
-    tmp1250 = tmp1198*(tmp1223 + tmp1226)
-    tmp1251 = 18.0*tmp1197
-    tmp1252 = tmp1231*tmp1251
-    tmp1253 = tmp1252*(-Y_ftm05 - tmp1243)
-    tmp1254 = Z_f90*tmp1176*abs(tmp1175)
-    tmp1255 = -tmp1254
-    tmp1256 = tmp1170*tmp1176
-    tmp1257 = Z_f0*tmp1171 + Z_f1*tmp1256 + tmp1255
-    tmp1258 = tmp1193*(tmp1190*(tmp1178*(Z_f0 + Z_f1*tmp1181 + Z_f2*tmp1182 + Z_f3*tmp1183) - tmp1257) + tmp1257)
-    tmp1259 = Z_ftp00*tmp1171
-    tmp1260 = -Z_ftp05
-    tmp1261 = tmp1251*tmp1256
-    tmp1262 = tmp1261*(-Z_ftm05 - tmp1260)
-    tmp1263 = tmp1254*x_fp
-    tmp1264 = M_f0*tmp1171 + M_f1*tmp1256 + tmp1263
-    tmp1265 = tmp1193*(tmp1190*(tmp1178*(M_f0 + M_f1*tmp1181 + M_f2*tmp1182 + M_f3*tmp1183) - tmp1264) + tmp1264)
-    tmp1266 = -M_ftp05
-    tmp1267 = M_ftp00*tmp1171 + tmp1261*(-M_ftm05 - tmp1266) + tmp1263
-    tmp1268 = -tmp1229*x_fs
-    tmp1269 = N_f0*tmp1171 + N_f1*tmp1231 + tmp1268
-    tmp1270 = tmp1193*(tmp1190*(tmp1178*(N_f0 + N_f1*tmp1226 + N_f2*tmp1227 + N_f3*tmp1228) - tmp1269) + tmp1269)
-    tmp1271 = -N_ftp05
-    tmp1272 = N_ftp00*tmp1171 + tmp1252*(-N_ftm05 - tmp1271) + tmp1268
-    tmp1273 = h_R - h_tp
-    tmp1274 = -l_tp + x_cg
-    tmp1275 = -tmp1157*tmp1274 + tmp1162*tmp1273
-    tmp1276 = k_tp/(tmp1168 + ((tmp1167*(tmp1275*tmp1275) + ((tmp1165*tmp1275 + tmp1166*(tmp1157*tmp1273 + tmp1162*tmp1274))*(tmp1165*tmp1275 + tmp1166*(tmp1157*tmp1273 + tmp1162*tmp1274))))*(tmp1167*(tmp1275*tmp1275) + ((tmp1165*tmp1275 + tmp1166*(tmp1157*tmp1273 + tmp1162*tmp1274))*(tmp1165*tmp1275 + tmp1166*(tmp1157*tmp1273 + tmp1162*tmp1274))))*(tmp1167*(tmp1275*tmp1275) + ((tmp1165*tmp1275 + tmp1166*(tmp1157*tmp1273 + tmp1162*tmp1274))*(tmp1165*tmp1275 + tmp1166*(tmp1157*tmp1273 + tmp1162*tmp1274))))*(tmp1167*(tmp1275*tmp1275) + ((tmp1165*tmp1275 + tmp1166*(tmp1157*tmp1273 + tmp1162*tmp1274))*(tmp1165*tmp1275 + tmp1166*(tmp1157*tmp1273 + tmp1162*tmp1274))))))
-    tmp1277 = -h_tp*q + tmp1161*tmp1276 + u
-    tmp1278 = l_tp*q - tmp1174*tmp1276 + w
-    tmp1279 = math.sin(alpha_0tp)
-    tmp1280 = math.cos(alpha_0tp)
-    tmp1281 = tmp1277*tmp1279 + tmp1278*tmp1280
-    tmp1282 = tmp1277*tmp1280 - tmp1278*tmp1279
-    tmp1283 = (tmp1281*tmp1281) + (tmp1282*tmp1282)
-    tmp1284 = math.sqrt(tmp1283 + math.exp(-tmp1283))
-    tmp1285 = 0.76604444311897801*tmp1284
-    tmp1286 = math.atan2(tmp1281, ((tmp1282) if (tmp1282 > tmp1285) else (tmp1285)))
-    tmp1287 = 1.0/(tmp1284)
-    tmp1288 = C_Ntp*tmp1281*tmp1287
-    tmp1289 = tmp1282*tmp1287
-    tmp1290 = 5.7587704831436314*tmp1289 - 4.411474127809771
-    tmp1291 = (1.0/2.0)*rho
-    tmp1292 = S_tp*tmp1291*((tmp1277*tmp1277) + (tmp1278*tmp1278))*(tmp1288 + (a_tp*(c_tp3*(tmp1286*tmp1286*tmp1286) + tmp1286) - tmp1288)*((1.0) if (tmp1289 >= 0.93969262078590843) else (0.0) if (tmp1289 <= 0.76604444311897801) else ((tmp1290*tmp1290*tmp1290)*(-86.38155724715447*tmp1289 + 6.0*(tmp1290*tmp1290) + 76.172111917146566))))
-    tmp1293 = -h_fn*q + u
-    tmp1294 = h_fn*p - l_fn*r + v
-    tmp1295 = math.sin(beta_0fn)
-    tmp1296 = math.cos(beta_0fn)
-    tmp1297 = tmp1293*tmp1295 + tmp1294*tmp1296
-    tmp1298 = tmp1293*tmp1296 - tmp1294*tmp1295
-    tmp1299 = (tmp1297*tmp1297) + (tmp1298*tmp1298)
-    tmp1300 = math.sqrt(tmp1299 + math.exp(-tmp1299))
-    tmp1301 = 0.76604444311897801*tmp1300
-    tmp1302 = math.atan2(tmp1297, ((tmp1298) if (tmp1298 > tmp1301) else (tmp1301)))
-    tmp1303 = 1.0/(tmp1300)
-    tmp1304 = C_Nfn*tmp1297*tmp1303
-    tmp1305 = tmp1298*tmp1303
-    tmp1306 = 5.7587704831436314*tmp1305 - 4.411474127809771
-    tmp1307 = S_fn*tmp1291*((tmp1293*tmp1293) + (tmp1294*tmp1294))*(tmp1304 + (a_fn*(c_fn3*(tmp1302*tmp1302*tmp1302) + tmp1302) - tmp1304)*((1.0) if (tmp1305 >= 0.93969262078590843) else (0.0) if (tmp1305 <= 0.76604444311897801) else ((tmp1306*tmp1306*tmp1306)*(-86.38155724715447*tmp1305 + 6.0*(tmp1306*tmp1306) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp1191*tmp1192*(tmp1190*(tmp1178*((X_ftm20 + tmp1199*(X_ftm15 - X_ftm20)) if tmp1203 else (X_ftm15 + tmp1205*(X_ftm10 - X_ftm15)) if tmp1207 else (X_ftm10 + tmp1209*(X_ftm05 - X_ftm10)) if tmp1211 else (X_ftm05 + tmp1213*(-X_ftm05 + X_ftp00)) if tmp1214 else (X_ftp00 + tmp1215*(-X_ftp00 + X_ftp05)) if tmp1216 else (X_ftp05 + tmp1218*(-X_ftp05 + X_ftp10)) if tmp1219 else (X_ftp10 + tmp1221*(-X_ftp10 + X_ftp15)) if tmp1222 else (X_ftp15 + tmp1224*(-X_ftp15 + X_ftp20))) - tmp1195) + tmp1195) - tmp1194) + tmp1194
-    Y_fuselage = s_ft*(rho*tmp1191*tmp1192*(tmp1190*(tmp1178*((Y_ftm20 + tmp1235*(Y_ftm15 - Y_ftm20)) if tmp1236 else (Y_ftm15 + tmp1237*(Y_ftm10 - Y_ftm15)) if tmp1238 else (Y_ftm10 + tmp1239*(Y_ftm05 - Y_ftm10)) if tmp1240 else (Y_ftm05 + tmp1241*(-Y_ftm05 + Y_ftp00)) if tmp1242 else (Y_ftp00 + tmp1244*(-Y_ftp00 - tmp1243)) if tmp1245 else (Y_ftp05 + tmp1246*(-Y_ftp05 + Y_ftp10)) if tmp1247 else (Y_ftp10 + tmp1248*(-Y_ftp10 + Y_ftp15)) if tmp1249 else (Y_ftp15 + tmp1250*(-Y_ftp15 + Y_ftp20))) + tmp1229 - tmp1234 - tmp1253) + tmp1230 + tmp1234 + tmp1253) - tmp1233) + tmp1233
-    Z_fuselage = s_ft*(rho*tmp1191*tmp1192*(tmp1190*(tmp1178*((Z_ftm20 + tmp1199*(Z_ftm15 - Z_ftm20)) if tmp1203 else (Z_ftm15 + tmp1205*(Z_ftm10 - Z_ftm15)) if tmp1207 else (Z_ftm10 + tmp1209*(Z_ftm05 - Z_ftm10)) if tmp1211 else (Z_ftm05 + tmp1213*(-Z_ftm05 + Z_ftp00)) if tmp1214 else (Z_ftp00 + tmp1215*(-Z_ftp00 - tmp1260)) if tmp1216 else (Z_ftp05 + tmp1218*(-Z_ftp05 + Z_ftp10)) if tmp1219 else (Z_ftp10 + tmp1221*(-Z_ftp10 + Z_ftp15)) if tmp1222 else (Z_ftp15 + tmp1224*(-Z_ftp15 + Z_ftp20))) + tmp1254 - tmp1259 - tmp1262) + tmp1255 + tmp1259 + tmp1262) - tmp1258) + tmp1258
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp1191*tmp1192*(tmp1190*(tmp1178*((M_ftm20 + tmp1199*(M_ftm15 - M_ftm20)) if tmp1203 else (M_ftm15 + tmp1205*(M_ftm10 - M_ftm15)) if tmp1207 else (M_ftm10 + tmp1209*(M_ftm05 - M_ftm10)) if tmp1211 else (M_ftm05 + tmp1213*(-M_ftm05 + M_ftp00)) if tmp1214 else (M_ftp00 + tmp1215*(-M_ftp00 - tmp1266)) if tmp1216 else (M_ftp05 + tmp1218*(-M_ftp05 + M_ftp10)) if tmp1219 else (M_ftp10 + tmp1221*(-M_ftp10 + M_ftp15)) if tmp1222 else (M_ftp15 + tmp1224*(-M_ftp15 + M_ftp20))) - tmp1267) + tmp1267) - tmp1265) + tmp1265
-    N_fuselage = s_ft*(rho*tmp1191*tmp1192*(tmp1190*(tmp1178*((N_ftm20 + tmp1235*(N_ftm15 - N_ftm20)) if tmp1236 else (N_ftm15 + tmp1237*(N_ftm10 - N_ftm15)) if tmp1238 else (N_ftm10 + tmp1239*(N_ftm05 - N_ftm10)) if tmp1240 else (N_ftm05 + tmp1241*(-N_ftm05 + N_ftp00)) if tmp1242 else (N_ftp00 + tmp1244*(-N_ftp00 - tmp1271)) if tmp1245 else (N_ftp05 + tmp1246*(-N_ftp05 + N_ftp10)) if tmp1247 else (N_ftp10 + tmp1248*(-N_ftp10 + N_ftp15)) if tmp1249 else (N_ftp15 + tmp1250*(-N_ftp15 + N_ftp20))) - tmp1272) + tmp1272) - tmp1270) + tmp1270
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp1292
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp1292
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp1307
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp1307
-    M_fin = 0.0
-    N_fin = l_fn*tmp1307
-    tmp1308 = math.sin(gamma_s)
-    tmp1309 = (R*R*R*R)
-    tmp1310 = (Omega*Omega)
-    tmp1311 = math.pi*rho*tmp1310
-    tmp1312 = tmp1309*tmp1311
-    tmp1313 = tmp1308*tmp1312
-    tmp1314 = math.cos(gamma_s)
-    tmp1315 = tmp1312*tmp1314
-    tmp1316 = C_H*tmp1315
-    tmp1317 = C_Y*tmp1312
-    tmp1318 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp1311*(1.0 - k_fin)
-    tmp1319 = C_H*tmp1313
-    tmp1320 = C_T*tmp1315
-    tmp1321 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp1313 + X_fin + X_fuselage + X_tailplane - tmp1316
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp1317 + tmp1318
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp1319 - tmp1320
-    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp1317 + h_T*tmp1318 - tmp1308*tmp1321
-    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp1308*tmp1309*tmp1310 - tmp1316) + x_cg*(-tmp1319 - tmp1320)
-    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp1318 + tmp1314*tmp1321 - tmp1317*x_cg
-    tmp1322 = 1.0/(M_a)
-    tmp1323 = g*math.cos(Theta)
-    tmp1324 = (I_xz*I_xz)
-    tmp1325 = 1.0/((I_xx*I_zz - tmp1324))
-    tmp1326 = q*r
-    tmp1327 = p*q
-    tmp1328 = I_xz*tmp1327
-    tmp1329 = I_yy*tmp1326
-    tmp1330 = I_xz*tmp1326
-    u_dot = X*tmp1322 - g*math.sin(Theta) - q*w + r*v
-    v_dot = Y*tmp1322 + p*w - r*u + tmp1323*math.sin(Phi)
-    w_dot = Z*tmp1322 - p*v + q*u + tmp1323*math.cos(Phi)
-    p_dot = tmp1325*(I_xx*tmp1328 + I_xz*N - I_yy*tmp1328 - (I_zz*I_zz)*tmp1326 + I_zz*L + I_zz*tmp1328 + I_zz*tmp1329 - tmp1324*tmp1326)
-    q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
-    r_dot = tmp1325*((I_xx*I_xx)*tmp1327 - I_xx*I_yy*tmp1327 + I_xx*N - I_xx*tmp1330 + I_xz*L + I_xz*tmp1329 - I_zz*tmp1330 + tmp1324*tmp1327)
-    tmp1331 = 1.0/(Omega*Omega)
-    p_bar_h_p = tmp1331*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
-    q_bar_h_p = q_dot*tmp1331
-    tmp1332 = math.tan(Theta)
-    tmp1333 = math.sin(Phi)
-    tmp1334 = q*tmp1333
-    tmp1335 = math.cos(Phi)
-    tmp1336 = r*tmp1335
-    tmp1337 = math.cos(Theta)
-    tmp1338 = 1.0/(tmp1337)
-    tmp1339 = math.sin(Psi)
-    tmp1340 = math.sin(Theta)
-    tmp1341 = math.cos(Psi)
-    tmp1342 = tmp1333*tmp1341
-    tmp1343 = tmp1333*tmp1339
-    tmp1344 = tmp1335*tmp1341
-    tmp1345 = tmp1337*u
-    tmp1346 = (Omega*Omega)
-    tmp1347 = 1.0/(I_beta)
-    tmp1348 = K_beta*tmp1347/tmp1346
-    tmp1349 = (R*R*R*R)
-    tmp1350 = a_0*c*rho*tmp1347*tmp1349
-    tmp1351 = (1.0/6.0)*tmp1350
-    tmp1352 = (1.0/8.0)*tmp1350
-    tmp1353 = theta_0*tmp1352
-    tmp1354 = theta_tw*tmp1350
-    tmp1355 = mu_x*tmp1350
-    tmp1356 = (1.0/12.0)*tmp1355
-    tmp1357 = mu_x*tmp1351
-    tmp1358 = (mu_x*mu_x)
-    tmp1359 = (mu_y*mu_y)
-    tmp1360 = (1.0/12.0)*tmp1354
-    tmp1361 = mu_y*s_Omega
-    tmp1362 = tmp1350*tmp1361
-    tmp1363 = (1.0/12.0)*tmp1362
-    tmp1364 = tmp1351*tmp1361
-    tmp1365 = p_bar_h*s_Omega
-    tmp1366 = mu_x*tmp1361
-    tmp1367 = tmp1352*tmp1366
-    tmp1368 = (1.0/16.0)*tmp1350
-    tmp1369 = tmp1359*tmp1368
-    tmp1370 = tmp1358*tmp1368
-    tmp1371 = theta_1c*tmp1352
-    tmp1372 = (3.0/16.0)*tmp1350
-    tmp1373 = (1.0/4.0)*tmp1362
-    tmp1374 = (1.0/3.0)*theta_0
-    tmp1375 = (1.0/4.0)*tmp1354
-    tmp1376 = theta_1s*tmp1352
-    tmp1377 = (1.0/4.0)*tmp1355
-    tmp1378 = -Q_e
-    tmp1379 = -Omega + Omega_0
-    tmp1380 = 1.0/(tau_act)
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0, dC_L_aero_dlambda_0, ... (14 entries)
+    (
+        C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0,
+        dC_L_aero_dlambda_0, dC_L_aero_dlambda_1s, dC_L_aero_dlambda_1c, C_M_aero_at_0,
+        dC_M_aero_dlambda_0, dC_M_aero_dlambda_1s, dC_M_aero_dlambda_1c, C_TT_at_0,
+        dC_TT_dlambda_0T,
+    ) = _stage_C_T_at_0(
+        state, params, K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, beta_0_p,
+        beta_1c_p, beta_1s_p, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, rho,
+    )
+    # --- stage: lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0
+    (
+        lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0,
+    ) = _stage_lambda_0_it0(
+        C_TT_at_0, C_T_at_0, mu_z, mu_zT,
+    )
+    # --- stage: r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, ... (14 entries)
+    (
+        r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0,
+        J_12_it0, J_20_it0, J_21_it0, J_22_it0, J_33_it0,
+    ) = _stage_r_0_it0(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1
+    (
+        lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1,
+    ) = _stage_lambda_0_it1(
+        J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0, J_12_it0, J_20_it0, J_21_it0, J_22_it0,
+        J_33_it0, lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, r_0_it0, r_1_it0,
+        r_2_it0, r_3_it0,
+    )
+    # --- stage: r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, ... (14 entries)
+    (
+        r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1,
+        J_12_it1, J_20_it1, J_21_it1, J_22_it1, J_33_it1,
+    ) = _stage_r_0_it1(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2
+    (
+        lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2,
+    ) = _stage_lambda_0_it2(
+        J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1, J_12_it1, J_20_it1, J_21_it1, J_22_it1,
+        J_33_it1, lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, r_0_it1, r_1_it1,
+        r_2_it1, r_3_it1,
+    )
+    # --- stage: r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, ... (14 entries)
+    (
+        r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2,
+        J_12_it2, J_20_it2, J_21_it2, J_22_it2, J_33_it2,
+    ) = _stage_r_0_it2(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3
+    (
+        lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3,
+    ) = _stage_lambda_0_it3(
+        J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2, J_12_it2, J_20_it2, J_21_it2, J_22_it2,
+        J_33_it2, lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, r_0_it2, r_1_it2,
+        r_2_it2, r_3_it2,
+    )
+    # --- stage: r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, ... (14 entries)
+    (
+        r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3,
+        J_12_it3, J_20_it3, J_21_it3, J_22_it3, J_33_it3,
+    ) = _stage_r_0_it3(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4
+    (
+        lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4,
+    ) = _stage_lambda_0_it4(
+        J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3, J_12_it3, J_20_it3, J_21_it3, J_22_it3,
+        J_33_it3, lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, r_0_it3, r_1_it3,
+        r_2_it3, r_3_it3,
+    )
+    # --- stage: r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, ... (14 entries)
+    (
+        r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4,
+        J_12_it4, J_20_it4, J_21_it4, J_22_it4, J_33_it4,
+    ) = _stage_r_0_it4(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5
+    (
+        lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5,
+    ) = _stage_lambda_0_it5(
+        J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4, J_12_it4, J_20_it4, J_21_it4, J_22_it4,
+        J_33_it4, lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, r_0_it4, r_1_it4,
+        r_2_it4, r_3_it4,
+    )
+    # --- stage: r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, ... (14 entries)
+    (
+        r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5,
+        J_12_it5, J_20_it5, J_21_it5, J_22_it5, J_33_it5,
+    ) = _stage_r_0_it5(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6
+    (
+        lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6,
+    ) = _stage_lambda_0_it6(
+        J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5, J_12_it5, J_20_it5, J_21_it5, J_22_it5,
+        J_33_it5, lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, r_0_it5, r_1_it5,
+        r_2_it5, r_3_it5,
+    )
+    # --- stage: r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, ... (14 entries)
+    (
+        r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6,
+        J_12_it6, J_20_it6, J_21_it6, J_22_it6, J_33_it6,
+    ) = _stage_r_0_it6(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7
+    (
+        lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7,
+    ) = _stage_lambda_0_it7(
+        J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6, J_12_it6, J_20_it6, J_21_it6, J_22_it6,
+        J_33_it6, lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, r_0_it6, r_1_it6,
+        r_2_it6, r_3_it6,
+    )
+    # --- stage: r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, ... (14 entries)
+    (
+        r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7,
+        J_12_it7, J_20_it7, J_21_it7, J_22_it7, J_33_it7,
+    ) = _stage_r_0_it7(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8
+    (
+        lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8,
+    ) = _stage_lambda_0_it8(
+        J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7, J_12_it7, J_20_it7, J_21_it7, J_22_it7,
+        J_33_it7, lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, r_0_it7, r_1_it7,
+        r_2_it7, r_3_it7,
+    )
+    # --- stage: lambda_0, lambda_1s, lambda_1c, lambda_0T
+    (
+        lambda_0, lambda_1s, lambda_1c, lambda_0T,
+    ) = _stage_lambda_0(
+        lambda_0T_it8, lambda_0_it8, lambda_1c_it8, lambda_1s_it8,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T, L_hb, M_hb, N_hb
+    (
+        Q_R, Q_T, L_hb, M_hb, N_hb,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, L_h, M_h, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_hb, L_tailplane, M_fin, M_fuselage, M_hb,
+        M_tailplane, N_fin, N_fuselage, N_hb, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- stage: p_bar_h_p, q_bar_h_p
+    (
+        p_bar_h_p, q_bar_h_p,
+    ) = _stage_p_bar_h_p(
+        params, Omega, p_dot, q_dot, r_dot,
+    )
+    # --- outputs
+    tmp0 = math.tan(Theta)
+    tmp1 = math.sin(Phi)
+    tmp2 = q*tmp1
+    tmp3 = math.cos(Phi)
+    tmp4 = r*tmp3
+    tmp5 = math.cos(Theta)
+    tmp6 = 1.0/(tmp5)
+    tmp7 = math.sin(Psi)
+    tmp8 = math.sin(Theta)
+    tmp9 = math.cos(Psi)
+    tmp10 = tmp1*tmp9
+    tmp11 = tmp1*tmp7
+    tmp12 = tmp3*tmp9
+    tmp13 = tmp5*u
+    tmp14 = (Omega*Omega)
+    tmp15 = 1.0/(I_beta)
+    tmp16 = K_beta*tmp15/tmp14
+    tmp17 = (R*R*R*R)
+    tmp18 = a_0*c*rho*tmp15*tmp17
+    tmp19 = (1.0/6.0)*tmp18
+    tmp20 = (1.0/8.0)*tmp18
+    tmp21 = theta_0*tmp20
+    tmp22 = theta_tw*tmp18
+    tmp23 = mu_x*tmp18
+    tmp24 = (1.0/12.0)*tmp23
+    tmp25 = mu_x*tmp19
+    tmp26 = (mu_x*mu_x)
+    tmp27 = (mu_y*mu_y)
+    tmp28 = (1.0/12.0)*tmp22
+    tmp29 = mu_y*s_Omega
+    tmp30 = tmp18*tmp29
+    tmp31 = (1.0/12.0)*tmp30
+    tmp32 = tmp19*tmp29
+    tmp33 = p_bar_h*s_Omega
+    tmp34 = mu_x*tmp29
+    tmp35 = tmp20*tmp34
+    tmp36 = (1.0/16.0)*tmp18
+    tmp37 = tmp27*tmp36
+    tmp38 = tmp26*tmp36
+    tmp39 = theta_1c*tmp20
+    tmp40 = (3.0/16.0)*tmp18
+    tmp41 = (1.0/4.0)*tmp30
+    tmp42 = (1.0/3.0)*theta_0
+    tmp43 = (1.0/4.0)*tmp22
+    tmp44 = theta_1s*tmp20
+    tmp45 = (1.0/4.0)*tmp23
+    tmp46 = -Q_e
+    tmp47 = -Omega + Omega_0
+    tmp48 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp1332*tmp1334 + tmp1332*tmp1336  # Phi_dot
-    x_dot[7] = q*tmp1335 - r*tmp1333  # Theta_dot
-    x_dot[8] = tmp1334*tmp1338 + tmp1336*tmp1338  # Psi_dot
-    x_dot[9] = tmp1341*tmp1345 + v*(-tmp1335*tmp1339 + tmp1340*tmp1342) + w*(tmp1340*tmp1344 + tmp1343)  # x_E_dot
-    x_dot[10] = tmp1339*tmp1345 + v*(tmp1340*tmp1343 + tmp1344) + w*(tmp1335*tmp1339*tmp1340 - tmp1342)  # y_E_dot
-    x_dot[11] = tmp1333*tmp1337*v + tmp1335*tmp1337*w - tmp1340*u  # z_E_dot
+    x_dot[6] = p + tmp0*tmp2 + tmp0*tmp4  # Phi_dot
+    x_dot[7] = q*tmp3 - r*tmp1  # Theta_dot
+    x_dot[8] = tmp2*tmp6 + tmp4*tmp6  # Psi_dot
+    x_dot[9] = tmp13*tmp9 + v*(tmp10*tmp8 - tmp3*tmp7) + w*(tmp11 + tmp12*tmp8)  # x_E_dot
+    x_dot[10] = tmp13*tmp7 + v*(tmp11*tmp8 + tmp12) + w*(-tmp10 + tmp3*tmp7*tmp8)  # y_E_dot
+    x_dot[11] = tmp1*tmp5*v + tmp3*tmp5*w - tmp8*u  # z_E_dot
     x_dot[12] = beta_0_dot  # beta_0_dot
     x_dot[13] = beta_1c_dot  # beta_1c_dot
     x_dot[14] = beta_1s_dot  # beta_1s_dot
-    x_dot[15] = tmp1346*(-beta_0*(tmp1348 + 1.0) - beta_0_p*tmp1352 - beta_1c_p*tmp1363 - beta_1s_p*tmp1356 - lambda_0*tmp1351 - lambda_1c*tmp1363 - lambda_1s*tmp1356 + mu_z*tmp1351 + q_bar_h*tmp1363 + theta_1c*tmp1364 + theta_1s*tmp1357 + tmp1353*tmp1358 + tmp1353*tmp1359 + tmp1353 + (1.0/10.0)*tmp1354 + tmp1356*tmp1365 + tmp1358*tmp1360 + tmp1359*tmp1360)  # beta_0_dot_dot
-    x_dot[16] = tmp1346*(-beta_0*tmp1357 - beta_0_p*tmp1364 - beta_1c*(tmp1348 + tmp1367) - beta_1c_p*tmp1352 - beta_1s*(tmp1352 - tmp1369 + tmp1370) - 2.0*beta_1s_p - lambda_0*tmp1373 - lambda_1c*tmp1352 + mu_z*tmp1373 + q_bar_h*tmp1352 + q_bar_h_p + theta_1c*tmp1359*tmp1372 + theta_1c*tmp1370 + tmp1361*tmp1375 + tmp1362*tmp1374 + 2.0*tmp1365 + tmp1366*tmp1376 + tmp1371)  # beta_1c_dot_dot
-    x_dot[17] = tmp1346*(beta_0*tmp1364 - beta_0_p*tmp1357 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp1347*tmp1349*tmp1358 - tmp1352 - tmp1369) + 2.0*beta_1c_p - beta_1s*(tmp1348 - tmp1367) - beta_1s_p*tmp1352 - lambda_0*tmp1377 - lambda_1s*tmp1352 + mu_x*tmp1375 + mu_z*tmp1377 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp1358*tmp1372 + theta_1s*tmp1369 + tmp1352*tmp1365 + tmp1355*tmp1374 + tmp1366*tmp1371 + tmp1376)  # beta_1s_dot_dot
-    x_dot[18] = (-Q_R - Q_T*g_T - tmp1378)/I_R  # Omega_dot
-    x_dot[19] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp1379*zeta_gov + tmp1378)/tau_e  # Q_e_dot
-    x_dot[20] = tmp1379  # x_gov_dot
-    x_dot[21] = tmp1380*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[22] = tmp1380*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[23] = tmp1380*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[24] = tmp1380*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[15] = tmp14*(-beta_0*(tmp16 + 1.0) - beta_0_p*tmp20 - beta_1c_p*tmp31 - beta_1s_p*tmp24 - lambda_0*tmp19 - lambda_1c*tmp31 - lambda_1s*tmp24 + mu_z*tmp19 + q_bar_h*tmp31 + theta_1c*tmp32 + theta_1s*tmp25 + tmp21*tmp26 + tmp21*tmp27 + tmp21 + (1.0/10.0)*tmp22 + tmp24*tmp33 + tmp26*tmp28 + tmp27*tmp28)  # beta_0_dot_dot
+    x_dot[16] = tmp14*(-beta_0*tmp25 - beta_0_p*tmp32 - beta_1c*(tmp16 + tmp35) - beta_1c_p*tmp20 - beta_1s*(tmp20 - tmp37 + tmp38) - 2.0*beta_1s_p - lambda_0*tmp41 - lambda_1c*tmp20 + mu_z*tmp41 + q_bar_h*tmp20 + q_bar_h_p + theta_1c*tmp27*tmp40 + theta_1c*tmp38 + tmp29*tmp43 + tmp30*tmp42 + 2.0*tmp33 + tmp34*tmp44 + tmp39)  # beta_1c_dot_dot
+    x_dot[17] = tmp14*(beta_0*tmp32 - beta_0_p*tmp25 - beta_1c*((1.0/16.0)*a_0*c*rho*tmp15*tmp17*tmp26 - tmp20 - tmp37) + 2.0*beta_1c_p - beta_1s*(tmp16 - tmp35) - beta_1s_p*tmp20 - lambda_0*tmp45 - lambda_1s*tmp20 + mu_x*tmp43 + mu_z*tmp45 + p_bar_h_p*s_Omega - 2.0*q_bar_h + theta_1s*tmp26*tmp40 + theta_1s*tmp37 + tmp20*tmp33 + tmp23*tmp42 + tmp34*tmp39 + tmp44)  # beta_1s_dot_dot
+    x_dot[18] = (-Q_R - Q_T*g_T - tmp46)/I_R  # Omega_dot
+    x_dot[19] = (I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp47*zeta_gov + tmp46)/tau_e  # Q_e_dot
+    x_dot[20] = tmp47  # x_gov_dot
+    x_dot[21] = tmp48*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[22] = tmp48*(-K_q_sas*q - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[23] = tmp48*(K_p_sas*p*s_Omega - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[24] = tmp48*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)
@@ -6991,7 +5826,6 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
     delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
     K_beta = params[16]  # hub_stiffness [N*m/rad]
@@ -7092,7 +5926,6 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     N_bT = params[114]  # tail_rotor_blade_count [1]
     c_T = params[115]  # tail_rotor_chord [m]
     a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
     delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
     l_T = params[119]  # tail_rotor_arm [m]
     h_T = params[120]  # tail_rotor_height [m]
@@ -7107,28 +5940,35 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     K_p_sas = params[130]  # roll_rate_feedback [s]
     K_q_sas = params[131]  # pitch_rate_feedback [s]
     K_r_sas = params[132]  # yaw_rate_feedback [s]
+    # --- stage: c0_0, c0_1, c0_2, c0_3
     c0_0 = x_cg*math.sin(Theta)
     c0_1 = math.cos(Phi)
     c0_2 = math.cos(Theta)
     c0_3 = -u
+    # --- stage: c0_4, c0_5, c0_6, c0_7, c0_8
     c0_4 = -c0_3 - h_R*q
     c0_5 = math.cos(gamma_s)
     c0_6 = q*x_cg + w
     c0_7 = math.sin(gamma_s)
     c0_8 = 1.0/(Omega)
+    # --- stage: c0_9, c0_10
     c0_9 = c0_8/R
     c0_10 = c0_8/(R_T*g_T)
+    # --- stage: d_c0_0__Theta, d_c0_1__Phi, d_c0_2__Theta, d_c0_3__u
     d_c0_0__Theta = x_cg*math.cos(Theta)
     d_c0_1__Phi = -math.sin(Phi)
     d_c0_2__Theta = -math.sin(Theta)
     d_c0_3__u = -1.0
+    # --- stage: d_c0_4__u, d_c0_4__q, d_c0_6__w, d_c0_6__q, d_c0_8__Omega
     d_c0_4__u = -d_c0_3__u
     d_c0_4__q = -h_R
     d_c0_6__w = 1.0
     d_c0_6__q = x_cg
     d_c0_8__Omega = -1.0/(Omega*Omega)
+    # --- stage: d_c0_9__Omega, d_c0_10__Omega
     d_c0_9__Omega = d_c0_8__Omega/R
     d_c0_10__Omega = d_c0_8__Omega/(R_T*g_T)
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
     rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
     R_over_h = ((2.0) if (R > -2.0*c0_0 + 2.0*c0_1*c0_2*h_R - 2.0*h_G - 2.0*z_E) else (R/(-c0_0 + c0_1*c0_2*h_R - h_G - z_E)))
     mu_x = c0_9*(c0_4*c0_5 + c0_6*c0_7)
@@ -7143,6 +5983,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     mu_xT = c0_10*(-c0_3 - h_T*q)
     mu_yT = c0_10*(l_T*q + w)
     mu_zT = c0_10*(-h_T*p + l_T*r - v)
+    # --- stage: d_rho__z_E, d_R_over_h__Phi, d_R_over_h__Theta, d_R_over_h__z_E, d_mu_x__u, d_mu_x__w, ... (40 entries)
     tmp0 = (R > -2.0*c0_0 + 2.0*c0_1*c0_2*h_R - 2.0*h_G - 2.0*z_E)
     tmp1 = R/((-c0_0 + c0_1*c0_2*h_R - h_G - z_E)*(-c0_0 + c0_1*c0_2*h_R - h_G - z_E))
     tmp2 = ((0.0) if tmp0 else (tmp1))
@@ -7192,27 +6033,38 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_mu_zT__p = tmp7
     d_mu_zT__r = tmp8
     d_mu_zT__Omega = d_c0_10__Omega*(-h_T*p + l_T*r - v)
+    # --- stage: c1_0, c1_1
     c1_0 = math.tan(delta_3T)
     c1_1 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
+    # --- stage: c1_2
     c1_2 = (1.0/8.0)*c1_1
+    # --- stage: c1_3, c1_4, c1_5, c1_6, c1_7
     c1_3 = c1_0*c1_2
     c1_4 = (mu_xT*mu_xT)
     c1_5 = (mu_yT*mu_yT)
     c1_6 = (1.0/6.0)*c1_1
     c1_7 = mu_yT*s_Omega
+    # --- stage: c1_8, c1_9, c1_10
     c1_8 = c1_6*c1_7
     c1_9 = c1_6*mu_xT
     c1_10 = c1_0*c1_1
+    # --- stage: c1_11, c1_12
     c1_11 = (1.0/3.0)*c1_10
     c1_12 = (1.0/16.0)*c1_1
+    # --- stage: c1_13, c1_14, c1_15
     c1_13 = c1_12*c1_4
     c1_14 = (3.0/16.0)*c1_10
     c1_15 = c1_7*mu_xT
+    # --- stage: c1_16, c1_17
     c1_16 = c1_15*c1_2
     c1_17 = c1_12*c1_5
+    # --- stage: c1_18
     c1_18 = c1_13 + c1_15*c1_3 - c1_17
+    # --- stage: d_c1_1__z_E
     d_c1_1__z_E = (R_T*R_T*R_T*R_T)*a_0T*c_T*d_rho__z_E/I_betaT
+    # --- stage: d_c1_2__z_E
     d_c1_2__z_E = (1.0/8.0)*d_c1_1__z_E
+    # --- stage: d_c1_3__z_E, d_c1_4__u, d_c1_4__q, d_c1_4__Omega, d_c1_5__w, d_c1_5__q, ... (11 entries)
     tmp9 = 2.0*mu_xT
     tmp10 = 2.0*mu_yT
     d_c1_3__z_E = c1_0*d_c1_2__z_E
@@ -7226,6 +6078,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c1_7__w = d_mu_yT__w*s_Omega
     d_c1_7__q = d_mu_yT__q*s_Omega
     d_c1_7__Omega = d_mu_yT__Omega*s_Omega
+    # --- stage: d_c1_8__w, d_c1_8__q, d_c1_8__z_E, d_c1_8__Omega, d_c1_9__u, d_c1_9__q, ... (9 entries)
     d_c1_8__w = c1_6*d_c1_7__w
     d_c1_8__q = c1_6*d_c1_7__q
     d_c1_8__z_E = c1_7*d_c1_6__z_E
@@ -7235,10 +6088,12 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c1_9__z_E = d_c1_6__z_E*mu_xT
     d_c1_9__Omega = c1_6*d_mu_xT__Omega
     d_c1_10__z_E = c1_0*d_c1_1__z_E
+    # --- stage: d_c1_11__z_E, d_c1_12__z_E, d_c1_13__u, d_c1_13__q
     d_c1_11__z_E = (1.0/3.0)*d_c1_10__z_E
     d_c1_12__z_E = (1.0/16.0)*d_c1_1__z_E
     d_c1_13__u = c1_12*d_c1_4__u
     d_c1_13__q = c1_12*d_c1_4__q
+    # --- stage: d_c1_13__z_E, d_c1_13__Omega, d_c1_14__z_E, d_c1_15__u, d_c1_15__w, d_c1_15__q, ... (7 entries)
     d_c1_13__z_E = c1_4*d_c1_12__z_E
     d_c1_13__Omega = c1_12*d_c1_4__Omega
     d_c1_14__z_E = (3.0/16.0)*d_c1_10__z_E
@@ -7246,6 +6101,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c1_15__w = d_c1_7__w*mu_xT
     d_c1_15__q = c1_7*d_mu_xT__q + d_c1_7__q*mu_xT
     d_c1_15__Omega = c1_7*d_mu_xT__Omega + d_c1_7__Omega*mu_xT
+    # --- stage: d_c1_16__u, d_c1_16__w, d_c1_16__q, d_c1_16__z_E, d_c1_16__Omega, d_c1_17__w, ... (10 entries)
     d_c1_16__u = c1_2*d_c1_15__u
     d_c1_16__w = c1_2*d_c1_15__w
     d_c1_16__q = c1_2*d_c1_15__q
@@ -7256,10 +6112,12 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c1_17__z_E = c1_5*d_c1_12__z_E
     d_c1_17__Omega = c1_12*d_c1_5__Omega
     d_c1_18__u = c1_3*d_c1_15__u + d_c1_13__u
+    # --- stage: d_c1_18__w, d_c1_18__q, d_c1_18__z_E, d_c1_18__Omega
     d_c1_18__w = c1_3*d_c1_15__w - d_c1_17__w
     d_c1_18__q = c1_3*d_c1_15__q + d_c1_13__q - d_c1_17__q
     d_c1_18__z_E = c1_15*d_c1_3__z_E + d_c1_13__z_E - d_c1_17__z_E
     d_c1_18__Omega = c1_3*d_c1_15__Omega + d_c1_13__Omega - d_c1_17__Omega
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
     K_T00 = c1_3*c1_4 + c1_3*c1_5 + c1_3 + 1.0
     K_T01 = c1_0*c1_8
     K_T02 = c1_0*c1_9
@@ -7269,6 +6127,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     K_T20 = c1_11*mu_xT - c1_8
     K_T21 = c1_18 - c1_2
     K_T22 = c1_0*c1_17 + c1_14*c1_4 - c1_16 + c1_3
+    # --- stage: d_K_T00__u, d_K_T00__w, d_K_T00__q, d_K_T00__z_E, d_K_T00__Omega, d_K_T01__w, ... (43 entries)
     d_K_T00__u = c1_3*d_c1_4__u
     d_K_T00__w = c1_3*d_c1_5__w
     d_K_T00__q = c1_3*d_c1_4__q + c1_3*d_c1_5__q
@@ -7312,25 +6171,33 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_K_T22__q = c1_0*d_c1_17__q + c1_14*d_c1_4__q - d_c1_16__q
     d_K_T22__z_E = c1_0*d_c1_17__z_E + c1_4*d_c1_14__z_E - d_c1_16__z_E + d_c1_3__z_E
     d_K_T22__Omega = c1_0*d_c1_17__Omega + c1_14*d_c1_4__Omega - d_c1_16__Omega
+    # --- stage: c2_0
     c2_0 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
+    # --- stage: c2_1, c2_2
     c2_1 = (1.0/6.0)*c2_0
     c2_2 = c2_0*theta_0T
+    # --- stage: c2_3, c2_4, c2_5
     c2_3 = (1.0/8.0)*c2_2
     c2_4 = (1.0/4.0)*c2_0
     c2_5 = mu_yT*s_Omega
+    # --- stage: c2_6, c2_7, c2_8
     c2_6 = c2_4*c2_5
     c2_7 = (1.0/3.0)*c2_2
     c2_8 = c2_4*mu_xT
+    # --- stage: d_c2_0__z_E
     d_c2_0__z_E = (R_T*R_T*R_T*R_T)*a_0T*c_T*d_rho__z_E/I_betaT
+    # --- stage: d_c2_1__z_E, d_c2_2__z_E, d_c2_2__theta_0T
     d_c2_1__z_E = (1.0/6.0)*d_c2_0__z_E
     d_c2_2__z_E = d_c2_0__z_E*theta_0T
     d_c2_2__theta_0T = c2_0
+    # --- stage: d_c2_3__z_E, d_c2_3__theta_0T, d_c2_4__z_E, d_c2_5__w, d_c2_5__q, d_c2_5__Omega
     d_c2_3__z_E = (1.0/8.0)*d_c2_2__z_E
     d_c2_3__theta_0T = (1.0/8.0)*d_c2_2__theta_0T
     d_c2_4__z_E = (1.0/4.0)*d_c2_0__z_E
     d_c2_5__w = d_mu_yT__w*s_Omega
     d_c2_5__q = d_mu_yT__q*s_Omega
     d_c2_5__Omega = d_mu_yT__Omega*s_Omega
+    # --- stage: d_c2_6__w, d_c2_6__q, d_c2_6__z_E, d_c2_6__Omega, d_c2_7__z_E, d_c2_7__theta_0T, ... (10 entries)
     d_c2_6__w = c2_4*d_c2_5__w
     d_c2_6__q = c2_4*d_c2_5__q
     d_c2_6__z_E = c2_5*d_c2_4__z_E
@@ -7341,9 +6208,11 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c2_8__q = c2_4*d_mu_xT__q
     d_c2_8__z_E = d_c2_4__z_E*mu_xT
     d_c2_8__Omega = c2_4*d_mu_xT__Omega
+    # --- stage: f_T0, f_T1, f_T2
     f_T0 = -c2_1*lambda_0T + c2_1*mu_zT + c2_3*(mu_xT*mu_xT) + c2_3*(mu_yT*mu_yT) + c2_3
     f_T1 = c2_5*c2_7 - c2_6*lambda_0T + c2_6*mu_zT
     f_T2 = c2_7*mu_xT - c2_8*lambda_0T + c2_8*mu_zT
+    # --- stage: d_f_T0__u, d_f_T0__v, d_f_T0__w, d_f_T0__p, d_f_T0__q, d_f_T0__r, ... (28 entries)
     tmp11 = 2.0*c2_3
     tmp12 = mu_xT*tmp11
     tmp13 = mu_yT*tmp11
@@ -7377,16 +6246,19 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_f_T2__lambda_0T = -c2_8
     d_f_T2__Omega = c2_7*d_mu_xT__Omega + c2_8*d_mu_zT__Omega + d_c2_8__Omega*tmp14
     d_f_T2__theta_0T = d_c2_7__theta_0T*mu_xT
+    # --- stage: c3_0, c3_1, c3_2, c3_3, c3_4, c3_5
     c3_0 = K_T11*K_T22
     c3_1 = K_T01*K_T12
     c3_2 = K_T02*K_T21
     c3_3 = K_T12*K_T21
     c3_4 = K_T01*K_T22
     c3_5 = K_T02*K_T11
+    # --- stage: c3_6, c3_7, c3_8, c3_9
     c3_6 = 1.0/((K_T00*c3_0 - K_T00*c3_3 + K_T10*c3_2 - K_T10*c3_4 + K_T20*c3_1 - K_T20*c3_5))
     c3_7 = K_T00*f_T2
     c3_8 = K_T20*f_T1
     c3_9 = K_T10*f_T0
+    # --- stage: d_c3_0__u, d_c3_0__w, d_c3_0__q, d_c3_0__z_E, d_c3_0__Omega, d_c3_1__u, ... (30 entries)
     d_c3_0__u = K_T11*d_K_T22__u + K_T22*d_K_T11__u
     d_c3_0__w = K_T11*d_K_T22__w + K_T22*d_K_T11__w
     d_c3_0__q = K_T11*d_K_T22__q + K_T22*d_K_T11__q
@@ -7417,6 +6289,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c3_5__q = K_T02*d_K_T11__q + K_T11*d_K_T02__q
     d_c3_5__z_E = K_T02*d_K_T11__z_E + K_T11*d_K_T02__z_E
     d_c3_5__Omega = K_T02*d_K_T11__Omega + K_T11*d_K_T02__Omega
+    # --- stage: d_c3_6__u, d_c3_6__w, d_c3_6__q, d_c3_6__z_E, d_c3_6__Omega, d_c3_7__u, ... (35 entries)
     tmp16 = 1.0/((K_T00*c3_0 - K_T00*c3_3 + K_T10*c3_2 - K_T10*c3_4 + K_T20*c3_1 - K_T20*c3_5)*(K_T00*c3_0 - K_T00*c3_3 + K_T10*c3_2 - K_T10*c3_4 + K_T20*c3_1 - K_T20*c3_5))
     tmp17 = K_T00*tmp16
     tmp18 = K_T10*tmp16
@@ -7459,12 +6332,14 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c3_9__lambda_0T = K_T10*d_f_T0__lambda_0T
     d_c3_9__Omega = K_T10*d_f_T0__Omega + d_K_T10__Omega*f_T0
     d_c3_9__theta_0T = K_T10*d_f_T0__theta_0T
+    # --- stage: beta_0T, beta_1cT, beta_1sT
     tmp23 = K_T00*f_T1
     tmp24 = K_T10*f_T2
     tmp25 = K_T20*f_T0
     beta_0T = c3_6*(c3_0*f_T0 + c3_1*f_T2 + c3_2*f_T1 - c3_3*f_T0 - c3_4*f_T1 - c3_5*f_T2)
     beta_1cT = c3_6*(-K_T02*c3_8 + K_T02*tmp24 - K_T12*c3_7 + K_T12*tmp25 - K_T22*c3_9 + K_T22*tmp23)
     beta_1sT = c3_6*(K_T01*c3_8 - K_T01*tmp24 + K_T11*c3_7 - K_T11*tmp25 + K_T21*c3_9 - K_T21*tmp23)
+    # --- stage: d_beta_0T__u, d_beta_0T__v, d_beta_0T__w, d_beta_0T__p, d_beta_0T__q, d_beta_0T__r, ... (30 entries)
     tmp26 = c3_0*f_T0 + c3_1*f_T2 + c3_2*f_T1 - c3_3*f_T0 - c3_4*f_T1 - c3_5*f_T2
     tmp27 = c3_6*f_T0
     tmp28 = c3_6*f_T2
@@ -7534,29 +6409,40 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_beta_1sT__lambda_0T = K_T01*c3_6*d_c3_8__lambda_0T + K_T11*c3_6*d_c3_7__lambda_0T + K_T21*c3_6*d_c3_9__lambda_0T - d_f_T0__lambda_0T*tmp60 - d_f_T1__lambda_0T*tmp63 - d_f_T2__lambda_0T*tmp58
     d_beta_1sT__Omega = -d_K_T00__Omega*tmp62 + d_K_T01__Omega*tmp64 - d_K_T10__Omega*tmp59 + d_K_T11__Omega*tmp56 - d_K_T20__Omega*tmp61 + d_K_T21__Omega*tmp57 + d_c3_6__Omega*tmp52 + d_c3_7__Omega*tmp54 + d_c3_8__Omega*tmp53 + d_c3_9__Omega*tmp55 - d_f_T0__Omega*tmp60 - d_f_T1__Omega*tmp63 - d_f_T2__Omega*tmp58
     d_beta_1sT__theta_0T = K_T01*c3_6*d_c3_8__theta_0T + K_T11*c3_6*d_c3_7__theta_0T + K_T21*c3_6*d_c3_9__theta_0T - d_f_T0__theta_0T*tmp60 - d_f_T1__theta_0T*tmp63 - d_f_T2__theta_0T*tmp58
+    # --- stage: c4_0
     c4_0 = 1.0/(math.pi)
+    # --- stage: c4_1, c4_2
     c4_1 = (1.0/4.0)*c4_0
     c4_2 = N_b*a_0*c/R
+    # --- stage: c4_3, c4_4
     c4_3 = c4_1*c4_2
     c4_4 = c4_0*c4_2
+    # --- stage: c4_5, c4_6
     c4_5 = (1.0/6.0)*c4_4
     c4_6 = (1.0/8.0)*c4_4
+    # --- stage: c4_7, c4_8, c4_9, c4_10, c4_11, c4_12
     c4_7 = c4_6*theta_tw
     c4_8 = c4_6*mu_x
     c4_9 = (mu_x*mu_x)
     c4_10 = c4_3*theta_0
     c4_11 = (mu_y*mu_y)
     c4_12 = mu_y*s_Omega
+    # --- stage: c4_13, c4_14
     c4_13 = c4_12*c4_6
     c4_14 = 1.0/(R_T)
+    # --- stage: c4_15
     c4_15 = N_bT*a_0T*c4_14*c_T
+    # --- stage: c4_16, c4_17, c4_18, c4_19
     c4_16 = c4_1*c4_15
     c4_17 = (mu_xT*mu_xT)
     c4_18 = (mu_yT*mu_yT)
     c4_19 = math.tan(delta_3T)
+    # --- stage: c4_20
     c4_20 = beta_0T*c4_19
+    # --- stage: c4_21, c4_22
     c4_21 = c4_16*c4_20
     c4_22 = c4_16*c4_19
+    # --- stage: d_c4_8__u, d_c4_8__w, d_c4_8__q, d_c4_8__Omega, d_c4_9__u, d_c4_9__w, ... (17 entries)
     tmp65 = 2.0*mu_x
     tmp66 = 2.0*mu_y
     d_c4_8__u = c4_6*d_mu_x__u
@@ -7576,6 +6462,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c4_12__p = d_mu_y__p*s_Omega
     d_c4_12__r = d_mu_y__r*s_Omega
     d_c4_12__Omega = d_mu_y__Omega*s_Omega
+    # --- stage: d_c4_13__v, d_c4_13__p, d_c4_13__r, d_c4_13__Omega, d_c4_17__u, d_c4_17__q, ... (20 entries)
     tmp67 = 2.0*mu_xT
     tmp68 = 2.0*mu_yT
     d_c4_13__v = c4_6*d_c4_12__v
@@ -7598,6 +6485,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c4_20__lambda_0T = c4_19*d_beta_0T__lambda_0T
     d_c4_20__Omega = c4_19*d_beta_0T__Omega
     d_c4_20__theta_0T = c4_19*d_beta_0T__theta_0T
+    # --- stage: d_c4_21__u, d_c4_21__v, d_c4_21__w, d_c4_21__p, d_c4_21__q, d_c4_21__r, ... (10 entries)
     d_c4_21__u = c4_16*d_c4_20__u
     d_c4_21__v = c4_16*d_c4_20__v
     d_c4_21__w = c4_16*d_c4_20__w
@@ -7608,8 +6496,10 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c4_21__lambda_0T = c4_16*d_c4_20__lambda_0T
     d_c4_21__Omega = c4_16*d_c4_20__Omega
     d_c4_21__theta_0T = c4_16*d_c4_20__theta_0T
+    # --- stage: C_T, C_TT
     C_T = -beta_0_p*c4_5 - beta_1c_p*c4_13 - beta_1s_p*c4_8 + c4_10*c4_11 + c4_10*c4_9 + c4_11*c4_7 + c4_12*c4_3*theta_1c - c4_13*lambda_1c + c4_13*q_bar_h - c4_3*lambda_0 + c4_3*mu_x*theta_1s + c4_3*mu_z + c4_5*theta_0 + c4_7*c4_9 + c4_7 - c4_8*lambda_1s + c4_8*p_bar_h*s_Omega
     C_TT = (1.0/4.0)*N_bT*a_0T*c4_0*c4_14*c4_17*c_T*theta_0T + (1.0/4.0)*N_bT*a_0T*c4_0*c4_14*c4_18*c_T*theta_0T + (1.0/4.0)*N_bT*a_0T*c4_0*c4_14*c_T*mu_zT + (1.0/6.0)*N_bT*a_0T*c4_0*c4_14*c_T*theta_0T - beta_1cT*c4_22*mu_yT*s_Omega - beta_1sT*c4_22*mu_xT - 1.0/6.0*c4_0*c4_15*c4_20 - c4_16*lambda_0T - c4_17*c4_21 - c4_18*c4_21
+    # --- stage: d_C_T__u, d_C_T__v, d_C_T__w, d_C_T__p, d_C_T__q, d_C_T__r, ... (26 entries)
     tmp69 = -beta_1s_p - lambda_1s + p_bar_h*s_Omega
     tmp70 = c4_10 + c4_7
     tmp71 = c4_3*theta_1s
@@ -7653,8 +6543,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_C_TT__lambda_0T = -c4_16 - d_beta_1cT__lambda_0T*tmp84 - d_beta_1sT__lambda_0T*tmp80 - d_c4_20__lambda_0T*tmp82 + d_c4_21__lambda_0T*tmp78
     d_C_TT__Omega = (1.0/4.0)*N_bT*a_0T*c4_0*c4_14*c_T*d_mu_zT__Omega - d_beta_1cT__Omega*tmp84 - d_beta_1sT__Omega*tmp80 + d_c4_17__Omega*tmp77 + d_c4_18__Omega*tmp77 - d_c4_20__Omega*tmp82 + d_c4_21__Omega*tmp78 - d_mu_xT__Omega*tmp79 - d_mu_yT__Omega*tmp85
     d_C_TT__theta_0T = c4_17*tmp76 + c4_18*tmp76 - d_beta_1cT__theta_0T*tmp84 - d_beta_1sT__theta_0T*tmp80 - d_c4_20__theta_0T*tmp82 + d_c4_21__theta_0T*tmp78 + tmp75*tmp81
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: d_delta__u, d_delta__v, d_delta__w, d_delta__p, d_delta__q, d_delta__r, ... (26 entries)
     tmp86 = 2.0*C_T*delta_2
     tmp87 = 2.0*C_TT*delta_2T
     d_delta__u = d_C_T__u*tmp86
@@ -7683,64 +6578,93 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_delta_T__lambda_0T = d_C_TT__lambda_0T*tmp87
     d_delta_T__Omega = d_C_TT__Omega*tmp87
     d_delta_T__theta_0T = d_C_TT__theta_0T*tmp87
+    # --- stage: c6_0
     c6_0 = 1.0/(math.pi)
+    # --- stage: c6_1, c6_2
     c6_1 = (1.0/16.0)*c6_0
     c6_2 = 1.0/(R)
+    # --- stage: c6_3
     c6_3 = c*c6_2
+    # --- stage: c6_4
     c6_4 = N_b*c6_3
+    # --- stage: c6_5
     c6_5 = a_0*c6_4
+    # --- stage: c6_6
     c6_6 = c6_5*p_bar_h
+    # --- stage: c6_7, c6_8, c6_9
     c6_7 = c6_1*c6_6
     c6_8 = beta_0*mu_y
     c6_9 = c6_0*c6_5
+    # --- stage: c6_10
     c6_10 = (1.0/12.0)*c6_9
+    # --- stage: c6_11, c6_12, c6_13
     c6_11 = c6_10*c6_8
     c6_12 = N_b*beta_1c
     c6_13 = a_0*c6_3
+    # --- stage: c6_14
     c6_14 = c6_1*c6_13
+    # --- stage: c6_15, c6_16
     c6_15 = c6_12*c6_14
     c6_16 = c6_1*c6_5
+    # --- stage: c6_17, c6_18, c6_19
     c6_17 = c6_16*s_Omega*theta_1s
     c6_18 = (mu_x*mu_x)
     c6_19 = (1.0/6.0)*theta_0
+    # --- stage: c6_20, c6_21, c6_22
     c6_20 = c6_19*c6_9
     c6_21 = mu_x*s_Omega
     c6_22 = (1.0/8.0)*c6_0
+    # --- stage: c6_23
     c6_23 = c6_22*c6_5
+    # --- stage: c6_24
     c6_24 = c6_23*mu_x
+    # --- stage: c6_25, c6_26, c6_27, c6_28, c6_29
     c6_25 = c6_24*s_Omega
     c6_26 = N_b*beta_1s
     c6_27 = mu_x*mu_y
     c6_28 = c6_16*theta_1c
     c6_29 = (mu_y*mu_y)
+    # --- stage: c6_30, c6_31
     c6_30 = (1.0/32.0)*c6_29
     c6_31 = c6_0*c6_13
+    # --- stage: c6_32
     c6_32 = c6_12*c6_31
+    # --- stage: c6_33, c6_34
     c6_33 = c6_32*s_Omega
     c6_34 = c6_9*theta_1s
+    # --- stage: c6_35, c6_36, c6_37, c6_38
     c6_35 = c6_34*s_Omega
     c6_36 = (3.0/32.0)*c6_18
     c6_37 = c6_16*q_bar_h
     c6_38 = c6_26*c6_31
+    # --- stage: c6_39, c6_40, c6_41, c6_42, c6_43, c6_44
     c6_39 = c6_30*c6_38
     c6_40 = c6_9*theta_1c
     c6_41 = (1.0/32.0)*c6_18
     c6_42 = (3.0/32.0)*c6_29
     c6_43 = mu_y*s_Omega
     c6_44 = c6_23*mu_y
+    # --- stage: c6_45
     c6_45 = c6_44*s_Omega
+    # --- stage: c6_46, c6_47
     c6_46 = c6_45*mu_z
     c6_47 = (1.0/4.0)*c6_0
+    # --- stage: c6_48, c6_49, c6_50
     c6_48 = c6_4*c6_47*delta
     c6_49 = (3.0/8.0)*c6_32
     c6_50 = c6_47*c6_5
+    # --- stage: c6_51, c6_52
     c6_51 = c6_50*lambda_0
     c6_52 = beta_0_p*c6_9
+    # --- stage: c6_53, c6_54
     c6_53 = (1.0/6.0)*c6_52
     c6_54 = c6_12*c6_13
+    # --- stage: c6_55
     c6_55 = c6_22*c6_54
+    # --- stage: c6_56, c6_57
     c6_56 = c6_55*theta_tw
     c6_57 = c6_23*theta_1s
+    # --- stage: c6_58, c6_59, c6_60, c6_61, c6_62, c6_63, ... (15 entries)
     c6_58 = c6_57*mu_z
     c6_59 = beta_0*c6_10
     c6_60 = c6_47*c6_54
@@ -7756,16 +6680,19 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c6_70 = beta_0*c6_29
     c6_71 = (1.0/2.0)*c6_38
     c6_72 = c6_50*theta_1c
+    # --- stage: c6_73, c6_74, c6_75, c6_76, c6_77, c6_78
     c6_73 = c6_60*theta_0
     c6_74 = mu_x*theta_0
     c6_75 = c6_47*c6_6
     c6_76 = mu_x*theta_1s
     c6_77 = c6_24*theta_tw
     c6_78 = c6_0*c6_6
+    # --- stage: c6_79, c6_80, c6_81, c6_82
     c6_79 = c6_78*s_Omega
     c6_80 = (1.0/12.0)*theta_0
     c6_81 = s_Omega*theta_tw
     c6_82 = (1.0/32.0)*mu_x
+    # --- stage: c6_83, c6_84, c6_85, c6_86, c6_87, c6_88, ... (14 entries)
     c6_83 = c6_32*c6_82
     c6_84 = c6_38*c6_82
     c6_85 = c6_40*c6_82
@@ -7780,23 +6707,28 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c6_94 = (5.0/32.0)*c6_33
     c6_95 = c6_8*s_Omega
     c6_96 = c6_9*mu_z
+    # --- stage: c6_97, c6_98, c6_99, c6_100, c6_101, c6_102
     c6_97 = (3.0/4.0)*c6_96
     c6_98 = (3.0/8.0)*c6_95
     c6_99 = c6_21*c6_78
     c6_100 = c6_50*c6_8
     c6_101 = c6_26*s_Omega
     c6_102 = c6_13*c6_22
+    # --- stage: c6_103, c6_104, c6_105, c6_106, c6_107, c6_108
     c6_103 = c6_101*c6_102
     c6_104 = (1.0/32.0)*mu_y
     c6_105 = c6_21*c6_32
     c6_106 = beta_1c_p*mu_y
     c6_107 = (1.0/32.0)*c6_35
     c6_108 = (1.0/32.0)*c6_40
+    # --- stage: c6_109, c6_110, c6_111
     c6_109 = c6_108*c6_43
     c6_110 = lambda_1c*mu_y
     c6_111 = c6_101*c6_31
+    # --- stage: c6_112, c6_113
     c6_112 = c6_111*c6_69
     c6_113 = c6_101*c6_13*c6_47
+    # --- stage: c6_114, c6_115, c6_116, c6_117, c6_118, c6_119, ... (18 entries)
     c6_114 = c6_113*theta_0
     c6_115 = c6_103*theta_tw
     c6_116 = (beta_1s*beta_1s)
@@ -7815,37 +6747,48 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c6_129 = beta_0*c6_9
     c6_130 = c6_23*c6_62
     c6_131 = c6_63*c6_9
+    # --- stage: c6_132, c6_133
     c6_132 = c6_116*c6_9
     c6_133 = (1.0/6.0)*mu_x
+    # --- stage: c6_134, c6_135, c6_136, c6_137, c6_138, c6_139
     c6_134 = c6_129*c6_133
     c6_135 = (1.0/6.0)*c6_8
     c6_136 = (1.0/2.0)*K_beta
     c6_137 = 1.0/(R_T)
     c6_138 = (mu_xT*mu_xT)
     c6_139 = (mu_yT*mu_yT)
+    # --- stage: c6_140
     c6_140 = N_bT*c6_137*c_T
+    # --- stage: c6_141
     c6_141 = a_0T*c6_140
+    # --- stage: c6_142, c6_143, c6_144
     c6_142 = c6_141*c6_47
     c6_143 = (beta_1cT*beta_1cT)
     c6_144 = c6_1*c6_141
+    # --- stage: c6_145, c6_146, c6_147, c6_148
     c6_145 = c6_143*c6_144
     c6_146 = (beta_1sT*beta_1sT)
     c6_147 = c6_0*c6_141
     c6_148 = a_0T*c6_140*c6_22
+    # --- stage: c6_149, c6_150, c6_151, c6_152, c6_153, c6_154
     c6_149 = (beta_0T*beta_0T)*c6_148
     c6_150 = (1.0/32.0)*c6_147
     c6_151 = (3.0/32.0)*c6_147
     c6_152 = math.tan(delta_3T)
     c6_153 = lambda_0T*mu_xT
     c6_154 = (1.0/6.0)*beta_0T
+    # --- stage: c6_155, c6_156
     c6_155 = c6_147*c6_154
     c6_156 = mu_yT*s_Omega
+    # --- stage: c6_157, c6_158, c6_159
     c6_157 = beta_1cT*c6_156
     c6_158 = beta_1sT*c6_152
     c6_159 = c6_152*mu_xT
+    # --- stage: d_c6_6__p, d_c6_6__r, d_c6_6__Omega
     d_c6_6__p = c6_5*d_p_bar_h__p
     d_c6_6__r = c6_5*d_p_bar_h__r
     d_c6_6__Omega = c6_5*d_p_bar_h__Omega
+    # --- stage: d_c6_7__p, d_c6_7__r, d_c6_7__Omega, d_c6_8__v, d_c6_8__p, d_c6_8__r, ... (8 entries)
     d_c6_7__p = c6_1*d_c6_6__p
     d_c6_7__r = c6_1*d_c6_6__r
     d_c6_7__Omega = c6_1*d_c6_6__Omega
@@ -7854,12 +6797,14 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_8__r = beta_0*d_mu_y__r
     d_c6_8__beta_0 = mu_y
     d_c6_8__Omega = beta_0*d_mu_y__Omega
+    # --- stage: d_c6_11__v, d_c6_11__p, d_c6_11__r, d_c6_11__beta_0, d_c6_11__Omega, d_c6_12__beta_1c
     d_c6_11__v = c6_10*d_c6_8__v
     d_c6_11__p = c6_10*d_c6_8__p
     d_c6_11__r = c6_10*d_c6_8__r
     d_c6_11__beta_0 = c6_10*d_c6_8__beta_0
     d_c6_11__Omega = c6_10*d_c6_8__Omega
     d_c6_12__beta_1c = N_b
+    # --- stage: d_c6_15__beta_1c, d_c6_17__theta_1s, d_c6_18__u, d_c6_18__w, d_c6_18__q, d_c6_18__Omega, ... (7 entries)
     tmp88 = 2.0*mu_x
     d_c6_15__beta_1c = c6_14*d_c6_12__beta_1c
     d_c6_17__theta_1s = c6_16*s_Omega
@@ -7868,6 +6813,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_18__q = d_mu_x__q*tmp88
     d_c6_18__Omega = d_mu_x__Omega*tmp88
     d_c6_19__theta_0 = 1.0/6.0
+    # --- stage: d_c6_20__theta_0, d_c6_21__u, d_c6_21__w, d_c6_21__q, d_c6_21__Omega, d_c6_24__u, ... (9 entries)
     d_c6_20__theta_0 = c6_9*d_c6_19__theta_0
     d_c6_21__u = d_mu_x__u*s_Omega
     d_c6_21__w = d_mu_x__w*s_Omega
@@ -7877,6 +6823,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_24__w = c6_23*d_mu_x__w
     d_c6_24__q = c6_23*d_mu_x__q
     d_c6_24__Omega = c6_23*d_mu_x__Omega
+    # --- stage: d_c6_25__u, d_c6_25__w, d_c6_25__q, d_c6_25__Omega, d_c6_26__beta_1s, d_c6_27__u, ... (17 entries)
     tmp89 = 2.0*mu_y
     d_c6_25__u = d_c6_24__u*s_Omega
     d_c6_25__w = d_c6_24__w*s_Omega
@@ -7895,13 +6842,16 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_29__p = d_mu_y__p*tmp89
     d_c6_29__r = d_mu_y__r*tmp89
     d_c6_29__Omega = d_mu_y__Omega*tmp89
+    # --- stage: d_c6_30__v, d_c6_30__p, d_c6_30__r, d_c6_30__Omega, d_c6_32__beta_1c
     d_c6_30__v = (1.0/32.0)*d_c6_29__v
     d_c6_30__p = (1.0/32.0)*d_c6_29__p
     d_c6_30__r = (1.0/32.0)*d_c6_29__r
     d_c6_30__Omega = (1.0/32.0)*d_c6_29__Omega
     d_c6_32__beta_1c = c6_31*d_c6_12__beta_1c
+    # --- stage: d_c6_33__beta_1c, d_c6_34__theta_1s
     d_c6_33__beta_1c = d_c6_32__beta_1c*s_Omega
     d_c6_34__theta_1s = c6_9
+    # --- stage: d_c6_35__theta_1s, d_c6_36__u, d_c6_36__w, d_c6_36__q, d_c6_36__Omega, d_c6_37__q, ... (11 entries)
     d_c6_35__theta_1s = d_c6_34__theta_1s*s_Omega
     d_c6_36__u = (3.0/32.0)*d_c6_18__u
     d_c6_36__w = (3.0/32.0)*d_c6_18__w
@@ -7913,6 +6863,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_39__v = c6_38*d_c6_30__v
     d_c6_39__p = c6_38*d_c6_30__p
     d_c6_39__r = c6_38*d_c6_30__r
+    # --- stage: d_c6_39__beta_1s, d_c6_39__Omega, d_c6_40__theta_1c, d_c6_41__u, d_c6_41__w, d_c6_41__q, ... (19 entries)
     d_c6_39__beta_1s = c6_30*d_c6_38__beta_1s
     d_c6_39__Omega = c6_38*d_c6_30__Omega
     d_c6_40__theta_1c = c6_9
@@ -7932,11 +6883,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_44__p = c6_23*d_mu_y__p
     d_c6_44__r = c6_23*d_mu_y__r
     d_c6_44__Omega = c6_23*d_mu_y__Omega
+    # --- stage: d_c6_45__v, d_c6_45__p, d_c6_45__r, d_c6_45__Omega, d_c6_46__u
     d_c6_45__v = d_c6_44__v*s_Omega
     d_c6_45__p = d_c6_44__p*s_Omega
     d_c6_45__r = d_c6_44__r*s_Omega
     d_c6_45__Omega = d_c6_44__Omega*s_Omega
     d_c6_46__u = c6_45*d_mu_z__u
+    # --- stage: d_c6_46__v, d_c6_46__w, d_c6_46__p, d_c6_46__q, d_c6_46__r, d_c6_46__Omega, ... (26 entries)
     tmp90 = c6_4*c6_47
     d_c6_46__v = d_c6_45__v*mu_z
     d_c6_46__w = c6_45*d_mu_z__w
@@ -7964,16 +6917,20 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_51__lambda_0 = c6_50
     d_c6_52__beta_0_dot = c6_9*d_beta_0_p__beta_0_dot
     d_c6_52__Omega = c6_9*d_beta_0_p__Omega
+    # --- stage: d_c6_53__beta_0_dot, d_c6_53__Omega, d_c6_54__beta_1c
     d_c6_53__beta_0_dot = (1.0/6.0)*d_c6_52__beta_0_dot
     d_c6_53__Omega = (1.0/6.0)*d_c6_52__Omega
     d_c6_54__beta_1c = c6_13*d_c6_12__beta_1c
+    # --- stage: d_c6_55__beta_1c
     d_c6_55__beta_1c = c6_22*d_c6_54__beta_1c
+    # --- stage: d_c6_56__beta_1c, d_c6_57__theta_1s, d_c6_58__u, d_c6_58__w, d_c6_58__q, d_c6_58__Omega
     d_c6_56__beta_1c = d_c6_55__beta_1c*theta_tw
     d_c6_57__theta_1s = c6_23
     d_c6_58__u = c6_57*d_mu_z__u
     d_c6_58__w = c6_57*d_mu_z__w
     d_c6_58__q = c6_57*d_mu_z__q
     d_c6_58__Omega = c6_57*d_mu_z__Omega
+    # --- stage: d_c6_58__theta_1s, d_c6_59__beta_0, d_c6_60__beta_1c, d_c6_61__u, d_c6_61__w, d_c6_61__q, ... (28 entries)
     d_c6_58__theta_1s = d_c6_57__theta_1s*mu_z
     d_c6_59__beta_0 = c6_10
     d_c6_60__beta_1c = c6_47*d_c6_54__beta_1c
@@ -8002,6 +6959,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_70__Omega = beta_0*d_c6_29__Omega
     d_c6_71__beta_1s = (1.0/2.0)*d_c6_38__beta_1s
     d_c6_72__theta_1c = c6_50
+    # --- stage: d_c6_73__beta_1c, d_c6_73__theta_0, d_c6_74__u, d_c6_74__w, d_c6_74__q, d_c6_74__Omega, ... (22 entries)
     d_c6_73__beta_1c = d_c6_60__beta_1c*theta_0
     d_c6_73__theta_0 = c6_60
     d_c6_74__u = d_mu_x__u*theta_0
@@ -8024,6 +6982,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_78__p = c6_0*d_c6_6__p
     d_c6_78__r = c6_0*d_c6_6__r
     d_c6_78__Omega = c6_0*d_c6_6__Omega
+    # --- stage: d_c6_79__p, d_c6_79__r, d_c6_79__Omega, d_c6_80__theta_0, d_c6_82__u, d_c6_82__w, ... (8 entries)
     d_c6_79__p = d_c6_78__p*s_Omega
     d_c6_79__r = d_c6_78__r*s_Omega
     d_c6_79__Omega = d_c6_78__Omega*s_Omega
@@ -8032,6 +6991,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_82__w = (1.0/32.0)*d_mu_x__w
     d_c6_82__q = (1.0/32.0)*d_mu_x__q
     d_c6_82__Omega = (1.0/32.0)*d_mu_x__Omega
+    # --- stage: d_c6_83__u, d_c6_83__w, d_c6_83__q, d_c6_83__beta_1c, d_c6_83__Omega, d_c6_84__u, ... (47 entries)
     d_c6_83__u = c6_32*d_c6_82__u
     d_c6_83__w = c6_32*d_c6_82__w
     d_c6_83__q = c6_32*d_c6_82__q
@@ -8079,6 +7039,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_96__w = c6_9*d_mu_z__w
     d_c6_96__q = c6_9*d_mu_z__q
     d_c6_96__Omega = c6_9*d_mu_z__Omega
+    # --- stage: d_c6_97__u, d_c6_97__w, d_c6_97__q, d_c6_97__Omega, d_c6_98__v, d_c6_98__p, ... (21 entries)
     d_c6_97__u = (3.0/4.0)*d_c6_96__u
     d_c6_97__w = (3.0/4.0)*d_c6_96__w
     d_c6_97__q = (3.0/4.0)*d_c6_96__q
@@ -8100,6 +7061,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_100__beta_0 = c6_50*d_c6_8__beta_0
     d_c6_100__Omega = c6_50*d_c6_8__Omega
     d_c6_101__beta_1s = d_c6_26__beta_1s*s_Omega
+    # --- stage: d_c6_103__beta_1s, d_c6_104__v, d_c6_104__p, d_c6_104__r, d_c6_104__Omega, d_c6_105__u, ... (21 entries)
     d_c6_103__beta_1s = c6_102*d_c6_101__beta_1s
     d_c6_104__v = (1.0/32.0)*d_mu_y__v
     d_c6_104__p = (1.0/32.0)*d_mu_y__p
@@ -8121,6 +7083,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_109__p = c6_108*d_c6_43__p
     d_c6_109__r = c6_108*d_c6_43__r
     d_c6_109__Omega = c6_108*d_c6_43__Omega
+    # --- stage: d_c6_109__theta_1c, d_c6_110__v, d_c6_110__p, d_c6_110__r, d_c6_110__lambda_1c, d_c6_110__Omega, ... (10 entries)
     d_c6_109__theta_1c = c6_43*d_c6_108__theta_1c
     d_c6_110__v = d_mu_y__v*lambda_1c
     d_c6_110__p = d_mu_y__p*lambda_1c
@@ -8131,9 +7094,11 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_112__v = c6_111*d_c6_69__v
     d_c6_112__p = c6_111*d_c6_69__p
     d_c6_112__r = c6_111*d_c6_69__r
+    # --- stage: d_c6_112__beta_1s, d_c6_112__Omega, d_c6_113__beta_1s
     d_c6_112__beta_1s = c6_69*d_c6_111__beta_1s
     d_c6_112__Omega = c6_111*d_c6_69__Omega
     d_c6_113__beta_1s = c6_13*c6_47*d_c6_101__beta_1s
+    # --- stage: d_c6_114__beta_1s, d_c6_114__theta_0, d_c6_115__beta_1s, d_c6_116__beta_1s, d_c6_117__u, d_c6_117__w, ... (46 entries)
     d_c6_114__beta_1s = d_c6_113__beta_1s*theta_0
     d_c6_114__theta_0 = c6_113
     d_c6_115__beta_1s = d_c6_103__beta_1s*theta_tw
@@ -8180,11 +7145,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_129__beta_0 = c6_9
     d_c6_130__beta_0 = c6_23*d_c6_62__beta_0
     d_c6_131__beta_1c = c6_9*d_c6_63__beta_1c
+    # --- stage: d_c6_132__beta_1s, d_c6_133__u, d_c6_133__w, d_c6_133__q, d_c6_133__Omega
     d_c6_132__beta_1s = c6_9*d_c6_116__beta_1s
     d_c6_133__u = (1.0/6.0)*d_mu_x__u
     d_c6_133__w = (1.0/6.0)*d_mu_x__w
     d_c6_133__q = (1.0/6.0)*d_mu_x__q
     d_c6_133__Omega = (1.0/6.0)*d_mu_x__Omega
+    # --- stage: d_c6_134__u, d_c6_134__w, d_c6_134__q, d_c6_134__beta_0, d_c6_134__Omega, d_c6_135__v, ... (26 entries)
     tmp91 = 2.0*mu_xT
     tmp92 = 2.0*mu_yT
     tmp93 = 2.0*beta_1cT
@@ -8214,6 +7181,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_143__lambda_0T = d_beta_1cT__lambda_0T*tmp93
     d_c6_143__Omega = d_beta_1cT__Omega*tmp93
     d_c6_143__theta_0T = d_beta_1cT__theta_0T*tmp93
+    # --- stage: d_c6_145__u, d_c6_145__v, d_c6_145__w, d_c6_145__p, d_c6_145__q, d_c6_145__r, ... (44 entries)
     tmp94 = 2.0*beta_1sT
     tmp95 = 2.0*beta_0T*c6_148
     d_c6_145__u = c6_144*d_c6_143__u
@@ -8260,6 +7228,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_154__lambda_0T = (1.0/6.0)*d_beta_0T__lambda_0T
     d_c6_154__Omega = (1.0/6.0)*d_beta_0T__Omega
     d_c6_154__theta_0T = (1.0/6.0)*d_beta_0T__theta_0T
+    # --- stage: d_c6_155__u, d_c6_155__v, d_c6_155__w, d_c6_155__p, d_c6_155__q, d_c6_155__r, ... (15 entries)
     d_c6_155__u = c6_147*d_c6_154__u
     d_c6_155__v = c6_147*d_c6_154__v
     d_c6_155__w = c6_147*d_c6_154__w
@@ -8275,6 +7244,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_156__Omega = d_mu_yT__Omega*s_Omega
     d_c6_157__u = c6_156*d_beta_1cT__u
     d_c6_157__v = c6_156*d_beta_1cT__v
+    # --- stage: d_c6_157__w, d_c6_157__p, d_c6_157__q, d_c6_157__r, d_c6_157__z_E, d_c6_157__lambda_0T, ... (21 entries)
     d_c6_157__w = beta_1cT*d_c6_156__w + c6_156*d_beta_1cT__w
     d_c6_157__p = c6_156*d_beta_1cT__p
     d_c6_157__q = beta_1cT*d_c6_156__q + c6_156*d_beta_1cT__q
@@ -8296,6 +7266,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c6_159__u = c6_152*d_mu_xT__u
     d_c6_159__q = c6_152*d_mu_xT__q
     d_c6_159__Omega = c6_152*d_mu_xT__Omega
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
     tmp96 = c6_14*c6_27
     tmp97 = c6_16*c6_81
     tmp98 = c6_152*lambda_0T
@@ -8307,6 +7278,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     L_h = -c6_101*c6_136
     M_h = -c6_12*c6_136
     C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c6_0*c6_137*c6_152*c_T*mu_yT*s_Omega + (1.0/6.0)*N_bT*a_0T*beta_0T*c6_0*c6_137*c6_152*c_T*mu_zT + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c6_0*c6_137*c6_139*c6_152*c_T + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c6_0*c6_137*c_T*mu_xT*mu_yT*s_Omega + (1.0/8.0)*N_bT*a_0T*beta_1cT*c6_0*c6_137*c6_152*c_T*mu_yT*mu_zT*s_Omega + (1.0/4.0)*N_bT*a_0T*beta_1cT*c6_0*c6_137*c_T*mu_xT*mu_zT + (1.0/8.0)*N_bT*a_0T*beta_1sT*c6_0*c6_137*c6_152*c_T*mu_xT*mu_zT + (1.0/4.0)*N_bT*a_0T*beta_1sT*c6_0*c6_137*c_T*lambda_0T*mu_yT*s_Omega + (1.0/16.0)*N_bT*a_0T*c6_0*c6_137*c6_146*c6_152*c_T*mu_xT*mu_yT*s_Omega + (1.0/2.0)*N_bT*a_0T*c6_0*c6_137*c_T*lambda_0T*mu_zT + (1.0/6.0)*N_bT*a_0T*c6_0*c6_137*c_T*lambda_0T*theta_0T + (1.0/8.0)*N_bT*c6_0*c6_137*c6_138*c_T*delta_T + (1.0/8.0)*N_bT*c6_0*c6_137*c6_139*c_T*delta_T + (1.0/8.0)*N_bT*c6_0*c6_137*c_T*delta_T - 1.0/12.0*beta_0T*beta_1cT*c6_147*c6_159 - beta_1cT*c6_138*c6_144*c6_158 - beta_1cT*c6_142*c6_153 - beta_1sT*c6_142*c6_156*mu_zT - beta_1sT*c6_155*mu_xT - c6_138*c6_143*c6_151 - c6_138*c6_146*c6_150 - c6_138*c6_149 - c6_139*c6_143*c6_150 - c6_139*c6_146*c6_151 - c6_139*c6_149 - c6_142*(lambda_0T*lambda_0T) - c6_142*(mu_zT*mu_zT) - c6_144*c6_146 - c6_145*c6_156*c6_159 - c6_145 - c6_147*c6_154*tmp98 - 1.0/6.0*c6_147*mu_zT*theta_0T - c6_148*c6_153*c6_158 - c6_148*c6_157*tmp98 - c6_155*c6_157
+    # --- stage: d_C_L_aero__u, d_C_L_aero__v, d_C_L_aero__w, d_C_L_aero__p, d_C_L_aero__q, d_C_L_aero__r, ... (103 entries)
     tmp99 = -mu_z - theta_tw
     tmp100 = -c6_14*c6_26 - c6_28
     tmp101 = (1.0/8.0)*c6_0
@@ -8637,14 +7609,18 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_C_QT__lambda_0T = -2.0*c6_142*lambda_0T - c6_154*tmp318 - c6_157*tmp309 + d_beta_0T__lambda_0T*tmp284 + d_beta_1cT__lambda_0T*tmp296 + d_beta_1sT__lambda_0T*tmp300 + d_c6_143__lambda_0T*tmp303 + d_c6_145__lambda_0T*tmp304 + d_c6_146__lambda_0T*tmp305 + d_c6_149__lambda_0T*tmp306 + d_c6_153__lambda_0T*tmp307 - d_c6_154__lambda_0T*tmp319 + d_c6_155__lambda_0T*tmp308 + d_c6_157__lambda_0T*tmp310 + d_c6_158__lambda_0T*tmp311 + d_delta_T__lambda_0T*tmp313 + mu_zT*tmp321 + theta_0T*tmp279 + tmp286*tmp315
     d_C_QT__Omega = d_beta_0T__Omega*tmp284 + d_beta_1cT__Omega*tmp296 + d_beta_1sT__Omega*tmp300 + d_c6_138__Omega*tmp302 + d_c6_139__Omega*tmp323 + d_c6_143__Omega*tmp303 + d_c6_145__Omega*tmp304 + d_c6_146__Omega*tmp305 + d_c6_149__Omega*tmp306 + d_c6_153__Omega*tmp307 - d_c6_154__Omega*tmp319 + d_c6_155__Omega*tmp308 + d_c6_156__Omega*tmp324 + d_c6_157__Omega*tmp310 + d_c6_158__Omega*tmp311 + d_c6_159__Omega*tmp312 + d_delta_T__Omega*tmp313 + d_mu_xT__Omega*tmp317 + d_mu_yT__Omega*tmp325 + d_mu_zT__Omega*tmp322
     d_C_QT__theta_0T = d_beta_0T__theta_0T*tmp284 + d_beta_1cT__theta_0T*tmp296 + d_beta_1sT__theta_0T*tmp300 + d_c6_143__theta_0T*tmp303 + d_c6_145__theta_0T*tmp304 + d_c6_146__theta_0T*tmp305 + d_c6_149__theta_0T*tmp306 - d_c6_154__theta_0T*tmp319 + d_c6_155__theta_0T*tmp308 + d_c6_157__theta_0T*tmp310 + d_c6_158__theta_0T*tmp311 + d_delta_T__theta_0T*tmp313 + lambda_0T*tmp279 - mu_zT*tmp320
+    # --- stage: c7_0
     c7_0 = math.pi*(Omega*Omega)*rho
+    # --- stage: d_c7_0__z_E, d_c7_0__Omega
     d_c7_0__z_E = math.pi*(Omega*Omega)*d_rho__z_E
     d_c7_0__Omega = 2.0*math.pi*Omega*rho
+    # --- stage: Q_R, Q_T, L_hb, M_hb, N_hb
     Q_R = C_Q*R**5.0*c7_0
     Q_T = C_QT*R_T**5.0*c7_0*(g_T*g_T)
     L_hb = L_h*math.cos(gamma_s)
     M_hb = M_h
     N_hb = L_h*math.sin(gamma_s)
+    # --- stage: d_Q_R__u, d_Q_R__v, d_Q_R__w, d_Q_R__p, d_Q_R__q, d_Q_R__r, ... (33 entries)
     tmp326 = R**5.0
     tmp327 = c7_0*tmp326
     tmp328 = C_Q*tmp326
@@ -8684,82 +7660,123 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_L_hb__beta_1s = d_L_h__beta_1s*math.cos(gamma_s)
     d_M_hb__beta_1c = d_M_h__beta_1c
     d_N_hb__beta_1s = d_L_h__beta_1s*math.sin(gamma_s)
+    # --- stage: c8_0, c8_1
     c8_0 = math.sin(gamma_s)
     c8_1 = lambda_0 - mu_z
+    # --- stage: c8_2
     c8_2 = c8_1**8.0
+    # --- stage: c8_3
     c8_3 = Omega*R*c8_2*lambda_0
+    # --- stage: c8_4, c8_5
     c8_4 = c8_0*c8_3
     c8_5 = math.cos(gamma_s)
+    # --- stage: c8_6, c8_7
     c8_6 = -c8_0*x_cg + c8_5*h_R
     c8_7 = 1.0/(R)
+    # --- stage: c8_8, c8_9, c8_10, c8_11
     c8_8 = c8_7*mu_x
     c8_9 = c8_1*c8_7
     c8_10 = (mu_y*mu_y)/(R*R)
     c8_11 = c8_2 + 1.0e-40
+    # --- stage: c8_12
     c8_12 = k_f/(c8_11 + ((c8_10*(c8_6*c8_6) + ((c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))*(c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))))*(c8_10*(c8_6*c8_6) + ((c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))*(c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))))*(c8_10*(c8_6*c8_6) + ((c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))*(c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))))*(c8_10*(c8_6*c8_6) + ((c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))*(c8_6*c8_8 + c8_9*(c8_0*h_R + c8_5*x_cg))))))
+    # --- stage: c8_13
     c8_13 = c8_12*c8_4 + u
+    # --- stage: c8_14
     c8_14 = c8_13*abs(c8_13)
+    # --- stage: c8_15, c8_16, c8_17
     c8_15 = X_f0*c8_14
     c8_16 = (v*v)
     c8_17 = c8_3*c8_5
+    # --- stage: c8_18
     c8_18 = c8_12*c8_17 - w
+    # --- stage: c8_19
     c8_19 = -c8_18
+    # --- stage: c8_20
     c8_20 = (c8_13*c8_13) + (c8_19*c8_19)
+    # --- stage: c8_21, c8_22
     c8_21 = c8_16 + c8_20
     c8_22 = math.sqrt(c8_20 + math.exp(-c8_20))
+    # --- stage: c8_23
     c8_23 = 0.76604444311897801*c8_22
+    # --- stage: c8_24
     c8_24 = math.atan2(c8_19, ((c8_13) if (c8_13 > c8_23) else (c8_23)))
+    # --- stage: c8_25, c8_26, c8_27
     c8_25 = (c8_24*c8_24)
     c8_26 = (c8_24*c8_24*c8_24)
     c8_27 = 1.0/(c8_22)
+    # --- stage: c8_28
     c8_28 = c8_13*c8_27
+    # --- stage: c8_29, c8_30
     c8_29 = 5.7587704831436314*c8_28 - 4.411474127809771
     c8_30 = c8_21 + math.exp(-c8_21)
+    # --- stage: c8_31
     c8_31 = c8_16/c8_30
+    # --- stage: c8_32
     c8_32 = 1.3949308436346985 - 3.3761185149839424*c8_31
+    # --- stage: c8_33, c8_34, c8_35
     c8_33 = ((1.0) if (c8_28 >= 0.93969262078590843) else (0.0) if (c8_28 <= 0.76604444311897801) else ((c8_29*c8_29*c8_29)*(-86.38155724715447*c8_28 + 6.0*(c8_29*c8_29) + 76.172111917146566)))*((1.0) if (c8_31 <= 0.11697777844051097) else (0.0) if (c8_31 >= 0.41317591116653473) else ((c8_32*c8_32*c8_32)*(50.641777724759135*c8_31 + 6.0*(c8_32*c8_32) - 10.923962654520478)))
     c8_34 = 1.0/(V_ref_f*V_ref_f)
     c8_35 = 1.0/(rho_ref_f)
+    # --- stage: c8_36
     c8_36 = c8_34*c8_35*rho
+    # --- stage: c8_37, c8_38, c8_39, c8_40
     c8_37 = c8_36*(c8_15 + c8_33*(-c8_15 + c8_21*(X_f0 + X_f1*c8_24 + X_f2*c8_25 + X_f3*c8_26)))
     c8_38 = X_ftp00*c8_14
     c8_39 = (1.0/9.0)*math.pi
     c8_40 = 1.0/(math.pi)
+    # --- stage: c8_41
     c8_41 = 36.0*c8_40
+    # --- stage: c8_42, c8_43, c8_44
     c8_42 = c8_41*(c8_24 + c8_39)
     c8_43 = 0.2679491924311227*c8_28
     c8_44 = c8_19*c8_27
+    # --- stage: c8_45
     c8_45 = -c8_44
+    # --- stage: c8_46, c8_47
     c8_46 = (c8_43 < c8_45)
     c8_47 = (1.0/12.0)*math.pi
+    # --- stage: c8_48, c8_49
     c8_48 = c8_41*(c8_24 + c8_47)
     c8_49 = 0.17632698070846498*c8_28
+    # --- stage: c8_50, c8_51
     c8_50 = (c8_49 < c8_45)
     c8_51 = (1.0/18.0)*math.pi
+    # --- stage: c8_52, c8_53
     c8_52 = c8_41*(c8_24 + c8_51)
     c8_53 = 0.087488663525924007*c8_28
+    # --- stage: c8_54, c8_55
     c8_54 = (c8_53 < c8_45)
     c8_55 = (1.0/36.0)*math.pi
+    # --- stage: c8_56, c8_57, c8_58, c8_59, c8_60
     c8_56 = c8_41*(c8_24 + c8_55)
     c8_57 = (c8_44 < 0.0)
     c8_58 = c8_24*c8_41
     c8_59 = (c8_53 > c8_44)
     c8_60 = -c8_55
+    # --- stage: c8_61, c8_62, c8_63
     c8_61 = c8_41*(c8_24 + c8_60)
     c8_62 = (c8_49 > c8_44)
     c8_63 = -c8_51
+    # --- stage: c8_64, c8_65, c8_66
     c8_64 = c8_41*(c8_24 + c8_63)
     c8_65 = (c8_43 > c8_44)
     c8_66 = -c8_47
+    # --- stage: c8_67, c8_68
     c8_67 = c8_41*(c8_24 + c8_66)
     c8_68 = v/math.sqrt(c8_30)
+    # --- stage: c8_69
     c8_69 = math.asin(((-0.64278760968653925) if (c8_68 < -0.64278760968653925) else (0.64278760968653925) if (c8_68 > 0.64278760968653925) else (c8_68)))
+    # --- stage: c8_70, c8_71, c8_72
     c8_70 = (c8_69*c8_69)
     c8_71 = (c8_69*c8_69*c8_69)
     c8_72 = Y_f90*v*abs(v)
+    # --- stage: c8_73, c8_74
     c8_73 = -c8_72
     c8_74 = c8_13*v
+    # --- stage: c8_75
     c8_75 = Y_f0*c8_14 + Y_f1*c8_74 + c8_73
+    # --- stage: c8_76, c8_77, c8_78, c8_79, c8_80, c8_81, ... (19 entries)
     c8_76 = c8_36*(c8_33*(c8_21*(Y_f0 + Y_f1*c8_69 + Y_f2*c8_70 + Y_f3*c8_71) - c8_75) + c8_75)
     c8_77 = Y_ftp00*c8_14
     c8_78 = c8_41*(c8_39 + c8_69)
@@ -8779,73 +7796,107 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     c8_92 = (c8_68 < 0.25881904510252074)
     c8_93 = c8_41*(c8_66 + c8_69)
     c8_94 = 18.0*c8_40
+    # --- stage: c8_95
     c8_95 = c8_74*c8_94
+    # --- stage: c8_96, c8_97
     c8_96 = c8_95*(-Y_ftm05 - c8_86)
     c8_97 = Z_f90*c8_19*abs(c8_18)
+    # --- stage: c8_98, c8_99
     c8_98 = -c8_97
     c8_99 = c8_13*c8_19
+    # --- stage: c8_100
     c8_100 = Z_f0*c8_14 + Z_f1*c8_99 + c8_98
+    # --- stage: c8_101, c8_102, c8_103, c8_104
     c8_101 = c8_36*(c8_100 + c8_33*(-c8_100 + c8_21*(Z_f0 + Z_f1*c8_24 + Z_f2*c8_25 + Z_f3*c8_26)))
     c8_102 = Z_ftp00*c8_14
     c8_103 = -Z_ftp05
     c8_104 = c8_94*c8_99
+    # --- stage: c8_105, c8_106
     c8_105 = c8_104*(-Z_ftm05 - c8_103)
     c8_106 = c8_97*x_fp
+    # --- stage: c8_107
     c8_107 = M_f0*c8_14 + M_f1*c8_99 + c8_106
+    # --- stage: c8_108, c8_109
     c8_108 = c8_36*(c8_107 + c8_33*(-c8_107 + c8_21*(M_f0 + M_f1*c8_24 + M_f2*c8_25 + M_f3*c8_26)))
     c8_109 = -M_ftp05
+    # --- stage: c8_110, c8_111
     c8_110 = M_ftp00*c8_14 + c8_104*(-M_ftm05 - c8_109) + c8_106
     c8_111 = -c8_72*x_fs
+    # --- stage: c8_112
     c8_112 = N_f0*c8_14 + N_f1*c8_74 + c8_111
+    # --- stage: c8_113, c8_114
     c8_113 = c8_36*(c8_112 + c8_33*(-c8_112 + c8_21*(N_f0 + N_f1*c8_69 + N_f2*c8_70 + N_f3*c8_71)))
     c8_114 = -N_ftp05
+    # --- stage: c8_115, c8_116, c8_117
     c8_115 = N_ftp00*c8_14 + c8_111 + c8_95*(-N_ftm05 - c8_114)
     c8_116 = h_R - h_tp
     c8_117 = -l_tp + x_cg
+    # --- stage: c8_118
     c8_118 = -c8_0*c8_117 + c8_116*c8_5
+    # --- stage: c8_119
     c8_119 = k_tp/(c8_11 + ((c8_10*(c8_118*c8_118) + ((c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))*(c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))))*(c8_10*(c8_118*c8_118) + ((c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))*(c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))))*(c8_10*(c8_118*c8_118) + ((c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))*(c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))))*(c8_10*(c8_118*c8_118) + ((c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))*(c8_118*c8_8 + c8_9*(c8_0*c8_116 + c8_117*c8_5))))))
+    # --- stage: c8_120, c8_121, c8_122, c8_123
     c8_120 = c8_119*c8_4 - h_tp*q + u
     c8_121 = -c8_119*c8_17 + l_tp*q + w
     c8_122 = math.sin(alpha_0tp)
     c8_123 = math.cos(alpha_0tp)
+    # --- stage: c8_124, c8_125
     c8_124 = c8_120*c8_122 + c8_121*c8_123
     c8_125 = c8_120*c8_123 - c8_121*c8_122
+    # --- stage: c8_126
     c8_126 = (c8_124*c8_124) + (c8_125*c8_125)
+    # --- stage: c8_127
     c8_127 = math.sqrt(c8_126 + math.exp(-c8_126))
+    # --- stage: c8_128
     c8_128 = 0.76604444311897801*c8_127
+    # --- stage: c8_129, c8_130
     c8_129 = math.atan2(c8_124, ((c8_125) if (c8_125 > c8_128) else (c8_128)))
     c8_130 = 1.0/(c8_127)
+    # --- stage: c8_131, c8_132
     c8_131 = C_Ntp*c8_124*c8_130
     c8_132 = c8_125*c8_130
+    # --- stage: c8_133, c8_134
     c8_133 = 5.7587704831436314*c8_132 - 4.411474127809771
     c8_134 = (1.0/2.0)*rho
+    # --- stage: c8_135, c8_136, c8_137, c8_138, c8_139
     c8_135 = S_tp*c8_134*((c8_120*c8_120) + (c8_121*c8_121))*(c8_131 + (a_tp*((c8_129*c8_129*c8_129)*c_tp3 + c8_129) - c8_131)*((1.0) if (c8_132 >= 0.93969262078590843) else (0.0) if (c8_132 <= 0.76604444311897801) else ((c8_133*c8_133*c8_133)*(-86.38155724715447*c8_132 + 6.0*(c8_133*c8_133) + 76.172111917146566))))
     c8_136 = -h_fn*q + u
     c8_137 = h_fn*p - l_fn*r + v
     c8_138 = math.sin(beta_0fn)
     c8_139 = math.cos(beta_0fn)
+    # --- stage: c8_140, c8_141
     c8_140 = c8_136*c8_138 + c8_137*c8_139
     c8_141 = c8_136*c8_139 - c8_137*c8_138
+    # --- stage: c8_142
     c8_142 = (c8_140*c8_140) + (c8_141*c8_141)
+    # --- stage: c8_143
     c8_143 = math.sqrt(c8_142 + math.exp(-c8_142))
+    # --- stage: c8_144
     c8_144 = 0.76604444311897801*c8_143
+    # --- stage: c8_145, c8_146
     c8_145 = math.atan2(c8_140, ((c8_141) if (c8_141 > c8_144) else (c8_144)))
     c8_146 = 1.0/(c8_143)
+    # --- stage: c8_147, c8_148
     c8_147 = C_Nfn*c8_140*c8_146
     c8_148 = c8_141*c8_146
+    # --- stage: c8_149
     c8_149 = 5.7587704831436314*c8_148 - 4.411474127809771
+    # --- stage: c8_150
     c8_150 = S_fn*c8_134*((c8_136*c8_136) + (c8_137*c8_137))*(c8_147 + (a_fn*((c8_145*c8_145*c8_145)*c_fn3 + c8_145) - c8_147)*((1.0) if (c8_148 >= 0.93969262078590843) else (0.0) if (c8_148 <= 0.76604444311897801) else ((c8_149*c8_149*c8_149)*(-86.38155724715447*c8_148 + 6.0*(c8_149*c8_149) + 76.172111917146566))))
+    # --- stage: d_c8_1__u, d_c8_1__w, d_c8_1__q, d_c8_1__lambda_0, d_c8_1__Omega
     d_c8_1__u = -d_mu_z__u
     d_c8_1__w = -d_mu_z__w
     d_c8_1__q = -d_mu_z__q
     d_c8_1__lambda_0 = 1.0
     d_c8_1__Omega = -d_mu_z__Omega
+    # --- stage: d_c8_2__u, d_c8_2__w, d_c8_2__q, d_c8_2__lambda_0, d_c8_2__Omega
     tmp332 = 8.0*c8_1**7.0
     d_c8_2__u = d_c8_1__u*tmp332
     d_c8_2__w = d_c8_1__w*tmp332
     d_c8_2__q = d_c8_1__q*tmp332
     d_c8_2__lambda_0 = d_c8_1__lambda_0*tmp332
     d_c8_2__Omega = d_c8_1__Omega*tmp332
+    # --- stage: d_c8_3__u, d_c8_3__w, d_c8_3__q, d_c8_3__lambda_0, d_c8_3__Omega
     tmp333 = Omega*R*lambda_0
     tmp334 = R*c8_2
     d_c8_3__u = d_c8_2__u*tmp333
@@ -8853,6 +7904,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_3__q = d_c8_2__q*tmp333
     d_c8_3__lambda_0 = Omega*tmp334 + d_c8_2__lambda_0*tmp333
     d_c8_3__Omega = d_c8_2__Omega*tmp333 + lambda_0*tmp334
+    # --- stage: d_c8_4__u, d_c8_4__w, d_c8_4__q, d_c8_4__lambda_0, d_c8_4__Omega, d_c8_8__u, ... (23 entries)
     tmp335 = 2.0*mu_y/(R*R)
     d_c8_4__u = c8_0*d_c8_3__u
     d_c8_4__w = c8_0*d_c8_3__w
@@ -8877,6 +7929,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_11__q = d_c8_2__q
     d_c8_11__lambda_0 = d_c8_2__lambda_0
     d_c8_11__Omega = d_c8_2__Omega
+    # --- stage: d_c8_12__u, d_c8_12__v, d_c8_12__w, d_c8_12__p, d_c8_12__q, d_c8_12__r, ... (8 entries)
     tmp336 = c8_0*h_R
     tmp337 = c8_5*x_cg
     tmp338 = c8_6*c8_8 + c8_9*(tmp336 + tmp337)
@@ -8896,6 +7949,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_12__r = -d_c8_10__r*tmp346
     d_c8_12__lambda_0 = -d_c8_11__lambda_0*tmp341 - d_c8_9__lambda_0*tmp344
     d_c8_12__Omega = -d_c8_10__Omega*tmp346 - d_c8_11__Omega*tmp341 - d_c8_8__Omega*tmp345 - d_c8_9__Omega*tmp344
+    # --- stage: d_c8_13__u, d_c8_13__v, d_c8_13__w, d_c8_13__p, d_c8_13__q, d_c8_13__r, ... (8 entries)
     d_c8_13__u = c8_12*d_c8_4__u + c8_4*d_c8_12__u + 1.0
     d_c8_13__v = c8_4*d_c8_12__v
     d_c8_13__w = c8_12*d_c8_4__w + c8_4*d_c8_12__w
@@ -8904,6 +7958,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_13__r = c8_4*d_c8_12__r
     d_c8_13__lambda_0 = c8_12*d_c8_4__lambda_0 + c8_4*d_c8_12__lambda_0
     d_c8_13__Omega = c8_12*d_c8_4__Omega + c8_4*d_c8_12__Omega
+    # --- stage: d_c8_14__u, d_c8_14__v, d_c8_14__w, d_c8_14__p, d_c8_14__q, d_c8_14__r, ... (8 entries)
     tmp347 = c8_13*(0.0 if c8_13 == 0 else math.copysign(1, c8_13)) + abs(c8_13)
     d_c8_14__u = d_c8_13__u*tmp347
     d_c8_14__v = d_c8_13__v*tmp347
@@ -8913,6 +7968,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_14__r = d_c8_13__r*tmp347
     d_c8_14__lambda_0 = d_c8_13__lambda_0*tmp347
     d_c8_14__Omega = d_c8_13__Omega*tmp347
+    # --- stage: d_c8_15__u, d_c8_15__v, d_c8_15__w, d_c8_15__p, d_c8_15__q, d_c8_15__r, ... (14 entries)
     d_c8_15__u = X_f0*d_c8_14__u
     d_c8_15__v = X_f0*d_c8_14__v
     d_c8_15__w = X_f0*d_c8_14__w
@@ -8927,6 +7983,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_17__q = c8_5*d_c8_3__q
     d_c8_17__lambda_0 = c8_5*d_c8_3__lambda_0
     d_c8_17__Omega = c8_5*d_c8_3__Omega
+    # --- stage: d_c8_18__u, d_c8_18__v, d_c8_18__w, d_c8_18__p, d_c8_18__q, d_c8_18__r, ... (8 entries)
     d_c8_18__u = c8_12*d_c8_17__u + c8_17*d_c8_12__u
     d_c8_18__v = c8_17*d_c8_12__v
     d_c8_18__w = c8_12*d_c8_17__w + c8_17*d_c8_12__w - 1.0
@@ -8935,6 +7992,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_18__r = c8_17*d_c8_12__r
     d_c8_18__lambda_0 = c8_12*d_c8_17__lambda_0 + c8_17*d_c8_12__lambda_0
     d_c8_18__Omega = c8_12*d_c8_17__Omega + c8_17*d_c8_12__Omega
+    # --- stage: d_c8_19__u, d_c8_19__v, d_c8_19__w, d_c8_19__p, d_c8_19__q, d_c8_19__r, ... (8 entries)
     d_c8_19__u = -d_c8_18__u
     d_c8_19__v = -d_c8_18__v
     d_c8_19__w = -d_c8_18__w
@@ -8943,6 +8001,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_19__r = -d_c8_18__r
     d_c8_19__lambda_0 = -d_c8_18__lambda_0
     d_c8_19__Omega = -d_c8_18__Omega
+    # --- stage: d_c8_20__u, d_c8_20__v, d_c8_20__w, d_c8_20__p, d_c8_20__q, d_c8_20__r, ... (8 entries)
     tmp348 = 2.0*c8_13
     tmp349 = 2.0*c8_19
     d_c8_20__u = d_c8_13__u*tmp348 + d_c8_19__u*tmp349
@@ -8953,6 +8012,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_20__r = d_c8_13__r*tmp348 + d_c8_19__r*tmp349
     d_c8_20__lambda_0 = d_c8_13__lambda_0*tmp348 + d_c8_19__lambda_0*tmp349
     d_c8_20__Omega = d_c8_13__Omega*tmp348 + d_c8_19__Omega*tmp349
+    # --- stage: d_c8_21__u, d_c8_21__v, d_c8_21__w, d_c8_21__p, d_c8_21__q, d_c8_21__r, ... (16 entries)
     tmp350 = math.exp(-c8_20)
     tmp351 = (1.0/2.0 - 1.0/2.0*tmp350)/math.sqrt(c8_20 + tmp350)
     d_c8_21__u = d_c8_20__u
@@ -8971,6 +8031,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_22__r = d_c8_20__r*tmp351
     d_c8_22__lambda_0 = d_c8_20__lambda_0*tmp351
     d_c8_22__Omega = d_c8_20__Omega*tmp351
+    # --- stage: d_c8_23__u, d_c8_23__v, d_c8_23__w, d_c8_23__p, d_c8_23__q, d_c8_23__r, ... (8 entries)
     d_c8_23__u = 0.76604444311897801*d_c8_22__u
     d_c8_23__v = 0.76604444311897801*d_c8_22__v
     d_c8_23__w = 0.76604444311897801*d_c8_22__w
@@ -8979,6 +8040,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_23__r = 0.76604444311897801*d_c8_22__r
     d_c8_23__lambda_0 = 0.76604444311897801*d_c8_22__lambda_0
     d_c8_23__Omega = 0.76604444311897801*d_c8_22__Omega
+    # --- stage: d_c8_24__u, d_c8_24__v, d_c8_24__w, d_c8_24__p, d_c8_24__q, d_c8_24__r, ... (8 entries)
     tmp352 = (c8_13 > c8_23)
     tmp353 = 1.0/(((c8_19*c8_19) + (((c8_13*c8_13)) if tmp352 else ((c8_23*c8_23)))))
     tmp354 = ((c8_13) if tmp352 else (c8_23))
@@ -8993,6 +8055,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_24__r = -d_c8_13__r*tmp356 + d_c8_19__r*tmp353*tmp354 - d_c8_23__r*tmp357
     d_c8_24__lambda_0 = -d_c8_13__lambda_0*tmp356 + d_c8_19__lambda_0*tmp353*tmp354 - d_c8_23__lambda_0*tmp357
     d_c8_24__Omega = -d_c8_13__Omega*tmp356 + d_c8_19__Omega*tmp353*tmp354 - d_c8_23__Omega*tmp357
+    # --- stage: d_c8_25__u, d_c8_25__v, d_c8_25__w, d_c8_25__p, d_c8_25__q, d_c8_25__r, ... (24 entries)
     tmp358 = 2.0*c8_24
     tmp359 = 3.0*(c8_24*c8_24)
     tmp360 = 1.0/(c8_22*c8_22)
@@ -9020,6 +8083,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_27__r = -d_c8_22__r*tmp360
     d_c8_27__lambda_0 = -d_c8_22__lambda_0*tmp360
     d_c8_27__Omega = -d_c8_22__Omega*tmp360
+    # --- stage: d_c8_28__u, d_c8_28__v, d_c8_28__w, d_c8_28__p, d_c8_28__q, d_c8_28__r, ... (8 entries)
     d_c8_28__u = c8_13*d_c8_27__u + c8_27*d_c8_13__u
     d_c8_28__v = c8_13*d_c8_27__v + c8_27*d_c8_13__v
     d_c8_28__w = c8_13*d_c8_27__w + c8_27*d_c8_13__w
@@ -9028,6 +8092,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_28__r = c8_13*d_c8_27__r + c8_27*d_c8_13__r
     d_c8_28__lambda_0 = c8_13*d_c8_27__lambda_0 + c8_27*d_c8_13__lambda_0
     d_c8_28__Omega = c8_13*d_c8_27__Omega + c8_27*d_c8_13__Omega
+    # --- stage: d_c8_29__u, d_c8_29__v, d_c8_29__w, d_c8_29__p, d_c8_29__q, d_c8_29__r, ... (16 entries)
     tmp361 = 1.0 - math.exp(-c8_21)
     d_c8_29__u = 5.7587704831436314*d_c8_28__u
     d_c8_29__v = 5.7587704831436314*d_c8_28__v
@@ -9045,6 +8110,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_30__r = d_c8_21__r*tmp361
     d_c8_30__lambda_0 = d_c8_21__lambda_0*tmp361
     d_c8_30__Omega = d_c8_21__Omega*tmp361
+    # --- stage: d_c8_31__u, d_c8_31__v, d_c8_31__w, d_c8_31__p, d_c8_31__q, d_c8_31__r, ... (8 entries)
     tmp362 = c8_16/(c8_30*c8_30)
     d_c8_31__u = -d_c8_30__u*tmp362
     d_c8_31__v = -d_c8_30__v*tmp362 + d_c8_16__v/c8_30
@@ -9054,6 +8120,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_31__r = -d_c8_30__r*tmp362
     d_c8_31__lambda_0 = -d_c8_30__lambda_0*tmp362
     d_c8_31__Omega = -d_c8_30__Omega*tmp362
+    # --- stage: d_c8_32__u, d_c8_32__v, d_c8_32__w, d_c8_32__p, d_c8_32__q, d_c8_32__r, ... (8 entries)
     d_c8_32__u = -3.3761185149839424*d_c8_31__u
     d_c8_32__v = -3.3761185149839424*d_c8_31__v
     d_c8_32__w = -3.3761185149839424*d_c8_31__w
@@ -9062,6 +8129,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_32__r = -3.3761185149839424*d_c8_31__r
     d_c8_32__lambda_0 = -3.3761185149839424*d_c8_31__lambda_0
     d_c8_32__Omega = -3.3761185149839424*d_c8_31__Omega
+    # --- stage: d_c8_33__u, d_c8_33__v, d_c8_33__w, d_c8_33__p, d_c8_33__q, d_c8_33__r, ... (9 entries)
     tmp363 = (c8_28 >= 0.93969262078590843)
     tmp364 = (c8_28 <= 0.76604444311897801)
     tmp365 = tmp363 or tmp364
@@ -9089,6 +8157,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_33__lambda_0 = d_c8_28__lambda_0*tmp373 + d_c8_29__lambda_0*tmp376 + d_c8_31__lambda_0*tmp379 + d_c8_32__lambda_0*tmp380
     d_c8_33__Omega = d_c8_28__Omega*tmp373 + d_c8_29__Omega*tmp376 + d_c8_31__Omega*tmp379 + d_c8_32__Omega*tmp380
     d_c8_36__z_E = c8_34*c8_35*d_rho__z_E
+    # --- stage: d_c8_37__u, d_c8_37__v, d_c8_37__w, d_c8_37__p, d_c8_37__q, d_c8_37__r, ... (41 entries)
     tmp381 = c8_36*(1.0 - c8_33)
     tmp382 = X_f0 + X_f1*c8_24 + X_f2*c8_25 + X_f3*c8_26
     tmp383 = -c8_15 + c8_21*tmp382
@@ -9140,6 +8209,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_44__r = c8_19*d_c8_27__r + c8_27*d_c8_19__r
     d_c8_44__lambda_0 = c8_19*d_c8_27__lambda_0 + c8_27*d_c8_19__lambda_0
     d_c8_44__Omega = c8_19*d_c8_27__Omega + c8_27*d_c8_19__Omega
+    # --- stage: d_c8_45__u, d_c8_45__v, d_c8_45__w, d_c8_45__p, d_c8_45__q, d_c8_45__r, ... (88 entries)
     tmp391 = c8_41*d_c8_24__u
     tmp392 = c8_41*d_c8_24__v
     tmp393 = c8_41*d_c8_24__w
@@ -9237,6 +8307,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_68__r = -d_c8_30__r*tmp399
     d_c8_68__lambda_0 = -d_c8_30__lambda_0*tmp399
     d_c8_68__Omega = -d_c8_30__Omega*tmp399
+    # --- stage: d_c8_69__u, d_c8_69__v, d_c8_69__w, d_c8_69__p, d_c8_69__q, d_c8_69__r, ... (8 entries)
     tmp400 = (c8_68 > 0.64278760968653925) or (c8_68 < -0.64278760968653925)
     tmp401 = ((0.0) if tmp400 else (1.0))/math.sqrt(1.0 - ((0.41317591116653473) if tmp400 else ((c8_68*c8_68))))
     d_c8_69__u = d_c8_68__u*tmp401
@@ -9247,6 +8318,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_69__r = d_c8_68__r*tmp401
     d_c8_69__lambda_0 = d_c8_68__lambda_0*tmp401
     d_c8_69__Omega = d_c8_68__Omega*tmp401
+    # --- stage: d_c8_70__u, d_c8_70__v, d_c8_70__w, d_c8_70__p, d_c8_70__q, d_c8_70__r, ... (17 entries)
     tmp402 = 2.0*c8_69
     tmp403 = 3.0*(c8_69*c8_69)
     d_c8_70__u = d_c8_69__u*tmp402
@@ -9266,6 +8338,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_71__lambda_0 = d_c8_69__lambda_0*tmp403
     d_c8_71__Omega = d_c8_69__Omega*tmp403
     d_c8_72__v = Y_f90*v*(0.0 if v == 0 else math.copysign(1, v)) + Y_f90*abs(v)
+    # --- stage: d_c8_73__v, d_c8_74__u, d_c8_74__v, d_c8_74__w, d_c8_74__p, d_c8_74__q, ... (9 entries)
     d_c8_73__v = -d_c8_72__v
     d_c8_74__u = d_c8_13__u*v
     d_c8_74__v = c8_13 + d_c8_13__v*v
@@ -9275,6 +8348,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_74__r = d_c8_13__r*v
     d_c8_74__lambda_0 = d_c8_13__lambda_0*v
     d_c8_74__Omega = d_c8_13__Omega*v
+    # --- stage: d_c8_75__u, d_c8_75__v, d_c8_75__w, d_c8_75__p, d_c8_75__q, d_c8_75__r, ... (8 entries)
     d_c8_75__u = Y_f0*d_c8_14__u + Y_f1*d_c8_74__u
     d_c8_75__v = Y_f0*d_c8_14__v + Y_f1*d_c8_74__v + d_c8_73__v
     d_c8_75__w = Y_f0*d_c8_14__w + Y_f1*d_c8_74__w
@@ -9283,6 +8357,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_75__r = Y_f0*d_c8_14__r + Y_f1*d_c8_74__r
     d_c8_75__lambda_0 = Y_f0*d_c8_14__lambda_0 + Y_f1*d_c8_74__lambda_0
     d_c8_75__Omega = Y_f0*d_c8_14__Omega + Y_f1*d_c8_74__Omega
+    # --- stage: d_c8_76__u, d_c8_76__v, d_c8_76__w, d_c8_76__p, d_c8_76__q, d_c8_76__r, ... (89 entries)
     tmp404 = Y_f0 + Y_f1*c8_69 + Y_f2*c8_70 + Y_f3*c8_71
     tmp405 = c8_21*tmp404 - c8_75
     tmp406 = c8_36*tmp405
@@ -9390,6 +8465,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_95__r = c8_94*d_c8_74__r
     d_c8_95__lambda_0 = c8_94*d_c8_74__lambda_0
     d_c8_95__Omega = c8_94*d_c8_74__Omega
+    # --- stage: d_c8_96__u, d_c8_96__v, d_c8_96__w, d_c8_96__p, d_c8_96__q, d_c8_96__r, ... (16 entries)
     tmp422 = -Y_ftm05 - c8_86
     tmp423 = Z_f90*abs(c8_18)
     tmp424 = Z_f90*c8_19*(0.0 if c8_18 == 0 else math.copysign(1, c8_18))
@@ -9409,6 +8485,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_97__r = d_c8_18__r*tmp424 + d_c8_19__r*tmp423
     d_c8_97__lambda_0 = d_c8_18__lambda_0*tmp424 + d_c8_19__lambda_0*tmp423
     d_c8_97__Omega = d_c8_18__Omega*tmp424 + d_c8_19__Omega*tmp423
+    # --- stage: d_c8_98__u, d_c8_98__v, d_c8_98__w, d_c8_98__p, d_c8_98__q, d_c8_98__r, ... (16 entries)
     d_c8_98__u = -d_c8_97__u
     d_c8_98__v = -d_c8_97__v
     d_c8_98__w = -d_c8_97__w
@@ -9425,6 +8502,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_99__r = c8_13*d_c8_19__r + c8_19*d_c8_13__r
     d_c8_99__lambda_0 = c8_13*d_c8_19__lambda_0 + c8_19*d_c8_13__lambda_0
     d_c8_99__Omega = c8_13*d_c8_19__Omega + c8_19*d_c8_13__Omega
+    # --- stage: d_c8_100__u, d_c8_100__v, d_c8_100__w, d_c8_100__p, d_c8_100__q, d_c8_100__r, ... (8 entries)
     d_c8_100__u = Z_f0*d_c8_14__u + Z_f1*d_c8_99__u + d_c8_98__u
     d_c8_100__v = Z_f0*d_c8_14__v + Z_f1*d_c8_99__v + d_c8_98__v
     d_c8_100__w = Z_f0*d_c8_14__w + Z_f1*d_c8_99__w + d_c8_98__w
@@ -9433,6 +8511,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_100__r = Z_f0*d_c8_14__r + Z_f1*d_c8_99__r + d_c8_98__r
     d_c8_100__lambda_0 = Z_f0*d_c8_14__lambda_0 + Z_f1*d_c8_99__lambda_0 + d_c8_98__lambda_0
     d_c8_100__Omega = Z_f0*d_c8_14__Omega + Z_f1*d_c8_99__Omega + d_c8_98__Omega
+    # --- stage: d_c8_101__u, d_c8_101__v, d_c8_101__w, d_c8_101__p, d_c8_101__q, d_c8_101__r, ... (25 entries)
     tmp425 = c8_36*(1.0 - c8_33)
     tmp426 = Z_f0 + Z_f1*c8_24 + Z_f2*c8_25 + Z_f3*c8_26
     tmp427 = -c8_100 + c8_21*tmp426
@@ -9468,6 +8547,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_104__r = c8_94*d_c8_99__r
     d_c8_104__lambda_0 = c8_94*d_c8_99__lambda_0
     d_c8_104__Omega = c8_94*d_c8_99__Omega
+    # --- stage: d_c8_105__u, d_c8_105__v, d_c8_105__w, d_c8_105__p, d_c8_105__q, d_c8_105__r, ... (16 entries)
     tmp435 = -Z_ftm05 - c8_103
     d_c8_105__u = d_c8_104__u*tmp435
     d_c8_105__v = d_c8_104__v*tmp435
@@ -9485,6 +8565,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_106__r = d_c8_97__r*x_fp
     d_c8_106__lambda_0 = d_c8_97__lambda_0*x_fp
     d_c8_106__Omega = d_c8_97__Omega*x_fp
+    # --- stage: d_c8_107__u, d_c8_107__v, d_c8_107__w, d_c8_107__p, d_c8_107__q, d_c8_107__r, ... (8 entries)
     d_c8_107__u = M_f0*d_c8_14__u + M_f1*d_c8_99__u + d_c8_106__u
     d_c8_107__v = M_f0*d_c8_14__v + M_f1*d_c8_99__v + d_c8_106__v
     d_c8_107__w = M_f0*d_c8_14__w + M_f1*d_c8_99__w + d_c8_106__w
@@ -9493,6 +8574,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_107__r = M_f0*d_c8_14__r + M_f1*d_c8_99__r + d_c8_106__r
     d_c8_107__lambda_0 = M_f0*d_c8_14__lambda_0 + M_f1*d_c8_99__lambda_0 + d_c8_106__lambda_0
     d_c8_107__Omega = M_f0*d_c8_14__Omega + M_f1*d_c8_99__Omega + d_c8_106__Omega
+    # --- stage: d_c8_108__u, d_c8_108__v, d_c8_108__w, d_c8_108__p, d_c8_108__q, d_c8_108__r, ... (19 entries)
     tmp436 = c8_36*(1.0 - c8_33)
     tmp437 = M_f0 + M_f1*c8_24 + M_f2*c8_25 + M_f3*c8_26
     tmp438 = -c8_107 + c8_21*tmp437
@@ -9523,6 +8605,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_110__Omega = M_ftp00*d_c8_14__Omega + d_c8_104__Omega*tmp446 + d_c8_106__Omega
     d_c8_111__v = -d_c8_72__v*x_fs
     d_c8_112__u = N_f0*d_c8_14__u + N_f1*d_c8_74__u
+    # --- stage: d_c8_112__v, d_c8_112__w, d_c8_112__p, d_c8_112__q, d_c8_112__r, d_c8_112__lambda_0, ... (8 entries)
     tmp447 = N_f0 + N_f1*c8_69 + N_f2*c8_70 + N_f3*c8_71
     tmp448 = c8_33*c8_36
     tmp449 = c8_21*tmp448
@@ -9534,6 +8617,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_112__lambda_0 = N_f0*d_c8_14__lambda_0 + N_f1*d_c8_74__lambda_0
     d_c8_112__Omega = N_f0*d_c8_14__Omega + N_f1*d_c8_74__Omega
     d_c8_113__u = N_f1*d_c8_69__u*tmp449 + N_f2*d_c8_70__u*tmp449 + N_f3*d_c8_71__u*tmp449 + c8_36*d_c8_112__u*(1.0 - c8_33) + c8_36*d_c8_33__u*(-c8_112 + c8_21*tmp447) + d_c8_21__u*tmp447*tmp448
+    # --- stage: d_c8_113__v, d_c8_113__w, d_c8_113__p, d_c8_113__q, d_c8_113__r, d_c8_113__z_E, ... (24 entries)
     tmp450 = c8_36*(1.0 - c8_33)
     tmp451 = N_f0 + N_f1*c8_69 + N_f2*c8_70 + N_f3*c8_71
     tmp452 = -c8_112 + c8_21*tmp451
@@ -9580,6 +8664,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_119__r = -d_c8_10__r*tmp471
     d_c8_119__lambda_0 = -d_c8_11__lambda_0*tmp466 - d_c8_9__lambda_0*tmp469
     d_c8_119__Omega = -d_c8_10__Omega*tmp471 - d_c8_11__Omega*tmp466 - d_c8_8__Omega*tmp470 - d_c8_9__Omega*tmp469
+    # --- stage: d_c8_120__u, d_c8_120__v, d_c8_120__w, d_c8_120__p, d_c8_120__q, d_c8_120__r, ... (16 entries)
     d_c8_120__u = c8_119*d_c8_4__u + c8_4*d_c8_119__u + 1.0
     d_c8_120__v = c8_4*d_c8_119__v
     d_c8_120__w = c8_119*d_c8_4__w + c8_4*d_c8_119__w
@@ -9596,6 +8681,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_121__r = -c8_17*d_c8_119__r
     d_c8_121__lambda_0 = -c8_119*d_c8_17__lambda_0 - c8_17*d_c8_119__lambda_0
     d_c8_121__Omega = -c8_119*d_c8_17__Omega - c8_17*d_c8_119__Omega
+    # --- stage: d_c8_124__u, d_c8_124__v, d_c8_124__w, d_c8_124__p, d_c8_124__q, d_c8_124__r, ... (16 entries)
     d_c8_124__u = c8_122*d_c8_120__u + c8_123*d_c8_121__u
     d_c8_124__v = c8_122*d_c8_120__v + c8_123*d_c8_121__v
     d_c8_124__w = c8_122*d_c8_120__w + c8_123*d_c8_121__w
@@ -9612,6 +8698,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_125__r = -c8_122*d_c8_121__r + c8_123*d_c8_120__r
     d_c8_125__lambda_0 = -c8_122*d_c8_121__lambda_0 + c8_123*d_c8_120__lambda_0
     d_c8_125__Omega = -c8_122*d_c8_121__Omega + c8_123*d_c8_120__Omega
+    # --- stage: d_c8_126__u, d_c8_126__v, d_c8_126__w, d_c8_126__p, d_c8_126__q, d_c8_126__r, ... (8 entries)
     tmp472 = 2.0*c8_124
     tmp473 = 2.0*c8_125
     d_c8_126__u = d_c8_124__u*tmp472 + d_c8_125__u*tmp473
@@ -9622,6 +8709,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_126__r = d_c8_124__r*tmp472 + d_c8_125__r*tmp473
     d_c8_126__lambda_0 = d_c8_124__lambda_0*tmp472 + d_c8_125__lambda_0*tmp473
     d_c8_126__Omega = d_c8_124__Omega*tmp472 + d_c8_125__Omega*tmp473
+    # --- stage: d_c8_127__u, d_c8_127__v, d_c8_127__w, d_c8_127__p, d_c8_127__q, d_c8_127__r, ... (8 entries)
     tmp474 = math.exp(-c8_126)
     tmp475 = (1.0/2.0 - 1.0/2.0*tmp474)/math.sqrt(c8_126 + tmp474)
     d_c8_127__u = d_c8_126__u*tmp475
@@ -9632,6 +8720,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_127__r = d_c8_126__r*tmp475
     d_c8_127__lambda_0 = d_c8_126__lambda_0*tmp475
     d_c8_127__Omega = d_c8_126__Omega*tmp475
+    # --- stage: d_c8_128__u, d_c8_128__v, d_c8_128__w, d_c8_128__p, d_c8_128__q, d_c8_128__r, ... (8 entries)
     d_c8_128__u = 0.76604444311897801*d_c8_127__u
     d_c8_128__v = 0.76604444311897801*d_c8_127__v
     d_c8_128__w = 0.76604444311897801*d_c8_127__w
@@ -9640,6 +8729,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_128__r = 0.76604444311897801*d_c8_127__r
     d_c8_128__lambda_0 = 0.76604444311897801*d_c8_127__lambda_0
     d_c8_128__Omega = 0.76604444311897801*d_c8_127__Omega
+    # --- stage: d_c8_129__u, d_c8_129__v, d_c8_129__w, d_c8_129__p, d_c8_129__q, d_c8_129__r, ... (16 entries)
     tmp476 = (c8_125 > c8_128)
     tmp477 = 1.0/(((c8_124*c8_124) + (((c8_125*c8_125)) if tmp476 else ((c8_128*c8_128)))))
     tmp478 = ((c8_125) if tmp476 else (c8_128))
@@ -9663,6 +8753,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_130__r = -d_c8_127__r*tmp482
     d_c8_130__lambda_0 = -d_c8_127__lambda_0*tmp482
     d_c8_130__Omega = -d_c8_127__Omega*tmp482
+    # --- stage: d_c8_131__u, d_c8_131__v, d_c8_131__w, d_c8_131__p, d_c8_131__q, d_c8_131__r, ... (16 entries)
     tmp483 = C_Ntp*c8_124
     tmp484 = C_Ntp*c8_130
     d_c8_131__u = d_c8_124__u*tmp484 + d_c8_130__u*tmp483
@@ -9681,6 +8772,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_132__r = c8_125*d_c8_130__r + c8_130*d_c8_125__r
     d_c8_132__lambda_0 = c8_125*d_c8_130__lambda_0 + c8_130*d_c8_125__lambda_0
     d_c8_132__Omega = c8_125*d_c8_130__Omega + c8_130*d_c8_125__Omega
+    # --- stage: d_c8_133__u, d_c8_133__v, d_c8_133__w, d_c8_133__p, d_c8_133__q, d_c8_133__r, ... (9 entries)
     d_c8_133__u = 5.7587704831436314*d_c8_132__u
     d_c8_133__v = 5.7587704831436314*d_c8_132__v
     d_c8_133__w = 5.7587704831436314*d_c8_132__w
@@ -9690,6 +8782,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_133__lambda_0 = 5.7587704831436314*d_c8_132__lambda_0
     d_c8_133__Omega = 5.7587704831436314*d_c8_132__Omega
     d_c8_134__z_E = (1.0/2.0)*d_rho__z_E
+    # --- stage: d_c8_135__u, d_c8_135__v, d_c8_135__w, d_c8_135__p, d_c8_135__q, d_c8_135__r, ... (14 entries)
     tmp485 = (c8_132 >= 0.93969262078590843)
     tmp486 = (c8_132 <= 0.76604444311897801)
     tmp487 = (c8_133*c8_133*c8_133)
@@ -9723,6 +8816,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_137__v = 1.0
     d_c8_137__p = h_fn
     d_c8_137__r = -l_fn
+    # --- stage: d_c8_140__u, d_c8_140__v, d_c8_140__p, d_c8_140__q, d_c8_140__r, d_c8_141__u, ... (10 entries)
     d_c8_140__u = c8_138*d_c8_136__u
     d_c8_140__v = c8_139*d_c8_137__v
     d_c8_140__p = c8_139*d_c8_137__p
@@ -9733,6 +8827,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_141__p = -c8_138*d_c8_137__p
     d_c8_141__q = c8_139*d_c8_136__q
     d_c8_141__r = -c8_138*d_c8_137__r
+    # --- stage: d_c8_142__u, d_c8_142__v, d_c8_142__p, d_c8_142__q, d_c8_142__r
     tmp504 = 2.0*c8_140
     tmp505 = 2.0*c8_141
     d_c8_142__u = d_c8_140__u*tmp504 + d_c8_141__u*tmp505
@@ -9740,6 +8835,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_142__p = d_c8_140__p*tmp504 + d_c8_141__p*tmp505
     d_c8_142__q = d_c8_140__q*tmp504 + d_c8_141__q*tmp505
     d_c8_142__r = d_c8_140__r*tmp504 + d_c8_141__r*tmp505
+    # --- stage: d_c8_143__u, d_c8_143__v, d_c8_143__p, d_c8_143__q, d_c8_143__r
     tmp506 = math.exp(-c8_142)
     tmp507 = (1.0/2.0 - 1.0/2.0*tmp506)/math.sqrt(c8_142 + tmp506)
     d_c8_143__u = d_c8_142__u*tmp507
@@ -9747,11 +8843,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_143__p = d_c8_142__p*tmp507
     d_c8_143__q = d_c8_142__q*tmp507
     d_c8_143__r = d_c8_142__r*tmp507
+    # --- stage: d_c8_144__u, d_c8_144__v, d_c8_144__p, d_c8_144__q, d_c8_144__r
     d_c8_144__u = 0.76604444311897801*d_c8_143__u
     d_c8_144__v = 0.76604444311897801*d_c8_143__v
     d_c8_144__p = 0.76604444311897801*d_c8_143__p
     d_c8_144__q = 0.76604444311897801*d_c8_143__q
     d_c8_144__r = 0.76604444311897801*d_c8_143__r
+    # --- stage: d_c8_145__u, d_c8_145__v, d_c8_145__p, d_c8_145__q, d_c8_145__r, d_c8_146__u, ... (10 entries)
     tmp508 = (c8_141 > c8_144)
     tmp509 = 1.0/(((c8_140*c8_140) + (((c8_141*c8_141)) if tmp508 else ((c8_144*c8_144)))))
     tmp510 = ((c8_141) if tmp508 else (c8_144))
@@ -9769,6 +8867,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_146__p = -d_c8_143__p*tmp514
     d_c8_146__q = -d_c8_143__q*tmp514
     d_c8_146__r = -d_c8_143__r*tmp514
+    # --- stage: d_c8_147__u, d_c8_147__v, d_c8_147__p, d_c8_147__q, d_c8_147__r, d_c8_148__u, ... (10 entries)
     tmp515 = C_Nfn*c8_140
     tmp516 = C_Nfn*c8_146
     d_c8_147__u = d_c8_140__u*tmp516 + d_c8_146__u*tmp515
@@ -9781,11 +8880,13 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_148__p = c8_141*d_c8_146__p + c8_146*d_c8_141__p
     d_c8_148__q = c8_141*d_c8_146__q + c8_146*d_c8_141__q
     d_c8_148__r = c8_141*d_c8_146__r + c8_146*d_c8_141__r
+    # --- stage: d_c8_149__u, d_c8_149__v, d_c8_149__p, d_c8_149__q, d_c8_149__r
     d_c8_149__u = 5.7587704831436314*d_c8_148__u
     d_c8_149__v = 5.7587704831436314*d_c8_148__v
     d_c8_149__p = 5.7587704831436314*d_c8_148__p
     d_c8_149__q = 5.7587704831436314*d_c8_148__q
     d_c8_149__r = 5.7587704831436314*d_c8_148__r
+    # --- stage: d_c8_150__u, d_c8_150__v, d_c8_150__p, d_c8_150__q, d_c8_150__r, d_c8_150__z_E
     tmp517 = (c8_148 >= 0.93969262078590843)
     tmp518 = (c8_148 <= 0.76604444311897801)
     tmp519 = (c8_149*c8_149*c8_149)
@@ -9811,6 +8912,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c8_150__q = d_c8_136__q*tmp529 + d_c8_145__q*tmp534 + d_c8_147__q*tmp525 + d_c8_148__q*tmp532 + d_c8_149__q*tmp533
     d_c8_150__r = d_c8_137__r*tmp535 + d_c8_145__r*tmp534 + d_c8_147__r*tmp525 + d_c8_148__r*tmp532 + d_c8_149__r*tmp533
     d_c8_150__z_E = d_c8_134__z_E*tmp523*tmp527
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
     tmp536 = c8_34*c8_35*rho
     tmp537 = c8_102 + c8_105
     X_fuselage = c8_37 + s_ft*(-c8_37 + tmp536*(c8_33*(c8_21*((X_ftm20 + c8_42*(X_ftm15 - X_ftm20)) if c8_46 else (X_ftm15 + c8_48*(X_ftm10 - X_ftm15)) if c8_50 else (X_ftm10 + c8_52*(X_ftm05 - X_ftm10)) if c8_54 else (X_ftm05 + c8_56*(-X_ftm05 + X_ftp00)) if c8_57 else (X_ftp00 + c8_58*(-X_ftp00 + X_ftp05)) if c8_59 else (X_ftp05 + c8_61*(-X_ftp05 + X_ftp10)) if c8_62 else (X_ftp10 + c8_64*(-X_ftp10 + X_ftp15)) if c8_65 else (X_ftp15 + c8_67*(-X_ftp15 + X_ftp20))) - c8_38) + c8_38))
@@ -9831,6 +8933,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     L_fin = -c8_150*h_fn
     M_fin = 0.0
     N_fin = c8_150*l_fn
+    # --- stage: d_X_fuselage__u, d_X_fuselage__v, d_X_fuselage__w, d_X_fuselage__p, d_X_fuselage__q, d_X_fuselage__r, ... (81 entries)
     tmp538 = 1.0 - s_ft
     tmp539 = X_ftm15 - X_ftm20
     tmp540 = X_ftm10 - X_ftm15
@@ -10032,26 +9135,36 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_N_fin__q = d_c8_150__q*l_fn
     d_N_fin__r = d_c8_150__r*l_fn
     d_N_fin__z_E = d_c8_150__z_E*l_fn
+    # --- stage: c9_0, c9_1, c9_2
     c9_0 = math.sin(gamma_s)
     c9_1 = (R*R*R*R)
     c9_2 = (Omega*Omega)
+    # --- stage: c9_3
     c9_3 = math.pi*c9_2*rho
+    # --- stage: c9_4
     c9_4 = c9_1*c9_3
+    # --- stage: c9_5, c9_6
     c9_5 = c9_0*c9_4
     c9_6 = math.cos(gamma_s)
+    # --- stage: c9_7
     c9_7 = c9_4*c9_6
+    # --- stage: c9_8, c9_9, c9_10, c9_11, c9_12, c9_13
     c9_8 = C_H*c9_7
     c9_9 = C_Y*c9_4
     c9_10 = C_TT*(R_T*R_T*R_T*R_T)*c9_3*(g_T*g_T)*(1.0 - k_fin)
     c9_11 = C_H*c9_5
     c9_12 = C_T*c9_7
     c9_13 = s_Omega*(-Q_T*g_T + Q_e)
+    # --- stage: d_c9_2__Omega, d_c9_3__z_E
     d_c9_2__Omega = 2.0*Omega
     d_c9_3__z_E = math.pi*c9_2*d_rho__z_E
+    # --- stage: d_c9_3__Omega, d_c9_4__z_E
     d_c9_3__Omega = math.pi*d_c9_2__Omega*rho
     d_c9_4__z_E = c9_1*d_c9_3__z_E
+    # --- stage: d_c9_4__Omega, d_c9_5__z_E
     d_c9_4__Omega = c9_1*d_c9_3__Omega
     d_c9_5__z_E = c9_0*d_c9_4__z_E
+    # --- stage: d_c9_5__Omega, d_c9_7__z_E, d_c9_7__Omega, d_c9_8__u, d_c9_8__v, d_c9_8__w, ... (9 entries)
     d_c9_5__Omega = c9_0*d_c9_4__Omega
     d_c9_7__z_E = c9_6*d_c9_4__z_E
     d_c9_7__Omega = c9_6*d_c9_4__Omega
@@ -10061,6 +9174,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c9_8__p = c9_7*d_C_H__p
     d_c9_8__q = c9_7*d_C_H__q
     d_c9_8__r = c9_7*d_C_H__r
+    # --- stage: d_c9_8__z_E, d_c9_8__beta_0, d_c9_8__beta_1c, d_c9_8__beta_1s, d_c9_8__beta_0_dot, d_c9_8__beta_1c_dot, ... (92 entries)
     tmp658 = (R_T*R_T*R_T*R_T)*(g_T*g_T)*(1.0 - k_fin)
     tmp659 = c9_3*tmp658
     tmp660 = C_TT*tmp658
@@ -10157,6 +9271,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_c9_13__Omega = -d_Q_T__Omega*tmp661
     d_c9_13__Q_e = s_Omega
     d_c9_13__theta_0T = -d_Q_T__theta_0T*tmp661
+    # --- stage: X, Y, Z, L, M, N
     tmp662 = -c9_8
     X = C_T*c9_5 + X_fin + X_fuselage + X_tailplane + tmp662
     Y = Y_fin + Y_fuselage + Y_tailplane + c9_10 + c9_9
@@ -10164,6 +9279,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     L = L_fin + L_fuselage + L_hb + L_tailplane - c9_0*c9_13 + c9_10*h_T + c9_9*h_R
     M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*c9_0*c9_1*c9_2*rho + tmp662) + x_cg*(-c9_11 - c9_12)
     N = N_fin + N_fuselage + N_hb + N_tailplane - c9_10*l_T + c9_13*c9_6 - c9_9*x_cg
+    # --- stage: d_X__u, d_X__v, d_X__w, d_X__p, d_X__q, d_X__r, ... (128 entries)
     tmp663 = math.pi*c9_0*c9_1*c9_2*h_R
     tmp664 = rho*tmp663
     d_X__u = c9_5*d_C_T__u + d_X_fuselage__u - d_c9_8__u
@@ -10294,32 +9410,39 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_N__theta_1s = -d_c9_9__theta_1s*x_cg
     d_N__theta_1c = -d_c9_9__theta_1c*x_cg
     d_N__theta_0T = c9_6*d_c9_13__theta_0T - d_c9_10__theta_0T*l_T
+    # --- stage: c10_0, c10_1, c10_2
     c10_0 = 1.0/(M_a)
     c10_1 = g*math.cos(Theta)
     c10_2 = (I_xz*I_xz)
+    # --- stage: c10_3, c10_4, c10_5
     c10_3 = 1.0/((I_xx*I_zz - c10_2))
     c10_4 = q*r
     c10_5 = p*q
+    # --- stage: c10_6, c10_7, c10_8
     c10_6 = I_xz*c10_5
     c10_7 = I_yy*c10_4
     c10_8 = I_xz*c10_4
+    # --- stage: d_c10_1__Theta, d_c10_4__q, d_c10_4__r, d_c10_5__p, d_c10_5__q
     d_c10_1__Theta = -g*math.sin(Theta)
     d_c10_4__q = r
     d_c10_4__r = q
     d_c10_5__p = q
     d_c10_5__q = p
+    # --- stage: d_c10_6__p, d_c10_6__q, d_c10_7__q, d_c10_7__r, d_c10_8__q, d_c10_8__r
     d_c10_6__p = I_xz*d_c10_5__p
     d_c10_6__q = I_xz*d_c10_5__q
     d_c10_7__q = I_yy*d_c10_4__q
     d_c10_7__r = I_yy*d_c10_4__r
     d_c10_8__q = I_xz*d_c10_4__q
     d_c10_8__r = I_xz*d_c10_4__r
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
     u_dot = X*c10_0 - g*math.sin(Theta) - q*w + r*v
     v_dot = Y*c10_0 + c10_1*math.sin(Phi) + p*w - r*u
     w_dot = Z*c10_0 + c10_1*math.cos(Phi) - p*v + q*u
     p_dot = c10_3*(I_xx*c10_6 + I_xz*N - I_yy*c10_6 - (I_zz*I_zz)*c10_4 + I_zz*L + I_zz*c10_6 + I_zz*c10_7 - c10_2*c10_4)
     q_dot = -(I_xx*p*r + I_xz*(p*p) - I_xz*(r*r) - I_zz*p*r - M)/I_yy
     r_dot = c10_3*((I_xx*I_xx)*c10_5 - I_xx*I_yy*c10_5 + I_xx*N - I_xx*c10_8 + I_xz*L + I_xz*c10_7 - I_zz*c10_8 + c10_2*c10_5)
+    # --- stage: d_u_dot__u, d_u_dot__v, d_u_dot__w, d_u_dot__p, d_u_dot__q, d_u_dot__r, ... (133 entries)
     tmp665 = math.cos(Phi)
     tmp666 = math.sin(Phi)
     tmp667 = I_xz*c10_3
@@ -10465,10 +9588,14 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_r_dot__theta_1s = d_L__theta_1s*tmp667 + d_N__theta_1s*tmp674
     d_r_dot__theta_1c = d_L__theta_1c*tmp667 + d_N__theta_1c*tmp674
     d_r_dot__theta_0T = d_L__theta_0T*tmp667 + d_N__theta_0T*tmp674
+    # --- stage: c11_0
     c11_0 = 1.0/(Omega*Omega)
+    # --- stage: d_c11_0__Omega
     d_c11_0__Omega = -2.0/(Omega*Omega*Omega)
+    # --- stage: p_bar_h_p, q_bar_h_p
     p_bar_h_p = c11_0*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
     q_bar_h_p = c11_0*q_dot
+    # --- stage: d_p_bar_h_p__u, d_p_bar_h_p__v, d_p_bar_h_p__w, d_p_bar_h_p__p, d_p_bar_h_p__q, d_p_bar_h_p__r, ... (43 entries)
     tmp677 = math.cos(gamma_s)
     tmp678 = c11_0*tmp677
     tmp679 = math.sin(gamma_s)
@@ -10516,6 +9643,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     d_q_bar_h_p__theta_0 = c11_0*d_q_dot__theta_0
     d_q_bar_h_p__theta_1s = c11_0*d_q_dot__theta_1s
     d_q_bar_h_p__theta_1c = c11_0*d_q_dot__theta_1c
+    # --- outputs
     tmp681 = math.sin(Phi)
     tmp682 = math.tan(Theta)
     tmp683 = tmp681*tmp682
@@ -11961,1219 +11089,239 @@ def aircraft_static_inflow(state, demand, params, out):
     Phi = state[6]  # roll_attitude [rad]
     Theta = state[7]  # pitch_attitude [rad]
     z_E = state[11]  # down_position [m]
-    beta_0 = state[12]  # coning [rad]
-    beta_1c = state[13]  # longitudinal_flapping [rad]
-    beta_1s = state[14]  # lateral_flapping [rad]
     beta_0_dot = state[15]  # coning_rate [rad/s]
     beta_1c_dot = state[16]  # longitudinal_flapping_rate [rad/s]
     beta_1s_dot = state[17]  # lateral_flapping_rate [rad/s]
     Omega = state[18]  # rotor_speed [rad/s]
-    theta_0 = state[21]  # collective_pitch [rad]
-    theta_1s = state[22]  # longitudinal_cyclic [rad]
-    theta_1c = state[23]  # lateral_cyclic [rad]
-    theta_0T = state[24]  # tail_rotor_collective [rad]
-    h_G = params[6]  # ground_elevation [m]
-    R = params[7]  # rotor_radius [m]
-    N_b = params[9]  # blade_count [1]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp10*(l_T*q + w)
-    mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
-    tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = 1.0/(math.pi)
-    tmp31 = 1.0/(R)
-    tmp32 = N_b*a_0*c*tmp31
-    tmp33 = tmp30*tmp32
-    tmp34 = (1.0/6.0)*tmp33
-    tmp35 = (1.0/4.0)*tmp30
-    tmp36 = tmp32*tmp35
-    tmp37 = theta_0*tmp34
-    tmp38 = (1.0/8.0)*tmp33
-    tmp39 = theta_tw*tmp38
-    tmp40 = mu_x*tmp38
-    tmp41 = mu_x*theta_1s
-    tmp42 = (mu_x*mu_x)
-    tmp43 = theta_0*tmp36
-    tmp44 = (mu_y*mu_y)
-    tmp45 = mu_y*s_Omega
-    tmp46 = tmp38*tmp45
-    tmp47 = s_Omega*tmp40
-    tmp48 = (1.0/16.0)*tmp33
-    tmp49 = s_Omega*tmp48
-    tmp50 = mu_x*s_Omega
-    tmp51 = mu_x*mu_y
-    tmp52 = theta_1c*tmp48
-    tmp53 = tmp33*tmp44
-    tmp54 = (1.0/32.0)*tmp53
-    tmp55 = s_Omega*theta_1s
-    tmp56 = tmp33*tmp42
-    tmp57 = 1.0/(R_T)
-    tmp58 = (mu_xT*mu_xT)
-    tmp59 = (mu_yT*mu_yT)
-    tmp60 = K_T12*K_T21
-    tmp61 = (R_T*R_T*R_T*R_T)
-    tmp62 = a_0T*c_T
-    tmp63 = rho*tmp61*tmp62
-    tmp64 = 4.0*tmp63
-    tmp65 = theta_0T*tmp63
-    tmp66 = 3.0*tmp65
-    tmp67 = tmp60*tmp66
-    tmp68 = K_T11*K_T22
-    tmp69 = tmp66*tmp68
-    tmp70 = tmp64*tmp68
-    tmp71 = 8.0*tmp65
-    tmp72 = mu_xT*tmp71
-    tmp73 = K_T11*tmp72
-    tmp74 = 6.0*tmp63
-    tmp75 = mu_xT*tmp74
-    tmp76 = K_T11*tmp75
-    tmp77 = K_T01*mu_xT
-    tmp78 = K_T12*tmp77
-    tmp79 = tmp74*tmp78
-    tmp80 = mu_yT*s_Omega
-    tmp81 = tmp71*tmp80
-    tmp82 = K_T01*tmp81
-    tmp83 = tmp74*tmp80
-    tmp84 = K_T01*tmp83
-    tmp85 = K_T21*tmp83
-    tmp86 = K_T02*tmp85
-    tmp87 = K_T21*tmp81
-    tmp88 = -K_T02*mu_zT*tmp76 - K_T02*tmp73 + K_T02*tmp87 - K_T22*mu_zT*tmp84 - K_T22*tmp82 - mu_zT*tmp60*tmp64 + mu_zT*tmp70 + mu_zT*tmp79 + mu_zT*tmp86 - tmp58*tmp67 + tmp58*tmp69 - tmp59*tmp67 + tmp59*tmp69 - tmp67 + tmp69 + tmp71*tmp78
-    tmp89 = K_T12*K_T20
-    tmp90 = K_T10*K_T21
-    tmp91 = K_T10*K_T22
-    tmp92 = K_T11*K_T20
-    tmp93 = N_bT*tmp57*tmp62
-    tmp94 = tmp30*tmp93*math.tan(delta_3T)/(I_betaT*(-K_T00*tmp60 + K_T00*tmp68 + K_T01*tmp89 - K_T01*tmp91 + K_T02*tmp90 - K_T02*tmp92))
-    tmp95 = (1.0/144.0)*tmp94
-    tmp96 = tmp66*tmp92
-    tmp97 = tmp66*tmp90
-    tmp98 = tmp64*tmp90
-    tmp99 = K_T10*tmp77
-    tmp100 = K_T00*tmp76
-    tmp101 = K_T20*tmp84
-    tmp102 = (1.0/96.0)*tmp94
-    tmp103 = mu_xT*tmp102
-    tmp104 = tmp102*tmp88
-    tmp105 = tmp66*tmp91
-    tmp106 = tmp64*tmp91
-    tmp107 = K_T00*K_T12
-    tmp108 = tmp107*tmp75
-    tmp109 = K_T02*K_T20
-    tmp110 = tmp109*tmp83
-    tmp111 = tmp102*tmp80
-    tmp112 = 6.0*K_T01*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*tmp61 + 6.0*K_T02*K_T11*a_0T*c_T*mu_xT*rho*tmp61 + 4.0*K_T12*K_T21*a_0T*c_T*rho*tmp61 - tmp70 - tmp79 - tmp86
-    tmp113 = tmp102*tmp112
-    C_T_at_0 = -beta_0_p*tmp34 - beta_1c_p*tmp46 - beta_1s_p*tmp40 + mu_z*tmp36 + p_bar_h*tmp47 + q_bar_h*tmp46 + theta_1c*tmp36*tmp45 + tmp36*tmp41 + tmp37 + tmp39*tmp42 + tmp39*tmp44 + tmp39 + tmp42*tmp43 + tmp43*tmp44
-    dC_T_dlambda_0 = -tmp36
-    dC_T_dlambda_1s = -tmp40
-    dC_T_dlambda_1c = -tmp46
-    C_L_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp30*tmp31 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp30*tmp31*tmp42 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp30*tmp31 - 1.0/12.0*beta_0*mu_y*tmp33 - beta_1c*s_Omega*tmp54 - beta_1c*tmp49 - beta_1s*tmp48*tmp51 - mu_z*tmp47 - p_bar_h*tmp48 - theta_1s*tmp49 - tmp37*tmp50 - tmp39*tmp50 - tmp51*tmp52 - tmp54*tmp55 - 3.0/32.0*tmp55*tmp56
-    dC_L_aero_dlambda_0 = tmp47
-    dC_L_aero_dlambda_1s = tmp49
-    dC_L_aero_dlambda_1c = 0.0
-    C_M_aero_at_0 = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp30*tmp31 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp30*tmp31 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp30*tmp31 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp30*tmp31 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp30*tmp31*tmp42 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp30*tmp31 - 1.0/32.0*beta_1s*tmp53 - mu_y*tmp41*tmp49 - mu_z*tmp46 - q_bar_h*tmp48 - 3.0/32.0*theta_1c*tmp53 - 1.0/32.0*theta_1c*tmp56 - tmp37*tmp45 - tmp39*tmp45 - tmp52
-    dC_M_aero_dlambda_0 = tmp46
-    dC_M_aero_dlambda_1s = 0.0
-    dC_M_aero_dlambda_1c = tmp48
-    C_TT_at_0 = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp30*tmp57 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp30*tmp57*tmp58 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp30*tmp57*tmp59 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp30*tmp57 - tmp103*(-K_T00*mu_zT*tmp85 + K_T00*tmp73 - K_T00*tmp87 + K_T20*tmp82 + mu_zT*tmp100 + mu_zT*tmp101 - mu_zT*tmp64*tmp92 - mu_zT*tmp74*tmp99 + mu_zT*tmp98 - tmp58*tmp96 + tmp58*tmp97 - tmp59*tmp96 + tmp59*tmp97 - tmp71*tmp99 - tmp96 + tmp97) - tmp104*tmp58 - tmp104*tmp59 - tmp111*(6.0*K_T00*K_T22*a_0T*c_T*mu_yT*mu_zT*rho*s_Omega*tmp61 + 8.0*K_T00*K_T22*a_0T*c_T*mu_yT*rho*s_Omega*theta_0T*tmp61 + 6.0*K_T02*K_T10*a_0T*c_T*mu_xT*mu_zT*rho*tmp61 + 8.0*K_T02*K_T10*a_0T*c_T*mu_xT*rho*theta_0T*tmp61 + 4.0*K_T12*K_T20*a_0T*c_T*mu_zT*rho*tmp61 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp58*tmp61 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp59*tmp61 + 3.0*K_T12*K_T20*a_0T*c_T*rho*theta_0T*tmp61 - mu_zT*tmp106 - mu_zT*tmp108 - mu_zT*tmp110 - tmp105*tmp58 - tmp105*tmp59 - tmp105 - tmp107*tmp72 - tmp109*tmp81) - tmp88*tmp95
-    dC_TT_dlambda_0T = -tmp103*(6.0*K_T00*K_T21*a_0T*c_T*mu_yT*rho*s_Omega*tmp61 + 6.0*K_T01*K_T10*a_0T*c_T*mu_xT*rho*tmp61 + 4.0*K_T11*K_T20*a_0T*c_T*rho*tmp61 - tmp100 - tmp101 - tmp98) - tmp111*(-K_T00*K_T22*tmp83 - K_T02*K_T10*tmp75 + tmp106 + tmp108 + tmp110 - tmp64*tmp89) - tmp112*tmp95 - tmp113*tmp58 - tmp113*tmp59 - tmp35*tmp93
-    lambda_0_it0 = (1.0/2.0)*mu_z + (1.0/2.0)*math.sqrt((mu_z*mu_z) + 2.0*abs(C_T_at_0))*(0.0 if C_T_at_0 == 0 else math.copysign(1, C_T_at_0))
-    lambda_1s_it0 = 0.0
-    lambda_1c_it0 = 0.0
-    lambda_0T_it0 = (1.0/2.0)*mu_zT + (1.0/2.0)*math.sqrt((mu_zT*mu_zT) + 2.0*abs(C_TT_at_0))*(0.0 if C_TT_at_0 == 0 else math.copysign(1, C_TT_at_0))
-    tmp114 = (R_over_h*R_over_h)
-    tmp115 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it0 + dC_T_dlambda_1c*lambda_1c_it0 + dC_T_dlambda_1s*lambda_1s_it0
-    tmp116 = tmp114*tmp115
-    tmp117 = (lambda_0_it0*lambda_0_it0)
-    tmp118 = (mu_x*mu_x)
-    tmp119 = (mu_y*mu_y)
-    tmp120 = 16.0*tmp117 + 16.0*tmp118 + 16.0*tmp119 + 1.0/62500000000000000000000.0
-    tmp121 = 1.0/(tmp120)
-    tmp122 = tmp117*tmp121
-    tmp123 = lambda_0_it0 - mu_z
-    tmp124 = tmp118 + tmp119 + (tmp123*tmp123) + 1.0/1000000000000000000000000.0
-    tmp125 = math.sqrt(tmp124)
-    tmp126 = abs(tmp123)
-    tmp127 = tmp125 + tmp126
-    tmp128 = 1.0/(tmp127*tmp127)
-    tmp129 = tmp118*tmp128
-    tmp130 = tmp119*tmp128
-    tmp131 = tmp129 + tmp130
-    tmp132 = tmp131 - 1.0
-    tmp133 = 4096.0*tmp129
-    tmp134 = (math.pi*math.pi)
-    tmp135 = 225.0*tmp134
-    tmp136 = tmp129*tmp135 - tmp133 + 4096.0
-    tmp137 = 4096.0*tmp130
-    tmp138 = tmp130*tmp135 - tmp137
-    tmp139 = tmp136 + tmp138
-    tmp140 = 1.0/(tmp139)
-    tmp141 = tmp125*tmp140
-    tmp142 = 8192.0*tmp141
-    tmp143 = tmp132*tmp142
-    tmp144 = 960.0*math.pi
-    tmp145 = tmp144/tmp127
-    tmp146 = mu_x*tmp145
-    tmp147 = tmp141*tmp146
-    tmp148 = mu_y*s_Omega
-    tmp149 = tmp145*tmp148
-    tmp150 = tmp141*tmp149
-    tmp151 = (3.0/8.0)*math.pi
-    tmp152 = tmp136 + tmp137
-    tmp153 = 1.0/(tmp125)
-    tmp154 = tmp126*tmp153
-    tmp155 = lambda_0_it0*tmp154 + tmp125
-    tmp156 = tmp140*tmp155
-    tmp157 = tmp131 + 1.0
-    tmp158 = (1.0/2.0)/tmp157
-    tmp159 = tmp156*tmp158
-    tmp160 = tmp152*tmp159
-    tmp161 = tmp149*tmp156
-    tmp162 = lambda_1c_it0*tmp159
-    tmp163 = mu_x*tmp128
-    tmp164 = tmp148*(225.0*tmp134 - 8192.0)
-    tmp165 = tmp163*tmp164
-    tmp166 = (45.0/16.0)*math.pi
-    tmp167 = tmp133 + tmp138 + 4096.0
-    tmp168 = tmp159*tmp167
-    tmp169 = tmp146*tmp156
-    tmp170 = lambda_1s_it0*tmp159
-    tmp171 = lambda_0T_it0 - mu_zT
-    tmp172 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp171*tmp171) + 1.0/1000000000000000000000000.0)
-    tmp173 = 2.0*tmp172
-    tmp174 = tmp114*tmp122
-    tmp175 = (0.0 if tmp123 == 0 else math.copysign(1, tmp123))
-    tmp176 = tmp123*tmp153
-    tmp177 = (-2.0*tmp175 - 2.0*tmp176)/(tmp127*tmp127*tmp127)
-    tmp178 = tmp118*tmp177
-    tmp179 = tmp119*tmp177
-    tmp180 = tmp178 + tmp179
-    tmp181 = 8192.0*lambda_0_it0*tmp132
-    tmp182 = 4096.0*tmp178
-    tmp183 = 4096.0*tmp179
-    tmp184 = tmp135*tmp178
-    tmp185 = tmp135*tmp179
-    tmp186 = (tmp182 + tmp183 - tmp184 - tmp185)/(tmp139*tmp139)
-    tmp187 = tmp125*tmp186
-    tmp188 = tmp140*tmp176
-    tmp189 = lambda_1c_it0*tmp146
-    tmp190 = lambda_1c_it0*tmp163
-    tmp191 = tmp144*(-tmp175 - tmp176)
-    tmp192 = tmp141*tmp191
-    tmp193 = lambda_1s_it0*tmp149
-    tmp194 = tmp128*tmp148
-    tmp195 = lambda_1s_it0*tmp152
-    tmp196 = tmp140*(-lambda_0_it0*tmp123*tmp126/tmp124**(3.0/2.0) + lambda_0_it0*tmp153*tmp175 + tmp154 + tmp176)
-    tmp197 = tmp158*tmp196
-    tmp198 = tmp155*tmp186
-    tmp199 = tmp158*tmp198
-    tmp200 = -1.0/2.0*tmp156*tmp180/(tmp157*tmp157)
-    tmp201 = lambda_0_it0*tmp196
-    tmp202 = lambda_0_it0*tmp198
-    tmp203 = lambda_0_it0*tmp156*tmp191
-    tmp204 = tmp164*tmp190
-    tmp205 = mu_x*tmp164*tmp177
-    tmp206 = tmp159*tmp165
-    tmp207 = lambda_1c_it0*tmp167
-    tmp208 = lambda_1s_it0*tmp165
-    r_0_it0 = tmp151*(lambda_0_it0*tmp143 - lambda_1c_it0*tmp147 + lambda_1s_it0*tmp150 + tmp115 - tmp116*tmp122)
-    r_1_it0 = -tmp166*(lambda_0_it0*tmp161 + lambda_1s_it0*tmp160 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it0 + dC_L_aero_dlambda_1c*lambda_1c_it0 + dC_L_aero_dlambda_1s*lambda_1s_it0) + tmp162*tmp165)
-    r_2_it0 = -tmp166*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it0 + dC_M_aero_dlambda_1c*lambda_1c_it0 + dC_M_aero_dlambda_1s*lambda_1s_it0 - lambda_0_it0*tmp169 + lambda_1c_it0*tmp168 + tmp165*tmp170)
-    r_3_it0 = tmp151*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it0 - lambda_0T_it0*tmp173)
-    J_00_it0 = tmp151*(-dC_T_dlambda_0*tmp174 + dC_T_dlambda_0 + 32.0*(lambda_0_it0*lambda_0_it0*lambda_0_it0)*tmp116/(tmp120*tmp120) - 2.0*lambda_0_it0*tmp116*tmp121 + lambda_0_it0*tmp142*tmp180 + lambda_1s_it0*tmp192*tmp194 + tmp143 + tmp181*tmp187 + tmp181*tmp188 - tmp187*tmp189 + tmp187*tmp193 - tmp188*tmp189 + tmp188*tmp193 - tmp190*tmp192)
-    J_01_it0 = tmp151*(-dC_T_dlambda_1s*tmp174 + dC_T_dlambda_1s + tmp150)
-    J_02_it0 = tmp151*(-dC_T_dlambda_1c*tmp174 + dC_T_dlambda_1c - tmp147)
-    J_10_it0 = -tmp166*(dC_L_aero_dlambda_0*s_Omega + tmp149*tmp201 + tmp149*tmp202 + tmp161 + tmp162*tmp205 + tmp170*(-tmp182 + tmp183 + tmp184) + tmp194*tmp203 + tmp195*tmp197 + tmp195*tmp199 + tmp195*tmp200 + tmp197*tmp204 + tmp199*tmp204 + tmp200*tmp204)
-    J_11_it0 = -tmp166*(dC_L_aero_dlambda_1s*s_Omega + tmp160)
-    J_12_it0 = -tmp166*(dC_L_aero_dlambda_1c*s_Omega + tmp206)
-    J_20_it0 = -tmp166*(dC_M_aero_dlambda_0 - tmp146*tmp201 - tmp146*tmp202 + tmp162*(tmp182 - tmp183 + tmp185) - tmp163*tmp203 - tmp169 + tmp170*tmp205 + tmp197*tmp207 + tmp197*tmp208 + tmp199*tmp207 + tmp199*tmp208 + tmp200*tmp207 + tmp200*tmp208)
-    J_21_it0 = -tmp166*(dC_M_aero_dlambda_1s + tmp206)
-    J_22_it0 = -tmp166*(dC_M_aero_dlambda_1c + tmp168)
-    J_33_it0 = tmp151*(dC_TT_dlambda_0T - 2.0*lambda_0T_it0*tmp171/tmp172 - tmp173)
-    tmp209 = J_11_it0*J_22_it0
-    tmp210 = J_01_it0*J_12_it0
-    tmp211 = J_02_it0*J_21_it0
-    tmp212 = J_12_it0*J_21_it0
-    tmp213 = J_01_it0*J_22_it0
-    tmp214 = J_02_it0*J_11_it0
-    tmp215 = 1.0/((J_00_it0*tmp209 - J_00_it0*tmp212 + J_10_it0*tmp211 - J_10_it0*tmp213 + J_20_it0*tmp210 - J_20_it0*tmp214))
-    tmp216 = J_00_it0*r_2_it0
-    tmp217 = J_20_it0*r_1_it0
-    tmp218 = J_10_it0*r_0_it0
-    lambda_0_it1 = lambda_0_it0 - tmp215*(r_0_it0*tmp209 - r_0_it0*tmp212 + r_1_it0*tmp211 - r_1_it0*tmp213 + r_2_it0*tmp210 - r_2_it0*tmp214)
-    lambda_1s_it1 = lambda_1s_it0 - tmp215*(J_00_it0*J_22_it0*r_1_it0 + J_02_it0*J_10_it0*r_2_it0 - J_02_it0*tmp217 + J_12_it0*J_20_it0*r_0_it0 - J_12_it0*tmp216 - J_22_it0*tmp218)
-    lambda_1c_it1 = lambda_1c_it0 - tmp215*(-J_00_it0*J_21_it0*r_1_it0 - J_01_it0*J_10_it0*r_2_it0 + J_01_it0*tmp217 - J_11_it0*J_20_it0*r_0_it0 + J_11_it0*tmp216 + J_21_it0*tmp218)
-    lambda_0T_it1 = lambda_0T_it0 - r_3_it0/J_33_it0
-    tmp219 = (R_over_h*R_over_h)
-    tmp220 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it1 + dC_T_dlambda_1c*lambda_1c_it1 + dC_T_dlambda_1s*lambda_1s_it1
-    tmp221 = tmp219*tmp220
-    tmp222 = (lambda_0_it1*lambda_0_it1)
-    tmp223 = (mu_x*mu_x)
-    tmp224 = (mu_y*mu_y)
-    tmp225 = 16.0*tmp222 + 16.0*tmp223 + 16.0*tmp224 + 1.0/62500000000000000000000.0
-    tmp226 = 1.0/(tmp225)
-    tmp227 = tmp222*tmp226
-    tmp228 = lambda_0_it1 - mu_z
-    tmp229 = tmp223 + tmp224 + (tmp228*tmp228) + 1.0/1000000000000000000000000.0
-    tmp230 = math.sqrt(tmp229)
-    tmp231 = abs(tmp228)
-    tmp232 = tmp230 + tmp231
-    tmp233 = 1.0/(tmp232*tmp232)
-    tmp234 = tmp223*tmp233
-    tmp235 = tmp224*tmp233
-    tmp236 = tmp234 + tmp235
-    tmp237 = tmp236 - 1.0
-    tmp238 = 4096.0*tmp234
-    tmp239 = (math.pi*math.pi)
-    tmp240 = 225.0*tmp239
-    tmp241 = tmp234*tmp240 - tmp238 + 4096.0
-    tmp242 = 4096.0*tmp235
-    tmp243 = tmp235*tmp240 - tmp242
-    tmp244 = tmp241 + tmp243
-    tmp245 = 1.0/(tmp244)
-    tmp246 = tmp230*tmp245
-    tmp247 = 8192.0*tmp246
-    tmp248 = tmp237*tmp247
-    tmp249 = 960.0*math.pi
-    tmp250 = tmp249/tmp232
-    tmp251 = mu_x*tmp250
-    tmp252 = tmp246*tmp251
-    tmp253 = mu_y*s_Omega
-    tmp254 = tmp250*tmp253
-    tmp255 = tmp246*tmp254
-    tmp256 = (3.0/8.0)*math.pi
-    tmp257 = tmp241 + tmp242
-    tmp258 = 1.0/(tmp230)
-    tmp259 = tmp231*tmp258
-    tmp260 = lambda_0_it1*tmp259 + tmp230
-    tmp261 = tmp245*tmp260
-    tmp262 = tmp236 + 1.0
-    tmp263 = (1.0/2.0)/tmp262
-    tmp264 = tmp261*tmp263
-    tmp265 = tmp257*tmp264
-    tmp266 = tmp254*tmp261
-    tmp267 = lambda_1c_it1*tmp264
-    tmp268 = mu_x*tmp233
-    tmp269 = tmp253*(225.0*tmp239 - 8192.0)
-    tmp270 = tmp268*tmp269
-    tmp271 = (45.0/16.0)*math.pi
-    tmp272 = tmp238 + tmp243 + 4096.0
-    tmp273 = tmp264*tmp272
-    tmp274 = tmp251*tmp261
-    tmp275 = lambda_1s_it1*tmp264
-    tmp276 = lambda_0T_it1 - mu_zT
-    tmp277 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp276*tmp276) + 1.0/1000000000000000000000000.0)
-    tmp278 = 2.0*tmp277
-    tmp279 = tmp219*tmp227
-    tmp280 = (0.0 if tmp228 == 0 else math.copysign(1, tmp228))
-    tmp281 = tmp228*tmp258
-    tmp282 = (-2.0*tmp280 - 2.0*tmp281)/(tmp232*tmp232*tmp232)
-    tmp283 = tmp223*tmp282
-    tmp284 = tmp224*tmp282
-    tmp285 = tmp283 + tmp284
-    tmp286 = 8192.0*lambda_0_it1*tmp237
-    tmp287 = 4096.0*tmp283
-    tmp288 = 4096.0*tmp284
-    tmp289 = tmp240*tmp283
-    tmp290 = tmp240*tmp284
-    tmp291 = (tmp287 + tmp288 - tmp289 - tmp290)/(tmp244*tmp244)
-    tmp292 = tmp230*tmp291
-    tmp293 = tmp245*tmp281
-    tmp294 = lambda_1c_it1*tmp251
-    tmp295 = lambda_1c_it1*tmp268
-    tmp296 = tmp249*(-tmp280 - tmp281)
-    tmp297 = tmp246*tmp296
-    tmp298 = lambda_1s_it1*tmp254
-    tmp299 = tmp233*tmp253
-    tmp300 = lambda_1s_it1*tmp257
-    tmp301 = tmp245*(-lambda_0_it1*tmp228*tmp231/tmp229**(3.0/2.0) + lambda_0_it1*tmp258*tmp280 + tmp259 + tmp281)
-    tmp302 = tmp263*tmp301
-    tmp303 = tmp260*tmp291
-    tmp304 = tmp263*tmp303
-    tmp305 = -1.0/2.0*tmp261*tmp285/(tmp262*tmp262)
-    tmp306 = lambda_0_it1*tmp301
-    tmp307 = lambda_0_it1*tmp303
-    tmp308 = lambda_0_it1*tmp261*tmp296
-    tmp309 = tmp269*tmp295
-    tmp310 = mu_x*tmp269*tmp282
-    tmp311 = tmp264*tmp270
-    tmp312 = lambda_1c_it1*tmp272
-    tmp313 = lambda_1s_it1*tmp270
-    r_0_it1 = tmp256*(lambda_0_it1*tmp248 - lambda_1c_it1*tmp252 + lambda_1s_it1*tmp255 + tmp220 - tmp221*tmp227)
-    r_1_it1 = -tmp271*(lambda_0_it1*tmp266 + lambda_1s_it1*tmp265 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it1 + dC_L_aero_dlambda_1c*lambda_1c_it1 + dC_L_aero_dlambda_1s*lambda_1s_it1) + tmp267*tmp270)
-    r_2_it1 = -tmp271*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it1 + dC_M_aero_dlambda_1c*lambda_1c_it1 + dC_M_aero_dlambda_1s*lambda_1s_it1 - lambda_0_it1*tmp274 + lambda_1c_it1*tmp273 + tmp270*tmp275)
-    r_3_it1 = tmp256*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it1 - lambda_0T_it1*tmp278)
-    J_00_it1 = tmp256*(-dC_T_dlambda_0*tmp279 + dC_T_dlambda_0 + 32.0*(lambda_0_it1*lambda_0_it1*lambda_0_it1)*tmp221/(tmp225*tmp225) - 2.0*lambda_0_it1*tmp221*tmp226 + lambda_0_it1*tmp247*tmp285 + lambda_1s_it1*tmp297*tmp299 + tmp248 + tmp286*tmp292 + tmp286*tmp293 - tmp292*tmp294 + tmp292*tmp298 - tmp293*tmp294 + tmp293*tmp298 - tmp295*tmp297)
-    J_01_it1 = tmp256*(-dC_T_dlambda_1s*tmp279 + dC_T_dlambda_1s + tmp255)
-    J_02_it1 = tmp256*(-dC_T_dlambda_1c*tmp279 + dC_T_dlambda_1c - tmp252)
-    J_10_it1 = -tmp271*(dC_L_aero_dlambda_0*s_Omega + tmp254*tmp306 + tmp254*tmp307 + tmp266 + tmp267*tmp310 + tmp275*(-tmp287 + tmp288 + tmp289) + tmp299*tmp308 + tmp300*tmp302 + tmp300*tmp304 + tmp300*tmp305 + tmp302*tmp309 + tmp304*tmp309 + tmp305*tmp309)
-    J_11_it1 = -tmp271*(dC_L_aero_dlambda_1s*s_Omega + tmp265)
-    J_12_it1 = -tmp271*(dC_L_aero_dlambda_1c*s_Omega + tmp311)
-    J_20_it1 = -tmp271*(dC_M_aero_dlambda_0 - tmp251*tmp306 - tmp251*tmp307 + tmp267*(tmp287 - tmp288 + tmp290) - tmp268*tmp308 - tmp274 + tmp275*tmp310 + tmp302*tmp312 + tmp302*tmp313 + tmp304*tmp312 + tmp304*tmp313 + tmp305*tmp312 + tmp305*tmp313)
-    J_21_it1 = -tmp271*(dC_M_aero_dlambda_1s + tmp311)
-    J_22_it1 = -tmp271*(dC_M_aero_dlambda_1c + tmp273)
-    J_33_it1 = tmp256*(dC_TT_dlambda_0T - 2.0*lambda_0T_it1*tmp276/tmp277 - tmp278)
-    tmp314 = J_11_it1*J_22_it1
-    tmp315 = J_01_it1*J_12_it1
-    tmp316 = J_02_it1*J_21_it1
-    tmp317 = J_12_it1*J_21_it1
-    tmp318 = J_01_it1*J_22_it1
-    tmp319 = J_02_it1*J_11_it1
-    tmp320 = 1.0/((J_00_it1*tmp314 - J_00_it1*tmp317 + J_10_it1*tmp316 - J_10_it1*tmp318 + J_20_it1*tmp315 - J_20_it1*tmp319))
-    tmp321 = J_00_it1*r_2_it1
-    tmp322 = J_20_it1*r_1_it1
-    tmp323 = J_10_it1*r_0_it1
-    lambda_0_it2 = lambda_0_it1 - tmp320*(r_0_it1*tmp314 - r_0_it1*tmp317 + r_1_it1*tmp316 - r_1_it1*tmp318 + r_2_it1*tmp315 - r_2_it1*tmp319)
-    lambda_1s_it2 = lambda_1s_it1 - tmp320*(J_00_it1*J_22_it1*r_1_it1 + J_02_it1*J_10_it1*r_2_it1 - J_02_it1*tmp322 + J_12_it1*J_20_it1*r_0_it1 - J_12_it1*tmp321 - J_22_it1*tmp323)
-    lambda_1c_it2 = lambda_1c_it1 - tmp320*(-J_00_it1*J_21_it1*r_1_it1 - J_01_it1*J_10_it1*r_2_it1 + J_01_it1*tmp322 - J_11_it1*J_20_it1*r_0_it1 + J_11_it1*tmp321 + J_21_it1*tmp323)
-    lambda_0T_it2 = lambda_0T_it1 - r_3_it1/J_33_it1
-    tmp324 = (R_over_h*R_over_h)
-    tmp325 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it2 + dC_T_dlambda_1c*lambda_1c_it2 + dC_T_dlambda_1s*lambda_1s_it2
-    tmp326 = tmp324*tmp325
-    tmp327 = (lambda_0_it2*lambda_0_it2)
-    tmp328 = (mu_x*mu_x)
-    tmp329 = (mu_y*mu_y)
-    tmp330 = 16.0*tmp327 + 16.0*tmp328 + 16.0*tmp329 + 1.0/62500000000000000000000.0
-    tmp331 = 1.0/(tmp330)
-    tmp332 = tmp327*tmp331
-    tmp333 = lambda_0_it2 - mu_z
-    tmp334 = tmp328 + tmp329 + (tmp333*tmp333) + 1.0/1000000000000000000000000.0
-    tmp335 = math.sqrt(tmp334)
-    tmp336 = abs(tmp333)
-    tmp337 = tmp335 + tmp336
-    tmp338 = 1.0/(tmp337*tmp337)
-    tmp339 = tmp328*tmp338
-    tmp340 = tmp329*tmp338
-    tmp341 = tmp339 + tmp340
-    tmp342 = tmp341 - 1.0
-    tmp343 = 4096.0*tmp339
-    tmp344 = (math.pi*math.pi)
-    tmp345 = 225.0*tmp344
-    tmp346 = tmp339*tmp345 - tmp343 + 4096.0
-    tmp347 = 4096.0*tmp340
-    tmp348 = tmp340*tmp345 - tmp347
-    tmp349 = tmp346 + tmp348
-    tmp350 = 1.0/(tmp349)
-    tmp351 = tmp335*tmp350
-    tmp352 = 8192.0*tmp351
-    tmp353 = tmp342*tmp352
-    tmp354 = 960.0*math.pi
-    tmp355 = tmp354/tmp337
-    tmp356 = mu_x*tmp355
-    tmp357 = tmp351*tmp356
-    tmp358 = mu_y*s_Omega
-    tmp359 = tmp355*tmp358
-    tmp360 = tmp351*tmp359
-    tmp361 = (3.0/8.0)*math.pi
-    tmp362 = tmp346 + tmp347
-    tmp363 = 1.0/(tmp335)
-    tmp364 = tmp336*tmp363
-    tmp365 = lambda_0_it2*tmp364 + tmp335
-    tmp366 = tmp350*tmp365
-    tmp367 = tmp341 + 1.0
-    tmp368 = (1.0/2.0)/tmp367
-    tmp369 = tmp366*tmp368
-    tmp370 = tmp362*tmp369
-    tmp371 = tmp359*tmp366
-    tmp372 = lambda_1c_it2*tmp369
-    tmp373 = mu_x*tmp338
-    tmp374 = tmp358*(225.0*tmp344 - 8192.0)
-    tmp375 = tmp373*tmp374
-    tmp376 = (45.0/16.0)*math.pi
-    tmp377 = tmp343 + tmp348 + 4096.0
-    tmp378 = tmp369*tmp377
-    tmp379 = tmp356*tmp366
-    tmp380 = lambda_1s_it2*tmp369
-    tmp381 = lambda_0T_it2 - mu_zT
-    tmp382 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp381*tmp381) + 1.0/1000000000000000000000000.0)
-    tmp383 = 2.0*tmp382
-    tmp384 = tmp324*tmp332
-    tmp385 = (0.0 if tmp333 == 0 else math.copysign(1, tmp333))
-    tmp386 = tmp333*tmp363
-    tmp387 = (-2.0*tmp385 - 2.0*tmp386)/(tmp337*tmp337*tmp337)
-    tmp388 = tmp328*tmp387
-    tmp389 = tmp329*tmp387
-    tmp390 = tmp388 + tmp389
-    tmp391 = 8192.0*lambda_0_it2*tmp342
-    tmp392 = 4096.0*tmp388
-    tmp393 = 4096.0*tmp389
-    tmp394 = tmp345*tmp388
-    tmp395 = tmp345*tmp389
-    tmp396 = (tmp392 + tmp393 - tmp394 - tmp395)/(tmp349*tmp349)
-    tmp397 = tmp335*tmp396
-    tmp398 = tmp350*tmp386
-    tmp399 = lambda_1c_it2*tmp356
-    tmp400 = lambda_1c_it2*tmp373
-    tmp401 = tmp354*(-tmp385 - tmp386)
-    tmp402 = tmp351*tmp401
-    tmp403 = lambda_1s_it2*tmp359
-    tmp404 = tmp338*tmp358
-    tmp405 = lambda_1s_it2*tmp362
-    tmp406 = tmp350*(-lambda_0_it2*tmp333*tmp336/tmp334**(3.0/2.0) + lambda_0_it2*tmp363*tmp385 + tmp364 + tmp386)
-    tmp407 = tmp368*tmp406
-    tmp408 = tmp365*tmp396
-    tmp409 = tmp368*tmp408
-    tmp410 = -1.0/2.0*tmp366*tmp390/(tmp367*tmp367)
-    tmp411 = lambda_0_it2*tmp406
-    tmp412 = lambda_0_it2*tmp408
-    tmp413 = lambda_0_it2*tmp366*tmp401
-    tmp414 = tmp374*tmp400
-    tmp415 = mu_x*tmp374*tmp387
-    tmp416 = tmp369*tmp375
-    tmp417 = lambda_1c_it2*tmp377
-    tmp418 = lambda_1s_it2*tmp375
-    r_0_it2 = tmp361*(lambda_0_it2*tmp353 - lambda_1c_it2*tmp357 + lambda_1s_it2*tmp360 + tmp325 - tmp326*tmp332)
-    r_1_it2 = -tmp376*(lambda_0_it2*tmp371 + lambda_1s_it2*tmp370 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it2 + dC_L_aero_dlambda_1c*lambda_1c_it2 + dC_L_aero_dlambda_1s*lambda_1s_it2) + tmp372*tmp375)
-    r_2_it2 = -tmp376*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it2 + dC_M_aero_dlambda_1c*lambda_1c_it2 + dC_M_aero_dlambda_1s*lambda_1s_it2 - lambda_0_it2*tmp379 + lambda_1c_it2*tmp378 + tmp375*tmp380)
-    r_3_it2 = tmp361*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it2 - lambda_0T_it2*tmp383)
-    J_00_it2 = tmp361*(-dC_T_dlambda_0*tmp384 + dC_T_dlambda_0 + 32.0*(lambda_0_it2*lambda_0_it2*lambda_0_it2)*tmp326/(tmp330*tmp330) - 2.0*lambda_0_it2*tmp326*tmp331 + lambda_0_it2*tmp352*tmp390 + lambda_1s_it2*tmp402*tmp404 + tmp353 + tmp391*tmp397 + tmp391*tmp398 - tmp397*tmp399 + tmp397*tmp403 - tmp398*tmp399 + tmp398*tmp403 - tmp400*tmp402)
-    J_01_it2 = tmp361*(-dC_T_dlambda_1s*tmp384 + dC_T_dlambda_1s + tmp360)
-    J_02_it2 = tmp361*(-dC_T_dlambda_1c*tmp384 + dC_T_dlambda_1c - tmp357)
-    J_10_it2 = -tmp376*(dC_L_aero_dlambda_0*s_Omega + tmp359*tmp411 + tmp359*tmp412 + tmp371 + tmp372*tmp415 + tmp380*(-tmp392 + tmp393 + tmp394) + tmp404*tmp413 + tmp405*tmp407 + tmp405*tmp409 + tmp405*tmp410 + tmp407*tmp414 + tmp409*tmp414 + tmp410*tmp414)
-    J_11_it2 = -tmp376*(dC_L_aero_dlambda_1s*s_Omega + tmp370)
-    J_12_it2 = -tmp376*(dC_L_aero_dlambda_1c*s_Omega + tmp416)
-    J_20_it2 = -tmp376*(dC_M_aero_dlambda_0 - tmp356*tmp411 - tmp356*tmp412 + tmp372*(tmp392 - tmp393 + tmp395) - tmp373*tmp413 - tmp379 + tmp380*tmp415 + tmp407*tmp417 + tmp407*tmp418 + tmp409*tmp417 + tmp409*tmp418 + tmp410*tmp417 + tmp410*tmp418)
-    J_21_it2 = -tmp376*(dC_M_aero_dlambda_1s + tmp416)
-    J_22_it2 = -tmp376*(dC_M_aero_dlambda_1c + tmp378)
-    J_33_it2 = tmp361*(dC_TT_dlambda_0T - 2.0*lambda_0T_it2*tmp381/tmp382 - tmp383)
-    tmp419 = J_11_it2*J_22_it2
-    tmp420 = J_01_it2*J_12_it2
-    tmp421 = J_02_it2*J_21_it2
-    tmp422 = J_12_it2*J_21_it2
-    tmp423 = J_01_it2*J_22_it2
-    tmp424 = J_02_it2*J_11_it2
-    tmp425 = 1.0/((J_00_it2*tmp419 - J_00_it2*tmp422 + J_10_it2*tmp421 - J_10_it2*tmp423 + J_20_it2*tmp420 - J_20_it2*tmp424))
-    tmp426 = J_00_it2*r_2_it2
-    tmp427 = J_20_it2*r_1_it2
-    tmp428 = J_10_it2*r_0_it2
-    lambda_0_it3 = lambda_0_it2 - tmp425*(r_0_it2*tmp419 - r_0_it2*tmp422 + r_1_it2*tmp421 - r_1_it2*tmp423 + r_2_it2*tmp420 - r_2_it2*tmp424)
-    lambda_1s_it3 = lambda_1s_it2 - tmp425*(J_00_it2*J_22_it2*r_1_it2 + J_02_it2*J_10_it2*r_2_it2 - J_02_it2*tmp427 + J_12_it2*J_20_it2*r_0_it2 - J_12_it2*tmp426 - J_22_it2*tmp428)
-    lambda_1c_it3 = lambda_1c_it2 - tmp425*(-J_00_it2*J_21_it2*r_1_it2 - J_01_it2*J_10_it2*r_2_it2 + J_01_it2*tmp427 - J_11_it2*J_20_it2*r_0_it2 + J_11_it2*tmp426 + J_21_it2*tmp428)
-    lambda_0T_it3 = lambda_0T_it2 - r_3_it2/J_33_it2
-    tmp429 = (R_over_h*R_over_h)
-    tmp430 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it3 + dC_T_dlambda_1c*lambda_1c_it3 + dC_T_dlambda_1s*lambda_1s_it3
-    tmp431 = tmp429*tmp430
-    tmp432 = (lambda_0_it3*lambda_0_it3)
-    tmp433 = (mu_x*mu_x)
-    tmp434 = (mu_y*mu_y)
-    tmp435 = 16.0*tmp432 + 16.0*tmp433 + 16.0*tmp434 + 1.0/62500000000000000000000.0
-    tmp436 = 1.0/(tmp435)
-    tmp437 = tmp432*tmp436
-    tmp438 = lambda_0_it3 - mu_z
-    tmp439 = tmp433 + tmp434 + (tmp438*tmp438) + 1.0/1000000000000000000000000.0
-    tmp440 = math.sqrt(tmp439)
-    tmp441 = abs(tmp438)
-    tmp442 = tmp440 + tmp441
-    tmp443 = 1.0/(tmp442*tmp442)
-    tmp444 = tmp433*tmp443
-    tmp445 = tmp434*tmp443
-    tmp446 = tmp444 + tmp445
-    tmp447 = tmp446 - 1.0
-    tmp448 = 4096.0*tmp444
-    tmp449 = (math.pi*math.pi)
-    tmp450 = 225.0*tmp449
-    tmp451 = tmp444*tmp450 - tmp448 + 4096.0
-    tmp452 = 4096.0*tmp445
-    tmp453 = tmp445*tmp450 - tmp452
-    tmp454 = tmp451 + tmp453
-    tmp455 = 1.0/(tmp454)
-    tmp456 = tmp440*tmp455
-    tmp457 = 8192.0*tmp456
-    tmp458 = tmp447*tmp457
-    tmp459 = 960.0*math.pi
-    tmp460 = tmp459/tmp442
-    tmp461 = mu_x*tmp460
-    tmp462 = tmp456*tmp461
-    tmp463 = mu_y*s_Omega
-    tmp464 = tmp460*tmp463
-    tmp465 = tmp456*tmp464
-    tmp466 = (3.0/8.0)*math.pi
-    tmp467 = tmp451 + tmp452
-    tmp468 = 1.0/(tmp440)
-    tmp469 = tmp441*tmp468
-    tmp470 = lambda_0_it3*tmp469 + tmp440
-    tmp471 = tmp455*tmp470
-    tmp472 = tmp446 + 1.0
-    tmp473 = (1.0/2.0)/tmp472
-    tmp474 = tmp471*tmp473
-    tmp475 = tmp467*tmp474
-    tmp476 = tmp464*tmp471
-    tmp477 = lambda_1c_it3*tmp474
-    tmp478 = mu_x*tmp443
-    tmp479 = tmp463*(225.0*tmp449 - 8192.0)
-    tmp480 = tmp478*tmp479
-    tmp481 = (45.0/16.0)*math.pi
-    tmp482 = tmp448 + tmp453 + 4096.0
-    tmp483 = tmp474*tmp482
-    tmp484 = tmp461*tmp471
-    tmp485 = lambda_1s_it3*tmp474
-    tmp486 = lambda_0T_it3 - mu_zT
-    tmp487 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp486*tmp486) + 1.0/1000000000000000000000000.0)
-    tmp488 = 2.0*tmp487
-    tmp489 = tmp429*tmp437
-    tmp490 = (0.0 if tmp438 == 0 else math.copysign(1, tmp438))
-    tmp491 = tmp438*tmp468
-    tmp492 = (-2.0*tmp490 - 2.0*tmp491)/(tmp442*tmp442*tmp442)
-    tmp493 = tmp433*tmp492
-    tmp494 = tmp434*tmp492
-    tmp495 = tmp493 + tmp494
-    tmp496 = 8192.0*lambda_0_it3*tmp447
-    tmp497 = 4096.0*tmp493
-    tmp498 = 4096.0*tmp494
-    tmp499 = tmp450*tmp493
-    tmp500 = tmp450*tmp494
-    tmp501 = (tmp497 + tmp498 - tmp499 - tmp500)/(tmp454*tmp454)
-    tmp502 = tmp440*tmp501
-    tmp503 = tmp455*tmp491
-    tmp504 = lambda_1c_it3*tmp461
-    tmp505 = lambda_1c_it3*tmp478
-    tmp506 = tmp459*(-tmp490 - tmp491)
-    tmp507 = tmp456*tmp506
-    tmp508 = lambda_1s_it3*tmp464
-    tmp509 = tmp443*tmp463
-    tmp510 = lambda_1s_it3*tmp467
-    tmp511 = tmp455*(-lambda_0_it3*tmp438*tmp441/tmp439**(3.0/2.0) + lambda_0_it3*tmp468*tmp490 + tmp469 + tmp491)
-    tmp512 = tmp473*tmp511
-    tmp513 = tmp470*tmp501
-    tmp514 = tmp473*tmp513
-    tmp515 = -1.0/2.0*tmp471*tmp495/(tmp472*tmp472)
-    tmp516 = lambda_0_it3*tmp511
-    tmp517 = lambda_0_it3*tmp513
-    tmp518 = lambda_0_it3*tmp471*tmp506
-    tmp519 = tmp479*tmp505
-    tmp520 = mu_x*tmp479*tmp492
-    tmp521 = tmp474*tmp480
-    tmp522 = lambda_1c_it3*tmp482
-    tmp523 = lambda_1s_it3*tmp480
-    r_0_it3 = tmp466*(lambda_0_it3*tmp458 - lambda_1c_it3*tmp462 + lambda_1s_it3*tmp465 + tmp430 - tmp431*tmp437)
-    r_1_it3 = -tmp481*(lambda_0_it3*tmp476 + lambda_1s_it3*tmp475 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it3 + dC_L_aero_dlambda_1c*lambda_1c_it3 + dC_L_aero_dlambda_1s*lambda_1s_it3) + tmp477*tmp480)
-    r_2_it3 = -tmp481*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it3 + dC_M_aero_dlambda_1c*lambda_1c_it3 + dC_M_aero_dlambda_1s*lambda_1s_it3 - lambda_0_it3*tmp484 + lambda_1c_it3*tmp483 + tmp480*tmp485)
-    r_3_it3 = tmp466*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it3 - lambda_0T_it3*tmp488)
-    J_00_it3 = tmp466*(-dC_T_dlambda_0*tmp489 + dC_T_dlambda_0 + 32.0*(lambda_0_it3*lambda_0_it3*lambda_0_it3)*tmp431/(tmp435*tmp435) - 2.0*lambda_0_it3*tmp431*tmp436 + lambda_0_it3*tmp457*tmp495 + lambda_1s_it3*tmp507*tmp509 + tmp458 + tmp496*tmp502 + tmp496*tmp503 - tmp502*tmp504 + tmp502*tmp508 - tmp503*tmp504 + tmp503*tmp508 - tmp505*tmp507)
-    J_01_it3 = tmp466*(-dC_T_dlambda_1s*tmp489 + dC_T_dlambda_1s + tmp465)
-    J_02_it3 = tmp466*(-dC_T_dlambda_1c*tmp489 + dC_T_dlambda_1c - tmp462)
-    J_10_it3 = -tmp481*(dC_L_aero_dlambda_0*s_Omega + tmp464*tmp516 + tmp464*tmp517 + tmp476 + tmp477*tmp520 + tmp485*(-tmp497 + tmp498 + tmp499) + tmp509*tmp518 + tmp510*tmp512 + tmp510*tmp514 + tmp510*tmp515 + tmp512*tmp519 + tmp514*tmp519 + tmp515*tmp519)
-    J_11_it3 = -tmp481*(dC_L_aero_dlambda_1s*s_Omega + tmp475)
-    J_12_it3 = -tmp481*(dC_L_aero_dlambda_1c*s_Omega + tmp521)
-    J_20_it3 = -tmp481*(dC_M_aero_dlambda_0 - tmp461*tmp516 - tmp461*tmp517 + tmp477*(tmp497 - tmp498 + tmp500) - tmp478*tmp518 - tmp484 + tmp485*tmp520 + tmp512*tmp522 + tmp512*tmp523 + tmp514*tmp522 + tmp514*tmp523 + tmp515*tmp522 + tmp515*tmp523)
-    J_21_it3 = -tmp481*(dC_M_aero_dlambda_1s + tmp521)
-    J_22_it3 = -tmp481*(dC_M_aero_dlambda_1c + tmp483)
-    J_33_it3 = tmp466*(dC_TT_dlambda_0T - 2.0*lambda_0T_it3*tmp486/tmp487 - tmp488)
-    tmp524 = J_11_it3*J_22_it3
-    tmp525 = J_01_it3*J_12_it3
-    tmp526 = J_02_it3*J_21_it3
-    tmp527 = J_12_it3*J_21_it3
-    tmp528 = J_01_it3*J_22_it3
-    tmp529 = J_02_it3*J_11_it3
-    tmp530 = 1.0/((J_00_it3*tmp524 - J_00_it3*tmp527 + J_10_it3*tmp526 - J_10_it3*tmp528 + J_20_it3*tmp525 - J_20_it3*tmp529))
-    tmp531 = J_00_it3*r_2_it3
-    tmp532 = J_20_it3*r_1_it3
-    tmp533 = J_10_it3*r_0_it3
-    lambda_0_it4 = lambda_0_it3 - tmp530*(r_0_it3*tmp524 - r_0_it3*tmp527 + r_1_it3*tmp526 - r_1_it3*tmp528 + r_2_it3*tmp525 - r_2_it3*tmp529)
-    lambda_1s_it4 = lambda_1s_it3 - tmp530*(J_00_it3*J_22_it3*r_1_it3 + J_02_it3*J_10_it3*r_2_it3 - J_02_it3*tmp532 + J_12_it3*J_20_it3*r_0_it3 - J_12_it3*tmp531 - J_22_it3*tmp533)
-    lambda_1c_it4 = lambda_1c_it3 - tmp530*(-J_00_it3*J_21_it3*r_1_it3 - J_01_it3*J_10_it3*r_2_it3 + J_01_it3*tmp532 - J_11_it3*J_20_it3*r_0_it3 + J_11_it3*tmp531 + J_21_it3*tmp533)
-    lambda_0T_it4 = lambda_0T_it3 - r_3_it3/J_33_it3
-    tmp534 = (R_over_h*R_over_h)
-    tmp535 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it4 + dC_T_dlambda_1c*lambda_1c_it4 + dC_T_dlambda_1s*lambda_1s_it4
-    tmp536 = tmp534*tmp535
-    tmp537 = (lambda_0_it4*lambda_0_it4)
-    tmp538 = (mu_x*mu_x)
-    tmp539 = (mu_y*mu_y)
-    tmp540 = 16.0*tmp537 + 16.0*tmp538 + 16.0*tmp539 + 1.0/62500000000000000000000.0
-    tmp541 = 1.0/(tmp540)
-    tmp542 = tmp537*tmp541
-    tmp543 = lambda_0_it4 - mu_z
-    tmp544 = tmp538 + tmp539 + (tmp543*tmp543) + 1.0/1000000000000000000000000.0
-    tmp545 = math.sqrt(tmp544)
-    tmp546 = abs(tmp543)
-    tmp547 = tmp545 + tmp546
-    tmp548 = 1.0/(tmp547*tmp547)
-    tmp549 = tmp538*tmp548
-    tmp550 = tmp539*tmp548
-    tmp551 = tmp549 + tmp550
-    tmp552 = tmp551 - 1.0
-    tmp553 = 4096.0*tmp549
-    tmp554 = (math.pi*math.pi)
-    tmp555 = 225.0*tmp554
-    tmp556 = tmp549*tmp555 - tmp553 + 4096.0
-    tmp557 = 4096.0*tmp550
-    tmp558 = tmp550*tmp555 - tmp557
-    tmp559 = tmp556 + tmp558
-    tmp560 = 1.0/(tmp559)
-    tmp561 = tmp545*tmp560
-    tmp562 = 8192.0*tmp561
-    tmp563 = tmp552*tmp562
-    tmp564 = 960.0*math.pi
-    tmp565 = tmp564/tmp547
-    tmp566 = mu_x*tmp565
-    tmp567 = tmp561*tmp566
-    tmp568 = mu_y*s_Omega
-    tmp569 = tmp565*tmp568
-    tmp570 = tmp561*tmp569
-    tmp571 = (3.0/8.0)*math.pi
-    tmp572 = tmp556 + tmp557
-    tmp573 = 1.0/(tmp545)
-    tmp574 = tmp546*tmp573
-    tmp575 = lambda_0_it4*tmp574 + tmp545
-    tmp576 = tmp560*tmp575
-    tmp577 = tmp551 + 1.0
-    tmp578 = (1.0/2.0)/tmp577
-    tmp579 = tmp576*tmp578
-    tmp580 = tmp572*tmp579
-    tmp581 = tmp569*tmp576
-    tmp582 = lambda_1c_it4*tmp579
-    tmp583 = mu_x*tmp548
-    tmp584 = tmp568*(225.0*tmp554 - 8192.0)
-    tmp585 = tmp583*tmp584
-    tmp586 = (45.0/16.0)*math.pi
-    tmp587 = tmp553 + tmp558 + 4096.0
-    tmp588 = tmp579*tmp587
-    tmp589 = tmp566*tmp576
-    tmp590 = lambda_1s_it4*tmp579
-    tmp591 = lambda_0T_it4 - mu_zT
-    tmp592 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp591*tmp591) + 1.0/1000000000000000000000000.0)
-    tmp593 = 2.0*tmp592
-    tmp594 = tmp534*tmp542
-    tmp595 = (0.0 if tmp543 == 0 else math.copysign(1, tmp543))
-    tmp596 = tmp543*tmp573
-    tmp597 = (-2.0*tmp595 - 2.0*tmp596)/(tmp547*tmp547*tmp547)
-    tmp598 = tmp538*tmp597
-    tmp599 = tmp539*tmp597
-    tmp600 = tmp598 + tmp599
-    tmp601 = 8192.0*lambda_0_it4*tmp552
-    tmp602 = 4096.0*tmp598
-    tmp603 = 4096.0*tmp599
-    tmp604 = tmp555*tmp598
-    tmp605 = tmp555*tmp599
-    tmp606 = (tmp602 + tmp603 - tmp604 - tmp605)/(tmp559*tmp559)
-    tmp607 = tmp545*tmp606
-    tmp608 = tmp560*tmp596
-    tmp609 = lambda_1c_it4*tmp566
-    tmp610 = lambda_1c_it4*tmp583
-    tmp611 = tmp564*(-tmp595 - tmp596)
-    tmp612 = tmp561*tmp611
-    tmp613 = lambda_1s_it4*tmp569
-    tmp614 = tmp548*tmp568
-    tmp615 = lambda_1s_it4*tmp572
-    tmp616 = tmp560*(-lambda_0_it4*tmp543*tmp546/tmp544**(3.0/2.0) + lambda_0_it4*tmp573*tmp595 + tmp574 + tmp596)
-    tmp617 = tmp578*tmp616
-    tmp618 = tmp575*tmp606
-    tmp619 = tmp578*tmp618
-    tmp620 = -1.0/2.0*tmp576*tmp600/(tmp577*tmp577)
-    tmp621 = lambda_0_it4*tmp616
-    tmp622 = lambda_0_it4*tmp618
-    tmp623 = lambda_0_it4*tmp576*tmp611
-    tmp624 = tmp584*tmp610
-    tmp625 = mu_x*tmp584*tmp597
-    tmp626 = tmp579*tmp585
-    tmp627 = lambda_1c_it4*tmp587
-    tmp628 = lambda_1s_it4*tmp585
-    r_0_it4 = tmp571*(lambda_0_it4*tmp563 - lambda_1c_it4*tmp567 + lambda_1s_it4*tmp570 + tmp535 - tmp536*tmp542)
-    r_1_it4 = -tmp586*(lambda_0_it4*tmp581 + lambda_1s_it4*tmp580 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it4 + dC_L_aero_dlambda_1c*lambda_1c_it4 + dC_L_aero_dlambda_1s*lambda_1s_it4) + tmp582*tmp585)
-    r_2_it4 = -tmp586*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it4 + dC_M_aero_dlambda_1c*lambda_1c_it4 + dC_M_aero_dlambda_1s*lambda_1s_it4 - lambda_0_it4*tmp589 + lambda_1c_it4*tmp588 + tmp585*tmp590)
-    r_3_it4 = tmp571*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it4 - lambda_0T_it4*tmp593)
-    J_00_it4 = tmp571*(-dC_T_dlambda_0*tmp594 + dC_T_dlambda_0 + 32.0*(lambda_0_it4*lambda_0_it4*lambda_0_it4)*tmp536/(tmp540*tmp540) - 2.0*lambda_0_it4*tmp536*tmp541 + lambda_0_it4*tmp562*tmp600 + lambda_1s_it4*tmp612*tmp614 + tmp563 + tmp601*tmp607 + tmp601*tmp608 - tmp607*tmp609 + tmp607*tmp613 - tmp608*tmp609 + tmp608*tmp613 - tmp610*tmp612)
-    J_01_it4 = tmp571*(-dC_T_dlambda_1s*tmp594 + dC_T_dlambda_1s + tmp570)
-    J_02_it4 = tmp571*(-dC_T_dlambda_1c*tmp594 + dC_T_dlambda_1c - tmp567)
-    J_10_it4 = -tmp586*(dC_L_aero_dlambda_0*s_Omega + tmp569*tmp621 + tmp569*tmp622 + tmp581 + tmp582*tmp625 + tmp590*(-tmp602 + tmp603 + tmp604) + tmp614*tmp623 + tmp615*tmp617 + tmp615*tmp619 + tmp615*tmp620 + tmp617*tmp624 + tmp619*tmp624 + tmp620*tmp624)
-    J_11_it4 = -tmp586*(dC_L_aero_dlambda_1s*s_Omega + tmp580)
-    J_12_it4 = -tmp586*(dC_L_aero_dlambda_1c*s_Omega + tmp626)
-    J_20_it4 = -tmp586*(dC_M_aero_dlambda_0 - tmp566*tmp621 - tmp566*tmp622 + tmp582*(tmp602 - tmp603 + tmp605) - tmp583*tmp623 - tmp589 + tmp590*tmp625 + tmp617*tmp627 + tmp617*tmp628 + tmp619*tmp627 + tmp619*tmp628 + tmp620*tmp627 + tmp620*tmp628)
-    J_21_it4 = -tmp586*(dC_M_aero_dlambda_1s + tmp626)
-    J_22_it4 = -tmp586*(dC_M_aero_dlambda_1c + tmp588)
-    J_33_it4 = tmp571*(dC_TT_dlambda_0T - 2.0*lambda_0T_it4*tmp591/tmp592 - tmp593)
-    tmp629 = J_11_it4*J_22_it4
-    tmp630 = J_01_it4*J_12_it4
-    tmp631 = J_02_it4*J_21_it4
-    tmp632 = J_12_it4*J_21_it4
-    tmp633 = J_01_it4*J_22_it4
-    tmp634 = J_02_it4*J_11_it4
-    tmp635 = 1.0/((J_00_it4*tmp629 - J_00_it4*tmp632 + J_10_it4*tmp631 - J_10_it4*tmp633 + J_20_it4*tmp630 - J_20_it4*tmp634))
-    tmp636 = J_00_it4*r_2_it4
-    tmp637 = J_20_it4*r_1_it4
-    tmp638 = J_10_it4*r_0_it4
-    lambda_0_it5 = lambda_0_it4 - tmp635*(r_0_it4*tmp629 - r_0_it4*tmp632 + r_1_it4*tmp631 - r_1_it4*tmp633 + r_2_it4*tmp630 - r_2_it4*tmp634)
-    lambda_1s_it5 = lambda_1s_it4 - tmp635*(J_00_it4*J_22_it4*r_1_it4 + J_02_it4*J_10_it4*r_2_it4 - J_02_it4*tmp637 + J_12_it4*J_20_it4*r_0_it4 - J_12_it4*tmp636 - J_22_it4*tmp638)
-    lambda_1c_it5 = lambda_1c_it4 - tmp635*(-J_00_it4*J_21_it4*r_1_it4 - J_01_it4*J_10_it4*r_2_it4 + J_01_it4*tmp637 - J_11_it4*J_20_it4*r_0_it4 + J_11_it4*tmp636 + J_21_it4*tmp638)
-    lambda_0T_it5 = lambda_0T_it4 - r_3_it4/J_33_it4
-    tmp639 = (R_over_h*R_over_h)
-    tmp640 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it5 + dC_T_dlambda_1c*lambda_1c_it5 + dC_T_dlambda_1s*lambda_1s_it5
-    tmp641 = tmp639*tmp640
-    tmp642 = (lambda_0_it5*lambda_0_it5)
-    tmp643 = (mu_x*mu_x)
-    tmp644 = (mu_y*mu_y)
-    tmp645 = 16.0*tmp642 + 16.0*tmp643 + 16.0*tmp644 + 1.0/62500000000000000000000.0
-    tmp646 = 1.0/(tmp645)
-    tmp647 = tmp642*tmp646
-    tmp648 = lambda_0_it5 - mu_z
-    tmp649 = tmp643 + tmp644 + (tmp648*tmp648) + 1.0/1000000000000000000000000.0
-    tmp650 = math.sqrt(tmp649)
-    tmp651 = abs(tmp648)
-    tmp652 = tmp650 + tmp651
-    tmp653 = 1.0/(tmp652*tmp652)
-    tmp654 = tmp643*tmp653
-    tmp655 = tmp644*tmp653
-    tmp656 = tmp654 + tmp655
-    tmp657 = tmp656 - 1.0
-    tmp658 = 4096.0*tmp654
-    tmp659 = (math.pi*math.pi)
-    tmp660 = 225.0*tmp659
-    tmp661 = tmp654*tmp660 - tmp658 + 4096.0
-    tmp662 = 4096.0*tmp655
-    tmp663 = tmp655*tmp660 - tmp662
-    tmp664 = tmp661 + tmp663
-    tmp665 = 1.0/(tmp664)
-    tmp666 = tmp650*tmp665
-    tmp667 = 8192.0*tmp666
-    tmp668 = tmp657*tmp667
-    tmp669 = 960.0*math.pi
-    tmp670 = tmp669/tmp652
-    tmp671 = mu_x*tmp670
-    tmp672 = tmp666*tmp671
-    tmp673 = mu_y*s_Omega
-    tmp674 = tmp670*tmp673
-    tmp675 = tmp666*tmp674
-    tmp676 = (3.0/8.0)*math.pi
-    tmp677 = tmp661 + tmp662
-    tmp678 = 1.0/(tmp650)
-    tmp679 = tmp651*tmp678
-    tmp680 = lambda_0_it5*tmp679 + tmp650
-    tmp681 = tmp665*tmp680
-    tmp682 = tmp656 + 1.0
-    tmp683 = (1.0/2.0)/tmp682
-    tmp684 = tmp681*tmp683
-    tmp685 = tmp677*tmp684
-    tmp686 = tmp674*tmp681
-    tmp687 = lambda_1c_it5*tmp684
-    tmp688 = mu_x*tmp653
-    tmp689 = tmp673*(225.0*tmp659 - 8192.0)
-    tmp690 = tmp688*tmp689
-    tmp691 = (45.0/16.0)*math.pi
-    tmp692 = tmp658 + tmp663 + 4096.0
-    tmp693 = tmp684*tmp692
-    tmp694 = tmp671*tmp681
-    tmp695 = lambda_1s_it5*tmp684
-    tmp696 = lambda_0T_it5 - mu_zT
-    tmp697 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp696*tmp696) + 1.0/1000000000000000000000000.0)
-    tmp698 = 2.0*tmp697
-    tmp699 = tmp639*tmp647
-    tmp700 = (0.0 if tmp648 == 0 else math.copysign(1, tmp648))
-    tmp701 = tmp648*tmp678
-    tmp702 = (-2.0*tmp700 - 2.0*tmp701)/(tmp652*tmp652*tmp652)
-    tmp703 = tmp643*tmp702
-    tmp704 = tmp644*tmp702
-    tmp705 = tmp703 + tmp704
-    tmp706 = 8192.0*lambda_0_it5*tmp657
-    tmp707 = 4096.0*tmp703
-    tmp708 = 4096.0*tmp704
-    tmp709 = tmp660*tmp703
-    tmp710 = tmp660*tmp704
-    tmp711 = (tmp707 + tmp708 - tmp709 - tmp710)/(tmp664*tmp664)
-    tmp712 = tmp650*tmp711
-    tmp713 = tmp665*tmp701
-    tmp714 = lambda_1c_it5*tmp671
-    tmp715 = lambda_1c_it5*tmp688
-    tmp716 = tmp669*(-tmp700 - tmp701)
-    tmp717 = tmp666*tmp716
-    tmp718 = lambda_1s_it5*tmp674
-    tmp719 = tmp653*tmp673
-    tmp720 = lambda_1s_it5*tmp677
-    tmp721 = tmp665*(-lambda_0_it5*tmp648*tmp651/tmp649**(3.0/2.0) + lambda_0_it5*tmp678*tmp700 + tmp679 + tmp701)
-    tmp722 = tmp683*tmp721
-    tmp723 = tmp680*tmp711
-    tmp724 = tmp683*tmp723
-    tmp725 = -1.0/2.0*tmp681*tmp705/(tmp682*tmp682)
-    tmp726 = lambda_0_it5*tmp721
-    tmp727 = lambda_0_it5*tmp723
-    tmp728 = lambda_0_it5*tmp681*tmp716
-    tmp729 = tmp689*tmp715
-    tmp730 = mu_x*tmp689*tmp702
-    tmp731 = tmp684*tmp690
-    tmp732 = lambda_1c_it5*tmp692
-    tmp733 = lambda_1s_it5*tmp690
-    r_0_it5 = tmp676*(lambda_0_it5*tmp668 - lambda_1c_it5*tmp672 + lambda_1s_it5*tmp675 + tmp640 - tmp641*tmp647)
-    r_1_it5 = -tmp691*(lambda_0_it5*tmp686 + lambda_1s_it5*tmp685 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it5 + dC_L_aero_dlambda_1c*lambda_1c_it5 + dC_L_aero_dlambda_1s*lambda_1s_it5) + tmp687*tmp690)
-    r_2_it5 = -tmp691*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it5 + dC_M_aero_dlambda_1c*lambda_1c_it5 + dC_M_aero_dlambda_1s*lambda_1s_it5 - lambda_0_it5*tmp694 + lambda_1c_it5*tmp693 + tmp690*tmp695)
-    r_3_it5 = tmp676*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it5 - lambda_0T_it5*tmp698)
-    J_00_it5 = tmp676*(-dC_T_dlambda_0*tmp699 + dC_T_dlambda_0 + 32.0*(lambda_0_it5*lambda_0_it5*lambda_0_it5)*tmp641/(tmp645*tmp645) - 2.0*lambda_0_it5*tmp641*tmp646 + lambda_0_it5*tmp667*tmp705 + lambda_1s_it5*tmp717*tmp719 + tmp668 + tmp706*tmp712 + tmp706*tmp713 - tmp712*tmp714 + tmp712*tmp718 - tmp713*tmp714 + tmp713*tmp718 - tmp715*tmp717)
-    J_01_it5 = tmp676*(-dC_T_dlambda_1s*tmp699 + dC_T_dlambda_1s + tmp675)
-    J_02_it5 = tmp676*(-dC_T_dlambda_1c*tmp699 + dC_T_dlambda_1c - tmp672)
-    J_10_it5 = -tmp691*(dC_L_aero_dlambda_0*s_Omega + tmp674*tmp726 + tmp674*tmp727 + tmp686 + tmp687*tmp730 + tmp695*(-tmp707 + tmp708 + tmp709) + tmp719*tmp728 + tmp720*tmp722 + tmp720*tmp724 + tmp720*tmp725 + tmp722*tmp729 + tmp724*tmp729 + tmp725*tmp729)
-    J_11_it5 = -tmp691*(dC_L_aero_dlambda_1s*s_Omega + tmp685)
-    J_12_it5 = -tmp691*(dC_L_aero_dlambda_1c*s_Omega + tmp731)
-    J_20_it5 = -tmp691*(dC_M_aero_dlambda_0 - tmp671*tmp726 - tmp671*tmp727 + tmp687*(tmp707 - tmp708 + tmp710) - tmp688*tmp728 - tmp694 + tmp695*tmp730 + tmp722*tmp732 + tmp722*tmp733 + tmp724*tmp732 + tmp724*tmp733 + tmp725*tmp732 + tmp725*tmp733)
-    J_21_it5 = -tmp691*(dC_M_aero_dlambda_1s + tmp731)
-    J_22_it5 = -tmp691*(dC_M_aero_dlambda_1c + tmp693)
-    J_33_it5 = tmp676*(dC_TT_dlambda_0T - 2.0*lambda_0T_it5*tmp696/tmp697 - tmp698)
-    tmp734 = J_11_it5*J_22_it5
-    tmp735 = J_01_it5*J_12_it5
-    tmp736 = J_02_it5*J_21_it5
-    tmp737 = J_12_it5*J_21_it5
-    tmp738 = J_01_it5*J_22_it5
-    tmp739 = J_02_it5*J_11_it5
-    tmp740 = 1.0/((J_00_it5*tmp734 - J_00_it5*tmp737 + J_10_it5*tmp736 - J_10_it5*tmp738 + J_20_it5*tmp735 - J_20_it5*tmp739))
-    tmp741 = J_00_it5*r_2_it5
-    tmp742 = J_20_it5*r_1_it5
-    tmp743 = J_10_it5*r_0_it5
-    lambda_0_it6 = lambda_0_it5 - tmp740*(r_0_it5*tmp734 - r_0_it5*tmp737 + r_1_it5*tmp736 - r_1_it5*tmp738 + r_2_it5*tmp735 - r_2_it5*tmp739)
-    lambda_1s_it6 = lambda_1s_it5 - tmp740*(J_00_it5*J_22_it5*r_1_it5 + J_02_it5*J_10_it5*r_2_it5 - J_02_it5*tmp742 + J_12_it5*J_20_it5*r_0_it5 - J_12_it5*tmp741 - J_22_it5*tmp743)
-    lambda_1c_it6 = lambda_1c_it5 - tmp740*(-J_00_it5*J_21_it5*r_1_it5 - J_01_it5*J_10_it5*r_2_it5 + J_01_it5*tmp742 - J_11_it5*J_20_it5*r_0_it5 + J_11_it5*tmp741 + J_21_it5*tmp743)
-    lambda_0T_it6 = lambda_0T_it5 - r_3_it5/J_33_it5
-    tmp744 = (R_over_h*R_over_h)
-    tmp745 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it6 + dC_T_dlambda_1c*lambda_1c_it6 + dC_T_dlambda_1s*lambda_1s_it6
-    tmp746 = tmp744*tmp745
-    tmp747 = (lambda_0_it6*lambda_0_it6)
-    tmp748 = (mu_x*mu_x)
-    tmp749 = (mu_y*mu_y)
-    tmp750 = 16.0*tmp747 + 16.0*tmp748 + 16.0*tmp749 + 1.0/62500000000000000000000.0
-    tmp751 = 1.0/(tmp750)
-    tmp752 = tmp747*tmp751
-    tmp753 = lambda_0_it6 - mu_z
-    tmp754 = tmp748 + tmp749 + (tmp753*tmp753) + 1.0/1000000000000000000000000.0
-    tmp755 = math.sqrt(tmp754)
-    tmp756 = abs(tmp753)
-    tmp757 = tmp755 + tmp756
-    tmp758 = 1.0/(tmp757*tmp757)
-    tmp759 = tmp748*tmp758
-    tmp760 = tmp749*tmp758
-    tmp761 = tmp759 + tmp760
-    tmp762 = tmp761 - 1.0
-    tmp763 = 4096.0*tmp759
-    tmp764 = (math.pi*math.pi)
-    tmp765 = 225.0*tmp764
-    tmp766 = tmp759*tmp765 - tmp763 + 4096.0
-    tmp767 = 4096.0*tmp760
-    tmp768 = tmp760*tmp765 - tmp767
-    tmp769 = tmp766 + tmp768
-    tmp770 = 1.0/(tmp769)
-    tmp771 = tmp755*tmp770
-    tmp772 = 8192.0*tmp771
-    tmp773 = tmp762*tmp772
-    tmp774 = 960.0*math.pi
-    tmp775 = tmp774/tmp757
-    tmp776 = mu_x*tmp775
-    tmp777 = tmp771*tmp776
-    tmp778 = mu_y*s_Omega
-    tmp779 = tmp775*tmp778
-    tmp780 = tmp771*tmp779
-    tmp781 = (3.0/8.0)*math.pi
-    tmp782 = tmp766 + tmp767
-    tmp783 = 1.0/(tmp755)
-    tmp784 = tmp756*tmp783
-    tmp785 = lambda_0_it6*tmp784 + tmp755
-    tmp786 = tmp770*tmp785
-    tmp787 = tmp761 + 1.0
-    tmp788 = (1.0/2.0)/tmp787
-    tmp789 = tmp786*tmp788
-    tmp790 = tmp782*tmp789
-    tmp791 = tmp779*tmp786
-    tmp792 = lambda_1c_it6*tmp789
-    tmp793 = mu_x*tmp758
-    tmp794 = tmp778*(225.0*tmp764 - 8192.0)
-    tmp795 = tmp793*tmp794
-    tmp796 = (45.0/16.0)*math.pi
-    tmp797 = tmp763 + tmp768 + 4096.0
-    tmp798 = tmp789*tmp797
-    tmp799 = tmp776*tmp786
-    tmp800 = lambda_1s_it6*tmp789
-    tmp801 = lambda_0T_it6 - mu_zT
-    tmp802 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp801*tmp801) + 1.0/1000000000000000000000000.0)
-    tmp803 = 2.0*tmp802
-    tmp804 = tmp744*tmp752
-    tmp805 = (0.0 if tmp753 == 0 else math.copysign(1, tmp753))
-    tmp806 = tmp753*tmp783
-    tmp807 = (-2.0*tmp805 - 2.0*tmp806)/(tmp757*tmp757*tmp757)
-    tmp808 = tmp748*tmp807
-    tmp809 = tmp749*tmp807
-    tmp810 = tmp808 + tmp809
-    tmp811 = 8192.0*lambda_0_it6*tmp762
-    tmp812 = 4096.0*tmp808
-    tmp813 = 4096.0*tmp809
-    tmp814 = tmp765*tmp808
-    tmp815 = tmp765*tmp809
-    tmp816 = (tmp812 + tmp813 - tmp814 - tmp815)/(tmp769*tmp769)
-    tmp817 = tmp755*tmp816
-    tmp818 = tmp770*tmp806
-    tmp819 = lambda_1c_it6*tmp776
-    tmp820 = lambda_1c_it6*tmp793
-    tmp821 = tmp774*(-tmp805 - tmp806)
-    tmp822 = tmp771*tmp821
-    tmp823 = lambda_1s_it6*tmp779
-    tmp824 = tmp758*tmp778
-    tmp825 = lambda_1s_it6*tmp782
-    tmp826 = tmp770*(-lambda_0_it6*tmp753*tmp756/tmp754**(3.0/2.0) + lambda_0_it6*tmp783*tmp805 + tmp784 + tmp806)
-    tmp827 = tmp788*tmp826
-    tmp828 = tmp785*tmp816
-    tmp829 = tmp788*tmp828
-    tmp830 = -1.0/2.0*tmp786*tmp810/(tmp787*tmp787)
-    tmp831 = lambda_0_it6*tmp826
-    tmp832 = lambda_0_it6*tmp828
-    tmp833 = lambda_0_it6*tmp786*tmp821
-    tmp834 = tmp794*tmp820
-    tmp835 = mu_x*tmp794*tmp807
-    tmp836 = tmp789*tmp795
-    tmp837 = lambda_1c_it6*tmp797
-    tmp838 = lambda_1s_it6*tmp795
-    r_0_it6 = tmp781*(lambda_0_it6*tmp773 - lambda_1c_it6*tmp777 + lambda_1s_it6*tmp780 + tmp745 - tmp746*tmp752)
-    r_1_it6 = -tmp796*(lambda_0_it6*tmp791 + lambda_1s_it6*tmp790 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it6 + dC_L_aero_dlambda_1c*lambda_1c_it6 + dC_L_aero_dlambda_1s*lambda_1s_it6) + tmp792*tmp795)
-    r_2_it6 = -tmp796*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it6 + dC_M_aero_dlambda_1c*lambda_1c_it6 + dC_M_aero_dlambda_1s*lambda_1s_it6 - lambda_0_it6*tmp799 + lambda_1c_it6*tmp798 + tmp795*tmp800)
-    r_3_it6 = tmp781*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it6 - lambda_0T_it6*tmp803)
-    J_00_it6 = tmp781*(-dC_T_dlambda_0*tmp804 + dC_T_dlambda_0 + 32.0*(lambda_0_it6*lambda_0_it6*lambda_0_it6)*tmp746/(tmp750*tmp750) - 2.0*lambda_0_it6*tmp746*tmp751 + lambda_0_it6*tmp772*tmp810 + lambda_1s_it6*tmp822*tmp824 + tmp773 + tmp811*tmp817 + tmp811*tmp818 - tmp817*tmp819 + tmp817*tmp823 - tmp818*tmp819 + tmp818*tmp823 - tmp820*tmp822)
-    J_01_it6 = tmp781*(-dC_T_dlambda_1s*tmp804 + dC_T_dlambda_1s + tmp780)
-    J_02_it6 = tmp781*(-dC_T_dlambda_1c*tmp804 + dC_T_dlambda_1c - tmp777)
-    J_10_it6 = -tmp796*(dC_L_aero_dlambda_0*s_Omega + tmp779*tmp831 + tmp779*tmp832 + tmp791 + tmp792*tmp835 + tmp800*(-tmp812 + tmp813 + tmp814) + tmp824*tmp833 + tmp825*tmp827 + tmp825*tmp829 + tmp825*tmp830 + tmp827*tmp834 + tmp829*tmp834 + tmp830*tmp834)
-    J_11_it6 = -tmp796*(dC_L_aero_dlambda_1s*s_Omega + tmp790)
-    J_12_it6 = -tmp796*(dC_L_aero_dlambda_1c*s_Omega + tmp836)
-    J_20_it6 = -tmp796*(dC_M_aero_dlambda_0 - tmp776*tmp831 - tmp776*tmp832 + tmp792*(tmp812 - tmp813 + tmp815) - tmp793*tmp833 - tmp799 + tmp800*tmp835 + tmp827*tmp837 + tmp827*tmp838 + tmp829*tmp837 + tmp829*tmp838 + tmp830*tmp837 + tmp830*tmp838)
-    J_21_it6 = -tmp796*(dC_M_aero_dlambda_1s + tmp836)
-    J_22_it6 = -tmp796*(dC_M_aero_dlambda_1c + tmp798)
-    J_33_it6 = tmp781*(dC_TT_dlambda_0T - 2.0*lambda_0T_it6*tmp801/tmp802 - tmp803)
-    tmp839 = J_11_it6*J_22_it6
-    tmp840 = J_01_it6*J_12_it6
-    tmp841 = J_02_it6*J_21_it6
-    tmp842 = J_12_it6*J_21_it6
-    tmp843 = J_01_it6*J_22_it6
-    tmp844 = J_02_it6*J_11_it6
-    tmp845 = 1.0/((J_00_it6*tmp839 - J_00_it6*tmp842 + J_10_it6*tmp841 - J_10_it6*tmp843 + J_20_it6*tmp840 - J_20_it6*tmp844))
-    tmp846 = J_00_it6*r_2_it6
-    tmp847 = J_20_it6*r_1_it6
-    tmp848 = J_10_it6*r_0_it6
-    lambda_0_it7 = lambda_0_it6 - tmp845*(r_0_it6*tmp839 - r_0_it6*tmp842 + r_1_it6*tmp841 - r_1_it6*tmp843 + r_2_it6*tmp840 - r_2_it6*tmp844)
-    lambda_1s_it7 = lambda_1s_it6 - tmp845*(J_00_it6*J_22_it6*r_1_it6 + J_02_it6*J_10_it6*r_2_it6 - J_02_it6*tmp847 + J_12_it6*J_20_it6*r_0_it6 - J_12_it6*tmp846 - J_22_it6*tmp848)
-    lambda_1c_it7 = lambda_1c_it6 - tmp845*(-J_00_it6*J_21_it6*r_1_it6 - J_01_it6*J_10_it6*r_2_it6 + J_01_it6*tmp847 - J_11_it6*J_20_it6*r_0_it6 + J_11_it6*tmp846 + J_21_it6*tmp848)
-    lambda_0T_it7 = lambda_0T_it6 - r_3_it6/J_33_it6
-    tmp849 = (R_over_h*R_over_h)
-    tmp850 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it7 + dC_T_dlambda_1c*lambda_1c_it7 + dC_T_dlambda_1s*lambda_1s_it7
-    tmp851 = tmp849*tmp850
-    tmp852 = (lambda_0_it7*lambda_0_it7)
-    tmp853 = (mu_x*mu_x)
-    tmp854 = (mu_y*mu_y)
-    tmp855 = 16.0*tmp852 + 16.0*tmp853 + 16.0*tmp854 + 1.0/62500000000000000000000.0
-    tmp856 = 1.0/(tmp855)
-    tmp857 = tmp852*tmp856
-    tmp858 = lambda_0_it7 - mu_z
-    tmp859 = tmp853 + tmp854 + (tmp858*tmp858) + 1.0/1000000000000000000000000.0
-    tmp860 = math.sqrt(tmp859)
-    tmp861 = abs(tmp858)
-    tmp862 = tmp860 + tmp861
-    tmp863 = 1.0/(tmp862*tmp862)
-    tmp864 = tmp853*tmp863
-    tmp865 = tmp854*tmp863
-    tmp866 = tmp864 + tmp865
-    tmp867 = tmp866 - 1.0
-    tmp868 = 4096.0*tmp864
-    tmp869 = (math.pi*math.pi)
-    tmp870 = 225.0*tmp869
-    tmp871 = tmp864*tmp870 - tmp868 + 4096.0
-    tmp872 = 4096.0*tmp865
-    tmp873 = tmp865*tmp870 - tmp872
-    tmp874 = tmp871 + tmp873
-    tmp875 = 1.0/(tmp874)
-    tmp876 = tmp860*tmp875
-    tmp877 = 8192.0*tmp876
-    tmp878 = tmp867*tmp877
-    tmp879 = 960.0*math.pi
-    tmp880 = tmp879/tmp862
-    tmp881 = mu_x*tmp880
-    tmp882 = tmp876*tmp881
-    tmp883 = mu_y*s_Omega
-    tmp884 = tmp880*tmp883
-    tmp885 = tmp876*tmp884
-    tmp886 = (3.0/8.0)*math.pi
-    tmp887 = tmp871 + tmp872
-    tmp888 = 1.0/(tmp860)
-    tmp889 = tmp861*tmp888
-    tmp890 = lambda_0_it7*tmp889 + tmp860
-    tmp891 = tmp875*tmp890
-    tmp892 = tmp866 + 1.0
-    tmp893 = (1.0/2.0)/tmp892
-    tmp894 = tmp891*tmp893
-    tmp895 = tmp887*tmp894
-    tmp896 = tmp884*tmp891
-    tmp897 = lambda_1c_it7*tmp894
-    tmp898 = mu_x*tmp863
-    tmp899 = tmp883*(225.0*tmp869 - 8192.0)
-    tmp900 = tmp898*tmp899
-    tmp901 = (45.0/16.0)*math.pi
-    tmp902 = tmp868 + tmp873 + 4096.0
-    tmp903 = tmp894*tmp902
-    tmp904 = tmp881*tmp891
-    tmp905 = lambda_1s_it7*tmp894
-    tmp906 = lambda_0T_it7 - mu_zT
-    tmp907 = math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + (tmp906*tmp906) + 1.0/1000000000000000000000000.0)
-    tmp908 = 2.0*tmp907
-    tmp909 = tmp849*tmp857
-    tmp910 = (0.0 if tmp858 == 0 else math.copysign(1, tmp858))
-    tmp911 = tmp858*tmp888
-    tmp912 = (-2.0*tmp910 - 2.0*tmp911)/(tmp862*tmp862*tmp862)
-    tmp913 = tmp853*tmp912
-    tmp914 = tmp854*tmp912
-    tmp915 = tmp913 + tmp914
-    tmp916 = 8192.0*lambda_0_it7*tmp867
-    tmp917 = 4096.0*tmp913
-    tmp918 = 4096.0*tmp914
-    tmp919 = tmp870*tmp913
-    tmp920 = tmp870*tmp914
-    tmp921 = (tmp917 + tmp918 - tmp919 - tmp920)/(tmp874*tmp874)
-    tmp922 = tmp860*tmp921
-    tmp923 = tmp875*tmp911
-    tmp924 = lambda_1c_it7*tmp881
-    tmp925 = lambda_1c_it7*tmp898
-    tmp926 = tmp879*(-tmp910 - tmp911)
-    tmp927 = tmp876*tmp926
-    tmp928 = lambda_1s_it7*tmp884
-    tmp929 = tmp863*tmp883
-    tmp930 = lambda_1s_it7*tmp887
-    tmp931 = tmp875*(-lambda_0_it7*tmp858*tmp861/tmp859**(3.0/2.0) + lambda_0_it7*tmp888*tmp910 + tmp889 + tmp911)
-    tmp932 = tmp893*tmp931
-    tmp933 = tmp890*tmp921
-    tmp934 = tmp893*tmp933
-    tmp935 = -1.0/2.0*tmp891*tmp915/(tmp892*tmp892)
-    tmp936 = lambda_0_it7*tmp931
-    tmp937 = lambda_0_it7*tmp933
-    tmp938 = lambda_0_it7*tmp891*tmp926
-    tmp939 = tmp899*tmp925
-    tmp940 = mu_x*tmp899*tmp912
-    tmp941 = tmp894*tmp900
-    tmp942 = lambda_1c_it7*tmp902
-    tmp943 = lambda_1s_it7*tmp900
-    r_0_it7 = tmp886*(lambda_0_it7*tmp878 - lambda_1c_it7*tmp882 + lambda_1s_it7*tmp885 + tmp850 - tmp851*tmp857)
-    r_1_it7 = -tmp901*(lambda_0_it7*tmp896 + lambda_1s_it7*tmp895 + s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it7 + dC_L_aero_dlambda_1c*lambda_1c_it7 + dC_L_aero_dlambda_1s*lambda_1s_it7) + tmp897*tmp900)
-    r_2_it7 = -tmp901*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it7 + dC_M_aero_dlambda_1c*lambda_1c_it7 + dC_M_aero_dlambda_1s*lambda_1s_it7 - lambda_0_it7*tmp904 + lambda_1c_it7*tmp903 + tmp900*tmp905)
-    r_3_it7 = tmp886*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it7 - lambda_0T_it7*tmp908)
-    J_00_it7 = tmp886*(-dC_T_dlambda_0*tmp909 + dC_T_dlambda_0 + 32.0*(lambda_0_it7*lambda_0_it7*lambda_0_it7)*tmp851/(tmp855*tmp855) - 2.0*lambda_0_it7*tmp851*tmp856 + lambda_0_it7*tmp877*tmp915 + lambda_1s_it7*tmp927*tmp929 + tmp878 + tmp916*tmp922 + tmp916*tmp923 - tmp922*tmp924 + tmp922*tmp928 - tmp923*tmp924 + tmp923*tmp928 - tmp925*tmp927)
-    J_01_it7 = tmp886*(-dC_T_dlambda_1s*tmp909 + dC_T_dlambda_1s + tmp885)
-    J_02_it7 = tmp886*(-dC_T_dlambda_1c*tmp909 + dC_T_dlambda_1c - tmp882)
-    J_10_it7 = -tmp901*(dC_L_aero_dlambda_0*s_Omega + tmp884*tmp936 + tmp884*tmp937 + tmp896 + tmp897*tmp940 + tmp905*(-tmp917 + tmp918 + tmp919) + tmp929*tmp938 + tmp930*tmp932 + tmp930*tmp934 + tmp930*tmp935 + tmp932*tmp939 + tmp934*tmp939 + tmp935*tmp939)
-    J_11_it7 = -tmp901*(dC_L_aero_dlambda_1s*s_Omega + tmp895)
-    J_12_it7 = -tmp901*(dC_L_aero_dlambda_1c*s_Omega + tmp941)
-    J_20_it7 = -tmp901*(dC_M_aero_dlambda_0 - tmp881*tmp936 - tmp881*tmp937 + tmp897*(tmp917 - tmp918 + tmp920) - tmp898*tmp938 - tmp904 + tmp905*tmp940 + tmp932*tmp942 + tmp932*tmp943 + tmp934*tmp942 + tmp934*tmp943 + tmp935*tmp942 + tmp935*tmp943)
-    J_21_it7 = -tmp901*(dC_M_aero_dlambda_1s + tmp941)
-    J_22_it7 = -tmp901*(dC_M_aero_dlambda_1c + tmp903)
-    J_33_it7 = tmp886*(dC_TT_dlambda_0T - 2.0*lambda_0T_it7*tmp906/tmp907 - tmp908)
-    tmp944 = J_11_it7*J_22_it7
-    tmp945 = J_01_it7*J_12_it7
-    tmp946 = J_02_it7*J_21_it7
-    tmp947 = J_12_it7*J_21_it7
-    tmp948 = J_01_it7*J_22_it7
-    tmp949 = J_02_it7*J_11_it7
-    tmp950 = 1.0/((J_00_it7*tmp944 - J_00_it7*tmp947 + J_10_it7*tmp946 - J_10_it7*tmp948 + J_20_it7*tmp945 - J_20_it7*tmp949))
-    tmp951 = J_00_it7*r_2_it7
-    tmp952 = J_20_it7*r_1_it7
-    tmp953 = J_10_it7*r_0_it7
-    lambda_0_it8 = lambda_0_it7 - tmp950*(r_0_it7*tmp944 - r_0_it7*tmp947 + r_1_it7*tmp946 - r_1_it7*tmp948 + r_2_it7*tmp945 - r_2_it7*tmp949)
-    lambda_1s_it8 = lambda_1s_it7 - tmp950*(J_00_it7*J_22_it7*r_1_it7 + J_02_it7*J_10_it7*r_2_it7 - J_02_it7*tmp952 + J_12_it7*J_20_it7*r_0_it7 - J_12_it7*tmp951 - J_22_it7*tmp953)
-    lambda_1c_it8 = lambda_1c_it7 - tmp950*(-J_00_it7*J_21_it7*r_1_it7 - J_01_it7*J_10_it7*r_2_it7 + J_01_it7*tmp952 - J_11_it7*J_20_it7*r_0_it7 + J_11_it7*tmp951 + J_21_it7*tmp953)
-    lambda_0T_it8 = lambda_0T_it7 - r_3_it7/J_33_it7
-    lambda_0 = lambda_0_it8
-    lambda_1s = lambda_1s_it8
-    lambda_1c = lambda_1c_it8
-    lambda_0T = lambda_0T_it8
-    tmp954 = (lambda_0_it8*lambda_0_it8)
-    tmp955 = (mu_x*mu_x)
-    tmp956 = (mu_y*mu_y)
-    tmp957 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it8 + dC_T_dlambda_1c*lambda_1c_it8 + dC_T_dlambda_1s*lambda_1s_it8
-    tmp958 = lambda_0_it8 - mu_z
-    tmp959 = math.sqrt(tmp955 + tmp956 + (tmp958*tmp958) + 1.0/1000000000000000000000000.0)
-    tmp960 = abs(tmp958)
-    tmp961 = tmp959 + tmp960
-    tmp962 = 1.0/(tmp961*tmp961)
-    tmp963 = tmp955*tmp962
-    tmp964 = tmp956*tmp962
-    tmp965 = tmp963 + tmp964
-    tmp966 = 4096.0*tmp963
-    tmp967 = (math.pi*math.pi)
-    tmp968 = 225.0*tmp967
-    tmp969 = tmp963*tmp968 - tmp966 + 4096.0
-    tmp970 = 4096.0*tmp964
-    tmp971 = tmp964*tmp968 - tmp970
-    tmp972 = 1.0/((tmp969 + tmp971))
-    tmp973 = tmp959*tmp972
-    tmp974 = 960.0*math.pi/tmp961
-    tmp975 = mu_x*tmp974
-    tmp976 = mu_y*s_Omega
-    tmp977 = tmp974*tmp976
-    tmp978 = (3.0/8.0)*math.pi
-    tmp979 = tmp972*(lambda_0_it8*tmp960/tmp959 + tmp959)
-    tmp980 = (1.0/2.0)*tmp979/(tmp965 + 1.0)
-    tmp981 = lambda_1s_it8*tmp980
-    tmp982 = lambda_0_it8*tmp979
-    tmp983 = lambda_1c_it8*tmp980
-    tmp984 = mu_x*tmp962*tmp976*(225.0*tmp967 - 8192.0)
-    tmp985 = (45.0/16.0)*math.pi
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0, dC_L_aero_dlambda_0, ... (14 entries)
+    (
+        C_T_at_0, dC_T_dlambda_0, dC_T_dlambda_1s, dC_T_dlambda_1c, C_L_aero_at_0,
+        dC_L_aero_dlambda_0, dC_L_aero_dlambda_1s, dC_L_aero_dlambda_1c, C_M_aero_at_0,
+        dC_M_aero_dlambda_0, dC_M_aero_dlambda_1s, dC_M_aero_dlambda_1c, C_TT_at_0,
+        dC_TT_dlambda_0T,
+    ) = _stage_C_T_at_0(
+        state, params, K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, beta_0_p,
+        beta_1c_p, beta_1s_p, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, rho,
+    )
+    # --- stage: lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0
+    (
+        lambda_0_it0, lambda_1s_it0, lambda_1c_it0, lambda_0T_it0,
+    ) = _stage_lambda_0_it0(
+        C_TT_at_0, C_T_at_0, mu_z, mu_zT,
+    )
+    # --- stage: r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, ... (14 entries)
+    (
+        r_0_it0, r_1_it0, r_2_it0, r_3_it0, J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0,
+        J_12_it0, J_20_it0, J_21_it0, J_22_it0, J_33_it0,
+    ) = _stage_r_0_it0(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1
+    (
+        lambda_0_it1, lambda_1s_it1, lambda_1c_it1, lambda_0T_it1,
+    ) = _stage_lambda_0_it1(
+        J_00_it0, J_01_it0, J_02_it0, J_10_it0, J_11_it0, J_12_it0, J_20_it0, J_21_it0, J_22_it0,
+        J_33_it0, lambda_0T_it0, lambda_0_it0, lambda_1c_it0, lambda_1s_it0, r_0_it0, r_1_it0,
+        r_2_it0, r_3_it0,
+    )
+    # --- stage: r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, ... (14 entries)
+    (
+        r_0_it1, r_1_it1, r_2_it1, r_3_it1, J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1,
+        J_12_it1, J_20_it1, J_21_it1, J_22_it1, J_33_it1,
+    ) = _stage_r_0_it1(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2
+    (
+        lambda_0_it2, lambda_1s_it2, lambda_1c_it2, lambda_0T_it2,
+    ) = _stage_lambda_0_it2(
+        J_00_it1, J_01_it1, J_02_it1, J_10_it1, J_11_it1, J_12_it1, J_20_it1, J_21_it1, J_22_it1,
+        J_33_it1, lambda_0T_it1, lambda_0_it1, lambda_1c_it1, lambda_1s_it1, r_0_it1, r_1_it1,
+        r_2_it1, r_3_it1,
+    )
+    # --- stage: r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, ... (14 entries)
+    (
+        r_0_it2, r_1_it2, r_2_it2, r_3_it2, J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2,
+        J_12_it2, J_20_it2, J_21_it2, J_22_it2, J_33_it2,
+    ) = _stage_r_0_it2(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3
+    (
+        lambda_0_it3, lambda_1s_it3, lambda_1c_it3, lambda_0T_it3,
+    ) = _stage_lambda_0_it3(
+        J_00_it2, J_01_it2, J_02_it2, J_10_it2, J_11_it2, J_12_it2, J_20_it2, J_21_it2, J_22_it2,
+        J_33_it2, lambda_0T_it2, lambda_0_it2, lambda_1c_it2, lambda_1s_it2, r_0_it2, r_1_it2,
+        r_2_it2, r_3_it2,
+    )
+    # --- stage: r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, ... (14 entries)
+    (
+        r_0_it3, r_1_it3, r_2_it3, r_3_it3, J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3,
+        J_12_it3, J_20_it3, J_21_it3, J_22_it3, J_33_it3,
+    ) = _stage_r_0_it3(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4
+    (
+        lambda_0_it4, lambda_1s_it4, lambda_1c_it4, lambda_0T_it4,
+    ) = _stage_lambda_0_it4(
+        J_00_it3, J_01_it3, J_02_it3, J_10_it3, J_11_it3, J_12_it3, J_20_it3, J_21_it3, J_22_it3,
+        J_33_it3, lambda_0T_it3, lambda_0_it3, lambda_1c_it3, lambda_1s_it3, r_0_it3, r_1_it3,
+        r_2_it3, r_3_it3,
+    )
+    # --- stage: r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, ... (14 entries)
+    (
+        r_0_it4, r_1_it4, r_2_it4, r_3_it4, J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4,
+        J_12_it4, J_20_it4, J_21_it4, J_22_it4, J_33_it4,
+    ) = _stage_r_0_it4(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5
+    (
+        lambda_0_it5, lambda_1s_it5, lambda_1c_it5, lambda_0T_it5,
+    ) = _stage_lambda_0_it5(
+        J_00_it4, J_01_it4, J_02_it4, J_10_it4, J_11_it4, J_12_it4, J_20_it4, J_21_it4, J_22_it4,
+        J_33_it4, lambda_0T_it4, lambda_0_it4, lambda_1c_it4, lambda_1s_it4, r_0_it4, r_1_it4,
+        r_2_it4, r_3_it4,
+    )
+    # --- stage: r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, ... (14 entries)
+    (
+        r_0_it5, r_1_it5, r_2_it5, r_3_it5, J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5,
+        J_12_it5, J_20_it5, J_21_it5, J_22_it5, J_33_it5,
+    ) = _stage_r_0_it5(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6
+    (
+        lambda_0_it6, lambda_1s_it6, lambda_1c_it6, lambda_0T_it6,
+    ) = _stage_lambda_0_it6(
+        J_00_it5, J_01_it5, J_02_it5, J_10_it5, J_11_it5, J_12_it5, J_20_it5, J_21_it5, J_22_it5,
+        J_33_it5, lambda_0T_it5, lambda_0_it5, lambda_1c_it5, lambda_1s_it5, r_0_it5, r_1_it5,
+        r_2_it5, r_3_it5,
+    )
+    # --- stage: r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, ... (14 entries)
+    (
+        r_0_it6, r_1_it6, r_2_it6, r_3_it6, J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6,
+        J_12_it6, J_20_it6, J_21_it6, J_22_it6, J_33_it6,
+    ) = _stage_r_0_it6(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7
+    (
+        lambda_0_it7, lambda_1s_it7, lambda_1c_it7, lambda_0T_it7,
+    ) = _stage_lambda_0_it7(
+        J_00_it6, J_01_it6, J_02_it6, J_10_it6, J_11_it6, J_12_it6, J_20_it6, J_21_it6, J_22_it6,
+        J_33_it6, lambda_0T_it6, lambda_0_it6, lambda_1c_it6, lambda_1s_it6, r_0_it6, r_1_it6,
+        r_2_it6, r_3_it6,
+    )
+    # --- stage: r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, ... (14 entries)
+    (
+        r_0_it7, r_1_it7, r_2_it7, r_3_it7, J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7,
+        J_12_it7, J_20_it7, J_21_it7, J_22_it7, J_33_it7,
+    ) = _stage_r_0_it7(
+        params, C_L_aero_at_0, C_M_aero_at_0, C_TT_at_0, C_T_at_0, R_over_h, dC_L_aero_dlambda_0,
+        dC_L_aero_dlambda_1c, dC_L_aero_dlambda_1s, dC_M_aero_dlambda_0, dC_M_aero_dlambda_1c,
+        dC_M_aero_dlambda_1s, dC_TT_dlambda_0T, dC_T_dlambda_0, dC_T_dlambda_1c, dC_T_dlambda_1s,
+        lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, mu_x, mu_xT, mu_y, mu_yT, mu_z,
+        mu_zT,
+    )
+    # --- stage: lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8
+    (
+        lambda_0_it8, lambda_1s_it8, lambda_1c_it8, lambda_0T_it8,
+    ) = _stage_lambda_0_it8(
+        J_00_it7, J_01_it7, J_02_it7, J_10_it7, J_11_it7, J_12_it7, J_20_it7, J_21_it7, J_22_it7,
+        J_33_it7, lambda_0T_it7, lambda_0_it7, lambda_1c_it7, lambda_1s_it7, r_0_it7, r_1_it7,
+        r_2_it7, r_3_it7,
+    )
+    # --- stage: lambda_0, lambda_1s, lambda_1c, lambda_0T
+    (
+        lambda_0, lambda_1s, lambda_1c, lambda_0T,
+    ) = _stage_lambda_0(
+        lambda_0T_it8, lambda_0_it8, lambda_1c_it8, lambda_1s_it8,
+    )
+    # --- outputs
+    tmp0 = (lambda_0_it8*lambda_0_it8)
+    tmp1 = (mu_x*mu_x)
+    tmp2 = (mu_y*mu_y)
+    tmp3 = C_T_at_0 + dC_T_dlambda_0*lambda_0_it8 + dC_T_dlambda_1c*lambda_1c_it8 + dC_T_dlambda_1s*lambda_1s_it8
+    tmp4 = lambda_0_it8 - mu_z
+    tmp5 = math.sqrt(tmp1 + tmp2 + (tmp4*tmp4) + 1.0/1000000000000000000000000.0)
+    tmp6 = abs(tmp4)
+    tmp7 = tmp5 + tmp6
+    tmp8 = 1.0/(tmp7*tmp7)
+    tmp9 = tmp1*tmp8
+    tmp10 = tmp2*tmp8
+    tmp11 = tmp10 + tmp9
+    tmp12 = 4096.0*tmp9
+    tmp13 = (math.pi*math.pi)
+    tmp14 = 225.0*tmp13
+    tmp15 = -tmp12 + tmp14*tmp9 + 4096.0
+    tmp16 = 4096.0*tmp10
+    tmp17 = tmp10*tmp14 - tmp16
+    tmp18 = 1.0/((tmp15 + tmp17))
+    tmp19 = tmp18*tmp5
+    tmp20 = 960.0*math.pi/tmp7
+    tmp21 = mu_x*tmp20
+    tmp22 = mu_y*s_Omega
+    tmp23 = tmp20*tmp22
+    tmp24 = (3.0/8.0)*math.pi
+    tmp25 = tmp18*(lambda_0_it8*tmp6/tmp5 + tmp5)
+    tmp26 = (1.0/2.0)*tmp25/(tmp11 + 1.0)
+    tmp27 = lambda_1s_it8*tmp26
+    tmp28 = lambda_0_it8*tmp25
+    tmp29 = lambda_1c_it8*tmp26
+    tmp30 = mu_x*tmp22*tmp8*(225.0*tmp13 - 8192.0)
+    tmp31 = (45.0/16.0)*math.pi
     out[0] = lambda_0  # lambda_0
     out[1] = lambda_1s  # lambda_1s
     out[2] = lambda_1c  # lambda_1c
     out[3] = lambda_0T  # lambda_0T
-    out[4] = tmp978*(-(R_over_h*R_over_h)*tmp954*tmp957/(16.0*tmp954 + 16.0*tmp955 + 16.0*tmp956 + 1.0/62500000000000000000000.0) + 8192.0*lambda_0_it8*tmp973*(tmp965 - 1.0) - lambda_1c_it8*tmp973*tmp975 + lambda_1s_it8*tmp973*tmp977 + tmp957)  # lambda_0_residual
-    out[5] = -tmp985*(s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it8 + dC_L_aero_dlambda_1c*lambda_1c_it8 + dC_L_aero_dlambda_1s*lambda_1s_it8) + tmp977*tmp982 + tmp981*(tmp969 + tmp970) + tmp983*tmp984)  # lambda_1s_residual
-    out[6] = -tmp985*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it8 + dC_M_aero_dlambda_1c*lambda_1c_it8 + dC_M_aero_dlambda_1s*lambda_1s_it8 - tmp975*tmp982 + tmp981*tmp984 + tmp983*(tmp966 + tmp971 + 4096.0))  # lambda_1c_residual
-    out[7] = tmp978*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it8 - 2.0*lambda_0T_it8*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T_it8 - mu_zT)*(lambda_0T_it8 - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_residual
+    out[4] = tmp24*(-(R_over_h*R_over_h)*tmp0*tmp3/(16.0*tmp0 + 16.0*tmp1 + 16.0*tmp2 + 1.0/62500000000000000000000.0) + 8192.0*lambda_0_it8*tmp19*(tmp11 - 1.0) - lambda_1c_it8*tmp19*tmp21 + lambda_1s_it8*tmp19*tmp23 + tmp3)  # lambda_0_residual
+    out[5] = -tmp31*(s_Omega*(C_L_aero_at_0 + dC_L_aero_dlambda_0*lambda_0_it8 + dC_L_aero_dlambda_1c*lambda_1c_it8 + dC_L_aero_dlambda_1s*lambda_1s_it8) + tmp23*tmp28 + tmp27*(tmp15 + tmp16) + tmp29*tmp30)  # lambda_1s_residual
+    out[6] = -tmp31*(C_M_aero_at_0 + dC_M_aero_dlambda_0*lambda_0_it8 + dC_M_aero_dlambda_1c*lambda_1c_it8 + dC_M_aero_dlambda_1s*lambda_1s_it8 - tmp21*tmp28 + tmp27*tmp30 + tmp29*(tmp12 + tmp17 + 4096.0))  # lambda_1c_residual
+    out[7] = tmp24*(C_TT_at_0 + dC_TT_dlambda_0T*lambda_0T_it8 - 2.0*lambda_0T_it8*math.sqrt((mu_xT*mu_xT) + (mu_yT*mu_yT) + ((lambda_0T_it8 - mu_zT)*(lambda_0T_it8 - mu_zT)) + 1.0/1000000000000000000000000.0))  # lambda_0T_residual
 
 
 @njit(cache=True, fastmath=True)
@@ -13225,150 +11373,32 @@ def aircraft_quasi_steady_flap(state, demand, params, out):
 
     Operations after cse: 301
     """
-    u = state[0]  # forward_velocity [m/s]
-    v = state[1]  # lateral_velocity [m/s]
-    w = state[2]  # vertical_velocity [m/s]
-    p = state[3]  # roll_rate [rad/s]
-    q = state[4]  # pitch_rate [rad/s]
-    r = state[5]  # yaw_rate [rad/s]
-    Phi = state[6]  # roll_attitude [rad]
-    Theta = state[7]  # pitch_attitude [rad]
-    z_E = state[11]  # down_position [m]
-    lambda_0 = state[12]  # uniform_inflow [1]
-    lambda_1s = state[13]  # lateral_inflow [1]
-    lambda_1c = state[14]  # longitudinal_inflow [1]
-    Omega = state[16]  # rotor_speed [rad/s]
-    theta_0 = state[19]  # collective_pitch [rad]
-    theta_1s = state[20]  # longitudinal_cyclic [rad]
-    theta_1c = state[21]  # lateral_cyclic [rad]
-    h_G = params[6]  # ground_elevation [m]
-    R = params[7]  # rotor_radius [m]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = 0.0
-    beta_1c_p = 0.0
-    beta_1s_p = 0.0
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp10*(l_T*q + w)
-    mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
-    tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = 1.0/(I_beta)
-    tmp31 = K_beta*tmp30/(Omega*Omega)
-    tmp32 = (R*R*R*R)
-    tmp33 = a_0*c*rho*tmp30*tmp32
-    tmp34 = (1.0/6.0)*tmp33
-    tmp35 = mu_x*tmp34
-    tmp36 = (1.0/8.0)*tmp33
-    tmp37 = mu_y*s_Omega
-    tmp38 = mu_x*tmp37
-    tmp39 = tmp36*tmp38
-    tmp40 = (mu_y*mu_y)
-    tmp41 = (1.0/16.0)*tmp33
-    tmp42 = tmp40*tmp41
-    tmp43 = (mu_x*mu_x)
-    tmp44 = tmp41*tmp43
-    tmp45 = tmp34*tmp37
-    tmp46 = theta_0*tmp36
-    tmp47 = theta_tw*tmp33
-    tmp48 = mu_x*tmp33
-    tmp49 = (1.0/12.0)*tmp48
-    tmp50 = (1.0/12.0)*tmp47
-    tmp51 = tmp33*tmp37
-    tmp52 = (1.0/12.0)*tmp51
-    tmp53 = p_bar_h*s_Omega
-    tmp54 = theta_1c*tmp36
-    tmp55 = (3.0/16.0)*tmp33
-    tmp56 = (1.0/4.0)*tmp51
-    tmp57 = (1.0/3.0)*theta_0
-    tmp58 = (1.0/4.0)*tmp47
-    tmp59 = theta_1s*tmp36
-    tmp60 = (1.0/4.0)*tmp48
-    K_00 = tmp31 + 1.0
-    K_01 = 0.0
-    K_02 = 0.0
-    K_10 = tmp35
-    K_11 = tmp31 + tmp39
-    K_12 = tmp36 - tmp42 + tmp44
-    K_20 = -tmp45
-    K_21 = (1.0/16.0)*a_0*c*rho*tmp30*tmp32*tmp43 - tmp36 - tmp42
-    K_22 = tmp31 - tmp39
-    f_0 = -lambda_0*tmp34 - lambda_1c*tmp52 - lambda_1s*tmp49 + mu_z*tmp34 + q_bar_h*tmp52 + theta_1c*tmp45 + theta_1s*tmp35 + tmp40*tmp46 + tmp40*tmp50 + tmp43*tmp46 + tmp43*tmp50 + tmp46 + (1.0/10.0)*tmp47 + tmp49*tmp53
-    f_1 = -lambda_0*tmp56 - lambda_1c*tmp36 + mu_z*tmp56 + q_bar_h*tmp36 + theta_1c*tmp40*tmp55 + theta_1c*tmp44 + tmp37*tmp58 + tmp38*tmp59 + tmp51*tmp57 + 2.0*tmp53 + tmp54
-    f_2 = -lambda_0*tmp60 - lambda_1s*tmp36 + mu_x*tmp58 + mu_z*tmp60 - 2.0*q_bar_h + theta_1s*tmp42 + theta_1s*tmp43*tmp55 + tmp36*tmp53 + tmp38*tmp54 + tmp48*tmp57 + tmp59
-    tmp61 = K_11*K_22
-    tmp62 = K_01*K_12
-    tmp63 = K_02*K_21
-    tmp64 = K_12*K_21
-    tmp65 = K_01*K_22
-    tmp66 = K_02*K_11
-    tmp67 = 1.0/((K_00*tmp61 - K_00*tmp64 + K_10*tmp63 - K_10*tmp65 + K_20*tmp62 - K_20*tmp66))
-    tmp68 = K_00*f_2
-    tmp69 = K_20*f_1
-    tmp70 = K_10*f_0
-    beta_0 = tmp67*(f_0*tmp61 - f_0*tmp64 + f_1*tmp63 - f_1*tmp65 + f_2*tmp62 - f_2*tmp66)
-    beta_1c = tmp67*(K_00*K_22*f_1 + K_02*K_10*f_2 - K_02*tmp69 + K_12*K_20*f_0 - K_12*tmp68 - K_22*tmp70)
-    beta_1s = tmp67*(-K_00*K_21*f_1 - K_01*K_10*f_2 + K_01*tmp69 - K_11*K_20*f_0 + K_11*tmp68 + K_21*tmp70)
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho_2(
+        state, params,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: K_00, K_01, K_02, K_10, K_11, K_12, ... (12 entries)
+    (
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    ) = _stage_K_00(
+        state, params, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, rho,
+    )
+    # --- stage: beta_0, beta_1c, beta_1s
+    (
+        beta_0, beta_1c, beta_1s,
+    ) = _stage_beta_0(
+        K_00, K_01, K_02, K_10, K_11, K_12, K_20, K_21, K_22, f_0, f_1, f_2,
+    )
+    # --- outputs
     out[0] = beta_0  # beta_0
     out[1] = beta_1c  # beta_1c
     out[2] = beta_1s  # beta_1s
@@ -13556,589 +11586,82 @@ def aircraft_outputs(state, demand, params, out):
     theta_0T = state[28]  # tail_rotor_collective [rad]
     M_a = params[0]  # mass [kg]
     g = params[5]  # gravity [m/s^2]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
-    N_b = params[9]  # blade_count [1]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
     k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
     P_max = params[128]  # engine_power_available [W]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp10*(l_T*q + w)
-    mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
-    tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp31 = (1.0/6.0)*tmp30
-    tmp32 = theta_0T*tmp30
-    tmp33 = (1.0/8.0)*tmp32
-    tmp34 = (1.0/4.0)*tmp30
-    tmp35 = mu_yT*s_Omega
-    tmp36 = tmp34*tmp35
-    tmp37 = (1.0/3.0)*tmp32
-    tmp38 = mu_xT*tmp34
-    f_T0 = -lambda_0T*tmp31 + (mu_xT*mu_xT)*tmp33 + (mu_yT*mu_yT)*tmp33 + mu_zT*tmp31 + tmp33
-    f_T1 = -lambda_0T*tmp36 + mu_zT*tmp36 + tmp35*tmp37
-    f_T2 = -lambda_0T*tmp38 + mu_xT*tmp37 + mu_zT*tmp38
-    tmp39 = K_T11*K_T22
-    tmp40 = K_T01*K_T12
-    tmp41 = K_T02*K_T21
-    tmp42 = K_T12*K_T21
-    tmp43 = K_T01*K_T22
-    tmp44 = K_T02*K_T11
-    tmp45 = 1.0/((K_T00*tmp39 - K_T00*tmp42 + K_T10*tmp41 - K_T10*tmp43 + K_T20*tmp40 - K_T20*tmp44))
-    tmp46 = K_T00*f_T2
-    tmp47 = K_T20*f_T1
-    tmp48 = K_T10*f_T0
-    beta_0T = tmp45*(f_T0*tmp39 - f_T0*tmp42 + f_T1*tmp41 - f_T1*tmp43 + f_T2*tmp40 - f_T2*tmp44)
-    beta_1cT = tmp45*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp47 + K_T12*K_T20*f_T0 - K_T12*tmp46 - K_T22*tmp48)
-    beta_1sT = tmp45*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp47 - K_T11*K_T20*f_T0 + K_T11*tmp46 + K_T21*tmp48)
-    tmp49 = 1.0/(math.pi)
-    tmp50 = (1.0/4.0)*tmp49
-    tmp51 = N_b*a_0*c/R
-    tmp52 = tmp50*tmp51
-    tmp53 = tmp49*tmp51
-    tmp54 = (1.0/6.0)*tmp53
-    tmp55 = (1.0/8.0)*tmp53
-    tmp56 = theta_tw*tmp55
-    tmp57 = mu_x*tmp55
-    tmp58 = (mu_x*mu_x)
-    tmp59 = theta_0*tmp52
-    tmp60 = (mu_y*mu_y)
-    tmp61 = mu_y*s_Omega
-    tmp62 = tmp55*tmp61
-    tmp63 = 1.0/(R_T)
-    tmp64 = N_bT*a_0T*c_T*tmp63
-    tmp65 = tmp50*tmp64
-    tmp66 = (mu_xT*mu_xT)
-    tmp67 = (mu_yT*mu_yT)
-    tmp68 = math.tan(delta_3T)
-    tmp69 = beta_0T*tmp68
-    tmp70 = tmp65*tmp69
-    tmp71 = tmp65*tmp68
-    C_T = -beta_0_p*tmp54 - beta_1c_p*tmp62 - beta_1s_p*tmp57 - lambda_0*tmp52 - lambda_1c*tmp62 - lambda_1s*tmp57 + mu_x*theta_1s*tmp52 + mu_z*tmp52 + p_bar_h*s_Omega*tmp57 + q_bar_h*tmp62 + theta_0*tmp54 + theta_1c*tmp52*tmp61 + tmp56*tmp58 + tmp56*tmp60 + tmp56 + tmp58*tmp59 + tmp59*tmp60
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp49*tmp63 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63*tmp66 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63*tmp67 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63 - beta_1cT*mu_yT*s_Omega*tmp71 - beta_1sT*mu_xT*tmp71 - lambda_0T*tmp65 - 1.0/6.0*tmp49*tmp64*tmp69 - tmp66*tmp70 - tmp67*tmp70
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp72 = 1.0/(math.pi)
-    tmp73 = (1.0/16.0)*tmp72
-    tmp74 = 1.0/(R)
-    tmp75 = c*tmp74
-    tmp76 = N_b*tmp75
-    tmp77 = a_0*tmp76
-    tmp78 = p_bar_h*tmp77
-    tmp79 = tmp73*tmp78
-    tmp80 = beta_0*mu_y
-    tmp81 = tmp72*tmp77
-    tmp82 = (1.0/12.0)*tmp81
-    tmp83 = tmp80*tmp82
-    tmp84 = N_b*beta_1c
-    tmp85 = a_0*tmp75
-    tmp86 = tmp73*tmp85
-    tmp87 = tmp84*tmp86
-    tmp88 = tmp73*tmp77
-    tmp89 = s_Omega*theta_1s*tmp88
-    tmp90 = (mu_x*mu_x)
-    tmp91 = (1.0/6.0)*theta_0
-    tmp92 = tmp81*tmp91
-    tmp93 = mu_x*s_Omega
-    tmp94 = (1.0/8.0)*tmp72
-    tmp95 = tmp77*tmp94
-    tmp96 = mu_x*tmp95
-    tmp97 = s_Omega*tmp96
-    tmp98 = N_b*beta_1s
-    tmp99 = mu_x*mu_y
-    tmp100 = theta_1c*tmp88
-    tmp101 = (mu_y*mu_y)
-    tmp102 = (1.0/32.0)*tmp101
-    tmp103 = tmp72*tmp85
-    tmp104 = tmp103*tmp84
-    tmp105 = s_Omega*tmp104
-    tmp106 = theta_1s*tmp81
-    tmp107 = s_Omega*tmp106
-    tmp108 = (3.0/32.0)*tmp90
-    tmp109 = q_bar_h*tmp88
-    tmp110 = tmp103*tmp98
-    tmp111 = tmp102*tmp110
-    tmp112 = theta_1c*tmp81
-    tmp113 = (1.0/32.0)*tmp90
-    tmp114 = (3.0/32.0)*tmp101
-    tmp115 = mu_y*s_Omega
-    tmp116 = mu_y*tmp95
-    tmp117 = s_Omega*tmp116
-    tmp118 = mu_z*tmp117
-    tmp119 = (1.0/4.0)*tmp72
-    tmp120 = delta*tmp119*tmp76
-    tmp121 = (3.0/8.0)*tmp104
-    tmp122 = tmp119*tmp77
-    tmp123 = lambda_0*tmp122
-    tmp124 = beta_0_p*tmp81
-    tmp125 = (1.0/6.0)*tmp124
-    tmp126 = tmp84*tmp85
-    tmp127 = tmp126*tmp94
-    tmp128 = theta_tw*tmp127
-    tmp129 = theta_1s*tmp95
-    tmp130 = mu_z*tmp129
-    tmp131 = beta_0*tmp82
-    tmp132 = tmp119*tmp126
-    tmp133 = mu_z*tmp122
-    tmp134 = (beta_0*beta_0)
-    tmp135 = (beta_1c*beta_1c)
-    tmp136 = (1.0/12.0)*beta_0
-    tmp137 = beta_0_p*tmp82
-    tmp138 = theta_0*tmp82
-    tmp139 = theta_tw*tmp88
-    tmp140 = p_bar_h*tmp110
-    tmp141 = (7.0/32.0)*mu_y
-    tmp142 = beta_0*tmp101
-    tmp143 = (1.0/2.0)*tmp110
-    tmp144 = theta_1c*tmp122
-    tmp145 = theta_0*tmp132
-    tmp146 = mu_x*theta_0
-    tmp147 = tmp119*tmp78
-    tmp148 = mu_x*theta_1s
-    tmp149 = theta_tw*tmp96
-    tmp150 = tmp72*tmp78
-    tmp151 = s_Omega*tmp150
-    tmp152 = (1.0/12.0)*theta_0
-    tmp153 = s_Omega*theta_tw
-    tmp154 = (1.0/32.0)*mu_x
-    tmp155 = tmp104*tmp154
-    tmp156 = tmp110*tmp154
-    tmp157 = tmp112*tmp154
-    tmp158 = mu_y*theta_1c
-    tmp159 = lambda_0*s_Omega
-    tmp160 = (1.0/6.0)*beta_0_p
-    tmp161 = beta_0_p*theta_0
-    tmp162 = theta_tw*tmp137
-    tmp163 = beta_1s_p*tmp106
-    tmp164 = (3.0/32.0)*mu_x
-    tmp165 = lambda_1s*tmp106
-    tmp166 = (5.0/32.0)*tmp105
-    tmp167 = s_Omega*tmp80
-    tmp168 = mu_z*tmp81
-    tmp169 = (3.0/4.0)*tmp168
-    tmp170 = (3.0/8.0)*tmp167
-    tmp171 = tmp150*tmp93
-    tmp172 = tmp122*tmp80
-    tmp173 = s_Omega*tmp98
-    tmp174 = tmp85*tmp94
-    tmp175 = tmp173*tmp174
-    tmp176 = (1.0/32.0)*mu_y
-    tmp177 = tmp104*tmp93
-    tmp178 = beta_1c_p*mu_y
-    tmp179 = (1.0/32.0)*tmp107
-    tmp180 = (1.0/32.0)*tmp112
-    tmp181 = tmp115*tmp180
-    tmp182 = lambda_1c*mu_y
-    tmp183 = tmp103*tmp173
-    tmp184 = tmp141*tmp183
-    tmp185 = tmp119*tmp173*tmp85
-    tmp186 = theta_0*tmp185
-    tmp187 = theta_tw*tmp175
-    tmp188 = (beta_1s*beta_1s)
-    tmp189 = s_Omega*tmp133
-    tmp190 = q_bar_h*s_Omega
-    tmp191 = tmp174*tmp98
-    tmp192 = s_Omega*tmp138
-    tmp193 = tmp104*tmp176
-    tmp194 = (1.0/32.0)*tmp110
-    tmp195 = (3.0/32.0)*tmp112
-    tmp196 = mu_x*tmp80
-    tmp197 = beta_0*tmp93
-    tmp198 = s_Omega*theta_1s
-    tmp199 = tmp107*tmp154
-    tmp200 = tmp180*tmp93
-    tmp201 = beta_0*tmp81
-    tmp202 = tmp134*tmp95
-    tmp203 = tmp135*tmp81
-    tmp204 = tmp188*tmp81
-    tmp205 = (1.0/6.0)*mu_x
-    tmp206 = tmp201*tmp205
-    tmp207 = (1.0/6.0)*tmp80
-    tmp208 = (1.0/2.0)*K_beta
-    tmp209 = 1.0/(R_T)
-    tmp210 = (mu_xT*mu_xT)
-    tmp211 = (mu_yT*mu_yT)
-    tmp212 = N_bT*c_T*tmp209
-    tmp213 = a_0T*tmp212
-    tmp214 = tmp119*tmp213
-    tmp215 = (beta_1cT*beta_1cT)
-    tmp216 = tmp213*tmp73
-    tmp217 = tmp215*tmp216
-    tmp218 = (beta_1sT*beta_1sT)
-    tmp219 = tmp213*tmp72
-    tmp220 = a_0T*tmp212*tmp94
-    tmp221 = (beta_0T*beta_0T)*tmp220
-    tmp222 = (1.0/32.0)*tmp219
-    tmp223 = (3.0/32.0)*tmp219
-    tmp224 = math.tan(delta_3T)
-    tmp225 = lambda_0T*mu_xT
-    tmp226 = (1.0/6.0)*beta_0T
-    tmp227 = tmp219*tmp226
-    tmp228 = mu_yT*s_Omega
-    tmp229 = beta_1cT*tmp228
-    tmp230 = beta_1sT*tmp224
-    tmp231 = mu_xT*tmp224
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp72*tmp74 - mu_z*tmp97 - s_Omega*tmp87 - theta_tw*tmp97 - tmp100*tmp99 - tmp102*tmp105 - tmp102*tmp107 - tmp107*tmp108 - tmp79 - tmp83 - tmp86*tmp98*tmp99 - tmp89 - tmp92*tmp93
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp72*tmp74 - theta_tw*tmp117 - tmp100 - tmp109 - tmp111 - tmp112*tmp113 - tmp112*tmp114 - tmp115*tmp92 - tmp118 - tmp89*tmp99
-    C_H = beta_0_p*tmp132 + beta_1c_p*tmp131 - beta_1c_p*tmp156 + beta_1c_p*tmp157 - beta_1s*tmp115*tmp127 - beta_1s_p*tmp123 - beta_1s_p*tmp125 + beta_1s_p*tmp133 + beta_1s_p*tmp138 + beta_1s_p*tmp139 - beta_1s_p*tmp155 + beta_1s_p*tmp181 + beta_1s_p*tmp184 + lambda_0*tmp121 + lambda_0*tmp129 + lambda_0*tmp149 + lambda_1c*tmp131 - lambda_1c*tmp156 + lambda_1c*tmp157 - lambda_1s*tmp123 - lambda_1s*tmp125 + lambda_1s*tmp133 + lambda_1s*tmp138 + lambda_1s*tmp139 - lambda_1s*tmp155 + lambda_1s*tmp181 + lambda_1s*tmp184 + mu_x*tmp120 + mu_x*tmp162 - mu_y*q_bar_h*tmp166 - mu_y*theta_1s*tmp175 - mu_z*s_Omega*tmp147 - mu_z*tmp121 - mu_z*tmp149 + (1.0/32.0)*p_bar_h*tmp177 - q_bar_h*tmp107*tmp176 - q_bar_h*tmp131 + q_bar_h*tmp156 - q_bar_h*tmp157 - theta_0*tmp170*tmp81 - theta_1c*tmp115*tmp132 - theta_1c*tmp131 + theta_1s*tmp137 - 3.0/32.0*theta_1s*tmp171 - theta_1s*tmp172*tmp93 - tmp101*tmp128 - tmp101*tmp145 - tmp104*tmp91 + tmp110*tmp136 + tmp123*tmp146 + tmp124*tmp170 - tmp127*tmp148 - tmp128 - tmp130 - tmp133*tmp146 + tmp134*tmp96 + tmp135*tmp96 - tmp140*tmp141 - tmp142*tmp143 - tmp142*tmp144 + tmp147*tmp159 - 1.0/32.0*tmp150*tmp158 - tmp151*tmp152 + tmp151*tmp160 - tmp153*tmp172 - tmp153*tmp79 + (3.0/4.0)*tmp159*tmp80*tmp81 + tmp161*tmp96 + tmp163*tmp164 + tmp164*tmp165 + tmp166*tmp178 + tmp166*tmp182 - tmp167*tmp169 + (1.0/2.0)*tmp177*tmp80 + tmp178*tmp179 + tmp179*tmp182 - tmp186*tmp99 - tmp187*tmp99
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp72*tmp74*tmp90 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp72*tmp74 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp72*tmp74 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp72*tmp74 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp72*tmp74 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp72*tmp74 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp72*tmp74 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp72*tmp74 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp72*tmp74 - beta_0*tmp122*tmp198*tmp90 - beta_1c_p*tmp153*tmp88 - beta_1c_p*tmp189 - beta_1c_p*tmp192 - beta_1c_p*tmp199 - beta_1s_p*tmp193 - beta_1s_p*tmp200 - lambda_0*theta_tw*tmp116 - lambda_1c*tmp153*tmp88 - lambda_1c*tmp189 - lambda_1c*tmp192 - lambda_1c*tmp199 - lambda_1s*tmp193 - lambda_1s*tmp200 - 5.0/32.0*mu_x*tmp140 - mu_y*theta_0*tmp123 - mu_y*tmp120 - mu_y*tmp162 - 3.0/8.0*mu_z*tmp183 - 7.0/32.0*q_bar_h*tmp177 - s_Omega*theta_1c*tmp137 - s_Omega*theta_1s*tmp131 - 3.0/8.0*theta_0*tmp201*tmp93 - theta_1c*tmp127*tmp93 - theta_1c*tmp159*tmp95 - theta_tw*tmp122*tmp197 - tmp105*tmp136 - tmp116*tmp134 - tmp116*tmp161 - tmp116*tmp188 - tmp123*tmp190 - tmp125*tmp190 - tmp128*tmp99 - tmp136*tmp150 - tmp143*tmp196 - tmp144*tmp196 - tmp145*tmp99 - tmp148*tmp185 - tmp158*tmp191 - tmp163*tmp176 - tmp165*tmp176 - tmp169*tmp197 - tmp178*tmp194 - tmp178*tmp195 - tmp182*tmp194 - tmp182*tmp195 - tmp183*tmp91 - tmp186*tmp90 - tmp187*tmp90 - tmp187
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp72*tmp74 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp72*tmp74*tmp90 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*c*delta*tmp101*tmp72*tmp74 + (1.0/8.0)*N_b*c*delta*tmp72*tmp74*tmp90 + (1.0/8.0)*N_b*c*delta*tmp72*tmp74 - beta_0*tmp110*tmp205 - (beta_0_p*beta_0_p)*tmp95 - (beta_1c_p*beta_1c_p)*tmp88 - beta_1c_p*lambda_1c*tmp95 - beta_1c_p*tmp191 - beta_1c_p*tmp206 - (beta_1s_p*beta_1s_p)*tmp88 - beta_1s_p*lambda_1s*tmp95 - (lambda_0*lambda_0)*tmp122 - lambda_0*mu_x*tmp132 - 1.0/3.0*lambda_0*tmp124 - (lambda_1c*lambda_1c)*tmp88 - lambda_1c*tmp191 - lambda_1c*tmp206 - (lambda_1s*lambda_1s)*tmp88 - mu_x*tmp104*tmp160 - mu_x*tmp130 - mu_y*mu_z*tmp185 - (mu_z*mu_z)*tmp122 - mu_z*theta_tw*tmp95 - (p_bar_h*p_bar_h)*tmp88 - p_bar_h*s_Omega*tmp127 - (q_bar_h*q_bar_h)*tmp88 - q_bar_h*tmp115*tmp138 - theta_1c*tmp109 - theta_1c*tmp111 - theta_1c*tmp118 - theta_1s*tmp102*tmp104 - theta_1s*tmp173*tmp86*tmp99 - theta_1s*tmp87 - theta_tw*tmp109*tmp115 - theta_tw*tmp79*tmp93 - tmp101*tmp202 - tmp102*tmp203 - tmp105*tmp207 - tmp108*tmp203 - tmp113*tmp204 - tmp114*tmp204 - tmp135*tmp88 - tmp150*tmp207 - tmp152*tmp171 - tmp168*tmp91 - tmp188*tmp88 - tmp198*tmp79 - tmp198*tmp83 - tmp202*tmp90
-    L_h = -tmp173*tmp208
-    M_h = -tmp208*tmp84
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp209*tmp224*tmp72 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp209*tmp224*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp209*tmp72 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp209*tmp211*tmp224*tmp72 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp209*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp209*tmp224*tmp72 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp209*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp209*tmp224*tmp72 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp209*tmp72 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp209*tmp72 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp209*tmp218*tmp224*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp210*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp211*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp72 - 1.0/12.0*beta_0T*beta_1cT*tmp219*tmp231 - beta_1cT*tmp210*tmp216*tmp230 - beta_1cT*tmp214*tmp225 - beta_1sT*mu_xT*tmp227 - beta_1sT*mu_zT*tmp214*tmp228 - (lambda_0T*lambda_0T)*tmp214 - lambda_0T*tmp219*tmp224*tmp226 - lambda_0T*tmp220*tmp224*tmp229 - (mu_zT*mu_zT)*tmp214 - 1.0/6.0*mu_zT*theta_0T*tmp219 - tmp210*tmp215*tmp223 - tmp210*tmp218*tmp222 - tmp210*tmp221 - tmp211*tmp215*tmp222 - tmp211*tmp218*tmp223 - tmp211*tmp221 - tmp216*tmp218 - tmp217*tmp228*tmp231 - tmp217 - tmp220*tmp225*tmp230 - tmp227*tmp229
-    tmp232 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp232
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp232
-    L_hb = L_h*math.cos(gamma_s)
-    M_hb = M_h
-    N_hb = L_h*math.sin(gamma_s)
-    tmp233 = math.sin(gamma_s)
-    tmp234 = lambda_0 - mu_z
-    tmp235 = tmp234**8.0
-    tmp236 = Omega*R*lambda_0*tmp235
-    tmp237 = tmp233*tmp236
-    tmp238 = math.cos(gamma_s)
-    tmp239 = h_R*tmp238 - tmp233*x_cg
-    tmp240 = 1.0/(R)
-    tmp241 = mu_x*tmp240
-    tmp242 = tmp234*tmp240
-    tmp243 = (mu_y*mu_y)/(R*R)
-    tmp244 = tmp235 + 1.0e-40
-    tmp245 = k_f/(tmp244 + (((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))))
-    tmp246 = tmp237*tmp245 + u
-    tmp247 = tmp246*abs(tmp246)
-    tmp248 = X_f0*tmp247
-    tmp249 = (v*v)
-    tmp250 = tmp236*tmp238
-    tmp251 = tmp245*tmp250 - w
-    tmp252 = -tmp251
-    tmp253 = (tmp246*tmp246) + (tmp252*tmp252)
-    tmp254 = tmp249 + tmp253
-    tmp255 = math.sqrt(tmp253 + math.exp(-tmp253))
-    tmp256 = 0.76604444311897801*tmp255
-    tmp257 = math.atan2(tmp252, ((tmp246) if (tmp246 > tmp256) else (tmp256)))
-    tmp258 = (tmp257*tmp257)
-    tmp259 = (tmp257*tmp257*tmp257)
-    tmp260 = 1.0/(tmp255)
-    tmp261 = tmp246*tmp260
-    tmp262 = 5.7587704831436314*tmp261 - 4.411474127809771
-    tmp263 = tmp254 + math.exp(-tmp254)
-    tmp264 = tmp249/tmp263
-    tmp265 = 1.3949308436346985 - 3.3761185149839424*tmp264
-    tmp266 = ((1.0) if (tmp261 >= 0.93969262078590843) else (0.0) if (tmp261 <= 0.76604444311897801) else ((tmp262*tmp262*tmp262)*(-86.38155724715447*tmp261 + 6.0*(tmp262*tmp262) + 76.172111917146566)))*((1.0) if (tmp264 <= 0.11697777844051097) else (0.0) if (tmp264 >= 0.41317591116653473) else ((tmp265*tmp265*tmp265)*(50.641777724759135*tmp264 + 6.0*(tmp265*tmp265) - 10.923962654520478)))
-    tmp267 = 1.0/(V_ref_f*V_ref_f)
-    tmp268 = 1.0/(rho_ref_f)
-    tmp269 = rho*tmp267*tmp268
-    tmp270 = tmp269*(tmp248 + tmp266*(-tmp248 + tmp254*(X_f0 + X_f1*tmp257 + X_f2*tmp258 + X_f3*tmp259)))
-    tmp271 = X_ftp00*tmp247
-    tmp272 = (1.0/9.0)*math.pi
-    tmp273 = 1.0/(math.pi)
-    tmp274 = 36.0*tmp273
-    tmp275 = tmp274*(tmp257 + tmp272)
-    tmp276 = 0.2679491924311227*tmp261
-    tmp277 = tmp252*tmp260
-    tmp278 = -tmp277
-    tmp279 = (tmp276 < tmp278)
-    tmp280 = (1.0/12.0)*math.pi
-    tmp281 = tmp274*(tmp257 + tmp280)
-    tmp282 = 0.17632698070846498*tmp261
-    tmp283 = (tmp282 < tmp278)
-    tmp284 = (1.0/18.0)*math.pi
-    tmp285 = tmp274*(tmp257 + tmp284)
-    tmp286 = 0.087488663525924007*tmp261
-    tmp287 = (tmp286 < tmp278)
-    tmp288 = (1.0/36.0)*math.pi
-    tmp289 = tmp274*(tmp257 + tmp288)
-    tmp290 = (tmp277 < 0.0)
-    tmp291 = tmp257*tmp274
-    tmp292 = (tmp286 > tmp277)
-    tmp293 = -tmp288
-    tmp294 = tmp274*(tmp257 + tmp293)
-    tmp295 = (tmp282 > tmp277)
-    tmp296 = -tmp284
-    tmp297 = tmp274*(tmp257 + tmp296)
-    tmp298 = (tmp276 > tmp277)
-    tmp299 = -tmp280
-    tmp300 = tmp274*(tmp257 + tmp299)
-    tmp301 = v/math.sqrt(tmp263)
-    tmp302 = math.asin(((-0.64278760968653925) if (tmp301 < -0.64278760968653925) else (0.64278760968653925) if (tmp301 > 0.64278760968653925) else (tmp301)))
-    tmp303 = (tmp302*tmp302)
-    tmp304 = (tmp302*tmp302*tmp302)
-    tmp305 = Y_f90*v*abs(v)
-    tmp306 = -tmp305
-    tmp307 = tmp246*v
-    tmp308 = Y_f0*tmp247 + Y_f1*tmp307 + tmp306
-    tmp309 = tmp269*(tmp266*(tmp254*(Y_f0 + Y_f1*tmp302 + Y_f2*tmp303 + Y_f3*tmp304) - tmp308) + tmp308)
-    tmp310 = Y_ftp00*tmp247
-    tmp311 = tmp274*(tmp272 + tmp302)
-    tmp312 = (tmp301 < -0.25881904510252074)
-    tmp313 = tmp274*(tmp280 + tmp302)
-    tmp314 = (tmp301 < -0.17364817766693033)
-    tmp315 = tmp274*(tmp284 + tmp302)
-    tmp316 = (tmp301 < -0.087155742747658166)
-    tmp317 = tmp274*(tmp288 + tmp302)
-    tmp318 = (tmp301 < 0.0)
-    tmp319 = -Y_ftp05
-    tmp320 = tmp274*tmp302
-    tmp321 = (tmp301 < 0.087155742747658166)
-    tmp322 = tmp274*(tmp293 + tmp302)
-    tmp323 = (tmp301 < 0.17364817766693033)
-    tmp324 = tmp274*(tmp296 + tmp302)
-    tmp325 = (tmp301 < 0.25881904510252074)
-    tmp326 = tmp274*(tmp299 + tmp302)
-    tmp327 = 18.0*tmp273
-    tmp328 = tmp307*tmp327
-    tmp329 = tmp328*(-Y_ftm05 - tmp319)
-    tmp330 = Z_f90*tmp252*abs(tmp251)
-    tmp331 = -tmp330
-    tmp332 = tmp246*tmp252
-    tmp333 = Z_f0*tmp247 + Z_f1*tmp332 + tmp331
-    tmp334 = tmp269*(tmp266*(tmp254*(Z_f0 + Z_f1*tmp257 + Z_f2*tmp258 + Z_f3*tmp259) - tmp333) + tmp333)
-    tmp335 = Z_ftp00*tmp247
-    tmp336 = -Z_ftp05
-    tmp337 = tmp327*tmp332
-    tmp338 = tmp337*(-Z_ftm05 - tmp336)
-    tmp339 = tmp330*x_fp
-    tmp340 = M_f0*tmp247 + M_f1*tmp332 + tmp339
-    tmp341 = tmp269*(tmp266*(tmp254*(M_f0 + M_f1*tmp257 + M_f2*tmp258 + M_f3*tmp259) - tmp340) + tmp340)
-    tmp342 = -M_ftp05
-    tmp343 = M_ftp00*tmp247 + tmp337*(-M_ftm05 - tmp342) + tmp339
-    tmp344 = -tmp305*x_fs
-    tmp345 = N_f0*tmp247 + N_f1*tmp307 + tmp344
-    tmp346 = tmp269*(tmp266*(tmp254*(N_f0 + N_f1*tmp302 + N_f2*tmp303 + N_f3*tmp304) - tmp345) + tmp345)
-    tmp347 = -N_ftp05
-    tmp348 = N_ftp00*tmp247 + tmp328*(-N_ftm05 - tmp347) + tmp344
-    tmp349 = h_R - h_tp
-    tmp350 = -l_tp + x_cg
-    tmp351 = -tmp233*tmp350 + tmp238*tmp349
-    tmp352 = k_tp/(tmp244 + ((tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))))
-    tmp353 = -h_tp*q + tmp237*tmp352 + u
-    tmp354 = l_tp*q - tmp250*tmp352 + w
-    tmp355 = math.sin(alpha_0tp)
-    tmp356 = math.cos(alpha_0tp)
-    tmp357 = tmp353*tmp355 + tmp354*tmp356
-    tmp358 = tmp353*tmp356 - tmp354*tmp355
-    tmp359 = (tmp357*tmp357) + (tmp358*tmp358)
-    tmp360 = math.sqrt(tmp359 + math.exp(-tmp359))
-    tmp361 = 0.76604444311897801*tmp360
-    tmp362 = math.atan2(tmp357, ((tmp358) if (tmp358 > tmp361) else (tmp361)))
-    tmp363 = 1.0/(tmp360)
-    tmp364 = C_Ntp*tmp357*tmp363
-    tmp365 = tmp358*tmp363
-    tmp366 = 5.7587704831436314*tmp365 - 4.411474127809771
-    tmp367 = (1.0/2.0)*rho
-    tmp368 = S_tp*tmp367*((tmp353*tmp353) + (tmp354*tmp354))*(tmp364 + (a_tp*(c_tp3*(tmp362*tmp362*tmp362) + tmp362) - tmp364)*((1.0) if (tmp365 >= 0.93969262078590843) else (0.0) if (tmp365 <= 0.76604444311897801) else ((tmp366*tmp366*tmp366)*(-86.38155724715447*tmp365 + 6.0*(tmp366*tmp366) + 76.172111917146566))))
-    tmp369 = -h_fn*q + u
-    tmp370 = h_fn*p - l_fn*r + v
-    tmp371 = math.sin(beta_0fn)
-    tmp372 = math.cos(beta_0fn)
-    tmp373 = tmp369*tmp371 + tmp370*tmp372
-    tmp374 = tmp369*tmp372 - tmp370*tmp371
-    tmp375 = (tmp373*tmp373) + (tmp374*tmp374)
-    tmp376 = math.sqrt(tmp375 + math.exp(-tmp375))
-    tmp377 = 0.76604444311897801*tmp376
-    tmp378 = math.atan2(tmp373, ((tmp374) if (tmp374 > tmp377) else (tmp377)))
-    tmp379 = 1.0/(tmp376)
-    tmp380 = C_Nfn*tmp373*tmp379
-    tmp381 = tmp374*tmp379
-    tmp382 = 5.7587704831436314*tmp381 - 4.411474127809771
-    tmp383 = S_fn*tmp367*((tmp369*tmp369) + (tmp370*tmp370))*(tmp380 + (a_fn*(c_fn3*(tmp378*tmp378*tmp378) + tmp378) - tmp380)*((1.0) if (tmp381 >= 0.93969262078590843) else (0.0) if (tmp381 <= 0.76604444311897801) else ((tmp382*tmp382*tmp382)*(-86.38155724715447*tmp381 + 6.0*(tmp382*tmp382) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((X_ftm20 + tmp275*(X_ftm15 - X_ftm20)) if tmp279 else (X_ftm15 + tmp281*(X_ftm10 - X_ftm15)) if tmp283 else (X_ftm10 + tmp285*(X_ftm05 - X_ftm10)) if tmp287 else (X_ftm05 + tmp289*(-X_ftm05 + X_ftp00)) if tmp290 else (X_ftp00 + tmp291*(-X_ftp00 + X_ftp05)) if tmp292 else (X_ftp05 + tmp294*(-X_ftp05 + X_ftp10)) if tmp295 else (X_ftp10 + tmp297*(-X_ftp10 + X_ftp15)) if tmp298 else (X_ftp15 + tmp300*(-X_ftp15 + X_ftp20))) - tmp271) + tmp271) - tmp270) + tmp270
-    Y_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((Y_ftm20 + tmp311*(Y_ftm15 - Y_ftm20)) if tmp312 else (Y_ftm15 + tmp313*(Y_ftm10 - Y_ftm15)) if tmp314 else (Y_ftm10 + tmp315*(Y_ftm05 - Y_ftm10)) if tmp316 else (Y_ftm05 + tmp317*(-Y_ftm05 + Y_ftp00)) if tmp318 else (Y_ftp00 + tmp320*(-Y_ftp00 - tmp319)) if tmp321 else (Y_ftp05 + tmp322*(-Y_ftp05 + Y_ftp10)) if tmp323 else (Y_ftp10 + tmp324*(-Y_ftp10 + Y_ftp15)) if tmp325 else (Y_ftp15 + tmp326*(-Y_ftp15 + Y_ftp20))) + tmp305 - tmp310 - tmp329) + tmp306 + tmp310 + tmp329) - tmp309) + tmp309
-    Z_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((Z_ftm20 + tmp275*(Z_ftm15 - Z_ftm20)) if tmp279 else (Z_ftm15 + tmp281*(Z_ftm10 - Z_ftm15)) if tmp283 else (Z_ftm10 + tmp285*(Z_ftm05 - Z_ftm10)) if tmp287 else (Z_ftm05 + tmp289*(-Z_ftm05 + Z_ftp00)) if tmp290 else (Z_ftp00 + tmp291*(-Z_ftp00 - tmp336)) if tmp292 else (Z_ftp05 + tmp294*(-Z_ftp05 + Z_ftp10)) if tmp295 else (Z_ftp10 + tmp297*(-Z_ftp10 + Z_ftp15)) if tmp298 else (Z_ftp15 + tmp300*(-Z_ftp15 + Z_ftp20))) + tmp330 - tmp335 - tmp338) + tmp331 + tmp335 + tmp338) - tmp334) + tmp334
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((M_ftm20 + tmp275*(M_ftm15 - M_ftm20)) if tmp279 else (M_ftm15 + tmp281*(M_ftm10 - M_ftm15)) if tmp283 else (M_ftm10 + tmp285*(M_ftm05 - M_ftm10)) if tmp287 else (M_ftm05 + tmp289*(-M_ftm05 + M_ftp00)) if tmp290 else (M_ftp00 + tmp291*(-M_ftp00 - tmp342)) if tmp292 else (M_ftp05 + tmp294*(-M_ftp05 + M_ftp10)) if tmp295 else (M_ftp10 + tmp297*(-M_ftp10 + M_ftp15)) if tmp298 else (M_ftp15 + tmp300*(-M_ftp15 + M_ftp20))) - tmp343) + tmp343) - tmp341) + tmp341
-    N_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((N_ftm20 + tmp311*(N_ftm15 - N_ftm20)) if tmp312 else (N_ftm15 + tmp313*(N_ftm10 - N_ftm15)) if tmp314 else (N_ftm10 + tmp315*(N_ftm05 - N_ftm10)) if tmp316 else (N_ftm05 + tmp317*(-N_ftm05 + N_ftp00)) if tmp318 else (N_ftp00 + tmp320*(-N_ftp00 - tmp347)) if tmp321 else (N_ftp05 + tmp322*(-N_ftp05 + N_ftp10)) if tmp323 else (N_ftp10 + tmp324*(-N_ftp10 + N_ftp15)) if tmp325 else (N_ftp15 + tmp326*(-N_ftp15 + N_ftp20))) - tmp348) + tmp348) - tmp346) + tmp346
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp368
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp368
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp383
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp383
-    M_fin = 0.0
-    N_fin = l_fn*tmp383
-    tmp384 = math.sin(gamma_s)
-    tmp385 = (R*R*R*R)
-    tmp386 = (Omega*Omega)
-    tmp387 = math.pi*rho*tmp386
-    tmp388 = tmp385*tmp387
-    tmp389 = tmp384*tmp388
-    tmp390 = math.cos(gamma_s)
-    tmp391 = tmp388*tmp390
-    tmp392 = C_H*tmp391
-    tmp393 = C_Y*tmp388
-    tmp394 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp387*(1.0 - k_fin)
-    tmp395 = C_H*tmp389
-    tmp396 = C_T*tmp391
-    tmp397 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp389 + X_fin + X_fuselage + X_tailplane - tmp392
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp393 + tmp394
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp395 - tmp396
-    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
-    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
-    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
-    tmp398 = math.pi*(Omega*Omega)*rho
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T, L_hb, M_hb, N_hb
+    (
+        Q_R, Q_T, L_hb, M_hb, N_hb,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, L_h, M_h, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_hb, L_tailplane, M_fin, M_fuselage, M_hb,
+        M_tailplane, N_fin, N_fuselage, N_hb, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- outputs
+    tmp0 = math.pi*(Omega*Omega)*rho
     out[0] = rho  # rho
     out[1] = mu_x  # mu_x
     out[2] = mu_y  # mu_y
@@ -14147,9 +11670,9 @@ def aircraft_outputs(state, demand, params, out):
     out[5] = C_H  # C_H
     out[6] = C_Y  # C_Y
     out[7] = C_Q  # C_Q
-    out[8] = C_T*(R*R*R*R)*tmp398  # T_mr
+    out[8] = C_T*(R*R*R*R)*tmp0  # T_mr
     out[9] = Q_R  # Q_R
-    out[10] = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp398*(1.0 - k_fin)  # T_tr
+    out[10] = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp0*(1.0 - k_fin)  # T_tr
     out[11] = Q_T  # Q_T
     out[12] = beta_0T  # beta_0T
     out[13] = beta_1cT  # beta_1cT
@@ -14337,611 +11860,110 @@ def aircraft_loads(state, demand, params, loads, total):
     theta_1s = state[26]  # longitudinal_cyclic [rad]
     theta_1c = state[27]  # lateral_cyclic [rad]
     theta_0T = state[28]  # tail_rotor_collective [rad]
-    h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
-    N_b = params[9]  # blade_count [1]
-    c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
-    theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
-    delta_2 = params[14]  # profile_drag_thrust_factor [1]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
     h_R = params[18]  # hub_height [m]
     x_cg = params[19]  # cg_forward_of_hub [m]
     gamma_s = params[20]  # shaft_tilt [rad]
     s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
     R_T = params[112]  # tail_rotor_radius [m]
     g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
     l_T = params[119]  # tail_rotor_arm [m]
     h_T = params[120]  # tail_rotor_height [m]
     k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = -u
-    tmp4 = -h_R*q - tmp3
-    tmp5 = math.cos(gamma_s)
-    tmp6 = q*x_cg + w
-    tmp7 = math.sin(gamma_s)
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp4*tmp5 + tmp6*tmp7)
-    mu_y = tmp9*(h_R*p - r*x_cg + v)
-    mu_z = tmp9*(-tmp4*tmp7 + tmp5*tmp6)
-    p_bar_h = tmp8*(p*tmp5 + r*tmp7)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp7 + r*tmp5)
-    beta_0_p = beta_0_dot*tmp8
-    beta_1c_p = beta_1c_dot*tmp8
-    beta_1s_p = beta_1s_dot*tmp8
-    mu_xT = tmp10*(-h_T*q - tmp3)
-    mu_yT = tmp10*(l_T*q + w)
-    mu_zT = tmp10*(-h_T*p + l_T*r - v)
-    tmp11 = math.tan(delta_3T)
-    tmp12 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp13 = (1.0/8.0)*tmp12
-    tmp14 = tmp11*tmp13
-    tmp15 = (mu_xT*mu_xT)
-    tmp16 = (mu_yT*mu_yT)
-    tmp17 = (1.0/6.0)*tmp12
-    tmp18 = mu_yT*s_Omega
-    tmp19 = tmp17*tmp18
-    tmp20 = mu_xT*tmp17
-    tmp21 = tmp11*tmp12
-    tmp22 = (1.0/3.0)*tmp21
-    tmp23 = (1.0/16.0)*tmp12
-    tmp24 = tmp15*tmp23
-    tmp25 = (3.0/16.0)*tmp21
-    tmp26 = mu_xT*tmp18
-    tmp27 = tmp13*tmp26
-    tmp28 = tmp16*tmp23
-    tmp29 = tmp14*tmp26 + tmp24 - tmp28
-    K_T00 = tmp14*tmp15 + tmp14*tmp16 + tmp14 + 1.0
-    K_T01 = tmp11*tmp19
-    K_T02 = tmp11*tmp20
-    K_T10 = tmp18*tmp22 + tmp20
-    K_T11 = tmp11*tmp24 + tmp14 + tmp16*tmp25 + tmp27
-    K_T12 = tmp13 + tmp29
-    K_T20 = mu_xT*tmp22 - tmp19
-    K_T21 = -tmp13 + tmp29
-    K_T22 = tmp11*tmp28 + tmp14 + tmp15*tmp25 - tmp27
-    tmp30 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
-    tmp31 = (1.0/6.0)*tmp30
-    tmp32 = theta_0T*tmp30
-    tmp33 = (1.0/8.0)*tmp32
-    tmp34 = (1.0/4.0)*tmp30
-    tmp35 = mu_yT*s_Omega
-    tmp36 = tmp34*tmp35
-    tmp37 = (1.0/3.0)*tmp32
-    tmp38 = mu_xT*tmp34
-    f_T0 = -lambda_0T*tmp31 + (mu_xT*mu_xT)*tmp33 + (mu_yT*mu_yT)*tmp33 + mu_zT*tmp31 + tmp33
-    f_T1 = -lambda_0T*tmp36 + mu_zT*tmp36 + tmp35*tmp37
-    f_T2 = -lambda_0T*tmp38 + mu_xT*tmp37 + mu_zT*tmp38
-    tmp39 = K_T11*K_T22
-    tmp40 = K_T01*K_T12
-    tmp41 = K_T02*K_T21
-    tmp42 = K_T12*K_T21
-    tmp43 = K_T01*K_T22
-    tmp44 = K_T02*K_T11
-    tmp45 = 1.0/((K_T00*tmp39 - K_T00*tmp42 + K_T10*tmp41 - K_T10*tmp43 + K_T20*tmp40 - K_T20*tmp44))
-    tmp46 = K_T00*f_T2
-    tmp47 = K_T20*f_T1
-    tmp48 = K_T10*f_T0
-    beta_0T = tmp45*(f_T0*tmp39 - f_T0*tmp42 + f_T1*tmp41 - f_T1*tmp43 + f_T2*tmp40 - f_T2*tmp44)
-    beta_1cT = tmp45*(K_T00*K_T22*f_T1 + K_T02*K_T10*f_T2 - K_T02*tmp47 + K_T12*K_T20*f_T0 - K_T12*tmp46 - K_T22*tmp48)
-    beta_1sT = tmp45*(-K_T00*K_T21*f_T1 - K_T01*K_T10*f_T2 + K_T01*tmp47 - K_T11*K_T20*f_T0 + K_T11*tmp46 + K_T21*tmp48)
-    tmp49 = 1.0/(math.pi)
-    tmp50 = (1.0/4.0)*tmp49
-    tmp51 = N_b*a_0*c/R
-    tmp52 = tmp50*tmp51
-    tmp53 = tmp49*tmp51
-    tmp54 = (1.0/6.0)*tmp53
-    tmp55 = (1.0/8.0)*tmp53
-    tmp56 = theta_tw*tmp55
-    tmp57 = mu_x*tmp55
-    tmp58 = (mu_x*mu_x)
-    tmp59 = theta_0*tmp52
-    tmp60 = (mu_y*mu_y)
-    tmp61 = mu_y*s_Omega
-    tmp62 = tmp55*tmp61
-    tmp63 = 1.0/(R_T)
-    tmp64 = N_bT*a_0T*c_T*tmp63
-    tmp65 = tmp50*tmp64
-    tmp66 = (mu_xT*mu_xT)
-    tmp67 = (mu_yT*mu_yT)
-    tmp68 = math.tan(delta_3T)
-    tmp69 = beta_0T*tmp68
-    tmp70 = tmp65*tmp69
-    tmp71 = tmp65*tmp68
-    C_T = -beta_0_p*tmp54 - beta_1c_p*tmp62 - beta_1s_p*tmp57 - lambda_0*tmp52 - lambda_1c*tmp62 - lambda_1s*tmp57 + mu_x*theta_1s*tmp52 + mu_z*tmp52 + p_bar_h*s_Omega*tmp57 + q_bar_h*tmp62 + theta_0*tmp54 + theta_1c*tmp52*tmp61 + tmp56*tmp58 + tmp56*tmp60 + tmp56 + tmp58*tmp59 + tmp59*tmp60
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp49*tmp63 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63*tmp66 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63*tmp67 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp49*tmp63 - beta_1cT*mu_yT*s_Omega*tmp71 - beta_1sT*mu_xT*tmp71 - lambda_0T*tmp65 - 1.0/6.0*tmp49*tmp64*tmp69 - tmp66*tmp70 - tmp67*tmp70
-    delta = (C_T*C_T)*delta_2 + delta_0
-    delta_T = (C_TT*C_TT)*delta_2T + delta_0T
-    tmp72 = 1.0/(math.pi)
-    tmp73 = (1.0/16.0)*tmp72
-    tmp74 = 1.0/(R)
-    tmp75 = c*tmp74
-    tmp76 = N_b*tmp75
-    tmp77 = a_0*tmp76
-    tmp78 = p_bar_h*tmp77
-    tmp79 = tmp73*tmp78
-    tmp80 = beta_0*mu_y
-    tmp81 = tmp72*tmp77
-    tmp82 = (1.0/12.0)*tmp81
-    tmp83 = tmp80*tmp82
-    tmp84 = N_b*beta_1c
-    tmp85 = a_0*tmp75
-    tmp86 = tmp73*tmp85
-    tmp87 = tmp84*tmp86
-    tmp88 = tmp73*tmp77
-    tmp89 = s_Omega*theta_1s*tmp88
-    tmp90 = (mu_x*mu_x)
-    tmp91 = (1.0/6.0)*theta_0
-    tmp92 = tmp81*tmp91
-    tmp93 = mu_x*s_Omega
-    tmp94 = (1.0/8.0)*tmp72
-    tmp95 = tmp77*tmp94
-    tmp96 = mu_x*tmp95
-    tmp97 = s_Omega*tmp96
-    tmp98 = N_b*beta_1s
-    tmp99 = mu_x*mu_y
-    tmp100 = theta_1c*tmp88
-    tmp101 = (mu_y*mu_y)
-    tmp102 = (1.0/32.0)*tmp101
-    tmp103 = tmp72*tmp85
-    tmp104 = tmp103*tmp84
-    tmp105 = s_Omega*tmp104
-    tmp106 = theta_1s*tmp81
-    tmp107 = s_Omega*tmp106
-    tmp108 = (3.0/32.0)*tmp90
-    tmp109 = q_bar_h*tmp88
-    tmp110 = tmp103*tmp98
-    tmp111 = tmp102*tmp110
-    tmp112 = theta_1c*tmp81
-    tmp113 = (1.0/32.0)*tmp90
-    tmp114 = (3.0/32.0)*tmp101
-    tmp115 = mu_y*s_Omega
-    tmp116 = mu_y*tmp95
-    tmp117 = s_Omega*tmp116
-    tmp118 = mu_z*tmp117
-    tmp119 = (1.0/4.0)*tmp72
-    tmp120 = delta*tmp119*tmp76
-    tmp121 = (3.0/8.0)*tmp104
-    tmp122 = tmp119*tmp77
-    tmp123 = lambda_0*tmp122
-    tmp124 = beta_0_p*tmp81
-    tmp125 = (1.0/6.0)*tmp124
-    tmp126 = tmp84*tmp85
-    tmp127 = tmp126*tmp94
-    tmp128 = theta_tw*tmp127
-    tmp129 = theta_1s*tmp95
-    tmp130 = mu_z*tmp129
-    tmp131 = beta_0*tmp82
-    tmp132 = tmp119*tmp126
-    tmp133 = mu_z*tmp122
-    tmp134 = (beta_0*beta_0)
-    tmp135 = (beta_1c*beta_1c)
-    tmp136 = (1.0/12.0)*beta_0
-    tmp137 = beta_0_p*tmp82
-    tmp138 = theta_0*tmp82
-    tmp139 = theta_tw*tmp88
-    tmp140 = p_bar_h*tmp110
-    tmp141 = (7.0/32.0)*mu_y
-    tmp142 = beta_0*tmp101
-    tmp143 = (1.0/2.0)*tmp110
-    tmp144 = theta_1c*tmp122
-    tmp145 = theta_0*tmp132
-    tmp146 = mu_x*theta_0
-    tmp147 = tmp119*tmp78
-    tmp148 = mu_x*theta_1s
-    tmp149 = theta_tw*tmp96
-    tmp150 = tmp72*tmp78
-    tmp151 = s_Omega*tmp150
-    tmp152 = (1.0/12.0)*theta_0
-    tmp153 = s_Omega*theta_tw
-    tmp154 = (1.0/32.0)*mu_x
-    tmp155 = tmp104*tmp154
-    tmp156 = tmp110*tmp154
-    tmp157 = tmp112*tmp154
-    tmp158 = mu_y*theta_1c
-    tmp159 = lambda_0*s_Omega
-    tmp160 = (1.0/6.0)*beta_0_p
-    tmp161 = beta_0_p*theta_0
-    tmp162 = theta_tw*tmp137
-    tmp163 = beta_1s_p*tmp106
-    tmp164 = (3.0/32.0)*mu_x
-    tmp165 = lambda_1s*tmp106
-    tmp166 = (5.0/32.0)*tmp105
-    tmp167 = s_Omega*tmp80
-    tmp168 = mu_z*tmp81
-    tmp169 = (3.0/4.0)*tmp168
-    tmp170 = (3.0/8.0)*tmp167
-    tmp171 = tmp150*tmp93
-    tmp172 = tmp122*tmp80
-    tmp173 = s_Omega*tmp98
-    tmp174 = tmp85*tmp94
-    tmp175 = tmp173*tmp174
-    tmp176 = (1.0/32.0)*mu_y
-    tmp177 = tmp104*tmp93
-    tmp178 = beta_1c_p*mu_y
-    tmp179 = (1.0/32.0)*tmp107
-    tmp180 = (1.0/32.0)*tmp112
-    tmp181 = tmp115*tmp180
-    tmp182 = lambda_1c*mu_y
-    tmp183 = tmp103*tmp173
-    tmp184 = tmp141*tmp183
-    tmp185 = tmp119*tmp173*tmp85
-    tmp186 = theta_0*tmp185
-    tmp187 = theta_tw*tmp175
-    tmp188 = (beta_1s*beta_1s)
-    tmp189 = s_Omega*tmp133
-    tmp190 = q_bar_h*s_Omega
-    tmp191 = tmp174*tmp98
-    tmp192 = s_Omega*tmp138
-    tmp193 = tmp104*tmp176
-    tmp194 = (1.0/32.0)*tmp110
-    tmp195 = (3.0/32.0)*tmp112
-    tmp196 = mu_x*tmp80
-    tmp197 = beta_0*tmp93
-    tmp198 = s_Omega*theta_1s
-    tmp199 = tmp107*tmp154
-    tmp200 = tmp180*tmp93
-    tmp201 = beta_0*tmp81
-    tmp202 = tmp134*tmp95
-    tmp203 = tmp135*tmp81
-    tmp204 = tmp188*tmp81
-    tmp205 = (1.0/6.0)*mu_x
-    tmp206 = tmp201*tmp205
-    tmp207 = (1.0/6.0)*tmp80
-    tmp208 = (1.0/2.0)*K_beta
-    tmp209 = 1.0/(R_T)
-    tmp210 = (mu_xT*mu_xT)
-    tmp211 = (mu_yT*mu_yT)
-    tmp212 = N_bT*c_T*tmp209
-    tmp213 = a_0T*tmp212
-    tmp214 = tmp119*tmp213
-    tmp215 = (beta_1cT*beta_1cT)
-    tmp216 = tmp213*tmp73
-    tmp217 = tmp215*tmp216
-    tmp218 = (beta_1sT*beta_1sT)
-    tmp219 = tmp213*tmp72
-    tmp220 = a_0T*tmp212*tmp94
-    tmp221 = (beta_0T*beta_0T)*tmp220
-    tmp222 = (1.0/32.0)*tmp219
-    tmp223 = (3.0/32.0)*tmp219
-    tmp224 = math.tan(delta_3T)
-    tmp225 = lambda_0T*mu_xT
-    tmp226 = (1.0/6.0)*beta_0T
-    tmp227 = tmp219*tmp226
-    tmp228 = mu_yT*s_Omega
-    tmp229 = beta_1cT*tmp228
-    tmp230 = beta_1sT*tmp224
-    tmp231 = mu_xT*tmp224
-    C_L_aero = (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*s_Omega*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*s_Omega*tmp72*tmp74 - mu_z*tmp97 - s_Omega*tmp87 - theta_tw*tmp97 - tmp100*tmp99 - tmp102*tmp105 - tmp102*tmp107 - tmp107*tmp108 - tmp79 - tmp83 - tmp86*tmp98*tmp99 - tmp89 - tmp92*tmp93
-    C_M_aero = (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s*c*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*tmp72*tmp74 - theta_tw*tmp117 - tmp100 - tmp109 - tmp111 - tmp112*tmp113 - tmp112*tmp114 - tmp115*tmp92 - tmp118 - tmp89*tmp99
-    C_H = beta_0_p*tmp132 + beta_1c_p*tmp131 - beta_1c_p*tmp156 + beta_1c_p*tmp157 - beta_1s*tmp115*tmp127 - beta_1s_p*tmp123 - beta_1s_p*tmp125 + beta_1s_p*tmp133 + beta_1s_p*tmp138 + beta_1s_p*tmp139 - beta_1s_p*tmp155 + beta_1s_p*tmp181 + beta_1s_p*tmp184 + lambda_0*tmp121 + lambda_0*tmp129 + lambda_0*tmp149 + lambda_1c*tmp131 - lambda_1c*tmp156 + lambda_1c*tmp157 - lambda_1s*tmp123 - lambda_1s*tmp125 + lambda_1s*tmp133 + lambda_1s*tmp138 + lambda_1s*tmp139 - lambda_1s*tmp155 + lambda_1s*tmp181 + lambda_1s*tmp184 + mu_x*tmp120 + mu_x*tmp162 - mu_y*q_bar_h*tmp166 - mu_y*theta_1s*tmp175 - mu_z*s_Omega*tmp147 - mu_z*tmp121 - mu_z*tmp149 + (1.0/32.0)*p_bar_h*tmp177 - q_bar_h*tmp107*tmp176 - q_bar_h*tmp131 + q_bar_h*tmp156 - q_bar_h*tmp157 - theta_0*tmp170*tmp81 - theta_1c*tmp115*tmp132 - theta_1c*tmp131 + theta_1s*tmp137 - 3.0/32.0*theta_1s*tmp171 - theta_1s*tmp172*tmp93 - tmp101*tmp128 - tmp101*tmp145 - tmp104*tmp91 + tmp110*tmp136 + tmp123*tmp146 + tmp124*tmp170 - tmp127*tmp148 - tmp128 - tmp130 - tmp133*tmp146 + tmp134*tmp96 + tmp135*tmp96 - tmp140*tmp141 - tmp142*tmp143 - tmp142*tmp144 + tmp147*tmp159 - 1.0/32.0*tmp150*tmp158 - tmp151*tmp152 + tmp151*tmp160 - tmp153*tmp172 - tmp153*tmp79 + (3.0/4.0)*tmp159*tmp80*tmp81 + tmp161*tmp96 + tmp163*tmp164 + tmp164*tmp165 + tmp166*tmp178 + tmp166*tmp182 - tmp167*tmp169 + (1.0/2.0)*tmp177*tmp80 + tmp178*tmp179 + tmp179*tmp182 - tmp186*tmp99 - tmp187*tmp99
-    C_Y = (3.0/8.0)*N_b*a_0*beta_0*beta_0_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/2.0)*N_b*a_0*beta_0*beta_1c*c*s_Omega*tmp72*tmp74*tmp90 + (1.0/12.0)*N_b*a_0*beta_0*beta_1s_p*c*s_Omega*tmp72*tmp74 + (3.0/4.0)*N_b*a_0*beta_0*c*lambda_0*mu_x*s_Omega*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0*c*lambda_1s*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1c_p*c*s_Omega*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_0_p*beta_1s*c*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*c*lambda_1c*s_Omega*tmp72*tmp74 + (7.0/32.0)*N_b*a_0*beta_1c*beta_1c_p*c*mu_x*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*s_Omega*tmp72*tmp74 + (7.0/32.0)*N_b*a_0*beta_1c*c*lambda_1c*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*mu_y*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1c_p*c*lambda_0*s_Omega*tmp72*tmp74 + (5.0/32.0)*N_b*a_0*beta_1s*beta_1s_p*c*mu_x*s_Omega*tmp72*tmp74 + (3.0/8.0)*N_b*a_0*beta_1s*c*lambda_0*s_Omega*tmp72*tmp74 + (5.0/32.0)*N_b*a_0*beta_1s*c*lambda_1s*mu_x*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*mu_y*q_bar_h*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*lambda_0*lambda_1c*s_Omega*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_x*p_bar_h*theta_1c*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_x*q_bar_h*s_Omega*theta_1s*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*mu_y*mu_z*theta_0*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*mu_y*mu_z*theta_tw*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*c*mu_y*p_bar_h*s_Omega*theta_1s*tmp72*tmp74 + (3.0/32.0)*N_b*a_0*c*mu_y*q_bar_h*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*c*mu_z*q_bar_h*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*mu_z*s_Omega*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*q_bar_h*s_Omega*theta_tw*tmp72*tmp74 - beta_0*tmp122*tmp198*tmp90 - beta_1c_p*tmp153*tmp88 - beta_1c_p*tmp189 - beta_1c_p*tmp192 - beta_1c_p*tmp199 - beta_1s_p*tmp193 - beta_1s_p*tmp200 - lambda_0*theta_tw*tmp116 - lambda_1c*tmp153*tmp88 - lambda_1c*tmp189 - lambda_1c*tmp192 - lambda_1c*tmp199 - lambda_1s*tmp193 - lambda_1s*tmp200 - 5.0/32.0*mu_x*tmp140 - mu_y*theta_0*tmp123 - mu_y*tmp120 - mu_y*tmp162 - 3.0/8.0*mu_z*tmp183 - 7.0/32.0*q_bar_h*tmp177 - s_Omega*theta_1c*tmp137 - s_Omega*theta_1s*tmp131 - 3.0/8.0*theta_0*tmp201*tmp93 - theta_1c*tmp127*tmp93 - theta_1c*tmp159*tmp95 - theta_tw*tmp122*tmp197 - tmp105*tmp136 - tmp116*tmp134 - tmp116*tmp161 - tmp116*tmp188 - tmp123*tmp190 - tmp125*tmp190 - tmp128*tmp99 - tmp136*tmp150 - tmp143*tmp196 - tmp144*tmp196 - tmp145*tmp99 - tmp148*tmp185 - tmp158*tmp191 - tmp163*tmp176 - tmp165*tmp176 - tmp169*tmp197 - tmp178*tmp194 - tmp178*tmp195 - tmp182*tmp194 - tmp182*tmp195 - tmp183*tmp91 - tmp186*tmp90 - tmp187*tmp90 - tmp187
-    C_Q = (1.0/6.0)*N_b*a_0*beta_0*beta_1s_p*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0*c*lambda_1s*mu_y*s_Omega*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0*c*mu_x*q_bar_h*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0*c*mu_x*theta_1c*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*beta_0_p*beta_1s*c*mu_y*s_Omega*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_x*theta_1s*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_0_p*c*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/3.0)*N_b*a_0*beta_0_p*c*mu_z*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_0_p*c*theta_0*tmp72*tmp74 + (1.0/10.0)*N_b*a_0*beta_0_p*c*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s*c*mu_x*mu_y*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*beta_1s_p*c*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c*c*lambda_1s*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c*c*mu_x*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1c*c*mu_x*mu_z*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1c*c*theta_1s*tmp72*tmp74*tmp90 + (1.0/12.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*mu_y*s_Omega*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1c_p*c*q_bar_h*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1c_p*c*theta_1c*tmp72*tmp74 + (1.0/4.0)*N_b*a_0*beta_1s*c*lambda_0*mu_y*s_Omega*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1s*c*q_bar_h*tmp72*tmp74 + (1.0/32.0)*N_b*a_0*beta_1s*c*theta_1c*tmp72*tmp74*tmp90 + (1.0/16.0)*N_b*a_0*beta_1s*c*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*mu_x*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*beta_1s_p*c*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*beta_1s_p*c*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_x*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*mu_y*s_Omega*theta_1c*tmp72*tmp74 + (1.0/2.0)*N_b*a_0*c*lambda_0*mu_z*tmp72*tmp74 + (1.0/6.0)*N_b*a_0*c*lambda_0*theta_0*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_0*theta_tw*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*mu_y*s_Omega*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_1c*q_bar_h*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1c*theta_1c*tmp72*tmp74 + (1.0/12.0)*N_b*a_0*c*lambda_1s*mu_x*theta_0*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*mu_x*theta_tw*tmp72*tmp74 + (1.0/8.0)*N_b*a_0*c*lambda_1s*p_bar_h*s_Omega*tmp72*tmp74 + (1.0/16.0)*N_b*a_0*c*lambda_1s*theta_1s*tmp72*tmp74 + (1.0/8.0)*N_b*c*delta*tmp101*tmp72*tmp74 + (1.0/8.0)*N_b*c*delta*tmp72*tmp74*tmp90 + (1.0/8.0)*N_b*c*delta*tmp72*tmp74 - beta_0*tmp110*tmp205 - (beta_0_p*beta_0_p)*tmp95 - (beta_1c_p*beta_1c_p)*tmp88 - beta_1c_p*lambda_1c*tmp95 - beta_1c_p*tmp191 - beta_1c_p*tmp206 - (beta_1s_p*beta_1s_p)*tmp88 - beta_1s_p*lambda_1s*tmp95 - (lambda_0*lambda_0)*tmp122 - lambda_0*mu_x*tmp132 - 1.0/3.0*lambda_0*tmp124 - (lambda_1c*lambda_1c)*tmp88 - lambda_1c*tmp191 - lambda_1c*tmp206 - (lambda_1s*lambda_1s)*tmp88 - mu_x*tmp104*tmp160 - mu_x*tmp130 - mu_y*mu_z*tmp185 - (mu_z*mu_z)*tmp122 - mu_z*theta_tw*tmp95 - (p_bar_h*p_bar_h)*tmp88 - p_bar_h*s_Omega*tmp127 - (q_bar_h*q_bar_h)*tmp88 - q_bar_h*tmp115*tmp138 - theta_1c*tmp109 - theta_1c*tmp111 - theta_1c*tmp118 - theta_1s*tmp102*tmp104 - theta_1s*tmp173*tmp86*tmp99 - theta_1s*tmp87 - theta_tw*tmp109*tmp115 - theta_tw*tmp79*tmp93 - tmp101*tmp202 - tmp102*tmp203 - tmp105*tmp207 - tmp108*tmp203 - tmp113*tmp204 - tmp114*tmp204 - tmp135*tmp88 - tmp150*tmp207 - tmp152*tmp171 - tmp168*tmp91 - tmp188*tmp88 - tmp198*tmp79 - tmp198*tmp83 - tmp202*tmp90
-    L_h = -tmp173*tmp208
-    M_h = -tmp208*tmp84
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp209*tmp224*tmp72 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp209*tmp224*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp209*tmp72 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp209*tmp211*tmp224*tmp72 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp209*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp209*tmp224*tmp72 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp209*tmp72 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp209*tmp224*tmp72 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp209*tmp72 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp209*tmp72 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp209*tmp218*tmp224*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp210*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp211*tmp72 + (1.0/8.0)*N_bT*c_T*delta_T*tmp209*tmp72 - 1.0/12.0*beta_0T*beta_1cT*tmp219*tmp231 - beta_1cT*tmp210*tmp216*tmp230 - beta_1cT*tmp214*tmp225 - beta_1sT*mu_xT*tmp227 - beta_1sT*mu_zT*tmp214*tmp228 - (lambda_0T*lambda_0T)*tmp214 - lambda_0T*tmp219*tmp224*tmp226 - lambda_0T*tmp220*tmp224*tmp229 - (mu_zT*mu_zT)*tmp214 - 1.0/6.0*mu_zT*theta_0T*tmp219 - tmp210*tmp215*tmp223 - tmp210*tmp218*tmp222 - tmp210*tmp221 - tmp211*tmp215*tmp222 - tmp211*tmp218*tmp223 - tmp211*tmp221 - tmp216*tmp218 - tmp217*tmp228*tmp231 - tmp217 - tmp220*tmp225*tmp230 - tmp227*tmp229
-    tmp232 = math.pi*(Omega*Omega)*rho
-    Q_R = C_Q*R**5.0*tmp232
-    Q_T = C_QT*R_T**5.0*(g_T*g_T)*tmp232
-    L_hb = L_h*math.cos(gamma_s)
-    M_hb = M_h
-    N_hb = L_h*math.sin(gamma_s)
-    tmp233 = math.sin(gamma_s)
-    tmp234 = lambda_0 - mu_z
-    tmp235 = tmp234**8.0
-    tmp236 = Omega*R*lambda_0*tmp235
-    tmp237 = tmp233*tmp236
-    tmp238 = math.cos(gamma_s)
-    tmp239 = h_R*tmp238 - tmp233*x_cg
-    tmp240 = 1.0/(R)
-    tmp241 = mu_x*tmp240
-    tmp242 = tmp234*tmp240
-    tmp243 = (mu_y*mu_y)/(R*R)
-    tmp244 = tmp235 + 1.0e-40
-    tmp245 = k_f/(tmp244 + (((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))*((tmp239*tmp239)*tmp243 + ((tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))*(tmp239*tmp241 + tmp242*(h_R*tmp233 + tmp238*x_cg))))))
-    tmp246 = tmp237*tmp245 + u
-    tmp247 = tmp246*abs(tmp246)
-    tmp248 = X_f0*tmp247
-    tmp249 = (v*v)
-    tmp250 = tmp236*tmp238
-    tmp251 = tmp245*tmp250 - w
-    tmp252 = -tmp251
-    tmp253 = (tmp246*tmp246) + (tmp252*tmp252)
-    tmp254 = tmp249 + tmp253
-    tmp255 = math.sqrt(tmp253 + math.exp(-tmp253))
-    tmp256 = 0.76604444311897801*tmp255
-    tmp257 = math.atan2(tmp252, ((tmp246) if (tmp246 > tmp256) else (tmp256)))
-    tmp258 = (tmp257*tmp257)
-    tmp259 = (tmp257*tmp257*tmp257)
-    tmp260 = 1.0/(tmp255)
-    tmp261 = tmp246*tmp260
-    tmp262 = 5.7587704831436314*tmp261 - 4.411474127809771
-    tmp263 = tmp254 + math.exp(-tmp254)
-    tmp264 = tmp249/tmp263
-    tmp265 = 1.3949308436346985 - 3.3761185149839424*tmp264
-    tmp266 = ((1.0) if (tmp261 >= 0.93969262078590843) else (0.0) if (tmp261 <= 0.76604444311897801) else ((tmp262*tmp262*tmp262)*(-86.38155724715447*tmp261 + 6.0*(tmp262*tmp262) + 76.172111917146566)))*((1.0) if (tmp264 <= 0.11697777844051097) else (0.0) if (tmp264 >= 0.41317591116653473) else ((tmp265*tmp265*tmp265)*(50.641777724759135*tmp264 + 6.0*(tmp265*tmp265) - 10.923962654520478)))
-    tmp267 = 1.0/(V_ref_f*V_ref_f)
-    tmp268 = 1.0/(rho_ref_f)
-    tmp269 = rho*tmp267*tmp268
-    tmp270 = tmp269*(tmp248 + tmp266*(-tmp248 + tmp254*(X_f0 + X_f1*tmp257 + X_f2*tmp258 + X_f3*tmp259)))
-    tmp271 = X_ftp00*tmp247
-    tmp272 = (1.0/9.0)*math.pi
-    tmp273 = 1.0/(math.pi)
-    tmp274 = 36.0*tmp273
-    tmp275 = tmp274*(tmp257 + tmp272)
-    tmp276 = 0.2679491924311227*tmp261
-    tmp277 = tmp252*tmp260
-    tmp278 = -tmp277
-    tmp279 = (tmp276 < tmp278)
-    tmp280 = (1.0/12.0)*math.pi
-    tmp281 = tmp274*(tmp257 + tmp280)
-    tmp282 = 0.17632698070846498*tmp261
-    tmp283 = (tmp282 < tmp278)
-    tmp284 = (1.0/18.0)*math.pi
-    tmp285 = tmp274*(tmp257 + tmp284)
-    tmp286 = 0.087488663525924007*tmp261
-    tmp287 = (tmp286 < tmp278)
-    tmp288 = (1.0/36.0)*math.pi
-    tmp289 = tmp274*(tmp257 + tmp288)
-    tmp290 = (tmp277 < 0.0)
-    tmp291 = tmp257*tmp274
-    tmp292 = (tmp286 > tmp277)
-    tmp293 = -tmp288
-    tmp294 = tmp274*(tmp257 + tmp293)
-    tmp295 = (tmp282 > tmp277)
-    tmp296 = -tmp284
-    tmp297 = tmp274*(tmp257 + tmp296)
-    tmp298 = (tmp276 > tmp277)
-    tmp299 = -tmp280
-    tmp300 = tmp274*(tmp257 + tmp299)
-    tmp301 = v/math.sqrt(tmp263)
-    tmp302 = math.asin(((-0.64278760968653925) if (tmp301 < -0.64278760968653925) else (0.64278760968653925) if (tmp301 > 0.64278760968653925) else (tmp301)))
-    tmp303 = (tmp302*tmp302)
-    tmp304 = (tmp302*tmp302*tmp302)
-    tmp305 = Y_f90*v*abs(v)
-    tmp306 = -tmp305
-    tmp307 = tmp246*v
-    tmp308 = Y_f0*tmp247 + Y_f1*tmp307 + tmp306
-    tmp309 = tmp269*(tmp266*(tmp254*(Y_f0 + Y_f1*tmp302 + Y_f2*tmp303 + Y_f3*tmp304) - tmp308) + tmp308)
-    tmp310 = Y_ftp00*tmp247
-    tmp311 = tmp274*(tmp272 + tmp302)
-    tmp312 = (tmp301 < -0.25881904510252074)
-    tmp313 = tmp274*(tmp280 + tmp302)
-    tmp314 = (tmp301 < -0.17364817766693033)
-    tmp315 = tmp274*(tmp284 + tmp302)
-    tmp316 = (tmp301 < -0.087155742747658166)
-    tmp317 = tmp274*(tmp288 + tmp302)
-    tmp318 = (tmp301 < 0.0)
-    tmp319 = -Y_ftp05
-    tmp320 = tmp274*tmp302
-    tmp321 = (tmp301 < 0.087155742747658166)
-    tmp322 = tmp274*(tmp293 + tmp302)
-    tmp323 = (tmp301 < 0.17364817766693033)
-    tmp324 = tmp274*(tmp296 + tmp302)
-    tmp325 = (tmp301 < 0.25881904510252074)
-    tmp326 = tmp274*(tmp299 + tmp302)
-    tmp327 = 18.0*tmp273
-    tmp328 = tmp307*tmp327
-    tmp329 = tmp328*(-Y_ftm05 - tmp319)
-    tmp330 = Z_f90*tmp252*abs(tmp251)
-    tmp331 = -tmp330
-    tmp332 = tmp246*tmp252
-    tmp333 = Z_f0*tmp247 + Z_f1*tmp332 + tmp331
-    tmp334 = tmp269*(tmp266*(tmp254*(Z_f0 + Z_f1*tmp257 + Z_f2*tmp258 + Z_f3*tmp259) - tmp333) + tmp333)
-    tmp335 = Z_ftp00*tmp247
-    tmp336 = -Z_ftp05
-    tmp337 = tmp327*tmp332
-    tmp338 = tmp337*(-Z_ftm05 - tmp336)
-    tmp339 = tmp330*x_fp
-    tmp340 = M_f0*tmp247 + M_f1*tmp332 + tmp339
-    tmp341 = tmp269*(tmp266*(tmp254*(M_f0 + M_f1*tmp257 + M_f2*tmp258 + M_f3*tmp259) - tmp340) + tmp340)
-    tmp342 = -M_ftp05
-    tmp343 = M_ftp00*tmp247 + tmp337*(-M_ftm05 - tmp342) + tmp339
-    tmp344 = -tmp305*x_fs
-    tmp345 = N_f0*tmp247 + N_f1*tmp307 + tmp344
-    tmp346 = tmp269*(tmp266*(tmp254*(N_f0 + N_f1*tmp302 + N_f2*tmp303 + N_f3*tmp304) - tmp345) + tmp345)
-    tmp347 = -N_ftp05
-    tmp348 = N_ftp00*tmp247 + tmp328*(-N_ftm05 - tmp347) + tmp344
-    tmp349 = h_R - h_tp
-    tmp350 = -l_tp + x_cg
-    tmp351 = -tmp233*tmp350 + tmp238*tmp349
-    tmp352 = k_tp/(tmp244 + ((tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))*(tmp243*(tmp351*tmp351) + ((tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))*(tmp241*tmp351 + tmp242*(tmp233*tmp349 + tmp238*tmp350))))))
-    tmp353 = -h_tp*q + tmp237*tmp352 + u
-    tmp354 = l_tp*q - tmp250*tmp352 + w
-    tmp355 = math.sin(alpha_0tp)
-    tmp356 = math.cos(alpha_0tp)
-    tmp357 = tmp353*tmp355 + tmp354*tmp356
-    tmp358 = tmp353*tmp356 - tmp354*tmp355
-    tmp359 = (tmp357*tmp357) + (tmp358*tmp358)
-    tmp360 = math.sqrt(tmp359 + math.exp(-tmp359))
-    tmp361 = 0.76604444311897801*tmp360
-    tmp362 = math.atan2(tmp357, ((tmp358) if (tmp358 > tmp361) else (tmp361)))
-    tmp363 = 1.0/(tmp360)
-    tmp364 = C_Ntp*tmp357*tmp363
-    tmp365 = tmp358*tmp363
-    tmp366 = 5.7587704831436314*tmp365 - 4.411474127809771
-    tmp367 = (1.0/2.0)*rho
-    tmp368 = S_tp*tmp367*((tmp353*tmp353) + (tmp354*tmp354))*(tmp364 + (a_tp*(c_tp3*(tmp362*tmp362*tmp362) + tmp362) - tmp364)*((1.0) if (tmp365 >= 0.93969262078590843) else (0.0) if (tmp365 <= 0.76604444311897801) else ((tmp366*tmp366*tmp366)*(-86.38155724715447*tmp365 + 6.0*(tmp366*tmp366) + 76.172111917146566))))
-    tmp369 = -h_fn*q + u
-    tmp370 = h_fn*p - l_fn*r + v
-    tmp371 = math.sin(beta_0fn)
-    tmp372 = math.cos(beta_0fn)
-    tmp373 = tmp369*tmp371 + tmp370*tmp372
-    tmp374 = tmp369*tmp372 - tmp370*tmp371
-    tmp375 = (tmp373*tmp373) + (tmp374*tmp374)
-    tmp376 = math.sqrt(tmp375 + math.exp(-tmp375))
-    tmp377 = 0.76604444311897801*tmp376
-    tmp378 = math.atan2(tmp373, ((tmp374) if (tmp374 > tmp377) else (tmp377)))
-    tmp379 = 1.0/(tmp376)
-    tmp380 = C_Nfn*tmp373*tmp379
-    tmp381 = tmp374*tmp379
-    tmp382 = 5.7587704831436314*tmp381 - 4.411474127809771
-    tmp383 = S_fn*tmp367*((tmp369*tmp369) + (tmp370*tmp370))*(tmp380 + (a_fn*(c_fn3*(tmp378*tmp378*tmp378) + tmp378) - tmp380)*((1.0) if (tmp381 >= 0.93969262078590843) else (0.0) if (tmp381 <= 0.76604444311897801) else ((tmp382*tmp382*tmp382)*(-86.38155724715447*tmp381 + 6.0*(tmp382*tmp382) + 76.172111917146566))))
-    X_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((X_ftm20 + tmp275*(X_ftm15 - X_ftm20)) if tmp279 else (X_ftm15 + tmp281*(X_ftm10 - X_ftm15)) if tmp283 else (X_ftm10 + tmp285*(X_ftm05 - X_ftm10)) if tmp287 else (X_ftm05 + tmp289*(-X_ftm05 + X_ftp00)) if tmp290 else (X_ftp00 + tmp291*(-X_ftp00 + X_ftp05)) if tmp292 else (X_ftp05 + tmp294*(-X_ftp05 + X_ftp10)) if tmp295 else (X_ftp10 + tmp297*(-X_ftp10 + X_ftp15)) if tmp298 else (X_ftp15 + tmp300*(-X_ftp15 + X_ftp20))) - tmp271) + tmp271) - tmp270) + tmp270
-    Y_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((Y_ftm20 + tmp311*(Y_ftm15 - Y_ftm20)) if tmp312 else (Y_ftm15 + tmp313*(Y_ftm10 - Y_ftm15)) if tmp314 else (Y_ftm10 + tmp315*(Y_ftm05 - Y_ftm10)) if tmp316 else (Y_ftm05 + tmp317*(-Y_ftm05 + Y_ftp00)) if tmp318 else (Y_ftp00 + tmp320*(-Y_ftp00 - tmp319)) if tmp321 else (Y_ftp05 + tmp322*(-Y_ftp05 + Y_ftp10)) if tmp323 else (Y_ftp10 + tmp324*(-Y_ftp10 + Y_ftp15)) if tmp325 else (Y_ftp15 + tmp326*(-Y_ftp15 + Y_ftp20))) + tmp305 - tmp310 - tmp329) + tmp306 + tmp310 + tmp329) - tmp309) + tmp309
-    Z_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((Z_ftm20 + tmp275*(Z_ftm15 - Z_ftm20)) if tmp279 else (Z_ftm15 + tmp281*(Z_ftm10 - Z_ftm15)) if tmp283 else (Z_ftm10 + tmp285*(Z_ftm05 - Z_ftm10)) if tmp287 else (Z_ftm05 + tmp289*(-Z_ftm05 + Z_ftp00)) if tmp290 else (Z_ftp00 + tmp291*(-Z_ftp00 - tmp336)) if tmp292 else (Z_ftp05 + tmp294*(-Z_ftp05 + Z_ftp10)) if tmp295 else (Z_ftp10 + tmp297*(-Z_ftp10 + Z_ftp15)) if tmp298 else (Z_ftp15 + tmp300*(-Z_ftp15 + Z_ftp20))) + tmp330 - tmp335 - tmp338) + tmp331 + tmp335 + tmp338) - tmp334) + tmp334
-    L_fuselage = 0.0
-    M_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((M_ftm20 + tmp275*(M_ftm15 - M_ftm20)) if tmp279 else (M_ftm15 + tmp281*(M_ftm10 - M_ftm15)) if tmp283 else (M_ftm10 + tmp285*(M_ftm05 - M_ftm10)) if tmp287 else (M_ftm05 + tmp289*(-M_ftm05 + M_ftp00)) if tmp290 else (M_ftp00 + tmp291*(-M_ftp00 - tmp342)) if tmp292 else (M_ftp05 + tmp294*(-M_ftp05 + M_ftp10)) if tmp295 else (M_ftp10 + tmp297*(-M_ftp10 + M_ftp15)) if tmp298 else (M_ftp15 + tmp300*(-M_ftp15 + M_ftp20))) - tmp343) + tmp343) - tmp341) + tmp341
-    N_fuselage = s_ft*(rho*tmp267*tmp268*(tmp266*(tmp254*((N_ftm20 + tmp311*(N_ftm15 - N_ftm20)) if tmp312 else (N_ftm15 + tmp313*(N_ftm10 - N_ftm15)) if tmp314 else (N_ftm10 + tmp315*(N_ftm05 - N_ftm10)) if tmp316 else (N_ftm05 + tmp317*(-N_ftm05 + N_ftp00)) if tmp318 else (N_ftp00 + tmp320*(-N_ftp00 - tmp347)) if tmp321 else (N_ftp05 + tmp322*(-N_ftp05 + N_ftp10)) if tmp323 else (N_ftp10 + tmp324*(-N_ftp10 + N_ftp15)) if tmp325 else (N_ftp15 + tmp326*(-N_ftp15 + N_ftp20))) - tmp348) + tmp348) - tmp346) + tmp346
-    X_tailplane = 0.0
-    Y_tailplane = 0.0
-    Z_tailplane = -tmp368
-    L_tailplane = 0.0
-    M_tailplane = -l_tp*tmp368
-    N_tailplane = 0.0
-    X_fin = 0.0
-    Y_fin = -tmp383
-    Z_fin = 0.0
-    L_fin = -h_fn*tmp383
-    M_fin = 0.0
-    N_fin = l_fn*tmp383
-    tmp384 = math.sin(gamma_s)
-    tmp385 = (R*R*R*R)
-    tmp386 = (Omega*Omega)
-    tmp387 = math.pi*rho*tmp386
-    tmp388 = tmp385*tmp387
-    tmp389 = tmp384*tmp388
-    tmp390 = math.cos(gamma_s)
-    tmp391 = tmp388*tmp390
-    tmp392 = C_H*tmp391
-    tmp393 = C_Y*tmp388
-    tmp394 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp387*(1.0 - k_fin)
-    tmp395 = C_H*tmp389
-    tmp396 = C_T*tmp391
-    tmp397 = s_Omega*(-Q_T*g_T + Q_e)
-    X = C_T*tmp389 + X_fin + X_fuselage + X_tailplane - tmp392
-    Y = Y_fin + Y_fuselage + Y_tailplane + tmp393 + tmp394
-    Z = Z_fin + Z_fuselage + Z_tailplane - tmp395 - tmp396
-    L = L_fin + L_fuselage + L_hb + L_tailplane + h_R*tmp393 + h_T*tmp394 - tmp384*tmp397
-    M = M_fin + M_fuselage + M_hb + M_tailplane - h_R*(math.pi*C_T*rho*tmp384*tmp385*tmp386 - tmp392) + x_cg*(-tmp395 - tmp396)
-    N = N_fin + N_fuselage + N_hb + N_tailplane - l_T*tmp394 + tmp390*tmp397 - tmp393*x_cg
-    tmp398 = math.cos(gamma_s)
-    tmp399 = (R*R*R*R)
-    tmp400 = (Omega*Omega)
-    tmp401 = math.pi*rho*tmp400
-    tmp402 = tmp399*tmp401
-    tmp403 = tmp398*tmp402
-    tmp404 = math.sin(gamma_s)
-    tmp405 = -C_H*tmp403 + math.pi*C_T*rho*tmp399*tmp400*tmp404
-    tmp406 = C_Y*tmp402
-    tmp407 = -C_H*tmp402*tmp404 - C_T*tmp403
-    tmp408 = s_Omega*(-Q_T*g_T + Q_e)
-    tmp409 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp401*(1.0 - k_fin)
-    loads[0, 0] = tmp405
-    loads[0, 1] = tmp406
-    loads[0, 2] = tmp407
-    loads[0, 3] = L_hb + h_R*tmp406 - tmp404*tmp408
-    loads[0, 4] = M_hb - h_R*tmp405 + tmp407*x_cg
-    loads[0, 5] = N_hb + tmp398*tmp408 - tmp406*x_cg
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T(
+        params, beta_0T, beta_0_p, beta_1cT, beta_1c_p, beta_1sT, beta_1s_p, lambda_0, lambda_0T,
+        lambda_1c, lambda_1s, mu_x, mu_xT, mu_y, mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0,
+        theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero(
+        params, beta_0, beta_0T, beta_0_p, beta_1c, beta_1cT, beta_1c_p, beta_1s, beta_1sT,
+        beta_1s_p, delta, delta_T, lambda_0, lambda_0T, lambda_1c, lambda_1s, mu_x, mu_xT, mu_y,
+        mu_yT, mu_z, mu_zT, p_bar_h, q_bar_h, theta_0, theta_0T, theta_1c, theta_1s,
+    )
+    # --- stage: Q_R, Q_T, L_hb, M_hb, N_hb
+    (
+        Q_R, Q_T, L_hb, M_hb, N_hb,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, L_h, M_h, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, v, w,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_H, C_T, C_TT, C_Y, L_fin, L_fuselage, L_hb, L_tailplane, M_fin, M_fuselage, M_hb,
+        M_tailplane, N_fin, N_fuselage, N_hb, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, rho,
+    )
+    # --- outputs
+    tmp0 = math.cos(gamma_s)
+    tmp1 = (R*R*R*R)
+    tmp2 = (Omega*Omega)
+    tmp3 = math.pi*rho*tmp2
+    tmp4 = tmp1*tmp3
+    tmp5 = tmp0*tmp4
+    tmp6 = math.sin(gamma_s)
+    tmp7 = -C_H*tmp5 + math.pi*C_T*rho*tmp1*tmp2*tmp6
+    tmp8 = C_Y*tmp4
+    tmp9 = -C_H*tmp4*tmp6 - C_T*tmp5
+    tmp10 = s_Omega*(-Q_T*g_T + Q_e)
+    tmp11 = C_TT*(R_T*R_T*R_T*R_T)*(g_T*g_T)*tmp3*(1.0 - k_fin)
+    loads[0, 0] = tmp7
+    loads[0, 1] = tmp8
+    loads[0, 2] = tmp9
+    loads[0, 3] = L_hb + h_R*tmp8 - tmp10*tmp6
+    loads[0, 4] = M_hb - h_R*tmp7 + tmp9*x_cg
+    loads[0, 5] = N_hb + tmp0*tmp10 - tmp8*x_cg
     loads[1, 0] = 0.0
-    loads[1, 1] = tmp409
+    loads[1, 1] = tmp11
     loads[1, 2] = 0.0
-    loads[1, 3] = h_T*tmp409
+    loads[1, 3] = h_T*tmp11
     loads[1, 4] = 0.0
-    loads[1, 5] = -l_T*tmp409
+    loads[1, 5] = -l_T*tmp11
     loads[2, 0] = X_fuselage
     loads[2, 1] = Y_fuselage
     loads[2, 2] = Z_fuselage

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module integrators)
-# Derivation sources sha256: d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae
+# Derivation sources sha256: a26588926dce3267a79b05f0accf40905f5862301f31e23042b4fa05e99c5e80
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -10,7 +10,7 @@
 into generated/integrators.py.
 
 numba caches a compiled loop only when the right-hand side it calls is a module-level global (a
-jitted function passed as an argument is compiled again in every process; design notes), so each
+jitted function passed as an argument is compiled again in every process; docs/design.md), so each
 variant gets its own loop, emitted from one template. The loop is the classical fourth-order
 Runge-Kutta method (a numerical method, not physics): demands are sampled at every half step,
 and after every step the state is checked (non-finite values, flap angles beyond a limit, rotor
@@ -28,7 +28,7 @@ from .aircraft import (
     aircraft_rhs_static_inflow,
 )
 
-DERIVATION_SHA256 = "d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae"
+DERIVATION_SHA256 = "a26588926dce3267a79b05f0accf40905f5862301f31e23042b4fa05e99c5e80"
 
 # Right-hand side -> its state layout (derivation.layouts).
 LAYOUTS = {

@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae
+# Derivation sources sha256: a26588926dce3267a79b05f0accf40905f5862301f31e23042b4fa05e99c5e80
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae"
+DERIVATION_SHA256 = "a26588926dce3267a79b05f0accf40905f5862301f31e23042b4fa05e99c5e80"
 
 # state layout
 N_STATE = 12

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module rotor)
-# Derivation sources sha256: d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae
+# Derivation sources sha256: a26588926dce3267a79b05f0accf40905f5862301f31e23042b4fa05e99c5e80
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,10 +13,11 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "d54ae6b490c7ee30e84e64ae9c2354bbb4d0a8f56ea4a1ee1326864cdc1f63ae"
+DERIVATION_SHA256 = "a26588926dce3267a79b05f0accf40905f5862301f31e23042b4fa05e99c5e80"
 SYMPY_VERSION = "1.14.0"
 
-# Operations per function after common-subexpression elimination.
+# Operations per function after common-subexpression elimination (with the stage
+# kernels each calls).
 OPERATION_COUNTS = {
     'rotor_groups': 18,
     'flap_equations': 123,
