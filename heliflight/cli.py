@@ -80,10 +80,11 @@ def _verbose(cmd, text="detail of failures: residual tables, tracebacks"):
 def _reduction(cmd):
     cmd.add_argument(
         "--reduction",
-        choices=sorted(REDUCTIONS),
         default=DEFAULT_REDUCTION,
-        help="what the 8-state model assumes of the rotor and inflow: padfield (the default, "
-        "Padfield's 8-state model) or full (heliflight.linearize.REDUCTIONS)",
+        help="what the 8-state model assumes of the rotor and inflow: "
+        + " or ".join(sorted(REDUCTIONS))
+        + f" (default {DEFAULT_REDUCTION}: Padfield's 8-state model; heliflight.linearize), or "
+        "a variant's name (e.g. lag) to linearise that model at its own trim",
     )
 
 

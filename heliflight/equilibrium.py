@@ -16,7 +16,8 @@ import numpy as np
 from heliflight.generated.aircraft import aircraft_quasi_steady_flap
 from heliflight.generated.trim import trim_kinematics
 from heliflight.layout import CONTROL
-from heliflight.model import AIRCRAFT_STATE, evaluate
+from heliflight.model import AIRCRAFT_STATE
+from heliflight.model import outputs as model_outputs
 from heliflight.trim import TOLERANCE, TRIM_CONDITION, TrimError, residual_scale
 from heliflight.variants import RIGID_BODY_STATES, jacobians, model_layout, model_rhs
 
@@ -147,7 +148,7 @@ def as_trim_result(aircraft, full_trim, settled: VariantTrim):
         demand=settled.demand,
         states=AIRCRAFT_STATE.as_dict(state),
         controls=CONTROL.as_dict(settled.demand),
-        outputs=evaluate(aircraft, state, settled.demand).outputs,
+        outputs=model_outputs(aircraft, state, settled.demand),
         iterations=full_trim.iterations + settled.iterations,
         residual_norm=settled.residual_norm,
         model=settled.model,

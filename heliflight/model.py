@@ -102,6 +102,16 @@ def evaluate(aircraft, state, demand) -> Evaluation:
     )
 
 
+def outputs(aircraft, state, demand) -> dict:
+    """The derived outputs alone (layouts.AIRCRAFT_OUTPUT, by name) at one state and demand:
+    what a trim reports, without compiling the right-hand side and the loads as evaluate does."""
+    x = _as_vector(AIRCRAFT_STATE, state)
+    values = np.empty(len(AIRCRAFT_OUTPUT))
+    aircraft_outputs(x, _as_vector(CONTROL, demand), aircraft.params, values)
+    _check_finite(AIRCRAFT_OUTPUT, values, "output", x)
+    return AIRCRAFT_OUTPUT.as_dict(values)
+
+
 def static_inflow(aircraft, state, demand) -> dict:
     """The inflow that the static-inflow variant solves at a state (AIRCRAFT_STATE_STATIC_INFLOW,
     dict or vector) and demand, with the residuals of its steady equations, by name

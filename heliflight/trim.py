@@ -20,7 +20,8 @@ from heliflight.generated.trim import trim_kinematics
 from heliflight.layout import CONTROL, Layout
 from heliflight.limits import check_condition, check_trim
 from heliflight.linalg import solve_in_place
-from heliflight.model import AIRCRAFT_STATE, evaluate
+from heliflight.model import AIRCRAFT_STATE
+from heliflight.model import outputs as model_outputs
 from heliflight.units import KNOT
 
 TRIM_CONDITION = Layout("TRIM_CONDITION")
@@ -235,7 +236,7 @@ def trim(
             residuals,
             iterate,
         )
-    outputs = evaluate(aircraft, state, demand).outputs
+    outputs = model_outputs(aircraft, state, demand)
     if outputs["power_required"] > outputs["power_available"]:
         raise TrimError(
             f"{aircraft.name} trim at {speed_kt} kt needs {outputs['power_required'] / 1e3:.0f} "
