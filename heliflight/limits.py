@@ -122,6 +122,7 @@ def check_trim(aircraft, result, allow_beyond_travel=False):
     flags["beyond_travel"] = beyond
     flags["autorotative"] = bool(power < 0.0)
     flags["power_state"] = "autorotative" if power < 0.0 else "powered"
+    flags.update(vortex_ring(aircraft, result))
     if beyond and not allow_beyond_travel:
         name, value = max(beyond.items(), key=lambda item: abs(item[1]))
         low, high, parameters = _RANGES[name]
@@ -136,9 +137,63 @@ def check_trim(aircraft, result, allow_beyond_travel=False):
     return replace(result, flags=flags)
 
 
+# The vortex-ring flag: the region of axial descent where momentum theory fails, descent rates
+# between VORTEX_RING_DESCENT[0] and [1] times the hover induced velocity v_h (Johnson,
+# Helicopter Theory, 1980, Sec. 4.1: the vortex-ring and turbulent-wake states lie between
+# V_z/v_h = -2 and 0, where the momentum-theory inflow used here is only an extrapolation),
+# while the horizontal speed is below VORTEX_RING_HORIZONTAL v_h (at higher speed the wake is
+# swept clear of the disc). A conservative box around the published boundaries (Wolkovitch
+# 1972, Newman et al. 2003 lie inside it), stated as ours, not a fit of them.
+VORTEX_RING_DESCENT = (0.25, 2.0)
+VORTEX_RING_HORIZONTAL = 1.0
+
+
+def vortex_ring(aircraft, result) -> dict:
+    """{"descent_over_hover_induced": V_z / v_h (descent positive), "horizontal_over_hover_
+    induced": V_x / v_h, "vortex_ring": bool} with v_h = sqrt(T / (2 rho pi R^2)) from the trim's
+    thrust and density (momentum theory's hover induced velocity at that thrust)."""
+    thrust, rho = result.outputs["main_rotor_thrust"], result.outputs["air_density"]
+    radius = aircraft.parameter("rotor_radius")
+    v_h = math.sqrt(max(thrust, 0.0) / (2 * rho * math.pi * radius**2))
+    speed, path = result.condition["airspeed"], result.condition["flight_path_angle"]
+    descent, horizontal = -speed * math.sin(path), speed * math.cos(path)
+    if v_h == 0.0:
+        return {"vortex_ring": False}
+    down, across = descent / v_h, horizontal / v_h
+    low, high = VORTEX_RING_DESCENT
+    return {
+        "descent_over_hover_induced": down,
+        "horizontal_over_hover_induced": across,
+        "vortex_ring": bool(low <= down <= high and across < VORTEX_RING_HORIZONTAL),
+    }
+
+
+def vortex_ring_hint(aircraft, airspeed, path_angle) -> str:
+    """For a trim that failed: a note when the condition is in the vortex-ring box (v_h from
+    the weight as the thrust, sea-level density), where the momentum inflow has no root in
+    deep descent; else ""."""
+    weight = aircraft.parameter("mass") * aircraft.parameter("gravity")
+    radius = aircraft.parameter("rotor_radius")
+    v_h = math.sqrt(weight / (2 * 1.225 * math.pi * radius**2))
+    down = -airspeed * math.sin(path_angle) / v_h
+    across = airspeed * math.cos(path_angle) / v_h
+    if VORTEX_RING_DESCENT[0] <= down <= VORTEX_RING_DESCENT[1] and across < 1.0:
+        return (
+            f" (a descent at about {down:.2f} v_h, in the vortex-ring / turbulent-wake region, "
+            "where the momentum-theory inflow has no solution: not modelled yet)"
+        )
+    return ""
+
+
 def describe_flags(flags: dict) -> list[str]:
     """One-line notes for the command line about a trim's flags (empty for a normal trim)."""
     notes = []
+    if flags.get("vortex_ring"):
+        notes.append(
+            f"vortex-ring state: descent at {flags['descent_over_hover_induced']:.2f} v_h "
+            f"with {flags['horizontal_over_hover_induced']:.2f} v_h horizontal; the momentum-"
+            "theory inflow is only an extrapolation there (heliflight.limits.vortex_ring)"
+        )
     if flags.get("autorotative"):
         notes.append(
             "negative power required: the rotor extracts power from the air (autorotative / "

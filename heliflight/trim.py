@@ -198,12 +198,16 @@ def trim(
     speed = speed_kt * KNOT
     if not np.isfinite(speed) or speed < 0:
         raise ValueError(f"speed_kt: got {speed_kt!r}, expected a finite value >= 0")
-    if abs(climb_rate) > speed and abs(climb_rate) > 0:
+    if speed == 0.0 and climb_rate != 0.0:  # vertical flight: the airspeed is the climb rate
+        speed, path_angle = abs(climb_rate), np.copysign(np.pi / 2, climb_rate)
+    elif abs(climb_rate) > speed:
         raise ValueError(
             f"climb_rate: got {climb_rate!r} m/s, expected |climb rate| <= the airspeed "
-            f"({speed:.3g} m/s): the flight path must be along the airspeed"
+            f"({speed:.3g} m/s): the flight path is along the airspeed (or speed 0 for "
+            "vertical flight)"
         )
-    path_angle = np.arcsin(climb_rate / speed) if speed > 0 else 0.0
+    else:
+        path_angle = np.arcsin(climb_rate / speed) if speed > 0 else 0.0
     condition = TRIM_CONDITION.vector(
         airspeed=speed,
         flight_path_angle=path_angle,
@@ -229,9 +233,12 @@ def trim(
         lines = "\n".join(f"  d/dt {k}: {v:.3e}" for k, v in residuals.items())
         shown = ("pitch_attitude", "roll_attitude", "collective_pitch_demand", "rotor_speed")
         last = ", ".join(f"{k} = {iterate[k]:.4g}" for k in shown)
+        from heliflight.limits import vortex_ring_hint
+
         raise TrimError(
             f"{aircraft.name} trim at {speed_kt} kt did not converge after {iterations} "
-            f"iterations (largest scaled residual {norm:.3e}, tolerance {TOLERANCE:g}); "
+            f"iterations (largest scaled residual {norm:.3e}, tolerance {TOLERANCE:g})"
+            f"{vortex_ring_hint(aircraft, speed, path_angle)}; "
             f"last iterate: {last}; scaled residuals:\n{lines}",
             residuals,
             iterate,
