@@ -5,8 +5,8 @@ VELOCITY_SCALE so that they compare with rates and angles. A mode is longitudina
 and theta hold at least half of it, lateral otherwise. Within each class the names follow from
 the eigenvalue's type and speed and, where two candidates compete, from the content:
 - Hover (airspeed below HOVER_SPEED): the longitudinal (or lateral) hover oscillation is the
-  slowest oscillation of its class; a further oscillation holding a quarter or more each of
-  pitch (q, theta) and roll (p, phi) is the roll-pitch oscillation (the two subsidences coupled).
+  slowest oscillation of its class; a further oscillation is two subsidences coupled, the
+  roll-pitch oscillation (richer in p, q, phi, theta) or the heave-yaw oscillation (in w, r).
   Real roots are the heave, pitch, roll and yaw subsidences, given greedily by content (w; q and
   theta; p and phi; r), each once.
 - Forward flight, longitudinal: the slowest oscillation is the phugoid, a faster one the
@@ -63,7 +63,6 @@ def mode(eigenvalue, vector) -> Mode:
     )
 
 
-COUPLED_SHARE = 0.25
 _HOVER_REAL = {
     "heave": ("vertical_velocity",),
     "pitch": ("pitch_rate", "pitch_attitude"),
@@ -111,13 +110,13 @@ def _hover(modes, names):
         oscillations = sorted((k for k in group if _oscillatory(modes[k])),
                               key=lambda k: modes[k].frequency)  # fmt: skip
         for i, k in enumerate(oscillations):
-            coupled = min(
-                _share(modes[k], _HOVER_REAL["pitch"]), _share(modes[k], _HOVER_REAL["roll"])
-            )
-            if i > 0 and coupled >= COUPLED_SHARE:
-                names[k] = "roll-pitch oscillation"
-            else:
+            if i == 0:
                 names[k] = f"{'longitudinal' if longitudinal else 'lateral'} hover oscillation"
+                continue
+            # A further oscillation is two subsidences coupled: roll and pitch, or heave and yaw.
+            rates = _share(modes[k], ("roll_rate", "pitch_rate", "roll_attitude", "pitch_attitude"))
+            other = _share(modes[k], ("vertical_velocity", "yaw_rate"))
+            names[k] = "roll-pitch oscillation" if rates >= other else "heave-yaw oscillation"
     real = [k for k in range(len(modes)) if not _oscillatory(modes[k])]
     pairs = sorted(((_share(modes[k], states), k, kind) for k in real
                     for kind, states in _HOVER_REAL.items()), reverse=True)  # fmt: skip

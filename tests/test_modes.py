@@ -62,11 +62,18 @@ def test_forward_flight_has_the_phugoid_dutch_roll_and_spiral(linearizations):
                 assert _longitudinal(_content(model.A, found[label].eigenvalue)) > 0.25
 
 
-def test_hingeless_rotors_in_hover_have_padfields_six_hover_modes(linearizations):
+def test_hover_has_padfields_hover_modes(linearizations):
+    """The hingeless Bo105 and Lynx: Padfield's six hover modes; the Puma (a weakly damped,
+    near-articulated rotor): its roll and pitch subsidences coupled into one oscillation."""
     name, models = linearizations
-    if name == "puma":
-        pytest.skip("the Puma's weakly damped roll couples into its hover oscillations")
     found = {m.name: m for m in models[0].modes}
+    if name == "puma":
+        coupled = HOVER - {"roll subsidence", "pitch subsidence"} | {"roll-pitch oscillation"}
+        assert set(found) == coupled
+        content = _content(models[0].A, found["roll-pitch oscillation"].eigenvalue)
+        rates = content["roll_rate"] + content["pitch_rate"]
+        assert rates > content["vertical_velocity"] + content["yaw_rate"]
+        return
     assert set(found) == HOVER
     heave = _content(models[0].A, found["heave subsidence"].eigenvalue)
     yaw = _content(models[0].A, found["yaw subsidence"].eigenvalue)
