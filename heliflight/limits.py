@@ -148,36 +148,43 @@ VORTEX_RING_DESCENT = (0.25, 2.0)
 VORTEX_RING_HORIZONTAL = 1.0
 
 
-def vortex_ring(aircraft, result) -> dict:
-    """{"descent_over_hover_induced": V_z / v_h (descent positive), "horizontal_over_hover_
-    induced": V_x / v_h, "vortex_ring": bool} with v_h = sqrt(T / (2 rho pi R^2)) from the trim's
-    thrust and density (momentum theory's hover induced velocity at that thrust)."""
-    thrust, rho = result.outputs["main_rotor_thrust"], result.outputs["air_density"]
+def _vortex_ring_ratios(aircraft, thrust, rho, airspeed, path_angle):
+    """(V_z / v_h, descent positive; V_x / v_h; inside the VORTEX_RING_* box) with v_h =
+    sqrt(T / (2 rho pi R^2)), momentum theory's hover induced velocity at that thrust."""
     radius = aircraft.parameter("rotor_radius")
     v_h = math.sqrt(max(thrust, 0.0) / (2 * rho * math.pi * radius**2))
-    speed, path = result.condition["airspeed"], result.condition["flight_path_angle"]
-    descent, horizontal = -speed * math.sin(path), speed * math.cos(path)
     if v_h == 0.0:
-        return {"vortex_ring": False}
-    down, across = descent / v_h, horizontal / v_h
+        return 0.0, 0.0, False
+    down = -airspeed * math.sin(path_angle) / v_h
+    across = airspeed * math.cos(path_angle) / v_h
     low, high = VORTEX_RING_DESCENT
+    return down, across, bool(low <= down <= high and across < VORTEX_RING_HORIZONTAL)
+
+
+def vortex_ring(aircraft, result) -> dict:
+    """{"descent_over_hover_induced": V_z / v_h (descent positive), "horizontal_over_hover_
+    induced": V_x / v_h, "vortex_ring": bool} at the trim's thrust and density."""
+    down, across, inside = _vortex_ring_ratios(
+        aircraft,
+        result.outputs["main_rotor_thrust"],
+        result.outputs["air_density"],
+        result.condition["airspeed"],
+        result.condition["flight_path_angle"],
+    )
     return {
         "descent_over_hover_induced": down,
         "horizontal_over_hover_induced": across,
-        "vortex_ring": bool(low <= down <= high and across < VORTEX_RING_HORIZONTAL),
+        "vortex_ring": inside,
     }
 
 
 def vortex_ring_hint(aircraft, airspeed, path_angle) -> str:
-    """For a trim that failed: a note when the condition is in the vortex-ring box (v_h from
-    the weight as the thrust, sea-level density), where the momentum inflow has no root in
-    deep descent; else ""."""
+    """For a trim that failed: a note when the condition is in the vortex-ring box (the weight
+    as the thrust, ISA sea-level density), where the momentum inflow has no root in deep
+    descent; else ""."""
     weight = aircraft.parameter("mass") * aircraft.parameter("gravity")
-    radius = aircraft.parameter("rotor_radius")
-    v_h = math.sqrt(weight / (2 * 1.225 * math.pi * radius**2))
-    down = -airspeed * math.sin(path_angle) / v_h
-    across = airspeed * math.cos(path_angle) / v_h
-    if VORTEX_RING_DESCENT[0] <= down <= VORTEX_RING_DESCENT[1] and across < 1.0:
+    down, _, inside = _vortex_ring_ratios(aircraft, weight, 1.225, airspeed, path_angle)
+    if inside:
         return (
             f" (a descent at about {down:.2f} v_h, in the vortex-ring / turbulent-wake region, "
             "where the momentum-theory inflow has no solution: not modelled yet)"
