@@ -141,6 +141,7 @@ PARAMETER = (
     Var("delta_0", "profile_drag", "1", "blade profile-drag coefficient at zero thrust"),
     Var("delta_2", "profile_drag_thrust_factor", "1", "delta = delta_0 + delta_2 C_T^2"),
     Var("I_beta", "blade_flap_inertia", "kg*m^2", "blade flap moment of inertia about the hinge"),
+    Var("M_beta", "blade_mass_moment", "kg*m", "first mass moment of a blade about the hinge"),
     Var("K_beta", "hub_stiffness", "N*m/rad", "centre-spring flap stiffness per blade"),
     Var("e", "hinge_offset", "m", "flap-hinge offset from the shaft axis (0: centre spring)"),
     Var("h_R", "hub_height", "m", "height of the hub above the cg, along body -z"),

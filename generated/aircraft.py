@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c
+# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c"
+DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -60,18 +60,18 @@ def _stage_u_wbH(
     aircraft_quasi_steady_flap, aircraft_outputs, aircraft_loads.
 
     Operations after cse: 85"""
-    u_wH = params[172]  # wind_north_at_main_rotor [m/s]
-    v_wH = params[173]  # wind_east_at_main_rotor [m/s]
-    w_wH = params[174]  # wind_down_at_main_rotor [m/s]
-    u_wT = params[175]  # wind_north_at_tail_rotor [m/s]
-    v_wT = params[176]  # wind_east_at_tail_rotor [m/s]
-    w_wT = params[177]  # wind_down_at_tail_rotor [m/s]
-    u_wF = params[178]  # wind_north_at_fuselage [m/s]
-    v_wF = params[179]  # wind_east_at_fuselage [m/s]
-    w_wF = params[180]  # wind_down_at_fuselage [m/s]
-    u_wE = params[181]  # wind_north_at_empennage [m/s]
-    v_wE = params[182]  # wind_east_at_empennage [m/s]
-    w_wE = params[183]  # wind_down_at_empennage [m/s]
+    u_wH = params[173]  # wind_north_at_main_rotor [m/s]
+    v_wH = params[174]  # wind_east_at_main_rotor [m/s]
+    w_wH = params[175]  # wind_down_at_main_rotor [m/s]
+    u_wT = params[176]  # wind_north_at_tail_rotor [m/s]
+    v_wT = params[177]  # wind_east_at_tail_rotor [m/s]
+    w_wT = params[178]  # wind_down_at_tail_rotor [m/s]
+    u_wF = params[179]  # wind_north_at_fuselage [m/s]
+    v_wF = params[180]  # wind_east_at_fuselage [m/s]
+    w_wF = params[181]  # wind_down_at_fuselage [m/s]
+    u_wE = params[182]  # wind_north_at_empennage [m/s]
+    v_wE = params[183]  # wind_east_at_empennage [m/s]
+    w_wE = params[184]  # wind_down_at_empennage [m/s]
     tmp0 = math.sin(Theta)
     tmp1 = math.cos(Psi)
     tmp2 = math.cos(Theta)
@@ -120,13 +120,13 @@ def _stage_rho(
     Operations after cse: 85"""
     h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    l_T = params[120]  # tail_rotor_arm [m]
+    h_T = params[121]  # tail_rotor_height [m]
     tmp0 = x_cg*math.sin(Theta)
     tmp1 = math.cos(Phi)
     tmp2 = math.cos(Theta)
@@ -168,12 +168,12 @@ def _stage_K_T00(
     aircraft_outputs, aircraft_loads.
 
     Operations after cse: 49"""
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    c_T = params[116]  # tail_rotor_chord [m]
+    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
+    I_betaT = params[123]  # tail_rotor_flap_inertia [kg*m^2]
+    delta_3T = params[124]  # tail_rotor_delta_3 [rad]
     tmp0 = math.tan(delta_3T)
     tmp1 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
     tmp2 = (1.0/8.0)*tmp1
@@ -216,11 +216,11 @@ def _stage_f_T0(
     aircraft_rhs_static_inflow, aircraft_rhs_quaternion, aircraft_outputs, aircraft_loads.
 
     Operations after cse: 33"""
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    c_T = params[116]  # tail_rotor_chord [m]
+    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
+    I_betaT = params[123]  # tail_rotor_flap_inertia [kg*m^2]
     tmp0 = (R_T*R_T*R_T*R_T)*a_0T*c_T*rho/I_betaT
     tmp1 = (1.0/6.0)*tmp0
     tmp2 = theta_0T*tmp0
@@ -281,12 +281,12 @@ def _stage_C_T(
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    N_bT = params[115]  # tail_rotor_blade_count [1]
+    c_T = params[116]  # tail_rotor_chord [m]
+    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_3T = params[124]  # tail_rotor_delta_3 [rad]
     tmp0 = 1.0/(math.pi)
     tmp1 = (1.0/4.0)*tmp0
     tmp2 = N_b*a_0*c/R
@@ -329,8 +329,8 @@ def _stage_delta(
     Operations after cse: 6"""
     delta_0 = params[13]  # profile_drag [1]
     delta_2 = params[14]  # profile_drag_thrust_factor [1]
-    delta_0T = params[117]  # tail_rotor_profile_drag [1]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
+    delta_0T = params[118]  # tail_rotor_profile_drag [1]
+    delta_2T = params[119]  # tail_rotor_profile_drag_thrust_factor [1]
     delta = (C_T*C_T)*delta_2 + delta_0
     delta_T = (C_TT*C_TT)*delta_2T + delta_0T
     return (
@@ -354,13 +354,13 @@ def _stage_C_L_aero(
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    N_bT = params[115]  # tail_rotor_blade_count [1]
+    c_T = params[116]  # tail_rotor_chord [m]
+    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_3T = params[124]  # tail_rotor_delta_3 [rad]
     tmp0 = 1.0/(math.pi)
     tmp1 = (1.0/16.0)*tmp0
     tmp2 = 1.0/(R)
@@ -544,10 +544,10 @@ def _stage_Q_R(
 
     Operations after cse: 16"""
     R = params[7]  # rotor_radius [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    eta_T = params[146]  # tail_rotor_drive_fraction [1]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    eta_T = params[147]  # tail_rotor_drive_fraction [1]
     tmp0 = math.pi*(Omega*Omega)*rho
     Q_R = C_Q*R**5.0*tmp0
     L_hb = L_h*math.cos(gamma_s)
@@ -572,97 +572,97 @@ def _stage_X_fuselage(
 
     Operations after cse: 591"""
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    V_ref_f = params[23]  # fuselage_reference_speed [m/s]
+    rho_ref_f = params[24]  # fuselage_reference_density [kg/m^3]
+    X_f0 = params[25]  # fuselage_x_force_c0 [N]
+    X_f1 = params[26]  # fuselage_x_force_c1 [N/rad]
+    X_f2 = params[27]  # fuselage_x_force_c2 [N/rad^2]
+    X_f3 = params[28]  # fuselage_x_force_c3 [N/rad^3]
+    Z_f0 = params[29]  # fuselage_z_force_c0 [N]
+    Z_f1 = params[30]  # fuselage_z_force_c1 [N/rad]
+    Z_f2 = params[31]  # fuselage_z_force_c2 [N/rad^2]
+    Z_f3 = params[32]  # fuselage_z_force_c3 [N/rad^3]
+    M_f0 = params[33]  # fuselage_pitching_moment_c0 [N*m]
+    M_f1 = params[34]  # fuselage_pitching_moment_c1 [N*m/rad]
+    M_f2 = params[35]  # fuselage_pitching_moment_c2 [N*m/rad^2]
+    M_f3 = params[36]  # fuselage_pitching_moment_c3 [N*m/rad^3]
+    Y_f0 = params[37]  # fuselage_y_force_c0 [N]
+    Y_f1 = params[38]  # fuselage_y_force_c1 [N/rad]
+    Y_f2 = params[39]  # fuselage_y_force_c2 [N/rad^2]
+    Y_f3 = params[40]  # fuselage_y_force_c3 [N/rad^3]
+    N_f0 = params[41]  # fuselage_yawing_moment_c0 [N*m]
+    N_f1 = params[42]  # fuselage_yawing_moment_c1 [N*m/rad]
+    N_f2 = params[43]  # fuselage_yawing_moment_c2 [N*m/rad^2]
+    N_f3 = params[44]  # fuselage_yawing_moment_c3 [N*m/rad^3]
+    Z_f90 = params[45]  # fuselage_vertical_drag [N]
+    Y_f90 = params[46]  # fuselage_side_drag [N]
+    x_fp = params[47]  # fuselage_plan_centre_forward [m]
+    x_fs = params[48]  # fuselage_side_centre_forward [m]
+    k_f = params[49]  # fuselage_downwash_factor [1]
+    s_ft = params[50]  # fuselage_data_form [1]
+    X_ftm20 = params[51]  # fuselage_x_force_table_at_minus_20_deg [N]
+    X_ftm15 = params[52]  # fuselage_x_force_table_at_minus_15_deg [N]
+    X_ftm10 = params[53]  # fuselage_x_force_table_at_minus_10_deg [N]
+    X_ftm05 = params[54]  # fuselage_x_force_table_at_minus_5_deg [N]
+    X_ftp00 = params[55]  # fuselage_x_force_table_at_0_deg [N]
+    X_ftp05 = params[56]  # fuselage_x_force_table_at_plus_5_deg [N]
+    X_ftp10 = params[57]  # fuselage_x_force_table_at_plus_10_deg [N]
+    X_ftp15 = params[58]  # fuselage_x_force_table_at_plus_15_deg [N]
+    X_ftp20 = params[59]  # fuselage_x_force_table_at_plus_20_deg [N]
+    Z_ftm20 = params[60]  # fuselage_z_force_table_at_minus_20_deg [N]
+    Z_ftm15 = params[61]  # fuselage_z_force_table_at_minus_15_deg [N]
+    Z_ftm10 = params[62]  # fuselage_z_force_table_at_minus_10_deg [N]
+    Z_ftm05 = params[63]  # fuselage_z_force_table_at_minus_5_deg [N]
+    Z_ftp00 = params[64]  # fuselage_z_force_table_at_0_deg [N]
+    Z_ftp05 = params[65]  # fuselage_z_force_table_at_plus_5_deg [N]
+    Z_ftp10 = params[66]  # fuselage_z_force_table_at_plus_10_deg [N]
+    Z_ftp15 = params[67]  # fuselage_z_force_table_at_plus_15_deg [N]
+    Z_ftp20 = params[68]  # fuselage_z_force_table_at_plus_20_deg [N]
+    M_ftm20 = params[69]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
+    M_ftm15 = params[70]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
+    M_ftm10 = params[71]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
+    M_ftm05 = params[72]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
+    M_ftp00 = params[73]  # fuselage_pitching_moment_table_at_0_deg [N*m]
+    M_ftp05 = params[74]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
+    M_ftp10 = params[75]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
+    M_ftp15 = params[76]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
+    M_ftp20 = params[77]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
+    Y_ftm20 = params[78]  # fuselage_y_force_table_at_minus_20_deg [N]
+    Y_ftm15 = params[79]  # fuselage_y_force_table_at_minus_15_deg [N]
+    Y_ftm10 = params[80]  # fuselage_y_force_table_at_minus_10_deg [N]
+    Y_ftm05 = params[81]  # fuselage_y_force_table_at_minus_5_deg [N]
+    Y_ftp00 = params[82]  # fuselage_y_force_table_at_0_deg [N]
+    Y_ftp05 = params[83]  # fuselage_y_force_table_at_plus_5_deg [N]
+    Y_ftp10 = params[84]  # fuselage_y_force_table_at_plus_10_deg [N]
+    Y_ftp15 = params[85]  # fuselage_y_force_table_at_plus_15_deg [N]
+    Y_ftp20 = params[86]  # fuselage_y_force_table_at_plus_20_deg [N]
+    N_ftm20 = params[87]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
+    N_ftm15 = params[88]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
+    N_ftm10 = params[89]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
+    N_ftm05 = params[90]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
+    N_ftp00 = params[91]  # fuselage_yawing_moment_table_at_0_deg [N*m]
+    N_ftp05 = params[92]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
+    N_ftp10 = params[93]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
+    N_ftp15 = params[94]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
+    N_ftp20 = params[95]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
+    S_tp = params[96]  # tailplane_area [m^2]
+    a_tp = params[97]  # tailplane_lift_curve_slope [1/rad]
+    c_tp3 = params[98]  # tailplane_lift_cubic [1/rad^2]
+    alpha_0tp = params[99]  # tailplane_incidence [rad]
+    l_tp = params[100]  # tailplane_arm [m]
+    h_tp = params[101]  # tailplane_height [m]
+    C_Ntp = params[102]  # tailplane_flat_plate_coefficient [1]
+    k_tp = params[103]  # tailplane_downwash_factor [1]
+    S_fn = params[104]  # fin_area [m^2]
+    a_fn = params[105]  # fin_lift_curve_slope [1/rad]
+    c_fn3 = params[106]  # fin_lift_cubic [1/rad^2]
+    beta_0fn = params[107]  # fin_incidence [rad]
+    l_fn = params[108]  # fin_arm [m]
+    h_fn = params[109]  # fin_height [m]
+    C_Nfn = params[110]  # fin_flat_plate_coefficient [1]
     tmp0 = math.sin(gamma_s)
     tmp1 = lambda_0 - mu_z
     tmp2 = tmp1**8.0
@@ -883,26 +883,26 @@ def _stage_F_n1(
 
     Operations after cse: 113"""
     h_G = params[6]  # ground_elevation [m]
-    x_c1 = params[147]  # contact_1_forward [m]
-    y_c1 = params[148]  # contact_1_starboard [m]
-    z_c1 = params[149]  # contact_1_below [m]
-    K_c1 = params[150]  # contact_1_stiffness [N/m]
-    C_c1 = params[151]  # contact_1_damping [N*s/m]
-    x_c2 = params[153]  # contact_2_forward [m]
-    y_c2 = params[154]  # contact_2_starboard [m]
-    z_c2 = params[155]  # contact_2_below [m]
-    K_c2 = params[156]  # contact_2_stiffness [N/m]
-    C_c2 = params[157]  # contact_2_damping [N*s/m]
-    x_c3 = params[159]  # contact_3_forward [m]
-    y_c3 = params[160]  # contact_3_starboard [m]
-    z_c3 = params[161]  # contact_3_below [m]
-    K_c3 = params[162]  # contact_3_stiffness [N/m]
-    C_c3 = params[163]  # contact_3_damping [N*s/m]
-    x_c4 = params[165]  # contact_4_forward [m]
-    y_c4 = params[166]  # contact_4_starboard [m]
-    z_c4 = params[167]  # contact_4_below [m]
-    K_c4 = params[168]  # contact_4_stiffness [N/m]
-    C_c4 = params[169]  # contact_4_damping [N*s/m]
+    x_c1 = params[148]  # contact_1_forward [m]
+    y_c1 = params[149]  # contact_1_starboard [m]
+    z_c1 = params[150]  # contact_1_below [m]
+    K_c1 = params[151]  # contact_1_stiffness [N/m]
+    C_c1 = params[152]  # contact_1_damping [N*s/m]
+    x_c2 = params[154]  # contact_2_forward [m]
+    y_c2 = params[155]  # contact_2_starboard [m]
+    z_c2 = params[156]  # contact_2_below [m]
+    K_c2 = params[157]  # contact_2_stiffness [N/m]
+    C_c2 = params[158]  # contact_2_damping [N*s/m]
+    x_c3 = params[160]  # contact_3_forward [m]
+    y_c3 = params[161]  # contact_3_starboard [m]
+    z_c3 = params[162]  # contact_3_below [m]
+    K_c3 = params[163]  # contact_3_stiffness [N/m]
+    C_c3 = params[164]  # contact_3_damping [N*s/m]
+    x_c4 = params[166]  # contact_4_forward [m]
+    y_c4 = params[167]  # contact_4_starboard [m]
+    z_c4 = params[168]  # contact_4_below [m]
+    K_c4 = params[169]  # contact_4_stiffness [N/m]
+    C_c4 = params[170]  # contact_4_damping [N*s/m]
     tmp0 = h_G + z_E
     tmp1 = C_13*x_c1 + C_23*y_c1 + C_33*z_c1 + tmp0
     tmp2 = C_c1*(C_13*(q*z_c1 - r*y_c1 + u) + C_23*(-p*z_c1 + r*x_c1 + v) + C_33*(p*y_c1 - q*x_c1 + w)) + K_c1*tmp1
@@ -950,33 +950,33 @@ def _stage_X(
 
     Operations after cse: 338"""
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    eta_T = params[146]  # tail_rotor_drive_fraction [1]
-    x_c1 = params[147]  # contact_1_forward [m]
-    y_c1 = params[148]  # contact_1_starboard [m]
-    z_c1 = params[149]  # contact_1_below [m]
-    mu_c1 = params[152]  # contact_1_friction [1]
-    x_c2 = params[153]  # contact_2_forward [m]
-    y_c2 = params[154]  # contact_2_starboard [m]
-    z_c2 = params[155]  # contact_2_below [m]
-    mu_c2 = params[158]  # contact_2_friction [1]
-    x_c3 = params[159]  # contact_3_forward [m]
-    y_c3 = params[160]  # contact_3_starboard [m]
-    z_c3 = params[161]  # contact_3_below [m]
-    mu_c3 = params[164]  # contact_3_friction [1]
-    x_c4 = params[165]  # contact_4_forward [m]
-    y_c4 = params[166]  # contact_4_starboard [m]
-    z_c4 = params[167]  # contact_4_below [m]
-    mu_c4 = params[170]  # contact_4_friction [1]
-    V_c = params[171]  # contact_friction_speed [m/s]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    l_T = params[120]  # tail_rotor_arm [m]
+    h_T = params[121]  # tail_rotor_height [m]
+    k_fin = params[122]  # fin_blockage [1]
+    eta_T = params[147]  # tail_rotor_drive_fraction [1]
+    x_c1 = params[148]  # contact_1_forward [m]
+    y_c1 = params[149]  # contact_1_starboard [m]
+    z_c1 = params[150]  # contact_1_below [m]
+    mu_c1 = params[153]  # contact_1_friction [1]
+    x_c2 = params[154]  # contact_2_forward [m]
+    y_c2 = params[155]  # contact_2_starboard [m]
+    z_c2 = params[156]  # contact_2_below [m]
+    mu_c2 = params[159]  # contact_2_friction [1]
+    x_c3 = params[160]  # contact_3_forward [m]
+    y_c3 = params[161]  # contact_3_starboard [m]
+    z_c3 = params[162]  # contact_3_below [m]
+    mu_c3 = params[165]  # contact_3_friction [1]
+    x_c4 = params[166]  # contact_4_forward [m]
+    y_c4 = params[167]  # contact_4_starboard [m]
+    z_c4 = params[168]  # contact_4_below [m]
+    mu_c4 = params[171]  # contact_4_friction [1]
+    V_c = params[172]  # contact_friction_speed [m/s]
     tmp0 = math.cos(gamma_s)
     tmp1 = (R*R*R*R)
     tmp2 = (Omega*Omega)
@@ -1103,7 +1103,7 @@ def _stage_p_bar_h_p(
     aircraft_rhs_quaternion.
 
     Operations after cse: 9"""
-    gamma_s = params[20]  # shaft_tilt [rad]
+    gamma_s = params[21]  # shaft_tilt [rad]
     tmp0 = 1.0/(Omega*Omega)
     p_bar_h_p = tmp0*(p_dot*math.cos(gamma_s) + r_dot*math.sin(gamma_s))
     q_bar_h_p = q_dot*tmp0
@@ -1133,13 +1133,13 @@ def _stage_rho_2(
     Omega = state[16]  # rotor_speed [rad/s]
     h_G = params[6]  # ground_elevation [m]
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    l_T = params[120]  # tail_rotor_arm [m]
+    h_T = params[121]  # tail_rotor_height [m]
     tmp0 = x_cg*math.sin(Theta)
     tmp1 = math.cos(Phi)
     tmp2 = math.cos(Theta)
@@ -1191,8 +1191,8 @@ def _stage_K_00(
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = 1.0/(I_beta)
     tmp1 = K_beta*tmp0/(Omega*Omega)
     tmp2 = (R*R*R*R)
@@ -1290,13 +1290,13 @@ def _stage_C_T_at_0(
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    N_bT = params[115]  # tail_rotor_blade_count [1]
+    c_T = params[116]  # tail_rotor_chord [m]
+    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
+    I_betaT = params[123]  # tail_rotor_flap_inertia [kg*m^2]
+    delta_3T = params[124]  # tail_rotor_delta_3 [rad]
     tmp0 = 1.0/(math.pi)
     tmp1 = 1.0/(R)
     tmp2 = N_b*a_0*c*tmp1
@@ -1417,7 +1417,7 @@ def _loop_static_inflow(
     the next pass.
 
     Operations after cse: 739 per pass"""
-    s_Omega = params[21]  # rotation_sense [1]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = (R_over_h*R_over_h)
     tmp1 = C_T_at_0 + dC_T_dlambda_0*lambda_0 + dC_T_dlambda_1c*lambda_1c + dC_T_dlambda_1s*lambda_1s
     tmp2 = tmp0*tmp1
@@ -1682,7 +1682,7 @@ def aircraft_rhs(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -1699,162 +1699,162 @@ def aircraft_rhs(state, demand, params, x_dot):
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [124] I_R [kg*m^2]: rotors, transmission and engine about the shaft
-            [125] tau_e [s]: lag of engine torque behind its demand
-            [126] omega_gov [rad/s]: natural frequency of the speed loop
-            [127] zeta_gov [1]: damping ratio of the speed loop
-            [129] tau_act [s]: first-order blade-pitch actuator lag
-            [130] K_p_sas [s]: lateral cyclic per roll rate (0: off)
-            [131] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-            [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-            [133] K_theta_sas [1]: longitudinal cyclic per pitch error
-            [134] K_phi_sas [1]: lateral cyclic per roll error
-            [135] Theta_sas [rad]: pitch attitude the feedback holds
-            [136] Phi_sas [rad]: roll attitude the feedback holds
-            [145] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [125] I_R [kg*m^2]: rotors, transmission and engine about the shaft
+            [126] tau_e [s]: lag of engine torque behind its demand
+            [127] omega_gov [rad/s]: natural frequency of the speed loop
+            [128] zeta_gov [1]: damping ratio of the speed loop
+            [130] tau_act [s]: first-order blade-pitch actuator lag
+            [131] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [132] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [133] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+            [134] K_theta_sas [1]: longitudinal cyclic per pitch error
+            [135] K_phi_sas [1]: lateral cyclic per roll error
+            [136] Theta_sas [rad]: pitch attitude the feedback holds
+            [137] Phi_sas [rad]: roll attitude the feedback holds
+            [146] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (29,) float64, written: d x / dt, layouts.AIRCRAFT_STATE
 
     Operations after cse: 3697
@@ -1896,22 +1896,22 @@ def aircraft_rhs(state, demand, params, x_dot):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    I_R = params[124]  # drivetrain_inertia [kg*m^2]
-    tau_e = params[125]  # engine_time_constant [s]
-    omega_gov = params[126]  # governor_bandwidth [rad/s]
-    zeta_gov = params[127]  # governor_damping_ratio [1]
-    tau_act = params[129]  # actuator_time_constant [s]
-    K_p_sas = params[130]  # roll_rate_feedback [s]
-    K_q_sas = params[131]  # pitch_rate_feedback [s]
-    K_r_sas = params[132]  # yaw_rate_feedback [s]
-    K_theta_sas = params[133]  # pitch_attitude_feedback [1]
-    K_phi_sas = params[134]  # roll_attitude_feedback [1]
-    Theta_sas = params[135]  # pitch_attitude_datum [rad]
-    Phi_sas = params[136]  # roll_attitude_datum [rad]
-    eta_e = params[145]  # engine_power_fraction [1]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    I_R = params[125]  # drivetrain_inertia [kg*m^2]
+    tau_e = params[126]  # engine_time_constant [s]
+    omega_gov = params[127]  # governor_bandwidth [rad/s]
+    zeta_gov = params[128]  # governor_damping_ratio [1]
+    tau_act = params[130]  # actuator_time_constant [s]
+    K_p_sas = params[131]  # roll_rate_feedback [s]
+    K_q_sas = params[132]  # pitch_rate_feedback [s]
+    K_r_sas = params[133]  # yaw_rate_feedback [s]
+    K_theta_sas = params[134]  # pitch_attitude_feedback [1]
+    K_phi_sas = params[135]  # roll_attitude_feedback [1]
+    Theta_sas = params[136]  # pitch_attitude_datum [rad]
+    Phi_sas = params[137]  # roll_attitude_datum [rad]
+    eta_e = params[146]  # engine_power_fraction [1]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -2191,7 +2191,7 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -2208,157 +2208,157 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [129] tau_act [s]: first-order blade-pitch actuator lag
-            [130] K_p_sas [s]: lateral cyclic per roll rate (0: off)
-            [131] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-            [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-            [133] K_theta_sas [1]: longitudinal cyclic per pitch error
-            [134] K_phi_sas [1]: lateral cyclic per roll error
-            [135] Theta_sas [rad]: pitch attitude the feedback holds
-            [136] Phi_sas [rad]: roll attitude the feedback holds
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [130] tau_act [s]: first-order blade-pitch actuator lag
+            [131] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [132] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [133] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+            [134] K_theta_sas [1]: longitudinal cyclic per pitch error
+            [135] K_phi_sas [1]: lateral cyclic per roll error
+            [136] Theta_sas [rad]: pitch attitude the feedback holds
+            [137] Phi_sas [rad]: roll attitude the feedback holds
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (26,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_FIXED_SPEED
 
     Operations after cse: 3679
@@ -2398,130 +2398,130 @@ def aircraft_rhs_fixed_speed(state, demand, params, x_dot):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    tau_act = params[129]  # actuator_time_constant [s]
-    K_p_sas = params[130]  # roll_rate_feedback [s]
-    K_q_sas = params[131]  # pitch_rate_feedback [s]
-    K_r_sas = params[132]  # yaw_rate_feedback [s]
-    K_theta_sas = params[133]  # pitch_attitude_feedback [1]
-    K_phi_sas = params[134]  # roll_attitude_feedback [1]
-    Theta_sas = params[135]  # pitch_attitude_datum [rad]
-    Phi_sas = params[136]  # roll_attitude_datum [rad]
-    eta_T = params[146]  # tail_rotor_drive_fraction [1]
-    x_c1 = params[147]  # contact_1_forward [m]
-    y_c1 = params[148]  # contact_1_starboard [m]
-    z_c1 = params[149]  # contact_1_below [m]
-    mu_c1 = params[152]  # contact_1_friction [1]
-    x_c2 = params[153]  # contact_2_forward [m]
-    y_c2 = params[154]  # contact_2_starboard [m]
-    z_c2 = params[155]  # contact_2_below [m]
-    mu_c2 = params[158]  # contact_2_friction [1]
-    x_c3 = params[159]  # contact_3_forward [m]
-    y_c3 = params[160]  # contact_3_starboard [m]
-    z_c3 = params[161]  # contact_3_below [m]
-    mu_c3 = params[164]  # contact_3_friction [1]
-    x_c4 = params[165]  # contact_4_forward [m]
-    y_c4 = params[166]  # contact_4_starboard [m]
-    z_c4 = params[167]  # contact_4_below [m]
-    mu_c4 = params[170]  # contact_4_friction [1]
-    V_c = params[171]  # contact_friction_speed [m/s]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    V_ref_f = params[23]  # fuselage_reference_speed [m/s]
+    rho_ref_f = params[24]  # fuselage_reference_density [kg/m^3]
+    X_f0 = params[25]  # fuselage_x_force_c0 [N]
+    X_f1 = params[26]  # fuselage_x_force_c1 [N/rad]
+    X_f2 = params[27]  # fuselage_x_force_c2 [N/rad^2]
+    X_f3 = params[28]  # fuselage_x_force_c3 [N/rad^3]
+    Z_f0 = params[29]  # fuselage_z_force_c0 [N]
+    Z_f1 = params[30]  # fuselage_z_force_c1 [N/rad]
+    Z_f2 = params[31]  # fuselage_z_force_c2 [N/rad^2]
+    Z_f3 = params[32]  # fuselage_z_force_c3 [N/rad^3]
+    M_f0 = params[33]  # fuselage_pitching_moment_c0 [N*m]
+    M_f1 = params[34]  # fuselage_pitching_moment_c1 [N*m/rad]
+    M_f2 = params[35]  # fuselage_pitching_moment_c2 [N*m/rad^2]
+    M_f3 = params[36]  # fuselage_pitching_moment_c3 [N*m/rad^3]
+    Y_f0 = params[37]  # fuselage_y_force_c0 [N]
+    Y_f1 = params[38]  # fuselage_y_force_c1 [N/rad]
+    Y_f2 = params[39]  # fuselage_y_force_c2 [N/rad^2]
+    Y_f3 = params[40]  # fuselage_y_force_c3 [N/rad^3]
+    N_f0 = params[41]  # fuselage_yawing_moment_c0 [N*m]
+    N_f1 = params[42]  # fuselage_yawing_moment_c1 [N*m/rad]
+    N_f2 = params[43]  # fuselage_yawing_moment_c2 [N*m/rad^2]
+    N_f3 = params[44]  # fuselage_yawing_moment_c3 [N*m/rad^3]
+    Z_f90 = params[45]  # fuselage_vertical_drag [N]
+    Y_f90 = params[46]  # fuselage_side_drag [N]
+    x_fp = params[47]  # fuselage_plan_centre_forward [m]
+    x_fs = params[48]  # fuselage_side_centre_forward [m]
+    k_f = params[49]  # fuselage_downwash_factor [1]
+    s_ft = params[50]  # fuselage_data_form [1]
+    X_ftm20 = params[51]  # fuselage_x_force_table_at_minus_20_deg [N]
+    X_ftm15 = params[52]  # fuselage_x_force_table_at_minus_15_deg [N]
+    X_ftm10 = params[53]  # fuselage_x_force_table_at_minus_10_deg [N]
+    X_ftm05 = params[54]  # fuselage_x_force_table_at_minus_5_deg [N]
+    X_ftp00 = params[55]  # fuselage_x_force_table_at_0_deg [N]
+    X_ftp05 = params[56]  # fuselage_x_force_table_at_plus_5_deg [N]
+    X_ftp10 = params[57]  # fuselage_x_force_table_at_plus_10_deg [N]
+    X_ftp15 = params[58]  # fuselage_x_force_table_at_plus_15_deg [N]
+    X_ftp20 = params[59]  # fuselage_x_force_table_at_plus_20_deg [N]
+    Z_ftm20 = params[60]  # fuselage_z_force_table_at_minus_20_deg [N]
+    Z_ftm15 = params[61]  # fuselage_z_force_table_at_minus_15_deg [N]
+    Z_ftm10 = params[62]  # fuselage_z_force_table_at_minus_10_deg [N]
+    Z_ftm05 = params[63]  # fuselage_z_force_table_at_minus_5_deg [N]
+    Z_ftp00 = params[64]  # fuselage_z_force_table_at_0_deg [N]
+    Z_ftp05 = params[65]  # fuselage_z_force_table_at_plus_5_deg [N]
+    Z_ftp10 = params[66]  # fuselage_z_force_table_at_plus_10_deg [N]
+    Z_ftp15 = params[67]  # fuselage_z_force_table_at_plus_15_deg [N]
+    Z_ftp20 = params[68]  # fuselage_z_force_table_at_plus_20_deg [N]
+    M_ftm20 = params[69]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
+    M_ftm15 = params[70]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
+    M_ftm10 = params[71]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
+    M_ftm05 = params[72]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
+    M_ftp00 = params[73]  # fuselage_pitching_moment_table_at_0_deg [N*m]
+    M_ftp05 = params[74]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
+    M_ftp10 = params[75]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
+    M_ftp15 = params[76]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
+    M_ftp20 = params[77]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
+    Y_ftm20 = params[78]  # fuselage_y_force_table_at_minus_20_deg [N]
+    Y_ftm15 = params[79]  # fuselage_y_force_table_at_minus_15_deg [N]
+    Y_ftm10 = params[80]  # fuselage_y_force_table_at_minus_10_deg [N]
+    Y_ftm05 = params[81]  # fuselage_y_force_table_at_minus_5_deg [N]
+    Y_ftp00 = params[82]  # fuselage_y_force_table_at_0_deg [N]
+    Y_ftp05 = params[83]  # fuselage_y_force_table_at_plus_5_deg [N]
+    Y_ftp10 = params[84]  # fuselage_y_force_table_at_plus_10_deg [N]
+    Y_ftp15 = params[85]  # fuselage_y_force_table_at_plus_15_deg [N]
+    Y_ftp20 = params[86]  # fuselage_y_force_table_at_plus_20_deg [N]
+    N_ftm20 = params[87]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
+    N_ftm15 = params[88]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
+    N_ftm10 = params[89]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
+    N_ftm05 = params[90]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
+    N_ftp00 = params[91]  # fuselage_yawing_moment_table_at_0_deg [N*m]
+    N_ftp05 = params[92]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
+    N_ftp10 = params[93]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
+    N_ftp15 = params[94]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
+    N_ftp20 = params[95]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
+    S_tp = params[96]  # tailplane_area [m^2]
+    a_tp = params[97]  # tailplane_lift_curve_slope [1/rad]
+    c_tp3 = params[98]  # tailplane_lift_cubic [1/rad^2]
+    alpha_0tp = params[99]  # tailplane_incidence [rad]
+    l_tp = params[100]  # tailplane_arm [m]
+    h_tp = params[101]  # tailplane_height [m]
+    C_Ntp = params[102]  # tailplane_flat_plate_coefficient [1]
+    k_tp = params[103]  # tailplane_downwash_factor [1]
+    S_fn = params[104]  # fin_area [m^2]
+    a_fn = params[105]  # fin_lift_curve_slope [1/rad]
+    c_fn3 = params[106]  # fin_lift_cubic [1/rad^2]
+    beta_0fn = params[107]  # fin_incidence [rad]
+    l_fn = params[108]  # fin_arm [m]
+    h_fn = params[109]  # fin_height [m]
+    C_Nfn = params[110]  # fin_flat_plate_coefficient [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    l_T = params[120]  # tail_rotor_arm [m]
+    h_T = params[121]  # tail_rotor_height [m]
+    k_fin = params[122]  # fin_blockage [1]
+    tau_act = params[130]  # actuator_time_constant [s]
+    K_p_sas = params[131]  # roll_rate_feedback [s]
+    K_q_sas = params[132]  # pitch_rate_feedback [s]
+    K_r_sas = params[133]  # yaw_rate_feedback [s]
+    K_theta_sas = params[134]  # pitch_attitude_feedback [1]
+    K_phi_sas = params[135]  # roll_attitude_feedback [1]
+    Theta_sas = params[136]  # pitch_attitude_datum [rad]
+    Phi_sas = params[137]  # roll_attitude_datum [rad]
+    eta_T = params[147]  # tail_rotor_drive_fraction [1]
+    x_c1 = params[148]  # contact_1_forward [m]
+    y_c1 = params[149]  # contact_1_starboard [m]
+    z_c1 = params[150]  # contact_1_below [m]
+    mu_c1 = params[153]  # contact_1_friction [1]
+    x_c2 = params[154]  # contact_2_forward [m]
+    y_c2 = params[155]  # contact_2_starboard [m]
+    z_c2 = params[156]  # contact_2_below [m]
+    mu_c2 = params[159]  # contact_2_friction [1]
+    x_c3 = params[160]  # contact_3_forward [m]
+    y_c3 = params[161]  # contact_3_starboard [m]
+    z_c3 = params[162]  # contact_3_below [m]
+    mu_c3 = params[165]  # contact_3_friction [1]
+    x_c4 = params[166]  # contact_4_forward [m]
+    y_c4 = params[167]  # contact_4_starboard [m]
+    z_c4 = params[168]  # contact_4_below [m]
+    mu_c4 = params[171]  # contact_4_friction [1]
+    V_c = params[172]  # contact_friction_speed [m/s]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -3043,7 +3043,7 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -3060,162 +3060,162 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [124] I_R [kg*m^2]: rotors, transmission and engine about the shaft
-            [125] tau_e [s]: lag of engine torque behind its demand
-            [126] omega_gov [rad/s]: natural frequency of the speed loop
-            [127] zeta_gov [1]: damping ratio of the speed loop
-            [129] tau_act [s]: first-order blade-pitch actuator lag
-            [130] K_p_sas [s]: lateral cyclic per roll rate (0: off)
-            [131] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-            [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-            [133] K_theta_sas [1]: longitudinal cyclic per pitch error
-            [134] K_phi_sas [1]: lateral cyclic per roll error
-            [135] Theta_sas [rad]: pitch attitude the feedback holds
-            [136] Phi_sas [rad]: roll attitude the feedback holds
-            [145] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [125] I_R [kg*m^2]: rotors, transmission and engine about the shaft
+            [126] tau_e [s]: lag of engine torque behind its demand
+            [127] omega_gov [rad/s]: natural frequency of the speed loop
+            [128] zeta_gov [1]: damping ratio of the speed loop
+            [130] tau_act [s]: first-order blade-pitch actuator lag
+            [131] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [132] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [133] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+            [134] K_theta_sas [1]: longitudinal cyclic per pitch error
+            [135] K_phi_sas [1]: lateral cyclic per roll error
+            [136] Theta_sas [rad]: pitch attitude the feedback holds
+            [137] Phi_sas [rad]: roll attitude the feedback holds
+            [146] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (23,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP
 
     Operations after cse: 3715
@@ -3246,21 +3246,21 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    s_Omega = params[21]  # rotation_sense [1]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    I_R = params[124]  # drivetrain_inertia [kg*m^2]
-    tau_e = params[125]  # engine_time_constant [s]
-    omega_gov = params[126]  # governor_bandwidth [rad/s]
-    zeta_gov = params[127]  # governor_damping_ratio [1]
-    tau_act = params[129]  # actuator_time_constant [s]
-    K_p_sas = params[130]  # roll_rate_feedback [s]
-    K_q_sas = params[131]  # pitch_rate_feedback [s]
-    K_r_sas = params[132]  # yaw_rate_feedback [s]
-    K_theta_sas = params[133]  # pitch_attitude_feedback [1]
-    K_phi_sas = params[134]  # roll_attitude_feedback [1]
-    Theta_sas = params[135]  # pitch_attitude_datum [rad]
-    Phi_sas = params[136]  # roll_attitude_datum [rad]
-    eta_e = params[145]  # engine_power_fraction [1]
+    s_Omega = params[22]  # rotation_sense [1]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    I_R = params[125]  # drivetrain_inertia [kg*m^2]
+    tau_e = params[126]  # engine_time_constant [s]
+    omega_gov = params[127]  # governor_bandwidth [rad/s]
+    zeta_gov = params[128]  # governor_damping_ratio [1]
+    tau_act = params[130]  # actuator_time_constant [s]
+    K_p_sas = params[131]  # roll_rate_feedback [s]
+    K_q_sas = params[132]  # pitch_rate_feedback [s]
+    K_r_sas = params[133]  # yaw_rate_feedback [s]
+    K_theta_sas = params[134]  # pitch_attitude_feedback [1]
+    K_phi_sas = params[135]  # roll_attitude_feedback [1]
+    Theta_sas = params[136]  # pitch_attitude_datum [rad]
+    Phi_sas = params[137]  # roll_attitude_datum [rad]
+    eta_e = params[146]  # engine_power_fraction [1]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -3507,7 +3507,7 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -3524,162 +3524,162 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [124] I_R [kg*m^2]: rotors, transmission and engine about the shaft
-            [125] tau_e [s]: lag of engine torque behind its demand
-            [126] omega_gov [rad/s]: natural frequency of the speed loop
-            [127] zeta_gov [1]: damping ratio of the speed loop
-            [129] tau_act [s]: first-order blade-pitch actuator lag
-            [130] K_p_sas [s]: lateral cyclic per roll rate (0: off)
-            [131] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-            [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-            [133] K_theta_sas [1]: longitudinal cyclic per pitch error
-            [134] K_phi_sas [1]: lateral cyclic per roll error
-            [135] Theta_sas [rad]: pitch attitude the feedback holds
-            [136] Phi_sas [rad]: roll attitude the feedback holds
-            [145] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [125] I_R [kg*m^2]: rotors, transmission and engine about the shaft
+            [126] tau_e [s]: lag of engine torque behind its demand
+            [127] omega_gov [rad/s]: natural frequency of the speed loop
+            [128] zeta_gov [1]: damping ratio of the speed loop
+            [130] tau_act [s]: first-order blade-pitch actuator lag
+            [131] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [132] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [133] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+            [134] K_theta_sas [1]: longitudinal cyclic per pitch error
+            [135] K_phi_sas [1]: lateral cyclic per roll error
+            [136] Theta_sas [rad]: pitch attitude the feedback holds
+            [137] Phi_sas [rad]: roll attitude the feedback holds
+            [146] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (23,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP
 
     Operations after cse: 3764
@@ -3716,51 +3716,51 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
-    I_R = params[124]  # drivetrain_inertia [kg*m^2]
-    tau_e = params[125]  # engine_time_constant [s]
-    omega_gov = params[126]  # governor_bandwidth [rad/s]
-    zeta_gov = params[127]  # governor_damping_ratio [1]
-    tau_act = params[129]  # actuator_time_constant [s]
-    K_p_sas = params[130]  # roll_rate_feedback [s]
-    K_q_sas = params[131]  # pitch_rate_feedback [s]
-    K_r_sas = params[132]  # yaw_rate_feedback [s]
-    K_theta_sas = params[133]  # pitch_attitude_feedback [1]
-    K_phi_sas = params[134]  # roll_attitude_feedback [1]
-    Theta_sas = params[135]  # pitch_attitude_datum [rad]
-    Phi_sas = params[136]  # roll_attitude_datum [rad]
-    eta_e = params[145]  # engine_power_fraction [1]
-    eta_T = params[146]  # tail_rotor_drive_fraction [1]
-    x_c1 = params[147]  # contact_1_forward [m]
-    y_c1 = params[148]  # contact_1_starboard [m]
-    z_c1 = params[149]  # contact_1_below [m]
-    mu_c1 = params[152]  # contact_1_friction [1]
-    x_c2 = params[153]  # contact_2_forward [m]
-    y_c2 = params[154]  # contact_2_starboard [m]
-    z_c2 = params[155]  # contact_2_below [m]
-    mu_c2 = params[158]  # contact_2_friction [1]
-    x_c3 = params[159]  # contact_3_forward [m]
-    y_c3 = params[160]  # contact_3_starboard [m]
-    z_c3 = params[161]  # contact_3_below [m]
-    mu_c3 = params[164]  # contact_3_friction [1]
-    x_c4 = params[165]  # contact_4_forward [m]
-    y_c4 = params[166]  # contact_4_starboard [m]
-    z_c4 = params[167]  # contact_4_below [m]
-    mu_c4 = params[170]  # contact_4_friction [1]
-    V_c = params[171]  # contact_friction_speed [m/s]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    N_bT = params[115]  # tail_rotor_blade_count [1]
+    c_T = params[116]  # tail_rotor_chord [m]
+    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
+    l_T = params[120]  # tail_rotor_arm [m]
+    h_T = params[121]  # tail_rotor_height [m]
+    k_fin = params[122]  # fin_blockage [1]
+    delta_3T = params[124]  # tail_rotor_delta_3 [rad]
+    I_R = params[125]  # drivetrain_inertia [kg*m^2]
+    tau_e = params[126]  # engine_time_constant [s]
+    omega_gov = params[127]  # governor_bandwidth [rad/s]
+    zeta_gov = params[128]  # governor_damping_ratio [1]
+    tau_act = params[130]  # actuator_time_constant [s]
+    K_p_sas = params[131]  # roll_rate_feedback [s]
+    K_q_sas = params[132]  # pitch_rate_feedback [s]
+    K_r_sas = params[133]  # yaw_rate_feedback [s]
+    K_theta_sas = params[134]  # pitch_attitude_feedback [1]
+    K_phi_sas = params[135]  # roll_attitude_feedback [1]
+    Theta_sas = params[136]  # pitch_attitude_datum [rad]
+    Phi_sas = params[137]  # roll_attitude_datum [rad]
+    eta_e = params[146]  # engine_power_fraction [1]
+    eta_T = params[147]  # tail_rotor_drive_fraction [1]
+    x_c1 = params[148]  # contact_1_forward [m]
+    y_c1 = params[149]  # contact_1_starboard [m]
+    z_c1 = params[150]  # contact_1_below [m]
+    mu_c1 = params[153]  # contact_1_friction [1]
+    x_c2 = params[154]  # contact_2_forward [m]
+    y_c2 = params[155]  # contact_2_starboard [m]
+    z_c2 = params[156]  # contact_2_below [m]
+    mu_c2 = params[159]  # contact_2_friction [1]
+    x_c3 = params[160]  # contact_3_forward [m]
+    y_c3 = params[161]  # contact_3_starboard [m]
+    z_c3 = params[162]  # contact_3_below [m]
+    mu_c3 = params[165]  # contact_3_friction [1]
+    x_c4 = params[166]  # contact_4_forward [m]
+    y_c4 = params[167]  # contact_4_starboard [m]
+    z_c4 = params[168]  # contact_4_below [m]
+    mu_c4 = params[171]  # contact_4_friction [1]
+    V_c = params[172]  # contact_friction_speed [m/s]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -4302,7 +4302,7 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -4319,164 +4319,164 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [110] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
-            [111] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [124] I_R [kg*m^2]: rotors, transmission and engine about the shaft
-            [125] tau_e [s]: lag of engine torque behind its demand
-            [126] omega_gov [rad/s]: natural frequency of the speed loop
-            [127] zeta_gov [1]: damping ratio of the speed loop
-            [129] tau_act [s]: first-order blade-pitch actuator lag
-            [130] K_p_sas [s]: lateral cyclic per roll rate (0: off)
-            [131] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-            [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-            [133] K_theta_sas [1]: longitudinal cyclic per pitch error
-            [134] K_phi_sas [1]: lateral cyclic per roll error
-            [135] Theta_sas [rad]: pitch attitude the feedback holds
-            [136] Phi_sas [rad]: roll attitude the feedback holds
-            [145] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [111] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+            [112] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [125] I_R [kg*m^2]: rotors, transmission and engine about the shaft
+            [126] tau_e [s]: lag of engine torque behind its demand
+            [127] omega_gov [rad/s]: natural frequency of the speed loop
+            [128] zeta_gov [1]: damping ratio of the speed loop
+            [130] tau_act [s]: first-order blade-pitch actuator lag
+            [131] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [132] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [133] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+            [134] K_theta_sas [1]: longitudinal cyclic per pitch error
+            [135] K_phi_sas [1]: lateral cyclic per roll error
+            [136] Theta_sas [rad]: pitch attitude the feedback holds
+            [137] Phi_sas [rad]: roll attitude the feedback holds
+            [146] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (35,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_LAG
 
     Operations after cse: 4959
@@ -4525,25 +4525,25 @@ def aircraft_rhs_lag(state, demand, params, x_dot):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    K_zeta = params[110]  # lag_stiffness [N*m/rad]
-    C_zeta = params[111]  # lag_damping [N*m*s/rad]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    I_R = params[124]  # drivetrain_inertia [kg*m^2]
-    tau_e = params[125]  # engine_time_constant [s]
-    omega_gov = params[126]  # governor_bandwidth [rad/s]
-    zeta_gov = params[127]  # governor_damping_ratio [1]
-    tau_act = params[129]  # actuator_time_constant [s]
-    K_p_sas = params[130]  # roll_rate_feedback [s]
-    K_q_sas = params[131]  # pitch_rate_feedback [s]
-    K_r_sas = params[132]  # yaw_rate_feedback [s]
-    K_theta_sas = params[133]  # pitch_attitude_feedback [1]
-    K_phi_sas = params[134]  # roll_attitude_feedback [1]
-    Theta_sas = params[135]  # pitch_attitude_datum [rad]
-    Phi_sas = params[136]  # roll_attitude_datum [rad]
-    eta_e = params[145]  # engine_power_fraction [1]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    K_zeta = params[111]  # lag_stiffness [N*m/rad]
+    C_zeta = params[112]  # lag_damping [N*m*s/rad]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    I_R = params[125]  # drivetrain_inertia [kg*m^2]
+    tau_e = params[126]  # engine_time_constant [s]
+    omega_gov = params[127]  # governor_bandwidth [rad/s]
+    zeta_gov = params[128]  # governor_damping_ratio [1]
+    tau_act = params[130]  # actuator_time_constant [s]
+    K_p_sas = params[131]  # roll_rate_feedback [s]
+    K_q_sas = params[132]  # pitch_rate_feedback [s]
+    K_r_sas = params[133]  # yaw_rate_feedback [s]
+    K_theta_sas = params[134]  # pitch_attitude_feedback [1]
+    K_phi_sas = params[135]  # roll_attitude_feedback [1]
+    Theta_sas = params[136]  # pitch_attitude_datum [rad]
+    Phi_sas = params[137]  # roll_attitude_datum [rad]
+    eta_e = params[146]  # engine_power_fraction [1]
     # --- stage: zeta_0_p, zeta_1c_p, zeta_1s_p
     tmp0 = 1.0/(Omega)
     zeta_0_p = tmp0*zeta_0_dot
@@ -4936,7 +4936,7 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -4953,162 +4953,162 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [124] I_R [kg*m^2]: rotors, transmission and engine about the shaft
-            [125] tau_e [s]: lag of engine torque behind its demand
-            [126] omega_gov [rad/s]: natural frequency of the speed loop
-            [127] zeta_gov [1]: damping ratio of the speed loop
-            [129] tau_act [s]: first-order blade-pitch actuator lag
-            [130] K_p_sas [s]: lateral cyclic per roll rate (0: off)
-            [131] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-            [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-            [133] K_theta_sas [1]: longitudinal cyclic per pitch error
-            [134] K_phi_sas [1]: lateral cyclic per roll error
-            [135] Theta_sas [rad]: pitch attitude the feedback holds
-            [136] Phi_sas [rad]: roll attitude the feedback holds
-            [145] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [125] I_R [kg*m^2]: rotors, transmission and engine about the shaft
+            [126] tau_e [s]: lag of engine torque behind its demand
+            [127] omega_gov [rad/s]: natural frequency of the speed loop
+            [128] zeta_gov [1]: damping ratio of the speed loop
+            [130] tau_act [s]: first-order blade-pitch actuator lag
+            [131] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [132] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [133] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+            [134] K_theta_sas [1]: longitudinal cyclic per pitch error
+            [135] K_phi_sas [1]: lateral cyclic per roll error
+            [136] Theta_sas [rad]: pitch attitude the feedback holds
+            [137] Phi_sas [rad]: roll attitude the feedback holds
+            [146] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (25,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_STATIC_INFLOW
 
     Operations after cse: 9890
@@ -5146,22 +5146,22 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    I_R = params[124]  # drivetrain_inertia [kg*m^2]
-    tau_e = params[125]  # engine_time_constant [s]
-    omega_gov = params[126]  # governor_bandwidth [rad/s]
-    zeta_gov = params[127]  # governor_damping_ratio [1]
-    tau_act = params[129]  # actuator_time_constant [s]
-    K_p_sas = params[130]  # roll_rate_feedback [s]
-    K_q_sas = params[131]  # pitch_rate_feedback [s]
-    K_r_sas = params[132]  # yaw_rate_feedback [s]
-    K_theta_sas = params[133]  # pitch_attitude_feedback [1]
-    K_phi_sas = params[134]  # roll_attitude_feedback [1]
-    Theta_sas = params[135]  # pitch_attitude_datum [rad]
-    Phi_sas = params[136]  # roll_attitude_datum [rad]
-    eta_e = params[145]  # engine_power_fraction [1]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    I_R = params[125]  # drivetrain_inertia [kg*m^2]
+    tau_e = params[126]  # engine_time_constant [s]
+    omega_gov = params[127]  # governor_bandwidth [rad/s]
+    zeta_gov = params[128]  # governor_damping_ratio [1]
+    tau_act = params[130]  # actuator_time_constant [s]
+    K_p_sas = params[131]  # roll_rate_feedback [s]
+    K_q_sas = params[132]  # pitch_rate_feedback [s]
+    K_r_sas = params[133]  # yaw_rate_feedback [s]
+    K_theta_sas = params[134]  # pitch_attitude_feedback [1]
+    K_phi_sas = params[135]  # roll_attitude_feedback [1]
+    Theta_sas = params[136]  # pitch_attitude_datum [rad]
+    Phi_sas = params[137]  # roll_attitude_datum [rad]
+    eta_e = params[146]  # engine_power_fraction [1]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -5420,7 +5420,7 @@ def aircraft_rhs_quaternion(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -5437,162 +5437,162 @@ def aircraft_rhs_quaternion(state, demand, params, x_dot):
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [124] I_R [kg*m^2]: rotors, transmission and engine about the shaft
-            [125] tau_e [s]: lag of engine torque behind its demand
-            [126] omega_gov [rad/s]: natural frequency of the speed loop
-            [127] zeta_gov [1]: damping ratio of the speed loop
-            [129] tau_act [s]: first-order blade-pitch actuator lag
-            [130] K_p_sas [s]: lateral cyclic per roll rate (0: off)
-            [131] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-            [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-            [133] K_theta_sas [1]: longitudinal cyclic per pitch error
-            [134] K_phi_sas [1]: lateral cyclic per roll error
-            [135] Theta_sas [rad]: pitch attitude the feedback holds
-            [136] Phi_sas [rad]: roll attitude the feedback holds
-            [145] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [125] I_R [kg*m^2]: rotors, transmission and engine about the shaft
+            [126] tau_e [s]: lag of engine torque behind its demand
+            [127] omega_gov [rad/s]: natural frequency of the speed loop
+            [128] zeta_gov [1]: damping ratio of the speed loop
+            [130] tau_act [s]: first-order blade-pitch actuator lag
+            [131] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [132] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [133] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+            [134] K_theta_sas [1]: longitudinal cyclic per pitch error
+            [135] K_phi_sas [1]: lateral cyclic per roll error
+            [136] Theta_sas [rad]: pitch attitude the feedback holds
+            [137] Phi_sas [rad]: roll attitude the feedback holds
+            [146] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (30,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_QUATERNION
 
     Operations after cse: 3847
@@ -5642,40 +5642,40 @@ def aircraft_rhs_quaternion(state, demand, params, x_dot):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    I_R = params[124]  # drivetrain_inertia [kg*m^2]
-    tau_e = params[125]  # engine_time_constant [s]
-    omega_gov = params[126]  # governor_bandwidth [rad/s]
-    zeta_gov = params[127]  # governor_damping_ratio [1]
-    tau_act = params[129]  # actuator_time_constant [s]
-    K_p_sas = params[130]  # roll_rate_feedback [s]
-    K_q_sas = params[131]  # pitch_rate_feedback [s]
-    K_r_sas = params[132]  # yaw_rate_feedback [s]
-    K_theta_sas = params[133]  # pitch_attitude_feedback [1]
-    K_phi_sas = params[134]  # roll_attitude_feedback [1]
-    Theta_sas = params[135]  # pitch_attitude_datum [rad]
-    Phi_sas = params[136]  # roll_attitude_datum [rad]
-    eta_e = params[145]  # engine_power_fraction [1]
-    u_wH = params[172]  # wind_north_at_main_rotor [m/s]
-    v_wH = params[173]  # wind_east_at_main_rotor [m/s]
-    w_wH = params[174]  # wind_down_at_main_rotor [m/s]
-    u_wT = params[175]  # wind_north_at_tail_rotor [m/s]
-    v_wT = params[176]  # wind_east_at_tail_rotor [m/s]
-    w_wT = params[177]  # wind_down_at_tail_rotor [m/s]
-    u_wF = params[178]  # wind_north_at_fuselage [m/s]
-    v_wF = params[179]  # wind_east_at_fuselage [m/s]
-    w_wF = params[180]  # wind_down_at_fuselage [m/s]
-    u_wE = params[181]  # wind_north_at_empennage [m/s]
-    v_wE = params[182]  # wind_east_at_empennage [m/s]
-    w_wE = params[183]  # wind_down_at_empennage [m/s]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    l_T = params[120]  # tail_rotor_arm [m]
+    h_T = params[121]  # tail_rotor_height [m]
+    I_R = params[125]  # drivetrain_inertia [kg*m^2]
+    tau_e = params[126]  # engine_time_constant [s]
+    omega_gov = params[127]  # governor_bandwidth [rad/s]
+    zeta_gov = params[128]  # governor_damping_ratio [1]
+    tau_act = params[130]  # actuator_time_constant [s]
+    K_p_sas = params[131]  # roll_rate_feedback [s]
+    K_q_sas = params[132]  # pitch_rate_feedback [s]
+    K_r_sas = params[133]  # yaw_rate_feedback [s]
+    K_theta_sas = params[134]  # pitch_attitude_feedback [1]
+    K_phi_sas = params[135]  # roll_attitude_feedback [1]
+    Theta_sas = params[136]  # pitch_attitude_datum [rad]
+    Phi_sas = params[137]  # roll_attitude_datum [rad]
+    eta_e = params[146]  # engine_power_fraction [1]
+    u_wH = params[173]  # wind_north_at_main_rotor [m/s]
+    v_wH = params[174]  # wind_east_at_main_rotor [m/s]
+    w_wH = params[175]  # wind_down_at_main_rotor [m/s]
+    u_wT = params[176]  # wind_north_at_tail_rotor [m/s]
+    v_wT = params[177]  # wind_east_at_tail_rotor [m/s]
+    w_wT = params[178]  # wind_down_at_tail_rotor [m/s]
+    u_wF = params[179]  # wind_north_at_fuselage [m/s]
+    v_wF = params[180]  # wind_east_at_fuselage [m/s]
+    w_wF = params[181]  # wind_down_at_fuselage [m/s]
+    u_wE = params[182]  # wind_north_at_empennage [m/s]
+    v_wE = params[183]  # wind_east_at_empennage [m/s]
+    w_wE = params[184]  # wind_down_at_empennage [m/s]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     tmp0 = (q_2*q_2)
     tmp1 = -tmp0
@@ -6070,7 +6070,7 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -6087,162 +6087,162 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [124] I_R [kg*m^2]: rotors, transmission and engine about the shaft
-            [125] tau_e [s]: lag of engine torque behind its demand
-            [126] omega_gov [rad/s]: natural frequency of the speed loop
-            [127] zeta_gov [1]: damping ratio of the speed loop
-            [129] tau_act [s]: first-order blade-pitch actuator lag
-            [130] K_p_sas [s]: lateral cyclic per roll rate (0: off)
-            [131] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-            [132] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-            [133] K_theta_sas [1]: longitudinal cyclic per pitch error
-            [134] K_phi_sas [1]: lateral cyclic per roll error
-            [135] Theta_sas [rad]: pitch attitude the feedback holds
-            [136] Phi_sas [rad]: roll attitude the feedback holds
-            [145] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [125] I_R [kg*m^2]: rotors, transmission and engine about the shaft
+            [126] tau_e [s]: lag of engine torque behind its demand
+            [127] omega_gov [rad/s]: natural frequency of the speed loop
+            [128] zeta_gov [1]: damping ratio of the speed loop
+            [130] tau_act [s]: first-order blade-pitch actuator lag
+            [131] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [132] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [133] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+            [134] K_theta_sas [1]: longitudinal cyclic per pitch error
+            [135] K_phi_sas [1]: lateral cyclic per roll error
+            [136] Theta_sas [rad]: pitch attitude the feedback holds
+            [137] Phi_sas [rad]: roll attitude the feedback holds
+            [146] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (29,) float64, written: d x / dt, layouts.AIRCRAFT_STATE
         A: (29, 29) float64, written: d x_dot / d x
         B: (29, 4) float64, written: d x_dot / d demand
@@ -6295,161 +6295,161 @@ def aircraft_jacobian(state, demand, params, x_dot, A, B):
     theta_tw = params[12]  # blade_twist [rad]
     delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    s_ft = params[49]  # fuselage_data_form [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    N_bT = params[114]  # tail_rotor_blade_count [1]
-    c_T = params[115]  # tail_rotor_chord [m]
-    a_0T = params[116]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_2T = params[118]  # tail_rotor_profile_drag_thrust_factor [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    I_betaT = params[122]  # tail_rotor_flap_inertia [kg*m^2]
-    delta_3T = params[123]  # tail_rotor_delta_3 [rad]
-    I_R = params[124]  # drivetrain_inertia [kg*m^2]
-    tau_e = params[125]  # engine_time_constant [s]
-    omega_gov = params[126]  # governor_bandwidth [rad/s]
-    zeta_gov = params[127]  # governor_damping_ratio [1]
-    tau_act = params[129]  # actuator_time_constant [s]
-    K_p_sas = params[130]  # roll_rate_feedback [s]
-    K_q_sas = params[131]  # pitch_rate_feedback [s]
-    K_r_sas = params[132]  # yaw_rate_feedback [s]
-    K_theta_sas = params[133]  # pitch_attitude_feedback [1]
-    K_phi_sas = params[134]  # roll_attitude_feedback [1]
-    Theta_sas = params[135]  # pitch_attitude_datum [rad]
-    Phi_sas = params[136]  # roll_attitude_datum [rad]
-    eta_e = params[145]  # engine_power_fraction [1]
-    eta_T = params[146]  # tail_rotor_drive_fraction [1]
-    x_c1 = params[147]  # contact_1_forward [m]
-    y_c1 = params[148]  # contact_1_starboard [m]
-    z_c1 = params[149]  # contact_1_below [m]
-    K_c1 = params[150]  # contact_1_stiffness [N/m]
-    C_c1 = params[151]  # contact_1_damping [N*s/m]
-    mu_c1 = params[152]  # contact_1_friction [1]
-    x_c2 = params[153]  # contact_2_forward [m]
-    y_c2 = params[154]  # contact_2_starboard [m]
-    z_c2 = params[155]  # contact_2_below [m]
-    K_c2 = params[156]  # contact_2_stiffness [N/m]
-    C_c2 = params[157]  # contact_2_damping [N*s/m]
-    mu_c2 = params[158]  # contact_2_friction [1]
-    x_c3 = params[159]  # contact_3_forward [m]
-    y_c3 = params[160]  # contact_3_starboard [m]
-    z_c3 = params[161]  # contact_3_below [m]
-    K_c3 = params[162]  # contact_3_stiffness [N/m]
-    C_c3 = params[163]  # contact_3_damping [N*s/m]
-    mu_c3 = params[164]  # contact_3_friction [1]
-    x_c4 = params[165]  # contact_4_forward [m]
-    y_c4 = params[166]  # contact_4_starboard [m]
-    z_c4 = params[167]  # contact_4_below [m]
-    K_c4 = params[168]  # contact_4_stiffness [N/m]
-    C_c4 = params[169]  # contact_4_damping [N*s/m]
-    mu_c4 = params[170]  # contact_4_friction [1]
-    V_c = params[171]  # contact_friction_speed [m/s]
-    u_wH = params[172]  # wind_north_at_main_rotor [m/s]
-    v_wH = params[173]  # wind_east_at_main_rotor [m/s]
-    w_wH = params[174]  # wind_down_at_main_rotor [m/s]
-    u_wT = params[175]  # wind_north_at_tail_rotor [m/s]
-    v_wT = params[176]  # wind_east_at_tail_rotor [m/s]
-    w_wT = params[177]  # wind_down_at_tail_rotor [m/s]
-    u_wF = params[178]  # wind_north_at_fuselage [m/s]
-    v_wF = params[179]  # wind_east_at_fuselage [m/s]
-    w_wF = params[180]  # wind_down_at_fuselage [m/s]
-    u_wE = params[181]  # wind_north_at_empennage [m/s]
-    v_wE = params[182]  # wind_east_at_empennage [m/s]
-    w_wE = params[183]  # wind_down_at_empennage [m/s]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    V_ref_f = params[23]  # fuselage_reference_speed [m/s]
+    rho_ref_f = params[24]  # fuselage_reference_density [kg/m^3]
+    X_f0 = params[25]  # fuselage_x_force_c0 [N]
+    X_f1 = params[26]  # fuselage_x_force_c1 [N/rad]
+    X_f2 = params[27]  # fuselage_x_force_c2 [N/rad^2]
+    X_f3 = params[28]  # fuselage_x_force_c3 [N/rad^3]
+    Z_f0 = params[29]  # fuselage_z_force_c0 [N]
+    Z_f1 = params[30]  # fuselage_z_force_c1 [N/rad]
+    Z_f2 = params[31]  # fuselage_z_force_c2 [N/rad^2]
+    Z_f3 = params[32]  # fuselage_z_force_c3 [N/rad^3]
+    M_f0 = params[33]  # fuselage_pitching_moment_c0 [N*m]
+    M_f1 = params[34]  # fuselage_pitching_moment_c1 [N*m/rad]
+    M_f2 = params[35]  # fuselage_pitching_moment_c2 [N*m/rad^2]
+    M_f3 = params[36]  # fuselage_pitching_moment_c3 [N*m/rad^3]
+    Y_f0 = params[37]  # fuselage_y_force_c0 [N]
+    Y_f1 = params[38]  # fuselage_y_force_c1 [N/rad]
+    Y_f2 = params[39]  # fuselage_y_force_c2 [N/rad^2]
+    Y_f3 = params[40]  # fuselage_y_force_c3 [N/rad^3]
+    N_f0 = params[41]  # fuselage_yawing_moment_c0 [N*m]
+    N_f1 = params[42]  # fuselage_yawing_moment_c1 [N*m/rad]
+    N_f2 = params[43]  # fuselage_yawing_moment_c2 [N*m/rad^2]
+    N_f3 = params[44]  # fuselage_yawing_moment_c3 [N*m/rad^3]
+    Z_f90 = params[45]  # fuselage_vertical_drag [N]
+    Y_f90 = params[46]  # fuselage_side_drag [N]
+    x_fp = params[47]  # fuselage_plan_centre_forward [m]
+    x_fs = params[48]  # fuselage_side_centre_forward [m]
+    k_f = params[49]  # fuselage_downwash_factor [1]
+    s_ft = params[50]  # fuselage_data_form [1]
+    X_ftm20 = params[51]  # fuselage_x_force_table_at_minus_20_deg [N]
+    X_ftm15 = params[52]  # fuselage_x_force_table_at_minus_15_deg [N]
+    X_ftm10 = params[53]  # fuselage_x_force_table_at_minus_10_deg [N]
+    X_ftm05 = params[54]  # fuselage_x_force_table_at_minus_5_deg [N]
+    X_ftp00 = params[55]  # fuselage_x_force_table_at_0_deg [N]
+    X_ftp05 = params[56]  # fuselage_x_force_table_at_plus_5_deg [N]
+    X_ftp10 = params[57]  # fuselage_x_force_table_at_plus_10_deg [N]
+    X_ftp15 = params[58]  # fuselage_x_force_table_at_plus_15_deg [N]
+    X_ftp20 = params[59]  # fuselage_x_force_table_at_plus_20_deg [N]
+    Z_ftm20 = params[60]  # fuselage_z_force_table_at_minus_20_deg [N]
+    Z_ftm15 = params[61]  # fuselage_z_force_table_at_minus_15_deg [N]
+    Z_ftm10 = params[62]  # fuselage_z_force_table_at_minus_10_deg [N]
+    Z_ftm05 = params[63]  # fuselage_z_force_table_at_minus_5_deg [N]
+    Z_ftp00 = params[64]  # fuselage_z_force_table_at_0_deg [N]
+    Z_ftp05 = params[65]  # fuselage_z_force_table_at_plus_5_deg [N]
+    Z_ftp10 = params[66]  # fuselage_z_force_table_at_plus_10_deg [N]
+    Z_ftp15 = params[67]  # fuselage_z_force_table_at_plus_15_deg [N]
+    Z_ftp20 = params[68]  # fuselage_z_force_table_at_plus_20_deg [N]
+    M_ftm20 = params[69]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
+    M_ftm15 = params[70]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
+    M_ftm10 = params[71]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
+    M_ftm05 = params[72]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
+    M_ftp00 = params[73]  # fuselage_pitching_moment_table_at_0_deg [N*m]
+    M_ftp05 = params[74]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
+    M_ftp10 = params[75]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
+    M_ftp15 = params[76]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
+    M_ftp20 = params[77]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
+    Y_ftm20 = params[78]  # fuselage_y_force_table_at_minus_20_deg [N]
+    Y_ftm15 = params[79]  # fuselage_y_force_table_at_minus_15_deg [N]
+    Y_ftm10 = params[80]  # fuselage_y_force_table_at_minus_10_deg [N]
+    Y_ftm05 = params[81]  # fuselage_y_force_table_at_minus_5_deg [N]
+    Y_ftp00 = params[82]  # fuselage_y_force_table_at_0_deg [N]
+    Y_ftp05 = params[83]  # fuselage_y_force_table_at_plus_5_deg [N]
+    Y_ftp10 = params[84]  # fuselage_y_force_table_at_plus_10_deg [N]
+    Y_ftp15 = params[85]  # fuselage_y_force_table_at_plus_15_deg [N]
+    Y_ftp20 = params[86]  # fuselage_y_force_table_at_plus_20_deg [N]
+    N_ftm20 = params[87]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
+    N_ftm15 = params[88]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
+    N_ftm10 = params[89]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
+    N_ftm05 = params[90]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
+    N_ftp00 = params[91]  # fuselage_yawing_moment_table_at_0_deg [N*m]
+    N_ftp05 = params[92]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
+    N_ftp10 = params[93]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
+    N_ftp15 = params[94]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
+    N_ftp20 = params[95]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
+    S_tp = params[96]  # tailplane_area [m^2]
+    a_tp = params[97]  # tailplane_lift_curve_slope [1/rad]
+    c_tp3 = params[98]  # tailplane_lift_cubic [1/rad^2]
+    alpha_0tp = params[99]  # tailplane_incidence [rad]
+    l_tp = params[100]  # tailplane_arm [m]
+    h_tp = params[101]  # tailplane_height [m]
+    C_Ntp = params[102]  # tailplane_flat_plate_coefficient [1]
+    k_tp = params[103]  # tailplane_downwash_factor [1]
+    S_fn = params[104]  # fin_area [m^2]
+    a_fn = params[105]  # fin_lift_curve_slope [1/rad]
+    c_fn3 = params[106]  # fin_lift_cubic [1/rad^2]
+    beta_0fn = params[107]  # fin_incidence [rad]
+    l_fn = params[108]  # fin_arm [m]
+    h_fn = params[109]  # fin_height [m]
+    C_Nfn = params[110]  # fin_flat_plate_coefficient [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    N_bT = params[115]  # tail_rotor_blade_count [1]
+    c_T = params[116]  # tail_rotor_chord [m]
+    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_2T = params[119]  # tail_rotor_profile_drag_thrust_factor [1]
+    l_T = params[120]  # tail_rotor_arm [m]
+    h_T = params[121]  # tail_rotor_height [m]
+    k_fin = params[122]  # fin_blockage [1]
+    I_betaT = params[123]  # tail_rotor_flap_inertia [kg*m^2]
+    delta_3T = params[124]  # tail_rotor_delta_3 [rad]
+    I_R = params[125]  # drivetrain_inertia [kg*m^2]
+    tau_e = params[126]  # engine_time_constant [s]
+    omega_gov = params[127]  # governor_bandwidth [rad/s]
+    zeta_gov = params[128]  # governor_damping_ratio [1]
+    tau_act = params[130]  # actuator_time_constant [s]
+    K_p_sas = params[131]  # roll_rate_feedback [s]
+    K_q_sas = params[132]  # pitch_rate_feedback [s]
+    K_r_sas = params[133]  # yaw_rate_feedback [s]
+    K_theta_sas = params[134]  # pitch_attitude_feedback [1]
+    K_phi_sas = params[135]  # roll_attitude_feedback [1]
+    Theta_sas = params[136]  # pitch_attitude_datum [rad]
+    Phi_sas = params[137]  # roll_attitude_datum [rad]
+    eta_e = params[146]  # engine_power_fraction [1]
+    eta_T = params[147]  # tail_rotor_drive_fraction [1]
+    x_c1 = params[148]  # contact_1_forward [m]
+    y_c1 = params[149]  # contact_1_starboard [m]
+    z_c1 = params[150]  # contact_1_below [m]
+    K_c1 = params[151]  # contact_1_stiffness [N/m]
+    C_c1 = params[152]  # contact_1_damping [N*s/m]
+    mu_c1 = params[153]  # contact_1_friction [1]
+    x_c2 = params[154]  # contact_2_forward [m]
+    y_c2 = params[155]  # contact_2_starboard [m]
+    z_c2 = params[156]  # contact_2_below [m]
+    K_c2 = params[157]  # contact_2_stiffness [N/m]
+    C_c2 = params[158]  # contact_2_damping [N*s/m]
+    mu_c2 = params[159]  # contact_2_friction [1]
+    x_c3 = params[160]  # contact_3_forward [m]
+    y_c3 = params[161]  # contact_3_starboard [m]
+    z_c3 = params[162]  # contact_3_below [m]
+    K_c3 = params[163]  # contact_3_stiffness [N/m]
+    C_c3 = params[164]  # contact_3_damping [N*s/m]
+    mu_c3 = params[165]  # contact_3_friction [1]
+    x_c4 = params[166]  # contact_4_forward [m]
+    y_c4 = params[167]  # contact_4_starboard [m]
+    z_c4 = params[168]  # contact_4_below [m]
+    K_c4 = params[169]  # contact_4_stiffness [N/m]
+    C_c4 = params[170]  # contact_4_damping [N*s/m]
+    mu_c4 = params[171]  # contact_4_friction [1]
+    V_c = params[172]  # contact_friction_speed [m/s]
+    u_wH = params[173]  # wind_north_at_main_rotor [m/s]
+    v_wH = params[174]  # wind_east_at_main_rotor [m/s]
+    w_wH = params[175]  # wind_down_at_main_rotor [m/s]
+    u_wT = params[176]  # wind_north_at_tail_rotor [m/s]
+    v_wT = params[177]  # wind_east_at_tail_rotor [m/s]
+    w_wT = params[178]  # wind_down_at_tail_rotor [m/s]
+    u_wF = params[179]  # wind_north_at_fuselage [m/s]
+    v_wF = params[180]  # wind_east_at_fuselage [m/s]
+    w_wF = params[181]  # wind_down_at_fuselage [m/s]
+    u_wE = params[182]  # wind_north_at_empennage [m/s]
+    v_wE = params[183]  # wind_east_at_empennage [m/s]
+    w_wE = params[184]  # wind_down_at_empennage [m/s]
     # --- stage: c0_0, c0_1, c0_2
     c0_0 = math.sin(Theta)
     c0_1 = math.cos(Psi)
@@ -13397,38 +13397,38 @@ def aircraft_static_inflow(state, demand, params, out):
             [23] theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
             [24] theta_0T [rad]: tail-rotor collective blade pitch
         demand: (4,) float64; blade-pitch demands (layouts.CONTROL). Elements read:
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [6] h_G [m]: height of the ground above the datum, for ground effect (default: far below, none)
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         out: (8,) float64, written: layouts.STATIC_INFLOW_OUTPUT: the inflow (lambda_0, lambda_1s, lambda_1c, lambda_0T) and the residual d/dpsi of each there (0 when converged)
 
     Operations after cse: 6982
@@ -13447,7 +13447,7 @@ def aircraft_static_inflow(state, demand, params, out):
     beta_1c_dot = state[16]  # longitudinal_flapping_rate [rad/s]
     beta_1s_dot = state[17]  # lateral_flapping_rate [rad/s]
     Omega = state[18]  # rotor_speed [rad/s]
-    s_Omega = params[21]  # rotation_sense [1]
+    s_Omega = params[22]  # rotation_sense [1]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -13593,34 +13593,34 @@ def aircraft_quasi_steady_flap(state, demand, params, out):
             [20] theta_1s [rad]: main-rotor sin(psi) cyclic pitch, hub axes
             [21] theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
         demand: (4,) float64; blade-pitch demands (layouts.CONTROL). Elements read:
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [6] h_G [m]: height of the ground above the datum, for ground effect (default: far below, none)
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         out: (3,) float64, written: (beta_0, beta_1c, beta_1s) [rad], hub axes
 
     Operations after cse: 349
@@ -13694,7 +13694,7 @@ def aircraft_outputs(state, demand, params, out):
             [27] theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
             [28] theta_0T [rad]: tail-rotor collective blade pitch
         demand: (4,) float64; blade-pitch demands (layouts.CONTROL). Elements read:
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [5] g [m/s^2]: acceleration due to gravity
             [6] h_G [m]: height of the ground above the datum, for ground effect (default: far below, none)
@@ -13705,151 +13705,151 @@ def aircraft_outputs(state, demand, params, out):
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [128] P_max [W]: engine power rating, all engines, at ISA sea level (lapsed by derivation.powerplant)
-            [145] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [129] P_max [W]: engine power rating, all engines, at ISA sea level (lapsed by derivation.powerplant)
+            [146] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         out: (18,) float64, written: layouts.AIRCRAFT_OUTPUT
 
     Operations after cse: 3110
@@ -13883,12 +13883,12 @@ def aircraft_outputs(state, demand, params, out):
     M_a = params[0]  # mass [kg]
     g = params[5]  # gravity [m/s^2]
     R = params[7]  # rotor_radius [m]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    k_fin = params[121]  # fin_blockage [1]
-    P_max = params[128]  # engine_power_available [W]
-    eta_e = params[145]  # engine_power_fraction [1]
-    eta_T = params[146]  # tail_rotor_drive_fraction [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    k_fin = params[122]  # fin_blockage [1]
+    P_max = params[129]  # engine_power_available [W]
+    eta_e = params[146]  # engine_power_fraction [1]
+    eta_T = params[147]  # tail_rotor_drive_fraction [1]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -14037,7 +14037,7 @@ def aircraft_loads(state, demand, params, loads, total):
             [27] theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
             [28] theta_0T [rad]: tail-rotor collective blade pitch
         demand: (4,) float64; blade-pitch demands (layouts.CONTROL). Elements read:
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [6] h_G [m]: height of the ground above the datum, for ground effect (default: far below, none)
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
@@ -14046,149 +14046,149 @@ def aircraft_loads(state, demand, params, loads, total):
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [49] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [112] R_T [m]: tail-rotor radius
-            [113] g_T [1]: tail-rotor speed over main-rotor speed
-            [114] N_bT [1]: number of tail-rotor blades
-            [115] c_T [m]: tail-rotor blade chord
-            [116] a_0T [1/rad]: tail-rotor blade lift-curve slope
-            [117] delta_0T [1]: tail-rotor profile-drag coefficient
-            [118] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-            [119] l_T [m]: distance of the tail-rotor hub aft of the cg
-            [120] h_T [m]: height of the tail-rotor hub above the cg
-            [121] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-            [122] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-            [123] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-            [146] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-            [147] x_c1 [m]: contact point 1: position forward of the cg, body x
-            [148] y_c1 [m]: contact point 1: position to starboard of the cg, body y
-            [149] z_c1 [m]: contact point 1: position below the cg, body z
-            [150] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-            [151] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-            [152] mu_c1 [1]: contact point 1: Coulomb friction coefficient
-            [153] x_c2 [m]: contact point 2: position forward of the cg, body x
-            [154] y_c2 [m]: contact point 2: position to starboard of the cg, body y
-            [155] z_c2 [m]: contact point 2: position below the cg, body z
-            [156] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-            [157] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-            [158] mu_c2 [1]: contact point 2: Coulomb friction coefficient
-            [159] x_c3 [m]: contact point 3: position forward of the cg, body x
-            [160] y_c3 [m]: contact point 3: position to starboard of the cg, body y
-            [161] z_c3 [m]: contact point 3: position below the cg, body z
-            [162] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-            [163] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-            [164] mu_c3 [1]: contact point 3: Coulomb friction coefficient
-            [165] x_c4 [m]: contact point 4: position forward of the cg, body x
-            [166] y_c4 [m]: contact point 4: position to starboard of the cg, body y
-            [167] z_c4 [m]: contact point 4: position below the cg, body z
-            [168] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-            [169] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-            [170] mu_c4 [1]: contact point 4: Coulomb friction coefficient
-            [171] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-            [172] u_wH [m/s]: air velocity north, main-rotor hub
-            [173] v_wH [m/s]: air velocity east, main-rotor hub
-            [174] w_wH [m/s]: air velocity down, main-rotor hub
-            [175] u_wT [m/s]: air velocity north, tail-rotor hub
-            [176] v_wT [m/s]: air velocity east, tail-rotor hub
-            [177] w_wT [m/s]: air velocity down, tail-rotor hub
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [147] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [148] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [149] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [150] z_c1 [m]: contact point 1: position below the cg, body z
+            [151] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [152] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [153] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [154] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [155] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [156] z_c2 [m]: contact point 2: position below the cg, body z
+            [157] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [158] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [159] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [160] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [161] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [162] z_c3 [m]: contact point 3: position below the cg, body z
+            [163] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [164] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [165] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [166] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [167] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [168] z_c4 [m]: contact point 4: position below the cg, body z
+            [169] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [170] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [171] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [172] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [173] u_wH [m/s]: air velocity north, main-rotor hub
+            [174] v_wH [m/s]: air velocity east, main-rotor hub
+            [175] w_wH [m/s]: air velocity down, main-rotor hub
+            [176] u_wT [m/s]: air velocity north, tail-rotor hub
+            [177] v_wT [m/s]: air velocity east, tail-rotor hub
+            [178] w_wT [m/s]: air velocity down, tail-rotor hub
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         loads: (6, 6) float64, written: rows: main_rotor, tail_rotor, fuselage, tailplane, fin, ground_contact; columns X, Y, Z [N], L, M, N [N m]
         total: (6,) float64, written: summed (X, Y, Z, L, M, N)
 
@@ -14221,33 +14221,33 @@ def aircraft_loads(state, demand, params, loads, total):
     theta_1c = state[27]  # lateral_cyclic [rad]
     theta_0T = state[28]  # tail_rotor_collective [rad]
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
-    R_T = params[112]  # tail_rotor_radius [m]
-    g_T = params[113]  # tail_rotor_gear_ratio [1]
-    l_T = params[119]  # tail_rotor_arm [m]
-    h_T = params[120]  # tail_rotor_height [m]
-    k_fin = params[121]  # fin_blockage [1]
-    eta_T = params[146]  # tail_rotor_drive_fraction [1]
-    x_c1 = params[147]  # contact_1_forward [m]
-    y_c1 = params[148]  # contact_1_starboard [m]
-    z_c1 = params[149]  # contact_1_below [m]
-    mu_c1 = params[152]  # contact_1_friction [1]
-    x_c2 = params[153]  # contact_2_forward [m]
-    y_c2 = params[154]  # contact_2_starboard [m]
-    z_c2 = params[155]  # contact_2_below [m]
-    mu_c2 = params[158]  # contact_2_friction [1]
-    x_c3 = params[159]  # contact_3_forward [m]
-    y_c3 = params[160]  # contact_3_starboard [m]
-    z_c3 = params[161]  # contact_3_below [m]
-    mu_c3 = params[164]  # contact_3_friction [1]
-    x_c4 = params[165]  # contact_4_forward [m]
-    y_c4 = params[166]  # contact_4_starboard [m]
-    z_c4 = params[167]  # contact_4_below [m]
-    mu_c4 = params[170]  # contact_4_friction [1]
-    V_c = params[171]  # contact_friction_speed [m/s]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    l_T = params[120]  # tail_rotor_arm [m]
+    h_T = params[121]  # tail_rotor_height [m]
+    k_fin = params[122]  # fin_blockage [1]
+    eta_T = params[147]  # tail_rotor_drive_fraction [1]
+    x_c1 = params[148]  # contact_1_forward [m]
+    y_c1 = params[149]  # contact_1_starboard [m]
+    z_c1 = params[150]  # contact_1_below [m]
+    mu_c1 = params[153]  # contact_1_friction [1]
+    x_c2 = params[154]  # contact_2_forward [m]
+    y_c2 = params[155]  # contact_2_starboard [m]
+    z_c2 = params[156]  # contact_2_below [m]
+    mu_c2 = params[159]  # contact_2_friction [1]
+    x_c3 = params[160]  # contact_3_forward [m]
+    y_c3 = params[161]  # contact_3_starboard [m]
+    z_c3 = params[162]  # contact_3_below [m]
+    mu_c3 = params[165]  # contact_3_friction [1]
+    x_c4 = params[166]  # contact_4_forward [m]
+    y_c4 = params[167]  # contact_4_starboard [m]
+    z_c4 = params[168]  # contact_4_below [m]
+    mu_c4 = params[171]  # contact_4_friction [1]
+    V_c = params[172]  # contact_friction_speed [m/s]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blade_kinematics)
-# Derivation sources sha256: ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c
+# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c"
+DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -239,10 +239,10 @@ def hub_motion(state, params, out):
             [3] p [rad/s]: body angular velocity about x
             [4] q [rad/s]: body angular velocity about y
             [5] r [rad/s]: body angular velocity about z
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
         out: (6,) float64, written: (u_h, v_h, w_h) [m/s], (p_h, q_h, r_h) [rad/s]
 
     Operations after cse: 22
@@ -253,9 +253,9 @@ def hub_motion(state, params, out):
     p = state[3]  # roll_rate [rad/s]
     q = state[4]  # pitch_rate [rad/s]
     r = state[5]  # yaw_rate [rad/s]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
     tmp0 = -h_R*q + u
     tmp1 = math.cos(gamma_s)
     tmp2 = q*x_cg + w
@@ -285,12 +285,12 @@ def blade_element_position_earth(state, psi, beta, r_b, params, out):
         psi [rad]: blade azimuth, zero over the tail, increasing with rotation
         beta [rad]: blade flap angle about the hinge, positive up
         r_b [m]: distance of the blade element from the flap hinge
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [17] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (3,) float64, written: (x, y, z) [m], Earth axes
 
     Operations after cse: 64
@@ -301,11 +301,11 @@ def blade_element_position_earth(state, psi, beta, r_b, params, out):
     x_E = state[9]  # north_position [m]
     y_E = state[10]  # east_position [m]
     z_E = state[11]  # down_position [m]
-    e = params[17]  # hinge_offset [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    e = params[18]  # hinge_offset [m]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = math.sin(Phi)
     tmp1 = math.sin(Psi)
     tmp2 = tmp0*tmp1
@@ -350,12 +350,12 @@ def blade_element_velocity(state, psi, Omega, beta, beta_dot, r_b, params, out):
         beta [rad]: blade flap angle about the hinge, positive up
         beta_dot [rad/s]: blade flap rate
         r_b [m]: distance of the blade element from the flap hinge
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [17] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (3,) float64, written: (along x_b, y_b, z_b) [m/s]
 
     Operations after cse: 94
@@ -366,11 +366,11 @@ def blade_element_velocity(state, psi, Omega, beta, beta_dot, r_b, params, out):
     p = state[3]  # roll_rate [rad/s]
     q = state[4]  # pitch_rate [rad/s]
     r = state[5]  # yaw_rate [rad/s]
-    e = params[17]  # hinge_offset [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    e = params[18]  # hinge_offset [m]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = math.sin(beta)
     tmp1 = math.sin(gamma_s)
     tmp2 = tmp0*tmp1
@@ -430,12 +430,12 @@ def blade_element_acceleration(state, state_dot, psi, Omega, Omega_dot, beta, be
         beta_dot [rad/s]: blade flap rate
         beta_ddot [rad/s^2]: blade flap acceleration
         r_b [m]: distance of the blade element from the flap hinge
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
-            [17] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (3,) float64, written: (along x_b, y_b, z_b) [m/s^2]
 
     Operations after cse: 197
@@ -452,11 +452,11 @@ def blade_element_acceleration(state, state_dot, psi, Omega, Omega_dot, beta, be
     p_dot = state_dot[3]  # roll_rate_derivative [rad/s/s]
     q_dot = state_dot[4]  # pitch_rate_derivative [rad/s/s]
     r_dot = state_dot[5]  # yaw_rate_derivative [rad/s/s]
-    e = params[17]  # hinge_offset [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    e = params[18]  # hinge_offset [m]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = math.sin(beta)
     tmp1 = math.sin(gamma_s)
     tmp2 = tmp0*tmp1

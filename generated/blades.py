@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blades)
-# Derivation sources sha256: ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c
+# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c"
+DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -50,14 +50,14 @@ def blade_flap_acceleration(psi, beta, beta_p, rotor_in, params, out):
             [13] theta_1c [rad]: cos(psi) cyclic blade pitch
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (1,) float64, written: (beta'',)
 
     Operations after cse: 206
@@ -82,8 +82,8 @@ def blade_flap_acceleration(psi, beta, beta_p, rotor_in, params, out):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = math.cos(psi)
     tmp1 = math.sin(psi)
     tmp2 = q_bar_h*tmp1
@@ -151,12 +151,12 @@ def differential_coning_equation(rotor_in, params, out):
         rotor_in: (31,) float64; rotor inputs in hub axes. Elements read:
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
         out: (3,) float64, written: (C_d, K_d, f_d)
 
     Operations after cse: 11
@@ -167,7 +167,7 @@ def differential_coning_equation(rotor_in, params, out):
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
     tmp0 = 1.0/(I_beta)
     out[0] = (1.0/8.0)*(R*R*R*R)*a_0*c*rho*tmp0
     out[1] = K_beta*tmp0/(Omega*Omega) + 1.0

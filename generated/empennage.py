@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module empennage)
-# Derivation sources sha256: ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c
+# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c"
+DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -56,29 +56,29 @@ def empennage_loads(state, rotor_in, params, tailplane_out, fin_out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [95] S_tp [m^2]: horizontal tailplane area
-            [96] a_tp [1/rad]: tailplane lift-curve slope
-            [97] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [101] C_Ntp [1]: tailplane normal force at 90 deg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [103] S_fn [m^2]: vertical fin area
-            [104] a_fn [1/rad]: fin lift-curve slope
-            [105] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [109] C_Nfn [1]: fin normal force at 90 deg
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         tailplane_out: (6,) float64, written: tailplane (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
         fin_out: (6,) float64, written: fin (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
 
@@ -100,27 +100,27 @@ def empennage_loads(state, rotor_in, params, tailplane_out, fin_out):
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     rho = rotor_in[21]  # air_density [kg/m^3]
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    S_tp = params[95]  # tailplane_area [m^2]
-    a_tp = params[96]  # tailplane_lift_curve_slope [1/rad]
-    c_tp3 = params[97]  # tailplane_lift_cubic [1/rad^2]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    C_Ntp = params[101]  # tailplane_flat_plate_coefficient [1]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    S_fn = params[103]  # fin_area [m^2]
-    a_fn = params[104]  # fin_lift_curve_slope [1/rad]
-    c_fn3 = params[105]  # fin_lift_cubic [1/rad^2]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    C_Nfn = params[109]  # fin_flat_plate_coefficient [1]
-    u_wE = params[181]  # wind_north_at_empennage [m/s]
-    v_wE = params[182]  # wind_east_at_empennage [m/s]
-    w_wE = params[183]  # wind_down_at_empennage [m/s]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    S_tp = params[96]  # tailplane_area [m^2]
+    a_tp = params[97]  # tailplane_lift_curve_slope [1/rad]
+    c_tp3 = params[98]  # tailplane_lift_cubic [1/rad^2]
+    alpha_0tp = params[99]  # tailplane_incidence [rad]
+    l_tp = params[100]  # tailplane_arm [m]
+    h_tp = params[101]  # tailplane_height [m]
+    C_Ntp = params[102]  # tailplane_flat_plate_coefficient [1]
+    k_tp = params[103]  # tailplane_downwash_factor [1]
+    S_fn = params[104]  # fin_area [m^2]
+    a_fn = params[105]  # fin_lift_curve_slope [1/rad]
+    c_fn3 = params[106]  # fin_lift_cubic [1/rad^2]
+    beta_0fn = params[107]  # fin_incidence [rad]
+    l_fn = params[108]  # fin_arm [m]
+    h_fn = params[109]  # fin_height [m]
+    C_Nfn = params[110]  # fin_flat_plate_coefficient [1]
+    u_wE = params[182]  # wind_north_at_empennage [m/s]
+    v_wE = params[183]  # wind_east_at_empennage [m/s]
+    w_wE = params[184]  # wind_down_at_empennage [m/s]
     tmp0 = math.sin(Theta)
     tmp1 = math.cos(Psi)
     tmp2 = math.cos(Theta)
@@ -211,21 +211,21 @@ def empennage_flow(state, rotor_in, params, out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [98] alpha_0tp [rad]: tailplane incidence to body x
-            [99] l_tp [m]: distance of the tailplane aft of the cg
-            [100] h_tp [m]: height of the tailplane above the cg
-            [102] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-            [106] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-            [107] l_fn [m]: distance of the fin aft of the cg
-            [108] h_fn [m]: height of the fin's centre of pressure above the cg
-            [181] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [182] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [183] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         out: (6,) float64, written: (alpha_tp, beta_fn [rad], tailplane downwash [m/s], wake immersion, q_tp, q_fn [Pa])
 
     Operations after cse: 104
@@ -246,19 +246,19 @@ def empennage_flow(state, rotor_in, params, out):
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     rho = rotor_in[21]  # air_density [kg/m^3]
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    alpha_0tp = params[98]  # tailplane_incidence [rad]
-    l_tp = params[99]  # tailplane_arm [m]
-    h_tp = params[100]  # tailplane_height [m]
-    k_tp = params[102]  # tailplane_downwash_factor [1]
-    beta_0fn = params[106]  # fin_incidence [rad]
-    l_fn = params[107]  # fin_arm [m]
-    h_fn = params[108]  # fin_height [m]
-    u_wE = params[181]  # wind_north_at_empennage [m/s]
-    v_wE = params[182]  # wind_east_at_empennage [m/s]
-    w_wE = params[183]  # wind_down_at_empennage [m/s]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    alpha_0tp = params[99]  # tailplane_incidence [rad]
+    l_tp = params[100]  # tailplane_arm [m]
+    h_tp = params[101]  # tailplane_height [m]
+    k_tp = params[103]  # tailplane_downwash_factor [1]
+    beta_0fn = params[107]  # fin_incidence [rad]
+    l_fn = params[108]  # fin_arm [m]
+    h_fn = params[109]  # fin_height [m]
+    u_wE = params[182]  # wind_north_at_empennage [m/s]
+    v_wE = params[183]  # wind_east_at_empennage [m/s]
+    w_wE = params[184]  # wind_down_at_empennage [m/s]
     tmp0 = math.sin(Phi)
     tmp1 = math.sin(Psi)
     tmp2 = tmp0*tmp1

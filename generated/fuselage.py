@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module fuselage)
-# Derivation sources sha256: ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c
+# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c"
+DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -53,41 +53,41 @@ def fuselage_loads(state, rotor_in, params, out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [24] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [25] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [26] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [27] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [28] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [29] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [30] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [31] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [32] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [33] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [34] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [35] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-            [36] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [37] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [38] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [39] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [40] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [41] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [42] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [43] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
         out: (6,) float64, written: (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
 
     Operations after cse: 214
@@ -105,39 +105,39 @@ def fuselage_loads(state, rotor_in, params, out):
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     rho = rotor_in[21]  # air_density [kg/m^3]
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    X_f0 = params[24]  # fuselage_x_force_c0 [N]
-    X_f1 = params[25]  # fuselage_x_force_c1 [N/rad]
-    X_f2 = params[26]  # fuselage_x_force_c2 [N/rad^2]
-    X_f3 = params[27]  # fuselage_x_force_c3 [N/rad^3]
-    Z_f0 = params[28]  # fuselage_z_force_c0 [N]
-    Z_f1 = params[29]  # fuselage_z_force_c1 [N/rad]
-    Z_f2 = params[30]  # fuselage_z_force_c2 [N/rad^2]
-    Z_f3 = params[31]  # fuselage_z_force_c3 [N/rad^3]
-    M_f0 = params[32]  # fuselage_pitching_moment_c0 [N*m]
-    M_f1 = params[33]  # fuselage_pitching_moment_c1 [N*m/rad]
-    M_f2 = params[34]  # fuselage_pitching_moment_c2 [N*m/rad^2]
-    M_f3 = params[35]  # fuselage_pitching_moment_c3 [N*m/rad^3]
-    Y_f0 = params[36]  # fuselage_y_force_c0 [N]
-    Y_f1 = params[37]  # fuselage_y_force_c1 [N/rad]
-    Y_f2 = params[38]  # fuselage_y_force_c2 [N/rad^2]
-    Y_f3 = params[39]  # fuselage_y_force_c3 [N/rad^3]
-    N_f0 = params[40]  # fuselage_yawing_moment_c0 [N*m]
-    N_f1 = params[41]  # fuselage_yawing_moment_c1 [N*m/rad]
-    N_f2 = params[42]  # fuselage_yawing_moment_c2 [N*m/rad^2]
-    N_f3 = params[43]  # fuselage_yawing_moment_c3 [N*m/rad^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    u_wF = params[178]  # wind_north_at_fuselage [m/s]
-    v_wF = params[179]  # wind_east_at_fuselage [m/s]
-    w_wF = params[180]  # wind_down_at_fuselage [m/s]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    V_ref_f = params[23]  # fuselage_reference_speed [m/s]
+    rho_ref_f = params[24]  # fuselage_reference_density [kg/m^3]
+    X_f0 = params[25]  # fuselage_x_force_c0 [N]
+    X_f1 = params[26]  # fuselage_x_force_c1 [N/rad]
+    X_f2 = params[27]  # fuselage_x_force_c2 [N/rad^2]
+    X_f3 = params[28]  # fuselage_x_force_c3 [N/rad^3]
+    Z_f0 = params[29]  # fuselage_z_force_c0 [N]
+    Z_f1 = params[30]  # fuselage_z_force_c1 [N/rad]
+    Z_f2 = params[31]  # fuselage_z_force_c2 [N/rad^2]
+    Z_f3 = params[32]  # fuselage_z_force_c3 [N/rad^3]
+    M_f0 = params[33]  # fuselage_pitching_moment_c0 [N*m]
+    M_f1 = params[34]  # fuselage_pitching_moment_c1 [N*m/rad]
+    M_f2 = params[35]  # fuselage_pitching_moment_c2 [N*m/rad^2]
+    M_f3 = params[36]  # fuselage_pitching_moment_c3 [N*m/rad^3]
+    Y_f0 = params[37]  # fuselage_y_force_c0 [N]
+    Y_f1 = params[38]  # fuselage_y_force_c1 [N/rad]
+    Y_f2 = params[39]  # fuselage_y_force_c2 [N/rad^2]
+    Y_f3 = params[40]  # fuselage_y_force_c3 [N/rad^3]
+    N_f0 = params[41]  # fuselage_yawing_moment_c0 [N*m]
+    N_f1 = params[42]  # fuselage_yawing_moment_c1 [N*m/rad]
+    N_f2 = params[43]  # fuselage_yawing_moment_c2 [N*m/rad^2]
+    N_f3 = params[44]  # fuselage_yawing_moment_c3 [N*m/rad^3]
+    Z_f90 = params[45]  # fuselage_vertical_drag [N]
+    Y_f90 = params[46]  # fuselage_side_drag [N]
+    x_fp = params[47]  # fuselage_plan_centre_forward [m]
+    x_fs = params[48]  # fuselage_side_centre_forward [m]
+    k_f = params[49]  # fuselage_downwash_factor [1]
+    u_wF = params[179]  # wind_north_at_fuselage [m/s]
+    v_wF = params[180]  # wind_east_at_fuselage [m/s]
+    w_wF = params[181]  # wind_down_at_fuselage [m/s]
     tmp0 = math.sin(Theta)
     tmp1 = math.cos(Psi)
     tmp2 = math.cos(Theta)
@@ -219,66 +219,66 @@ def fuselage_loads_tabulated(state, rotor_in, params, out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [22] V_ref_f [m/s]: airspeed of the fuselage data
-            [23] rho_ref_f [kg/m^3]: density of the fuselage data
-            [44] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-            [45] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-            [46] x_fp [m]: plan-area cross-flow force, x from cg
-            [47] x_fs [m]: side-area cross-flow force, x from cg
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [50] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [51] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [52] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [53] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [54] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [55] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [56] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [57] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [58] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [59] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [60] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [61] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [62] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [63] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [64] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [65] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [66] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [67] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [68] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [69] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [70] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [71] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [72] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [73] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [74] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [75] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [76] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [77] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [78] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [79] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [80] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [81] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [82] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [83] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [84] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [85] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [86] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-            [87] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-            [88] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-            [89] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-            [90] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-            [91] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-            [92] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-            [93] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-            [94] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
         out: (6,) float64, written: (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
 
     Operations after cse: 385
@@ -296,64 +296,64 @@ def fuselage_loads_tabulated(state, rotor_in, params, out):
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     rho = rotor_in[21]  # air_density [kg/m^3]
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    V_ref_f = params[22]  # fuselage_reference_speed [m/s]
-    rho_ref_f = params[23]  # fuselage_reference_density [kg/m^3]
-    Z_f90 = params[44]  # fuselage_vertical_drag [N]
-    Y_f90 = params[45]  # fuselage_side_drag [N]
-    x_fp = params[46]  # fuselage_plan_centre_forward [m]
-    x_fs = params[47]  # fuselage_side_centre_forward [m]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    X_ftm20 = params[50]  # fuselage_x_force_table_at_minus_20_deg [N]
-    X_ftm15 = params[51]  # fuselage_x_force_table_at_minus_15_deg [N]
-    X_ftm10 = params[52]  # fuselage_x_force_table_at_minus_10_deg [N]
-    X_ftm05 = params[53]  # fuselage_x_force_table_at_minus_5_deg [N]
-    X_ftp00 = params[54]  # fuselage_x_force_table_at_0_deg [N]
-    X_ftp05 = params[55]  # fuselage_x_force_table_at_plus_5_deg [N]
-    X_ftp10 = params[56]  # fuselage_x_force_table_at_plus_10_deg [N]
-    X_ftp15 = params[57]  # fuselage_x_force_table_at_plus_15_deg [N]
-    X_ftp20 = params[58]  # fuselage_x_force_table_at_plus_20_deg [N]
-    Z_ftm20 = params[59]  # fuselage_z_force_table_at_minus_20_deg [N]
-    Z_ftm15 = params[60]  # fuselage_z_force_table_at_minus_15_deg [N]
-    Z_ftm10 = params[61]  # fuselage_z_force_table_at_minus_10_deg [N]
-    Z_ftm05 = params[62]  # fuselage_z_force_table_at_minus_5_deg [N]
-    Z_ftp00 = params[63]  # fuselage_z_force_table_at_0_deg [N]
-    Z_ftp05 = params[64]  # fuselage_z_force_table_at_plus_5_deg [N]
-    Z_ftp10 = params[65]  # fuselage_z_force_table_at_plus_10_deg [N]
-    Z_ftp15 = params[66]  # fuselage_z_force_table_at_plus_15_deg [N]
-    Z_ftp20 = params[67]  # fuselage_z_force_table_at_plus_20_deg [N]
-    M_ftm20 = params[68]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
-    M_ftm15 = params[69]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
-    M_ftm10 = params[70]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
-    M_ftm05 = params[71]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
-    M_ftp00 = params[72]  # fuselage_pitching_moment_table_at_0_deg [N*m]
-    M_ftp05 = params[73]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
-    M_ftp10 = params[74]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
-    M_ftp15 = params[75]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
-    M_ftp20 = params[76]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
-    Y_ftm20 = params[77]  # fuselage_y_force_table_at_minus_20_deg [N]
-    Y_ftm15 = params[78]  # fuselage_y_force_table_at_minus_15_deg [N]
-    Y_ftm10 = params[79]  # fuselage_y_force_table_at_minus_10_deg [N]
-    Y_ftm05 = params[80]  # fuselage_y_force_table_at_minus_5_deg [N]
-    Y_ftp00 = params[81]  # fuselage_y_force_table_at_0_deg [N]
-    Y_ftp05 = params[82]  # fuselage_y_force_table_at_plus_5_deg [N]
-    Y_ftp10 = params[83]  # fuselage_y_force_table_at_plus_10_deg [N]
-    Y_ftp15 = params[84]  # fuselage_y_force_table_at_plus_15_deg [N]
-    Y_ftp20 = params[85]  # fuselage_y_force_table_at_plus_20_deg [N]
-    N_ftm20 = params[86]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
-    N_ftm15 = params[87]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
-    N_ftm10 = params[88]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
-    N_ftm05 = params[89]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
-    N_ftp00 = params[90]  # fuselage_yawing_moment_table_at_0_deg [N*m]
-    N_ftp05 = params[91]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
-    N_ftp10 = params[92]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
-    N_ftp15 = params[93]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
-    N_ftp20 = params[94]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    u_wF = params[178]  # wind_north_at_fuselage [m/s]
-    v_wF = params[179]  # wind_east_at_fuselage [m/s]
-    w_wF = params[180]  # wind_down_at_fuselage [m/s]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    V_ref_f = params[23]  # fuselage_reference_speed [m/s]
+    rho_ref_f = params[24]  # fuselage_reference_density [kg/m^3]
+    Z_f90 = params[45]  # fuselage_vertical_drag [N]
+    Y_f90 = params[46]  # fuselage_side_drag [N]
+    x_fp = params[47]  # fuselage_plan_centre_forward [m]
+    x_fs = params[48]  # fuselage_side_centre_forward [m]
+    k_f = params[49]  # fuselage_downwash_factor [1]
+    X_ftm20 = params[51]  # fuselage_x_force_table_at_minus_20_deg [N]
+    X_ftm15 = params[52]  # fuselage_x_force_table_at_minus_15_deg [N]
+    X_ftm10 = params[53]  # fuselage_x_force_table_at_minus_10_deg [N]
+    X_ftm05 = params[54]  # fuselage_x_force_table_at_minus_5_deg [N]
+    X_ftp00 = params[55]  # fuselage_x_force_table_at_0_deg [N]
+    X_ftp05 = params[56]  # fuselage_x_force_table_at_plus_5_deg [N]
+    X_ftp10 = params[57]  # fuselage_x_force_table_at_plus_10_deg [N]
+    X_ftp15 = params[58]  # fuselage_x_force_table_at_plus_15_deg [N]
+    X_ftp20 = params[59]  # fuselage_x_force_table_at_plus_20_deg [N]
+    Z_ftm20 = params[60]  # fuselage_z_force_table_at_minus_20_deg [N]
+    Z_ftm15 = params[61]  # fuselage_z_force_table_at_minus_15_deg [N]
+    Z_ftm10 = params[62]  # fuselage_z_force_table_at_minus_10_deg [N]
+    Z_ftm05 = params[63]  # fuselage_z_force_table_at_minus_5_deg [N]
+    Z_ftp00 = params[64]  # fuselage_z_force_table_at_0_deg [N]
+    Z_ftp05 = params[65]  # fuselage_z_force_table_at_plus_5_deg [N]
+    Z_ftp10 = params[66]  # fuselage_z_force_table_at_plus_10_deg [N]
+    Z_ftp15 = params[67]  # fuselage_z_force_table_at_plus_15_deg [N]
+    Z_ftp20 = params[68]  # fuselage_z_force_table_at_plus_20_deg [N]
+    M_ftm20 = params[69]  # fuselage_pitching_moment_table_at_minus_20_deg [N*m]
+    M_ftm15 = params[70]  # fuselage_pitching_moment_table_at_minus_15_deg [N*m]
+    M_ftm10 = params[71]  # fuselage_pitching_moment_table_at_minus_10_deg [N*m]
+    M_ftm05 = params[72]  # fuselage_pitching_moment_table_at_minus_5_deg [N*m]
+    M_ftp00 = params[73]  # fuselage_pitching_moment_table_at_0_deg [N*m]
+    M_ftp05 = params[74]  # fuselage_pitching_moment_table_at_plus_5_deg [N*m]
+    M_ftp10 = params[75]  # fuselage_pitching_moment_table_at_plus_10_deg [N*m]
+    M_ftp15 = params[76]  # fuselage_pitching_moment_table_at_plus_15_deg [N*m]
+    M_ftp20 = params[77]  # fuselage_pitching_moment_table_at_plus_20_deg [N*m]
+    Y_ftm20 = params[78]  # fuselage_y_force_table_at_minus_20_deg [N]
+    Y_ftm15 = params[79]  # fuselage_y_force_table_at_minus_15_deg [N]
+    Y_ftm10 = params[80]  # fuselage_y_force_table_at_minus_10_deg [N]
+    Y_ftm05 = params[81]  # fuselage_y_force_table_at_minus_5_deg [N]
+    Y_ftp00 = params[82]  # fuselage_y_force_table_at_0_deg [N]
+    Y_ftp05 = params[83]  # fuselage_y_force_table_at_plus_5_deg [N]
+    Y_ftp10 = params[84]  # fuselage_y_force_table_at_plus_10_deg [N]
+    Y_ftp15 = params[85]  # fuselage_y_force_table_at_plus_15_deg [N]
+    Y_ftp20 = params[86]  # fuselage_y_force_table_at_plus_20_deg [N]
+    N_ftm20 = params[87]  # fuselage_yawing_moment_table_at_minus_20_deg [N*m]
+    N_ftm15 = params[88]  # fuselage_yawing_moment_table_at_minus_15_deg [N*m]
+    N_ftm10 = params[89]  # fuselage_yawing_moment_table_at_minus_10_deg [N*m]
+    N_ftm05 = params[90]  # fuselage_yawing_moment_table_at_minus_5_deg [N*m]
+    N_ftp00 = params[91]  # fuselage_yawing_moment_table_at_0_deg [N*m]
+    N_ftp05 = params[92]  # fuselage_yawing_moment_table_at_plus_5_deg [N*m]
+    N_ftp10 = params[93]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
+    N_ftp15 = params[94]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
+    N_ftp20 = params[95]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
+    u_wF = params[179]  # wind_north_at_fuselage [m/s]
+    v_wF = params[180]  # wind_east_at_fuselage [m/s]
+    w_wF = params[181]  # wind_down_at_fuselage [m/s]
     tmp0 = math.sin(Theta)
     tmp1 = math.cos(Psi)
     tmp2 = math.cos(Theta)
@@ -481,15 +481,15 @@ def fuselage_flow(state, rotor_in, params, out):
             [2] mu_z [1]: hub velocity down the shaft over Omega R
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
-            [18] h_R [m]: height of the hub above the cg, along body -z
-            [19] x_cg [m]: distance of the cg forward of the hub, along body x
-            [20] gamma_s [rad]: forward tilt of the shaft from body -z
-            [48] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [178] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [179] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [180] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
         out: (8,) float64, written: (u_f, v_f, w_f [m/s], alpha_f, beta_f [rad], downwash [m/s], wake immersion, small-angle weight)
 
     Operations after cse: 117
@@ -506,13 +506,13 @@ def fuselage_flow(state, rotor_in, params, out):
     lambda_0 = rotor_in[3]  # uniform_inflow [1]
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     R = params[7]  # rotor_radius [m]
-    h_R = params[18]  # hub_height [m]
-    x_cg = params[19]  # cg_forward_of_hub [m]
-    gamma_s = params[20]  # shaft_tilt [rad]
-    k_f = params[48]  # fuselage_downwash_factor [1]
-    u_wF = params[178]  # wind_north_at_fuselage [m/s]
-    v_wF = params[179]  # wind_east_at_fuselage [m/s]
-    w_wF = params[180]  # wind_down_at_fuselage [m/s]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    k_f = params[49]  # fuselage_downwash_factor [1]
+    u_wF = params[179]  # wind_north_at_fuselage [m/s]
+    v_wF = params[180]  # wind_east_at_fuselage [m/s]
+    w_wF = params[181]  # wind_down_at_fuselage [m/s]
     tmp0 = math.sin(Theta)
     tmp1 = math.cos(Psi)
     tmp2 = math.cos(Theta)

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module inflow)
-# Derivation sources sha256: ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c
+# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c"
+DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -52,13 +52,13 @@ def aerodynamic_moments(rotor_in, params, out):
             [17] beta_0_p [1]: d beta_0 / d psi
             [18] beta_1c_p [1]: d beta_1c / d psi
             [19] beta_1s_p [1]: d beta_1s / d psi
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (2,) float64, written: (C_L_aero about hub x, starboard down; C_M_aero about hub y, nose up), over rho (Omega R)^2 pi R^3
 
     Operations after cse: 180
@@ -85,7 +85,7 @@ def aerodynamic_moments(rotor_in, params, out):
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = 1.0/(math.pi)
     tmp1 = 1.0/(R)
     tmp2 = N_b*a_0*c*tmp0*tmp1
@@ -134,13 +134,13 @@ def inflow_rates(rotor_in, params, out, jacobian):
             [18] beta_1c_p [1]: d beta_1c / d psi
             [19] beta_1s_p [1]: d beta_1s / d psi
             [22] R_over_h [1]: rotor radius over hub height above ground; 0: none
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (3,) float64, written: d/dpsi (lambda_0, lambda_1s, lambda_1c)
         jacobian: (3, 3) float64, written: d out / d (lambda_0, lambda_1s, lambda_1c)
 
@@ -169,7 +169,7 @@ def inflow_rates(rotor_in, params, out, jacobian):
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = (mu_x*mu_x)
     tmp1 = (lambda_0*lambda_0)
     tmp2 = (mu_z*mu_z) + 1.0/1000000000000000000000000.0
@@ -492,15 +492,15 @@ def quasi_steady_residual(rotor_in, params, residual, jacobian):
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
             [22] R_over_h [1]: rotor radius over hub height above ground; 0: none
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         residual: (6,) float64, written: (flap equations x 3, L^-1 lambda - forcing x 3)
         jacobian: (6, 6) float64, written: d residual / d (beta_0, beta_1c, beta_1s, lambda_0, lambda_1s, lambda_1c)
 
@@ -531,8 +531,8 @@ def quasi_steady_residual(rotor_in, params, residual, jacobian):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = 1.0/(I_beta)
     tmp1 = K_beta*tmp0/(Omega*Omega)
     tmp2 = tmp1 + 1.0

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module lag)
-# Derivation sources sha256: ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c
+# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c"
+DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -34,18 +34,18 @@ def lag_groups(rotor_in, params, out):
     Args:
         rotor_in: (31,) float64; rotor inputs in hub axes. Elements read:
             [20] Omega [rad/s]: rotor angular speed
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [110] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
-            [111] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+            [111] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+            [112] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
         out: (2,) float64, written: (nu_zeta^2, c_zeta)
 
     Operations after cse: 6
     """
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_zeta = params[110]  # lag_stiffness [N*m/rad]
-    C_zeta = params[111]  # lag_damping [N*m*s/rad]
+    K_zeta = params[111]  # lag_stiffness [N*m/rad]
+    C_zeta = params[112]  # lag_damping [N*m*s/rad]
     tmp0 = 1.0/(I_beta)
     out[0] = K_zeta*tmp0/(Omega*Omega)
     out[1] = C_zeta*tmp0/Omega
@@ -82,7 +82,7 @@ def lag_equations(rotor_in, params, damping, stiffness, forcing):
             [21] rho [kg/m^3]: air density
             [29] Omega_p [1]: Omega' / Omega = (d Omega / dt) / Omega^2
             [30] r_bar_h_p [1]: hub yaw acceleration about the shaft / Omega^2
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
@@ -91,9 +91,9 @@ def lag_equations(rotor_in, params, damping, stiffness, forcing):
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [110] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
-            [111] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [111] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+            [112] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
         damping: (3, 3) float64, written: C
         stiffness: (3, 3) float64, written: K
         forcing: (3,) float64, written: f
@@ -131,9 +131,9 @@ def lag_equations(rotor_in, params, damping, stiffness, forcing):
     delta_0 = params[13]  # profile_drag [1]
     delta_2 = params[14]  # profile_drag_thrust_factor [1]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    s_Omega = params[21]  # rotation_sense [1]
-    K_zeta = params[110]  # lag_stiffness [N*m/rad]
-    C_zeta = params[111]  # lag_damping [N*m*s/rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    K_zeta = params[111]  # lag_stiffness [N*m/rad]
+    C_zeta = params[112]  # lag_damping [N*m*s/rad]
     tmp0 = 1.0/(I_beta)
     tmp1 = C_zeta*tmp0/Omega + Omega_p
     tmp2 = 1.0/(Omega*Omega)
@@ -288,10 +288,10 @@ def lag_hub_torque(rotor_in, params, out):
             [20] Omega [rad/s]: rotor angular speed
             [23] zeta_0 [rad]: multiblade collective lag
             [26] zeta_0_p [1]: d zeta_0 / d psi
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [9] N_b [1]: number of main-rotor blades
-            [110] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
-            [111] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+            [111] K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+            [112] C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
         out: (1,) float64, written: (Q_zeta,) [N m], the sense of C_Q
 
     Operations after cse: 6
@@ -300,6 +300,6 @@ def lag_hub_torque(rotor_in, params, out):
     zeta_0 = rotor_in[23]  # collective_lag [rad]
     zeta_0_p = rotor_in[26]  # collective_lag_rate [1]
     N_b = params[9]  # blade_count [1]
-    K_zeta = params[110]  # lag_stiffness [N*m/rad]
-    C_zeta = params[111]  # lag_damping [N*m*s/rad]
+    K_zeta = params[111]  # lag_stiffness [N*m/rad]
+    C_zeta = params[112]  # lag_damping [N*m*s/rad]
     out[0] = C_zeta*N_b*Omega*zeta_0_p + K_zeta*N_b*zeta_0

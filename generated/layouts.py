@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c
+# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c"
+DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
 
 # state layout
 N_STATE = 12
@@ -133,7 +133,7 @@ CONTROL_DEFAULTS = (
 )
 
 # parameter layout
-N_PARAMETER = 184
+N_PARAMETER = 185
 PARAMETER_MASS = 0  # M_a [kg]: aircraft mass
 PARAMETER_ROLL_INERTIA = 1  # I_xx [kg*m^2]: moment of inertia about body x through the cg
 PARAMETER_PITCH_INERTIA = 2  # I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -150,174 +150,175 @@ PARAMETER_BLADE_TWIST = 12  # theta_tw [rad]: linear twist, tip minus root pitch
 PARAMETER_PROFILE_DRAG = 13  # delta_0 [1]: blade profile-drag coefficient at zero thrust
 PARAMETER_PROFILE_DRAG_THRUST_FACTOR = 14  # delta_2 [1]: delta = delta_0 + delta_2 C_T^2
 PARAMETER_BLADE_FLAP_INERTIA = 15  # I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-PARAMETER_HUB_STIFFNESS = 16  # K_beta [N*m/rad]: centre-spring flap stiffness per blade
-PARAMETER_HINGE_OFFSET = 17  # e [m]: flap-hinge offset from the shaft axis (0: centre spring)
-PARAMETER_HUB_HEIGHT = 18  # h_R [m]: height of the hub above the cg, along body -z
-PARAMETER_CG_FORWARD_OF_HUB = 19  # x_cg [m]: distance of the cg forward of the hub, along body x
-PARAMETER_SHAFT_TILT = 20  # gamma_s [rad]: forward tilt of the shaft from body -z
-PARAMETER_ROTATION_SENSE = 21  # s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-PARAMETER_FUSELAGE_REFERENCE_SPEED = 22  # V_ref_f [m/s]: airspeed of the fuselage data
-PARAMETER_FUSELAGE_REFERENCE_DENSITY = 23  # rho_ref_f [kg/m^3]: density of the fuselage data
-PARAMETER_FUSELAGE_X_FORCE_C0 = 24  # X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_X_FORCE_C1 = 25  # X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_X_FORCE_C2 = 26  # X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_X_FORCE_C3 = 27  # X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Z_FORCE_C0 = 28  # Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Z_FORCE_C1 = 29  # Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Z_FORCE_C2 = 30  # Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Z_FORCE_C3 = 31  # Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_C0 = 32  # M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_C1 = 33  # M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_C2 = 34  # M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_C3 = 35  # M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
-PARAMETER_FUSELAGE_Y_FORCE_C0 = 36  # Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_Y_FORCE_C1 = 37  # Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_Y_FORCE_C2 = 38  # Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_Y_FORCE_C3 = 39  # Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_YAWING_MOMENT_C0 = 40  # N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_YAWING_MOMENT_C1 = 41  # N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_YAWING_MOMENT_C2 = 42  # N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_YAWING_MOMENT_C3 = 43  # N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
-PARAMETER_FUSELAGE_VERTICAL_DRAG = 44  # Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
-PARAMETER_FUSELAGE_SIDE_DRAG = 45  # Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
-PARAMETER_FUSELAGE_PLAN_CENTRE_FORWARD = 46  # x_fp [m]: plan-area cross-flow force, x from cg
-PARAMETER_FUSELAGE_SIDE_CENTRE_FORWARD = 47  # x_fs [m]: side-area cross-flow force, x from cg
-PARAMETER_FUSELAGE_DOWNWASH_FACTOR = 48  # k_f [1]: downwash at the fuselage / lambda_0 Omega R
-PARAMETER_FUSELAGE_DATA_FORM = 49  # s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_20_DEG = 50  # X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_15_DEG = 51  # X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_10_DEG = 52  # X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_5_DEG = 53  # X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_0_DEG = 54  # X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_5_DEG = 55  # X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_10_DEG = 56  # X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_15_DEG = 57  # X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_20_DEG = 58  # X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_20_DEG = 59  # Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_15_DEG = 60  # Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_10_DEG = 61  # Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_5_DEG = 62  # Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_0_DEG = 63  # Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_5_DEG = 64  # Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_10_DEG = 65  # Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_15_DEG = 66  # Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_20_DEG = 67  # Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_20_DEG = 68  # M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_15_DEG = 69  # M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_10_DEG = 70  # M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_5_DEG = 71  # M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_0_DEG = 72  # M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_5_DEG = 73  # M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_10_DEG = 74  # M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_15_DEG = 75  # M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_20_DEG = 76  # M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_20_DEG = 77  # Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_15_DEG = 78  # Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_10_DEG = 79  # Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_5_DEG = 80  # Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_0_DEG = 81  # Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_5_DEG = 82  # Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_10_DEG = 83  # Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_15_DEG = 84  # Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_20_DEG = 85  # Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_20_DEG = 86  # N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_15_DEG = 87  # N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_10_DEG = 88  # N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_5_DEG = 89  # N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_0_DEG = 90  # N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_5_DEG = 91  # N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_10_DEG = 92  # N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_15_DEG = 93  # N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_20_DEG = 94  # N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-PARAMETER_TAILPLANE_AREA = 95  # S_tp [m^2]: horizontal tailplane area
-PARAMETER_TAILPLANE_LIFT_CURVE_SLOPE = 96  # a_tp [1/rad]: tailplane lift-curve slope
-PARAMETER_TAILPLANE_LIFT_CUBIC = 97  # c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
-PARAMETER_TAILPLANE_INCIDENCE = 98  # alpha_0tp [rad]: tailplane incidence to body x
-PARAMETER_TAILPLANE_ARM = 99  # l_tp [m]: distance of the tailplane aft of the cg
-PARAMETER_TAILPLANE_HEIGHT = 100  # h_tp [m]: height of the tailplane above the cg
-PARAMETER_TAILPLANE_FLAT_PLATE_COEFFICIENT = 101  # C_Ntp [1]: tailplane normal force at 90 deg
-PARAMETER_TAILPLANE_DOWNWASH_FACTOR = 102  # k_tp [1]: downwash at the tailplane / lambda_0 Omega R
-PARAMETER_FIN_AREA = 103  # S_fn [m^2]: vertical fin area
-PARAMETER_FIN_LIFT_CURVE_SLOPE = 104  # a_fn [1/rad]: fin lift-curve slope
-PARAMETER_FIN_LIFT_CUBIC = 105  # c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
-PARAMETER_FIN_INCIDENCE = 106  # beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
-PARAMETER_FIN_ARM = 107  # l_fn [m]: distance of the fin aft of the cg
-PARAMETER_FIN_HEIGHT = 108  # h_fn [m]: height of the fin's centre of pressure above the cg
-PARAMETER_FIN_FLAT_PLATE_COEFFICIENT = 109  # C_Nfn [1]: fin normal force at 90 deg
-PARAMETER_LAG_STIFFNESS = 110  # K_zeta [N*m/rad]: centre-spring lag stiffness per blade
-PARAMETER_LAG_DAMPING = 111  # C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
-PARAMETER_TAIL_ROTOR_RADIUS = 112  # R_T [m]: tail-rotor radius
-PARAMETER_TAIL_ROTOR_GEAR_RATIO = 113  # g_T [1]: tail-rotor speed over main-rotor speed
-PARAMETER_TAIL_ROTOR_BLADE_COUNT = 114  # N_bT [1]: number of tail-rotor blades
-PARAMETER_TAIL_ROTOR_CHORD = 115  # c_T [m]: tail-rotor blade chord
-PARAMETER_TAIL_ROTOR_LIFT_CURVE_SLOPE = 116  # a_0T [1/rad]: tail-rotor blade lift-curve slope
-PARAMETER_TAIL_ROTOR_PROFILE_DRAG = 117  # delta_0T [1]: tail-rotor profile-drag coefficient
-PARAMETER_TAIL_ROTOR_PROFILE_DRAG_THRUST_FACTOR = 118  # delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
-PARAMETER_TAIL_ROTOR_ARM = 119  # l_T [m]: distance of the tail-rotor hub aft of the cg
-PARAMETER_TAIL_ROTOR_HEIGHT = 120  # h_T [m]: height of the tail-rotor hub above the cg
-PARAMETER_FIN_BLOCKAGE = 121  # k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
-PARAMETER_TAIL_ROTOR_FLAP_INERTIA = 122  # I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
-PARAMETER_TAIL_ROTOR_DELTA_3 = 123  # delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-PARAMETER_DRIVETRAIN_INERTIA = 124  # I_R [kg*m^2]: rotors, transmission and engine about the shaft
-PARAMETER_ENGINE_TIME_CONSTANT = 125  # tau_e [s]: lag of engine torque behind its demand
-PARAMETER_GOVERNOR_BANDWIDTH = 126  # omega_gov [rad/s]: natural frequency of the speed loop
-PARAMETER_GOVERNOR_DAMPING_RATIO = 127  # zeta_gov [1]: damping ratio of the speed loop
-PARAMETER_ENGINE_POWER_AVAILABLE = 128  # P_max [W]: engine power rating, all engines, at ISA sea level (lapsed by derivation.powerplant)
-PARAMETER_ACTUATOR_TIME_CONSTANT = 129  # tau_act [s]: first-order blade-pitch actuator lag
-PARAMETER_ROLL_RATE_FEEDBACK = 130  # K_p_sas [s]: lateral cyclic per roll rate (0: off)
-PARAMETER_PITCH_RATE_FEEDBACK = 131  # K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-PARAMETER_YAW_RATE_FEEDBACK = 132  # K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-PARAMETER_PITCH_ATTITUDE_FEEDBACK = 133  # K_theta_sas [1]: longitudinal cyclic per pitch error
-PARAMETER_ROLL_ATTITUDE_FEEDBACK = 134  # K_phi_sas [1]: lateral cyclic per roll error
-PARAMETER_PITCH_ATTITUDE_DATUM = 135  # Theta_sas [rad]: pitch attitude the feedback holds
-PARAMETER_ROLL_ATTITUDE_DATUM = 136  # Phi_sas [rad]: roll attitude the feedback holds
-PARAMETER_COLLECTIVE_PITCH_LEVER_DOWN = 137  # theta_0_min [rad]: theta_0 with the lever fully down
-PARAMETER_COLLECTIVE_PITCH_RANGE = 138  # theta_0_range [rad]: theta_0 travel, lever down to up
-PARAMETER_LONGITUDINAL_CYCLIC_RANGE = 139  # theta_1s_range [rad]: |theta_1s| at full stick travel
-PARAMETER_LATERAL_CYCLIC_RANGE = 140  # theta_1c_range [rad]: |theta_1c| at full stick travel
-PARAMETER_TAIL_ROTOR_COLLECTIVE_PEDALS_CENTRED = 141  # theta_0T_mid [rad]: theta_0T, pedals centred
-PARAMETER_PEDAL_RANGE = 142  # theta_0T_range [rad]: |theta_0T - mid| at full pedal
-PARAMETER_COLLECTIVE_TO_LONGITUDINAL_MIXING = 143  # k_c1s [rad]: theta_1s per unit collective lever
-PARAMETER_COLLECTIVE_TO_TAIL_ROTOR_MIXING = 144  # k_cT [rad]: theta_0T per unit collective lever
-PARAMETER_ENGINE_POWER_FRACTION = 145  # eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-PARAMETER_TAIL_ROTOR_DRIVE_FRACTION = 146  # eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-PARAMETER_CONTACT_1_FORWARD = 147  # x_c1 [m]: contact point 1: position forward of the cg, body x
-PARAMETER_CONTACT_1_STARBOARD = 148  # y_c1 [m]: contact point 1: position to starboard of the cg, body y
-PARAMETER_CONTACT_1_BELOW = 149  # z_c1 [m]: contact point 1: position below the cg, body z
-PARAMETER_CONTACT_1_STIFFNESS = 150  # K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-PARAMETER_CONTACT_1_DAMPING = 151  # C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-PARAMETER_CONTACT_1_FRICTION = 152  # mu_c1 [1]: contact point 1: Coulomb friction coefficient
-PARAMETER_CONTACT_2_FORWARD = 153  # x_c2 [m]: contact point 2: position forward of the cg, body x
-PARAMETER_CONTACT_2_STARBOARD = 154  # y_c2 [m]: contact point 2: position to starboard of the cg, body y
-PARAMETER_CONTACT_2_BELOW = 155  # z_c2 [m]: contact point 2: position below the cg, body z
-PARAMETER_CONTACT_2_STIFFNESS = 156  # K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-PARAMETER_CONTACT_2_DAMPING = 157  # C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-PARAMETER_CONTACT_2_FRICTION = 158  # mu_c2 [1]: contact point 2: Coulomb friction coefficient
-PARAMETER_CONTACT_3_FORWARD = 159  # x_c3 [m]: contact point 3: position forward of the cg, body x
-PARAMETER_CONTACT_3_STARBOARD = 160  # y_c3 [m]: contact point 3: position to starboard of the cg, body y
-PARAMETER_CONTACT_3_BELOW = 161  # z_c3 [m]: contact point 3: position below the cg, body z
-PARAMETER_CONTACT_3_STIFFNESS = 162  # K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-PARAMETER_CONTACT_3_DAMPING = 163  # C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-PARAMETER_CONTACT_3_FRICTION = 164  # mu_c3 [1]: contact point 3: Coulomb friction coefficient
-PARAMETER_CONTACT_4_FORWARD = 165  # x_c4 [m]: contact point 4: position forward of the cg, body x
-PARAMETER_CONTACT_4_STARBOARD = 166  # y_c4 [m]: contact point 4: position to starboard of the cg, body y
-PARAMETER_CONTACT_4_BELOW = 167  # z_c4 [m]: contact point 4: position below the cg, body z
-PARAMETER_CONTACT_4_STIFFNESS = 168  # K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-PARAMETER_CONTACT_4_DAMPING = 169  # C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-PARAMETER_CONTACT_4_FRICTION = 170  # mu_c4 [1]: contact point 4: Coulomb friction coefficient
-PARAMETER_CONTACT_FRICTION_SPEED = 171  # V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-PARAMETER_WIND_NORTH_AT_MAIN_ROTOR = 172  # u_wH [m/s]: air velocity north, main-rotor hub
-PARAMETER_WIND_EAST_AT_MAIN_ROTOR = 173  # v_wH [m/s]: air velocity east, main-rotor hub
-PARAMETER_WIND_DOWN_AT_MAIN_ROTOR = 174  # w_wH [m/s]: air velocity down, main-rotor hub
-PARAMETER_WIND_NORTH_AT_TAIL_ROTOR = 175  # u_wT [m/s]: air velocity north, tail-rotor hub
-PARAMETER_WIND_EAST_AT_TAIL_ROTOR = 176  # v_wT [m/s]: air velocity east, tail-rotor hub
-PARAMETER_WIND_DOWN_AT_TAIL_ROTOR = 177  # w_wT [m/s]: air velocity down, tail-rotor hub
-PARAMETER_WIND_NORTH_AT_FUSELAGE = 178  # u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-PARAMETER_WIND_EAST_AT_FUSELAGE = 179  # v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-PARAMETER_WIND_DOWN_AT_FUSELAGE = 180  # w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-PARAMETER_WIND_NORTH_AT_EMPENNAGE = 181  # u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-PARAMETER_WIND_EAST_AT_EMPENNAGE = 182  # v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-PARAMETER_WIND_DOWN_AT_EMPENNAGE = 183  # w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+PARAMETER_BLADE_MASS_MOMENT = 16  # M_beta [kg*m]: first mass moment of a blade about the hinge
+PARAMETER_HUB_STIFFNESS = 17  # K_beta [N*m/rad]: centre-spring flap stiffness per blade
+PARAMETER_HINGE_OFFSET = 18  # e [m]: flap-hinge offset from the shaft axis (0: centre spring)
+PARAMETER_HUB_HEIGHT = 19  # h_R [m]: height of the hub above the cg, along body -z
+PARAMETER_CG_FORWARD_OF_HUB = 20  # x_cg [m]: distance of the cg forward of the hub, along body x
+PARAMETER_SHAFT_TILT = 21  # gamma_s [rad]: forward tilt of the shaft from body -z
+PARAMETER_ROTATION_SENSE = 22  # s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+PARAMETER_FUSELAGE_REFERENCE_SPEED = 23  # V_ref_f [m/s]: airspeed of the fuselage data
+PARAMETER_FUSELAGE_REFERENCE_DENSITY = 24  # rho_ref_f [kg/m^3]: density of the fuselage data
+PARAMETER_FUSELAGE_X_FORCE_C0 = 25  # X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_X_FORCE_C1 = 26  # X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_X_FORCE_C2 = 27  # X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_X_FORCE_C3 = 28  # X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Z_FORCE_C0 = 29  # Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Z_FORCE_C1 = 30  # Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Z_FORCE_C2 = 31  # Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Z_FORCE_C3 = 32  # Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_C0 = 33  # M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_C1 = 34  # M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_C2 = 35  # M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_C3 = 36  # M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+PARAMETER_FUSELAGE_Y_FORCE_C0 = 37  # Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_Y_FORCE_C1 = 38  # Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_Y_FORCE_C2 = 39  # Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_Y_FORCE_C3 = 40  # Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_YAWING_MOMENT_C0 = 41  # N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_YAWING_MOMENT_C1 = 42  # N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_YAWING_MOMENT_C2 = 43  # N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_YAWING_MOMENT_C3 = 44  # N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+PARAMETER_FUSELAGE_VERTICAL_DRAG = 45  # Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+PARAMETER_FUSELAGE_SIDE_DRAG = 46  # Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+PARAMETER_FUSELAGE_PLAN_CENTRE_FORWARD = 47  # x_fp [m]: plan-area cross-flow force, x from cg
+PARAMETER_FUSELAGE_SIDE_CENTRE_FORWARD = 48  # x_fs [m]: side-area cross-flow force, x from cg
+PARAMETER_FUSELAGE_DOWNWASH_FACTOR = 49  # k_f [1]: downwash at the fuselage / lambda_0 Omega R
+PARAMETER_FUSELAGE_DATA_FORM = 50  # s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_20_DEG = 51  # X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_15_DEG = 52  # X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_10_DEG = 53  # X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_MINUS_5_DEG = 54  # X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_0_DEG = 55  # X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_5_DEG = 56  # X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_10_DEG = 57  # X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_15_DEG = 58  # X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_X_FORCE_TABLE_AT_PLUS_20_DEG = 59  # X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_20_DEG = 60  # Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_15_DEG = 61  # Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_10_DEG = 62  # Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_MINUS_5_DEG = 63  # Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_0_DEG = 64  # Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_5_DEG = 65  # Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_10_DEG = 66  # Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_15_DEG = 67  # Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Z_FORCE_TABLE_AT_PLUS_20_DEG = 68  # Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_20_DEG = 69  # M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_15_DEG = 70  # M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_10_DEG = 71  # M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_MINUS_5_DEG = 72  # M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_0_DEG = 73  # M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_5_DEG = 74  # M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_10_DEG = 75  # M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_15_DEG = 76  # M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_PITCHING_MOMENT_TABLE_AT_PLUS_20_DEG = 77  # M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_20_DEG = 78  # Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_15_DEG = 79  # Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_10_DEG = 80  # Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_MINUS_5_DEG = 81  # Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_0_DEG = 82  # Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_5_DEG = 83  # Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_10_DEG = 84  # Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_15_DEG = 85  # Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_Y_FORCE_TABLE_AT_PLUS_20_DEG = 86  # Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_20_DEG = 87  # N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_15_DEG = 88  # N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_10_DEG = 89  # N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_MINUS_5_DEG = 90  # N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_0_DEG = 91  # N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_5_DEG = 92  # N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_10_DEG = 93  # N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_15_DEG = 94  # N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_FUSELAGE_YAWING_MOMENT_TABLE_AT_PLUS_20_DEG = 95  # N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+PARAMETER_TAILPLANE_AREA = 96  # S_tp [m^2]: horizontal tailplane area
+PARAMETER_TAILPLANE_LIFT_CURVE_SLOPE = 97  # a_tp [1/rad]: tailplane lift-curve slope
+PARAMETER_TAILPLANE_LIFT_CUBIC = 98  # c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+PARAMETER_TAILPLANE_INCIDENCE = 99  # alpha_0tp [rad]: tailplane incidence to body x
+PARAMETER_TAILPLANE_ARM = 100  # l_tp [m]: distance of the tailplane aft of the cg
+PARAMETER_TAILPLANE_HEIGHT = 101  # h_tp [m]: height of the tailplane above the cg
+PARAMETER_TAILPLANE_FLAT_PLATE_COEFFICIENT = 102  # C_Ntp [1]: tailplane normal force at 90 deg
+PARAMETER_TAILPLANE_DOWNWASH_FACTOR = 103  # k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+PARAMETER_FIN_AREA = 104  # S_fn [m^2]: vertical fin area
+PARAMETER_FIN_LIFT_CURVE_SLOPE = 105  # a_fn [1/rad]: fin lift-curve slope
+PARAMETER_FIN_LIFT_CUBIC = 106  # c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+PARAMETER_FIN_INCIDENCE = 107  # beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+PARAMETER_FIN_ARM = 108  # l_fn [m]: distance of the fin aft of the cg
+PARAMETER_FIN_HEIGHT = 109  # h_fn [m]: height of the fin's centre of pressure above the cg
+PARAMETER_FIN_FLAT_PLATE_COEFFICIENT = 110  # C_Nfn [1]: fin normal force at 90 deg
+PARAMETER_LAG_STIFFNESS = 111  # K_zeta [N*m/rad]: centre-spring lag stiffness per blade
+PARAMETER_LAG_DAMPING = 112  # C_zeta [N*m*s/rad]: viscous lag damper per blade, about the shaft
+PARAMETER_TAIL_ROTOR_RADIUS = 113  # R_T [m]: tail-rotor radius
+PARAMETER_TAIL_ROTOR_GEAR_RATIO = 114  # g_T [1]: tail-rotor speed over main-rotor speed
+PARAMETER_TAIL_ROTOR_BLADE_COUNT = 115  # N_bT [1]: number of tail-rotor blades
+PARAMETER_TAIL_ROTOR_CHORD = 116  # c_T [m]: tail-rotor blade chord
+PARAMETER_TAIL_ROTOR_LIFT_CURVE_SLOPE = 117  # a_0T [1/rad]: tail-rotor blade lift-curve slope
+PARAMETER_TAIL_ROTOR_PROFILE_DRAG = 118  # delta_0T [1]: tail-rotor profile-drag coefficient
+PARAMETER_TAIL_ROTOR_PROFILE_DRAG_THRUST_FACTOR = 119  # delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+PARAMETER_TAIL_ROTOR_ARM = 120  # l_T [m]: distance of the tail-rotor hub aft of the cg
+PARAMETER_TAIL_ROTOR_HEIGHT = 121  # h_T [m]: height of the tail-rotor hub above the cg
+PARAMETER_FIN_BLOCKAGE = 122  # k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+PARAMETER_TAIL_ROTOR_FLAP_INERTIA = 123  # I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+PARAMETER_TAIL_ROTOR_DELTA_3 = 124  # delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+PARAMETER_DRIVETRAIN_INERTIA = 125  # I_R [kg*m^2]: rotors, transmission and engine about the shaft
+PARAMETER_ENGINE_TIME_CONSTANT = 126  # tau_e [s]: lag of engine torque behind its demand
+PARAMETER_GOVERNOR_BANDWIDTH = 127  # omega_gov [rad/s]: natural frequency of the speed loop
+PARAMETER_GOVERNOR_DAMPING_RATIO = 128  # zeta_gov [1]: damping ratio of the speed loop
+PARAMETER_ENGINE_POWER_AVAILABLE = 129  # P_max [W]: engine power rating, all engines, at ISA sea level (lapsed by derivation.powerplant)
+PARAMETER_ACTUATOR_TIME_CONSTANT = 130  # tau_act [s]: first-order blade-pitch actuator lag
+PARAMETER_ROLL_RATE_FEEDBACK = 131  # K_p_sas [s]: lateral cyclic per roll rate (0: off)
+PARAMETER_PITCH_RATE_FEEDBACK = 132  # K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+PARAMETER_YAW_RATE_FEEDBACK = 133  # K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+PARAMETER_PITCH_ATTITUDE_FEEDBACK = 134  # K_theta_sas [1]: longitudinal cyclic per pitch error
+PARAMETER_ROLL_ATTITUDE_FEEDBACK = 135  # K_phi_sas [1]: lateral cyclic per roll error
+PARAMETER_PITCH_ATTITUDE_DATUM = 136  # Theta_sas [rad]: pitch attitude the feedback holds
+PARAMETER_ROLL_ATTITUDE_DATUM = 137  # Phi_sas [rad]: roll attitude the feedback holds
+PARAMETER_COLLECTIVE_PITCH_LEVER_DOWN = 138  # theta_0_min [rad]: theta_0 with the lever fully down
+PARAMETER_COLLECTIVE_PITCH_RANGE = 139  # theta_0_range [rad]: theta_0 travel, lever down to up
+PARAMETER_LONGITUDINAL_CYCLIC_RANGE = 140  # theta_1s_range [rad]: |theta_1s| at full stick travel
+PARAMETER_LATERAL_CYCLIC_RANGE = 141  # theta_1c_range [rad]: |theta_1c| at full stick travel
+PARAMETER_TAIL_ROTOR_COLLECTIVE_PEDALS_CENTRED = 142  # theta_0T_mid [rad]: theta_0T, pedals centred
+PARAMETER_PEDAL_RANGE = 143  # theta_0T_range [rad]: |theta_0T - mid| at full pedal
+PARAMETER_COLLECTIVE_TO_LONGITUDINAL_MIXING = 144  # k_c1s [rad]: theta_1s per unit collective lever
+PARAMETER_COLLECTIVE_TO_TAIL_ROTOR_MIXING = 145  # k_cT [rad]: theta_0T per unit collective lever
+PARAMETER_ENGINE_POWER_FRACTION = 146  # eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+PARAMETER_TAIL_ROTOR_DRIVE_FRACTION = 147  # eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+PARAMETER_CONTACT_1_FORWARD = 148  # x_c1 [m]: contact point 1: position forward of the cg, body x
+PARAMETER_CONTACT_1_STARBOARD = 149  # y_c1 [m]: contact point 1: position to starboard of the cg, body y
+PARAMETER_CONTACT_1_BELOW = 150  # z_c1 [m]: contact point 1: position below the cg, body z
+PARAMETER_CONTACT_1_STIFFNESS = 151  # K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+PARAMETER_CONTACT_1_DAMPING = 152  # C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+PARAMETER_CONTACT_1_FRICTION = 153  # mu_c1 [1]: contact point 1: Coulomb friction coefficient
+PARAMETER_CONTACT_2_FORWARD = 154  # x_c2 [m]: contact point 2: position forward of the cg, body x
+PARAMETER_CONTACT_2_STARBOARD = 155  # y_c2 [m]: contact point 2: position to starboard of the cg, body y
+PARAMETER_CONTACT_2_BELOW = 156  # z_c2 [m]: contact point 2: position below the cg, body z
+PARAMETER_CONTACT_2_STIFFNESS = 157  # K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+PARAMETER_CONTACT_2_DAMPING = 158  # C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+PARAMETER_CONTACT_2_FRICTION = 159  # mu_c2 [1]: contact point 2: Coulomb friction coefficient
+PARAMETER_CONTACT_3_FORWARD = 160  # x_c3 [m]: contact point 3: position forward of the cg, body x
+PARAMETER_CONTACT_3_STARBOARD = 161  # y_c3 [m]: contact point 3: position to starboard of the cg, body y
+PARAMETER_CONTACT_3_BELOW = 162  # z_c3 [m]: contact point 3: position below the cg, body z
+PARAMETER_CONTACT_3_STIFFNESS = 163  # K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+PARAMETER_CONTACT_3_DAMPING = 164  # C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+PARAMETER_CONTACT_3_FRICTION = 165  # mu_c3 [1]: contact point 3: Coulomb friction coefficient
+PARAMETER_CONTACT_4_FORWARD = 166  # x_c4 [m]: contact point 4: position forward of the cg, body x
+PARAMETER_CONTACT_4_STARBOARD = 167  # y_c4 [m]: contact point 4: position to starboard of the cg, body y
+PARAMETER_CONTACT_4_BELOW = 168  # z_c4 [m]: contact point 4: position below the cg, body z
+PARAMETER_CONTACT_4_STIFFNESS = 169  # K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+PARAMETER_CONTACT_4_DAMPING = 170  # C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+PARAMETER_CONTACT_4_FRICTION = 171  # mu_c4 [1]: contact point 4: Coulomb friction coefficient
+PARAMETER_CONTACT_FRICTION_SPEED = 172  # V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+PARAMETER_WIND_NORTH_AT_MAIN_ROTOR = 173  # u_wH [m/s]: air velocity north, main-rotor hub
+PARAMETER_WIND_EAST_AT_MAIN_ROTOR = 174  # v_wH [m/s]: air velocity east, main-rotor hub
+PARAMETER_WIND_DOWN_AT_MAIN_ROTOR = 175  # w_wH [m/s]: air velocity down, main-rotor hub
+PARAMETER_WIND_NORTH_AT_TAIL_ROTOR = 176  # u_wT [m/s]: air velocity north, tail-rotor hub
+PARAMETER_WIND_EAST_AT_TAIL_ROTOR = 177  # v_wT [m/s]: air velocity east, tail-rotor hub
+PARAMETER_WIND_DOWN_AT_TAIL_ROTOR = 178  # w_wT [m/s]: air velocity down, tail-rotor hub
+PARAMETER_WIND_NORTH_AT_FUSELAGE = 179  # u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+PARAMETER_WIND_EAST_AT_FUSELAGE = 180  # v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+PARAMETER_WIND_DOWN_AT_FUSELAGE = 181  # w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+PARAMETER_WIND_NORTH_AT_EMPENNAGE = 182  # u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+PARAMETER_WIND_EAST_AT_EMPENNAGE = 183  # v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+PARAMETER_WIND_DOWN_AT_EMPENNAGE = 184  # w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
 PARAMETER_SYMBOLS = (
     'M_a',
     'I_xx',
@@ -335,6 +336,7 @@ PARAMETER_SYMBOLS = (
     'delta_0',
     'delta_2',
     'I_beta',
+    'M_beta',
     'K_beta',
     'e',
     'h_R',
@@ -521,6 +523,7 @@ PARAMETER_NAMES = (
     'profile_drag',
     'profile_drag_thrust_factor',
     'blade_flap_inertia',
+    'blade_mass_moment',
     'hub_stiffness',
     'hinge_offset',
     'hub_height',
@@ -707,6 +710,7 @@ PARAMETER_UNITS = (
     '1',
     '1',
     'kg*m^2',
+    'kg*m',
     'N*m/rad',
     'm',
     'm',
@@ -893,6 +897,7 @@ PARAMETER_MEANINGS = (
     'blade profile-drag coefficient at zero thrust',
     'delta = delta_0 + delta_2 C_T^2',
     'blade flap moment of inertia about the hinge',
+    'first mass moment of a blade about the hinge',
     'centre-spring flap stiffness per blade',
     'flap-hinge offset from the shaft axis (0: centre spring)',
     'height of the hub above the cg, along body -z',
@@ -1070,6 +1075,7 @@ PARAMETER_DEFAULTS = (
     None,
     9.80665,
     -1000000.0,
+    None,
     None,
     None,
     None,

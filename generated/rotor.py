@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module rotor)
-# Derivation sources sha256: ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c
+# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "ef4667bffba03625777cea3935f793f31def77c71ffd66a5dea0fc2df6b91f3c"
+DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -43,13 +43,13 @@ def rotor_groups(rotor_in, params, out):
         rotor_in: (31,) float64; rotor inputs in hub axes. Elements read:
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
         out: (4,) float64, written: (gamma, s, lambda_beta^2, S_beta)
 
     Operations after cse: 18
@@ -61,7 +61,7 @@ def rotor_groups(rotor_in, params, out):
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
     tmp0 = 1.0/(I_beta)
     tmp1 = (R*R*R*R)
     tmp2 = K_beta/(Omega*Omega)
@@ -94,14 +94,14 @@ def flap_equations(rotor_in, params, damping, stiffness, forcing):
             [13] theta_1c [rad]: cos(psi) cyclic blade pitch
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         damping: (3, 3) float64, written: C
         stiffness: (3, 3) float64, written: K
         forcing: (3,) float64, written: f
@@ -128,8 +128,8 @@ def flap_equations(rotor_in, params, damping, stiffness, forcing):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = 1.0/(I_beta)
     tmp1 = (R*R*R*R)
     tmp2 = a_0*c*rho*tmp0*tmp1
@@ -208,7 +208,7 @@ def rotor_loads(rotor_in, params, out):
             [17] beta_0_p [1]: d beta_0 / d psi
             [18] beta_1c_p [1]: d beta_1c / d psi
             [19] beta_1s_p [1]: d beta_1s / d psi
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
@@ -216,8 +216,8 @@ def rotor_loads(rotor_in, params, out):
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (6,) float64, written: (C_T, C_H, C_Y, C_Q, L_h [N m], M_h [N m])
 
     Operations after cse: 1217
@@ -246,8 +246,8 @@ def rotor_loads(rotor_in, params, out):
     theta_tw = params[12]  # blade_twist [rad]
     delta_0 = params[13]  # profile_drag [1]
     delta_2 = params[14]  # profile_drag_thrust_factor [1]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = 1.0/(math.pi)
     tmp1 = 1.0/(R)
     tmp2 = c*tmp0*tmp1
@@ -397,15 +397,15 @@ def quasi_steady_residual(rotor_in, params, residual, jacobian):
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
             [22] R_over_h [1]: rotor radius over hub height above ground; 0: none
-        params: (184,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
-            [16] K_beta [N*m/rad]: centre-spring flap stiffness per blade
-            [21] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         residual: (4,) float64, written: (flap equations x 3, inflow equation)
         jacobian: (4, 4) float64, written: d residual / d (beta_0, beta_1c, beta_1s, lambda_0)
 
@@ -436,8 +436,8 @@ def quasi_steady_residual(rotor_in, params, residual, jacobian):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    K_beta = params[16]  # hub_stiffness [N*m/rad]
-    s_Omega = params[21]  # rotation_sense [1]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    s_Omega = params[22]  # rotation_sense [1]
     tmp0 = 1.0/(I_beta)
     tmp1 = K_beta*tmp0/(Omega*Omega)
     tmp2 = tmp1 + 1.0

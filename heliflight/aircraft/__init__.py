@@ -48,6 +48,7 @@ _POSITIVE = (
     "blade_chord",
     "lift_curve_slope",
     "blade_flap_inertia",
+    "blade_mass_moment",
     # airframe (derivation/fuselage.py, derivation/empennage.py)
     "fuselage_reference_speed",
     "fuselage_reference_density",

@@ -49,6 +49,7 @@ RANGES = {
     "profile_drag": (0.0, 0.2, 0.005, 0.02),
     "profile_drag_thrust_factor": (0.0, 200.0, 0.0, 60.0),
     "blade_flap_inertia": (1e-3, 1e6, None, None),
+    "blade_mass_moment": (1e-3, 1e6, None, None),
     "hub_stiffness": (0.0, 1e10, None, None),
     "hub_height": (0.0, 10.0, 0.5, 4.0),
     "cg_forward_of_hub": (-5.0, 5.0, -0.6, 0.6),
