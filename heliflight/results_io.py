@@ -3,13 +3,17 @@ atomically so that an interrupted save (an exception, SIGINT or SIGTERM) leaves 
 file; conversion to pandas or xarray when those are installed.
 
 Each file carries ``schema_version`` (SCHEMA_VERSION) and ``checksum``, the SHA-256 of the model
-name, the names and the values (float64, little-endian) of time, state, demand and output.
+name, the names and the values (float64, little-endian) of time, state, demand and output, and,
+when the run had them, of the wind (layouts.WIND at each step, variable ``wind``) and of the
+failure events (attribute ``events``, JSON). Files of schema 1 (no wind, no events) still load.
 ``load`` checks the schema, every variable's presence, type and dimensions, the names against the
 model's layout, the time axis (finite, increasing) and the checksum, and raises ResultFileError
 naming the file for anything wrong: a corrupted file never loads with changed data.
 """
 
 import hashlib
+import json
+from dataclasses import asdict
 
 import numpy as np
 
@@ -17,8 +21,9 @@ from heliflight.errors import ResultFileError
 from heliflight.files import atomic_write
 from heliflight.simulate import SimulationResult
 
-SCHEMA_VERSION = 1
-_RESERVED = {"title", "model", "schema_version", "checksum"}
+SCHEMA_VERSION = 2
+_READABLE_SCHEMAS = (1, 2)  # 1: before the wind and the events were stored
+_RESERVED = {"title", "model", "schema_version", "checksum", "events"}
 
 _GROUPS = (("state", "states", "state_names"), ("demand", "demands", "control_names"),
            ("output", "outputs", "output_names"))  # fmt: skip
@@ -32,10 +37,13 @@ def save(result: SimulationResult, path, attributes=None):
     for key in attributes:
         if key in _RESERVED or not str(key).isidentifier():
             raise ValueError(f"attribute {key!r}: reserved or not a name ({sorted(_RESERVED)})")
+    events = _events_text(result.events)
     checksum = _checksum(
         result.model,
         [result.state_names, result.control_names, result.output_names],
         [result.time, result.states, result.demands, result.outputs],
+        result.wind,
+        events,
     )
 
     def write(tmp):
@@ -44,6 +52,8 @@ def save(result: SimulationResult, path, attributes=None):
             nc.model = result.model
             nc.schema_version = SCHEMA_VERSION
             nc.checksum = checksum
+            if events:
+                nc.events = events
             for key, value in attributes.items():
                 setattr(nc, key, str(value))
             nc.createDimension("time", len(result.time))
@@ -59,18 +69,49 @@ def save(result: SimulationResult, path, attributes=None):
                 name_var[:] = np.array([list(n.ljust(width)) for n in labels], dtype="S1")
                 values = nc.createVariable(prefix, "d", ("time", prefix))
                 values[:] = getattr(result, field)
+            if result.wind is not None:
+                nc.createDimension("wind", result.wind.shape[1])
+                wind = nc.createVariable("wind", "d", ("time", "wind"))
+                wind[:] = result.wind
+                wind.units = "m/s"
+                wind.layout = "layouts.WIND: " + " ".join(_wind_names())
 
     return atomic_write(path, write)
 
 
-def _checksum(model, names, arrays) -> str:
+def _wind_names() -> tuple:
+    from heliflight.wind import WIND
+
+    return WIND.names
+
+
+def _events_text(events) -> str:
+    """The events as JSON (a list of their fields), "" if none."""
+    return json.dumps([asdict(e) for e in events], sort_keys=True) if events else ""
+
+
+def _events_of(text, fail) -> tuple:
+    from heliflight.errors import InputError
+    from heliflight.events import Event
+
+    try:
+        return tuple(Event(**fields) for fields in json.loads(text))
+    except (ValueError, TypeError, InputError) as error:
+        fail(f"events: {str(error)[:120]}, expected a JSON list of heliflight.events.Event fields")
+
+
+def _checksum(model, names, arrays, wind=None, events="") -> str:
+    """SHA-256 of the model, the names and the values; the wind and the events only when present
+    (so that a schema-1 file's checksum reads the same)."""
     digest = hashlib.sha256(str(model).encode())
     for group in names:
         digest.update(("\x1f".join(group) + "\x1e").encode())
-    for values in arrays:
+    for values in arrays if wind is None else [*arrays, wind]:
         values = np.ascontiguousarray(values, dtype="<f8")
         digest.update(str(values.shape).encode())
         digest.update(values.tobytes())
+    if events:
+        digest.update(("\x1d" + events).encode())
     return digest.hexdigest()
 
 
@@ -95,8 +136,8 @@ def _read(nc, path):
         version = int(np.asarray(version).ravel()[0])
     except (TypeError, ValueError, IndexError):
         fail(f"schema_version {version!r}, expected {SCHEMA_VERSION}")
-    if version != SCHEMA_VERSION:
-        fail(f"schema_version {version}, expected {SCHEMA_VERSION}")
+    if version not in _READABLE_SCHEMAS:
+        fail(f"schema_version {version}, expected one of {_READABLE_SCHEMAS}")
     model = _text(attributes.get("model", b""))
     if model not in MODELS:
         fail(f"model {model[:40]!r}, expected one of {sorted(MODELS)}")
@@ -140,15 +181,36 @@ def _read(nc, path):
         if not np.all(np.isfinite(array)):
             fail(f"{prefix}: non-finite values")
         data[field], data[names] = array, text
+    data["wind"] = _read_wind(variables, n, fail) if version >= 2 else None
+    events = _text(attributes.get("events", b"")) if version >= 2 else ""
+    data["events"] = _events_of(events, fail) if events else ()
     checksum = _text(attributes.get("checksum", b""))
     actual = _checksum(
         model,
         [data["state_names"], data["control_names"], data["output_names"]],
         [data["time"], data["states"], data["demands"], data["outputs"]],
+        data["wind"],
+        events,
     )
     if checksum != actual:
         fail("checksum mismatch: the file was changed or corrupted after it was written")
     return data
+
+
+def _read_wind(variables, n, fail):
+    """The (n, 12) wind of a run in a wind, None if the file has none."""
+    if "wind" not in variables:
+        return None
+    wind = variables["wind"]
+    shape = (n, len(_wind_names()))
+    if wind.dimensions != ("time", "wind") or wind.typecode() != "d" or wind.shape != shape:
+        fail(
+            f"wind: dimensions {wind.dimensions} shape {wind.shape}, expected ('time', 'wind') {shape}"
+        )
+    values = np.array(wind[:], dtype=float)
+    if not np.all(np.isfinite(values)):
+        fail("wind: non-finite values")
+    return values
 
 
 def load(path) -> SimulationResult:
@@ -181,6 +243,8 @@ def to_pandas(result: SimulationResult):
         )
         for prefix, field, names in _GROUPS
     ]
+    if result.wind is not None:
+        frames.append(pd.DataFrame(result.wind, columns=[f"wind.{n}" for n in _wind_names()]))
     return pd.concat(frames, axis=1).set_index(pd.Index(result.time, name="time"))
 
 
@@ -193,4 +257,8 @@ def to_xarray(result: SimulationResult):
         for prefix, field, names in _GROUPS
         for k, n in enumerate(getattr(result, names))
     }
+    if result.wind is not None:
+        variables.update(
+            {f"wind.{n}": ("time", result.wind[:, k]) for k, n in enumerate(_wind_names())}
+        )
     return xr.Dataset(variables, coords={"time": result.time})

@@ -36,7 +36,67 @@ def _same(a, b):
             np.array_equal(getattr(a, f), getattr(b, f))
             for f in ("time", "states", "demands", "outputs")
         )
+        and (a.wind is None) == (b.wind is None)
+        and (a.wind is None or np.array_equal(a.wind, b.wind))
+        and a.events == b.events
     )
+
+
+def _windy(n=41):
+    """A result with a wind history and two events (a jam and an engine failure)."""
+    from dataclasses import replace
+
+    from heliflight.events import Event
+    from heliflight.wind import WIND
+
+    wind = np.random.default_rng(7).normal(size=(n, len(WIND)))
+    events = (Event("jam", 0.1, channel=CONTROL.names[1]), Event("engine_failure", 0.2))
+    return replace(_result(n), wind=wind, events=events)
+
+
+def test_round_trip_keeps_the_wind_and_the_events(tmp_path):
+    run = _windy()
+    back = results_io.load(results_io.save(run, tmp_path / "windy.nc"))
+    assert _same(back, run) and back.events[1].kind == "engine_failure"
+    frame = results_io.to_pandas(back)
+    assert np.array_equal(frame[f"wind.{results_io._wind_names()[4]}"].to_numpy(), run.wind[:, 4])
+
+
+def test_a_changed_wind_or_event_fails_the_checksum(tmp_path):
+    good = results_io.save(_windy(), tmp_path / "good.nc")
+    bad = _rewrite(good, tmp_path / "bad.nc", _edit("wind", lambda a: a * 1.01))
+    with pytest.raises(ResultFileError, match="checksum"):
+        results_io.load(bad)
+    from scipy.io import netcdf_file
+
+    with netcdf_file(good, "r", mmap=False) as nc:
+        events = nc.events.decode()
+    assert '"engine_failure"' in events
+
+    def other_event(arrays, dims):
+        return arrays, dims
+
+    moved = _rewrite(good, tmp_path / "moved.nc", other_event)
+    with netcdf_file(moved, "a", mmap=False) as nc:
+        nc.events = events.replace("0.2", "0.3")
+    with pytest.raises(ResultFileError, match="checksum"):
+        results_io.load(moved)
+    with netcdf_file(moved, "a", mmap=False) as nc:
+        nc.events = '[{"kind": "meteor", "start": 1.0}]'
+    with pytest.raises(ResultFileError, match="events: event kind"):
+        results_io.load(moved)
+
+
+def test_schema_1_files_still_load(tmp_path):
+    """A file written before the wind and events were stored: schema 1, the old checksum."""
+    from scipy.io import netcdf_file
+
+    run = _result()
+    path = results_io.save(run, tmp_path / "new.nc")
+    with netcdf_file(path, "a", mmap=False) as nc:
+        nc.schema_version = 1
+    back = results_io.load(path)
+    assert _same(back, run) and back.wind is None and back.events == ()
 
 
 def test_round_trip_stores_schema_and_checksum(tmp_path):
