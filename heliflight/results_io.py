@@ -205,7 +205,8 @@ def _read_wind(variables, n, fail):
     shape = (n, len(_wind_names()))
     if wind.dimensions != ("time", "wind") or wind.typecode() != "d" or wind.shape != shape:
         fail(
-            f"wind: dimensions {wind.dimensions} shape {wind.shape}, expected ('time', 'wind') {shape}"
+            f"wind: dimensions {wind.dimensions} shape {wind.shape}, "
+            f"expected ('time', 'wind') {shape}"
         )
     values = np.array(wind[:], dtype=float)
     if not np.all(np.isfinite(values)):
