@@ -69,10 +69,25 @@ def glob_escape(text: str) -> str:
     return re.sub(r"([*?\[])", r"[\1]", text)
 
 
+def _umask() -> int:
+    """The process's umask, read without changing it where Linux shows it (setting it to read it
+    would race with other threads creating files)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def atomic_write(path, write) -> Path:
     """Call ``write(tmp_path)`` to produce the file beside ``path``, then rename it into place.
     On any exception, SIGINT or SIGTERM the temporary ``.part`` file is removed; one left by a
-    killed writer (SIGKILL) is removed by the next write of the same file."""
+    killed writer (SIGKILL) is removed by the next write of the same file. The file gets the
+    permissions of a file the user creates (0666 less the umask), not mkstemp's private 0600."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     remove_stale_parts(path)
@@ -82,6 +97,7 @@ def atomic_write(path, write) -> Path:
         os.close(fd)
         try:
             write(Path(tmp))
+            os.chmod(tmp, 0o666 & ~_umask())
             os.replace(tmp, path)
         except BaseException:
             Path(tmp).unlink(missing_ok=True)

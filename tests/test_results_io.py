@@ -235,3 +235,16 @@ def test_a_part_file_left_by_a_killed_writer_is_removed_by_the_next_write(tmp_pa
     alive.write_text("in progress")
     atomic_write_text(tmp_path / "result.txt", "new")
     assert sorted(p.name for p in tmp_path.iterdir()) == [alive.name, "result.txt"]
+
+
+def test_saved_files_get_the_users_permissions_not_mkstemps(tmp_path):
+    """mkstemp makes 0600 files: a result must be readable as any file the user creates is."""
+    previous = os.umask(0o022)
+    try:
+        path = results_io.save(_result(n=3), tmp_path / "shared.nc")
+        assert path.stat().st_mode & 0o777 == 0o644
+        os.umask(0o077)
+        path = results_io.save(_result(n=3), tmp_path / "private.nc")
+        assert path.stat().st_mode & 0o777 == 0o600
+    finally:
+        os.umask(previous)
