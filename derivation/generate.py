@@ -19,6 +19,7 @@ GENERATOR = "derivation/generate.py"
 
 def _modules():
     from derivation import (
+        aerofoil,
         aircraft,
         atmosphere,
         axes,
@@ -50,6 +51,7 @@ def _modules():
         "aircraft": aircraft,
         "trim": trim,
         "turbulence": turbulence,
+        "aerofoil": aerofoil,
     }
 
 
@@ -65,6 +67,8 @@ def render() -> dict[str, str]:
     for name, module in modules.items():
         doc = module.__doc__.strip().split("\n\n")[0]
         text = emit_module(name, doc, module.functions(), GENERATOR, digest)
+        if hasattr(module, "numerics"):  # numerical kernels printed verbatim (docs/design.md)
+            text += module.numerics()
         files[name + ".py"] = text
     from derivation import integrators
 

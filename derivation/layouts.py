@@ -491,3 +491,16 @@ def index(layout, symbol: str) -> int:
 def sym(layout, symbol: str) -> sp.Symbol:
     """The sympy symbol of one entry, looked up by its book symbol."""
     return var(layout, symbol).sym
+
+
+# Blade-element inputs of Prandtl's tip-loss function (derivation/aerofoil.py; with N_b from
+# PARAMETER). Not part of any state or parameter vector.
+TIP_LOSS_INPUT = (
+    Var("r_e", "radial_station", "1", "blade-element radial station over the rotor radius, r/R"),
+    Var(
+        "phi_e",
+        "inflow_angle",
+        "rad",
+        "element inflow angle: atan of the velocity normal to the disc over the in-plane one",
+    ),
+)

@@ -46,6 +46,10 @@ RANGES = {
     "omega_g": (0.0, 50.0),
     "h_g": (3.0, 300.0),
     "W_20": (0.0, 25.0),
+    # tip loss (derivation.aerofoil): a station on the blade, a blade count, an inflow angle
+    "r_e": (0.2, 0.999),
+    "phi_e": (-0.5, 0.5),
+    "N_b": (2.0, 6.0),
 }
 CHOICES = {"s_Omega": (-1.0, 1.0)}
 

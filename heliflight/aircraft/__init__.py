@@ -5,7 +5,9 @@ keys are the parameter names of the emitted layout (heliflight.layout.PARAMETER)
 table ``{ value = ..., unit = "...", source = "..." }``. The unit is the layout's SI unit, or any
 unit of the same dimension as a source prints it ("ft", "in", "lb", "slug*ft^2", "rpm", "deg",
 "hp", "kt", "lbf*ft/rad", ...), converted to SI on load with pint (imported only when a non-SI
-unit other than "deg" appears). Parameters with a default (gravity) may be left out.
+unit other than "deg" appears). Parameters with a default (gravity) may be left out. An optional
+``[blade_element]`` table names the main rotor's aerofoil file, root cut-out and span stations for
+the blade-element rotor (heliflight.aircraft.blade_element_file).
 
 Validation (heliflight.aircraft.ranges): finite numbers, integer blade counts of at least 2, a
 positive-definite inertia, every value within its possible range (else AircraftFileError) and
@@ -27,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from heliflight.aircraft.blade_element_file import BladeElementData, read_blade_element
 from heliflight.aircraft.ranges import DERIVED, GENERIC, INTEGER, RANGES
 from heliflight.errors import AircraftFileError, AircraftWarning
 from heliflight.layout import PARAMETER
@@ -106,6 +109,8 @@ class Aircraft:
     source: str
     path: Path
     entries: dict = field(repr=False)
+    # The [blade_element] table (heliflight.aircraft.blade_element_file), None when absent.
+    blade_element: BladeElementData | None = field(default=None, repr=False)
 
     @property
     def params(self) -> np.ndarray:
@@ -200,12 +205,13 @@ def _validate(path: Path, data: dict) -> Aircraft:
     for table in ("aircraft", "parameters"):
         if not isinstance(data.get(table), dict):
             _fail(path, f"[{table}]", "missing table")
-    unknown_tables = sorted(set(data) - {"aircraft", "parameters"})
+    unknown_tables = sorted(set(data) - {"aircraft", "parameters", "blade_element"})
     if unknown_tables:
         _fail(
             path,
             "top level",
-            f"unknown table {_SHORT.repr(unknown_tables[0])}; expected [aircraft], [parameters]",
+            f"unknown table {_SHORT.repr(unknown_tables[0])}; expected [aircraft], [parameters]"
+            ", [blade_element]",
         )
     header = data["aircraft"]
     for key in sorted(set(header) - {"name", "description", "source"}):
@@ -245,7 +251,14 @@ def _validate(path: Path, data: dict) -> Aircraft:
     _check_ranges(path, entries)
     _check_inertia(path, entries)
     _check_derived(path, entries)
-    return Aircraft(header["name"], header["description"], header["source"], path, entries)
+    blade_element = None
+    if "blade_element" in data:
+        blade_element = read_blade_element(
+            path, data["blade_element"], entries["rotor_radius"].value
+        )
+    return Aircraft(
+        header["name"], header["description"], header["source"], path, entries, blade_element
+    )
 
 
 _UNITS = None

@@ -1,0 +1,90 @@
+# ==================================================================================================
+# GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
+# `make check-generated` fails when this file and its derivation differ.
+# Generator: derivation/generate.py (derivation module aerofoil)
+# Derivation sources sha256: 70a78e2fd6dbc0e611e95fbfb0afa4f680652a35e88eb1c1f845e598d260f070
+# sympy 1.14.0
+# ==================================================================================================
+
+"""Aerofoil section data for the blade-element rotor (issue 14): the table lookup kernel, Prandtl's
+tip-loss function, and the construction of the shipped C81 tables."""
+
+import math  # noqa: F401
+
+from numba import njit
+
+DERIVATION_SHA256 = "70a78e2fd6dbc0e611e95fbfb0afa4f680652a35e88eb1c1f845e598d260f070"
+SYMPY_VERSION = "1.14.0"
+
+# Operations per function after common-subexpression elimination (with the stage
+# kernels each calls).
+OPERATION_COUNTS = {
+    'tip_loss': 12,
+}
+
+
+@njit(cache=True, fastmath=True)
+def tip_loss(r_e, N_b, phi_e, out):
+    """Prandtl's tip-loss factor F = (2/pi) acos(exp(-f)), f = N_b (1 - r) / (2 r |sin phi|).
+
+    Reference: Glauert (1935), Durand's Aerodynamic Theory IV, div. L; Leishman (2006) eq. 3.121
+
+    Args:
+        r_e [1]: blade-element radial station over the rotor radius, r/R
+        N_b [1]: number of main-rotor blades
+        phi_e [rad]: element inflow angle: atan of the velocity normal to the disc over the in-plane one
+        out: (1,) float64, written: (F [-],)
+
+    Operations after cse: 12
+    """
+    out[0] = 2.0*math.acos(math.exp(-1.0/2.0*N_b*(1.0 - r_e)/(r_e*abs(math.sin(phi_e)))))/math.pi
+
+@njit(cache=True)
+def _cell(grid, x):
+    """Index i of the grid cell [grid[i], grid[i + 1]] holding x (clamped to the grid), and the
+    fraction of the cell: binary search, for ascending grids of at least one point."""
+    n = grid.shape[0]
+    if n == 1:
+        return 0, 0.0
+    if x <= grid[0]:
+        return 0, 0.0
+    if x >= grid[n - 1]:
+        return n - 2, 1.0
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if grid[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    return lo, (x - grid[lo]) / (grid[lo + 1] - grid[lo])
+
+
+@njit(cache=True)
+def section_coefficients(alpha, mach, alpha_grid, mach_grid, c_l, c_d, c_m):
+    """Section lift, drag and quarter-chord pitching moment coefficients (c_l, c_d, c_m) at the
+    angle of attack alpha [rad] and Mach number mach [-], by bilinear interpolation of a table.
+
+    alpha is wrapped into [-pi, pi) and then clamped to [alpha_grid[0], alpha_grid[-1]]; mach is
+    clamped to [mach_grid[0], mach_grid[-1]] (no extrapolation). alpha_grid (n_alpha,) [rad] and
+    mach_grid (n_mach,) ascending float64; c_l, c_d, c_m (n_alpha, n_mach) float64
+    (heliflight.aerofoil.AerofoilTable). A NaN alpha or mach gives NaN coefficients.
+    """
+    two_pi = 2.0 * math.pi
+    wrapped = alpha - two_pi * math.floor((alpha + math.pi) / two_pi)
+    i, s = _cell(alpha_grid, wrapped)
+    j, t = _cell(mach_grid, mach)
+    if wrapped != wrapped or mach != mach:
+        s = wrapped
+        t = mach
+    i1 = min(i + 1, alpha_grid.shape[0] - 1)
+    j1 = min(j + 1, mach_grid.shape[0] - 1)
+    w00 = (1.0 - s) * (1.0 - t)
+    w01 = (1.0 - s) * t
+    w10 = s * (1.0 - t)
+    w11 = s * t
+    lift = w00 * c_l[i, j] + w01 * c_l[i, j1] + w10 * c_l[i1, j] + w11 * c_l[i1, j1]
+    drag = w00 * c_d[i, j] + w01 * c_d[i, j1] + w10 * c_d[i1, j] + w11 * c_d[i1, j1]
+    moment = w00 * c_m[i, j] + w01 * c_m[i, j1] + w10 * c_m[i1, j] + w11 * c_m[i1, j1]
+    return lift, drag, moment

@@ -1,0 +1,88 @@
+"""The ``[blade_element]`` table of an aircraft file: what the blade-element (Level 2) rotor needs
+beyond the parameter vector (issue 14).
+
+    [blade_element]
+    aerofoil = "naca23012.c81"          # a file in heliflight/aircraft/aerofoils/ or beside the
+    aerofoil_source = "..."             # aircraft file; a full-range (-180..180 deg) C81 table
+    root_cutout = { value = 0.98, unit = "m", source = "..." }   # from the shaft, 0 <= . < R
+    span_stations = 16                  # Gauss-Legendre stations along the span, 1-64
+
+The table is optional (the Level 1 model does not read it); when present every key is required
+and validated on load, the aerofoil file included (heliflight.aerofoil.load_aerofoil), with
+one-line AircraftFileError messages naming the file, the key, the value and what was expected.
+"""
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from heliflight.errors import AircraftFileError, InputError
+
+KEYS = ("aerofoil", "aerofoil_source", "root_cutout", "span_stations")
+MAX_SPAN_STATIONS = 64
+
+
+@dataclass(frozen=True)
+class BladeElementData:
+    aerofoil: Path  # the C81 file
+    aerofoil_source: str
+    root_cutout: float  # [m] from the shaft axis
+    root_cutout_source: str
+    span_stations: int
+
+    def aerofoil_table(self):
+        """The main rotor's aerofoil table (heliflight.aerofoil.AerofoilTable)."""
+        from heliflight.aerofoil import load_aerofoil
+
+        return load_aerofoil(self.aerofoil, full_range=True)
+
+
+def _fail(path, key, message):
+    raise AircraftFileError(f"{path}: blade_element.{key}: {message}")
+
+
+def read_blade_element(path: Path, table, rotor_radius: float) -> BladeElementData:
+    """The validated [blade_element] table of the aircraft file at path."""
+    from heliflight.aerofoil import AEROFOIL_DIR, load_aerofoil
+
+    if not isinstance(table, dict):
+        raise AircraftFileError(f"{path}: [blade_element]: got {table!r}, expected a table")
+    for key in sorted(set(table) - set(KEYS)):
+        _fail(path, key, f"unknown key; expected {', '.join(KEYS)}")
+    for key in KEYS:
+        if key not in table:
+            _fail(path, key, "missing")
+    name, source = table["aerofoil"], table["aerofoil_source"]
+    if not isinstance(name, str) or not name.endswith(".c81") or "/" in name or "\\" in name:
+        _fail(path, "aerofoil", f"got {name!r}, expected a file name ending in .c81")
+    if not isinstance(source, str) or not source.strip():
+        _fail(path, "aerofoil_source", f"got {source!r}, expected a non-empty string")
+    candidates = [Path(path).parent / name, AEROFOIL_DIR / name]
+    found = next((p for p in candidates if p.is_file()), None)
+    if found is None:
+        _fail(path, "aerofoil", f"got {name!r}, expected a file in {AEROFOIL_DIR} or beside {path}")
+    try:
+        load_aerofoil(found, full_range=True)
+    except InputError as error:
+        _fail(path, "aerofoil", f"{name!r} is not a usable table: {error}")
+    cutout = table["root_cutout"]
+    if not isinstance(cutout, dict) or set(cutout) != {"value", "unit", "source"}:
+        _fail(path, "root_cutout", f'got {cutout!r}, expected {{ value, unit = "m", source }}')
+    value, unit, cut_source = cutout["value"], cutout["unit"], cutout["source"]
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        _fail(path, "root_cutout.value", f"got {value!r}, expected a finite number")
+    if unit != "m":
+        from heliflight.aircraft import _to_si
+
+        value = _to_si(path, "blade_element.root_cutout", float(value), unit, "m")
+    if not 0.0 <= value < rotor_radius:
+        _fail(path, "root_cutout.value", f"got {value!r} m, expected 0 <= value < R = "
+              f"{rotor_radius} m")  # fmt: skip
+    if not isinstance(cut_source, str) or not cut_source.strip():
+        _fail(path, "root_cutout.source", f"got {cut_source!r}, expected a non-empty string")
+    stations = table["span_stations"]
+    if isinstance(stations, bool) or not isinstance(stations, int):
+        _fail(path, "span_stations", f"got {stations!r}, expected an integer")
+    if not 1 <= stations <= MAX_SPAN_STATIONS:
+        _fail(path, "span_stations", f"got {stations}, expected 1-{MAX_SPAN_STATIONS}")
+    return BladeElementData(found, source, float(value), cut_source, stations)
