@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module trim)
-# Derivation sources sha256: 70a78e2fd6dbc0e611e95fbfb0afa4f680652a35e88eb1c1f845e598d260f070
+# Derivation sources sha256: 052c9b5ed19a3f5af61a7cc6722aedcfcc5ec0130c86b48c7c1070360bc14aff
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "70a78e2fd6dbc0e611e95fbfb0afa4f680652a35e88eb1c1f845e598d260f070"
+DERIVATION_SHA256 = "052c9b5ed19a3f5af61a7cc6722aedcfcc5ec0130c86b48c7c1070360bc14aff"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage

@@ -208,4 +208,6 @@ def test_property_any_mutated_value_loads_or_fails_in_one_line(tmp_path, name, v
             return
     assert all(math.isfinite(x) for x in aircraft.params)
     assert aircraft.parameter("blade_count") >= 2
-    assert PARAMETER.index[name] >= 0
+    # root_cutout is a [blade_element] key (heliflight.aircraft.blade_element_file), the rest
+    # are parameters
+    assert name in PARAMETER.index or name == "root_cutout"

@@ -13,6 +13,7 @@ one-line AircraftFileError messages naming the file, the key, the value and what
 """
 
 import math
+import reprlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,6 +21,8 @@ from heliflight.errors import AircraftFileError, InputError
 
 KEYS = ("aerofoil", "aerofoil_source", "root_cutout", "span_stations")
 MAX_SPAN_STATIONS = 64
+_SHORT = reprlib.Repr()
+_SHORT.maxstring, _SHORT.maxother, _SHORT.maxdict, _SHORT.maxlevel = 60, 60, 4, 2
 
 
 @dataclass(frozen=True)
@@ -46,17 +49,29 @@ def read_blade_element(path: Path, table, rotor_radius: float) -> BladeElementDa
     from heliflight.aerofoil import AEROFOIL_DIR, load_aerofoil
 
     if not isinstance(table, dict):
-        raise AircraftFileError(f"{path}: [blade_element]: got {table!r}, expected a table")
+        raise AircraftFileError(
+            f"{path}: [blade_element]: got {_SHORT.repr(table)}, expected a table"
+        )
     for key in sorted(set(table) - set(KEYS)):
-        _fail(path, key, f"unknown key; expected {', '.join(KEYS)}")
+        _fail(path, _SHORT.repr(key)[1:-1], f"unknown key; expected {', '.join(KEYS)}")
     for key in KEYS:
         if key not in table:
             _fail(path, key, "missing")
     name, source = table["aerofoil"], table["aerofoil_source"]
-    if not isinstance(name, str) or not name.endswith(".c81") or "/" in name or "\\" in name:
-        _fail(path, "aerofoil", f"got {name!r}, expected a file name ending in .c81")
+    if (
+        not isinstance(name, str)
+        or not name.endswith(".c81")
+        or len(name) > 100
+        or not name.isprintable()
+        or any(c in name for c in "/\\")
+    ):
+        _fail(
+            path,
+            "aerofoil",
+            f"got {_SHORT.repr(name)}, expected a file name ending in .c81 (no folder)",
+        )
     if not isinstance(source, str) or not source.strip():
-        _fail(path, "aerofoil_source", f"got {source!r}, expected a non-empty string")
+        _fail(path, "aerofoil_source", f"got {_SHORT.repr(source)}, expected a non-empty string")
     candidates = [Path(path).parent / name, AEROFOIL_DIR / name]
     found = next((p for p in candidates if p.is_file()), None)
     if found is None:
@@ -67,10 +82,16 @@ def read_blade_element(path: Path, table, rotor_radius: float) -> BladeElementDa
         _fail(path, "aerofoil", f"{name!r} is not a usable table: {error}")
     cutout = table["root_cutout"]
     if not isinstance(cutout, dict) or set(cutout) != {"value", "unit", "source"}:
-        _fail(path, "root_cutout", f'got {cutout!r}, expected {{ value, unit = "m", source }}')
+        _fail(
+            path,
+            "root_cutout",
+            f'got {_SHORT.repr(cutout)}, expected {{ value, unit = "m", source }}',
+        )
     value, unit, cut_source = cutout["value"], cutout["unit"], cutout["source"]
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        _fail(path, "root_cutout.value", f"got {value!r}, expected a finite number")
+        _fail(path, "root_cutout.value", f"got {_SHORT.repr(value)}, expected a finite number")
+    if not isinstance(unit, str) or not unit.strip():
+        _fail(path, "root_cutout.unit", f"got {_SHORT.repr(unit)}, expected 'm'")
     if unit != "m":
         from heliflight.aircraft import _to_si
 
@@ -79,10 +100,14 @@ def read_blade_element(path: Path, table, rotor_radius: float) -> BladeElementDa
         _fail(path, "root_cutout.value", f"got {value!r} m, expected 0 <= value < R = "
               f"{rotor_radius} m")  # fmt: skip
     if not isinstance(cut_source, str) or not cut_source.strip():
-        _fail(path, "root_cutout.source", f"got {cut_source!r}, expected a non-empty string")
+        _fail(
+            path,
+            "root_cutout.source",
+            f"got {_SHORT.repr(cut_source)}, expected a non-empty string",
+        )
     stations = table["span_stations"]
     if isinstance(stations, bool) or not isinstance(stations, int):
-        _fail(path, "span_stations", f"got {stations!r}, expected an integer")
+        _fail(path, "span_stations", f"got {_SHORT.repr(stations)}, expected an integer")
     if not 1 <= stations <= MAX_SPAN_STATIONS:
         _fail(path, "span_stations", f"got {stations}, expected 1-{MAX_SPAN_STATIONS}")
     return BladeElementData(found, source, float(value), cut_source, stations)
