@@ -8,7 +8,9 @@ Emitted into generated/aerofoil.py:
   not a sympy expression: the kernel is the text NUMERICS below, which the generator prints
   verbatim after the emitted functions (docs/design.md, "Numerics emitted verbatim"). alpha
   [rad] is wrapped into [-pi, pi) and then clamped to the grid's range; M is clamped to the
-  grid (no extrapolation). Binary search in both grids, no allocation.
+  grid (no extrapolation). Binary search in both grids, no allocation; inlined by numba into
+  its callers (measured A/B in one process on the loaded 2-core machine: 125-140 ns a call
+  inlined against 145-156 ns called; a direct index on a uniform 1-deg grid was no faster).
 - ``tip_loss(r_e, N_b, phi_e)``: Prandtl's tip-loss factor in Glauert's form (Glauert, "Airplane
   propellers", in Durand, Aerodynamic Theory IV, 1935, div. L, ch. VII; Leishman, Principles of
   Helicopter Aerodynamics, 2nd ed., 2006, eq. 3.121 with sin phi ~ phi there):
@@ -35,7 +37,7 @@ import sympy as sp
 from derivation.layouts import PARAMETER, TIP_LOSS_INPUT, var
 
 NUMERICS = '''
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _cell(grid, x):
     """Index i of the grid cell [grid[i], grid[i + 1]] holding x (clamped to the grid), and the
     fraction of the cell: binary search, for ascending grids of at least one point."""
@@ -57,7 +59,7 @@ def _cell(grid, x):
     return lo, (x - grid[lo]) / (grid[lo + 1] - grid[lo])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def section_coefficients(alpha, mach, alpha_grid, mach_grid, c_l, c_d, c_m):
     """Section lift, drag and quarter-chord pitching moment coefficients (c_l, c_d, c_m) at the
     angle of attack alpha [rad] and Mach number mach [-], by bilinear interpolation of a table.
@@ -65,15 +67,14 @@ def section_coefficients(alpha, mach, alpha_grid, mach_grid, c_l, c_d, c_m):
     alpha is wrapped into [-pi, pi) and then clamped to [alpha_grid[0], alpha_grid[-1]]; mach is
     clamped to [mach_grid[0], mach_grid[-1]] (no extrapolation). alpha_grid (n_alpha,) [rad] and
     mach_grid (n_mach,) ascending float64; c_l, c_d, c_m (n_alpha, n_mach) float64
-    (heliflight.aerofoil.AerofoilTable). A NaN alpha or mach gives NaN coefficients.
+    (heliflight.aerofoil.AerofoilTable). A non-finite alpha or mach gives NaN coefficients.
     """
+    if not (math.isfinite(alpha) and math.isfinite(mach)):
+        return math.nan, math.nan, math.nan
     two_pi = 2.0 * math.pi
     wrapped = alpha - two_pi * math.floor((alpha + math.pi) / two_pi)
     i, s = _cell(alpha_grid, wrapped)
     j, t = _cell(mach_grid, mach)
-    if wrapped != wrapped or mach != mach:
-        s = wrapped
-        t = mach
     i1 = min(i + 1, alpha_grid.shape[0] - 1)
     j1 = min(j + 1, mach_grid.shape[0] - 1)
     w00 = (1.0 - s) * (1.0 - t)

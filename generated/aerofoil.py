@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aerofoil)
-# Derivation sources sha256: 052c9b5ed19a3f5af61a7cc6722aedcfcc5ec0130c86b48c7c1070360bc14aff
+# Derivation sources sha256: 9c9429b7962fb0ca96eb22ab6e6b51451c07e2bd9ddb660c824f6104f07df04c
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "052c9b5ed19a3f5af61a7cc6722aedcfcc5ec0130c86b48c7c1070360bc14aff"
+DERIVATION_SHA256 = "9c9429b7962fb0ca96eb22ab6e6b51451c07e2bd9ddb660c824f6104f07df04c"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -39,7 +39,7 @@ def tip_loss(r_e, N_b, phi_e, out):
     """
     out[0] = 2.0*math.acos(math.exp(-1.0/2.0*N_b*(1.0 - r_e)/(r_e*abs(math.sin(phi_e)))))/math.pi
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _cell(grid, x):
     """Index i of the grid cell [grid[i], grid[i + 1]] holding x (clamped to the grid), and the
     fraction of the cell: binary search, for ascending grids of at least one point."""
@@ -61,7 +61,7 @@ def _cell(grid, x):
     return lo, (x - grid[lo]) / (grid[lo + 1] - grid[lo])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def section_coefficients(alpha, mach, alpha_grid, mach_grid, c_l, c_d, c_m):
     """Section lift, drag and quarter-chord pitching moment coefficients (c_l, c_d, c_m) at the
     angle of attack alpha [rad] and Mach number mach [-], by bilinear interpolation of a table.
@@ -69,15 +69,14 @@ def section_coefficients(alpha, mach, alpha_grid, mach_grid, c_l, c_d, c_m):
     alpha is wrapped into [-pi, pi) and then clamped to [alpha_grid[0], alpha_grid[-1]]; mach is
     clamped to [mach_grid[0], mach_grid[-1]] (no extrapolation). alpha_grid (n_alpha,) [rad] and
     mach_grid (n_mach,) ascending float64; c_l, c_d, c_m (n_alpha, n_mach) float64
-    (heliflight.aerofoil.AerofoilTable). A NaN alpha or mach gives NaN coefficients.
+    (heliflight.aerofoil.AerofoilTable). A non-finite alpha or mach gives NaN coefficients.
     """
+    if not (math.isfinite(alpha) and math.isfinite(mach)):
+        return math.nan, math.nan, math.nan
     two_pi = 2.0 * math.pi
     wrapped = alpha - two_pi * math.floor((alpha + math.pi) / two_pi)
     i, s = _cell(alpha_grid, wrapped)
     j, t = _cell(mach_grid, mach)
-    if wrapped != wrapped or mach != mach:
-        s = wrapped
-        t = mach
     i1 = min(i + 1, alpha_grid.shape[0] - 1)
     j1 = min(j + 1, mach_grid.shape[0] - 1)
     w00 = (1.0 - s) * (1.0 - t)

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module controls)
-# Derivation sources sha256: 052c9b5ed19a3f5af61a7cc6722aedcfcc5ec0130c86b48c7c1070360bc14aff
+# Derivation sources sha256: 9c9429b7962fb0ca96eb22ab6e6b51451c07e2bd9ddb660c824f6104f07df04c
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "052c9b5ed19a3f5af61a7cc6722aedcfcc5ec0130c86b48c7c1070360bc14aff"
+DERIVATION_SHA256 = "9c9429b7962fb0ca96eb22ab6e6b51451c07e2bd9ddb660c824f6104f07df04c"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
