@@ -530,8 +530,8 @@ class Variant:
 @functools.cache
 def _variants():
     """VARIANTS, built when first used (their stages are derived)."""
+    from derivation import blade_element, inflow, powerplant, quaternion, rotor, wind
     from derivation import blade_kinematics as bk
-    from derivation import inflow, powerplant, quaternion, rotor, wind
 
     return {
         "aircraft_rhs": Variant("AIRCRAFT_STATE", "dynamic flap, governed rotor speed"),
@@ -587,6 +587,15 @@ def _variants():
             "dynamic flap, static inflow (steady Pitt-Peters and tail-rotor momentum inflow, "
             f"{STATIC_INFLOW_ITERATIONS} Newton-Raphson steps), governed rotor speed",
             stages=_static_inflow_stages()[0],
+        ),
+        "aircraft_rhs_blade_element": Variant(
+            "AIRCRAFT_STATE_BLADE_ELEMENT",
+            "Level 2 blade-element rotor: individual blades flapping about their hinges, loads "
+            "integrated over Gauss span stations and summed over the blades at their azimuths "
+            "(derivation.blade_element), governed rotor speed",
+            substitutions=blade_element.variant_parts()[2],
+            stages=blade_element.variant_parts()[0],
+            rows=blade_element.variant_parts()[1],
         ),
         # The full model with the attitude as a quaternion (derivation.quaternion): gravity, the
         # position rates and the hub height from its direction cosines; no Euler angle inside.

@@ -185,7 +185,48 @@ def equations() -> dict:
     eq.update(airframe_equations())
     eq.update(blade_and_lag_equations())
     eq.update(aircraft_equations())
+    eq.update(blade_element_equations())
     return eq
+
+
+def blade_element_equations() -> dict:
+    """Padfield Sec. 3.4 (Level 2): the blade-element rotor (derivation.blade_element), printed
+    from its expressions: element airspeeds, angles, section loads, flap equation."""
+    from derivation import blade_element as be
+
+    speeds = dict(be.speeds)
+    loads = be.section_force
+    A_0, A_1 = be.FLAP_INERTIA_TERMS
+    rates = (be.rotor.mu_y, be.rotor.p_bar_h, be.rotor.q_bar_h, be.rotor.r_bar_h)
+
+    def _readable(expr):
+        return sp.collect(sp.trigsimp(reduce_sign(expr)), [bk.Omega_, bk.beta_dot_])
+
+    special = {s: 0 for s in (*ax.V_body, *ax.omega_body, bk.u_dot, bk.v_dot, bk.w_dot)}
+    special |= {bk.p_dot: 0, bk.q_dot: 0, bk.r_dot: 0, bk.Omega_dot_: 0}
+    return {
+        "be_speeds_special": [
+            (s, _readable(e.subs({k: 0 for k in rates}))) for s, e in speeds.items()
+        ],
+        "be_angles": [
+            (be.theta, be.pitch),
+            (be.phi, be.inflow_angle),
+            (be.alpha, be.theta + be.phi),
+            (be.U, be.speed),
+        ],
+        "be_loads": [(s, e) for s, e in loads.items()] + [(s, e) for s, e in be.LINEAR.items()],
+        "be_flap": [
+            (r"M_\beta A_0 + I_\beta A_1 + K_\beta \beta", r"\int_0^{R-e} r_b F_z\,dr_b"),
+            ("A_1", tidy(linear(sp.expand(A_1.subs(special)), [bk.beta_, bk.beta_dot_]))),
+        ],
+        "be_hub": [
+            (r"\mathbf{F}_{hub}", be.force_hub),
+            (
+                r"\mathbf{M}_{hub}",
+                "(e\\,\\mathbf{e}_r + r_b \\mathbf{x}_b) \\times \\mathbf{F}_{hub}",
+            ),
+        ],
+    }
 
 
 def rotor_equations() -> dict:
@@ -669,6 +710,26 @@ $V_T = 0$):
 @3.2.1 inflow_wake
 Time constant of the uniform inflow in hover, thrust held fixed:
 @3.2.1 inflow_time_constant
+\section{3.4 Level 2: the blade-element rotor}
+\texttt{derivation/blade\_element.py}: $N_b$ rigid blades, blade $k$ at
+$\psi_k = \psi_R + 2\pi(k-1)/N_b$ with its own flap $\beta_k$ about a hinge at offset $e$;
+loads at Gauss--Legendre span stations summed over the blades (no disc averaging). Airspeeds at
+the element in blade axes ($U_T$ toward the leading edge, $U_P$ up through the blade; the hub's
+motion relative to the air and the Pitt--Peters inflow as the Level 1 rotor sees them),
+\textbf{special case for readability only}: $\mu_y = 0$, no hub rates (the code keeps them):
+@3.4 be_speeds_special
+Pitch, the exact inflow angle, angle of attack and the chordwise section speed (yawed flow: the
+radial component is left out):
+@3.4 be_angles
+Section forces per unit span in blade axes (lift normal to the section flow, drag along it) and
+the linear aerodynamics of the Level 1 limit:
+@3.4 be_loads
+Element loads in hub axes and their moment about the hub centre:
+@3.4 be_hub
+Flap equation of each blade about its hinge: the element acceleration along $z_b$ is
+$A_0 + A_1 r_b$ (exactly linear in $r_b$), so the inertial moment is exactly
+$M_\beta A_0 + I_\beta A_1$; $A_1$ shown to first order in the flap, hub at rest:
+@3.4 be_flap
 \end{document}
 """
 
@@ -681,7 +742,7 @@ def document() -> str:
         sec, name = m.group(1), m.group(2)
         return display(eq[name], "Padfield Sec. " + sec.strip()) if sec else eq[name]
 
-    return re.sub(r"^@(3A\.\d |3\.2\.\d |3\.3 )?(\w+)$", fill, TEMPLATE, flags=re.M)
+    return re.sub(r"^@(3A\.\d |3\.2\.\d |3\.3 |3\.4 )?(\w+)$", fill, TEMPLATE, flags=re.M)
 
 
 def main(argv=None) -> int:

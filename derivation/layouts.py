@@ -416,6 +416,21 @@ TRIM_CONDITION = (
     Var("w_wf", "wind_down", "m/s", "steady wind at the cg, down", 0.0),
 )
 
+# Level 2 rotor (derivation/blade_element.py): individual blades, each flapping about its own
+# hinge (blade k at azimuth psi_R + 2 pi (k - 1) / N_b), emitted for BLADE_ELEMENT_BLADES blades.
+BLADE_ELEMENT_BLADES = 4
+BLADE_STATE = tuple(
+    entry
+    for k in range(1, BLADE_ELEMENT_BLADES + 1)
+    for entry in (
+        Var(f"beta_{k}", f"blade_flap_{k}", "rad", f"flap angle of blade {k} about its hinge, up"),
+        Var(f"beta_dot_{k}", f"blade_flap_rate_{k}", "rad/s", f"d beta_{k} / dt"),
+    )
+)
+ROTOR_AZIMUTH = (
+    Var("psi_R", "rotor_azimuth", "rad", "azimuth of blade 1 (zero over the tail), d/dt = Omega"),
+)
+
 # The whole aircraft (Padfield Sec. 3.3): rigid body, flap, inflow, drivetrain, actuators.
 AIRCRAFT_STATE = STATE + FLAP_STATE + INFLOW_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
 # Variants (derivation.aircraft.VARIANTS): rotor speed held at Omega_0; quasi-steady flapping;
@@ -425,6 +440,10 @@ AIRCRAFT_STATE_FIXED_SPEED = STATE + FLAP_STATE + INFLOW_STATE + ACTUATOR_STATE
 AIRCRAFT_STATE_QUASI_STEADY_FLAP = STATE + INFLOW_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
 AIRCRAFT_STATE_STATIC_INFLOW = STATE + FLAP_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
 AIRCRAFT_STATE_LAG = AIRCRAFT_STATE + LAG_STATE
+# The Level 2 rotor: blade flap states and the rotor azimuth in place of the multiblade flap.
+AIRCRAFT_STATE_BLADE_ELEMENT = (
+    STATE + BLADE_STATE + ROTOR_AZIMUTH + INFLOW_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
+)
 # The full model with its attitude as a quaternion (derivation.quaternion).
 AIRCRAFT_STATE_QUATERNION = (
     STATE_QUATERNION + FLAP_STATE + INFLOW_STATE + DRIVETRAIN_STATE + ACTUATOR_STATE
@@ -458,6 +477,7 @@ LAYOUTS = {
     "AIRCRAFT_STATE_QUASI_STEADY_FLAP": AIRCRAFT_STATE_QUASI_STEADY_FLAP,
     "AIRCRAFT_STATE_STATIC_INFLOW": AIRCRAFT_STATE_STATIC_INFLOW,
     "AIRCRAFT_STATE_LAG": AIRCRAFT_STATE_LAG,
+    "AIRCRAFT_STATE_BLADE_ELEMENT": AIRCRAFT_STATE_BLADE_ELEMENT,
     "AIRCRAFT_STATE_QUATERNION": AIRCRAFT_STATE_QUATERNION,
     "QUATERNION": QUATERNION,
     "EULER_ANGLES": EULER_ANGLES,

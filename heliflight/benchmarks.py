@@ -265,6 +265,25 @@ def simulation_speeds(duration=60.0, dt=0.005) -> dict:
     }
 
 
+def blade_element_speed(duration=10.0, azimuth_step_deg=10.0) -> dict:
+    """Real-time factor of the Level 2 rotor (4 blades x 16 Gauss stations, emitted) with RK4
+    at an azimuth step of ``azimuth_step_deg``, from the Level 1 trim at 80 kt."""
+    from heliflight.simulate import simulate
+
+    aircraft, trimmed = _bo105_trim()
+    omega = aircraft.parameter("nominal_rotor_speed")
+    dt = np.radians(azimuth_step_deg) / omega
+    simulate(aircraft, trimmed, duration=0.1, dt=dt, model="blade_element")  # compile / load
+    began = time.perf_counter()
+    simulate(aircraft, trimmed, duration=duration, dt=dt, model="blade_element")
+    wall = time.perf_counter() - began
+    return {
+        "azimuth_step_deg": azimuth_step_deg,
+        "dt_s": round(dt, 6),
+        "times_real_time": round(duration / wall, 1),
+    }
+
+
 def trim_costs() -> dict:
     from heliflight.linearize import linearize
     from heliflight.trim import trim, trim_sweep
@@ -489,6 +508,7 @@ SECTIONS = {
     "aircraft": aircraft_costs,
     "simulation": simulation_speeds,
     "trim": trim_costs,
+    "blade_element": blade_element_speed,
     "study": study_speeds,
     "generate": lambda: {"generate_s": round(generate_seconds(), 3)},
     "import": import_seconds,

@@ -161,7 +161,8 @@ def _flight_commands(commands):
                 "--model",
                 default="full",
                 help="full (default) or a variant: fixed_speed, quasi_steady_flap, padfield, "
-                "static_inflow, lag (heliflight.variants.MODELS); it starts from the full "
+                "static_inflow, lag, blade_element (Level 2: individual blades; use an azimuth "
+                "step of 10 deg or less) (heliflight.variants.MODELS); it starts from the full "
                 "model's trim (padfield from its own)",
             )
             cmd.add_argument(

@@ -45,7 +45,14 @@ from heliflight.model import (
     STATIC_INFLOW_TOLERANCE,
     static_inflow_unconverged,
 )
-from heliflight.variants import MODELS, model_layout, model_rhs, quaternion_form, rhs_layout
+from heliflight.variants import (
+    MODELS,
+    PERIODIC,
+    model_layout,
+    model_rhs,
+    quaternion_form,
+    rhs_layout,
+)
 from heliflight.wind import WIND, WIND_FIRST, Wind, as_parameters
 
 FLAP_LIMIT = np.radians(30.0)  # beyond this the small-angle rotor model is meaningless
@@ -226,6 +233,10 @@ def initial_state(aircraft, model, trim_result, tolerance=1e-10, iterations=20) 
     model's own entries (the lag) found by Newton's method (finite-difference Jacobian) so that
     their derivatives vanish with everything else held."""
     layout = model_layout(model)
+    if model in PERIODIC:  # individual blades: on the trim's multiblade flapping
+        from heliflight.blade_element import start_state
+
+        return start_state(aircraft, trim_result.state)
     base = AIRCRAFT_STATE.as_dict(trim_result.state)
     x = np.array([base.get(n, 0.0) for n in layout.names])
     own = [layout.index[n] for n in layout.names if n not in base]
@@ -260,6 +271,8 @@ def starting_point(aircraft, model, trim_result, tolerance=1e-9):
     from heliflight.equilibrium import at_rest, trim_variant
 
     x0, demand = initial_state(aircraft, model, trim_result), trim_result.demand
+    if model in PERIODIC:
+        return x0, demand  # a periodic model is never at rest: run from the Level 1 trim
     if model == "full" or at_rest(aircraft, model, x0, demand, tolerance):
         return x0, demand
     if not at_rest(aircraft, "full", trim_result.state, demand, tolerance):

@@ -18,6 +18,10 @@ from heliflight.layout import Layout
 MODELS = {name.removeprefix("aircraft_rhs_") if name != "aircraft_rhs" else "full": name
           for name in LAYOUTS if name not in QUATERNION_FORMS}  # fmt: skip
 _QUATERNION_OF = {euler: name for name, euler in QUATERNION_FORMS.items()}
+# Models with individual blades at their azimuths (blade_element): periodic, never at rest.
+PERIODIC = frozenset(
+    m for m, rhs in MODELS.items() if "rotor_azimuth" in Layout(LAYOUTS[rhs]).index
+)
 RIGID_BODY_STATES = 12  # u v w p q r phi theta psi x_E y_E z_E lead every layout
 
 

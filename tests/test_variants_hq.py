@@ -12,7 +12,7 @@ from heliflight.handling_qualities import attitude_bandwidth
 from heliflight.linearize import linearize
 from heliflight.response_metrics import linear_heave_fit, pitch_roll_coupling
 from heliflight.trim import trim
-from heliflight.variants import MODELS
+from heliflight.variants import MODELS, PERIODIC
 
 AIRCRAFT = ("bo105", "lynx", "puma")
 SPEED_KT = 80.0
@@ -28,7 +28,7 @@ def trims():
     return found
 
 
-@pytest.mark.parametrize("model", sorted(MODELS))
+@pytest.mark.parametrize("model", sorted(set(MODELS) - PERIODIC))  # periodic: branch periodic
 @pytest.mark.parametrize("name", AIRCRAFT)
 def test_state_space_and_metrics_of_every_aircraft_and_variant(trims, name, model):
     aircraft, hover, cruise = trims[name]
