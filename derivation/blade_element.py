@@ -20,12 +20,13 @@ Derivation (kinematics from derivation.blade_kinematics, inflow from derivation.
 4. Section forces per unit span: lift L = rho c U^2 c_l / 2 normal to the (U_T, U_P) flow, drag
    D = rho c U^2 c_d / 2 along it; in blade axes F_y = rho c U (c_l U_P - c_d U_T) / 2,
    F_z = rho c U (c_l U_T + c_d U_P) / 2. Aerodynamics "linear" (the Level 1 limit):
-   c_l = a_0 alpha, c_d = delta_0, c_m = 0, with alpha taken into [-pi/2, pi/2] (atan(tan
-   alpha): a thin aerofoil's lift is pi-periodic; in reversed flow it then has the sign of the
-   Level 1 strip theory) (Level 1's delta_2 C_T^2 is left out: the drag would
-   depend on the thrust being summed). The Level 1 limit (phi = U_P / U_T, U = U_T, and small
-   flap angles: sin beta = beta, cos beta = 1) is emitted too, for the checks. Aerofoil
-   tables: not built yet (issue 14).
+   c_l = a_0 alpha, c_d = delta_0, c_m = 0, the lift continued over 360 deg as
+   a_0 sin(alpha) cos(alpha) (1 + 2/3 sin^2 alpha) (a_0 alpha to fifth order; pi-periodic like a
+   thin aerofoil's, so reversed flow lifts with the Level 1 sign; continuous through +-90 deg.
+   Departure, stated: the project's continuation, not a measured aerofoil). Level 1's
+   delta_2 C_T^2 is left out: the drag would depend on the thrust being summed. The Level 1
+   limit (phi = U_P / U_T, U = U_T, c_l = a_0 alpha, small flap angles: sin beta = beta,
+   cos beta = 1) is emitted too, for the checks. Aerofoil tables: not wired yet (issue 14).
    No tip loss (B = 1) and no root cut-out: the aerodynamic span runs from the hinge to the tip.
 5. Loads: element force blade_R_hub^T (0, F_y, F_z) in hub axes, its moment about the hub
    centre (e e_r + r_b x_b) x force; the aerodynamic flap moment about the hinge r_b F_z.
@@ -119,9 +120,13 @@ section_force = {
     F_y: rho * c * U * (c_l * U_P - c_d * U_T) / 2,
     F_z: rho * c * U * (c_l * U_T + c_d * U_P) / 2,
 }
-# Linear lift pi-periodic in alpha (thin-aerofoil symmetry: the flat plate's lift repeats when
-# the flow comes from the trailing edge), so that in reversed flow it has the Level 1 sign.
-LINEAR = {c_l: a_0 * sp.atan(sp.tan(alpha)), c_d: delta_0}
+# Linear lift, continued over 360 deg: pi-periodic (thin-aerofoil symmetry: the flat plate's
+# lift repeats when the flow comes from the trailing edge) and continuous (zero at +-90 deg, so
+# that the reversed-flow boundary, where alpha passes +-90 deg, has no jump):
+# a_0 sin(alpha) cos(alpha) (1 + 2/3 sin^2(alpha)) = a_0 (alpha + O(alpha^5)).
+LIFT_360 = sp.sin(alpha) * sp.cos(alpha) * (1 + sp.Rational(2, 3) * sp.sin(alpha) ** 2)
+assert sp.series(LIFT_360, alpha, 0, 5).removeO() == alpha
+LINEAR = {c_l: a_0 * LIFT_360, c_d: delta_0}
 # The Level 1 small-angle limit (phi = U_P / U_T, U = U_T), written without the division.
 SMALL_ANGLE_FORCE = {
     F_y: rho * c * (a_0 * (theta * U_T * U_P + U_P**2) - delta_0 * U_T**2) / 2,

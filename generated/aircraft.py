@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: 6dac1cdc6369bc71f22fbbe2ad5661a4d94ac7b29f19631a73328d74d6592cb2
+# Derivation sources sha256: 1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "6dac1cdc6369bc71f22fbbe2ad5661a4d94ac7b29f19631a73328d74d6592cb2"
+DERIVATION_SHA256 = "1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -24,7 +24,7 @@ OPERATION_COUNTS = {
     'aircraft_rhs_padfield': 3764,
     'aircraft_rhs_lag': 4959,
     'aircraft_rhs_static_inflow': 9890,
-    'aircraft_rhs_blade_element': 14906,
+    'aircraft_rhs_blade_element': 15290,
     'aircraft_rhs_quaternion': 3847,
     'aircraft_jacobian': 20252,
     'aircraft_static_inflow': 6982,
@@ -1723,7 +1723,7 @@ def _loop_blade_element(
     M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by aircraft_rhs_blade_element: the carried
     values for the next pass.
 
-    Operations after cse: 175 per pass"""
+    Operations after cse: 181 per pass"""
     beta_1 = state[12]  # blade_flap_1 [rad]
     beta_dot_1 = state[13]  # blade_flap_rate_1 [rad/s]
     beta_2 = state[14]  # blade_flap_2 [rad]
@@ -1778,40 +1778,41 @@ def _loop_blade_element(
     phi = math.atan2(U_P, U_T)
     alpha = phi + theta
     U = math.sqrt((U_P*U_P) + (U_T*U_T))
-    tmp21 = a_0*math.atan(math.tan(alpha))
-    tmp22 = (1.0/2.0)*U*c*rho
-    F_y = tmp22*(U_P*tmp21 - U_T*delta_0)
-    F_z = tmp22*(U_P*delta_0 + U_T*tmp21)
-    tmp23 = math.sin(psi)
-    tmp24 = math.cos(psi)
-    tmp25 = math.sin(beta)
-    tmp26 = F_z*tmp25
-    tmp27 = F_y*tmp23 + tmp24*tmp26
-    tmp28 = s_Omega*tmp23
-    tmp29 = F_y*s_Omega*tmp24 - tmp26*tmp28
-    tmp30 = math.cos(beta)
-    tmp31 = F_z*tmp30
-    tmp32 = r_b*tmp30
-    tmp33 = e*tmp28 + tmp28*tmp32
-    tmp34 = -e*tmp24 - tmp24*tmp32
-    f_x = tmp27
-    f_y = tmp29
-    f_z = -tmp31
-    m_x = r_b*tmp25*tmp29 - tmp31*tmp33
-    m_y = -r_b*tmp25*tmp27 + tmp31*tmp34
-    m_z = -tmp27*tmp33 + tmp29*tmp34
-    tmp35 = w_g*(R - e)
-    tmp36 = F_z*r_b*tmp35
-    F_x_h_next = F_x_h + f_x*tmp35
-    F_y_h_next = F_y_h + f_y*tmp35
-    F_z_h_next = F_z_h + f_z*tmp35
-    M_x_h_next = M_x_h + m_x*tmp35
-    M_y_h_next = M_y_h + m_y*tmp35
-    M_z_h_next = M_z_h + m_z*tmp35
-    M_aero_1_next = M_aero_1 + sel_1*tmp36
-    M_aero_2_next = M_aero_2 + sel_2*tmp36
-    M_aero_3_next = M_aero_3 + sel_3*tmp36
-    M_aero_4_next = M_aero_4 + sel_4*tmp36
+    tmp21 = math.sin(alpha)
+    tmp22 = a_0*tmp21*((2.0/3.0)*(tmp21*tmp21) + 1.0)*math.cos(alpha)
+    tmp23 = (1.0/2.0)*U*c*rho
+    F_y = tmp23*(U_P*tmp22 - U_T*delta_0)
+    F_z = tmp23*(U_P*delta_0 + U_T*tmp22)
+    tmp24 = math.sin(psi)
+    tmp25 = math.cos(psi)
+    tmp26 = math.sin(beta)
+    tmp27 = F_z*tmp26
+    tmp28 = F_y*tmp24 + tmp25*tmp27
+    tmp29 = s_Omega*tmp24
+    tmp30 = F_y*s_Omega*tmp25 - tmp27*tmp29
+    tmp31 = math.cos(beta)
+    tmp32 = F_z*tmp31
+    tmp33 = r_b*tmp31
+    tmp34 = e*tmp29 + tmp29*tmp33
+    tmp35 = -e*tmp25 - tmp25*tmp33
+    f_x = tmp28
+    f_y = tmp30
+    f_z = -tmp32
+    m_x = r_b*tmp26*tmp30 - tmp32*tmp34
+    m_y = -r_b*tmp26*tmp28 + tmp32*tmp35
+    m_z = -tmp28*tmp34 + tmp30*tmp35
+    tmp36 = w_g*(R - e)
+    tmp37 = F_z*r_b*tmp36
+    F_x_h_next = F_x_h + f_x*tmp36
+    F_y_h_next = F_y_h + f_y*tmp36
+    F_z_h_next = F_z_h + f_z*tmp36
+    M_x_h_next = M_x_h + m_x*tmp36
+    M_y_h_next = M_y_h + m_y*tmp36
+    M_z_h_next = M_z_h + m_z*tmp36
+    M_aero_1_next = M_aero_1 + sel_1*tmp37
+    M_aero_2_next = M_aero_2 + sel_2*tmp37
+    M_aero_3_next = M_aero_3 + sel_3*tmp37
+    M_aero_4_next = M_aero_4 + sel_4*tmp37
     return (
         F_x_h_next, F_y_h_next, F_z_h_next, M_x_h_next, M_y_h_next, M_z_h_next, M_aero_1_next,
         M_aero_2_next, M_aero_3_next, M_aero_4_next,
@@ -5774,7 +5775,7 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
             [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (32,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_BLADE_ELEMENT
 
-    Operations after cse: 14906
+    Operations after cse: 15290
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]

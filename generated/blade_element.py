@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blade_element)
-# Derivation sources sha256: 6dac1cdc6369bc71f22fbbe2ad5661a4d94ac7b29f19631a73328d74d6592cb2
+# Derivation sources sha256: 1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,13 +14,13 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "6dac1cdc6369bc71f22fbbe2ad5661a4d94ac7b29f19631a73328d74d6592cb2"
+DERIVATION_SHA256 = "1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
 # kernels each calls).
 OPERATION_COUNTS = {
-    'blade_element_rotor': 11251,
+    'blade_element_rotor': 11635,
     'blade_element_rotor_small_angle': 10419,
     'blade_element_start': 13,
     'blade_flap_acceleration': 476,
@@ -122,7 +122,7 @@ def _loop_blade_element_rotor(
     M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by blade_element_rotor: the carried values
     for the next pass.
 
-    Operations after cse: 175 per pass"""
+    Operations after cse: 181 per pass"""
     mu_x = rotor_in[0]  # forward_velocity_ratio [1]
     mu_y = rotor_in[1]  # lateral_velocity_ratio [1]
     mu_z = rotor_in[2]  # normal_velocity_ratio [1]
@@ -175,40 +175,41 @@ def _loop_blade_element_rotor(
     phi = math.atan2(U_P, U_T)
     alpha = phi + theta
     U = math.sqrt((U_P*U_P) + (U_T*U_T))
-    tmp21 = a_0*math.atan(math.tan(alpha))
-    tmp22 = (1.0/2.0)*U*c*rho
-    F_y = tmp22*(U_P*tmp21 - U_T*delta_0)
-    F_z = tmp22*(U_P*delta_0 + U_T*tmp21)
-    tmp23 = math.sin(psi)
-    tmp24 = math.cos(psi)
-    tmp25 = math.sin(beta)
-    tmp26 = F_z*tmp25
-    tmp27 = F_y*tmp23 + tmp24*tmp26
-    tmp28 = s_Omega*tmp23
-    tmp29 = F_y*s_Omega*tmp24 - tmp26*tmp28
-    tmp30 = math.cos(beta)
-    tmp31 = F_z*tmp30
-    tmp32 = r_b*tmp30
-    tmp33 = e*tmp28 + tmp28*tmp32
-    tmp34 = -e*tmp24 - tmp24*tmp32
-    f_x = tmp27
-    f_y = tmp29
-    f_z = -tmp31
-    m_x = r_b*tmp25*tmp29 - tmp31*tmp33
-    m_y = -r_b*tmp25*tmp27 + tmp31*tmp34
-    m_z = -tmp27*tmp33 + tmp29*tmp34
-    tmp35 = w_g*(R - e)
-    tmp36 = F_z*r_b*tmp35
-    F_x_h_next = F_x_h + f_x*tmp35
-    F_y_h_next = F_y_h + f_y*tmp35
-    F_z_h_next = F_z_h + f_z*tmp35
-    M_x_h_next = M_x_h + m_x*tmp35
-    M_y_h_next = M_y_h + m_y*tmp35
-    M_z_h_next = M_z_h + m_z*tmp35
-    M_aero_1_next = M_aero_1 + sel_1*tmp36
-    M_aero_2_next = M_aero_2 + sel_2*tmp36
-    M_aero_3_next = M_aero_3 + sel_3*tmp36
-    M_aero_4_next = M_aero_4 + sel_4*tmp36
+    tmp21 = math.sin(alpha)
+    tmp22 = a_0*tmp21*((2.0/3.0)*(tmp21*tmp21) + 1.0)*math.cos(alpha)
+    tmp23 = (1.0/2.0)*U*c*rho
+    F_y = tmp23*(U_P*tmp22 - U_T*delta_0)
+    F_z = tmp23*(U_P*delta_0 + U_T*tmp22)
+    tmp24 = math.sin(psi)
+    tmp25 = math.cos(psi)
+    tmp26 = math.sin(beta)
+    tmp27 = F_z*tmp26
+    tmp28 = F_y*tmp24 + tmp25*tmp27
+    tmp29 = s_Omega*tmp24
+    tmp30 = F_y*s_Omega*tmp25 - tmp27*tmp29
+    tmp31 = math.cos(beta)
+    tmp32 = F_z*tmp31
+    tmp33 = r_b*tmp31
+    tmp34 = e*tmp29 + tmp29*tmp33
+    tmp35 = -e*tmp25 - tmp25*tmp33
+    f_x = tmp28
+    f_y = tmp30
+    f_z = -tmp32
+    m_x = r_b*tmp26*tmp30 - tmp32*tmp34
+    m_y = -r_b*tmp26*tmp28 + tmp32*tmp35
+    m_z = -tmp28*tmp34 + tmp30*tmp35
+    tmp36 = w_g*(R - e)
+    tmp37 = F_z*r_b*tmp36
+    F_x_h_next = F_x_h + f_x*tmp36
+    F_y_h_next = F_y_h + f_y*tmp36
+    F_z_h_next = F_z_h + f_z*tmp36
+    M_x_h_next = M_x_h + m_x*tmp36
+    M_y_h_next = M_y_h + m_y*tmp36
+    M_z_h_next = M_z_h + m_z*tmp36
+    M_aero_1_next = M_aero_1 + sel_1*tmp37
+    M_aero_2_next = M_aero_2 + sel_2*tmp37
+    M_aero_3_next = M_aero_3 + sel_3*tmp37
+    M_aero_4_next = M_aero_4 + sel_4*tmp37
     return (
         F_x_h_next, F_y_h_next, F_z_h_next, M_x_h_next, M_y_h_next, M_z_h_next, M_aero_1_next,
         M_aero_2_next, M_aero_3_next, M_aero_4_next,
@@ -426,7 +427,7 @@ def blade_element_rotor(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta_dot_2,
             [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (12,) float64, written: (C_T, C_H, C_Y, C_Q, C_L_aero, C_M_aero, L_h [N m], M_h [N m], M_aero_k [N m])
 
-    Operations after cse: 11251
+    Operations after cse: 11635
     """
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     rho = rotor_in[21]  # air_density [kg/m^3]

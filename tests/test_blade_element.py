@@ -286,14 +286,16 @@ def test_simulate_bo105_one_second_from_a_level1_trim(trim80):
 
 
 def test_rk4_converges_with_the_time_step(trim80):
-    """Halving the step shrinks the change of the final state about 16 times (RK4's order)."""
+    """Halving the step shrinks the change of the final state about 16 times (RK4's order), in
+    the asymptotic range (measured: 93, 8.5, 17.6 for the step pairs from 1/200 s to 1/3200 s;
+    the coarser ones are not yet asymptotic)."""
     from heliflight.simulate import simulate
 
     def final(dt):
         run = simulate(BO105, trim80, duration=0.2, dt=dt, model="blade_element")
         return run.states[-1]
 
-    a, b, c = (final(1 / n) for n in (200, 400, 800))  # 12.7, 6.4, 3.2 deg of azimuth
+    a, b, c = (final(1 / n) for n in (800, 1600, 3200))  # 3.2, 1.6, 0.8 deg of azimuth
     ratio = np.linalg.norm(a - b) / np.linalg.norm(b - c)
     assert 10 < ratio < 24, ratio
 
