@@ -272,13 +272,14 @@ def blade_element_speed(duration=10.0, azimuth_step_deg=10.0) -> dict:
 
     aircraft, trimmed = _bo105_trim()
     omega = aircraft.parameter("nominal_rotor_speed")
-    dt = np.radians(azimuth_step_deg) / omega
-    simulate(aircraft, trimmed, duration=0.1, dt=dt, model="blade_element")  # compile / load
+    steps = int(np.ceil(duration * omega / np.radians(azimuth_step_deg)))
+    dt = duration / steps  # an azimuth step of azimuth_step_deg or less that divides duration
+    simulate(aircraft, trimmed, duration=10 * dt, dt=dt, model="blade_element")  # compile
     began = time.perf_counter()
     simulate(aircraft, trimmed, duration=duration, dt=dt, model="blade_element")
     wall = time.perf_counter() - began
     return {
-        "azimuth_step_deg": azimuth_step_deg,
+        "azimuth_step_deg": round(float(np.degrees(omega * dt)), 3),
         "dt_s": round(dt, 6),
         "times_real_time": round(duration / wall, 1),
     }
