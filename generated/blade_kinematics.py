@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blade_kinematics)
-# Derivation sources sha256: 9c9429b7962fb0ca96eb22ab6e6b51451c07e2bd9ddb660c824f6104f07df04c
+# Derivation sources sha256: 1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "9c9429b7962fb0ca96eb22ab6e6b51451c07e2bd9ddb660c824f6104f07df04c"
+DERIVATION_SHA256 = "1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
