@@ -20,7 +20,7 @@ from heliflight.generated.aircraft import aircraft_jacobian
 from heliflight.layout import CONTROL
 from heliflight.model import AIRCRAFT_STATE
 from heliflight.modes import HOVER_SPEED, Mode, mode, name_modes  # noqa: F401 (re-exported)
-from heliflight.reductions import DEFAULT_REDUCTION, REDUCTIONS
+from heliflight.reductions import DEFAULT_REDUCTION, PERIODIC_MODELS, REDUCTIONS
 from heliflight.variants import MODELS, RIGID_BODY_STATES, jacobians, model_layout
 
 RIGID_BODY = (
@@ -141,7 +141,19 @@ def linearize(aircraft, trim_result, reduction=DEFAULT_REDUCTION) -> Linearizati
     differences (heliflight.variants.jacobians), the full model's exact. ``full_A`` and
     ``full_B`` are the chosen model's, over its states less heading and position.
     docs/validation.md compares both reductions with Padfield's tables. A trim in a steady
-    wind is linearised in that wind (``trim_result.wind_parameters``)."""
+    wind is linearised in that wind (``trim_result.wind_parameters``). A model with individual
+    blades (PERIODIC_MODELS, e.g. "blade_element") needs its own periodic trim
+    (heliflight.trim(..., model=)) and is linearised averaged over a revolution in multiblade
+    coordinates (heliflight.periodic_trim.linearize_periodic)."""
+    if reduction in PERIODIC_MODELS:
+        if getattr(trim_result, "model", None) != reduction:
+            raise ValueError(
+                f"reduction {reduction!r} needs a periodic trim of that model "
+                f"(heliflight.trim(..., model={reduction!r})), got one of {trim_result.model!r}"
+            )
+        from heliflight.periodic_trim import linearize_periodic
+
+        return linearize_periodic(aircraft, trim_result)
     if getattr(trim_result, "wind_parameters", None):
         aircraft = aircraft.with_parameters(**trim_result.wind_parameters)
     if reduction not in REDUCTIONS and reduction not in MODELS:
@@ -167,16 +179,25 @@ def linearize(aircraft, trim_result, reduction=DEFAULT_REDUCTION) -> Linearizati
         a, b = jacobians(aircraft, model, state, demand)
         if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
             raise ArithmeticError(f"non-finite Jacobian at state {layout.as_dict(state)}")
+    attitudes = {n: float(state[layout.index[n]]) for n in ("pitch_attitude", "roll_attitude")}
+    return linearization_from(a, b, layout, attitudes, trim_result.condition, reduction)
+
+
+def linearization_from(a, b, layout, attitudes, condition, reduction) -> Linearization:
+    """The Linearization of a model's A and B over ``layout`` (its names and index, the rigid
+    body first) at a trim with ``attitudes`` (pitch_attitude, roll_attitude [rad]) and
+    ``condition`` (TrimResult.condition): the 8-state model by reduce_quasi_statically, its
+    modes and derivatives."""
     index = layout.index
     slow = [index[n] for n in RIGID_BODY]
-    fast = list(range(RIGID_BODY_STATES, len(layout)))
+    fast = list(range(RIGID_BODY_STATES, len(layout.names)))
     a8, b8 = reduce_quasi_statically(a, b, slow, fast)
     kept = [i for i, n in enumerate(layout.names) if n not in DROPPED]
     output_rows, full_output_rows = _output_rows(a, b, layout, slow, fast, kept)
     eigenvalues, vectors = np.linalg.eig(a8)
     order = np.argsort(-np.abs(eigenvalues))
     modes = [mode(eigenvalues[k], vectors[:, k]) for k in order if eigenvalues[k].imag >= 0]
-    modes = name_modes(modes, trim_result.condition["airspeed"])
+    modes = name_modes(modes, condition["airspeed"])
     derivatives = {
         f"{row}_{column}": float(a8[i, j])
         for i, row in enumerate(ROW_NAMES)
@@ -198,7 +219,7 @@ def linearize(aircraft, trim_result, reduction=DEFAULT_REDUCTION) -> Linearizati
         modes=modes,
         derivatives=derivatives,
         reduction=reduction,
-        trim_attitudes={n: float(state[index[n]]) for n in ("pitch_attitude", "roll_attitude")},
+        trim_attitudes=attitudes,
         output_rows=output_rows,
         full_output_rows=full_output_rows,
     )
