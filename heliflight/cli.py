@@ -109,6 +109,14 @@ def _flight_commands(commands):
             _reduction(cmd)
         if name == "linearize":
             cmd.add_argument(
+                "--model",
+                default=None,
+                help="linearise this model at its own trim instead (--reduction is then "
+                "unused): blade_element, the Level 2 rotor, is trimmed to its periodic "
+                "solution and linearised averaged over a revolution in multiblade coordinates "
+                "(heliflight.periodic_trim), its rotor eliminated quasi-statically",
+            )
+            cmd.add_argument(
                 "--bode",
                 type=Path,
                 default=None,
@@ -212,7 +220,8 @@ def _flight_commands(commands):
                     "--model",
                     default="full",
                     help="the model to trim: full (default) or a variant, e.g. padfield (the "
-                    "model of Padfield's tables; heliflight.variants.MODELS)",
+                    "model of Padfield's tables; heliflight.variants.MODELS), or blade_element "
+                    "(the Level 2 rotor: a periodic trim, with the blade motion's harmonics)",
                 )
         cmd.add_argument(
             "--climb-rate",

@@ -35,27 +35,47 @@ def trim_summary(result) -> dict:
     """The documented JSON keys of a trim."""
     s, c = result.states, result.controls
     deg = np.degrees
-    return {
-        "theta0_deg": float(deg(c["collective_pitch"])),
-        "theta1s_deg": float(deg(c["longitudinal_cyclic"])),
-        "theta1c_deg": float(deg(c["lateral_cyclic"])),
-        "theta0T_deg": float(deg(c["tail_rotor_collective"])),
-        "pitch_deg": float(deg(s["pitch_attitude"])),
-        "roll_deg": float(deg(s["roll_attitude"])),
-        "beta0_deg": float(deg(s["coning"])),
-        "beta1c_deg": float(deg(s["longitudinal_flapping"])),
-        "beta1s_deg": float(deg(s["lateral_flapping"])),
-        "lambda0": s["uniform_inflow"],
-        "power_kw": result.outputs["power_required"] / 1e3,
-        "rotor_speed_rad_s": s["rotor_speed"],
-        "converged": result.converged,
-        "power_state": result.flags.get("power_state", "powered"),
-        "beyond_travel": sorted(result.flags.get("beyond_travel", {})),
-    } | (
-        {"ground_velocity_m_s": [result.ground_velocity[k] for k in ("north", "east", "down")]}
-        if getattr(result, "wind", None) is not None
-        else {}
+    return (
+        {
+            "theta0_deg": float(deg(c["collective_pitch"])),
+            "theta1s_deg": float(deg(c["longitudinal_cyclic"])),
+            "theta1c_deg": float(deg(c["lateral_cyclic"])),
+            "theta0T_deg": float(deg(c["tail_rotor_collective"])),
+            "pitch_deg": float(deg(s["pitch_attitude"])),
+            "roll_deg": float(deg(s["roll_attitude"])),
+            "beta0_deg": float(deg(s["coning"])),
+            "beta1c_deg": float(deg(s["longitudinal_flapping"])),
+            "beta1s_deg": float(deg(s["lateral_flapping"])),
+            "lambda0": s["uniform_inflow"],
+            "power_kw": result.outputs["power_required"] / 1e3,
+            "rotor_speed_rad_s": s["rotor_speed"],
+            "converged": result.converged,
+            "power_state": result.flags.get("power_state", "powered"),
+            "beyond_travel": sorted(result.flags.get("beyond_travel", {})),
+        }
+        | (
+            {"ground_velocity_m_s": [result.ground_velocity[k] for k in ("north", "east", "down")]}
+            if getattr(result, "wind", None) is not None
+            else {}
+        )
+        | (_periodic_summary(result) if getattr(result, "harmonics", None) else {})
     )
+
+
+def _periodic_summary(result) -> dict:
+    """A periodic (Level 2) trim's blade motion (heliflight.periodic_trim): each blade's
+    harmonics and the mean multiblade coordinates [deg], the residual and iterations."""
+    deg = np.degrees
+    return {
+        "model": result.model,
+        "blade_harmonics_deg": {
+            str(k): {h: float(deg(v)) for h, v in c.items()} for k, c in result.harmonics.items()
+        },
+        "multiblade_deg": {k: float(deg(v)) for k, v in result.multiblade.items()},
+        "residual": result.residual_norm,
+        "iterations": result.iterations,
+        "steps_per_revolution": result.steps_per_revolution,
+    }
 
 
 def _condition(args) -> dict:
@@ -117,6 +137,10 @@ def trim_command(args) -> int:
     summary = trim_summary(result)
     if args.json:
         print(json.dumps(summary))
+    elif getattr(result, "harmonics", None):
+        flat = {k: v for k, v in summary.items() if not isinstance(v, dict)}
+        _print_table(f"{aircraft.name} trim at {args.speed:g} kt ({result.model})", flat)
+        print(result.summary_line())
     else:
         _print_table(f"{aircraft.name} trim at {args.speed:g} kt", summary)
     return 0
@@ -126,16 +150,18 @@ def linearize_command(args) -> int:
     aircraft = load_aircraft(args.aircraft)
     if args.bode:
         check_output_file(args.bode, "--bode")
-    # The trim of the model the reduction linearises (the padfield variant's or the full one).
-    trimmed = "padfield" if args.reduction == "padfield" else "full"
+    # The trim of the model the reduction linearises (the padfield variant's or the full one);
+    # --model: that model's own trim and linearisation (blade_element: periodic, averaged).
+    reduction = args.model if args.model is not None else args.reduction
+    trimmed = args.model or ("padfield" if args.reduction == "padfield" else "full")
     result = trim(aircraft, args.speed, verbose=args.verbose, model=trimmed, **_condition(args))
     _notes("linearize", result)
-    model = linearize(aircraft, result, reduction=args.reduction)
+    model = linearize(aircraft, result, reduction=reduction)
     output = model.as_dict() | {"trim": trim_summary(result)}
     if args.bode:
         from heliflight.linear_systems import plot_bode
 
-        title = f"{aircraft.name} at {args.speed:g} kt, {args.reduction} 8-state model"
+        title = f"{aircraft.name} at {args.speed:g} kt, {reduction} 8-state model"
         written = plot_bode(model, args.bode, title)
         print(f"wrote {written}", file=sys.stderr if args.json else sys.stdout)
     if args.json:

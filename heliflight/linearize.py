@@ -20,7 +20,7 @@ from heliflight.generated.aircraft import aircraft_jacobian
 from heliflight.layout import CONTROL
 from heliflight.model import AIRCRAFT_STATE
 from heliflight.modes import HOVER_SPEED, Mode, mode, name_modes  # noqa: F401 (re-exported)
-from heliflight.reductions import DEFAULT_REDUCTION, PERIODIC_MODELS, REDUCTIONS
+from heliflight.reductions import DEFAULT_REDUCTION, REDUCTIONS
 from heliflight.variants import MODELS, RIGID_BODY_STATES, jacobians, model_layout
 
 RIGID_BODY = (
@@ -142,10 +142,12 @@ def linearize(aircraft, trim_result, reduction=DEFAULT_REDUCTION) -> Linearizati
     ``full_B`` are the chosen model's, over its states less heading and position.
     docs/validation.md compares both reductions with Padfield's tables. A trim in a steady
     wind is linearised in that wind (``trim_result.wind_parameters``). A model with individual
-    blades (PERIODIC_MODELS, e.g. "blade_element") needs its own periodic trim
-    (heliflight.trim(..., model=)) and is linearised averaged over a revolution in multiblade
-    coordinates (heliflight.periodic_trim.linearize_periodic)."""
-    if reduction in PERIODIC_MODELS:
+    blades (heliflight.periodic_trim.is_periodic, e.g. "blade_element") needs its own periodic
+    trim (heliflight.trim(..., model=)) and is linearised averaged over a revolution in
+    multiblade coordinates (heliflight.periodic_trim.linearize_periodic)."""
+    from heliflight.periodic_trim import is_periodic
+
+    if is_periodic(reduction):
         if getattr(trim_result, "model", None) != reduction:
             raise ValueError(
                 f"reduction {reduction!r} needs a periodic trim of that model "

@@ -52,6 +52,16 @@ PERIODIC_TOLERANCE = 1e-9  # on the scaled mean derivatives (Level 1's is 1e-10,
 WARM_REVOLUTIONS = 5
 
 
+def is_periodic(model) -> bool:
+    """Whether ``model`` (a name of heliflight.variants.MODELS, or a PeriodicModel) has
+    individual blades: a rotor_azimuth state."""
+    if isinstance(model, PeriodicModel):
+        return True
+    from heliflight.variants import MODELS, model_layout
+
+    return model in MODELS and "rotor_azimuth" in model_layout(model).index
+
+
 @dataclass(frozen=True)
 class PeriodicModel:
     """A model with individual blades: its state names and ``bind(aircraft) -> rhs(x, u)``."""
@@ -158,11 +168,11 @@ def trim_periodic(
     from heliflight.limits import check_trim
     from heliflight.trim import trim
 
+    periodic = periodic_model(model)  # a bad model name fails before the Level 1 trim
     level1 = trim(aircraft, speed_kt, climb_rate, turn_rate_deg_s, sideslip_deg, altitude,
                   allow_beyond_travel=True, wind=wind)  # fmt: skip
     if level1.wind_parameters:
         aircraft = aircraft.with_parameters(**level1.wind_parameters)
-    periodic = periodic_model(model)
     names, rhs = periodic.names, periodic.bind(aircraft)
     rotor = RotorStates.from_names(names)
     index = {n: i for i, n in enumerate(names)}

@@ -10,9 +10,6 @@ REDUCTIONS = {
     "quasi-statically from the exact Jacobian of the full model",
 }
 DEFAULT_REDUCTION = "padfield"
-# Models with individual blades: trimmed to a periodic solution and linearised averaged over a
-# revolution in multiblade coordinates (heliflight.periodic_trim), not by heliflight.equilibrium.
-PERIODIC_MODELS = ("blade_element",)
 
 # What heliflight.study.sweep can compute at each point (its ``outputs``).
 STUDY_OUTPUTS = ("trim", "derivatives", "modes")

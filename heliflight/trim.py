@@ -294,13 +294,11 @@ def trim(
     Jacobian); both converge to the same root within the tolerance. ``wind`` (a steady
     heliflight.wind.Wind) makes the speed, climb rate and sideslip relative to the air, the
     heading north; the result reports its ground velocity. A model with individual blades
-    (heliflight.reductions.PERIODIC_MODELS, e.g. "blade_element") is trimmed to its periodic
+    (heliflight.periodic_trim.is_periodic, e.g. "blade_element") is trimmed to its periodic
     solution from the full model's trim (heliflight.periodic_trim.trim_periodic)."""
-    from heliflight.reductions import PERIODIC_MODELS
+    from heliflight.periodic_trim import is_periodic, trim_periodic
 
-    if model in PERIODIC_MODELS:
-        from heliflight.periodic_trim import trim_periodic
-
+    if is_periodic(model):
         return trim_periodic(
             aircraft, speed_kt, climb_rate, turn_rate_deg_s, sideslip_deg, altitude, model=model,
             initial=initial, verbose=verbose, allow_beyond_travel=allow_beyond_travel, wind=wind,

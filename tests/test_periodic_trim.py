@@ -84,3 +84,14 @@ def test_not_converged_is_one_line(bo105):
     with pytest.raises(TrimError, match=r"did not converge after \d+ iterations: largest") as err:
         trim_periodic(bo105, 80.0, model=level1_in_blades(4), steps=18, max_iterations=0)
     assert "\n" not in str(err.value)
+
+
+def test_trim_routes_a_periodic_model(bo105, trims):
+    """heliflight.trim(..., model=) with a model that has individual blades is the periodic
+    trim; a Level 1 variant is not (is_periodic)."""
+    from heliflight.periodic_trim import is_periodic
+    from heliflight.trim import trim
+
+    result = trim(bo105, 80.0, model=level1_in_blades(4))
+    np.testing.assert_array_equal(result.demand, trims[80.0].demand)
+    assert not is_periodic("padfield") and not is_periodic("no_such_model")
