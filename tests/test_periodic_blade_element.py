@@ -1,0 +1,102 @@
+"""The Bo105 with the Level 2 blade-element rotor (model "blade_element", issue 14): periodic
+trims at hover, 40 and 80 kt, their blade motion, their start for a simulation, the averaged
+linearisation against Level 1's, and the command line. The checks are independent of the
+trim's own equations: every blade of a symmetric rotor must make the same motion shifted by
+2 pi / N_b (blade_harmonics of each blade), the mean multiblade coordinates must equal those
+harmonics, a free run of the model from the trim must stay periodic, and Level 1's trim and
+derivatives (a different model) bound the differences."""
+
+import json
+
+import numpy as np
+import pytest
+
+from heliflight.aircraft import load_aircraft
+from heliflight.cli import main
+from heliflight.linearize import RIGID_BODY, linearize, reduce_quasi_statically
+from heliflight.periodic import revolution
+from heliflight.periodic_trim import is_periodic, periodic_model
+from heliflight.trim import trim
+from heliflight.variants import jacobians
+
+pytestmark = pytest.mark.skipif(
+    not is_periodic("blade_element"), reason="the blade_element model is not emitted here"
+)
+SPEEDS = (0.0, 40.0, 80.0)
+
+
+@pytest.fixture(scope="module")
+def bo105():
+    return load_aircraft("bo105")
+
+
+@pytest.fixture(scope="module")
+def trims(bo105):
+    return {speed: trim(bo105, speed, model="blade_element") for speed in SPEEDS}
+
+
+@pytest.mark.parametrize("speed", SPEEDS)
+def test_trims_and_every_blade_makes_the_same_motion(trims, speed):
+    result = trims[speed]
+    assert result.converged and result.residual_norm < 1e-9
+    first = result.harmonics[1]
+    for blade, coefficients in result.harmonics.items():
+        for key, value in coefficients.items():  # RK4 error only
+            assert value == pytest.approx(first[key], abs=1e-7), (blade, key)
+    for name, key in (("coning", "0"), ("longitudinal_flapping", "1c"), ("lateral_flapping", "1s")):
+        assert result.multiblade[name] == pytest.approx(first[key], abs=1e-7)
+    # The Level 2 trim is near Level 1's (a different rotor model: exact inflow angles,
+    # blade-element loads): within 1 deg here; the Level 1 limit is the 0.1 deg check.
+    level1 = result.level1
+    np.testing.assert_allclose(result.demand, level1.demand, atol=np.radians(1.0))
+    for name in ("roll_attitude", "pitch_attitude"):
+        assert result.states[name] == pytest.approx(level1.states[name], abs=np.radians(1.0))
+
+
+def test_the_trim_state_is_on_the_periodic_orbit(bo105, trims):
+    """One more revolution of the whole model, body included (RK4 by heliflight.periodic,
+    nothing frozen), from the trim's model_state returns to it: the body's velocities and
+    rates change by no more than the N_b/rev ripple's mean (zero) over a revolution allows."""
+    result = trims[80.0]
+    periodic = periodic_model("blade_element")
+    rhs = periodic.bind(bo105)
+    n = len(periodic.names)
+    azimuth = periodic.names.index("rotor_azimuth")
+    everything = [i for i in range(n) if i != azimuth]
+    orbit = revolution(rhs, result.model_state, result.demand, everything, azimuth, steps=72)
+    end, start = orbit.states[-1], result.model_state
+    body = slice(0, 6)
+    assert np.max(np.abs(end[body] - start[body])) < 1e-3  # m/s, rad/s after 0.14 s
+    blades = [periodic.names.index(f"blade_flap_{k}") for k in range(1, 5)]
+    assert np.max(np.abs(end[blades] - start[blades])) < 1e-4  # rad
+
+
+@pytest.mark.parametrize("speed", [0.0, 80.0])
+def test_averaged_linearization_near_level1(bo105, trims, speed):
+    """The averaged 8-state model's eigenvalues near Level 1's (its 'full' reduction): the
+    rigid-body modes within 0.15 rad/s (what the two rotor models' differences give, e.g.
+    Level 2's thrust change with yaw rate, which Level 1 leaves out)."""
+    lin = linearize(bo105, trims[speed], reduction="blade_element")
+    level1 = trims[speed].level1
+    a, b = jacobians(bo105, "full", level1.state, level1.demand)  # central differences
+    index = {n: i for i, n in enumerate(level1.states)}
+    a8, _ = reduce_quasi_statically(a, b, [index[n] for n in RIGID_BODY], list(range(12, len(a))))
+    assert lin.A.shape == (8, 8) and lin.B.shape == (8, 4) and lin.reduction == "blade_element"
+    ours = np.sort_complex(lin.eigenvalues)
+    theirs = np.sort_complex(np.linalg.eigvals(a8))
+    assert np.max(np.abs(ours - theirs)) < 0.15
+    assert "differential_coning" in lin.full_states
+    with pytest.raises(ValueError, match="needs a periodic trim"):
+        linearize(bo105, trims[speed].level1, reduction="blade_element")
+
+
+def test_command_lines(capsys):
+    assert main(["trim", "bo105", "--speed", "80", "--model", "blade_element", "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["model"] == "blade_element" and summary["converged"]
+    assert set(summary["blade_harmonics_deg"]) == {"1", "2", "3", "4"}
+    assert main(["trim", "bo105", "--speed", "80", "--model", "blade_element"]) == 0
+    assert "periodic trim converged" in capsys.readouterr().out
+    assert main(["linearize", "bo105", "--speed", "80", "--model", "blade_element", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["reduction"] == "blade_element" and np.array(result["A"]).shape == (8, 8)
