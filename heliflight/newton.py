@@ -6,10 +6,11 @@ import numpy as np
 DIFFERENCE_STEP = 1e-7  # relative, as heliflight.trim's
 
 
-def newton(residual, z, tolerance, max_iterations=60):
+def newton(residual, z, tolerance, max_iterations=60, on_step=None):
     """(z, residual at z, largest |residual|) after Newton steps on ``residual(z)`` (a vector of
     scaled equations; least squares if not square) until the largest |residual| is below
-    ``tolerance``, a step cannot reduce it, or ``max_iterations``; the caller checks the norm."""
+    ``tolerance``, a step cannot reduce it, or ``max_iterations``; the caller checks the norm.
+    ``on_step(z, norm)``, if given, is called after each accepted step."""
     z = np.asarray(z, dtype=float).copy()
     r = residual(z)
     norm = np.max(np.abs(r))
@@ -33,4 +34,6 @@ def newton(residual, z, tolerance, max_iterations=60):
         else:
             break
         z, r, norm = trial, r_trial, np.max(np.abs(r_trial))
+        if on_step is not None:
+            on_step(z, norm)
     return z, r, norm

@@ -178,10 +178,9 @@ def periodic_solve(
     for _ in range(warm_revolutions):  # warm start: let the rotor settle at p0
         s = revolution(rhs, x, u, integrated, azimuth, steps).states[-1, integrated]
         x[integrated] = s
-    calls = [0]
+    steps_taken = []
 
     def residual(z):
-        calls[0] += 1
         x, u = assemble(z)
         try:
             orbit = revolution(rhs, x, u, integrated, azimuth, steps)
@@ -189,10 +188,11 @@ def periodic_solve(
             return np.full(len(equations), np.nan)
         return orbit.mean_derivative[equations] / scales
 
-    z, r, norm = newton(residual, np.concatenate([p0, s]), tolerance, max_iterations)
+    z, r, norm = newton(residual, np.concatenate([p0, s]), tolerance, max_iterations,
+                        on_step=lambda z, norm: steps_taken.append(norm))  # fmt: skip
     x, u = assemble(z)
     orbit = revolution(rhs, x, u, integrated, azimuth, steps)
-    iterations = calls[0] // (len(z) + 1)  # each Newton step: a Jacobian (len z) and a residual
+    iterations = len(steps_taken)
     converged = bool(np.isfinite(norm) and norm < tolerance)
     return PeriodicSolution(z, x, u, orbit, r, float(norm), converged, iterations)
 

@@ -95,3 +95,20 @@ def test_trim_routes_a_periodic_model(bo105, trims):
     result = trim(bo105, 80.0, model=level1_in_blades(4))
     np.testing.assert_array_equal(result.demand, trims[80.0].demand)
     assert not is_periodic("padfield") and not is_periodic("no_such_model")
+
+
+def test_periodic_trim_in_a_turn_and_a_wind(bo105):
+    """The condition reaches the periodic trim as Level 1's: a climbing turn, and a steady
+    wind (the speed relative to the air), each equal to Level 1's trim of it."""
+    from heliflight.wind import Wind, parse_steady
+
+    model = level1_in_blades(4)
+    for condition in (
+        dict(climb_rate=2.0, turn_rate_deg_s=3.0),
+        dict(wind=Wind(steady=parse_steady("20/45"))),
+    ):
+        result = trim_periodic(bo105, 60.0, model=model, **condition)
+        np.testing.assert_allclose(result.demand, result.level1.demand, atol=np.radians(1e-5))
+        assert result.states["roll_attitude"] == pytest.approx(
+            result.level1.states["roll_attitude"], abs=np.radians(1e-5)
+        )
