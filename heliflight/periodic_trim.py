@@ -169,8 +169,9 @@ def trim_periodic(
     from heliflight.trim import trim
 
     periodic = periodic_model(model)  # a bad model name fails before the Level 1 trim
+    start = getattr(initial, "level1", None) or initial  # continuation of the Level 1 trim
     level1 = trim(aircraft, speed_kt, climb_rate, turn_rate_deg_s, sideslip_deg, altitude,
-                  allow_beyond_travel=True, wind=wind)  # fmt: skip
+                  initial=start, allow_beyond_travel=True, wind=wind)  # fmt: skip
     if level1.wind_parameters:
         aircraft = aircraft.with_parameters(**level1.wind_parameters)
     names, rhs = periodic.names, periodic.bind(aircraft)

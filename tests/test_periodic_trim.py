@@ -112,3 +112,13 @@ def test_periodic_trim_in_a_turn_and_a_wind(bo105):
         assert result.states["roll_attitude"] == pytest.approx(
             result.level1.states["roll_attitude"], abs=np.radians(1e-5)
         )
+
+
+def test_sweep_continues_the_periodic_trim(bo105, trims):
+    """heliflight.trim.trim_sweep with a periodic model: each point starts from the previous
+    periodic trim (and its Level 1 trim) and reaches the same solution as a fresh trim."""
+    from heliflight.trim import trim_sweep
+
+    model = level1_in_blades(4)
+    points = trim_sweep(bo105, [40.0, 80.0], model=model, branches=False)
+    np.testing.assert_allclose(points[-1].demand, trims[80.0].demand, atol=1e-9)
