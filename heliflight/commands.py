@@ -182,6 +182,7 @@ def simulate_command(args) -> int:
     from heliflight.inputs import parse
     from heliflight.results_io import save
     from heliflight.simulate import check_steps, integrated, simulate
+    from heliflight.variants import PERIODIC
 
     try:
         check_steps(args.duration, args.dt)
@@ -201,7 +202,9 @@ def simulate_command(args) -> int:
         check_output_file(args.plot, "--plot")
     condition = _condition(args)
     field = _wind(args, condition["wind"])
-    start = trim(aircraft, args.speed, **condition)
+    # A model with individual blades starts from its periodic trim (on the orbit at psi_R = 0).
+    periodic = args.model if args.model in PERIODIC else "full"
+    start = trim(aircraft, args.speed, model=periodic, **condition)
     _notes("simulate", start)
     run = simulate(
         aircraft,

@@ -54,12 +54,12 @@ WARM_REVOLUTIONS = 5
 
 def is_periodic(model) -> bool:
     """Whether ``model`` (a name of heliflight.variants.MODELS, or a PeriodicModel) has
-    individual blades: a rotor_azimuth state."""
+    individual blades (a rotor_azimuth state: heliflight.variants.PERIODIC)."""
     if isinstance(model, PeriodicModel):
         return True
-    from heliflight.variants import MODELS, model_layout
+    from heliflight.variants import PERIODIC
 
-    return model in MODELS and "rotor_azimuth" in model_layout(model).index
+    return model in PERIODIC
 
 
 @dataclass(frozen=True)
@@ -81,6 +81,10 @@ def periodic_model(model) -> PeriodicModel:
     layout, emitted = model_layout(model), model_rhs(model)
 
     def bind(aircraft):
+        from heliflight import blade_element
+
+        if model == blade_element.MODEL:
+            blade_element.check_blades(aircraft)  # emitted for a fixed blade count
         params, n = aircraft.params, len(layout)
 
         def rhs(x, u):

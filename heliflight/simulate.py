@@ -233,6 +233,8 @@ def initial_state(aircraft, model, trim_result, tolerance=1e-10, iterations=20) 
     model's own entries (the lag) found by Newton's method (finite-difference Jacobian) so that
     their derivatives vanish with everything else held."""
     layout = model_layout(model)
+    if model in PERIODIC and getattr(trim_result, "model", None) == model:
+        return trim_result.model_state.copy()  # its periodic trim: on the orbit at psi_R = 0
     if model in PERIODIC:  # individual blades: on the trim's multiblade flapping
         from heliflight.blade_element import start_state
 

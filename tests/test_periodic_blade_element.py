@@ -84,8 +84,11 @@ def test_averaged_linearization_near_level1(bo105, trims, speed):
     index = {n: i for i, n in enumerate(level1.states)}
     a8, _ = reduce_quasi_statically(a, b, [index[n] for n in RIGID_BODY], list(range(12, len(a))))
     assert lin.A.shape == (8, 8) and lin.B.shape == (8, 4) and lin.reduction == "blade_element"
-    ours = np.sort_complex(lin.eigenvalues)
-    theirs = np.sort_complex(np.linalg.eigvals(a8))
+    from scipy.optimize import linear_sum_assignment
+
+    theirs = np.linalg.eigvals(a8)
+    rows, columns = linear_sum_assignment(np.abs(lin.eigenvalues[:, None] - theirs[None, :]))
+    ours, theirs = lin.eigenvalues[rows], theirs[columns]  # each paired with its nearest
     assert np.all(np.abs(ours - theirs) < 0.1 * np.abs(theirs) + 0.05)
     assert "differential_coning" in lin.full_states
     with pytest.raises(ValueError, match="needs a periodic trim"):
@@ -102,3 +105,19 @@ def test_command_lines(capsys):
     assert main(["linearize", "bo105", "--speed", "80", "--model", "blade_element", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     assert result["reduction"] == "blade_element" and np.array(result["A"]).shape == (8, 8)
+
+
+def test_a_run_from_the_periodic_trim_stays_trimmed(bo105, trims):
+    """heliflight.simulate from the periodic trim (its model_state) holds the trim far better
+    than from the Level 1 trim mapped to blades (heliflight.blade_element.start_state): after
+    1 s without inputs the body velocities and rates drift less, the start is on the orbit."""
+    from heliflight.simulate import simulate
+
+    result = trims[80.0]
+    drift = {}
+    for name, start in (("periodic", result), ("level1", result.level1)):
+        run = simulate(bo105, start, [], 1.0, 0.002, False, model="blade_element")
+        drift[name] = np.max(np.abs(run.states[-1, :6] - run.states[0, :6]))
+        if name == "periodic":
+            np.testing.assert_array_equal(run.states[0], result.model_state)
+    assert drift["periodic"] < drift["level1"] / 3
