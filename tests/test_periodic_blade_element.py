@@ -121,3 +121,21 @@ def test_a_run_from_the_periodic_trim_stays_trimmed(bo105, trims):
         if name == "periodic":
             np.testing.assert_array_equal(run.states[0], result.model_state)
     assert drift["periodic"] < drift["level1"] / 3
+
+
+# Issue 14's check: in the Level 1 limit (small-angle sections, linear lift, constant profile
+# drag) the Level 2 trim agrees with Level 1's within 0.1 deg. It needs the limit as an aircraft
+# model (an emitted variant with a rotor_azimuth state, e.g. this name); until the blade-element
+# rotor emits one, this test is skipped.
+LEVEL1_LIMIT = "blade_element_small_angle"
+
+
+@pytest.mark.skipif(not is_periodic(LEVEL1_LIMIT), reason=f"no {LEVEL1_LIMIT!r} model emitted")
+@pytest.mark.parametrize("speed", SPEEDS)
+def test_level1_limit_trims_within_a_tenth_of_a_degree(bo105, speed):
+    result = trim(bo105, speed, model=LEVEL1_LIMIT)
+    level1 = result.level1
+    tolerance = np.radians(0.1)
+    np.testing.assert_allclose(result.demand, level1.demand, rtol=0, atol=tolerance)
+    for name in ("roll_attitude", "pitch_attitude"):
+        assert result.states[name] == pytest.approx(level1.states[name], abs=tolerance)
