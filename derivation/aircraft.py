@@ -16,8 +16,9 @@ derived on import: aircraft(), variant(), functions() and VARIANTS derive once, 
 Main-rotor coupling:
 - The hub velocity and rates in hub axes come from the body state (derivation.blade_kinematics);
   the rotor expressions are used as derived, with the multiblade rates beta' = beta_dot / Omega.
-- The flap equations need the hub's angular acceleration: the centre-spring hub moments depend on
-  the flap angles, not their accelerations, so the body accelerations are computed first from the
+- The flap equations need the hub's angular acceleration: the hub moments (springs and, with a
+  hinge offset, the hinge shear, derivation.rotor) depend on the states only, not on the flap or
+  hub accelerations, so the body accelerations are computed first from the
   states and then fed into the flap equations (no algebraic loop). d/dt = Omega d/dpsi, and
   beta_ddot = Omega^2 beta'' (the Omega_dot beta' term is of second order, as in derivation.rotor).
 - The airframe receives the main-rotor force and the spring hub moments, and the drivetrain's

@@ -3,12 +3,13 @@ dynamic inflow of Pitt and Peters (Padfield's formulation) in hub axes; its quas
 is the first-harmonic (static) inflow of the quasi-steady rotor.
 
 Derivation (on top of derivation.rotor; nothing of the rotor is retyped):
-1. Aerodynamic hub moments of the lift: the element at r_b x_b carries the lift l z_b; its moment
-   about the hub centre is r_b l (x_b x z_b), the cross product taken in the right-handed hub
-   axes (so it is the physical moment for both senses of rotation). With rotor.lift (first order)
-   integrated over the span and averaged over azimuth, over rho (Omega R)^2 pi R^3: C_L_aero about
-   hub x (positive starboard side down), C_M_aero about hub y (positive nose up), the axes of
-   rotor.hub_moment.
+1. Aerodynamic hub moments of the lift: the element at e e_r + r_b x_b carries the lift l z_b;
+   its moment about the hub centre is l (e e_r x z_b + r_b x_b x z_b) = (e cos beta + r_b) l
+   (x_b x z_b), to first order (e + r_b) l (x_b x z_b), the cross product taken in the
+   right-handed hub axes (so it is the physical moment for both senses of rotation). With
+   rotor.lift (first order) integrated over the blade from its hinge and averaged over azimuth,
+   over rho (Omega R)^2 pi R^3: C_L_aero about hub x (positive starboard side down), C_M_aero
+   about hub y (positive nose up), the axes of rotor.hub_moment.
 2. The Pitt-Peters model, as published (Pitt & Peters 1981; Peters & HaQuang 1988; Padfield
    Sec. 3.2.1), for an anticlockwise rotor in wind axes (azimuth from downwind):
    M lambda' + V Ltilde^-1 lambda = (C_T, C_L, C_M), lambda = (lambda_0, lambda_1s, lambda_1c),
@@ -61,9 +62,9 @@ assert _lift_moment_axis == bk.e_r.cross(bk.e_n), "x_b x z_b = e_r x e_n at any 
 for _s in (1, -1):  # the axis of positive flap, -s_Omega e_t, as for rotor.hub_moment
     assert (_lift_moment_axis + s_Omega * bk.e_t).subs(s_Omega, _s) == sp.zeros(3, 1)
 _axis = [rotor._trig_to_symbols(a) for a in _lift_moment_axis]
-_moment_density = [rotor.truncate(rotor.r_bar * rotor.lift * a, 1) for a in _axis[:2]]
+_moment_density = [rotor.truncate(rotor.x_bar * rotor.lift * a, 1) for a in _axis[:2]]
 C_L_aero, C_M_aero = (
-    rotor.at_unit_order(rotor.a_0 * rotor.s / 2 * rotor.disc_integral(m)) for m in _moment_density
+    rotor.at_unit_order(rotor.a_0 * rotor.s / 2 * rotor.blade_integral(m)) for m in _moment_density
 )
 
 # --- Step 2: Pitt-Peters in wind axes, anticlockwise rotor, as published.

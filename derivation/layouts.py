@@ -242,6 +242,12 @@ PARAMETER = (
     Var(
         "delta_3T", "tail_rotor_delta_3", "rad", "pitch-flap coupling angle, -tan(delta_3) per flap"
     ),
+    Var(
+        "Gamma_T",
+        "tail_rotor_cant",
+        "rad",
+        "tail-rotor shaft cant about body x: positive tilts the thrust from +y_body up",
+    ),
     # Padfield Sec. 3.2.4: drivetrain, engine and governor.
     Var("I_R", "drivetrain_inertia", "kg*m^2", "rotors, transmission and engine about the shaft"),
     Var("tau_e", "engine_time_constant", "s", "lag of engine torque behind its demand"),

@@ -7,7 +7,10 @@ Geometry and conventions:
   gives thrust along +y_body (to starboard) whatever the main rotor's sense of rotation: the
   convention of Padfield's tables, where Y_th0T > 0 and N_th0T < 0 for all three aircraft, the
   clockwise Puma included (so the Puma trims with theta_0T < 0). Tail-rotor hub axes:
-  x_T = x_body, z_T = -y_body (thrust along -z_T, "up the shaft"), y_T = z_body. No cant.
+  x_T = x_body, z_T = -y_body (thrust along -z_T, "up the shaft"), y_T = z_body, when the shaft
+  is not canted. A cant Gamma_T (UH-60A: 20 deg) turns those axes about body x so that the thrust
+  direction -z_T = (0, cos Gamma_T, -sin Gamma_T) leans from +y_body up by Gamma_T: the thrust
+  also lifts. The hub velocity seen by the tail rotor and its loads follow from the rotated axes.
 - Inputs to the rotor expressions: the hub velocity relative to the air (the wind at the tail
   rotor, derivation.wind) in those axes over Omega_T R_T, with
   Omega_T = g_T Omega; the hub rates and accelerations over Omega_T are neglected (they are of
@@ -33,7 +36,7 @@ Geometry and conventions:
 
 import sympy as sp
 
-from derivation import rotor, wind
+from derivation import axes, rotor, wind
 from derivation.layouts import INFLOW_STATE, PARAMETER, STATE, sym
 
 _P = {v.symbol: v.sym for v in PARAMETER}
@@ -41,15 +44,16 @@ R_T, g_T, N_bT, c_T, a_0T = (_P[n] for n in ("R_T", "g_T", "N_bT", "c_T", "a_0T"
 delta_0T, delta_2T, l_T, h_T, k_fin = (
     _P[n] for n in ("delta_0T", "delta_2T", "l_T", "h_T", "k_fin")
 )
-I_betaT, delta_3T = _P["I_betaT"], _P["delta_3T"]
+I_betaT, delta_3T, Gamma_T = _P["I_betaT"], _P["delta_3T"], _P["Gamma_T"]
 u, v, w, p, q, r = (sym(STATE, n) for n in ("u", "v", "w", "p", "q", "r"))
 lambda_0T = sym(INFLOW_STATE, "lambda_0T")
 Omega, rho = rotor.Omega, rotor.rho
 theta_0T = sp.Symbol("theta_0T", real=True)  # the actuator state (layouts.ACTUATOR_STATE)
 
 hub_position_body = sp.Matrix([-l_T, 0, -h_T])
-thrust_direction_body = sp.Matrix([0, 1, 0])
-tail_R_body = sp.Matrix([[1, 0, 0], [0, 0, 1], [0, -1, 0]])  # rows: x_T, y_T, z_T
+# Rows x_T, y_T, z_T: the uncanted axes turned about body x by the cant.
+tail_R_body = sp.Matrix([[1, 0, 0], [0, 0, 1], [0, -1, 0]]) * axes.frame_rotation(0, -Gamma_T)
+thrust_direction_body = -tail_R_body.row(2).T  # along -z_T
 Omega_T = g_T * Omega
 # Relative to the air at the tail-rotor hub (derivation.wind).
 _hub_velocity = tail_R_body * (
@@ -80,6 +84,8 @@ _as_tail = {
     rotor.s: N_bT * c_T / (sp.pi * R_T),
     rotor.gamma: rho * c_T * a_0T * R_T**4 / I_betaT,
     rotor.lambda_beta_sq: 1,
+    rotor.e_bar: 0,  # hinged at the centre
+    rotor.e_beta: 0,
     rotor.delta: delta_T,
     **dict(zip(rotor.FLAP_STATES, FLAP_STATES, strict=True)),
     **dict(pitch),

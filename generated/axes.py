@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module axes)
-# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
+# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
+DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -165,7 +165,7 @@ def rigid_body_derivatives(state, loads, params, out):
             [3] L [N*m]: external moment about body x through the cg
             [4] M [N*m]: external moment about body y through the cg
             [5] N [N*m]: external moment about body z through the cg
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blade_kinematics)
-# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
+# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
+DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -239,7 +239,7 @@ def hub_motion(state, params, out):
             [3] p [rad/s]: body angular velocity about x
             [4] q [rad/s]: body angular velocity about y
             [5] r [rad/s]: body angular velocity about z
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [19] h_R [m]: height of the hub above the cg, along body -z
             [20] x_cg [m]: distance of the cg forward of the hub, along body x
             [21] gamma_s [rad]: forward tilt of the shaft from body -z
@@ -285,7 +285,7 @@ def blade_element_position_earth(state, psi, beta, r_b, params, out):
         psi [rad]: blade azimuth, zero over the tail, increasing with rotation
         beta [rad]: blade flap angle about the hinge, positive up
         r_b [m]: distance of the blade element from the flap hinge
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
             [19] h_R [m]: height of the hub above the cg, along body -z
             [20] x_cg [m]: distance of the cg forward of the hub, along body x
@@ -350,7 +350,7 @@ def blade_element_velocity(state, psi, Omega, beta, beta_dot, r_b, params, out):
         beta [rad]: blade flap angle about the hinge, positive up
         beta_dot [rad/s]: blade flap rate
         r_b [m]: distance of the blade element from the flap hinge
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
             [19] h_R [m]: height of the hub above the cg, along body -z
             [20] x_cg [m]: distance of the cg forward of the hub, along body x
@@ -430,7 +430,7 @@ def blade_element_acceleration(state, state_dot, psi, Omega, Omega_dot, beta, be
         beta_dot [rad/s]: blade flap rate
         beta_ddot [rad/s^2]: blade flap acceleration
         r_b [m]: distance of the blade element from the flap hinge
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
             [19] h_R [m]: height of the hub above the cg, along body -z
             [20] x_cg [m]: distance of the cg forward of the hub, along body x

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blades)
-# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
+# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,14 +13,14 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
+DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
 # kernels each calls).
 OPERATION_COUNTS = {
-    'blade_flap_acceleration': 206,
-    'differential_coning_equation': 11,
+    'blade_flap_acceleration': 209,
+    'differential_coning_equation': 14,
 }
 
 
@@ -50,17 +50,19 @@ def blade_flap_acceleration(psi, beta, beta_p, rotor_in, params, out):
             [13] theta_1c [rad]: cos(psi) cyclic blade pitch
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
+            [16] M_beta [kg*m]: first mass moment of a blade about the hinge
             [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
             [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
         out: (1,) float64, written: (beta'',)
 
-    Operations after cse: 206
+    Operations after cse: 209
     """
     mu_x = rotor_in[0]  # forward_velocity_ratio [1]
     mu_y = rotor_in[1]  # lateral_velocity_ratio [1]
@@ -82,7 +84,9 @@ def blade_flap_acceleration(psi, beta, beta_p, rotor_in, params, out):
     a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
+    M_beta = params[16]  # blade_mass_moment [kg*m]
     K_beta = params[17]  # hub_stiffness [N*m/rad]
+    e = params[18]  # hinge_offset [m]
     s_Omega = params[22]  # rotation_sense [1]
     tmp0 = math.cos(psi)
     tmp1 = math.sin(psi)
@@ -138,7 +142,7 @@ def blade_flap_acceleration(psi, beta, beta_p, rotor_in, params, out):
     tmp51 = (1.0/2.0)*tmp16
     tmp52 = theta_1s*tmp51
     tmp53 = tmp0*tmp49
-    out[0] = -K_beta*tmp6/(Omega*Omega) - beta - beta_p*tmp10 - beta_p*tmp33 - beta_p*tmp43*tmp9 - lambda_0*tmp27 - lambda_0*tmp44 - lambda_0*tmp9 - lambda_1c*tmp0*tmp33 - lambda_1c*tmp14 - lambda_1c*tmp46 - lambda_1s*tmp15 - lambda_1s*tmp49*tmp50 + mu_x*tmp11*tmp26 + mu_y*p_bar_h*tmp1*tmp50 + mu_z*tmp27 + mu_z*tmp44 + mu_z*tmp9 + p_bar_h*tmp10*tmp3 + p_bar_h_p*tmp3 + q_bar_h*tmp14 + q_bar_h*tmp46 + q_bar_h_p*tmp0 + theta_0*tmp10 + theta_0*tmp34 + theta_0*tmp37 + theta_0*tmp43*tmp47 + theta_0*tmp51*tmp53 + theta_1c*tmp0*tmp34 + theta_1c*tmp14 + theta_1c*tmp25*tmp49*tmp51 + theta_1c*tmp28*tmp36 + theta_1c*tmp45*tmp47 + theta_1s*tmp15 + theta_1s*tmp47*tmp53 + tmp0*tmp12*tmp2 + tmp0*tmp29 + 2.0*tmp0*tmp4 + (1.0/3.0)*tmp11*tmp30*tmp49 + (1.0/4.0)*tmp11*tmp43 + (1.0/10.0)*tmp11 + tmp13*tmp25 - tmp13 - tmp18*tmp25 + tmp18 - tmp19*tmp41 - 2.0*tmp2 - tmp22*tmp25 + tmp22 + tmp23*tmp25*tmp35 - tmp24*tmp25 + tmp24 - tmp25*tmp39 - tmp25*tmp40 - tmp28*tmp29 - tmp28*tmp42*tmp52 - tmp30*tmp32 + tmp32*tmp49 + tmp35*tmp41 + tmp37*tmp38 + tmp39 + tmp40 + (1.0/4.0)*tmp42*tmp48 + tmp43*tmp52 - 1.0/2.0*tmp45*tmp48
+    out[0] = -K_beta*tmp6/(Omega*Omega) - M_beta*e*tmp6 - beta - beta_p*tmp10 - beta_p*tmp33 - beta_p*tmp43*tmp9 - lambda_0*tmp27 - lambda_0*tmp44 - lambda_0*tmp9 - lambda_1c*tmp0*tmp33 - lambda_1c*tmp14 - lambda_1c*tmp46 - lambda_1s*tmp15 - lambda_1s*tmp49*tmp50 + mu_x*tmp11*tmp26 + mu_y*p_bar_h*tmp1*tmp50 + mu_z*tmp27 + mu_z*tmp44 + mu_z*tmp9 + p_bar_h*tmp10*tmp3 + p_bar_h_p*tmp3 + q_bar_h*tmp14 + q_bar_h*tmp46 + q_bar_h_p*tmp0 + theta_0*tmp10 + theta_0*tmp34 + theta_0*tmp37 + theta_0*tmp43*tmp47 + theta_0*tmp51*tmp53 + theta_1c*tmp0*tmp34 + theta_1c*tmp14 + theta_1c*tmp25*tmp49*tmp51 + theta_1c*tmp28*tmp36 + theta_1c*tmp45*tmp47 + theta_1s*tmp15 + theta_1s*tmp47*tmp53 + tmp0*tmp12*tmp2 + tmp0*tmp29 + 2.0*tmp0*tmp4 + (1.0/3.0)*tmp11*tmp30*tmp49 + (1.0/4.0)*tmp11*tmp43 + (1.0/10.0)*tmp11 + tmp13*tmp25 - tmp13 - tmp18*tmp25 + tmp18 - tmp19*tmp41 - 2.0*tmp2 - tmp22*tmp25 + tmp22 + tmp23*tmp25*tmp35 - tmp24*tmp25 + tmp24 - tmp25*tmp39 - tmp25*tmp40 - tmp28*tmp29 - tmp28*tmp42*tmp52 - tmp30*tmp32 + tmp32*tmp49 + tmp35*tmp41 + tmp37*tmp38 + tmp39 + tmp40 + (1.0/4.0)*tmp42*tmp48 + tmp43*tmp52 - 1.0/2.0*tmp45*tmp48
 
 
 @njit(cache=True, fastmath=True)
@@ -151,15 +155,17 @@ def differential_coning_equation(rotor_in, params, out):
         rotor_in: (31,) float64; rotor inputs in hub axes. Elements read:
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
+            [16] M_beta [kg*m]: first mass moment of a blade about the hinge
             [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
         out: (3,) float64, written: (C_d, K_d, f_d)
 
-    Operations after cse: 11
+    Operations after cse: 14
     """
     Omega = rotor_in[20]  # rotor_speed [rad/s]
     rho = rotor_in[21]  # air_density [kg/m^3]
@@ -167,8 +173,10 @@ def differential_coning_equation(rotor_in, params, out):
     c = params[10]  # blade_chord [m]
     a_0 = params[11]  # lift_curve_slope [1/rad]
     I_beta = params[15]  # blade_flap_inertia [kg*m^2]
+    M_beta = params[16]  # blade_mass_moment [kg*m]
     K_beta = params[17]  # hub_stiffness [N*m/rad]
+    e = params[18]  # hinge_offset [m]
     tmp0 = 1.0/(I_beta)
     out[0] = (1.0/8.0)*(R*R*R*R)*a_0*c*rho*tmp0
-    out[1] = K_beta*tmp0/(Omega*Omega) + 1.0
+    out[1] = K_beta*tmp0/(Omega*Omega) + M_beta*e*tmp0 + 1.0
     out[2] = 0.0

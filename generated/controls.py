@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module controls)
-# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
+# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
+DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -37,16 +37,16 @@ def blade_pitch_from_pilot(pilot, params, out):
             [1] eta_1s [1]: -1: fully aft, +1: fully forward
             [2] eta_1c [1]: -1: fully left, +1: fully right
             [3] eta_p [1]: -1: full left pedal, +1: full right pedal
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [138] theta_0_min [rad]: theta_0 with the lever fully down
-            [139] theta_0_range [rad]: theta_0 travel, lever down to up
-            [140] theta_1s_range [rad]: |theta_1s| at full stick travel
-            [141] theta_1c_range [rad]: |theta_1c| at full stick travel
-            [142] theta_0T_mid [rad]: theta_0T, pedals centred
-            [143] theta_0T_range [rad]: |theta_0T - mid| at full pedal
-            [144] k_c1s [rad]: theta_1s per unit collective lever
-            [145] k_cT [rad]: theta_0T per unit collective lever
+            [139] theta_0_min [rad]: theta_0 with the lever fully down
+            [140] theta_0_range [rad]: theta_0 travel, lever down to up
+            [141] theta_1s_range [rad]: |theta_1s| at full stick travel
+            [142] theta_1c_range [rad]: |theta_1c| at full stick travel
+            [143] theta_0T_mid [rad]: theta_0T, pedals centred
+            [144] theta_0T_range [rad]: |theta_0T - mid| at full pedal
+            [145] k_c1s [rad]: theta_1s per unit collective lever
+            [146] k_cT [rad]: theta_0T per unit collective lever
         out: (4,) float64, written: blade-pitch demands, layouts.CONTROL [rad]
 
     Operations after cse: 12
@@ -56,14 +56,14 @@ def blade_pitch_from_pilot(pilot, params, out):
     eta_1c = pilot[2]  # lateral_stick [1]
     eta_p = pilot[3]  # pedals [1]
     s_Omega = params[22]  # rotation_sense [1]
-    theta_0_min = params[138]  # collective_pitch_lever_down [rad]
-    theta_0_range = params[139]  # collective_pitch_range [rad]
-    theta_1s_range = params[140]  # longitudinal_cyclic_range [rad]
-    theta_1c_range = params[141]  # lateral_cyclic_range [rad]
-    theta_0T_mid = params[142]  # tail_rotor_collective_pedals_centred [rad]
-    theta_0T_range = params[143]  # pedal_range [rad]
-    k_c1s = params[144]  # collective_to_longitudinal_mixing [rad]
-    k_cT = params[145]  # collective_to_tail_rotor_mixing [rad]
+    theta_0_min = params[139]  # collective_pitch_lever_down [rad]
+    theta_0_range = params[140]  # collective_pitch_range [rad]
+    theta_1s_range = params[141]  # longitudinal_cyclic_range [rad]
+    theta_1c_range = params[142]  # lateral_cyclic_range [rad]
+    theta_0T_mid = params[143]  # tail_rotor_collective_pedals_centred [rad]
+    theta_0T_range = params[144]  # pedal_range [rad]
+    k_c1s = params[145]  # collective_to_longitudinal_mixing [rad]
+    k_cT = params[146]  # collective_to_tail_rotor_mixing [rad]
     out[0] = eta_c*theta_0_range + theta_0_min
     out[1] = -eta_1s*theta_1s_range + eta_c*k_c1s
     out[2] = -eta_1c*s_Omega*theta_1c_range
@@ -82,16 +82,16 @@ def pilot_from_blade_pitch(demand, params, out):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
-            [138] theta_0_min [rad]: theta_0 with the lever fully down
-            [139] theta_0_range [rad]: theta_0 travel, lever down to up
-            [140] theta_1s_range [rad]: |theta_1s| at full stick travel
-            [141] theta_1c_range [rad]: |theta_1c| at full stick travel
-            [142] theta_0T_mid [rad]: theta_0T, pedals centred
-            [143] theta_0T_range [rad]: |theta_0T - mid| at full pedal
-            [144] k_c1s [rad]: theta_1s per unit collective lever
-            [145] k_cT [rad]: theta_0T per unit collective lever
+            [139] theta_0_min [rad]: theta_0 with the lever fully down
+            [140] theta_0_range [rad]: theta_0 travel, lever down to up
+            [141] theta_1s_range [rad]: |theta_1s| at full stick travel
+            [142] theta_1c_range [rad]: |theta_1c| at full stick travel
+            [143] theta_0T_mid [rad]: theta_0T, pedals centred
+            [144] theta_0T_range [rad]: |theta_0T - mid| at full pedal
+            [145] k_c1s [rad]: theta_1s per unit collective lever
+            [146] k_cT [rad]: theta_0T per unit collective lever
         out: (4,) float64, written: pilot controls, layouts.PILOT_CONTROL
 
     Operations after cse: 22
@@ -101,14 +101,14 @@ def pilot_from_blade_pitch(demand, params, out):
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
     s_Omega = params[22]  # rotation_sense [1]
-    theta_0_min = params[138]  # collective_pitch_lever_down [rad]
-    theta_0_range = params[139]  # collective_pitch_range [rad]
-    theta_1s_range = params[140]  # longitudinal_cyclic_range [rad]
-    theta_1c_range = params[141]  # lateral_cyclic_range [rad]
-    theta_0T_mid = params[142]  # tail_rotor_collective_pedals_centred [rad]
-    theta_0T_range = params[143]  # pedal_range [rad]
-    k_c1s = params[144]  # collective_to_longitudinal_mixing [rad]
-    k_cT = params[145]  # collective_to_tail_rotor_mixing [rad]
+    theta_0_min = params[139]  # collective_pitch_lever_down [rad]
+    theta_0_range = params[140]  # collective_pitch_range [rad]
+    theta_1s_range = params[141]  # longitudinal_cyclic_range [rad]
+    theta_1c_range = params[142]  # lateral_cyclic_range [rad]
+    theta_0T_mid = params[143]  # tail_rotor_collective_pedals_centred [rad]
+    theta_0T_range = params[144]  # pedal_range [rad]
+    k_c1s = params[145]  # collective_to_longitudinal_mixing [rad]
+    k_cT = params[146]  # collective_to_tail_rotor_mixing [rad]
     tmp0 = 1.0/(theta_0_range)
     out[0] = tmp0*(theta_0_d - theta_0_min)
     out[1] = tmp0*(k_c1s*theta_0_d - k_c1s*theta_0_min - theta_0_range*theta_1s_d)/theta_1s_range

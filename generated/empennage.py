@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module empennage)
-# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
+# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
+DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -56,7 +56,7 @@ def empennage_loads(state, rotor_in, params, tailplane_out, fin_out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [19] h_R [m]: height of the hub above the cg, along body -z
             [20] x_cg [m]: distance of the cg forward of the hub, along body x
@@ -76,9 +76,9 @@ def empennage_loads(state, rotor_in, params, tailplane_out, fin_out):
             [108] l_fn [m]: distance of the fin aft of the cg
             [109] h_fn [m]: height of the fin's centre of pressure above the cg
             [110] C_Nfn [1]: fin normal force at 90 deg
-            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [183] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [184] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [185] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         tailplane_out: (6,) float64, written: tailplane (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
         fin_out: (6,) float64, written: fin (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
 
@@ -118,9 +118,9 @@ def empennage_loads(state, rotor_in, params, tailplane_out, fin_out):
     l_fn = params[108]  # fin_arm [m]
     h_fn = params[109]  # fin_height [m]
     C_Nfn = params[110]  # fin_flat_plate_coefficient [1]
-    u_wE = params[182]  # wind_north_at_empennage [m/s]
-    v_wE = params[183]  # wind_east_at_empennage [m/s]
-    w_wE = params[184]  # wind_down_at_empennage [m/s]
+    u_wE = params[183]  # wind_north_at_empennage [m/s]
+    v_wE = params[184]  # wind_east_at_empennage [m/s]
+    w_wE = params[185]  # wind_down_at_empennage [m/s]
     tmp0 = math.sin(Theta)
     tmp1 = math.cos(Psi)
     tmp2 = math.cos(Theta)
@@ -211,7 +211,7 @@ def empennage_flow(state, rotor_in, params, out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [19] h_R [m]: height of the hub above the cg, along body -z
             [20] x_cg [m]: distance of the cg forward of the hub, along body x
@@ -223,9 +223,9 @@ def empennage_flow(state, rotor_in, params, out):
             [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
             [108] l_fn [m]: distance of the fin aft of the cg
             [109] h_fn [m]: height of the fin's centre of pressure above the cg
-            [182] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-            [183] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-            [184] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [183] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [184] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [185] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         out: (6,) float64, written: (alpha_tp, beta_fn [rad], tailplane downwash [m/s], wake immersion, q_tp, q_fn [Pa])
 
     Operations after cse: 104
@@ -256,9 +256,9 @@ def empennage_flow(state, rotor_in, params, out):
     beta_0fn = params[107]  # fin_incidence [rad]
     l_fn = params[108]  # fin_arm [m]
     h_fn = params[109]  # fin_height [m]
-    u_wE = params[182]  # wind_north_at_empennage [m/s]
-    v_wE = params[183]  # wind_east_at_empennage [m/s]
-    w_wE = params[184]  # wind_down_at_empennage [m/s]
+    u_wE = params[183]  # wind_north_at_empennage [m/s]
+    v_wE = params[184]  # wind_east_at_empennage [m/s]
+    w_wE = params[185]  # wind_down_at_empennage [m/s]
     tmp0 = math.sin(Phi)
     tmp1 = math.sin(Psi)
     tmp2 = tmp0*tmp1

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module fuselage)
-# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
+# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
+DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -53,7 +53,7 @@ def fuselage_loads(state, rotor_in, params, out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [19] h_R [m]: height of the hub above the cg, along body -z
             [20] x_cg [m]: distance of the cg forward of the hub, along body x
@@ -85,9 +85,9 @@ def fuselage_loads(state, rotor_in, params, out):
             [47] x_fp [m]: plan-area cross-flow force, x from cg
             [48] x_fs [m]: side-area cross-flow force, x from cg
             [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [180] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [181] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [182] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
         out: (6,) float64, written: (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
 
     Operations after cse: 214
@@ -135,9 +135,9 @@ def fuselage_loads(state, rotor_in, params, out):
     x_fp = params[47]  # fuselage_plan_centre_forward [m]
     x_fs = params[48]  # fuselage_side_centre_forward [m]
     k_f = params[49]  # fuselage_downwash_factor [1]
-    u_wF = params[179]  # wind_north_at_fuselage [m/s]
-    v_wF = params[180]  # wind_east_at_fuselage [m/s]
-    w_wF = params[181]  # wind_down_at_fuselage [m/s]
+    u_wF = params[180]  # wind_north_at_fuselage [m/s]
+    v_wF = params[181]  # wind_east_at_fuselage [m/s]
+    w_wF = params[182]  # wind_down_at_fuselage [m/s]
     tmp0 = math.sin(Theta)
     tmp1 = math.cos(Psi)
     tmp2 = math.cos(Theta)
@@ -219,7 +219,7 @@ def fuselage_loads_tabulated(state, rotor_in, params, out):
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
             [21] rho [kg/m^3]: air density
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [19] h_R [m]: height of the hub above the cg, along body -z
             [20] x_cg [m]: distance of the cg forward of the hub, along body x
@@ -276,9 +276,9 @@ def fuselage_loads_tabulated(state, rotor_in, params, out):
             [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
             [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
             [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
-            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [180] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [181] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [182] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
         out: (6,) float64, written: (X, Y, Z [N], L, M, N [N m]) in body axes about the cg
 
     Operations after cse: 385
@@ -351,9 +351,9 @@ def fuselage_loads_tabulated(state, rotor_in, params, out):
     N_ftp10 = params[93]  # fuselage_yawing_moment_table_at_plus_10_deg [N*m]
     N_ftp15 = params[94]  # fuselage_yawing_moment_table_at_plus_15_deg [N*m]
     N_ftp20 = params[95]  # fuselage_yawing_moment_table_at_plus_20_deg [N*m]
-    u_wF = params[179]  # wind_north_at_fuselage [m/s]
-    v_wF = params[180]  # wind_east_at_fuselage [m/s]
-    w_wF = params[181]  # wind_down_at_fuselage [m/s]
+    u_wF = params[180]  # wind_north_at_fuselage [m/s]
+    v_wF = params[181]  # wind_east_at_fuselage [m/s]
+    w_wF = params[182]  # wind_down_at_fuselage [m/s]
     tmp0 = math.sin(Theta)
     tmp1 = math.cos(Psi)
     tmp2 = math.cos(Theta)
@@ -481,15 +481,15 @@ def fuselage_flow(state, rotor_in, params, out):
             [2] mu_z [1]: hub velocity down the shaft over Omega R
             [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
             [20] Omega [rad/s]: rotor angular speed
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [19] h_R [m]: height of the hub above the cg, along body -z
             [20] x_cg [m]: distance of the cg forward of the hub, along body x
             [21] gamma_s [rad]: forward tilt of the shaft from body -z
             [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
-            [179] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-            [180] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-            [181] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [180] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [181] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [182] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
         out: (8,) float64, written: (u_f, v_f, w_f [m/s], alpha_f, beta_f [rad], downwash [m/s], wake immersion, small-angle weight)
 
     Operations after cse: 117
@@ -510,9 +510,9 @@ def fuselage_flow(state, rotor_in, params, out):
     x_cg = params[20]  # cg_forward_of_hub [m]
     gamma_s = params[21]  # shaft_tilt [rad]
     k_f = params[49]  # fuselage_downwash_factor [1]
-    u_wF = params[179]  # wind_north_at_fuselage [m/s]
-    v_wF = params[180]  # wind_east_at_fuselage [m/s]
-    w_wF = params[181]  # wind_down_at_fuselage [m/s]
+    u_wF = params[180]  # wind_north_at_fuselage [m/s]
+    v_wF = params[181]  # wind_east_at_fuselage [m/s]
+    w_wF = params[182]  # wind_down_at_fuselage [m/s]
     tmp0 = math.sin(Theta)
     tmp1 = math.cos(Psi)
     tmp2 = math.cos(Theta)

@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d
+# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "e488d34f970a3ebc172194c03a505739b0aa300cb26c86530fdb79cd69c10d0d"
+DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
 
 # state layout
 N_STATE = 12
@@ -133,7 +133,7 @@ CONTROL_DEFAULTS = (
 )
 
 # parameter layout
-N_PARAMETER = 185
+N_PARAMETER = 186
 PARAMETER_MASS = 0  # M_a [kg]: aircraft mass
 PARAMETER_ROLL_INERTIA = 1  # I_xx [kg*m^2]: moment of inertia about body x through the cg
 PARAMETER_PITCH_INERTIA = 2  # I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -259,66 +259,67 @@ PARAMETER_TAIL_ROTOR_HEIGHT = 121  # h_T [m]: height of the tail-rotor hub above
 PARAMETER_FIN_BLOCKAGE = 122  # k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
 PARAMETER_TAIL_ROTOR_FLAP_INERTIA = 123  # I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
 PARAMETER_TAIL_ROTOR_DELTA_3 = 124  # delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-PARAMETER_DRIVETRAIN_INERTIA = 125  # I_R [kg*m^2]: rotors, transmission and engine about the shaft
-PARAMETER_ENGINE_TIME_CONSTANT = 126  # tau_e [s]: lag of engine torque behind its demand
-PARAMETER_GOVERNOR_BANDWIDTH = 127  # omega_gov [rad/s]: natural frequency of the speed loop
-PARAMETER_GOVERNOR_DAMPING_RATIO = 128  # zeta_gov [1]: damping ratio of the speed loop
-PARAMETER_ENGINE_POWER_AVAILABLE = 129  # P_max [W]: engine power rating, all engines, at ISA sea level (lapsed by derivation.powerplant)
-PARAMETER_ACTUATOR_TIME_CONSTANT = 130  # tau_act [s]: first-order blade-pitch actuator lag
-PARAMETER_ROLL_RATE_FEEDBACK = 131  # K_p_sas [s]: lateral cyclic per roll rate (0: off)
-PARAMETER_PITCH_RATE_FEEDBACK = 132  # K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-PARAMETER_YAW_RATE_FEEDBACK = 133  # K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-PARAMETER_PITCH_ATTITUDE_FEEDBACK = 134  # K_theta_sas [1]: longitudinal cyclic per pitch error
-PARAMETER_ROLL_ATTITUDE_FEEDBACK = 135  # K_phi_sas [1]: lateral cyclic per roll error
-PARAMETER_PITCH_ATTITUDE_DATUM = 136  # Theta_sas [rad]: pitch attitude the feedback holds
-PARAMETER_ROLL_ATTITUDE_DATUM = 137  # Phi_sas [rad]: roll attitude the feedback holds
-PARAMETER_COLLECTIVE_PITCH_LEVER_DOWN = 138  # theta_0_min [rad]: theta_0 with the lever fully down
-PARAMETER_COLLECTIVE_PITCH_RANGE = 139  # theta_0_range [rad]: theta_0 travel, lever down to up
-PARAMETER_LONGITUDINAL_CYCLIC_RANGE = 140  # theta_1s_range [rad]: |theta_1s| at full stick travel
-PARAMETER_LATERAL_CYCLIC_RANGE = 141  # theta_1c_range [rad]: |theta_1c| at full stick travel
-PARAMETER_TAIL_ROTOR_COLLECTIVE_PEDALS_CENTRED = 142  # theta_0T_mid [rad]: theta_0T, pedals centred
-PARAMETER_PEDAL_RANGE = 143  # theta_0T_range [rad]: |theta_0T - mid| at full pedal
-PARAMETER_COLLECTIVE_TO_LONGITUDINAL_MIXING = 144  # k_c1s [rad]: theta_1s per unit collective lever
-PARAMETER_COLLECTIVE_TO_TAIL_ROTOR_MIXING = 145  # k_cT [rad]: theta_0T per unit collective lever
-PARAMETER_ENGINE_POWER_FRACTION = 146  # eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-PARAMETER_TAIL_ROTOR_DRIVE_FRACTION = 147  # eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-PARAMETER_CONTACT_1_FORWARD = 148  # x_c1 [m]: contact point 1: position forward of the cg, body x
-PARAMETER_CONTACT_1_STARBOARD = 149  # y_c1 [m]: contact point 1: position to starboard of the cg, body y
-PARAMETER_CONTACT_1_BELOW = 150  # z_c1 [m]: contact point 1: position below the cg, body z
-PARAMETER_CONTACT_1_STIFFNESS = 151  # K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-PARAMETER_CONTACT_1_DAMPING = 152  # C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-PARAMETER_CONTACT_1_FRICTION = 153  # mu_c1 [1]: contact point 1: Coulomb friction coefficient
-PARAMETER_CONTACT_2_FORWARD = 154  # x_c2 [m]: contact point 2: position forward of the cg, body x
-PARAMETER_CONTACT_2_STARBOARD = 155  # y_c2 [m]: contact point 2: position to starboard of the cg, body y
-PARAMETER_CONTACT_2_BELOW = 156  # z_c2 [m]: contact point 2: position below the cg, body z
-PARAMETER_CONTACT_2_STIFFNESS = 157  # K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-PARAMETER_CONTACT_2_DAMPING = 158  # C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-PARAMETER_CONTACT_2_FRICTION = 159  # mu_c2 [1]: contact point 2: Coulomb friction coefficient
-PARAMETER_CONTACT_3_FORWARD = 160  # x_c3 [m]: contact point 3: position forward of the cg, body x
-PARAMETER_CONTACT_3_STARBOARD = 161  # y_c3 [m]: contact point 3: position to starboard of the cg, body y
-PARAMETER_CONTACT_3_BELOW = 162  # z_c3 [m]: contact point 3: position below the cg, body z
-PARAMETER_CONTACT_3_STIFFNESS = 163  # K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-PARAMETER_CONTACT_3_DAMPING = 164  # C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-PARAMETER_CONTACT_3_FRICTION = 165  # mu_c3 [1]: contact point 3: Coulomb friction coefficient
-PARAMETER_CONTACT_4_FORWARD = 166  # x_c4 [m]: contact point 4: position forward of the cg, body x
-PARAMETER_CONTACT_4_STARBOARD = 167  # y_c4 [m]: contact point 4: position to starboard of the cg, body y
-PARAMETER_CONTACT_4_BELOW = 168  # z_c4 [m]: contact point 4: position below the cg, body z
-PARAMETER_CONTACT_4_STIFFNESS = 169  # K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-PARAMETER_CONTACT_4_DAMPING = 170  # C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-PARAMETER_CONTACT_4_FRICTION = 171  # mu_c4 [1]: contact point 4: Coulomb friction coefficient
-PARAMETER_CONTACT_FRICTION_SPEED = 172  # V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-PARAMETER_WIND_NORTH_AT_MAIN_ROTOR = 173  # u_wH [m/s]: air velocity north, main-rotor hub
-PARAMETER_WIND_EAST_AT_MAIN_ROTOR = 174  # v_wH [m/s]: air velocity east, main-rotor hub
-PARAMETER_WIND_DOWN_AT_MAIN_ROTOR = 175  # w_wH [m/s]: air velocity down, main-rotor hub
-PARAMETER_WIND_NORTH_AT_TAIL_ROTOR = 176  # u_wT [m/s]: air velocity north, tail-rotor hub
-PARAMETER_WIND_EAST_AT_TAIL_ROTOR = 177  # v_wT [m/s]: air velocity east, tail-rotor hub
-PARAMETER_WIND_DOWN_AT_TAIL_ROTOR = 178  # w_wT [m/s]: air velocity down, tail-rotor hub
-PARAMETER_WIND_NORTH_AT_FUSELAGE = 179  # u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-PARAMETER_WIND_EAST_AT_FUSELAGE = 180  # v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-PARAMETER_WIND_DOWN_AT_FUSELAGE = 181  # w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-PARAMETER_WIND_NORTH_AT_EMPENNAGE = 182  # u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-PARAMETER_WIND_EAST_AT_EMPENNAGE = 183  # v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-PARAMETER_WIND_DOWN_AT_EMPENNAGE = 184  # w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+PARAMETER_TAIL_ROTOR_CANT = 125  # Gamma_T [rad]: tail-rotor shaft cant about body x: positive tilts the thrust from +y_body up
+PARAMETER_DRIVETRAIN_INERTIA = 126  # I_R [kg*m^2]: rotors, transmission and engine about the shaft
+PARAMETER_ENGINE_TIME_CONSTANT = 127  # tau_e [s]: lag of engine torque behind its demand
+PARAMETER_GOVERNOR_BANDWIDTH = 128  # omega_gov [rad/s]: natural frequency of the speed loop
+PARAMETER_GOVERNOR_DAMPING_RATIO = 129  # zeta_gov [1]: damping ratio of the speed loop
+PARAMETER_ENGINE_POWER_AVAILABLE = 130  # P_max [W]: engine power rating, all engines, at ISA sea level (lapsed by derivation.powerplant)
+PARAMETER_ACTUATOR_TIME_CONSTANT = 131  # tau_act [s]: first-order blade-pitch actuator lag
+PARAMETER_ROLL_RATE_FEEDBACK = 132  # K_p_sas [s]: lateral cyclic per roll rate (0: off)
+PARAMETER_PITCH_RATE_FEEDBACK = 133  # K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+PARAMETER_YAW_RATE_FEEDBACK = 134  # K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+PARAMETER_PITCH_ATTITUDE_FEEDBACK = 135  # K_theta_sas [1]: longitudinal cyclic per pitch error
+PARAMETER_ROLL_ATTITUDE_FEEDBACK = 136  # K_phi_sas [1]: lateral cyclic per roll error
+PARAMETER_PITCH_ATTITUDE_DATUM = 137  # Theta_sas [rad]: pitch attitude the feedback holds
+PARAMETER_ROLL_ATTITUDE_DATUM = 138  # Phi_sas [rad]: roll attitude the feedback holds
+PARAMETER_COLLECTIVE_PITCH_LEVER_DOWN = 139  # theta_0_min [rad]: theta_0 with the lever fully down
+PARAMETER_COLLECTIVE_PITCH_RANGE = 140  # theta_0_range [rad]: theta_0 travel, lever down to up
+PARAMETER_LONGITUDINAL_CYCLIC_RANGE = 141  # theta_1s_range [rad]: |theta_1s| at full stick travel
+PARAMETER_LATERAL_CYCLIC_RANGE = 142  # theta_1c_range [rad]: |theta_1c| at full stick travel
+PARAMETER_TAIL_ROTOR_COLLECTIVE_PEDALS_CENTRED = 143  # theta_0T_mid [rad]: theta_0T, pedals centred
+PARAMETER_PEDAL_RANGE = 144  # theta_0T_range [rad]: |theta_0T - mid| at full pedal
+PARAMETER_COLLECTIVE_TO_LONGITUDINAL_MIXING = 145  # k_c1s [rad]: theta_1s per unit collective lever
+PARAMETER_COLLECTIVE_TO_TAIL_ROTOR_MIXING = 146  # k_cT [rad]: theta_0T per unit collective lever
+PARAMETER_ENGINE_POWER_FRACTION = 147  # eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+PARAMETER_TAIL_ROTOR_DRIVE_FRACTION = 148  # eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+PARAMETER_CONTACT_1_FORWARD = 149  # x_c1 [m]: contact point 1: position forward of the cg, body x
+PARAMETER_CONTACT_1_STARBOARD = 150  # y_c1 [m]: contact point 1: position to starboard of the cg, body y
+PARAMETER_CONTACT_1_BELOW = 151  # z_c1 [m]: contact point 1: position below the cg, body z
+PARAMETER_CONTACT_1_STIFFNESS = 152  # K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+PARAMETER_CONTACT_1_DAMPING = 153  # C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+PARAMETER_CONTACT_1_FRICTION = 154  # mu_c1 [1]: contact point 1: Coulomb friction coefficient
+PARAMETER_CONTACT_2_FORWARD = 155  # x_c2 [m]: contact point 2: position forward of the cg, body x
+PARAMETER_CONTACT_2_STARBOARD = 156  # y_c2 [m]: contact point 2: position to starboard of the cg, body y
+PARAMETER_CONTACT_2_BELOW = 157  # z_c2 [m]: contact point 2: position below the cg, body z
+PARAMETER_CONTACT_2_STIFFNESS = 158  # K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+PARAMETER_CONTACT_2_DAMPING = 159  # C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+PARAMETER_CONTACT_2_FRICTION = 160  # mu_c2 [1]: contact point 2: Coulomb friction coefficient
+PARAMETER_CONTACT_3_FORWARD = 161  # x_c3 [m]: contact point 3: position forward of the cg, body x
+PARAMETER_CONTACT_3_STARBOARD = 162  # y_c3 [m]: contact point 3: position to starboard of the cg, body y
+PARAMETER_CONTACT_3_BELOW = 163  # z_c3 [m]: contact point 3: position below the cg, body z
+PARAMETER_CONTACT_3_STIFFNESS = 164  # K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+PARAMETER_CONTACT_3_DAMPING = 165  # C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+PARAMETER_CONTACT_3_FRICTION = 166  # mu_c3 [1]: contact point 3: Coulomb friction coefficient
+PARAMETER_CONTACT_4_FORWARD = 167  # x_c4 [m]: contact point 4: position forward of the cg, body x
+PARAMETER_CONTACT_4_STARBOARD = 168  # y_c4 [m]: contact point 4: position to starboard of the cg, body y
+PARAMETER_CONTACT_4_BELOW = 169  # z_c4 [m]: contact point 4: position below the cg, body z
+PARAMETER_CONTACT_4_STIFFNESS = 170  # K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+PARAMETER_CONTACT_4_DAMPING = 171  # C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+PARAMETER_CONTACT_4_FRICTION = 172  # mu_c4 [1]: contact point 4: Coulomb friction coefficient
+PARAMETER_CONTACT_FRICTION_SPEED = 173  # V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+PARAMETER_WIND_NORTH_AT_MAIN_ROTOR = 174  # u_wH [m/s]: air velocity north, main-rotor hub
+PARAMETER_WIND_EAST_AT_MAIN_ROTOR = 175  # v_wH [m/s]: air velocity east, main-rotor hub
+PARAMETER_WIND_DOWN_AT_MAIN_ROTOR = 176  # w_wH [m/s]: air velocity down, main-rotor hub
+PARAMETER_WIND_NORTH_AT_TAIL_ROTOR = 177  # u_wT [m/s]: air velocity north, tail-rotor hub
+PARAMETER_WIND_EAST_AT_TAIL_ROTOR = 178  # v_wT [m/s]: air velocity east, tail-rotor hub
+PARAMETER_WIND_DOWN_AT_TAIL_ROTOR = 179  # w_wT [m/s]: air velocity down, tail-rotor hub
+PARAMETER_WIND_NORTH_AT_FUSELAGE = 180  # u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+PARAMETER_WIND_EAST_AT_FUSELAGE = 181  # v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+PARAMETER_WIND_DOWN_AT_FUSELAGE = 182  # w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+PARAMETER_WIND_NORTH_AT_EMPENNAGE = 183  # u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+PARAMETER_WIND_EAST_AT_EMPENNAGE = 184  # v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+PARAMETER_WIND_DOWN_AT_EMPENNAGE = 185  # w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
 PARAMETER_SYMBOLS = (
     'M_a',
     'I_xx',
@@ -445,6 +446,7 @@ PARAMETER_SYMBOLS = (
     'k_fin',
     'I_betaT',
     'delta_3T',
+    'Gamma_T',
     'I_R',
     'tau_e',
     'omega_gov',
@@ -632,6 +634,7 @@ PARAMETER_NAMES = (
     'fin_blockage',
     'tail_rotor_flap_inertia',
     'tail_rotor_delta_3',
+    'tail_rotor_cant',
     'drivetrain_inertia',
     'engine_time_constant',
     'governor_bandwidth',
@@ -818,6 +821,7 @@ PARAMETER_UNITS = (
     'm',
     '1',
     'kg*m^2',
+    'rad',
     'rad',
     'kg*m^2',
     's',
@@ -1006,6 +1010,7 @@ PARAMETER_MEANINGS = (
     'fraction of tail-rotor thrust lost to fin blockage',
     'tail-rotor blade flap moment of inertia',
     'pitch-flap coupling angle, -tan(delta_3) per flap',
+    'tail-rotor shaft cant about body x: positive tilts the thrust from +y_body up',
     'rotors, transmission and engine about the shaft',
     'lag of engine torque behind its demand',
     'natural frequency of the speed loop',
@@ -1164,6 +1169,7 @@ PARAMETER_DEFAULTS = (
     0.0,
     0.0,
     0.0,
+    None,
     None,
     None,
     None,

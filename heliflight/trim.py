@@ -22,7 +22,7 @@ from heliflight.generated.aircraft import aircraft_jacobian, aircraft_rhs
 from heliflight.generated.atmosphere import isa
 from heliflight.generated.trim import OUTPUT_LABELS, trim_kinematics
 from heliflight.layout import CONTROL, Layout
-from heliflight.limits import check_condition, check_trim
+from heliflight.limits import ATTITUDE_LIMIT, check_condition, check_trim
 from heliflight.linalg import solve_in_place
 from heliflight.model import AIRCRAFT_STATE
 from heliflight.model import outputs as model_outputs
@@ -185,7 +185,7 @@ def _apply(state, demand, state_index, step, fraction):
         demand[k] -= fraction * step[n + k]
 
 
-def _initial_guess(aircraft, condition, altitude):
+def _initial_guess(aircraft, condition, altitude, collective=0.2):
     """A hover-like start: momentum-theory inflow for the weight, mid-range blade pitch."""
     omega = aircraft.parameter("nominal_rotor_speed")
     radius = aircraft.parameter("rotor_radius")
@@ -199,11 +199,24 @@ def _initial_guess(aircraft, condition, altitude):
         uniform_inflow=np.sqrt(thrust_coefficient / 2),
         tail_rotor_inflow=0.05,
         coning=0.03,
-        collective_pitch=0.2,
+        collective_pitch=collective,
         tail_rotor_collective=0.1,
     )
-    demand = CONTROL.vector(collective_pitch=0.2, tail_rotor_collective=0.1)
+    demand = CONTROL.vector(collective_pitch=collective, tail_rotor_collective=0.1)
     return state, demand
+
+
+def _lever_mid_travel(aircraft) -> float:
+    """Blade pitch at the collective lever's mid-travel [rad] (aircraft data): the second start,
+    for blades whose pitch reference (the root, r = 0) is far from the first start's 0.2 rad, as
+    the UH-60A's -18 deg twist puts it."""
+    low = aircraft.parameter("collective_pitch_lever_down")
+    return low + aircraft.parameter("collective_pitch_range") / 2
+
+
+def _plausible(state, converged) -> bool:
+    attitude = (state[AIRCRAFT_STATE.index[n]] for n in ("pitch_attitude", "roll_attitude"))
+    return converged and all(abs(a) <= ATTITUDE_LIMIT for a in attitude)
 
 
 def _solve(aircraft, condition, state, demand, max_iterations, verbose, jacobian_kind):
@@ -329,6 +342,13 @@ def trim(
     iterations, converged, norm, residual = _solve(
         aircraft, condition, state, demand, max_iterations, verbose, jacobian
     )
+    if initial is None and not _plausible(state, converged):
+        # A second start, kept only if it converges to a flyable trim (so the first start's
+        # trims are unchanged): the blade pitch at the collective lever's mid-travel.
+        second = _initial_guess(aircraft, condition, altitude, _lever_mid_travel(aircraft))
+        found = _solve(aircraft, condition, *second, max_iterations, verbose, jacobian)
+        if _plausible(second[0], found[1]):
+            (state, demand), (iterations, converged, norm, residual) = second, found
     _set_body(state, condition)
     if not converged:
         residuals = dict(zip(TRIM_EQUATION.names, map(float, residual), strict=True))

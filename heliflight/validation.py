@@ -231,6 +231,50 @@ Each change is recorded in the aircraft files with its source; none was tuned to
   restored curve is stronger).
 """
 
+UH60A_DATA = """\
+## The UH-60A: data from NASA's GenHel configuration, estimates labelled
+
+heliflight/aircraft/uh60a.toml takes the public configuration of NASA TM-85890 (GenHel, Tables
+1-2) as transcribed in shared/reference/uh60a.yaml (medium trust); GenHel's own trim and
+derivative results are kept for independent checks and were not looked up. Every value carries
+its source in the file; the decisions:
+
+- **Rotor as it is.** Articulated: hinge offset e = 0.04659 R = 0.381 m, hub_stiffness 0 (the
+  Level 1 rotor with hinge offset, derivation/rotor.py), four blades, R = 8.178 m,
+  c = 0.527 m (the source's solidity 0.0821 agrees), Omega = 27 rad/s, a_0 = 5.73, shaft tilt
+  3 deg forward, anticlockwise. Twist -18 deg: the source's equivalent linear twist of the
+  non-linear SC1095 blade (departure: linear), referenced, as every shipped twist, at r = 0, so
+  the collective theta_0 is the root pitch (the 3/4-radius pitch is theta_0 - 13.5 deg).
+- **Blade inertia from the Lock number.** I_beta = rho_0 c a_0 R^4 / gamma = 2019.4 kg m^2
+  (gamma = 8.1936 at rho_0 = 1.225 kg/m^3, R^4 as in derivation/rotor.py's gamma); M_beta =
+  (3/2) I_beta / (R - e) = 388.5 kg m for a uniform blade from the hinge (estimate), which gives
+  lambda_beta^2 = 1 + 3 e / (2 (R - e)) = 1.073 (lambda_beta = 1.036/rev). The tail rotor's
+  I_betaT = 4.05 kg m^2 from gamma_T = 3.3783 and c_T = 0.2468 m (the source's solidity 0.1875
+  with four blades, an estimate); gear ratio 124.62 / 27 = 4.616.
+- **Distances from the cg.** Stations grow aft and waterlines up (inches): each distance is the
+  difference from the cg's (STA 360.4, WL 247.2) times 0.0254 m. Hub STA 341.2 WL 315.0: the cg
+  is 0.488 m aft of the hub (cg_forward_of_hub = -0.488 m), 1.722 m below it; tail-rotor hub
+  STA 732.0 WL 324.7: 9.439 m aft, 1.969 m above (the source's derived 9.44, 1.722, 1.969 m).
+- **Tail rotor canted 20 deg** (tail_rotor_cant, derivation/tail_rotor.py): its thrust leans
+  from starboard up by 20 deg and lifts. Its -18 deg twist is not modelled (the tail rotor is
+  untwisted); no delta_3 and no fin blockage (not in the source), as the other shipped files.
+- **Rigging.** Lever down at the source's theta_0 = 0.2286 rad and 0.02792 rad per inch of lever
+  over an estimated 10 in; cyclic gains CK1 = 0.04939 and CK2 = 0.02792 rad/in over estimated
+  +/-5 and +/-4.5 in; pedals centred at the source's theta_T = 0.1743 rad with 0.07734 rad/in
+  over an estimated +/-2.5 in. The source's mixing gains (Table 2) belong to GenHel's mixer,
+  whose structure is not in it: not mapped (no mixing).
+- **Estimates (not in the source).** Airframe aerodynamics: the Puma's Table 4B.3 fuselage
+  polynomials (a fuselage of the same size and class) scaled by the length ratio 15.26 / 14.06
+  (forces by its square, moments by its cube), the drag at zero incidence from a drag area
+  f = 2.4 m^2; stabilator 4.18 m^2 with a slope 3.5 /rad at a fixed 0 deg (GenHel's
+  airspeed-scheduled stabilator is not in the source and not modelled); fin 3.0 m^2, 2.5 /rad;
+  their positions from recalled three-view data. Profile drag delta_0 = 0.008 (SC1095) and
+  delta_2 = 9.5 (the Puma's); engines 2 x 1163 kW (T700-GE-700); drivetrain, governor and
+  actuators as the other files; lag hinge at the flap offset (nu_zeta^2 = 1.5 e / (1 - e)) with
+  15% damping; tail-wheel gear from recalled dimensions, standing level. No downwash on the
+  airframe, as the other shipped files.
+"""
+
 EIGENVALUE_NOTES = """\
 Every Helisim eigenvalue is matched within 10% (padfield reduction). With Pitt-Peters' skew
 gradient the two hover oscillations (13-15% off, set by the hover M_u and L_v), the heave
@@ -396,6 +440,34 @@ def _other_aircraft_lines():
     return lines + [""]
 
 
+def _uh60a_lines():
+    from heliflight import load_aircraft
+    from heliflight.trim import trim_sweep
+    from heliflight.units import KNOT
+
+    lines = [
+        UH60A_DATA,
+        "Trims of the full model straight and level at sea level (flapping in hub axes):",
+        "",
+        "| speed [kt] | pitch [deg] | roll [deg] | theta_0 [deg] | theta_1s [deg] |"
+        " theta_1c [deg] | theta_0T [deg] | beta_0 [deg] | beta_1c [deg] | beta_1s [deg] |"
+        " power [kW] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    names = ("pitch_attitude", "roll_attitude")
+    controls = ("collective_pitch", "longitudinal_cyclic", "lateral_cyclic")
+    flapping = ("coning", "longitudinal_flapping", "lateral_flapping")
+    for result in trim_sweep(load_aircraft("uh60a"), (0, 60, 120)):
+        angles = [result.states[n] for n in names]
+        angles += [result.controls[n] for n in (*controls, "tail_rotor_collective")]
+        angles += [result.states[n] for n in flapping]
+        cells = " | ".join(f"{np.degrees(a):.2f}" for a in angles)
+        power = result.outputs["power_required"] / 1e3
+        speed = result.condition["airspeed"] / KNOT
+        lines.append(f"| {speed:.0f} | {cells} | {power:.0f} |")
+    return lines + [""]
+
+
 def main(argv=None) -> int:
     """``python -m heliflight.validation [--out docs]``: docs/validation.md and its figures."""
     import argparse
@@ -454,6 +526,7 @@ def main(argv=None) -> int:
     lines += tables_markdown(padfield, "padfield reduction (default)")
     lines += tables_markdown(results["full"], "full reduction")
     lines += _other_aircraft_lines()
+    lines += _uh60a_lines()
     document = atomic_write_text(args.out / "validation.md", "\n".join(lines))
     for path in (*plots, document):
         print(f"wrote {path}")

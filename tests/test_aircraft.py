@@ -12,7 +12,7 @@ GOOD = (AIRCRAFT_DIR / "bo105.toml").read_text()
 
 
 def test_every_shipped_aircraft_loads():
-    assert set(available()) >= {"bo105", "lynx", "puma"}
+    assert set(available()) >= {"bo105", "lynx", "puma", "uh60a"}
     for name in available():
         aircraft = load_aircraft(name)
         assert aircraft.params.shape == (len(PARAMETER),)
@@ -36,10 +36,10 @@ def _broken(tmp_path, old, new):
 BROKEN = [
     (
         "hinge_offset = { value = 0.0",
-        "hinge_offset = { value = 0.2",
+        "hinge_offset = { value = 1.6",  # Bo105: R = 4.91 m
         "parameters.hinge_offset",
-        "0.2",
-        "centre-spring",
+        "1.6",
+        "below 0.3 rotor_radius",
     ),
     (
         "mass = { value = 2200.0",

@@ -69,7 +69,7 @@ def test_contact_is_zero_at_a_trim_in_the_air(bo105):
             assert all(value == 0.0 for value in loads.values()), loads
 
 
-@pytest.mark.parametrize("name", ["bo105", "lynx", "puma"])
+@pytest.mark.parametrize("name", ["bo105", "lynx", "puma", "uh60a"])
 def test_spring_forces_and_moments_closed_form(name):
     """Level, at rest, every point pressed 2 cm in: F_i = K_i d, Z = -sum F_i, L = -sum y_i F_i,
     M = sum x_i F_i (r x F with F = (0, 0, -F_i)); X = Y = N = 0."""

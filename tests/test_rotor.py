@@ -110,7 +110,10 @@ def test_flap_equations_equal_quadrature_of_the_blade_equation(rng):
         x = np.array([values[s] for s in derived.FLAP_STATES])
         xp = np.array([values[s] for s in derived.FLAP_RATES])
         pp = {derived.beta_0_pp: 0, derived.beta_1c_pp: 0, derived.beta_1s_pp: 0}
-        blade = derived.flap_equation_blade.subs(derived.eps, 1).subs(pp)
+        # e = 0 (Bo105): the blade from the hinge is 0 <= r_bar <= 1, the inertia and spring terms
+        # do not depend on r_bar (tests/test_rotor_offset.py for e > 0).
+        equation = derived.flap_inertia_spring_blade - derived.flap_moment_density
+        blade = equation.subs(derived.eps, 1).subs(pp)
         for k, weight in enumerate((1, 2 * derived.cos_psi, 2 * derived.sin_psi)):
             quad = _disc_quadrature(blade * weight, values)
             assert damping[k] @ xp + stiffness[k] @ x - forcing[k] == pytest.approx(quad, abs=1e-12)

@@ -45,7 +45,7 @@ def _tail_data(aircraft):
     return p, speed, radius, solidity, lock, scale
 
 
-@pytest.mark.parametrize("name", ["bo105", "lynx", "puma"])
+@pytest.mark.parametrize("name", ["bo105", "lynx", "puma", "uh60a"])
 @pytest.mark.parametrize("delta_3_deg", [0.0, 30.0, 45.0, -20.0])
 def test_hover_thrust_and_coning_match_the_closed_forms(name, delta_3_deg):
     """Hover, hinged untwisted blades, uniform inflow lambda (textbook closed forms, e.g. Padfield

@@ -450,12 +450,12 @@ def _check_physical(path, entries) -> None:
     for name in _NON_NEGATIVE:
         if name in entries and not value(name) >= 0:
             _fail(path, f"parameters.{name}", f"got {value(name)!r}, expected a value >= 0")
-    if value("hinge_offset") != 0.0:
+    if not value("hinge_offset") < 0.3 * value("rotor_radius"):
         _fail(
             path,
             "parameters.hinge_offset",
-            f"got {value('hinge_offset')!r}, expected 0: the Level 1 rotor is the centre-spring "
-            "equivalent (give an offset-hinge rotor its equivalent hub_stiffness)",
+            f"got {value('hinge_offset')!r} m, expected an offset below 0.3 rotor_radius "
+            f"({0.3 * value('rotor_radius'):.6g} m)",
         )
     if not value("fin_blockage") < 1.0:
         _fail(

@@ -50,6 +50,7 @@ RANGES = {
     "profile_drag_thrust_factor": (0.0, 200.0, 0.0, 60.0),
     "blade_flap_inertia": (1e-3, 1e6, None, None),
     "blade_mass_moment": (1e-3, 1e6, None, None),
+    "tail_rotor_cant": (-60 * DEG, 60 * DEG, -25 * DEG, 25 * DEG),  # UH-60A: 20 deg
     "hub_stiffness": (0.0, 1e10, None, None),
     "hub_height": (0.0, 10.0, 0.5, 4.0),
     "cg_forward_of_hub": (-5.0, 5.0, -0.6, 0.6),
@@ -98,7 +99,9 @@ RANGES = {
     "roll_rate_feedback": (0.0, 10.0, 0.0, 1.0),
     "pitch_rate_feedback": (0.0, 10.0, 0.0, 1.0),
     "yaw_rate_feedback": (0.0, 10.0, 0.0, 1.0),
-    "collective_pitch_lever_down": (-20 * DEG, 20 * DEG, -5 * DEG, 10 * DEG),
+    # Root pitch (r = 0, the twist's reference): a strongly twisted blade's is higher (UH-60A,
+    # -18 deg twist: 13.1 deg at lever down, a 3/4-radius pitch of -0.4 deg).
+    "collective_pitch_lever_down": (-20 * DEG, 20 * DEG, -5 * DEG, 15 * DEG),
     "collective_pitch_range": (1 * DEG, 40 * DEG, 5 * DEG, 30 * DEG),
     "longitudinal_cyclic_range": (1 * DEG, 40 * DEG, 3 * DEG, 25 * DEG),
     "lateral_cyclic_range": (1 * DEG, 40 * DEG, 3 * DEG, 25 * DEG),
