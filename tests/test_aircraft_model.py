@@ -319,17 +319,19 @@ def test_actuators_follow_their_demand_with_their_time_constant():
 def test_every_aircraft_evaluates_by_name_in_hover_and_at_100_kt(name, speed_kt):
     aircraft = load_aircraft(name)
     omega = aircraft.parameter("nominal_rotor_speed")
+    # 0.2 rad at 3/4 radius: the twist's reference is the root (UH-60A: -18 deg of twist).
+    pitch = 0.2 - 0.75 * aircraft.parameter("blade_twist")
     state = dict(
         forward_velocity=speed_kt * KNOT,
         rotor_speed=omega,
         uniform_inflow=0.04,
         tail_rotor_inflow=0.04,
         coning=0.03,
-        collective_pitch=0.2,
+        collective_pitch=pitch,
         tail_rotor_collective=0.1,
         down_position=-300.0,
     )
-    result = evaluate(aircraft, state, dict(collective_pitch=0.2, tail_rotor_collective=0.1))
+    result = evaluate(aircraft, state, dict(collective_pitch=pitch, tail_rotor_collective=0.1))
     assert set(result.state_derivative) == set(AIRCRAFT_STATE.names)
     assert result.outputs["thrust_coefficient"] > 0
     assert result.outputs["air_density"] == pytest.approx(

@@ -128,6 +128,8 @@ def test_aerodynamic_moments_equal_quadrature_of_the_lift_moment(rng, sense):
         rotor_in = _random_rotor_input(rng)
         values = {v.sym: x for v, x in zip(derived.ROTOR_INPUT, rotor_in, strict=True)}
         values |= {v.sym: x for v, x in zip(derived.PARAMETER, params, strict=True)}
+        values[derived.e_bar] = float(derived.GROUPS[derived.e_bar].subs(values))
+        assert values[derived.e_bar] == 0  # the lever arm r_bar e_r below is the e = 0 one
         numeric = lift.subs(values)
         f = sp.lambdify(gens, numeric)
         r_degree, trig_degree = polynomial_degrees(numeric, *gens)
