@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: 1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5
+# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5"
+DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
 
 # state layout
 N_STATE = 12
@@ -133,7 +133,7 @@ CONTROL_DEFAULTS = (
 )
 
 # parameter layout
-N_PARAMETER = 185
+N_PARAMETER = 186
 PARAMETER_MASS = 0  # M_a [kg]: aircraft mass
 PARAMETER_ROLL_INERTIA = 1  # I_xx [kg*m^2]: moment of inertia about body x through the cg
 PARAMETER_PITCH_INERTIA = 2  # I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -259,66 +259,67 @@ PARAMETER_TAIL_ROTOR_HEIGHT = 121  # h_T [m]: height of the tail-rotor hub above
 PARAMETER_FIN_BLOCKAGE = 122  # k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
 PARAMETER_TAIL_ROTOR_FLAP_INERTIA = 123  # I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
 PARAMETER_TAIL_ROTOR_DELTA_3 = 124  # delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
-PARAMETER_DRIVETRAIN_INERTIA = 125  # I_R [kg*m^2]: rotors, transmission and engine about the shaft
-PARAMETER_ENGINE_TIME_CONSTANT = 126  # tau_e [s]: lag of engine torque behind its demand
-PARAMETER_GOVERNOR_BANDWIDTH = 127  # omega_gov [rad/s]: natural frequency of the speed loop
-PARAMETER_GOVERNOR_DAMPING_RATIO = 128  # zeta_gov [1]: damping ratio of the speed loop
-PARAMETER_ENGINE_POWER_AVAILABLE = 129  # P_max [W]: engine power rating, all engines, at ISA sea level (lapsed by derivation.powerplant)
-PARAMETER_ACTUATOR_TIME_CONSTANT = 130  # tau_act [s]: first-order blade-pitch actuator lag
-PARAMETER_ROLL_RATE_FEEDBACK = 131  # K_p_sas [s]: lateral cyclic per roll rate (0: off)
-PARAMETER_PITCH_RATE_FEEDBACK = 132  # K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
-PARAMETER_YAW_RATE_FEEDBACK = 133  # K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
-PARAMETER_PITCH_ATTITUDE_FEEDBACK = 134  # K_theta_sas [1]: longitudinal cyclic per pitch error
-PARAMETER_ROLL_ATTITUDE_FEEDBACK = 135  # K_phi_sas [1]: lateral cyclic per roll error
-PARAMETER_PITCH_ATTITUDE_DATUM = 136  # Theta_sas [rad]: pitch attitude the feedback holds
-PARAMETER_ROLL_ATTITUDE_DATUM = 137  # Phi_sas [rad]: roll attitude the feedback holds
-PARAMETER_COLLECTIVE_PITCH_LEVER_DOWN = 138  # theta_0_min [rad]: theta_0 with the lever fully down
-PARAMETER_COLLECTIVE_PITCH_RANGE = 139  # theta_0_range [rad]: theta_0 travel, lever down to up
-PARAMETER_LONGITUDINAL_CYCLIC_RANGE = 140  # theta_1s_range [rad]: |theta_1s| at full stick travel
-PARAMETER_LATERAL_CYCLIC_RANGE = 141  # theta_1c_range [rad]: |theta_1c| at full stick travel
-PARAMETER_TAIL_ROTOR_COLLECTIVE_PEDALS_CENTRED = 142  # theta_0T_mid [rad]: theta_0T, pedals centred
-PARAMETER_PEDAL_RANGE = 143  # theta_0T_range [rad]: |theta_0T - mid| at full pedal
-PARAMETER_COLLECTIVE_TO_LONGITUDINAL_MIXING = 144  # k_c1s [rad]: theta_1s per unit collective lever
-PARAMETER_COLLECTIVE_TO_TAIL_ROTOR_MIXING = 145  # k_cT [rad]: theta_0T per unit collective lever
-PARAMETER_ENGINE_POWER_FRACTION = 146  # eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
-PARAMETER_TAIL_ROTOR_DRIVE_FRACTION = 147  # eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
-PARAMETER_CONTACT_1_FORWARD = 148  # x_c1 [m]: contact point 1: position forward of the cg, body x
-PARAMETER_CONTACT_1_STARBOARD = 149  # y_c1 [m]: contact point 1: position to starboard of the cg, body y
-PARAMETER_CONTACT_1_BELOW = 150  # z_c1 [m]: contact point 1: position below the cg, body z
-PARAMETER_CONTACT_1_STIFFNESS = 151  # K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
-PARAMETER_CONTACT_1_DAMPING = 152  # C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
-PARAMETER_CONTACT_1_FRICTION = 153  # mu_c1 [1]: contact point 1: Coulomb friction coefficient
-PARAMETER_CONTACT_2_FORWARD = 154  # x_c2 [m]: contact point 2: position forward of the cg, body x
-PARAMETER_CONTACT_2_STARBOARD = 155  # y_c2 [m]: contact point 2: position to starboard of the cg, body y
-PARAMETER_CONTACT_2_BELOW = 156  # z_c2 [m]: contact point 2: position below the cg, body z
-PARAMETER_CONTACT_2_STIFFNESS = 157  # K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
-PARAMETER_CONTACT_2_DAMPING = 158  # C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
-PARAMETER_CONTACT_2_FRICTION = 159  # mu_c2 [1]: contact point 2: Coulomb friction coefficient
-PARAMETER_CONTACT_3_FORWARD = 160  # x_c3 [m]: contact point 3: position forward of the cg, body x
-PARAMETER_CONTACT_3_STARBOARD = 161  # y_c3 [m]: contact point 3: position to starboard of the cg, body y
-PARAMETER_CONTACT_3_BELOW = 162  # z_c3 [m]: contact point 3: position below the cg, body z
-PARAMETER_CONTACT_3_STIFFNESS = 163  # K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
-PARAMETER_CONTACT_3_DAMPING = 164  # C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
-PARAMETER_CONTACT_3_FRICTION = 165  # mu_c3 [1]: contact point 3: Coulomb friction coefficient
-PARAMETER_CONTACT_4_FORWARD = 166  # x_c4 [m]: contact point 4: position forward of the cg, body x
-PARAMETER_CONTACT_4_STARBOARD = 167  # y_c4 [m]: contact point 4: position to starboard of the cg, body y
-PARAMETER_CONTACT_4_BELOW = 168  # z_c4 [m]: contact point 4: position below the cg, body z
-PARAMETER_CONTACT_4_STIFFNESS = 169  # K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
-PARAMETER_CONTACT_4_DAMPING = 170  # C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
-PARAMETER_CONTACT_4_FRICTION = 171  # mu_c4 [1]: contact point 4: Coulomb friction coefficient
-PARAMETER_CONTACT_FRICTION_SPEED = 172  # V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
-PARAMETER_WIND_NORTH_AT_MAIN_ROTOR = 173  # u_wH [m/s]: air velocity north, main-rotor hub
-PARAMETER_WIND_EAST_AT_MAIN_ROTOR = 174  # v_wH [m/s]: air velocity east, main-rotor hub
-PARAMETER_WIND_DOWN_AT_MAIN_ROTOR = 175  # w_wH [m/s]: air velocity down, main-rotor hub
-PARAMETER_WIND_NORTH_AT_TAIL_ROTOR = 176  # u_wT [m/s]: air velocity north, tail-rotor hub
-PARAMETER_WIND_EAST_AT_TAIL_ROTOR = 177  # v_wT [m/s]: air velocity east, tail-rotor hub
-PARAMETER_WIND_DOWN_AT_TAIL_ROTOR = 178  # w_wT [m/s]: air velocity down, tail-rotor hub
-PARAMETER_WIND_NORTH_AT_FUSELAGE = 179  # u_wF [m/s]: air velocity north, fuselage reference point (the cg)
-PARAMETER_WIND_EAST_AT_FUSELAGE = 180  # v_wF [m/s]: air velocity east, fuselage reference point (the cg)
-PARAMETER_WIND_DOWN_AT_FUSELAGE = 181  # w_wF [m/s]: air velocity down, fuselage reference point (the cg)
-PARAMETER_WIND_NORTH_AT_EMPENNAGE = 182  # u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
-PARAMETER_WIND_EAST_AT_EMPENNAGE = 183  # v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
-PARAMETER_WIND_DOWN_AT_EMPENNAGE = 184  # w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+PARAMETER_TAIL_ROTOR_CANT = 125  # Gamma_T [rad]: tail-rotor shaft cant about body x: positive tilts the thrust from +y_body up
+PARAMETER_DRIVETRAIN_INERTIA = 126  # I_R [kg*m^2]: rotors, transmission and engine about the shaft
+PARAMETER_ENGINE_TIME_CONSTANT = 127  # tau_e [s]: lag of engine torque behind its demand
+PARAMETER_GOVERNOR_BANDWIDTH = 128  # omega_gov [rad/s]: natural frequency of the speed loop
+PARAMETER_GOVERNOR_DAMPING_RATIO = 129  # zeta_gov [1]: damping ratio of the speed loop
+PARAMETER_ENGINE_POWER_AVAILABLE = 130  # P_max [W]: engine power rating, all engines, at ISA sea level (lapsed by derivation.powerplant)
+PARAMETER_ACTUATOR_TIME_CONSTANT = 131  # tau_act [s]: first-order blade-pitch actuator lag
+PARAMETER_ROLL_RATE_FEEDBACK = 132  # K_p_sas [s]: lateral cyclic per roll rate (0: off)
+PARAMETER_PITCH_RATE_FEEDBACK = 133  # K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+PARAMETER_YAW_RATE_FEEDBACK = 134  # K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+PARAMETER_PITCH_ATTITUDE_FEEDBACK = 135  # K_theta_sas [1]: longitudinal cyclic per pitch error
+PARAMETER_ROLL_ATTITUDE_FEEDBACK = 136  # K_phi_sas [1]: lateral cyclic per roll error
+PARAMETER_PITCH_ATTITUDE_DATUM = 137  # Theta_sas [rad]: pitch attitude the feedback holds
+PARAMETER_ROLL_ATTITUDE_DATUM = 138  # Phi_sas [rad]: roll attitude the feedback holds
+PARAMETER_COLLECTIVE_PITCH_LEVER_DOWN = 139  # theta_0_min [rad]: theta_0 with the lever fully down
+PARAMETER_COLLECTIVE_PITCH_RANGE = 140  # theta_0_range [rad]: theta_0 travel, lever down to up
+PARAMETER_LONGITUDINAL_CYCLIC_RANGE = 141  # theta_1s_range [rad]: |theta_1s| at full stick travel
+PARAMETER_LATERAL_CYCLIC_RANGE = 142  # theta_1c_range [rad]: |theta_1c| at full stick travel
+PARAMETER_TAIL_ROTOR_COLLECTIVE_PEDALS_CENTRED = 143  # theta_0T_mid [rad]: theta_0T, pedals centred
+PARAMETER_PEDAL_RANGE = 144  # theta_0T_range [rad]: |theta_0T - mid| at full pedal
+PARAMETER_COLLECTIVE_TO_LONGITUDINAL_MIXING = 145  # k_c1s [rad]: theta_1s per unit collective lever
+PARAMETER_COLLECTIVE_TO_TAIL_ROTOR_MIXING = 146  # k_cT [rad]: theta_0T per unit collective lever
+PARAMETER_ENGINE_POWER_FRACTION = 147  # eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+PARAMETER_TAIL_ROTOR_DRIVE_FRACTION = 148  # eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+PARAMETER_CONTACT_1_FORWARD = 149  # x_c1 [m]: contact point 1: position forward of the cg, body x
+PARAMETER_CONTACT_1_STARBOARD = 150  # y_c1 [m]: contact point 1: position to starboard of the cg, body y
+PARAMETER_CONTACT_1_BELOW = 151  # z_c1 [m]: contact point 1: position below the cg, body z
+PARAMETER_CONTACT_1_STIFFNESS = 152  # K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+PARAMETER_CONTACT_1_DAMPING = 153  # C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+PARAMETER_CONTACT_1_FRICTION = 154  # mu_c1 [1]: contact point 1: Coulomb friction coefficient
+PARAMETER_CONTACT_2_FORWARD = 155  # x_c2 [m]: contact point 2: position forward of the cg, body x
+PARAMETER_CONTACT_2_STARBOARD = 156  # y_c2 [m]: contact point 2: position to starboard of the cg, body y
+PARAMETER_CONTACT_2_BELOW = 157  # z_c2 [m]: contact point 2: position below the cg, body z
+PARAMETER_CONTACT_2_STIFFNESS = 158  # K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+PARAMETER_CONTACT_2_DAMPING = 159  # C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+PARAMETER_CONTACT_2_FRICTION = 160  # mu_c2 [1]: contact point 2: Coulomb friction coefficient
+PARAMETER_CONTACT_3_FORWARD = 161  # x_c3 [m]: contact point 3: position forward of the cg, body x
+PARAMETER_CONTACT_3_STARBOARD = 162  # y_c3 [m]: contact point 3: position to starboard of the cg, body y
+PARAMETER_CONTACT_3_BELOW = 163  # z_c3 [m]: contact point 3: position below the cg, body z
+PARAMETER_CONTACT_3_STIFFNESS = 164  # K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+PARAMETER_CONTACT_3_DAMPING = 165  # C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+PARAMETER_CONTACT_3_FRICTION = 166  # mu_c3 [1]: contact point 3: Coulomb friction coefficient
+PARAMETER_CONTACT_4_FORWARD = 167  # x_c4 [m]: contact point 4: position forward of the cg, body x
+PARAMETER_CONTACT_4_STARBOARD = 168  # y_c4 [m]: contact point 4: position to starboard of the cg, body y
+PARAMETER_CONTACT_4_BELOW = 169  # z_c4 [m]: contact point 4: position below the cg, body z
+PARAMETER_CONTACT_4_STIFFNESS = 170  # K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+PARAMETER_CONTACT_4_DAMPING = 171  # C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+PARAMETER_CONTACT_4_FRICTION = 172  # mu_c4 [1]: contact point 4: Coulomb friction coefficient
+PARAMETER_CONTACT_FRICTION_SPEED = 173  # V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+PARAMETER_WIND_NORTH_AT_MAIN_ROTOR = 174  # u_wH [m/s]: air velocity north, main-rotor hub
+PARAMETER_WIND_EAST_AT_MAIN_ROTOR = 175  # v_wH [m/s]: air velocity east, main-rotor hub
+PARAMETER_WIND_DOWN_AT_MAIN_ROTOR = 176  # w_wH [m/s]: air velocity down, main-rotor hub
+PARAMETER_WIND_NORTH_AT_TAIL_ROTOR = 177  # u_wT [m/s]: air velocity north, tail-rotor hub
+PARAMETER_WIND_EAST_AT_TAIL_ROTOR = 178  # v_wT [m/s]: air velocity east, tail-rotor hub
+PARAMETER_WIND_DOWN_AT_TAIL_ROTOR = 179  # w_wT [m/s]: air velocity down, tail-rotor hub
+PARAMETER_WIND_NORTH_AT_FUSELAGE = 180  # u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+PARAMETER_WIND_EAST_AT_FUSELAGE = 181  # v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+PARAMETER_WIND_DOWN_AT_FUSELAGE = 182  # w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+PARAMETER_WIND_NORTH_AT_EMPENNAGE = 183  # u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+PARAMETER_WIND_EAST_AT_EMPENNAGE = 184  # v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+PARAMETER_WIND_DOWN_AT_EMPENNAGE = 185  # w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
 PARAMETER_SYMBOLS = (
     'M_a',
     'I_xx',
@@ -445,6 +446,7 @@ PARAMETER_SYMBOLS = (
     'k_fin',
     'I_betaT',
     'delta_3T',
+    'Gamma_T',
     'I_R',
     'tau_e',
     'omega_gov',
@@ -632,6 +634,7 @@ PARAMETER_NAMES = (
     'fin_blockage',
     'tail_rotor_flap_inertia',
     'tail_rotor_delta_3',
+    'tail_rotor_cant',
     'drivetrain_inertia',
     'engine_time_constant',
     'governor_bandwidth',
@@ -818,6 +821,7 @@ PARAMETER_UNITS = (
     'm',
     '1',
     'kg*m^2',
+    'rad',
     'rad',
     'kg*m^2',
     's',
@@ -1006,6 +1010,7 @@ PARAMETER_MEANINGS = (
     'fraction of tail-rotor thrust lost to fin blockage',
     'tail-rotor blade flap moment of inertia',
     'pitch-flap coupling angle, -tan(delta_3) per flap',
+    'tail-rotor shaft cant about body x: positive tilts the thrust from +y_body up',
     'rotors, transmission and engine about the shaft',
     'lag of engine torque behind its demand',
     'natural frequency of the speed loop',
@@ -1164,6 +1169,7 @@ PARAMETER_DEFAULTS = (
     0.0,
     0.0,
     0.0,
+    None,
     None,
     None,
     None,
@@ -2447,211 +2453,6 @@ AIRCRAFT_STATE_LAG_DEFAULTS = (
     None,
     None,
     None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-    None,
-)
-
-# aircraft_state_blade_element layout
-N_AIRCRAFT_STATE_BLADE_ELEMENT = 32
-AIRCRAFT_STATE_BLADE_ELEMENT_FORWARD_VELOCITY = 0  # u [m/s]: cg velocity along body x (forward)
-AIRCRAFT_STATE_BLADE_ELEMENT_LATERAL_VELOCITY = 1  # v [m/s]: cg velocity along body y (starboard)
-AIRCRAFT_STATE_BLADE_ELEMENT_VERTICAL_VELOCITY = 2  # w [m/s]: cg velocity along body z (down)
-AIRCRAFT_STATE_BLADE_ELEMENT_ROLL_RATE = 3  # p [rad/s]: body angular velocity about x
-AIRCRAFT_STATE_BLADE_ELEMENT_PITCH_RATE = 4  # q [rad/s]: body angular velocity about y
-AIRCRAFT_STATE_BLADE_ELEMENT_YAW_RATE = 5  # r [rad/s]: body angular velocity about z
-AIRCRAFT_STATE_BLADE_ELEMENT_ROLL_ATTITUDE = 6  # Phi [rad]: Euler roll angle (third rotation, about body x)
-AIRCRAFT_STATE_BLADE_ELEMENT_PITCH_ATTITUDE = 7  # Theta [rad]: Euler pitch angle (second rotation)
-AIRCRAFT_STATE_BLADE_ELEMENT_HEADING = 8  # Psi [rad]: Euler yaw angle (first rotation, about Earth z)
-AIRCRAFT_STATE_BLADE_ELEMENT_NORTH_POSITION = 9  # x_E [m]: cg position along Earth x (north)
-AIRCRAFT_STATE_BLADE_ELEMENT_EAST_POSITION = 10  # y_E [m]: cg position along Earth y (east)
-AIRCRAFT_STATE_BLADE_ELEMENT_DOWN_POSITION = 11  # z_E [m]: cg position along Earth z (down)
-AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_1 = 12  # beta_1 [rad]: flap angle of blade 1 about its hinge, up
-AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_RATE_1 = 13  # beta_dot_1 [rad/s]: d beta_1 / dt
-AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_2 = 14  # beta_2 [rad]: flap angle of blade 2 about its hinge, up
-AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_RATE_2 = 15  # beta_dot_2 [rad/s]: d beta_2 / dt
-AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_3 = 16  # beta_3 [rad]: flap angle of blade 3 about its hinge, up
-AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_RATE_3 = 17  # beta_dot_3 [rad/s]: d beta_3 / dt
-AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_4 = 18  # beta_4 [rad]: flap angle of blade 4 about its hinge, up
-AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_RATE_4 = 19  # beta_dot_4 [rad/s]: d beta_4 / dt
-AIRCRAFT_STATE_BLADE_ELEMENT_ROTOR_AZIMUTH = 20  # psi_R [rad]: azimuth of blade 1 (zero over the tail), d/dt = Omega
-AIRCRAFT_STATE_BLADE_ELEMENT_UNIFORM_INFLOW = 21  # lambda_0 [1]: main-rotor uniform induced inflow over Omega R
-AIRCRAFT_STATE_BLADE_ELEMENT_LATERAL_INFLOW = 22  # lambda_1s [1]: main-rotor sin(psi) inflow gradient over Omega R
-AIRCRAFT_STATE_BLADE_ELEMENT_LONGITUDINAL_INFLOW = 23  # lambda_1c [1]: main-rotor cos(psi) inflow gradient
-AIRCRAFT_STATE_BLADE_ELEMENT_TAIL_ROTOR_INFLOW = 24  # lambda_0T [1]: tail-rotor uniform inflow over Omega_T R_T
-AIRCRAFT_STATE_BLADE_ELEMENT_ROTOR_SPEED = 25  # Omega [rad/s]: main-rotor angular speed
-AIRCRAFT_STATE_BLADE_ELEMENT_ENGINE_TORQUE = 26  # Q_e [N*m]: engine torque referred to the main-rotor shaft
-AIRCRAFT_STATE_BLADE_ELEMENT_GOVERNOR_INTEGRAL = 27  # x_gov [rad]: time integral of the rotor-speed error
-AIRCRAFT_STATE_BLADE_ELEMENT_COLLECTIVE_PITCH = 28  # theta_0 [rad]: main-rotor collective blade pitch
-AIRCRAFT_STATE_BLADE_ELEMENT_LONGITUDINAL_CYCLIC = 29  # theta_1s [rad]: main-rotor sin(psi) cyclic pitch, hub axes
-AIRCRAFT_STATE_BLADE_ELEMENT_LATERAL_CYCLIC = 30  # theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
-AIRCRAFT_STATE_BLADE_ELEMENT_TAIL_ROTOR_COLLECTIVE = 31  # theta_0T [rad]: tail-rotor collective blade pitch
-AIRCRAFT_STATE_BLADE_ELEMENT_SYMBOLS = (
-    'u',
-    'v',
-    'w',
-    'p',
-    'q',
-    'r',
-    'Phi',
-    'Theta',
-    'Psi',
-    'x_E',
-    'y_E',
-    'z_E',
-    'beta_1',
-    'beta_dot_1',
-    'beta_2',
-    'beta_dot_2',
-    'beta_3',
-    'beta_dot_3',
-    'beta_4',
-    'beta_dot_4',
-    'psi_R',
-    'lambda_0',
-    'lambda_1s',
-    'lambda_1c',
-    'lambda_0T',
-    'Omega',
-    'Q_e',
-    'x_gov',
-    'theta_0',
-    'theta_1s',
-    'theta_1c',
-    'theta_0T',
-)
-AIRCRAFT_STATE_BLADE_ELEMENT_NAMES = (
-    'forward_velocity',
-    'lateral_velocity',
-    'vertical_velocity',
-    'roll_rate',
-    'pitch_rate',
-    'yaw_rate',
-    'roll_attitude',
-    'pitch_attitude',
-    'heading',
-    'north_position',
-    'east_position',
-    'down_position',
-    'blade_flap_1',
-    'blade_flap_rate_1',
-    'blade_flap_2',
-    'blade_flap_rate_2',
-    'blade_flap_3',
-    'blade_flap_rate_3',
-    'blade_flap_4',
-    'blade_flap_rate_4',
-    'rotor_azimuth',
-    'uniform_inflow',
-    'lateral_inflow',
-    'longitudinal_inflow',
-    'tail_rotor_inflow',
-    'rotor_speed',
-    'engine_torque',
-    'governor_integral',
-    'collective_pitch',
-    'longitudinal_cyclic',
-    'lateral_cyclic',
-    'tail_rotor_collective',
-)
-AIRCRAFT_STATE_BLADE_ELEMENT_UNITS = (
-    'm/s',
-    'm/s',
-    'm/s',
-    'rad/s',
-    'rad/s',
-    'rad/s',
-    'rad',
-    'rad',
-    'rad',
-    'm',
-    'm',
-    'm',
-    'rad',
-    'rad/s',
-    'rad',
-    'rad/s',
-    'rad',
-    'rad/s',
-    'rad',
-    'rad/s',
-    'rad',
-    '1',
-    '1',
-    '1',
-    '1',
-    'rad/s',
-    'N*m',
-    'rad',
-    'rad',
-    'rad',
-    'rad',
-    'rad',
-)
-AIRCRAFT_STATE_BLADE_ELEMENT_MEANINGS = (
-    'cg velocity along body x (forward)',
-    'cg velocity along body y (starboard)',
-    'cg velocity along body z (down)',
-    'body angular velocity about x',
-    'body angular velocity about y',
-    'body angular velocity about z',
-    'Euler roll angle (third rotation, about body x)',
-    'Euler pitch angle (second rotation)',
-    'Euler yaw angle (first rotation, about Earth z)',
-    'cg position along Earth x (north)',
-    'cg position along Earth y (east)',
-    'cg position along Earth z (down)',
-    'flap angle of blade 1 about its hinge, up',
-    'd beta_1 / dt',
-    'flap angle of blade 2 about its hinge, up',
-    'd beta_2 / dt',
-    'flap angle of blade 3 about its hinge, up',
-    'd beta_3 / dt',
-    'flap angle of blade 4 about its hinge, up',
-    'd beta_4 / dt',
-    'azimuth of blade 1 (zero over the tail), d/dt = Omega',
-    'main-rotor uniform induced inflow over Omega R',
-    'main-rotor sin(psi) inflow gradient over Omega R',
-    'main-rotor cos(psi) inflow gradient',
-    'tail-rotor uniform inflow over Omega_T R_T',
-    'main-rotor angular speed',
-    'engine torque referred to the main-rotor shaft',
-    'time integral of the rotor-speed error',
-    'main-rotor collective blade pitch',
-    'main-rotor sin(psi) cyclic pitch, hub axes',
-    'main-rotor cos(psi) cyclic pitch, hub axes',
-    'tail-rotor collective blade pitch',
-)
-AIRCRAFT_STATE_BLADE_ELEMENT_DEFAULTS = (
     None,
     None,
     None,
