@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blade_element)
-# Derivation sources sha256: 1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5
+# Derivation sources sha256: 0892e28be880b3894f3f684b605cd7a51291e6b3da459db85e774a4b3381c41a
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "1d997ee1dddff91b7aed2d018b05dc9013055bb62116f3eebb8cc1998b46eed5"
+DERIVATION_SHA256 = "0892e28be880b3894f3f684b605cd7a51291e6b3da459db85e774a4b3381c41a"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -415,7 +415,7 @@ def blade_element_rotor(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta_dot_2,
         beta_dot_3 [rad/s]: d beta_3 / dt
         beta_4 [rad]: flap angle of blade 4 about its hinge, up
         beta_dot_4 [rad/s]: d beta_4 / dt
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
@@ -514,7 +514,7 @@ def blade_element_rotor_small_angle(rotor_in, psi_R, beta_1, beta_dot_1, beta_2,
         beta_dot_3 [rad/s]: d beta_3 / dt
         beta_4 [rad]: flap angle of blade 4 about its hinge, up
         beta_dot_4 [rad/s]: d beta_4 / dt
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
@@ -622,7 +622,7 @@ def blade_element_start(state, params, out):
             [26] theta_1s [rad]: main-rotor sin(psi) cyclic pitch, hub axes
             [27] theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
             [28] theta_0T [rad]: tail-rotor collective blade pitch
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
         out: (32,) float64, written: layouts.AIRCRAFT_STATE_BLADE_ELEMENT
 
     Operations after cse: 13
@@ -719,7 +719,7 @@ def blade_flap_acceleration(state, state_dot, psi, Omega, Omega_dot, beta, beta_
         beta [rad]: blade flap angle about the hinge, positive up
         beta_dot [rad/s]: blade flap rate
         M_aero [N*m]: aerodynamic flap moment about the hinge
-        params: (185,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
             [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
             [16] M_beta [kg*m]: first mass moment of a blade about the hinge
             [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module controls)
-# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
+# Derivation sources sha256: 0892e28be880b3894f3f684b605cd7a51291e6b3da459db85e774a4b3381c41a
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
+DERIVATION_SHA256 = "0892e28be880b3894f3f684b605cd7a51291e6b3da459db85e774a4b3381c41a"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage

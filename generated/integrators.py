@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module integrators)
-# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
+# Derivation sources sha256: 0892e28be880b3894f3f684b605cd7a51291e6b3da459db85e774a4b3381c41a
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -29,10 +29,11 @@ from .aircraft import (
     aircraft_rhs_padfield,
     aircraft_rhs_lag,
     aircraft_rhs_static_inflow,
+    aircraft_rhs_blade_element,
     aircraft_rhs_quaternion,
 )
 
-DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
+DERIVATION_SHA256 = "0892e28be880b3894f3f684b605cd7a51291e6b3da459db85e774a4b3381c41a"
 
 # Right-hand side -> its state layout (derivation.layouts).
 LAYOUTS = {
@@ -42,6 +43,7 @@ LAYOUTS = {
     'aircraft_rhs_padfield': 'AIRCRAFT_STATE_QUASI_STEADY_FLAP',
     'aircraft_rhs_lag': 'AIRCRAFT_STATE_LAG',
     'aircraft_rhs_static_inflow': 'AIRCRAFT_STATE_STATIC_INFLOW',
+    'aircraft_rhs_blade_element': 'AIRCRAFT_STATE_BLADE_ELEMENT',
     'aircraft_rhs_quaternion': 'AIRCRAFT_STATE_QUATERNION',
 }
 
@@ -307,6 +309,46 @@ def rk4_aircraft_rhs_static_inflow(
 
 
 @njit(cache=True)
+def rk4_aircraft_rhs_blade_element(
+    x0, demands, params, winds, wind_first, dt, states, flap, omega_index, omega_low,
+    omega_high, flap_limit
+):
+    """Classical RK4 on aircraft_rhs_blade_element (Level 2 blade-element rotor: individual blades flapping about their hinges, loads integrated over Gauss span stations and summed over the blades at their azimuths (derivation.blade_element), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
+    steps (step i: rows 3 i, 3 i + 1, 3 i + 2 at its start, middle and end; row 3 n the end),
+    winds the same rows of the wind (layouts.WIND), written into the parameters from index
+    wind_first at each stage; writes states (n + 1 rows). Returns (steps done, offending index
+    or -1)."""
+    n = states.shape[0] - 1
+    size = x0.shape[0]
+    k1, k2, k3, k4 = np.empty(size), np.empty(size), np.empty(size), np.empty(size)
+    stage = np.empty(size)
+    p = params.copy()
+    m = winds.shape[1]
+    states[0] = x0
+    for i in range(n):
+        x = states[i]
+        p[wind_first : wind_first + m] = winds[3 * i]
+        aircraft_rhs_blade_element(x, demands[3 * i], p, k1)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k1[j]
+        p[wind_first : wind_first + m] = winds[3 * i + 1]
+        aircraft_rhs_blade_element(stage, demands[3 * i + 1], p, k2)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k2[j]
+        aircraft_rhs_blade_element(stage, demands[3 * i + 1], p, k3)
+        for j in range(size):
+            stage[j] = x[j] + dt * k3[j]
+        p[wind_first : wind_first + m] = winds[3 * i + 2]
+        aircraft_rhs_blade_element(stage, demands[3 * i + 2], p, k4)
+        for j in range(size):
+            states[i + 1, j] = x[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        bad = check_state(states[i + 1], flap, omega_index, omega_low, omega_high, flap_limit)
+        if bad >= 0:
+            return i + 1, bad
+    return n, -1
+
+
+@njit(cache=True)
 def rk4_aircraft_rhs_quaternion(
     x0, demands, params, winds, wind_first, dt, states, flap, omega_index, omega_low,
     omega_high, flap_limit
@@ -353,5 +395,6 @@ RK4 = {
     'aircraft_rhs_padfield': rk4_aircraft_rhs_padfield,
     'aircraft_rhs_lag': rk4_aircraft_rhs_lag,
     'aircraft_rhs_static_inflow': rk4_aircraft_rhs_static_inflow,
+    'aircraft_rhs_blade_element': rk4_aircraft_rhs_blade_element,
     'aircraft_rhs_quaternion': rk4_aircraft_rhs_quaternion,
 }

@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: 1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097
+# Derivation sources sha256: 0892e28be880b3894f3f684b605cd7a51291e6b3da459db85e774a4b3381c41a
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "1f15ab9c830fd1b11144455a080377d7c0f784ac8febb91610d8b2a64b1a5097"
+DERIVATION_SHA256 = "0892e28be880b3894f3f684b605cd7a51291e6b3da459db85e774a4b3381c41a"
 
 # state layout
 N_STATE = 12
@@ -2453,6 +2453,211 @@ AIRCRAFT_STATE_LAG_DEFAULTS = (
     None,
     None,
     None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+    None,
+)
+
+# aircraft_state_blade_element layout
+N_AIRCRAFT_STATE_BLADE_ELEMENT = 32
+AIRCRAFT_STATE_BLADE_ELEMENT_FORWARD_VELOCITY = 0  # u [m/s]: cg velocity along body x (forward)
+AIRCRAFT_STATE_BLADE_ELEMENT_LATERAL_VELOCITY = 1  # v [m/s]: cg velocity along body y (starboard)
+AIRCRAFT_STATE_BLADE_ELEMENT_VERTICAL_VELOCITY = 2  # w [m/s]: cg velocity along body z (down)
+AIRCRAFT_STATE_BLADE_ELEMENT_ROLL_RATE = 3  # p [rad/s]: body angular velocity about x
+AIRCRAFT_STATE_BLADE_ELEMENT_PITCH_RATE = 4  # q [rad/s]: body angular velocity about y
+AIRCRAFT_STATE_BLADE_ELEMENT_YAW_RATE = 5  # r [rad/s]: body angular velocity about z
+AIRCRAFT_STATE_BLADE_ELEMENT_ROLL_ATTITUDE = 6  # Phi [rad]: Euler roll angle (third rotation, about body x)
+AIRCRAFT_STATE_BLADE_ELEMENT_PITCH_ATTITUDE = 7  # Theta [rad]: Euler pitch angle (second rotation)
+AIRCRAFT_STATE_BLADE_ELEMENT_HEADING = 8  # Psi [rad]: Euler yaw angle (first rotation, about Earth z)
+AIRCRAFT_STATE_BLADE_ELEMENT_NORTH_POSITION = 9  # x_E [m]: cg position along Earth x (north)
+AIRCRAFT_STATE_BLADE_ELEMENT_EAST_POSITION = 10  # y_E [m]: cg position along Earth y (east)
+AIRCRAFT_STATE_BLADE_ELEMENT_DOWN_POSITION = 11  # z_E [m]: cg position along Earth z (down)
+AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_1 = 12  # beta_1 [rad]: flap angle of blade 1 about its hinge, up
+AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_RATE_1 = 13  # beta_dot_1 [rad/s]: d beta_1 / dt
+AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_2 = 14  # beta_2 [rad]: flap angle of blade 2 about its hinge, up
+AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_RATE_2 = 15  # beta_dot_2 [rad/s]: d beta_2 / dt
+AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_3 = 16  # beta_3 [rad]: flap angle of blade 3 about its hinge, up
+AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_RATE_3 = 17  # beta_dot_3 [rad/s]: d beta_3 / dt
+AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_4 = 18  # beta_4 [rad]: flap angle of blade 4 about its hinge, up
+AIRCRAFT_STATE_BLADE_ELEMENT_BLADE_FLAP_RATE_4 = 19  # beta_dot_4 [rad/s]: d beta_4 / dt
+AIRCRAFT_STATE_BLADE_ELEMENT_ROTOR_AZIMUTH = 20  # psi_R [rad]: azimuth of blade 1 (zero over the tail), d/dt = Omega
+AIRCRAFT_STATE_BLADE_ELEMENT_UNIFORM_INFLOW = 21  # lambda_0 [1]: main-rotor uniform induced inflow over Omega R
+AIRCRAFT_STATE_BLADE_ELEMENT_LATERAL_INFLOW = 22  # lambda_1s [1]: main-rotor sin(psi) inflow gradient over Omega R
+AIRCRAFT_STATE_BLADE_ELEMENT_LONGITUDINAL_INFLOW = 23  # lambda_1c [1]: main-rotor cos(psi) inflow gradient
+AIRCRAFT_STATE_BLADE_ELEMENT_TAIL_ROTOR_INFLOW = 24  # lambda_0T [1]: tail-rotor uniform inflow over Omega_T R_T
+AIRCRAFT_STATE_BLADE_ELEMENT_ROTOR_SPEED = 25  # Omega [rad/s]: main-rotor angular speed
+AIRCRAFT_STATE_BLADE_ELEMENT_ENGINE_TORQUE = 26  # Q_e [N*m]: engine torque referred to the main-rotor shaft
+AIRCRAFT_STATE_BLADE_ELEMENT_GOVERNOR_INTEGRAL = 27  # x_gov [rad]: time integral of the rotor-speed error
+AIRCRAFT_STATE_BLADE_ELEMENT_COLLECTIVE_PITCH = 28  # theta_0 [rad]: main-rotor collective blade pitch
+AIRCRAFT_STATE_BLADE_ELEMENT_LONGITUDINAL_CYCLIC = 29  # theta_1s [rad]: main-rotor sin(psi) cyclic pitch, hub axes
+AIRCRAFT_STATE_BLADE_ELEMENT_LATERAL_CYCLIC = 30  # theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
+AIRCRAFT_STATE_BLADE_ELEMENT_TAIL_ROTOR_COLLECTIVE = 31  # theta_0T [rad]: tail-rotor collective blade pitch
+AIRCRAFT_STATE_BLADE_ELEMENT_SYMBOLS = (
+    'u',
+    'v',
+    'w',
+    'p',
+    'q',
+    'r',
+    'Phi',
+    'Theta',
+    'Psi',
+    'x_E',
+    'y_E',
+    'z_E',
+    'beta_1',
+    'beta_dot_1',
+    'beta_2',
+    'beta_dot_2',
+    'beta_3',
+    'beta_dot_3',
+    'beta_4',
+    'beta_dot_4',
+    'psi_R',
+    'lambda_0',
+    'lambda_1s',
+    'lambda_1c',
+    'lambda_0T',
+    'Omega',
+    'Q_e',
+    'x_gov',
+    'theta_0',
+    'theta_1s',
+    'theta_1c',
+    'theta_0T',
+)
+AIRCRAFT_STATE_BLADE_ELEMENT_NAMES = (
+    'forward_velocity',
+    'lateral_velocity',
+    'vertical_velocity',
+    'roll_rate',
+    'pitch_rate',
+    'yaw_rate',
+    'roll_attitude',
+    'pitch_attitude',
+    'heading',
+    'north_position',
+    'east_position',
+    'down_position',
+    'blade_flap_1',
+    'blade_flap_rate_1',
+    'blade_flap_2',
+    'blade_flap_rate_2',
+    'blade_flap_3',
+    'blade_flap_rate_3',
+    'blade_flap_4',
+    'blade_flap_rate_4',
+    'rotor_azimuth',
+    'uniform_inflow',
+    'lateral_inflow',
+    'longitudinal_inflow',
+    'tail_rotor_inflow',
+    'rotor_speed',
+    'engine_torque',
+    'governor_integral',
+    'collective_pitch',
+    'longitudinal_cyclic',
+    'lateral_cyclic',
+    'tail_rotor_collective',
+)
+AIRCRAFT_STATE_BLADE_ELEMENT_UNITS = (
+    'm/s',
+    'm/s',
+    'm/s',
+    'rad/s',
+    'rad/s',
+    'rad/s',
+    'rad',
+    'rad',
+    'rad',
+    'm',
+    'm',
+    'm',
+    'rad',
+    'rad/s',
+    'rad',
+    'rad/s',
+    'rad',
+    'rad/s',
+    'rad',
+    'rad/s',
+    'rad',
+    '1',
+    '1',
+    '1',
+    '1',
+    'rad/s',
+    'N*m',
+    'rad',
+    'rad',
+    'rad',
+    'rad',
+    'rad',
+)
+AIRCRAFT_STATE_BLADE_ELEMENT_MEANINGS = (
+    'cg velocity along body x (forward)',
+    'cg velocity along body y (starboard)',
+    'cg velocity along body z (down)',
+    'body angular velocity about x',
+    'body angular velocity about y',
+    'body angular velocity about z',
+    'Euler roll angle (third rotation, about body x)',
+    'Euler pitch angle (second rotation)',
+    'Euler yaw angle (first rotation, about Earth z)',
+    'cg position along Earth x (north)',
+    'cg position along Earth y (east)',
+    'cg position along Earth z (down)',
+    'flap angle of blade 1 about its hinge, up',
+    'd beta_1 / dt',
+    'flap angle of blade 2 about its hinge, up',
+    'd beta_2 / dt',
+    'flap angle of blade 3 about its hinge, up',
+    'd beta_3 / dt',
+    'flap angle of blade 4 about its hinge, up',
+    'd beta_4 / dt',
+    'azimuth of blade 1 (zero over the tail), d/dt = Omega',
+    'main-rotor uniform induced inflow over Omega R',
+    'main-rotor sin(psi) inflow gradient over Omega R',
+    'main-rotor cos(psi) inflow gradient',
+    'tail-rotor uniform inflow over Omega_T R_T',
+    'main-rotor angular speed',
+    'engine torque referred to the main-rotor shaft',
+    'time integral of the rotor-speed error',
+    'main-rotor collective blade pitch',
+    'main-rotor sin(psi) cyclic pitch, hub axes',
+    'main-rotor cos(psi) cyclic pitch, hub axes',
+    'tail-rotor collective blade pitch',
+)
+AIRCRAFT_STATE_BLADE_ELEMENT_DEFAULTS = (
     None,
     None,
     None,
