@@ -4,73 +4,110 @@ Without --check it (re)writes DIR (default: generated/ beside derivation/). With
 generates into a temporary folder, compares with DIR, prints a unified diff of any difference and
 exits 1. Output is deterministic (tests regenerate under different hash seeds and compare); sympy
 is pinned exactly in pyproject.toml because its printing and cse can change between versions.
+
+Each generated file's text is cached (build/generate-cache/, or --cache DIR) under a key made of
+the exact bytes of every derivation file it depends on (derivation.cache), so a run derives only
+the modules whose sources changed; --no-cache derives everything (a fresh clone has no cache and
+does). The cached text carries a placeholder for the source hash, filled in at each run.
 """
 
 import argparse
 import difflib
+import importlib
+import os
 import sys
 import tempfile
 from pathlib import Path
 
 DERIVATION_DIR = Path(__file__).resolve().parent
 DEFAULT_OUT = DERIVATION_DIR.parent / "generated"
+DEFAULT_CACHE = DERIVATION_DIR.parent / "build" / "generate-cache"
 GENERATOR = "derivation/generate.py"
+
+# The derivation modules emitted to generated/<name>.py, in the order they are rendered.
+MODULES = (
+    "axes",
+    "blade_kinematics",
+    "rotor",
+    "inflow",
+    "blades",
+    "lag",
+    "fuselage",
+    "empennage",
+    "atmosphere",
+    "controls",
+    "quaternion",
+    "aircraft",
+    "trim",
+    "turbulence",
+)
+# What each generated file is written by, besides its own module: generated/<file> -> the
+# derivation modules (with their imports) that make its text.
+WRITERS = {
+    **{name + ".py": (name, "emit") for name in MODULES},
+    "layouts.py": ("aircraft", "layouts_emit"),
+    "integrators.py": ("integrators",),
+}
+# The files that take longest to derive and emit, slowest first (scheduled first when several
+# processes share the work).
+SLOWEST = ("aircraft.py", "inflow.py", "layouts.py")
 
 
 def _modules():
-    from derivation import (
-        aircraft,
-        atmosphere,
-        axes,
-        blade_kinematics,
-        blades,
-        controls,
-        empennage,
-        fuselage,
-        inflow,
-        lag,
-        quaternion,
-        rotor,
-        trim,
-        turbulence,
-    )
-
-    return {
-        "axes": axes,
-        "blade_kinematics": blade_kinematics,
-        "rotor": rotor,
-        "inflow": inflow,
-        "blades": blades,
-        "lag": lag,
-        "fuselage": fuselage,
-        "empennage": empennage,
-        "atmosphere": atmosphere,
-        "controls": controls,
-        "quaternion": quaternion,
-        "aircraft": aircraft,
-        "trim": trim,
-        "turbulence": turbulence,
-    }
+    return {name: importlib.import_module("derivation." + name) for name in MODULES}
 
 
-def render() -> dict[str, str]:
-    """File name -> text of every generated file."""
+def _render_one(file_name: str, digest: str) -> str:
+    """The text of one generated file, derived afresh."""
+    if file_name == "layouts.py":
+        from derivation.layouts_emit import emit_layouts
+
+        tables = importlib.import_module("derivation.aircraft").tables()
+        return emit_layouts(GENERATOR, digest, tables)
+    if file_name == "integrators.py":
+        from derivation import integrators
+
+        return integrators.render(GENERATOR, digest)
     from derivation.emit import emit_module
-    from derivation.layouts_emit import emit_layouts
+
+    name = file_name[:-3]
+    module = importlib.import_module("derivation." + name)
+    doc = module.__doc__.strip().split("\n\n")[0]
+    return emit_module(name, doc, module.functions(), GENERATOR, digest)
+
+
+def render(cache_dir: Path | None = None, jobs: int = 1) -> dict[str, str]:
+    """File name -> text of every generated file; with cache_dir, texts whose sources are
+    unchanged are read from it and the others derived (in `jobs` processes) and stored."""
+    from derivation.cache import TextCache
     from derivation.source_hash import derivation_sha256
 
     digest = derivation_sha256(DERIVATION_DIR)
-    modules = _modules()
-    files = {"layouts.py": emit_layouts(GENERATOR, digest, modules["aircraft"].tables())}
-    for name, module in modules.items():
-        doc = module.__doc__.strip().split("\n\n")[0]
-        text = emit_module(name, doc, module.functions(), GENERATOR, digest)
-        files[name + ".py"] = text
-    from derivation import integrators
-
-    files["integrators.py"] = integrators.render(GENERATOR, digest)
+    cache = TextCache(cache_dir, DERIVATION_DIR, GENERATOR) if cache_dir else None
+    files = {}
+    for file_name in WRITERS:
+        files[file_name] = cache.get(file_name, WRITERS[file_name], digest) if cache else None
+    missing = [name for name, text in files.items() if text is None]
+    placeholder = cache.PLACEHOLDER if cache else digest
+    for file_name, text in zip(missing, _render_all(missing, placeholder, jobs), strict=True):
+        files[file_name] = cache.put(file_name, WRITERS[file_name], text, digest) if cache else text
     files["__init__.py"] = _package_init(digest, sorted(files))
     return files
+
+
+def _render_all(file_names, digest: str, jobs: int) -> list[str]:
+    """_render_one of each file, in `jobs` fresh processes (each derives what its files import)
+    or, with jobs 1, here; the slowest files first (SLOWEST)."""
+    if jobs <= 1 or len(file_names) <= 1:
+        return [_render_one(name, digest) for name in file_names]
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    order = sorted(file_names, key=lambda n: SLOWEST.index(n) if n in SLOWEST else len(SLOWEST))
+    context = multiprocessing.get_context("spawn")  # nothing derived inherited from here
+    with ProcessPoolExecutor(jobs, mp_context=context, max_tasks_per_child=1) as pool:
+        futures = {name: pool.submit(_render_one, name, digest) for name in order}
+        return [futures[name].result() for name in file_names]
 
 
 def _package_init(digest: str, names) -> str:
@@ -113,8 +150,13 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT, help="generated folder")
     parser.add_argument("--check", action="store_true", help="compare instead of writing")
+    parser.add_argument("--cache", type=Path, default=DEFAULT_CACHE, help="cache of emitted text")
+    parser.add_argument("--no-cache", action="store_true", help="derive every module afresh")
+    parser.add_argument(
+        "--jobs", type=int, default=min(2, os.cpu_count() or 1), help="processes (default: 2)"
+    )
     args = parser.parse_args(argv)
-    files = render()
+    files = render(None if args.no_cache else args.cache, args.jobs)
     if not args.check:
         write(args.out, files)
         print(f"wrote {len(files)} files to {args.out}")

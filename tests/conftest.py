@@ -5,6 +5,7 @@ import functools
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -106,28 +107,118 @@ def disc_mean(f, r_degree: int, trig_degree: int, **kwargs):
 
 
 @functools.cache
-def derived_functions() -> dict:
-    """{derivation module name: its functions()}, derived once per test run (the aircraft's take
-    most of half a minute)."""
-    from derivation.generate import _modules
+def derived_module(name: str) -> dict:
+    """{function name: function} of one derivation module's functions(), derived once per test
+    process (the aircraft's take most of half a minute)."""
+    import importlib
 
-    return {name: tuple(module.functions()) for name, module in _modules().items()}
+    module = importlib.import_module("derivation." + name)
+    return {function.name: function for function in module.functions()}
+
+
+def derived_functions() -> dict:
+    """{derivation module name: its functions()} of every emitted module."""
+    from derivation.generate import MODULES
+
+    return {name: tuple(derived_module(name).values()) for name in MODULES}
+
+
+def emitted_functions() -> list[tuple[str, str]]:
+    """(module, function) of every emitted function, read from generated/ without deriving
+    (tests/test_generated_sync.py checks that the derivation has the same)."""
+    import importlib
+
+    from derivation.generate import MODULES
+
+    return [
+        (name, function)
+        for name in MODULES
+        for function in importlib.import_module("heliflight.generated." + name).OPERATION_COUNTS
+    ]
+
+
+# Tests that derive (sympy) share one pytest-xdist worker (--dist loadgroup), so that a test run
+# derives each module once in the suite rather than once per worker.
+DERIVES = pytest.mark.xdist_group("derivation")
+
+
+def _regenerate(base: Path) -> None:
+    """generated/ into base/generated from an empty cache base/cache, under hash seed 1; the exit
+    status and stderr in base/rc and base/log (written last: its presence says done)."""
+    env = dict(os.environ, PYTHONHASHSEED="1")
+    command = [sys.executable, "-m", "derivation.generate"]
+    command += ["--out", str(base / "generated"), "--cache", str(base / "cache")]
+    result = subprocess.run(
+        command, cwd=ROOT, env=env, capture_output=True, text=True, timeout=1800
+    )
+    (base / "log").write_text(result.stdout + result.stderr)
+    (base / "rc").write_text(str(result.returncode))
+
+
+def _wait_for(base: Path, timeout=1800.0) -> Path:
+    deadline = time.monotonic() + timeout
+    while not (base / "rc").exists():
+        assert time.monotonic() < deadline, f"no regeneration in {base} after {timeout:g} s"
+        time.sleep(0.5)
+    log = (base / "log").read_text()
+    assert (base / "rc").read_text() == "0", f"python -m derivation.generate failed:\n{log}"
+    return base / "generated"
 
 
 @pytest.fixture(scope="session")
 def regenerated(tmp_path_factory):
     """generated/ written afresh by ``python -m derivation.generate`` in a subprocess under a fixed
-    hash seed (1; `make generate` runs under a random one): the one regeneration of a test run,
-    shared by every test that needs it (tests/test_generated_sync.py). Takes most of a minute."""
-    out = tmp_path_factory.mktemp("regenerated")
-    env = dict(os.environ, PYTHONHASHSEED="1")
-    result = subprocess.run(
-        [sys.executable, "-m", "derivation.generate", "--out", str(out)],
-        cwd=ROOT,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    assert result.returncode == 0, result.stderr
-    return out
+    hash seed (1; `make generate` runs under a random one) from an empty cache of emitted text
+    (left beside it in ``regenerated.parent / "cache"``: the tests of the cache read it back): the
+    one regeneration of a test run, shared by every test that needs it
+    (tests/test_generated_sync.py). Takes a few minutes.
+
+    `make test` starts it beside the suite (tests/regenerate.py; HELIFLIGHT_REGENERATION names its
+    folder); otherwise the first pytest-xdist worker to need it runs it and the others wait."""
+    given = os.environ.get("HELIFLIGHT_REGENERATION")
+    if given:
+        return _wait_for(Path(given))
+    worker = os.environ.get("PYTEST_XDIST_WORKER")
+    root = tmp_path_factory.getbasetemp()
+    base = (root.parent if worker else root) / "regeneration"
+    try:
+        base.mkdir()  # atomic: one process regenerates
+    except FileExistsError:
+        return _wait_for(base)
+    _regenerate(base)
+    return _wait_for(base)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _jacobian_compiled_once(tmp_path_factory):
+    """Under pytest-xdist: the emitted Jacobian (minutes of numba compile, the largest function)
+    compiled by one worker, the others waiting for it and then loading it from the shared numba
+    cache, instead of every worker compiling it. Without xdist, or with the JIT off: nothing."""
+    if not os.environ.get("PYTEST_XDIST_WORKER") or os.environ.get("NUMBA_DISABLE_JIT") == "1":
+        yield
+        return
+    import fcntl
+
+    from heliflight.generated.aircraft import aircraft_jacobian
+    from heliflight.layout import CONTROL, PARAMETER
+    from heliflight.model import AIRCRAFT_STATE
+
+    n, m = len(AIRCRAFT_STATE), len(CONTROL)
+    arrays = (np.ones(n), np.ones(m), np.ones(len(PARAMETER)), np.empty(n))
+    lock = tmp_path_factory.getbasetemp().parent / "aircraft_jacobian.lock"
+    with open(lock, "w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)  # released when closed
+        try:  # compiled for the tests' argument types before it runs (on values of no meaning)
+            aircraft_jacobian(*arrays, np.empty((n, n)), np.empty((n, m)))
+        except ArithmeticError:
+            pass
+    yield
+
+
+def pytest_collection_modifyitems(items):
+    """The tests of the regeneration run last (it runs beside the suite under `make test`), in one
+    pytest-xdist group so that at most one worker waits for it."""
+    for item in items:
+        if "regenerated" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group("regeneration"))
+    items.sort(key=lambda item: "regenerated" in getattr(item, "fixturenames", ()))

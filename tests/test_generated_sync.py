@@ -21,7 +21,7 @@ from derivation import generate
 from derivation.generate import compare
 from derivation.source_hash import code_digest, derivation_sha256
 from heliflight._sync import GeneratedCodeOutOfDate, check_generated
-from tests.conftest import derived_functions
+from tests.conftest import DERIVES, derived_functions, emitted_functions
 
 ROOT = Path(__file__).resolve().parents[1]
 GENERATED = ROOT / "generated"
@@ -48,7 +48,13 @@ def test_every_generated_file_carries_the_banner():
         assert f"# sympy {sympy.__version__}" in text
 
 
+@DERIVES
 def test_every_emitted_function_lists_its_operation_count():
+    """And the emitted functions are the derived ones (tests/test_emitted_vs_sympy.py is
+    parametrised by the emitted list)."""
+    emitted = emitted_functions()
+    derived = [(m, f.name) for m, functions in derived_functions().items() for f in functions]
+    assert sorted(emitted) == sorted(derived)
     for name, functions in derived_functions().items():
         text = (GENERATED / f"{name}.py").read_text()
         for function in functions:
@@ -72,7 +78,7 @@ def rendered(regenerated, monkeypatch):
     """derivation.generate.render replaced by the session's regeneration (read back from disk),
     so that main() --check runs its own comparison without deriving again."""
     files = {p.name: p.read_text() for p in regenerated.glob("*.py")}
-    monkeypatch.setattr(generate, "render", lambda: dict(files))
+    monkeypatch.setattr(generate, "render", lambda *args: dict(files))
     return files
 
 
@@ -295,3 +301,63 @@ def test_the_source_hash_is_the_same_under_every_supported_python(python):
     if result.returncode != 0:
         pytest.skip(f"{python} does not run here: {result.stderr.strip()[-200:]}")
     assert result.stdout.strip() == derivation_sha256(derivation, memo=False)
+
+
+@pytest.mark.slow
+def test_a_run_from_the_cache_gives_the_bytes_of_a_run_from_scratch(
+    tmp_path, regenerated, monkeypatch
+):
+    """The session's regeneration derived every module into an empty cache; a check read back
+    from that cache (no module derived: derive refuses) compares equal with the committed files,
+    the source hash filled in; a cached entry edited by hand shows in the diff."""
+    cache = tmp_path / "cache"
+    shutil.copytree(regenerated.parent / "cache", cache)
+    entries = sorted(p.name for p in cache.glob("*.py"))
+    assert len(entries) == len(GENERATED_FILES) - 1  # all but __init__.py, which is not cached
+    monkeypatch.setattr(generate, "_render_one", lambda *a: pytest.fail(f"derived {a[0]}"))
+    files = generate.render(cache)
+    assert files == {p.name: p.read_text() for p in regenerated.glob("*.py")}
+    entry = next(cache.glob("axes-*.py"))
+    entry.write_text(entry.read_text().replace("\n\n", "\n\n# a stale entry\n", 1))
+    assert generate.render(cache)["axes.py"].count("# a stale entry") == 1
+
+
+def _derivation_copy(tmp_path):
+    copy = tmp_path / "derivation"
+    shutil.copytree(ROOT / "derivation", copy, ignore=shutil.ignore_patterns("__pycache__"))
+    return copy
+
+
+def test_the_cache_key_follows_every_import_and_every_byte(tmp_path):
+    """A file's key changes with any byte (a comment too) of any derivation module it imports,
+    directly or not, and with the generator; not with a module it does not import."""
+    from derivation.cache import TextCache, imported_modules
+
+    assert imported_modules(
+        "import derivation.a\nfrom derivation import b, c as d\nfrom derivation.e import f\n"
+        "from . import g\nfrom .h import i\nimport sympy\n\n"
+        "def k():\n    from derivation import m\n"
+    ) == {"a", "b", "c", "e", "g", "h", "m"}
+    copy = _derivation_copy(tmp_path)
+    keys = lambda: {  # noqa: E731
+        name: TextCache(tmp_path / "c", copy, "derivation/generate.py").key(writers)
+        for name, writers in generate.WRITERS.items()
+    }
+    before = keys()
+    assert len(set(before.values())) == len(before)
+    cache = TextCache(tmp_path / "c", copy, "derivation/generate.py")
+    assert "axes" in cache.sources(("rotor", "emit")) and "rotor" in cache.sources(("aircraft",))
+    assert "aircraft" not in cache.sources(("rotor", "emit"))
+    for name, expect_changed in (("axes", "rotor.py"), ("turbulence", "turbulence.py")):
+        source = copy / f"{name}.py"
+        text = source.read_text()
+        source.write_text(text + "\n# a comment\n")
+        after = keys()
+        changed = {f for f in before if after[f] != before[f]}
+        assert expect_changed in changed
+        for f, writers in generate.WRITERS.items():
+            assert (f in changed) == (name in cache.sources(writers)), (name, f)
+        source.write_text(text)
+    assert keys() == before
+    (copy / "generate.py").write_text((copy / "generate.py").read_text() + "\n# edit\n")
+    assert all(k != before[f] for f, k in keys().items())
