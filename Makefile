@@ -20,17 +20,25 @@ demo: $(STAMP)
 	$(PY) -m heliflight demo --out out
 
 # The suite regenerates generated/ once and compares it with the committed files (the check of
-# check-generated, not run twice). Coverage: the whole suite for the runtime, and beside it (the
-# second core) the nojit tests with numba's JIT off so that coverage also sees the generated
-# code; the two are combined into one report. TESTS narrows the main suite (default: all).
+# check-generated, not run twice). Three jobs share the two cores: the regeneration (from an
+# empty cache; its tests wait for it), the nojit tests with numba's JIT off so that coverage also
+# sees the generated code, and the whole suite over two pytest-xdist workers (which share the
+# numba cache); the coverage of the last two is combined into one report. TESTS narrows the main
+# suite (default: all; the regeneration then runs in the suite, only if a test needs it).
 COV := --cov=heliflight --cov=generated --cov-report=
 TESTS ?=
+WORKERS ?= 2
+REGENERATION := $(CURDIR)/build/regeneration
 
 test: $(STAMP)
-	mkdir -p build && rm -f build/.coverage.jit build/.coverage.nojit
+	mkdir -p build && rm -rf build/.coverage.jit build/.coverage.nojit $(REGENERATION)
+	if [ -z "$(TESTS)" ]; then $(PY) -m tests.regenerate $(REGENERATION) >/dev/null 2>&1 & fi; \
 	NUMBA_DISABLE_JIT=1 COVERAGE_FILE=build/.coverage.nojit $(PY) -m pytest -m nojit -q \
 		-p no:cacheprovider $(COV) > build/nojit.log 2>&1 & nojit=$$!; \
-	COVERAGE_FILE=build/.coverage.jit $(PY) -m pytest --durations=12 $(COV) $(TESTS); main=$$?; \
+	if [ -z "$(TESTS)" ]; then export HELIFLIGHT_REGENERATION=$(REGENERATION); fi; \
+	COVERAGE_FILE=build/.coverage.jit $(PY) -m pytest -n $(WORKERS) --dist loadgroup \
+		--durations=12 $(COV) \
+		$(TESTS); main=$$?; \
 	wait $$nojit; other=$$?; \
 	echo "--- NUMBA_DISABLE_JIT=1 pass (build/nojit.log):"; \
 	if [ $$other -eq 0 ]; then tail -n 1 build/nojit.log; else cat build/nojit.log; fi; \
@@ -40,7 +48,7 @@ test: $(STAMP)
 
 # The quick loop while editing: everything but the regeneration and the subprocess tests.
 test-quick: $(STAMP)
-	$(PY) -m pytest -m "not slow" -q
+	$(PY) -m pytest -n $(WORKERS) --dist loadgroup -m "not slow" -q
 
 generate: $(STAMP)
 	$(GEN)

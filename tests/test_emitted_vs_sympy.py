@@ -6,20 +6,25 @@ Also run with NUMBA_DISABLE_JIT=1 (marker nojit) so that coverage sees the gener
 import importlib
 
 import mpmath
+import numba
 import numpy as np
 import pytest
 import sympy as sp
 
 from derivation.emit import _independent_runs
-from tests.conftest import derived_functions, sample
+from tests.conftest import DERIVES, derived_module, emitted_functions, sample
 
-pytestmark = pytest.mark.nojit
+pytestmark = [pytest.mark.nojit, DERIVES]
 
-CASES = [
-    (module_name, function)
-    for module_name, functions in derived_functions().items()
-    for function in functions
-]
+CASES = emitted_functions()  # collected without deriving; each module derived when first tested
+
+# Checked against sympy once per `make test`, in the NUMBA_DISABLE_JIT=1 pass (same emitted
+# source, and there its lines count for coverage): each check takes minutes of sympy. With the JIT
+# the compiled function is checked against central differences of the compiled right-hand side
+# (itself checked against sympy here): tests/test_trim.py, tests/test_aircraft_jacobian.py.
+ONCE_WITHOUT_JIT = {
+    "aircraft_jacobian": "checked against sympy in the nojit pass; here against differences",
+}
 
 
 def _inputs(function, rng):
@@ -31,11 +36,12 @@ def _inputs(function, rng):
     return values, arrays
 
 
-@pytest.mark.parametrize(
-    ("module_name", "function"), CASES, ids=[f"{m}.{f.name}" for m, f in CASES]
-)
-def test_emitted_function_matches_sympy(module_name, function, rng):
-    emitted = getattr(importlib.import_module("heliflight.generated." + module_name), function.name)
+@pytest.mark.parametrize(("module_name", "name"), CASES, ids=[f"{m}.{f}" for m, f in CASES])
+def test_emitted_function_matches_sympy(module_name, name, rng):
+    if name in ONCE_WITHOUT_JIT and not numba.config.DISABLE_JIT:
+        pytest.skip(ONCE_WITHOUT_JIT[name])
+    function = derived_module(module_name)[name]
+    emitted = getattr(importlib.import_module("heliflight.generated." + module_name), name)
     mpmath.mp.dps = 30
     # sympy functions built once per function (with common subexpressions), stage by stage.
     known_symbols = list(function.input_symbols())
