@@ -139,3 +139,27 @@ def test_level1_limit_trims_within_a_tenth_of_a_degree(bo105, speed):
     np.testing.assert_allclose(result.demand, level1.demand, rtol=0, atol=tolerance)
     for name in ("roll_attitude", "pitch_attitude"):
         assert result.states[name] == pytest.approx(level1.states[name], abs=tolerance)
+
+
+def test_the_uh60a_trims_linearises_and_simulates_with_the_level2_rotor(capsys):
+    """Issue 14's second aircraft: the articulated UH-60A (hinge offset 0.0466 R) with the
+    blade-element rotor, from the API and the command line. Independent checks: its four blades
+    make the same motion, its trim is near its own Level 1 trim (a different rotor model: within
+    1 deg), the averaged 8-state model is that of a helicopter (finite, with a roll subsidence
+    faster than 1/s), and a 0.5 s run from the trim stays near it."""
+    from heliflight.simulate import simulate
+
+    uh60a = load_aircraft("uh60a")
+    result = trim(uh60a, 60.0, model="blade_element")
+    assert result.converged and result.residual_norm < 1e-9
+    first = result.harmonics[1]
+    for coefficients in result.harmonics.values():
+        for key, value in coefficients.items():
+            assert value == pytest.approx(first[key], abs=1e-7)
+    np.testing.assert_allclose(result.demand, result.level1.demand, atol=np.radians(1.0))
+    lin = linearize(uh60a, result, reduction="blade_element")
+    assert np.all(np.isfinite(lin.A)) and np.min(lin.eigenvalues.real) < -1.0
+    run = simulate(uh60a, result, [], 0.5, 0.002, False, model="blade_element")
+    assert np.max(np.abs(run.states[-1, :6] - run.states[0, :6])) < 0.5
+    assert main(["trim", "uh60a", "--speed", "60", "--model", "blade_element", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["converged"]
