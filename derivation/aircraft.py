@@ -598,6 +598,17 @@ def _variants():
             stages=blade_element.variant_parts()[0],
             rows=blade_element.variant_parts()[1],
         ),
+        # Its Level 1 limit (issue 14's check against Level 1's trim): small-angle section
+        # forces (phi = U_P / U_T, U = U_T, linear lift, constant profile drag) and small flap
+        # angles; still individual blades, numerically integrated, with their exact kinematics.
+        "aircraft_rhs_blade_element_small_angle": Variant(
+            "AIRCRAFT_STATE_BLADE_ELEMENT",
+            "Level 1 limit of the blade-element rotor: small-angle sections and flap angles "
+            "(derivation.blade_element.blade_loop(small_angle=True)), governed rotor speed",
+            substitutions=blade_element.variant_parts(True)[2],
+            stages=blade_element.variant_parts(True)[0],
+            rows=blade_element.variant_parts(True)[1],
+        ),
         # The full model with the attitude as a quaternion (derivation.quaternion): gravity, the
         # position rates and the hub height from its direction cosines; no Euler angle inside.
         "aircraft_rhs_quaternion": Variant(

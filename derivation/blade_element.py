@@ -268,9 +268,11 @@ def multiblade_start():
 
 
 @functools.cache
-def variant_parts():
+def variant_parts(small_angle=False):
     """(stages, rows, substitutions) of the aircraft_rhs_blade_element variant
-    (derivation.aircraft.VARIANTS), built on the base model's stages."""
+    (derivation.aircraft.VARIANTS), built on the base model's stages; with ``small_angle`` those
+    of its Level 1 limit, aircraft_rhs_blade_element_small_angle (the sections' small-angle
+    forces and small flap angles of blade_loop(small_angle=True)), for issue 14's trim check."""
     from derivation import aircraft as ac
     from derivation import sub_models as sm
     from derivation.layouts import FLAP_STATE
@@ -287,7 +289,9 @@ def variant_parts():
     Omega_dot = bk.Omega_dot_
     omega_row = ac.aircraft().rows[Omega]
     stages = {
-        "blade_loads": blade_loop(),
+        "blade_loads": blade_loop(
+            "blade_element_small_angle" if small_angle else "blade_element", small_angle
+        ),
         "thrust": swap("thrust"),
         "coefficients": swap("coefficients"),
         "blade_flap": (

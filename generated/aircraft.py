@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: 962c5c865949d42ff62a765612a9b30adbde987bfdbd549958ecf86d2d957d6c
+# Derivation sources sha256: 27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "962c5c865949d42ff62a765612a9b30adbde987bfdbd549958ecf86d2d957d6c"
+DERIVATION_SHA256 = "27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -25,6 +25,7 @@ OPERATION_COUNTS = {
     'aircraft_rhs_lag': 7703,
     'aircraft_rhs_static_inflow': 12536,
     'aircraft_rhs_blade_element': 15306,
+    'aircraft_rhs_blade_element_small_angle': 14090,
     'aircraft_rhs_quaternion': 6248,
     'aircraft_jacobian': 30560,
     'aircraft_static_inflow': 7235,
@@ -43,6 +44,7 @@ OUTPUT_LABELS = {
     'aircraft_rhs_lag.x_dot': ('u_dot', 'v_dot', 'w_dot', 'p_dot', 'q_dot', 'r_dot', 'Phi_dot', 'Theta_dot', 'Psi_dot', 'x_E_dot', 'y_E_dot', 'z_E_dot', 'beta_0_dot', 'beta_1c_dot', 'beta_1s_dot', 'beta_0_dot_dot', 'beta_1c_dot_dot', 'beta_1s_dot_dot', 'lambda_0_dot', 'lambda_1s_dot', 'lambda_1c_dot', 'lambda_0T_dot', 'Omega_dot', 'Q_e_dot', 'x_gov_dot', 'theta_0_dot', 'theta_1s_dot', 'theta_1c_dot', 'theta_0T_dot', 'zeta_0_dot', 'zeta_1c_dot', 'zeta_1s_dot', 'zeta_0_dot_dot', 'zeta_1c_dot_dot', 'zeta_1s_dot_dot'),
     'aircraft_rhs_static_inflow.x_dot': ('u_dot', 'v_dot', 'w_dot', 'p_dot', 'q_dot', 'r_dot', 'Phi_dot', 'Theta_dot', 'Psi_dot', 'x_E_dot', 'y_E_dot', 'z_E_dot', 'beta_0_dot', 'beta_1c_dot', 'beta_1s_dot', 'beta_0_dot_dot', 'beta_1c_dot_dot', 'beta_1s_dot_dot', 'Omega_dot', 'Q_e_dot', 'x_gov_dot', 'theta_0_dot', 'theta_1s_dot', 'theta_1c_dot', 'theta_0T_dot'),
     'aircraft_rhs_blade_element.x_dot': ('u_dot', 'v_dot', 'w_dot', 'p_dot', 'q_dot', 'r_dot', 'Phi_dot', 'Theta_dot', 'Psi_dot', 'x_E_dot', 'y_E_dot', 'z_E_dot', 'beta_1_dot', 'beta_dot_1_dot', 'beta_2_dot', 'beta_dot_2_dot', 'beta_3_dot', 'beta_dot_3_dot', 'beta_4_dot', 'beta_dot_4_dot', 'psi_R_dot', 'lambda_0_dot', 'lambda_1s_dot', 'lambda_1c_dot', 'lambda_0T_dot', 'Omega_dot', 'Q_e_dot', 'x_gov_dot', 'theta_0_dot', 'theta_1s_dot', 'theta_1c_dot', 'theta_0T_dot'),
+    'aircraft_rhs_blade_element_small_angle.x_dot': ('u_dot', 'v_dot', 'w_dot', 'p_dot', 'q_dot', 'r_dot', 'Phi_dot', 'Theta_dot', 'Psi_dot', 'x_E_dot', 'y_E_dot', 'z_E_dot', 'beta_1_dot', 'beta_dot_1_dot', 'beta_2_dot', 'beta_dot_2_dot', 'beta_3_dot', 'beta_dot_3_dot', 'beta_4_dot', 'beta_dot_4_dot', 'psi_R_dot', 'lambda_0_dot', 'lambda_1s_dot', 'lambda_1c_dot', 'lambda_0T_dot', 'Omega_dot', 'Q_e_dot', 'x_gov_dot', 'theta_0_dot', 'theta_1s_dot', 'theta_1c_dot', 'theta_0T_dot'),
     'aircraft_rhs_quaternion.x_dot': ('u_dot', 'v_dot', 'w_dot', 'p_dot', 'q_dot', 'r_dot', 'q_0_dot', 'q_1_dot', 'q_2_dot', 'q_3_dot', 'x_E_dot', 'y_E_dot', 'z_E_dot', 'beta_0_dot', 'beta_1c_dot', 'beta_1s_dot', 'beta_0_dot_dot', 'beta_1c_dot_dot', 'beta_1s_dot_dot', 'lambda_0_dot', 'lambda_1s_dot', 'lambda_1c_dot', 'lambda_0T_dot', 'Omega_dot', 'Q_e_dot', 'x_gov_dot', 'theta_0_dot', 'theta_1s_dot', 'theta_1c_dot', 'theta_0T_dot'),
     'aircraft_static_inflow.out': ('lambda_0', 'lambda_1s', 'lambda_1c', 'lambda_0T', 'lambda_0_residual', 'lambda_1s_residual', 'lambda_1c_residual', 'lambda_0T_residual'),
     'aircraft_quasi_steady_flap.out': ('beta_0', 'beta_1c', 'beta_1s'),
@@ -59,7 +61,8 @@ def _stage_u_wbH(
     """Stage entries u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE,
     w_wbE, shared by aircraft_rhs, aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap,
     aircraft_rhs_padfield, aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_rhs_blade_element,
-    aircraft_static_inflow, aircraft_quasi_steady_flap, aircraft_outputs, aircraft_loads.
+    aircraft_rhs_blade_element_small_angle, aircraft_static_inflow, aircraft_quasi_steady_flap,
+    aircraft_outputs, aircraft_loads.
 
     Operations after cse: 85"""
     u_wH = params[174]  # wind_north_at_main_rotor [m/s]
@@ -172,7 +175,8 @@ def _stage_K_T00(
     """Stage entries K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, shared by
     aircraft_rhs, aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield,
     aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_rhs_blade_element,
-    aircraft_rhs_quaternion, aircraft_static_inflow, aircraft_outputs, aircraft_loads.
+    aircraft_rhs_blade_element_small_angle, aircraft_rhs_quaternion, aircraft_static_inflow,
+    aircraft_outputs, aircraft_loads.
 
     Operations after cse: 49"""
     s_Omega = params[22]  # rotation_sense [1]
@@ -220,8 +224,8 @@ def _stage_f_T0(
 ):
     """Stage entries f_T0, f_T1, f_T2, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
     aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
-    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_quaternion,
-    aircraft_outputs, aircraft_loads.
+    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle,
+    aircraft_rhs_quaternion, aircraft_outputs, aircraft_loads.
 
     Operations after cse: 33"""
     s_Omega = params[22]  # rotation_sense [1]
@@ -252,8 +256,8 @@ def _stage_beta_0T(
 ):
     """Stage entries beta_0T, beta_1cT, beta_1sT, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
     aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
-    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_quaternion,
-    aircraft_outputs, aircraft_loads.
+    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle,
+    aircraft_rhs_quaternion, aircraft_outputs, aircraft_loads.
 
     Operations after cse: 63"""
     tmp0 = K_T11*K_T22
@@ -346,8 +350,8 @@ def _stage_delta(
 ):
     """Stage entries delta, delta_T, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
     aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
-    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_quaternion,
-    aircraft_jacobian, aircraft_outputs, aircraft_loads.
+    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle,
+    aircraft_rhs_quaternion, aircraft_jacobian, aircraft_outputs, aircraft_loads.
 
     Operations after cse: 6"""
     delta_0 = params[13]  # profile_drag [1]
@@ -1026,8 +1030,8 @@ def _stage_Q_R(
 ):
     """Stage entries Q_R, L_hb, M_hb, N_hb, Q_T, shared by aircraft_rhs,
     aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
-    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_quaternion,
-    aircraft_outputs, aircraft_loads.
+    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle,
+    aircraft_rhs_quaternion, aircraft_outputs, aircraft_loads.
 
     Operations after cse: 16"""
     R = params[7]  # rotor_radius [m]
@@ -1055,7 +1059,8 @@ def _stage_X_fuselage(
     X_tailplane, Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin,
     Z_fin, L_fin, M_fin, N_fin, shared by aircraft_rhs, aircraft_rhs_quasi_steady_flap,
     aircraft_rhs_padfield, aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_rhs_blade_element,
-    aircraft_rhs_quaternion, aircraft_outputs, aircraft_loads.
+    aircraft_rhs_blade_element_small_angle, aircraft_rhs_quaternion, aircraft_outputs,
+    aircraft_loads.
 
     Operations after cse: 591"""
     R = params[7]  # rotor_radius [m]
@@ -1334,8 +1339,8 @@ def _stage_C_11(
 ):
     """Stage entries C_11, C_12, C_13, C_21, C_22, C_23, C_31, C_32, C_33, shared by aircraft_rhs,
     aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield,
-    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_outputs,
-    aircraft_loads.
+    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_rhs_blade_element,
+    aircraft_rhs_blade_element_small_angle, aircraft_outputs, aircraft_loads.
 
     Operations after cse: 24"""
     tmp0 = math.cos(Psi)
@@ -1367,8 +1372,8 @@ def _stage_F_n1(
 ):
     """Stage entries F_n1, F_n2, F_n3, F_n4, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
     aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
-    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_quaternion,
-    aircraft_outputs, aircraft_loads.
+    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle,
+    aircraft_rhs_quaternion, aircraft_outputs, aircraft_loads.
 
     Operations after cse: 113"""
     h_G = params[6]  # ground_elevation [m]
@@ -1416,7 +1421,8 @@ def _stage_Phi_fb(
 ):
     """Stage entries Phi_fb, Theta_fb, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
     aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield, aircraft_rhs_lag,
-    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_jacobian.
+    aircraft_rhs_static_inflow, aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle,
+    aircraft_jacobian.
 
     Operations after cse: 0"""
     Phi_fb = Phi
@@ -1435,7 +1441,8 @@ def _stage_X(
 ):
     """Stage entries X, Y, Z, L, M, N, shared by aircraft_rhs, aircraft_rhs_quasi_steady_flap,
     aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_rhs_blade_element,
-    aircraft_rhs_quaternion, aircraft_outputs, aircraft_loads.
+    aircraft_rhs_blade_element_small_angle, aircraft_rhs_quaternion, aircraft_outputs,
+    aircraft_loads.
 
     Operations after cse: 346"""
     R = params[7]  # rotor_radius [m]
@@ -1559,7 +1566,8 @@ def _stage_u_dot(
 ):
     """Stage entries u_dot, v_dot, w_dot, p_dot, q_dot, r_dot, shared by aircraft_rhs,
     aircraft_rhs_fixed_speed, aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield,
-    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_rhs_blade_element.
+    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_rhs_blade_element,
+    aircraft_rhs_blade_element_small_angle.
 
     Operations after cse: 85"""
     M_a = params[0]  # mass [kg]
@@ -1611,7 +1619,7 @@ def _stage_rho_2(
 ):
     """Stage entries rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p,
     beta_1s_p, mu_xT, mu_yT, mu_zT, shared by aircraft_rhs_quasi_steady_flap, aircraft_rhs_padfield,
-    aircraft_rhs_blade_element, aircraft_quasi_steady_flap.
+    aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle, aircraft_quasi_steady_flap.
 
     Operations after cse: 90"""
     h_G = params[6]  # ground_elevation [m]
@@ -2000,6 +2008,475 @@ def _stage_C_T_at_0(
         dC_L_aero_dlambda_0, dC_L_aero_dlambda_1s, dC_L_aero_dlambda_1c, C_M_aero_at_0,
         dC_M_aero_dlambda_0, dC_M_aero_dlambda_1s, dC_M_aero_dlambda_1c, C_TT_at_0,
         dC_TT_dlambda_0T,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_C_T_2(
+    state, params, F_z_h, beta_0T, beta_1cT, beta_1sT, mu_xT, mu_yT, mu_zT, rho,
+):
+    """Stage entries C_T, C_TT, shared by aircraft_rhs_blade_element,
+    aircraft_rhs_blade_element_small_angle.
+
+    Operations after cse: 65"""
+    lambda_0T = state[24]  # tail_rotor_inflow [1]
+    Omega = state[25]  # rotor_speed [rad/s]
+    theta_0T = state[31]  # tail_rotor_collective [rad]
+    R = params[7]  # rotor_radius [m]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    N_bT = params[115]  # tail_rotor_blade_count [1]
+    c_T = params[116]  # tail_rotor_chord [m]
+    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_3T = params[124]  # tail_rotor_delta_3 [rad]
+    tmp0 = 1.0/(math.pi)
+    tmp1 = 1.0/(R_T)
+    tmp2 = N_bT*a_0T*c_T*tmp0*tmp1
+    tmp3 = (1.0/4.0)*tmp2
+    tmp4 = (mu_xT*mu_xT)
+    tmp5 = (mu_yT*mu_yT)
+    tmp6 = math.tan(delta_3T)
+    tmp7 = beta_0T*tmp6
+    tmp8 = tmp3*tmp7
+    tmp9 = tmp3*tmp6
+    C_T = -F_z_h*tmp0/((Omega*Omega)*(R*R*R*R)*rho)
+    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp0*tmp1 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp1*tmp4 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp1*tmp5 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp1 - beta_1cT*mu_yT*s_Omega*tmp9 - beta_1sT*mu_xT*tmp9 - lambda_0T*tmp3 - 1.0/6.0*tmp2*tmp7 - tmp4*tmp8 - tmp5*tmp8
+    return (
+        C_T, C_TT,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_C_L_aero_2(
+    state, params, F_x_h, F_y_h, M_x_h, M_y_h, M_z_h, beta_0T, beta_1cT, beta_1sT, delta_T, mu_xT,
+    mu_yT, mu_zT, rho,
+):
+    """Stage entries C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT, shared by
+    aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle.
+
+    Operations after cse: 267"""
+    beta_1 = state[12]  # blade_flap_1 [rad]
+    beta_2 = state[14]  # blade_flap_2 [rad]
+    beta_3 = state[16]  # blade_flap_3 [rad]
+    beta_4 = state[18]  # blade_flap_4 [rad]
+    psi_R = state[20]  # rotor_azimuth [rad]
+    lambda_0T = state[24]  # tail_rotor_inflow [1]
+    Omega = state[25]  # rotor_speed [rad/s]
+    theta_0T = state[31]  # tail_rotor_collective [rad]
+    R = params[7]  # rotor_radius [m]
+    M_beta = params[16]  # blade_mass_moment [kg*m]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    e = params[18]  # hinge_offset [m]
+    s_Omega = params[22]  # rotation_sense [1]
+    R_T = params[113]  # tail_rotor_radius [m]
+    N_bT = params[115]  # tail_rotor_blade_count [1]
+    c_T = params[116]  # tail_rotor_chord [m]
+    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
+    delta_3T = params[124]  # tail_rotor_delta_3 [rad]
+    tmp0 = 1.0/(math.pi)
+    tmp1 = (Omega*Omega)
+    tmp2 = tmp0/(rho*tmp1)
+    tmp3 = tmp2/R**5.0
+    tmp4 = tmp2/(R*R*R*R)
+    tmp5 = math.sin(psi_R)
+    tmp6 = K_beta + M_beta*e*tmp1
+    tmp7 = s_Omega*tmp6
+    tmp8 = math.cos(psi_R)
+    tmp9 = (s_Omega*s_Omega)
+    tmp10 = tmp6*tmp9
+    tmp11 = 1.0/(R_T)
+    tmp12 = (mu_xT*mu_xT)
+    tmp13 = (mu_yT*mu_yT)
+    tmp14 = N_bT*c_T*tmp0*tmp11
+    tmp15 = a_0T*tmp14
+    tmp16 = (1.0/4.0)*tmp15
+    tmp17 = (beta_1cT*beta_1cT)
+    tmp18 = (1.0/16.0)*tmp15
+    tmp19 = tmp17*tmp18
+    tmp20 = (beta_1sT*beta_1sT)
+    tmp21 = (1.0/8.0)*a_0T*tmp14
+    tmp22 = (beta_0T*beta_0T)*tmp21
+    tmp23 = (1.0/32.0)*tmp15
+    tmp24 = (3.0/32.0)*tmp15
+    tmp25 = math.tan(delta_3T)
+    tmp26 = lambda_0T*mu_xT
+    tmp27 = (1.0/6.0)*beta_0T
+    tmp28 = tmp15*tmp27
+    tmp29 = mu_yT*s_Omega
+    tmp30 = beta_1cT*tmp29
+    tmp31 = beta_1sT*tmp25
+    tmp32 = mu_xT*tmp25
+    C_L_aero = M_x_h*tmp3
+    C_M_aero = M_y_h*tmp3
+    C_H = -F_x_h*tmp4
+    C_Y = F_y_h*tmp4
+    C_Q = M_z_h*s_Omega*tmp3
+    L_h = -beta_1*tmp5*tmp7 - beta_2*tmp7*tmp8 + beta_3*s_Omega*tmp5*tmp6 + beta_4*s_Omega*tmp6*tmp8
+    M_h = -beta_1*tmp10*tmp8 + beta_2*tmp5*tmp6*tmp9 + beta_3*tmp6*tmp8*tmp9 - beta_4*tmp10*tmp5
+    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp0*tmp11*tmp25 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp0*tmp11*tmp25 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp0*tmp11 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp0*tmp11*tmp13*tmp25 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp0*tmp11 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp0*tmp11*tmp25 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp0*tmp11 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp0*tmp11*tmp25 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp0*tmp11 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp0*tmp11 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp0*tmp11*tmp20*tmp25 + (1.0/8.0)*N_bT*c_T*delta_T*tmp0*tmp11*tmp12 + (1.0/8.0)*N_bT*c_T*delta_T*tmp0*tmp11*tmp13 + (1.0/8.0)*N_bT*c_T*delta_T*tmp0*tmp11 - 1.0/12.0*beta_0T*beta_1cT*tmp15*tmp32 - beta_1cT*tmp12*tmp18*tmp31 - beta_1cT*tmp16*tmp26 - beta_1sT*mu_xT*tmp28 - beta_1sT*mu_zT*tmp16*tmp29 - (lambda_0T*lambda_0T)*tmp16 - lambda_0T*tmp15*tmp25*tmp27 - lambda_0T*tmp21*tmp25*tmp30 - (mu_zT*mu_zT)*tmp16 - 1.0/6.0*mu_zT*theta_0T*tmp15 - tmp12*tmp17*tmp24 - tmp12*tmp20*tmp23 - tmp12*tmp22 - tmp13*tmp17*tmp23 - tmp13*tmp20*tmp24 - tmp13*tmp22 - tmp18*tmp20 - tmp19*tmp29*tmp32 - tmp19 - tmp21*tmp26*tmp31 - tmp28*tmp30
+    return (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    )
+
+
+@njit(cache=True, fastmath=True, inline="always")
+def _stage_Omega_dot(
+    state, params, Q_R, Q_T,
+):
+    """Stage entries Omega_dot, shared by aircraft_rhs_blade_element,
+    aircraft_rhs_blade_element_small_angle.
+
+    Operations after cse: 4"""
+    Q_e = state[26]  # engine_torque [N*m]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    I_R = params[126]  # drivetrain_inertia [kg*m^2]
+    Omega_dot = (-Q_R - Q_T*g_T + Q_e)/I_R
+    return (
+        Omega_dot,
+    )
+
+
+@njit(cache=True, fastmath=True)
+def _stage_beta_ddot_1(
+    state, params, M_aero_1, M_aero_2, M_aero_3, M_aero_4, Omega_dot, p_dot, q_dot, r_dot, u_dot,
+    v_dot, w_dot,
+):
+    """Stage entries beta_ddot_1, beta_ddot_2, beta_ddot_3, beta_ddot_4, shared by
+    aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle.
+
+    Operations after cse: 1518"""
+    u = state[0]  # forward_velocity [m/s]
+    v = state[1]  # lateral_velocity [m/s]
+    w = state[2]  # vertical_velocity [m/s]
+    p = state[3]  # roll_rate [rad/s]
+    q = state[4]  # pitch_rate [rad/s]
+    r = state[5]  # yaw_rate [rad/s]
+    beta_1 = state[12]  # blade_flap_1 [rad]
+    beta_dot_1 = state[13]  # blade_flap_rate_1 [rad/s]
+    beta_2 = state[14]  # blade_flap_2 [rad]
+    beta_dot_2 = state[15]  # blade_flap_rate_2 [rad/s]
+    beta_3 = state[16]  # blade_flap_3 [rad]
+    beta_dot_3 = state[17]  # blade_flap_rate_3 [rad/s]
+    beta_4 = state[18]  # blade_flap_4 [rad]
+    beta_dot_4 = state[19]  # blade_flap_rate_4 [rad/s]
+    psi_R = state[20]  # rotor_azimuth [rad]
+    Omega = state[25]  # rotor_speed [rad/s]
+    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
+    M_beta = params[16]  # blade_mass_moment [kg*m]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    e = params[18]  # hinge_offset [m]
+    h_R = params[19]  # hub_height [m]
+    x_cg = params[20]  # cg_forward_of_hub [m]
+    gamma_s = params[21]  # shaft_tilt [rad]
+    s_Omega = params[22]  # rotation_sense [1]
+    tmp0 = 1.0/(I_beta)
+    tmp1 = math.cos(psi_R)
+    tmp2 = q_dot*tmp1
+    tmp3 = math.cos(beta_1)
+    tmp4 = (tmp3*tmp3)
+    tmp5 = math.cos(gamma_s)
+    tmp6 = (tmp5*tmp5)
+    tmp7 = math.sin(gamma_s)
+    tmp8 = (tmp7*tmp7)
+    tmp9 = tmp2*tmp8
+    tmp10 = math.sin(beta_1)
+    tmp11 = (tmp10*tmp10)
+    tmp12 = tmp2*tmp6
+    tmp13 = (beta_dot_1*beta_dot_1)
+    tmp14 = tmp10*tmp3
+    tmp15 = tmp13*tmp14
+    tmp16 = (p*p)
+    tmp17 = tmp14*tmp6
+    tmp18 = (q*q)
+    tmp19 = tmp14*tmp8
+    tmp20 = (r*r)
+    tmp21 = p*r
+    tmp22 = tmp1*tmp21
+    tmp23 = tmp22*tmp8
+    tmp24 = tmp22*tmp6
+    tmp25 = tmp4*tmp5
+    tmp26 = math.sin(psi_R)
+    tmp27 = s_Omega*tmp26
+    tmp28 = p_dot*tmp27
+    tmp29 = tmp11*tmp5
+    tmp30 = r_dot*tmp27
+    tmp31 = tmp30*tmp7
+    tmp32 = tmp1*tmp7
+    tmp33 = tmp16*tmp32
+    tmp34 = tmp20*tmp32
+    tmp35 = (Omega*Omega)
+    tmp36 = (s_Omega*s_Omega)
+    tmp37 = (tmp26*tmp26)
+    tmp38 = (tmp1*tmp1)
+    tmp39 = Omega_dot*tmp26
+    tmp40 = tmp1*tmp39
+    tmp41 = tmp36*tmp40
+    tmp42 = q*tmp27
+    tmp43 = p*tmp7
+    tmp44 = tmp42*tmp43
+    tmp45 = r*tmp42
+    tmp46 = 2.0*Omega
+    tmp47 = tmp26*tmp46
+    tmp48 = tmp1*tmp47
+    tmp49 = tmp48*tmp6
+    tmp50 = beta_dot_1*tmp11
+    tmp51 = s_Omega*tmp1
+    tmp52 = p*tmp46
+    tmp53 = tmp51*tmp52
+    tmp54 = s_Omega*tmp32
+    tmp55 = r*tmp46
+    tmp56 = tmp54*tmp55
+    tmp57 = tmp14*tmp5
+    tmp58 = 2.0*tmp21*tmp7
+    tmp59 = tmp57*tmp58
+    tmp60 = s_Omega*tmp38
+    tmp61 = tmp55*tmp57
+    tmp62 = s_Omega*tmp37
+    tmp63 = tmp7*u_dot
+    tmp64 = tmp5*w_dot
+    tmp65 = q*tmp3
+    tmp66 = tmp5*u
+    tmp67 = tmp7*w
+    tmp68 = tmp1*tmp10
+    tmp69 = tmp5*u_dot
+    tmp70 = tmp7*w_dot
+    tmp71 = tmp3*tmp7
+    tmp72 = tmp18*x_cg
+    tmp73 = tmp20*x_cg
+    tmp74 = h_R*q_dot
+    tmp75 = tmp3*tmp5
+    tmp76 = h_R*tmp16
+    tmp77 = h_R*tmp18
+    tmp78 = p*v
+    tmp79 = q_dot*x_cg
+    tmp80 = r*v
+    tmp81 = s_Omega*v_dot
+    tmp82 = tmp26*tmp81
+    tmp83 = e*tmp10
+    tmp84 = tmp36*tmp37
+    tmp85 = tmp35*tmp84
+    tmp86 = tmp35*tmp38
+    tmp87 = tmp83*tmp86
+    tmp88 = tmp83*tmp84
+    tmp89 = tmp16*tmp38
+    tmp90 = tmp8*tmp83
+    tmp91 = tmp18*tmp38
+    tmp92 = tmp6*tmp83
+    tmp93 = tmp20*tmp38
+    tmp94 = tmp68*tmp7
+    tmp95 = tmp21*x_cg
+    tmp96 = tmp10*tmp27
+    tmp97 = p*w
+    tmp98 = tmp5*tmp68
+    tmp99 = q*w
+    tmp100 = tmp10*x_cg
+    tmp101 = tmp2*tmp7
+    tmp102 = e*tmp3
+    tmp103 = h_R*tmp21
+    tmp104 = h_R*tmp10
+    tmp105 = tmp2*tmp5
+    tmp106 = q*u
+    tmp107 = r*u
+    tmp108 = e*tmp6
+    tmp109 = tmp39*tmp68
+    tmp110 = e*tmp109
+    tmp111 = e*tmp71
+    tmp112 = tmp1*tmp5
+    tmp113 = tmp111*tmp112
+    tmp114 = q*tmp96
+    tmp115 = h_R*r
+    tmp116 = p*x_cg
+    tmp117 = e*tmp28
+    tmp118 = tmp47*tmp65
+    tmp119 = e*tmp8
+    tmp120 = e*tmp27
+    tmp121 = tmp120*tmp65
+    tmp122 = r*tmp5
+    tmp123 = e*tmp53
+    tmp124 = tmp60*tmp83
+    tmp125 = tmp5*tmp55
+    tmp126 = tmp62*tmp83
+    tmp127 = r*tmp51
+    tmp128 = tmp127*tmp46
+    tmp129 = tmp5*tmp58
+    tmp130 = tmp129*tmp38
+    tmp131 = tmp43*tmp46
+    tmp132 = p*tmp42
+    tmp133 = 2.0*e
+    tmp134 = tmp132*tmp133
+    tmp135 = tmp133*tmp45
+    tmp136 = q_dot*tmp26
+    tmp137 = math.cos(beta_2)
+    tmp138 = (tmp137*tmp137)
+    tmp139 = tmp138*tmp6
+    tmp140 = tmp136*tmp8
+    tmp141 = math.sin(beta_2)
+    tmp142 = (tmp141*tmp141)
+    tmp143 = tmp136*tmp6
+    tmp144 = tmp137*tmp141
+    tmp145 = (beta_dot_2*beta_dot_2)*tmp144
+    tmp146 = tmp145*tmp6
+    tmp147 = tmp145*tmp8
+    tmp148 = tmp144*tmp6
+    tmp149 = tmp148*tmp18
+    tmp150 = tmp144*tmp8
+    tmp151 = tmp150*tmp18
+    tmp152 = tmp21*tmp26
+    tmp153 = tmp138*tmp8
+    tmp154 = tmp142*tmp152
+    tmp155 = tmp144*tmp36
+    tmp156 = tmp35*tmp37
+    tmp157 = tmp138*tmp5
+    tmp158 = tmp26*tmp7
+    tmp159 = tmp158*tmp16
+    tmp160 = tmp16*tmp37
+    tmp161 = tmp20*tmp37
+    tmp162 = tmp142*tmp5
+    tmp163 = tmp158*tmp20
+    tmp164 = p_dot*tmp51
+    tmp165 = r_dot*tmp54
+    tmp166 = q*tmp46
+    tmp167 = tmp1*tmp166
+    tmp168 = p*tmp54
+    tmp169 = q*tmp168
+    tmp170 = q*tmp127
+    tmp171 = beta_dot_2*tmp142
+    tmp172 = tmp36*tmp48
+    tmp173 = tmp129*tmp144
+    tmp174 = tmp48*tmp8
+    tmp175 = tmp27*tmp52
+    tmp176 = tmp27*tmp55
+    tmp177 = tmp176*tmp7
+    tmp178 = tmp125*tmp144
+    tmp179 = tmp131*tmp144
+    tmp180 = tmp112*tmp132
+    tmp181 = 2.0*tmp144
+    tmp182 = tmp32*tmp45
+    tmp183 = q*tmp137
+    tmp184 = tmp137*tmp7
+    tmp185 = tmp137*tmp5
+    tmp186 = tmp1*tmp81
+    tmp187 = tmp141*tmp26
+    tmp188 = e*tmp137
+    tmp189 = e*tmp141
+    tmp190 = tmp36*tmp86
+    tmp191 = tmp156*tmp189
+    tmp192 = tmp189*tmp36
+    tmp193 = tmp189*tmp8
+    tmp194 = tmp18*tmp37
+    tmp195 = tmp189*tmp6
+    tmp196 = tmp187*tmp5
+    tmp197 = tmp141*tmp51
+    tmp198 = tmp187*tmp7
+    tmp199 = r_dot*x_cg
+    tmp200 = h_R*tmp164
+    tmp201 = e*tmp36
+    tmp202 = Omega_dot*tmp1
+    tmp203 = tmp187*tmp202
+    tmp204 = tmp152*tmp188
+    tmp205 = e*tmp184
+    tmp206 = tmp26*tmp5
+    tmp207 = tmp205*tmp206
+    tmp208 = q*tmp197
+    tmp209 = e*tmp164
+    tmp210 = r_dot*tmp51
+    tmp211 = tmp1*tmp46
+    tmp212 = tmp183*tmp211
+    tmp213 = e*tmp183
+    tmp214 = tmp127*tmp5
+    tmp215 = tmp125*tmp189
+    tmp216 = tmp129*tmp37
+    tmp217 = tmp131*tmp189
+    tmp218 = tmp120*tmp52
+    tmp219 = q*tmp133
+    tmp220 = p*tmp219*tmp51
+    tmp221 = r*tmp219*tmp54
+    tmp222 = math.cos(beta_3)
+    tmp223 = (tmp222*tmp222)
+    tmp224 = math.sin(beta_3)
+    tmp225 = (tmp224*tmp224)
+    tmp226 = tmp222*tmp224
+    tmp227 = (beta_dot_3*beta_dot_3)*tmp226
+    tmp228 = tmp227*tmp6
+    tmp229 = tmp227*tmp8
+    tmp230 = tmp226*tmp6
+    tmp231 = tmp18*tmp230
+    tmp232 = tmp226*tmp8
+    tmp233 = tmp18*tmp232
+    tmp234 = tmp28*tmp5
+    tmp235 = tmp226*tmp84
+    tmp236 = tmp33*tmp5
+    tmp237 = tmp34*tmp5
+    tmp238 = tmp166*tmp26
+    tmp239 = tmp45*tmp5
+    tmp240 = beta_dot_3*tmp225
+    tmp241 = tmp129*tmp226
+    tmp242 = tmp125*tmp226
+    tmp243 = tmp131*tmp226
+    tmp244 = 2.0*tmp226
+    tmp245 = q*tmp222
+    tmp246 = tmp222*tmp7
+    tmp247 = tmp222*tmp5
+    tmp248 = tmp1*tmp224
+    tmp249 = e*tmp222
+    tmp250 = e*tmp224
+    tmp251 = tmp250*tmp86
+    tmp252 = tmp250*tmp84
+    tmp253 = tmp250*tmp8
+    tmp254 = tmp250*tmp6
+    tmp255 = h_R*tmp224
+    tmp256 = tmp248*tmp7
+    tmp257 = tmp224*tmp27
+    tmp258 = tmp248*tmp5
+    tmp259 = tmp224*x_cg
+    tmp260 = tmp248*tmp39
+    tmp261 = e*tmp246
+    tmp262 = tmp112*tmp261
+    tmp263 = q*tmp116
+    tmp264 = tmp245*tmp47
+    tmp265 = tmp120*tmp245
+    tmp266 = tmp125*tmp250
+    tmp267 = tmp131*tmp250
+    tmp268 = math.cos(beta_4)
+    tmp269 = (tmp268*tmp268)
+    tmp270 = math.sin(beta_4)
+    tmp271 = (tmp270*tmp270)
+    tmp272 = (beta_dot_4*beta_dot_4)
+    tmp273 = tmp268*tmp270
+    tmp274 = tmp272*tmp273
+    tmp275 = tmp273*tmp6
+    tmp276 = tmp273*tmp8
+    tmp277 = tmp167*tmp269
+    tmp278 = tmp129*tmp273
+    tmp279 = tmp125*tmp273
+    tmp280 = 2.0*tmp273
+    tmp281 = q*tmp268
+    tmp282 = tmp26*tmp270
+    tmp283 = tmp268*tmp7
+    tmp284 = tmp268*tmp5
+    tmp285 = e*tmp270
+    tmp286 = tmp156*tmp285
+    tmp287 = tmp285*tmp36
+    tmp288 = tmp285*tmp8
+    tmp289 = tmp285*tmp6
+    tmp290 = tmp282*tmp7
+    tmp291 = tmp282*tmp5
+    tmp292 = tmp270*tmp51
+    tmp293 = e*tmp268
+    tmp294 = tmp202*tmp282
+    tmp295 = tmp152*tmp293
+    tmp296 = e*tmp283
+    tmp297 = tmp206*tmp296
+    tmp298 = tmp211*tmp281
+    tmp299 = e*tmp281
+    tmp300 = tmp125*tmp285
+    tmp301 = tmp131*tmp285
+    beta_ddot_1 = tmp0*(-I_beta*(2.0*Omega*beta_dot_1*tmp1*tmp11*tmp26*tmp36 + 2.0*Omega*p*s_Omega*tmp10*tmp3*tmp37*tmp7 + 2.0*Omega*p*s_Omega*tmp10*tmp3*tmp38*tmp7 + 2.0*Omega*q*tmp26*tmp4*tmp6 + 2.0*Omega*q*tmp26*tmp4*tmp8 + Omega_dot*tmp1*tmp10*tmp26*tmp3*tmp6 + Omega_dot*tmp1*tmp10*tmp26*tmp3*tmp8 + 2.0*p*q*s_Omega*tmp1*tmp10*tmp26*tmp3*tmp5 + p*q*s_Omega*tmp26*tmp4*tmp7 + p*r*tmp1*tmp11*tmp8 + p*r*tmp1*tmp4*tmp6 + 2.0*q*r*s_Omega*tmp1*tmp10*tmp26*tmp3*tmp7 + q*r*s_Omega*tmp11*tmp26*tmp5 + tmp1*tmp11*tmp16*tmp5*tmp7 + tmp1*tmp20*tmp4*tmp5*tmp7 + tmp10*tmp13*tmp3*tmp36*tmp37 + tmp10*tmp13*tmp3*tmp38*tmp6 + tmp10*tmp13*tmp3*tmp38*tmp8 + tmp10*tmp16*tmp3*tmp36*tmp37 + tmp10*tmp16*tmp3*tmp38*tmp8 + tmp10*tmp18*tmp3*tmp38*tmp6 + tmp10*tmp18*tmp3*tmp38*tmp8 + tmp10*tmp20*tmp3*tmp36*tmp37 + tmp10*tmp20*tmp3*tmp38*tmp6 + tmp10*tmp3*tmp35*tmp36*tmp37 + tmp10*tmp3*tmp35*tmp38*tmp6 + tmp10*tmp3*tmp35*tmp38*tmp8 - tmp11*tmp12 - tmp11*tmp24 - tmp11*tmp31 - tmp11*tmp44 - tmp11*tmp9 - tmp14*tmp41 - tmp15*tmp6 - tmp15*tmp8 - tmp16*tmp17 - tmp17*tmp18 - tmp18*tmp19 - tmp19*tmp20 - tmp2*tmp4*tmp6 - tmp23*tmp4 - tmp25*tmp28 - tmp25*tmp33 - tmp25*tmp45 - tmp25*tmp53 - tmp28*tmp29 - tmp29*tmp34 - tmp31*tmp4 - tmp38*tmp59 - tmp4*tmp56 - tmp4*tmp9 - tmp48*tmp50*tmp8 - tmp49*tmp50 - tmp59 - tmp60*tmp61 - tmp61*tmp62) - K_beta*beta_1 + M_aero_1 - M_beta*(-tmp10*tmp82 + tmp100*tmp101 + tmp100*tmp30 - tmp102*tmp12 - tmp102*tmp23 + tmp102*tmp24 - tmp102*tmp9 - tmp103*tmp71 - tmp103*tmp98 - tmp104*tmp105 - tmp104*tmp28 - tmp106*tmp94 - tmp107*tmp96 + tmp108*tmp109 + tmp108*tmp118 - tmp110*tmp36 + tmp110*tmp8 - tmp111*tmp128 - tmp111*tmp30 - tmp113*tmp16 + tmp113*tmp20 + tmp114*tmp115 + tmp114*tmp116 - tmp117*tmp75 + tmp118*tmp119 - tmp121*tmp122 + tmp121*tmp43 - tmp123*tmp75 - tmp124*tmp125 + tmp124*tmp131 - tmp125*tmp126 + tmp126*tmp131 - tmp130*tmp83 + tmp134*tmp98 + tmp135*tmp94 + tmp16*tmp88 + tmp20*tmp88 + tmp3*tmp63 - tmp3*tmp64 + tmp6*tmp87 + tmp65*tmp66 + tmp65*tmp67 + tmp68*tmp69 + tmp68*tmp70 + tmp71*tmp72 + tmp71*tmp73 - tmp71*tmp74 - tmp71*tmp80 + tmp72*tmp98 + tmp73*tmp98 - tmp75*tmp76 - tmp75*tmp77 - tmp75*tmp78 - tmp75*tmp79 + tmp75*tmp95 + tmp76*tmp94 + tmp77*tmp94 + tmp78*tmp94 + tmp8*tmp87 - tmp80*tmp98 + tmp83*tmp85 + tmp89*tmp90 + tmp90*tmp91 + tmp91*tmp92 + tmp92*tmp93 - tmp94*tmp95 + tmp96*tmp97 + tmp98*tmp99))
+    beta_ddot_2 = tmp0*(-I_beta*(tmp136*tmp139 + tmp138*tmp140 - tmp138*tmp165 + tmp138*tmp169 + tmp138*tmp177 - tmp139*tmp152 + tmp139*tmp167 + tmp140*tmp142 + tmp142*tmp143 - tmp142*tmp165 - tmp142*tmp169 + tmp145*tmp36*tmp38 + tmp146*tmp37 - tmp146 + tmp147*tmp37 - tmp147 + tmp148*tmp156 - tmp148*tmp16 + tmp148*tmp161 - tmp148*tmp40 + tmp149*tmp37 - tmp149 + tmp150*tmp156 + tmp150*tmp160 - tmp150*tmp20 - tmp150*tmp40 + tmp151*tmp37 - tmp151 + tmp152*tmp153 + tmp153*tmp167 + tmp154*tmp6 - tmp154*tmp8 + tmp155*tmp40 + tmp155*tmp86 + tmp155*tmp89 + tmp155*tmp93 + tmp157*tmp159 - tmp157*tmp163 - tmp157*tmp164 - tmp157*tmp170 + tmp157*tmp175 - tmp159*tmp162 + tmp162*tmp163 - tmp162*tmp164 + tmp162*tmp170 - tmp171*tmp172 + tmp171*tmp174 + tmp171*tmp49 - tmp173*tmp37 - tmp173 - tmp178*tmp60 - tmp178*tmp62 + tmp179*tmp60 + tmp179*tmp62 - tmp180*tmp181 - tmp181*tmp182) - K_beta*beta_2 + M_aero_2 - M_beta*(-tmp103*tmp184 + tmp103*tmp196 + tmp106*tmp198 - tmp107*tmp197 - tmp108*tmp203 + tmp108*tmp212 + tmp115*tmp208 + tmp116*tmp208 - tmp119*tmp203 + tmp119*tmp212 + tmp137*tmp63 - tmp137*tmp64 + tmp140*tmp188 - tmp141*tmp186 - tmp141*tmp200 + tmp143*tmp188 + tmp16*tmp207 + tmp160*tmp193 + tmp161*tmp195 + tmp168*tmp213 + tmp176*tmp205 + tmp183*tmp66 + tmp183*tmp67 + tmp184*tmp72 + tmp184*tmp73 - tmp184*tmp74 - tmp184*tmp80 - tmp185*tmp209 + tmp185*tmp218 - tmp185*tmp76 - tmp185*tmp77 - tmp185*tmp78 - tmp185*tmp79 + tmp185*tmp95 - tmp187*tmp221 - tmp187*tmp69 - tmp187*tmp70 + tmp189*tmp190 - tmp189*tmp216 + tmp191*tmp6 + tmp191*tmp8 + tmp192*tmp89 + tmp192*tmp93 + tmp193*tmp194 + tmp194*tmp195 - tmp196*tmp220 - tmp196*tmp72 - tmp196*tmp73 + tmp196*tmp74 + tmp196*tmp80 - tmp196*tmp99 + tmp197*tmp199 + tmp197*tmp97 - tmp198*tmp76 - tmp198*tmp77 - tmp198*tmp78 - tmp198*tmp79 + tmp198*tmp95 - tmp20*tmp207 + tmp201*tmp203 - tmp204*tmp6 + tmp204*tmp8 - tmp205*tmp210 - tmp213*tmp214 - tmp215*tmp60 - tmp215*tmp62 + tmp217*tmp60 + tmp217*tmp62))
+    beta_ddot_3 = tmp0*(-I_beta*(tmp12*tmp223 + tmp12*tmp225 - tmp16*tmp230 + tmp16*tmp235 + tmp172*tmp240 - tmp174*tmp240 + tmp180*tmp244 + tmp182*tmp244 - tmp20*tmp232 + tmp20*tmp235 + tmp223*tmp23 + tmp223*tmp234 + tmp223*tmp236 - tmp223*tmp237 - tmp223*tmp238*tmp6 - tmp223*tmp238*tmp8 + tmp223*tmp239 - tmp223*tmp24 + tmp223*tmp31 - tmp223*tmp44 + tmp223*tmp5*tmp53 + tmp223*tmp56 + tmp223*tmp9 - tmp225*tmp23 + tmp225*tmp234 - tmp225*tmp236 + tmp225*tmp237 - tmp225*tmp239 + tmp225*tmp24 + tmp225*tmp31 + tmp225*tmp44 + tmp225*tmp9 - tmp226*tmp41 + tmp226*tmp85 + tmp227*tmp84 + tmp228*tmp38 - tmp228 + tmp229*tmp38 - tmp229 + tmp230*tmp40 + tmp230*tmp86 + tmp230*tmp93 + tmp231*tmp38 - tmp231 + tmp232*tmp40 + tmp232*tmp86 + tmp232*tmp89 + tmp233*tmp38 - tmp233 - tmp240*tmp49 - tmp241*tmp38 - tmp241 - tmp242*tmp60 - tmp242*tmp62 + tmp243*tmp60 + tmp243*tmp62) - K_beta*beta_3 + M_aero_3 - M_beta*(-tmp101*tmp259 - tmp103*tmp246 + tmp103*tmp258 + tmp105*tmp255 + tmp106*tmp256 + tmp107*tmp257 + tmp108*tmp260 - tmp108*tmp264 + tmp117*tmp247 + tmp119*tmp260 - tmp119*tmp264 + tmp12*tmp249 + tmp122*tmp265 + tmp123*tmp247 + tmp128*tmp261 - tmp130*tmp250 + tmp134*tmp258 + tmp135*tmp256 + tmp16*tmp252 + tmp16*tmp262 + tmp20*tmp252 - tmp20*tmp262 - tmp201*tmp260 + tmp222*tmp63 - tmp222*tmp64 + tmp224*tmp82 + tmp23*tmp249 - tmp24*tmp249 + tmp245*tmp66 + tmp245*tmp67 + tmp246*tmp72 + tmp246*tmp73 - tmp246*tmp74 - tmp246*tmp80 - tmp247*tmp76 - tmp247*tmp77 - tmp247*tmp78 - tmp247*tmp79 + tmp247*tmp95 - tmp248*tmp69 - tmp248*tmp70 + tmp249*tmp9 + tmp250*tmp85 + tmp251*tmp6 + tmp251*tmp8 + tmp253*tmp89 + tmp253*tmp91 + tmp254*tmp91 + tmp254*tmp93 + tmp255*tmp28 - tmp255*tmp45 - tmp256*tmp76 - tmp256*tmp77 - tmp256*tmp78 + tmp256*tmp95 - tmp257*tmp263 - tmp257*tmp97 - tmp258*tmp72 - tmp258*tmp73 + tmp258*tmp80 - tmp258*tmp99 - tmp259*tmp30 + tmp261*tmp30 - tmp265*tmp43 - tmp266*tmp60 - tmp266*tmp62 + tmp267*tmp60 + tmp267*tmp62))
+    beta_ddot_4 = tmp0*(-I_beta*(2.0*Omega*beta_dot_4*tmp1*tmp26*tmp271*tmp6 + 2.0*Omega*beta_dot_4*tmp1*tmp26*tmp271*tmp8 + 2.0*Omega*p*s_Omega*tmp268*tmp270*tmp37*tmp7 + 2.0*Omega*p*s_Omega*tmp268*tmp270*tmp38*tmp7 + Omega_dot*tmp1*tmp26*tmp268*tmp270*tmp36 - beta_dot_4*tmp172*tmp271 + p*q*s_Omega*tmp1*tmp271*tmp7 + p*r*tmp26*tmp269*tmp6 + p*r*tmp26*tmp271*tmp8 + p_dot*s_Omega*tmp1*tmp269*tmp5 + p_dot*s_Omega*tmp1*tmp271*tmp5 + q*r*s_Omega*tmp1*tmp269*tmp5 + r_dot*s_Omega*tmp1*tmp269*tmp7 + r_dot*s_Omega*tmp1*tmp271*tmp7 - tmp140*tmp269 - tmp140*tmp271 - tmp143*tmp269 - tmp143*tmp271 - tmp152*tmp269*tmp8 - tmp152*tmp271*tmp6 - tmp159*tmp269*tmp5 + tmp16*tmp26*tmp271*tmp5*tmp7 + tmp16*tmp268*tmp270*tmp36*tmp38 + tmp16*tmp268*tmp270*tmp37*tmp8 - tmp16*tmp275 - tmp163*tmp271*tmp5 - tmp169*tmp269 - tmp170*tmp271*tmp5 - tmp175*tmp269*tmp5 - tmp177*tmp269 + tmp18*tmp268*tmp270*tmp37*tmp6 + tmp18*tmp268*tmp270*tmp37*tmp8 - tmp18*tmp275 - tmp18*tmp276 - tmp180*tmp280 - tmp182*tmp280 + tmp20*tmp26*tmp269*tmp5*tmp7 + tmp20*tmp268*tmp270*tmp36*tmp38 + tmp20*tmp268*tmp270*tmp37*tmp6 - tmp20*tmp276 + tmp268*tmp270*tmp272*tmp36*tmp38 + tmp268*tmp270*tmp272*tmp37*tmp6 + tmp268*tmp270*tmp272*tmp37*tmp8 + tmp268*tmp270*tmp35*tmp36*tmp38 + tmp268*tmp270*tmp35*tmp37*tmp6 + tmp268*tmp270*tmp35*tmp37*tmp8 - tmp274*tmp6 - tmp274*tmp8 - tmp275*tmp40 - tmp276*tmp40 - tmp277*tmp6 - tmp277*tmp8 - tmp278*tmp37 - tmp278 - tmp279*tmp60 - tmp279*tmp62) - K_beta*beta_4 + M_aero_4 - M_beta*(-q*tmp115*tmp292 - tmp103*tmp283 - tmp103*tmp291 - tmp106*tmp290 + tmp107*tmp292 - tmp108*tmp294 - tmp108*tmp298 - tmp119*tmp294 - tmp119*tmp298 - tmp140*tmp293 - tmp143*tmp293 - tmp16*tmp297 + tmp160*tmp288 + tmp161*tmp289 - tmp168*tmp299 - tmp176*tmp296 + tmp186*tmp270 + tmp190*tmp285 + tmp194*tmp288 + tmp194*tmp289 - tmp199*tmp292 + tmp20*tmp297 + tmp200*tmp270 + tmp201*tmp294 + tmp209*tmp284 + tmp210*tmp296 + tmp214*tmp299 - tmp216*tmp285 - tmp218*tmp284 - tmp220*tmp291 - tmp221*tmp282 - tmp263*tmp292 + tmp268*tmp63 - tmp268*tmp64 + tmp281*tmp66 + tmp281*tmp67 + tmp282*tmp69 + tmp282*tmp70 + tmp283*tmp72 + tmp283*tmp73 - tmp283*tmp74 - tmp283*tmp80 - tmp284*tmp76 - tmp284*tmp77 - tmp284*tmp78 - tmp284*tmp79 + tmp284*tmp95 + tmp286*tmp6 + tmp286*tmp8 + tmp287*tmp89 + tmp287*tmp93 + tmp290*tmp76 + tmp290*tmp77 + tmp290*tmp78 + tmp290*tmp79 - tmp290*tmp95 + tmp291*tmp72 + tmp291*tmp73 - tmp291*tmp74 - tmp291*tmp80 + tmp291*tmp99 - tmp292*tmp97 + tmp295*tmp6 - tmp295*tmp8 - tmp300*tmp60 - tmp300*tmp62 + tmp301*tmp60 + tmp301*tmp62))
+    return (
+        beta_ddot_1, beta_ddot_2, beta_ddot_3, beta_ddot_4,
     )
 
 # Loop kernels: one pass of each fixed-count loop (derivation.emit.Loop), called
@@ -2416,6 +2893,175 @@ def _loop_blade_element(
     M_aero_2_next = M_aero_2 + sel_2*tmp37
     M_aero_3_next = M_aero_3 + sel_3*tmp37
     M_aero_4_next = M_aero_4 + sel_4*tmp37
+    return (
+        F_x_h_next, F_y_h_next, F_z_h_next, M_x_h_next, M_y_h_next, M_z_h_next, M_aero_1_next,
+        M_aero_2_next, M_aero_3_next, M_aero_4_next,
+    )
+
+
+_BLADE_ELEMENT_SMALL_ANGLE_DPSI_G = (
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
+    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
+    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
+    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
+    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
+    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
+    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
+    3.141592653589793, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
+    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
+    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
+    4.71238898038469, 4.71238898038469,
+)
+_BLADE_ELEMENT_SMALL_ANGLE_XI_G = (
+    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
+    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
+    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
+    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
+    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
+    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
+    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
+    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
+    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
+    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
+    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
+    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
+    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
+    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
+    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
+    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
+)
+_BLADE_ELEMENT_SMALL_ANGLE_W_G = (
+    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
+    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
+    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
+    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
+    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
+    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
+    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
+    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
+    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
+    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
+    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
+    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
+    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+)
+_BLADE_ELEMENT_SMALL_ANGLE_SEL_1 = (
+    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+)
+_BLADE_ELEMENT_SMALL_ANGLE_SEL_2 = (
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0,
+    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+)
+_BLADE_ELEMENT_SMALL_ANGLE_SEL_3 = (
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+)
+_BLADE_ELEMENT_SMALL_ANGLE_SEL_4 = (
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+)
+
+@njit(cache=True, fastmath=True, inline="always")
+def _loop_blade_element_small_angle(
+    state, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
+    dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, rho,
+):
+    """One pass of the loop blade_element_small_angle (64 passes, carrying F_x_h, F_y_h, F_z_h, M_x_h,
+    M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by
+    aircraft_rhs_blade_element_small_angle: the carried values for the next pass.
+
+    Operations after cse: 162 per pass"""
+    beta_1 = state[12]  # blade_flap_1 [rad]
+    beta_dot_1 = state[13]  # blade_flap_rate_1 [rad/s]
+    beta_2 = state[14]  # blade_flap_2 [rad]
+    beta_dot_2 = state[15]  # blade_flap_rate_2 [rad/s]
+    beta_3 = state[16]  # blade_flap_3 [rad]
+    beta_dot_3 = state[17]  # blade_flap_rate_3 [rad/s]
+    beta_4 = state[18]  # blade_flap_4 [rad]
+    beta_dot_4 = state[19]  # blade_flap_rate_4 [rad/s]
+    psi_R = state[20]  # rotor_azimuth [rad]
+    lambda_0 = state[21]  # uniform_inflow [1]
+    lambda_1s = state[22]  # lateral_inflow [1]
+    lambda_1c = state[23]  # longitudinal_inflow [1]
+    Omega = state[25]  # rotor_speed [rad/s]
+    theta_0 = state[28]  # collective_pitch [rad]
+    theta_1s = state[29]  # longitudinal_cyclic [rad]
+    theta_1c = state[30]  # lateral_cyclic [rad]
+    R = params[7]  # rotor_radius [m]
+    c = params[10]  # blade_chord [m]
+    a_0 = params[11]  # lift_curve_slope [1/rad]
+    theta_tw = params[12]  # blade_twist [rad]
+    delta_0 = params[13]  # profile_drag [1]
+    e = params[18]  # hinge_offset [m]
+    s_Omega = params[22]  # rotation_sense [1]
+    psi = dpsi_g + psi_R
+    beta = beta_1*sel_1 + beta_2*sel_2 + beta_3*sel_3 + beta_4*sel_4
+    beta_dot = beta_dot_1*sel_1 + beta_dot_2*sel_2 + beta_dot_3*sel_3 + beta_dot_4*sel_4
+    r_b = xi_g*(R - e)
+    tmp0 = math.sin(psi)
+    tmp1 = e*tmp0
+    tmp2 = r_b*tmp0
+    tmp3 = Omega*R
+    tmp4 = s_Omega*tmp2
+    tmp5 = s_Omega*tmp1 + tmp4
+    tmp6 = Omega*r_bar_h
+    tmp7 = math.cos(psi)
+    tmp8 = r_b*tmp7
+    tmp9 = beta*beta_dot
+    tmp10 = Omega*q_bar_h
+    tmp11 = beta*r_b
+    tmp12 = Omega*(tmp1 + tmp2) + mu_x*tmp3 - tmp10*tmp11 - tmp5*tmp6 + tmp8*tmp9
+    tmp13 = e*tmp7
+    tmp14 = -tmp13 - tmp8
+    tmp15 = Omega*p_bar_h*tmp11 + Omega*(s_Omega*tmp13 + s_Omega*tmp8) + mu_y*tmp3 + tmp14*tmp6 - tmp4*tmp9
+    tmp16 = (e + r_b)/R
+    U_T = s_Omega*tmp15*tmp7 + tmp0*tmp12
+    U_P = Omega*R*mu_z + Omega*p_bar_h*tmp5 + beta*s_Omega*tmp0*tmp15 - beta*tmp12*tmp7 - beta_dot*r_b - tmp10*tmp14 - tmp3*(lambda_0 + tmp16*(lambda_1c*tmp7 + lambda_1s*tmp0))
+    theta = theta_0 + theta_1c*tmp7 + theta_1s*tmp0 + theta_tw*tmp16
+    tmp17 = (U_T*U_T)
+    tmp18 = U_P*U_T
+    tmp19 = (1.0/2.0)*c*rho
+    F_y = tmp19*(a_0*((U_P*U_P) + theta*tmp18) - delta_0*tmp17)
+    F_z = tmp19*(a_0*(theta*tmp17 + tmp18) + delta_0*tmp18)
+    tmp20 = math.sin(psi)
+    tmp21 = math.cos(psi)
+    tmp22 = F_z*beta
+    tmp23 = F_y*tmp20 + tmp21*tmp22
+    tmp24 = s_Omega*tmp20
+    tmp25 = F_y*s_Omega*tmp21 - tmp22*tmp24
+    tmp26 = e*tmp24 + r_b*tmp24
+    tmp27 = -e*tmp21 - r_b*tmp21
+    f_x = tmp23
+    f_y = tmp25
+    f_z = -F_z
+    m_x = -F_z*tmp26 + beta*r_b*tmp25
+    m_y = F_z*tmp27 - beta*r_b*tmp23
+    m_z = -tmp23*tmp26 + tmp25*tmp27
+    tmp28 = w_g*(R - e)
+    tmp29 = F_z*r_b*tmp28
+    F_x_h_next = F_x_h + f_x*tmp28
+    F_y_h_next = F_y_h + f_y*tmp28
+    F_z_h_next = F_z_h + f_z*tmp28
+    M_x_h_next = M_x_h + m_x*tmp28
+    M_y_h_next = M_y_h + m_y*tmp28
+    M_z_h_next = M_z_h + m_z*tmp28
+    M_aero_1_next = M_aero_1 + sel_1*tmp29
+    M_aero_2_next = M_aero_2 + sel_2*tmp29
+    M_aero_3_next = M_aero_3 + sel_3*tmp29
+    M_aero_4_next = M_aero_4 + sel_4*tmp29
     return (
         F_x_h_next, F_y_h_next, F_z_h_next, M_x_h_next, M_y_h_next, M_z_h_next, M_aero_1_next,
         M_aero_2_next, M_aero_3_next, M_aero_4_next,
@@ -7903,15 +8549,10 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
     Theta = state[7]  # pitch_attitude [rad]
     Psi = state[8]  # heading [rad]
     z_E = state[11]  # down_position [m]
-    beta_1 = state[12]  # blade_flap_1 [rad]
     beta_dot_1 = state[13]  # blade_flap_rate_1 [rad/s]
-    beta_2 = state[14]  # blade_flap_2 [rad]
     beta_dot_2 = state[15]  # blade_flap_rate_2 [rad/s]
-    beta_3 = state[16]  # blade_flap_3 [rad]
     beta_dot_3 = state[17]  # blade_flap_rate_3 [rad/s]
-    beta_4 = state[18]  # blade_flap_4 [rad]
     beta_dot_4 = state[19]  # blade_flap_rate_4 [rad/s]
-    psi_R = state[20]  # rotor_azimuth [rad]
     lambda_0 = state[21]  # uniform_inflow [1]
     lambda_1s = state[22]  # lateral_inflow [1]
     lambda_1c = state[23]  # longitudinal_inflow [1]
@@ -7927,22 +8568,9 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
     theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
     theta_1c_d = demand[2]  # lateral_cyclic [rad]
     theta_0T_d = demand[3]  # tail_rotor_collective [rad]
-    R = params[7]  # rotor_radius [m]
     Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
-    I_beta = params[15]  # blade_flap_inertia [kg*m^2]
-    M_beta = params[16]  # blade_mass_moment [kg*m]
-    K_beta = params[17]  # hub_stiffness [N*m/rad]
-    e = params[18]  # hinge_offset [m]
-    h_R = params[19]  # hub_height [m]
-    x_cg = params[20]  # cg_forward_of_hub [m]
-    gamma_s = params[21]  # shaft_tilt [rad]
     s_Omega = params[22]  # rotation_sense [1]
-    R_T = params[113]  # tail_rotor_radius [m]
     g_T = params[114]  # tail_rotor_gear_ratio [1]
-    N_bT = params[115]  # tail_rotor_blade_count [1]
-    c_T = params[116]  # tail_rotor_chord [m]
-    a_0T = params[117]  # tail_rotor_lift_curve_slope [1/rad]
-    delta_3T = params[124]  # tail_rotor_delta_3 [rad]
     I_R = params[126]  # drivetrain_inertia [kg*m^2]
     tau_e = params[127]  # engine_time_constant [s]
     omega_gov = params[128]  # governor_bandwidth [rad/s]
@@ -8009,18 +8637,11 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
         K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
     )
     # --- stage: C_T, C_TT
-    tmp0 = 1.0/(math.pi)
-    tmp1 = 1.0/(R_T)
-    tmp2 = N_bT*a_0T*c_T*tmp0*tmp1
-    tmp3 = (1.0/4.0)*tmp2
-    tmp4 = (mu_xT*mu_xT)
-    tmp5 = (mu_yT*mu_yT)
-    tmp6 = math.tan(delta_3T)
-    tmp7 = beta_0T*tmp6
-    tmp8 = tmp3*tmp7
-    tmp9 = tmp3*tmp6
-    C_T = -F_z_h*tmp0/((Omega*Omega)*(R*R*R*R)*rho)
-    C_TT = (1.0/4.0)*N_bT*a_0T*c_T*mu_zT*tmp0*tmp1 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp1*tmp4 + (1.0/4.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp1*tmp5 + (1.0/6.0)*N_bT*a_0T*c_T*theta_0T*tmp0*tmp1 - beta_1cT*mu_yT*s_Omega*tmp9 - beta_1sT*mu_xT*tmp9 - lambda_0T*tmp3 - 1.0/6.0*tmp2*tmp7 - tmp4*tmp8 - tmp5*tmp8
+    (
+        C_T, C_TT,
+    ) = _stage_C_T_2(
+        state, params, F_z_h, beta_0T, beta_1cT, beta_1sT, mu_xT, mu_yT, mu_zT, rho,
+    )
     # --- stage: delta, delta_T
     (
         delta, delta_T,
@@ -8028,47 +8649,12 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
         params, C_T, C_TT,
     )
     # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
-    tmp10 = 1.0/(math.pi)
-    tmp11 = (Omega*Omega)
-    tmp12 = tmp10/(rho*tmp11)
-    tmp13 = tmp12/R**5.0
-    tmp14 = tmp12/(R*R*R*R)
-    tmp15 = math.sin(psi_R)
-    tmp16 = K_beta + M_beta*e*tmp11
-    tmp17 = s_Omega*tmp16
-    tmp18 = math.cos(psi_R)
-    tmp19 = (s_Omega*s_Omega)
-    tmp20 = tmp16*tmp19
-    tmp21 = 1.0/(R_T)
-    tmp22 = (mu_xT*mu_xT)
-    tmp23 = (mu_yT*mu_yT)
-    tmp24 = N_bT*c_T*tmp10*tmp21
-    tmp25 = a_0T*tmp24
-    tmp26 = (1.0/4.0)*tmp25
-    tmp27 = (beta_1cT*beta_1cT)
-    tmp28 = (1.0/16.0)*tmp25
-    tmp29 = tmp27*tmp28
-    tmp30 = (beta_1sT*beta_1sT)
-    tmp31 = (1.0/8.0)*a_0T*tmp24
-    tmp32 = (beta_0T*beta_0T)*tmp31
-    tmp33 = (1.0/32.0)*tmp25
-    tmp34 = (3.0/32.0)*tmp25
-    tmp35 = math.tan(delta_3T)
-    tmp36 = lambda_0T*mu_xT
-    tmp37 = (1.0/6.0)*beta_0T
-    tmp38 = tmp25*tmp37
-    tmp39 = mu_yT*s_Omega
-    tmp40 = beta_1cT*tmp39
-    tmp41 = beta_1sT*tmp35
-    tmp42 = mu_xT*tmp35
-    C_L_aero = M_x_h*tmp13
-    C_M_aero = M_y_h*tmp13
-    C_H = -F_x_h*tmp14
-    C_Y = F_y_h*tmp14
-    C_Q = M_z_h*s_Omega*tmp13
-    L_h = -beta_1*tmp15*tmp17 - beta_2*tmp17*tmp18 + beta_3*s_Omega*tmp15*tmp16 + beta_4*s_Omega*tmp16*tmp18
-    M_h = -beta_1*tmp18*tmp20 + beta_2*tmp15*tmp16*tmp19 + beta_3*tmp16*tmp18*tmp19 - beta_4*tmp15*tmp20
-    C_QT = (1.0/12.0)*N_bT*a_0T*beta_0T*beta_1sT*c_T*mu_yT*s_Omega*tmp10*tmp21*tmp35 + (1.0/6.0)*N_bT*a_0T*beta_0T*c_T*mu_zT*tmp10*tmp21*tmp35 + (1.0/8.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*mu_xT*mu_yT*s_Omega*tmp10*tmp21 + (1.0/16.0)*N_bT*a_0T*beta_1cT*beta_1sT*c_T*tmp10*tmp21*tmp23*tmp35 + (1.0/4.0)*N_bT*a_0T*beta_1cT*c_T*mu_xT*mu_zT*tmp10*tmp21 + (1.0/8.0)*N_bT*a_0T*beta_1cT*c_T*mu_yT*mu_zT*s_Omega*tmp10*tmp21*tmp35 + (1.0/4.0)*N_bT*a_0T*beta_1sT*c_T*lambda_0T*mu_yT*s_Omega*tmp10*tmp21 + (1.0/8.0)*N_bT*a_0T*beta_1sT*c_T*mu_xT*mu_zT*tmp10*tmp21*tmp35 + (1.0/2.0)*N_bT*a_0T*c_T*lambda_0T*mu_zT*tmp10*tmp21 + (1.0/6.0)*N_bT*a_0T*c_T*lambda_0T*theta_0T*tmp10*tmp21 + (1.0/16.0)*N_bT*a_0T*c_T*mu_xT*mu_yT*s_Omega*tmp10*tmp21*tmp30*tmp35 + (1.0/8.0)*N_bT*c_T*delta_T*tmp10*tmp21*tmp22 + (1.0/8.0)*N_bT*c_T*delta_T*tmp10*tmp21*tmp23 + (1.0/8.0)*N_bT*c_T*delta_T*tmp10*tmp21 - 1.0/12.0*beta_0T*beta_1cT*tmp25*tmp42 - beta_1cT*tmp22*tmp28*tmp41 - beta_1cT*tmp26*tmp36 - beta_1sT*mu_xT*tmp38 - beta_1sT*mu_zT*tmp26*tmp39 - (lambda_0T*lambda_0T)*tmp26 - lambda_0T*tmp25*tmp35*tmp37 - lambda_0T*tmp31*tmp35*tmp40 - (mu_zT*mu_zT)*tmp26 - 1.0/6.0*mu_zT*theta_0T*tmp25 - tmp22*tmp27*tmp34 - tmp22*tmp30*tmp33 - tmp22*tmp32 - tmp23*tmp27*tmp33 - tmp23*tmp30*tmp34 - tmp23*tmp32 - tmp28*tmp30 - tmp29*tmp39*tmp42 - tmp29 - tmp31*tmp36*tmp41 - tmp38*tmp40
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero_2(
+        state, params, F_x_h, F_y_h, M_x_h, M_y_h, M_z_h, beta_0T, beta_1cT, beta_1sT, delta_T,
+        mu_xT, mu_yT, mu_zT, rho,
+    )
     # --- stage: Q_R, L_hb, M_hb, N_hb, Q_T
     (
         Q_R, L_hb, M_hb, N_hb, Q_T,
@@ -8119,399 +8705,103 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
         params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
     )
     # --- stage: Omega_dot
-    Omega_dot = (-Q_R - Q_T*g_T + Q_e)/I_R
+    (
+        Omega_dot,
+    ) = _stage_Omega_dot(
+        state, params, Q_R, Q_T,
+    )
     # --- stage: beta_ddot_1, beta_ddot_2, beta_ddot_3, beta_ddot_4
-    tmp43 = 1.0/(I_beta)
-    tmp44 = math.cos(psi_R)
-    tmp45 = q_dot*tmp44
-    tmp46 = math.cos(beta_1)
-    tmp47 = (tmp46*tmp46)
-    tmp48 = math.cos(gamma_s)
-    tmp49 = (tmp48*tmp48)
-    tmp50 = math.sin(gamma_s)
-    tmp51 = (tmp50*tmp50)
-    tmp52 = tmp45*tmp51
-    tmp53 = math.sin(beta_1)
-    tmp54 = (tmp53*tmp53)
-    tmp55 = tmp45*tmp49
-    tmp56 = (beta_dot_1*beta_dot_1)
-    tmp57 = tmp46*tmp53
-    tmp58 = tmp56*tmp57
-    tmp59 = (p*p)
-    tmp60 = tmp49*tmp57
-    tmp61 = (q*q)
-    tmp62 = tmp51*tmp57
-    tmp63 = (r*r)
-    tmp64 = p*r
-    tmp65 = tmp44*tmp64
-    tmp66 = tmp51*tmp65
-    tmp67 = tmp49*tmp65
-    tmp68 = tmp47*tmp48
-    tmp69 = math.sin(psi_R)
-    tmp70 = s_Omega*tmp69
-    tmp71 = p_dot*tmp70
-    tmp72 = tmp48*tmp54
-    tmp73 = r_dot*tmp70
-    tmp74 = tmp50*tmp73
-    tmp75 = tmp44*tmp50
-    tmp76 = tmp59*tmp75
-    tmp77 = tmp63*tmp75
-    tmp78 = (Omega*Omega)
-    tmp79 = (s_Omega*s_Omega)
-    tmp80 = (tmp69*tmp69)
-    tmp81 = (tmp44*tmp44)
-    tmp82 = Omega_dot*tmp69
-    tmp83 = tmp44*tmp82
-    tmp84 = tmp79*tmp83
-    tmp85 = q*tmp70
-    tmp86 = p*tmp50
-    tmp87 = tmp85*tmp86
-    tmp88 = r*tmp85
-    tmp89 = 2.0*Omega
-    tmp90 = tmp69*tmp89
-    tmp91 = tmp44*tmp90
-    tmp92 = tmp49*tmp91
-    tmp93 = beta_dot_1*tmp54
-    tmp94 = s_Omega*tmp44
-    tmp95 = p*tmp89
-    tmp96 = tmp94*tmp95
-    tmp97 = s_Omega*tmp75
-    tmp98 = r*tmp89
-    tmp99 = tmp97*tmp98
-    tmp100 = tmp48*tmp57
-    tmp101 = 2.0*tmp50*tmp64
-    tmp102 = tmp100*tmp101
-    tmp103 = s_Omega*tmp81
-    tmp104 = tmp100*tmp98
-    tmp105 = s_Omega*tmp80
-    tmp106 = tmp50*u_dot
-    tmp107 = tmp48*w_dot
-    tmp108 = q*tmp46
-    tmp109 = tmp48*u
-    tmp110 = tmp50*w
-    tmp111 = tmp44*tmp53
-    tmp112 = tmp48*u_dot
-    tmp113 = tmp50*w_dot
-    tmp114 = tmp46*tmp50
-    tmp115 = tmp61*x_cg
-    tmp116 = tmp63*x_cg
-    tmp117 = h_R*q_dot
-    tmp118 = tmp46*tmp48
-    tmp119 = h_R*tmp59
-    tmp120 = h_R*tmp61
-    tmp121 = p*v
-    tmp122 = q_dot*x_cg
-    tmp123 = r*v
-    tmp124 = s_Omega*v_dot
-    tmp125 = tmp124*tmp69
-    tmp126 = e*tmp53
-    tmp127 = tmp79*tmp80
-    tmp128 = tmp127*tmp78
-    tmp129 = tmp78*tmp81
-    tmp130 = tmp126*tmp129
-    tmp131 = tmp126*tmp127
-    tmp132 = tmp59*tmp81
-    tmp133 = tmp126*tmp51
-    tmp134 = tmp61*tmp81
-    tmp135 = tmp126*tmp49
-    tmp136 = tmp63*tmp81
-    tmp137 = tmp111*tmp50
-    tmp138 = tmp64*x_cg
-    tmp139 = tmp53*tmp70
-    tmp140 = p*w
-    tmp141 = tmp111*tmp48
-    tmp142 = q*w
-    tmp143 = tmp53*x_cg
-    tmp144 = tmp45*tmp50
-    tmp145 = e*tmp46
-    tmp146 = h_R*tmp64
-    tmp147 = h_R*tmp53
-    tmp148 = tmp45*tmp48
-    tmp149 = q*u
-    tmp150 = r*u
-    tmp151 = e*tmp49
-    tmp152 = tmp111*tmp82
-    tmp153 = e*tmp152
-    tmp154 = e*tmp114
-    tmp155 = tmp44*tmp48
-    tmp156 = tmp154*tmp155
-    tmp157 = q*tmp139
-    tmp158 = h_R*r
-    tmp159 = p*x_cg
-    tmp160 = e*tmp71
-    tmp161 = tmp108*tmp90
-    tmp162 = e*tmp51
-    tmp163 = e*tmp70
-    tmp164 = tmp108*tmp163
-    tmp165 = r*tmp48
-    tmp166 = e*tmp96
-    tmp167 = tmp103*tmp126
-    tmp168 = tmp48*tmp98
-    tmp169 = tmp105*tmp126
-    tmp170 = r*tmp94
-    tmp171 = tmp170*tmp89
-    tmp172 = tmp101*tmp48
-    tmp173 = tmp172*tmp81
-    tmp174 = tmp86*tmp89
-    tmp175 = p*tmp85
-    tmp176 = 2.0*e
-    tmp177 = tmp175*tmp176
-    tmp178 = tmp176*tmp88
-    tmp179 = q_dot*tmp69
-    tmp180 = math.cos(beta_2)
-    tmp181 = (tmp180*tmp180)
-    tmp182 = tmp181*tmp49
-    tmp183 = tmp179*tmp51
-    tmp184 = math.sin(beta_2)
-    tmp185 = (tmp184*tmp184)
-    tmp186 = tmp179*tmp49
-    tmp187 = tmp180*tmp184
-    tmp188 = (beta_dot_2*beta_dot_2)*tmp187
-    tmp189 = tmp188*tmp49
-    tmp190 = tmp188*tmp51
-    tmp191 = tmp187*tmp49
-    tmp192 = tmp191*tmp61
-    tmp193 = tmp187*tmp51
-    tmp194 = tmp193*tmp61
-    tmp195 = tmp64*tmp69
-    tmp196 = tmp181*tmp51
-    tmp197 = tmp185*tmp195
-    tmp198 = tmp187*tmp79
-    tmp199 = tmp78*tmp80
-    tmp200 = tmp181*tmp48
-    tmp201 = tmp50*tmp69
-    tmp202 = tmp201*tmp59
-    tmp203 = tmp59*tmp80
-    tmp204 = tmp63*tmp80
-    tmp205 = tmp185*tmp48
-    tmp206 = tmp201*tmp63
-    tmp207 = p_dot*tmp94
-    tmp208 = r_dot*tmp97
-    tmp209 = q*tmp89
-    tmp210 = tmp209*tmp44
-    tmp211 = p*tmp97
-    tmp212 = q*tmp211
-    tmp213 = q*tmp170
-    tmp214 = beta_dot_2*tmp185
-    tmp215 = tmp79*tmp91
-    tmp216 = tmp172*tmp187
-    tmp217 = tmp51*tmp91
-    tmp218 = tmp70*tmp95
-    tmp219 = tmp70*tmp98
-    tmp220 = tmp219*tmp50
-    tmp221 = tmp168*tmp187
-    tmp222 = tmp174*tmp187
-    tmp223 = tmp155*tmp175
-    tmp224 = 2.0*tmp187
-    tmp225 = tmp75*tmp88
-    tmp226 = q*tmp180
-    tmp227 = tmp180*tmp50
-    tmp228 = tmp180*tmp48
-    tmp229 = tmp124*tmp44
-    tmp230 = tmp184*tmp69
-    tmp231 = e*tmp180
-    tmp232 = e*tmp184
-    tmp233 = tmp129*tmp79
-    tmp234 = tmp199*tmp232
-    tmp235 = tmp232*tmp79
-    tmp236 = tmp232*tmp51
-    tmp237 = tmp61*tmp80
-    tmp238 = tmp232*tmp49
-    tmp239 = tmp230*tmp48
-    tmp240 = tmp184*tmp94
-    tmp241 = tmp230*tmp50
-    tmp242 = r_dot*x_cg
-    tmp243 = h_R*tmp207
-    tmp244 = e*tmp79
-    tmp245 = Omega_dot*tmp44
-    tmp246 = tmp230*tmp245
-    tmp247 = tmp195*tmp231
-    tmp248 = e*tmp227
-    tmp249 = tmp48*tmp69
-    tmp250 = tmp248*tmp249
-    tmp251 = q*tmp240
-    tmp252 = e*tmp207
-    tmp253 = r_dot*tmp94
-    tmp254 = tmp44*tmp89
-    tmp255 = tmp226*tmp254
-    tmp256 = e*tmp226
-    tmp257 = tmp170*tmp48
-    tmp258 = tmp168*tmp232
-    tmp259 = tmp172*tmp80
-    tmp260 = tmp174*tmp232
-    tmp261 = tmp163*tmp95
-    tmp262 = q*tmp176
-    tmp263 = p*tmp262*tmp94
-    tmp264 = r*tmp262*tmp97
-    tmp265 = math.cos(beta_3)
-    tmp266 = (tmp265*tmp265)
-    tmp267 = math.sin(beta_3)
-    tmp268 = (tmp267*tmp267)
-    tmp269 = tmp265*tmp267
-    tmp270 = (beta_dot_3*beta_dot_3)*tmp269
-    tmp271 = tmp270*tmp49
-    tmp272 = tmp270*tmp51
-    tmp273 = tmp269*tmp49
-    tmp274 = tmp273*tmp61
-    tmp275 = tmp269*tmp51
-    tmp276 = tmp275*tmp61
-    tmp277 = tmp48*tmp71
-    tmp278 = tmp127*tmp269
-    tmp279 = tmp48*tmp76
-    tmp280 = tmp48*tmp77
-    tmp281 = tmp209*tmp69
-    tmp282 = tmp48*tmp88
-    tmp283 = beta_dot_3*tmp268
-    tmp284 = tmp172*tmp269
-    tmp285 = tmp168*tmp269
-    tmp286 = tmp174*tmp269
-    tmp287 = 2.0*tmp269
-    tmp288 = q*tmp265
-    tmp289 = tmp265*tmp50
-    tmp290 = tmp265*tmp48
-    tmp291 = tmp267*tmp44
-    tmp292 = e*tmp265
-    tmp293 = e*tmp267
-    tmp294 = tmp129*tmp293
-    tmp295 = tmp127*tmp293
-    tmp296 = tmp293*tmp51
-    tmp297 = tmp293*tmp49
-    tmp298 = h_R*tmp267
-    tmp299 = tmp291*tmp50
-    tmp300 = tmp267*tmp70
-    tmp301 = tmp291*tmp48
-    tmp302 = tmp267*x_cg
-    tmp303 = tmp291*tmp82
-    tmp304 = e*tmp289
-    tmp305 = tmp155*tmp304
-    tmp306 = q*tmp159
-    tmp307 = tmp288*tmp90
-    tmp308 = tmp163*tmp288
-    tmp309 = tmp168*tmp293
-    tmp310 = tmp174*tmp293
-    tmp311 = math.cos(beta_4)
-    tmp312 = (tmp311*tmp311)
-    tmp313 = math.sin(beta_4)
-    tmp314 = (tmp313*tmp313)
-    tmp315 = (beta_dot_4*beta_dot_4)
-    tmp316 = tmp311*tmp313
-    tmp317 = tmp315*tmp316
-    tmp318 = tmp316*tmp49
-    tmp319 = tmp316*tmp51
-    tmp320 = tmp210*tmp312
-    tmp321 = tmp172*tmp316
-    tmp322 = tmp168*tmp316
-    tmp323 = 2.0*tmp316
-    tmp324 = q*tmp311
-    tmp325 = tmp313*tmp69
-    tmp326 = tmp311*tmp50
-    tmp327 = tmp311*tmp48
-    tmp328 = e*tmp313
-    tmp329 = tmp199*tmp328
-    tmp330 = tmp328*tmp79
-    tmp331 = tmp328*tmp51
-    tmp332 = tmp328*tmp49
-    tmp333 = tmp325*tmp50
-    tmp334 = tmp325*tmp48
-    tmp335 = tmp313*tmp94
-    tmp336 = e*tmp311
-    tmp337 = tmp245*tmp325
-    tmp338 = tmp195*tmp336
-    tmp339 = e*tmp326
-    tmp340 = tmp249*tmp339
-    tmp341 = tmp254*tmp324
-    tmp342 = e*tmp324
-    tmp343 = tmp168*tmp328
-    tmp344 = tmp174*tmp328
-    beta_ddot_1 = tmp43*(-I_beta*(2.0*Omega*beta_dot_1*tmp44*tmp54*tmp69*tmp79 + 2.0*Omega*p*s_Omega*tmp46*tmp50*tmp53*tmp80 + 2.0*Omega*p*s_Omega*tmp46*tmp50*tmp53*tmp81 + 2.0*Omega*q*tmp47*tmp49*tmp69 + 2.0*Omega*q*tmp47*tmp51*tmp69 + Omega_dot*tmp44*tmp46*tmp49*tmp53*tmp69 + Omega_dot*tmp44*tmp46*tmp51*tmp53*tmp69 + 2.0*p*q*s_Omega*tmp44*tmp46*tmp48*tmp53*tmp69 + p*q*s_Omega*tmp47*tmp50*tmp69 + p*r*tmp44*tmp47*tmp49 + p*r*tmp44*tmp51*tmp54 + 2.0*q*r*s_Omega*tmp44*tmp46*tmp50*tmp53*tmp69 + q*r*s_Omega*tmp48*tmp54*tmp69 - tmp102*tmp81 - tmp102 - tmp103*tmp104 - tmp104*tmp105 + tmp44*tmp47*tmp48*tmp50*tmp63 + tmp44*tmp48*tmp50*tmp54*tmp59 - tmp45*tmp47*tmp49 + tmp46*tmp49*tmp53*tmp56*tmp81 + tmp46*tmp49*tmp53*tmp61*tmp81 + tmp46*tmp49*tmp53*tmp63*tmp81 + tmp46*tmp49*tmp53*tmp78*tmp81 + tmp46*tmp51*tmp53*tmp56*tmp81 + tmp46*tmp51*tmp53*tmp59*tmp81 + tmp46*tmp51*tmp53*tmp61*tmp81 + tmp46*tmp51*tmp53*tmp78*tmp81 + tmp46*tmp53*tmp56*tmp79*tmp80 + tmp46*tmp53*tmp59*tmp79*tmp80 + tmp46*tmp53*tmp63*tmp79*tmp80 + tmp46*tmp53*tmp78*tmp79*tmp80 - tmp47*tmp52 - tmp47*tmp66 - tmp47*tmp74 - tmp47*tmp99 - tmp49*tmp58 - tmp51*tmp58 - tmp51*tmp91*tmp93 - tmp52*tmp54 - tmp54*tmp55 - tmp54*tmp67 - tmp54*tmp74 - tmp54*tmp87 - tmp57*tmp84 - tmp59*tmp60 - tmp60*tmp61 - tmp61*tmp62 - tmp62*tmp63 - tmp68*tmp71 - tmp68*tmp76 - tmp68*tmp88 - tmp68*tmp96 - tmp71*tmp72 - tmp72*tmp77 - tmp92*tmp93) - K_beta*beta_1 + M_aero_1 - M_beta*(tmp106*tmp46 - tmp107*tmp46 + tmp108*tmp109 + tmp108*tmp110 + tmp111*tmp112 + tmp111*tmp113 + tmp114*tmp115 + tmp114*tmp116 - tmp114*tmp117 - tmp114*tmp123 - tmp114*tmp146 + tmp115*tmp141 + tmp116*tmp141 - tmp118*tmp119 - tmp118*tmp120 - tmp118*tmp121 - tmp118*tmp122 + tmp118*tmp138 - tmp118*tmp160 - tmp118*tmp166 + tmp119*tmp137 + tmp120*tmp137 + tmp121*tmp137 - tmp123*tmp141 - tmp125*tmp53 + tmp126*tmp128 - tmp126*tmp173 + tmp130*tmp49 + tmp130*tmp51 + tmp131*tmp59 + tmp131*tmp63 + tmp132*tmp133 + tmp133*tmp134 + tmp134*tmp135 + tmp135*tmp136 - tmp137*tmp138 - tmp137*tmp149 + tmp137*tmp178 + tmp139*tmp140 - tmp139*tmp150 + tmp141*tmp142 - tmp141*tmp146 + tmp141*tmp177 + tmp143*tmp144 + tmp143*tmp73 - tmp145*tmp52 - tmp145*tmp55 - tmp145*tmp66 + tmp145*tmp67 - tmp147*tmp148 - tmp147*tmp71 + tmp151*tmp152 + tmp151*tmp161 + tmp153*tmp51 - tmp153*tmp79 - tmp154*tmp171 - tmp154*tmp73 - tmp156*tmp59 + tmp156*tmp63 + tmp157*tmp158 + tmp157*tmp159 + tmp161*tmp162 - tmp164*tmp165 + tmp164*tmp86 - tmp167*tmp168 + tmp167*tmp174 - tmp168*tmp169 + tmp169*tmp174))
-    beta_ddot_2 = tmp43*(-I_beta*(-tmp103*tmp221 + tmp103*tmp222 - tmp105*tmp221 + tmp105*tmp222 + tmp129*tmp198 + tmp132*tmp198 + tmp136*tmp198 + tmp179*tmp182 + tmp181*tmp183 - tmp181*tmp208 + tmp181*tmp212 + tmp181*tmp220 - tmp182*tmp195 + tmp182*tmp210 + tmp183*tmp185 + tmp185*tmp186 - tmp185*tmp208 - tmp185*tmp212 + tmp188*tmp79*tmp81 + tmp189*tmp80 - tmp189 + tmp190*tmp80 - tmp190 + tmp191*tmp199 + tmp191*tmp204 - tmp191*tmp59 - tmp191*tmp83 + tmp192*tmp80 - tmp192 + tmp193*tmp199 + tmp193*tmp203 - tmp193*tmp63 - tmp193*tmp83 + tmp194*tmp80 - tmp194 + tmp195*tmp196 + tmp196*tmp210 + tmp197*tmp49 - tmp197*tmp51 + tmp198*tmp83 + tmp200*tmp202 - tmp200*tmp206 - tmp200*tmp207 - tmp200*tmp213 + tmp200*tmp218 - tmp202*tmp205 + tmp205*tmp206 - tmp205*tmp207 + tmp205*tmp213 - tmp214*tmp215 + tmp214*tmp217 + tmp214*tmp92 - tmp216*tmp80 - tmp216 - tmp223*tmp224 - tmp224*tmp225) - K_beta*beta_2 + M_aero_2 - M_beta*(-tmp103*tmp258 + tmp103*tmp260 - tmp105*tmp258 + tmp105*tmp260 + tmp106*tmp180 - tmp107*tmp180 + tmp109*tmp226 + tmp110*tmp226 - tmp112*tmp230 - tmp113*tmp230 + tmp115*tmp227 - tmp115*tmp239 + tmp116*tmp227 - tmp116*tmp239 - tmp117*tmp227 + tmp117*tmp239 - tmp119*tmp228 - tmp119*tmp241 - tmp120*tmp228 - tmp120*tmp241 - tmp121*tmp228 - tmp121*tmp241 - tmp122*tmp228 - tmp122*tmp241 - tmp123*tmp227 + tmp123*tmp239 + tmp132*tmp235 + tmp136*tmp235 + tmp138*tmp228 + tmp138*tmp241 + tmp140*tmp240 - tmp142*tmp239 - tmp146*tmp227 + tmp146*tmp239 + tmp149*tmp241 - tmp150*tmp240 - tmp151*tmp246 + tmp151*tmp255 + tmp158*tmp251 + tmp159*tmp251 - tmp162*tmp246 + tmp162*tmp255 + tmp183*tmp231 - tmp184*tmp229 - tmp184*tmp243 + tmp186*tmp231 + tmp203*tmp236 + tmp204*tmp238 + tmp211*tmp256 + tmp219*tmp248 - tmp228*tmp252 + tmp228*tmp261 - tmp230*tmp264 + tmp232*tmp233 - tmp232*tmp259 + tmp234*tmp49 + tmp234*tmp51 + tmp236*tmp237 + tmp237*tmp238 - tmp239*tmp263 + tmp240*tmp242 + tmp244*tmp246 - tmp247*tmp49 + tmp247*tmp51 - tmp248*tmp253 + tmp250*tmp59 - tmp250*tmp63 - tmp256*tmp257))
-    beta_ddot_3 = tmp43*(-I_beta*(-tmp103*tmp285 + tmp103*tmp286 - tmp105*tmp285 + tmp105*tmp286 + tmp127*tmp270 + tmp128*tmp269 + tmp129*tmp273 + tmp129*tmp275 + tmp132*tmp275 + tmp136*tmp273 + tmp215*tmp283 - tmp217*tmp283 + tmp223*tmp287 + tmp225*tmp287 + tmp266*tmp277 + tmp266*tmp279 - tmp266*tmp280 - tmp266*tmp281*tmp49 - tmp266*tmp281*tmp51 + tmp266*tmp282 + tmp266*tmp48*tmp96 + tmp266*tmp52 + tmp266*tmp55 + tmp266*tmp66 - tmp266*tmp67 + tmp266*tmp74 - tmp266*tmp87 + tmp266*tmp99 + tmp268*tmp277 - tmp268*tmp279 + tmp268*tmp280 - tmp268*tmp282 + tmp268*tmp52 + tmp268*tmp55 - tmp268*tmp66 + tmp268*tmp67 + tmp268*tmp74 + tmp268*tmp87 - tmp269*tmp84 + tmp271*tmp81 - tmp271 + tmp272*tmp81 - tmp272 - tmp273*tmp59 + tmp273*tmp83 + tmp274*tmp81 - tmp274 - tmp275*tmp63 + tmp275*tmp83 + tmp276*tmp81 - tmp276 + tmp278*tmp59 + tmp278*tmp63 - tmp283*tmp92 - tmp284*tmp81 - tmp284) - K_beta*beta_3 + M_aero_3 - M_beta*(-tmp103*tmp309 + tmp103*tmp310 - tmp105*tmp309 + tmp105*tmp310 + tmp106*tmp265 - tmp107*tmp265 + tmp109*tmp288 + tmp110*tmp288 - tmp112*tmp291 - tmp113*tmp291 + tmp115*tmp289 - tmp115*tmp301 + tmp116*tmp289 - tmp116*tmp301 - tmp117*tmp289 - tmp119*tmp290 - tmp119*tmp299 - tmp120*tmp290 - tmp120*tmp299 - tmp121*tmp290 - tmp121*tmp299 - tmp122*tmp290 - tmp123*tmp289 + tmp123*tmp301 + tmp125*tmp267 + tmp128*tmp293 + tmp132*tmp296 + tmp134*tmp296 + tmp134*tmp297 + tmp136*tmp297 + tmp138*tmp290 + tmp138*tmp299 - tmp140*tmp300 - tmp142*tmp301 - tmp144*tmp302 - tmp146*tmp289 + tmp146*tmp301 + tmp148*tmp298 + tmp149*tmp299 + tmp150*tmp300 + tmp151*tmp303 - tmp151*tmp307 + tmp160*tmp290 + tmp162*tmp303 - tmp162*tmp307 + tmp165*tmp308 + tmp166*tmp290 + tmp171*tmp304 - tmp173*tmp293 + tmp177*tmp301 + tmp178*tmp299 - tmp244*tmp303 + tmp292*tmp52 + tmp292*tmp55 + tmp292*tmp66 - tmp292*tmp67 + tmp294*tmp49 + tmp294*tmp51 + tmp295*tmp59 + tmp295*tmp63 + tmp298*tmp71 - tmp298*tmp88 - tmp300*tmp306 - tmp302*tmp73 + tmp304*tmp73 + tmp305*tmp59 - tmp305*tmp63 - tmp308*tmp86))
-    beta_ddot_4 = tmp43*(-I_beta*(2.0*Omega*beta_dot_4*tmp314*tmp44*tmp49*tmp69 + 2.0*Omega*beta_dot_4*tmp314*tmp44*tmp51*tmp69 + 2.0*Omega*p*s_Omega*tmp311*tmp313*tmp50*tmp80 + 2.0*Omega*p*s_Omega*tmp311*tmp313*tmp50*tmp81 + Omega_dot*tmp311*tmp313*tmp44*tmp69*tmp79 - beta_dot_4*tmp215*tmp314 + p*q*s_Omega*tmp314*tmp44*tmp50 + p*r*tmp312*tmp49*tmp69 + p*r*tmp314*tmp51*tmp69 + p_dot*s_Omega*tmp312*tmp44*tmp48 + p_dot*s_Omega*tmp314*tmp44*tmp48 + q*r*s_Omega*tmp312*tmp44*tmp48 + r_dot*s_Omega*tmp312*tmp44*tmp50 + r_dot*s_Omega*tmp314*tmp44*tmp50 - tmp103*tmp322 - tmp105*tmp322 - tmp183*tmp312 - tmp183*tmp314 - tmp186*tmp312 - tmp186*tmp314 - tmp195*tmp312*tmp51 - tmp195*tmp314*tmp49 - tmp202*tmp312*tmp48 - tmp206*tmp314*tmp48 - tmp212*tmp312 - tmp213*tmp314*tmp48 - tmp218*tmp312*tmp48 - tmp220*tmp312 - tmp223*tmp323 - tmp225*tmp323 + tmp311*tmp313*tmp315*tmp49*tmp80 + tmp311*tmp313*tmp315*tmp51*tmp80 + tmp311*tmp313*tmp315*tmp79*tmp81 + tmp311*tmp313*tmp49*tmp61*tmp80 + tmp311*tmp313*tmp49*tmp63*tmp80 + tmp311*tmp313*tmp49*tmp78*tmp80 + tmp311*tmp313*tmp51*tmp59*tmp80 + tmp311*tmp313*tmp51*tmp61*tmp80 + tmp311*tmp313*tmp51*tmp78*tmp80 + tmp311*tmp313*tmp59*tmp79*tmp81 + tmp311*tmp313*tmp63*tmp79*tmp81 + tmp311*tmp313*tmp78*tmp79*tmp81 + tmp312*tmp48*tmp50*tmp63*tmp69 + tmp314*tmp48*tmp50*tmp59*tmp69 - tmp317*tmp49 - tmp317*tmp51 - tmp318*tmp59 - tmp318*tmp61 - tmp318*tmp83 - tmp319*tmp61 - tmp319*tmp63 - tmp319*tmp83 - tmp320*tmp49 - tmp320*tmp51 - tmp321*tmp80 - tmp321) - K_beta*beta_4 + M_aero_4 - M_beta*(-q*tmp158*tmp335 - tmp103*tmp343 + tmp103*tmp344 - tmp105*tmp343 + tmp105*tmp344 + tmp106*tmp311 - tmp107*tmp311 + tmp109*tmp324 + tmp110*tmp324 + tmp112*tmp325 + tmp113*tmp325 + tmp115*tmp326 + tmp115*tmp334 + tmp116*tmp326 + tmp116*tmp334 - tmp117*tmp326 - tmp117*tmp334 - tmp119*tmp327 + tmp119*tmp333 - tmp120*tmp327 + tmp120*tmp333 - tmp121*tmp327 + tmp121*tmp333 - tmp122*tmp327 + tmp122*tmp333 - tmp123*tmp326 - tmp123*tmp334 + tmp132*tmp330 + tmp136*tmp330 + tmp138*tmp327 - tmp138*tmp333 - tmp140*tmp335 + tmp142*tmp334 - tmp146*tmp326 - tmp146*tmp334 - tmp149*tmp333 + tmp150*tmp335 - tmp151*tmp337 - tmp151*tmp341 - tmp162*tmp337 - tmp162*tmp341 - tmp183*tmp336 - tmp186*tmp336 + tmp203*tmp331 + tmp204*tmp332 - tmp211*tmp342 - tmp219*tmp339 + tmp229*tmp313 + tmp233*tmp328 + tmp237*tmp331 + tmp237*tmp332 - tmp242*tmp335 + tmp243*tmp313 + tmp244*tmp337 + tmp252*tmp327 + tmp253*tmp339 + tmp257*tmp342 - tmp259*tmp328 - tmp261*tmp327 - tmp263*tmp334 - tmp264*tmp325 - tmp306*tmp335 + tmp329*tmp49 + tmp329*tmp51 + tmp338*tmp49 - tmp338*tmp51 - tmp340*tmp59 + tmp340*tmp63))
+    (
+        beta_ddot_1, beta_ddot_2, beta_ddot_3, beta_ddot_4,
+    ) = _stage_beta_ddot_1(
+        state, params, M_aero_1, M_aero_2, M_aero_3, M_aero_4, Omega_dot, p_dot, q_dot, r_dot,
+        u_dot, v_dot, w_dot,
+    )
     # --- outputs
-    tmp345 = math.tan(Theta)
-    tmp346 = math.sin(Phi)
-    tmp347 = q*tmp346
-    tmp348 = math.cos(Phi)
-    tmp349 = r*tmp348
-    tmp350 = math.cos(Theta)
-    tmp351 = 1.0/(tmp350)
-    tmp352 = math.sin(Psi)
-    tmp353 = math.sin(Theta)
-    tmp354 = math.cos(Psi)
-    tmp355 = tmp346*tmp354
-    tmp356 = tmp346*tmp352
-    tmp357 = tmp348*tmp354
-    tmp358 = tmp350*u
-    tmp359 = (lambda_0*lambda_0)
-    tmp360 = (mu_x*mu_x)
-    tmp361 = (mu_y*mu_y)
-    tmp362 = (mu_z*mu_z) + 1.0/1000000000000000000000000.0
-    tmp363 = tmp360 + tmp361
-    tmp364 = tmp363/tmp362
-    tmp365 = 1.0 - ((0.0) if (tmp364 <= 0.0) else (1.0) if (tmp364 >= 9.0/16.0) else ((256.0/27.0)*(tmp363*tmp363)/(tmp362*tmp362) - 8192.0/729.0*(tmp363*tmp363*tmp363)/(tmp362*tmp362*tmp362)))
-    tmp366 = lambda_0*mu_z/(tmp359 + 1.0/1000000000000000000000000.0)
-    tmp367 = 2.0*tmp366 - 3.0
-    tmp368 = (tmp366 <= 3.0/20.0)
-    tmp369 = (tmp366 >= 7.0/20.0)
-    tmp370 = 5.0*tmp366 - 3.0/4.0
-    tmp371 = -2.0*(tmp370*tmp370*tmp370) + 3.0*(tmp370*tmp370)
-    tmp372 = ((lambda_0 - mu_z)*(lambda_0 - mu_z)) + 1.0/1000000000000000000000000.0
-    tmp373 = tmp359*(tmp365*tmp365)*((1.0 - ((0.0) if (tmp366 <= 3.0/2.0) else (1.0) if (tmp366 >= 2.0) else (-2.0*(tmp367*tmp367*tmp367) + 3.0*(tmp367*tmp367))))*(1.0 - ((0.0) if (tmp366 <= 3.0/2.0) else (1.0) if (tmp366 >= 2.0) else (-2.0*(tmp367*tmp367*tmp367) + 3.0*(tmp367*tmp367)))))*((0.0) if tmp368 else (1.0) if tmp369 else ((tmp371*tmp371))) + tmp372
-    tmp374 = math.sqrt(tmp373)
-    tmp375 = math.sqrt(tmp363 + tmp373)
-    tmp376 = tmp374 + tmp375
-    tmp377 = 1.0/(tmp376*tmp376)
-    tmp378 = tmp360*tmp377
-    tmp379 = tmp361*tmp377
-    tmp380 = tmp378 + tmp379
-    tmp381 = 4096.0*tmp378
-    tmp382 = (math.pi*math.pi)
-    tmp383 = 225.0*tmp382
-    tmp384 = tmp378*tmp383 - tmp381 + 4096.0
-    tmp385 = 4096.0*tmp379
-    tmp386 = tmp379*tmp383 - tmp385
-    tmp387 = 1.0/((tmp384 + tmp386))
-    tmp388 = tmp366 - 2.0
-    tmp389 = tmp365*(1.0 - ((0.0) if (tmp366 <= 2.0) else (1.0) if (tmp366 >= 3.0) else (-2.0*(tmp388*tmp388*tmp388) + 3.0*(tmp388*tmp388))))*((0.0) if tmp368 else (1.0) if tmp369 else (tmp371))
-    tmp390 = ((2.0*((tmp366 - 1.0)*(tmp366 - 1.0))) if (tmp366 < 1.0) else (0.0))
-    tmp391 = ((3.0*tmp366 + 1.0)*(3.0*tmp366 + 1.0))
-    tmp392 = tmp387*((1.0/2.0)*tmp389*((1.0/2.0)*tmp390 + (1.0/49.0)*tmp391 + (1.0/2.0)*math.sqrt(((tmp390 - 2.0/49.0*tmp391)*(tmp390 - 2.0/49.0*tmp391)) + 1.0/2500.0))*abs(lambda_0) + (1.0 - tmp389)*math.sqrt(tmp363 + tmp372))
-    tmp393 = 960.0*math.pi/tmp376
-    tmp394 = mu_x*tmp393
-    tmp395 = mu_y*s_Omega
-    tmp396 = tmp393*tmp395
-    tmp397 = math.pi*Omega
-    tmp398 = (3.0/8.0)*tmp397
-    tmp399 = tmp387*(lambda_0*tmp374/tmp375 + tmp375)
-    tmp400 = (1.0/2.0)*tmp399/(tmp380 + 1.0)
-    tmp401 = lambda_1s*tmp400
-    tmp402 = lambda_0*tmp399
-    tmp403 = lambda_1c*tmp400
-    tmp404 = mu_x*tmp377*tmp395*(225.0*tmp382 - 8192.0)
-    tmp405 = (45.0/16.0)*tmp397
-    tmp406 = (mu_xT*mu_xT) + (mu_yT*mu_yT)
-    tmp407 = (mu_zT*mu_zT) + 1.0/1000000000000000000000000.0
-    tmp408 = tmp406/tmp407
-    tmp409 = lambda_0T*mu_zT/((lambda_0T*lambda_0T) + 1.0/1000000000000000000000000.0)
-    tmp410 = tmp409 - 2.0
-    tmp411 = 5.0*tmp409 - 3.0/4.0
-    tmp412 = (1.0 - ((0.0) if (tmp408 <= 0.0) else (1.0) if (tmp408 >= 9.0/16.0) else (-8192.0/729.0*(tmp406*tmp406*tmp406)/(tmp407*tmp407*tmp407) + (256.0/27.0)*(tmp406*tmp406)/(tmp407*tmp407))))*(1.0 - ((0.0) if (tmp409 <= 2.0) else (1.0) if (tmp409 >= 3.0) else (-2.0*(tmp410*tmp410*tmp410) + 3.0*(tmp410*tmp410))))*((0.0) if (tmp409 <= 3.0/20.0) else (1.0) if (tmp409 >= 7.0/20.0) else (-2.0*(tmp411*tmp411*tmp411) + 3.0*(tmp411*tmp411)))
-    tmp413 = ((2.0*((tmp409 - 1.0)*(tmp409 - 1.0))) if (tmp409 < 1.0) else (0.0))
-    tmp414 = ((3.0*tmp409 + 1.0)*(3.0*tmp409 + 1.0))
-    tmp415 = -Omega + Omega_0
-    tmp416 = 1.0/(tau_act)
+    tmp0 = math.tan(Theta)
+    tmp1 = math.sin(Phi)
+    tmp2 = q*tmp1
+    tmp3 = math.cos(Phi)
+    tmp4 = r*tmp3
+    tmp5 = math.cos(Theta)
+    tmp6 = 1.0/(tmp5)
+    tmp7 = math.sin(Psi)
+    tmp8 = math.sin(Theta)
+    tmp9 = math.cos(Psi)
+    tmp10 = tmp1*tmp9
+    tmp11 = tmp1*tmp7
+    tmp12 = tmp3*tmp9
+    tmp13 = tmp5*u
+    tmp14 = (lambda_0*lambda_0)
+    tmp15 = (mu_x*mu_x)
+    tmp16 = (mu_y*mu_y)
+    tmp17 = (mu_z*mu_z) + 1.0/1000000000000000000000000.0
+    tmp18 = tmp15 + tmp16
+    tmp19 = tmp18/tmp17
+    tmp20 = 1.0 - ((0.0) if (tmp19 <= 0.0) else (1.0) if (tmp19 >= 9.0/16.0) else ((256.0/27.0)*(tmp18*tmp18)/(tmp17*tmp17) - 8192.0/729.0*(tmp18*tmp18*tmp18)/(tmp17*tmp17*tmp17)))
+    tmp21 = lambda_0*mu_z/(tmp14 + 1.0/1000000000000000000000000.0)
+    tmp22 = 2.0*tmp21 - 3.0
+    tmp23 = (tmp21 <= 3.0/20.0)
+    tmp24 = (tmp21 >= 7.0/20.0)
+    tmp25 = 5.0*tmp21 - 3.0/4.0
+    tmp26 = -2.0*(tmp25*tmp25*tmp25) + 3.0*(tmp25*tmp25)
+    tmp27 = ((lambda_0 - mu_z)*(lambda_0 - mu_z)) + 1.0/1000000000000000000000000.0
+    tmp28 = tmp14*(tmp20*tmp20)*((1.0 - ((0.0) if (tmp21 <= 3.0/2.0) else (1.0) if (tmp21 >= 2.0) else (-2.0*(tmp22*tmp22*tmp22) + 3.0*(tmp22*tmp22))))*(1.0 - ((0.0) if (tmp21 <= 3.0/2.0) else (1.0) if (tmp21 >= 2.0) else (-2.0*(tmp22*tmp22*tmp22) + 3.0*(tmp22*tmp22)))))*((0.0) if tmp23 else (1.0) if tmp24 else ((tmp26*tmp26))) + tmp27
+    tmp29 = math.sqrt(tmp28)
+    tmp30 = math.sqrt(tmp18 + tmp28)
+    tmp31 = tmp29 + tmp30
+    tmp32 = 1.0/(tmp31*tmp31)
+    tmp33 = tmp15*tmp32
+    tmp34 = tmp16*tmp32
+    tmp35 = tmp33 + tmp34
+    tmp36 = 4096.0*tmp33
+    tmp37 = (math.pi*math.pi)
+    tmp38 = 225.0*tmp37
+    tmp39 = tmp33*tmp38 - tmp36 + 4096.0
+    tmp40 = 4096.0*tmp34
+    tmp41 = tmp34*tmp38 - tmp40
+    tmp42 = 1.0/((tmp39 + tmp41))
+    tmp43 = tmp21 - 2.0
+    tmp44 = tmp20*(1.0 - ((0.0) if (tmp21 <= 2.0) else (1.0) if (tmp21 >= 3.0) else (-2.0*(tmp43*tmp43*tmp43) + 3.0*(tmp43*tmp43))))*((0.0) if tmp23 else (1.0) if tmp24 else (tmp26))
+    tmp45 = ((2.0*((tmp21 - 1.0)*(tmp21 - 1.0))) if (tmp21 < 1.0) else (0.0))
+    tmp46 = ((3.0*tmp21 + 1.0)*(3.0*tmp21 + 1.0))
+    tmp47 = tmp42*((1.0/2.0)*tmp44*((1.0/2.0)*tmp45 + (1.0/49.0)*tmp46 + (1.0/2.0)*math.sqrt(((tmp45 - 2.0/49.0*tmp46)*(tmp45 - 2.0/49.0*tmp46)) + 1.0/2500.0))*abs(lambda_0) + (1.0 - tmp44)*math.sqrt(tmp18 + tmp27))
+    tmp48 = 960.0*math.pi/tmp31
+    tmp49 = mu_x*tmp48
+    tmp50 = mu_y*s_Omega
+    tmp51 = tmp48*tmp50
+    tmp52 = math.pi*Omega
+    tmp53 = (3.0/8.0)*tmp52
+    tmp54 = tmp42*(lambda_0*tmp29/tmp30 + tmp30)
+    tmp55 = (1.0/2.0)*tmp54/(tmp35 + 1.0)
+    tmp56 = lambda_1s*tmp55
+    tmp57 = lambda_0*tmp54
+    tmp58 = lambda_1c*tmp55
+    tmp59 = mu_x*tmp32*tmp50*(225.0*tmp37 - 8192.0)
+    tmp60 = (45.0/16.0)*tmp52
+    tmp61 = (mu_xT*mu_xT) + (mu_yT*mu_yT)
+    tmp62 = (mu_zT*mu_zT) + 1.0/1000000000000000000000000.0
+    tmp63 = tmp61/tmp62
+    tmp64 = lambda_0T*mu_zT/((lambda_0T*lambda_0T) + 1.0/1000000000000000000000000.0)
+    tmp65 = tmp64 - 2.0
+    tmp66 = 5.0*tmp64 - 3.0/4.0
+    tmp67 = (1.0 - ((0.0) if (tmp63 <= 0.0) else (1.0) if (tmp63 >= 9.0/16.0) else (-8192.0/729.0*(tmp61*tmp61*tmp61)/(tmp62*tmp62*tmp62) + (256.0/27.0)*(tmp61*tmp61)/(tmp62*tmp62))))*(1.0 - ((0.0) if (tmp64 <= 2.0) else (1.0) if (tmp64 >= 3.0) else (-2.0*(tmp65*tmp65*tmp65) + 3.0*(tmp65*tmp65))))*((0.0) if (tmp64 <= 3.0/20.0) else (1.0) if (tmp64 >= 7.0/20.0) else (-2.0*(tmp66*tmp66*tmp66) + 3.0*(tmp66*tmp66)))
+    tmp68 = ((2.0*((tmp64 - 1.0)*(tmp64 - 1.0))) if (tmp64 < 1.0) else (0.0))
+    tmp69 = ((3.0*tmp64 + 1.0)*(3.0*tmp64 + 1.0))
+    tmp70 = -Omega + Omega_0
+    tmp71 = 1.0/(tau_act)
     x_dot[0] = u_dot  # u_dot
     x_dot[1] = v_dot  # v_dot
     x_dot[2] = w_dot  # w_dot
     x_dot[3] = p_dot  # p_dot
     x_dot[4] = q_dot  # q_dot
     x_dot[5] = r_dot  # r_dot
-    x_dot[6] = p + tmp345*tmp347 + tmp345*tmp349  # Phi_dot
-    x_dot[7] = q*tmp348 - r*tmp346  # Theta_dot
-    x_dot[8] = tmp347*tmp351 + tmp349*tmp351  # Psi_dot
-    x_dot[9] = tmp354*tmp358 + v*(-tmp348*tmp352 + tmp353*tmp355) + w*(tmp353*tmp357 + tmp356)  # x_E_dot
-    x_dot[10] = tmp352*tmp358 + v*(tmp353*tmp356 + tmp357) + w*(tmp348*tmp352*tmp353 - tmp355)  # y_E_dot
-    x_dot[11] = tmp346*tmp350*v + tmp348*tmp350*w - tmp353*u  # z_E_dot
+    x_dot[6] = p + tmp0*tmp2 + tmp0*tmp4  # Phi_dot
+    x_dot[7] = q*tmp3 - r*tmp1  # Theta_dot
+    x_dot[8] = tmp2*tmp6 + tmp4*tmp6  # Psi_dot
+    x_dot[9] = tmp13*tmp9 + v*(tmp10*tmp8 - tmp3*tmp7) + w*(tmp11 + tmp12*tmp8)  # x_E_dot
+    x_dot[10] = tmp13*tmp7 + v*(tmp11*tmp8 + tmp12) + w*(-tmp10 + tmp3*tmp7*tmp8)  # y_E_dot
+    x_dot[11] = tmp1*tmp5*v + tmp3*tmp5*w - tmp8*u  # z_E_dot
     x_dot[12] = beta_dot_1  # beta_1_dot
     x_dot[13] = beta_ddot_1  # beta_dot_1_dot
     x_dot[14] = beta_dot_2  # beta_2_dot
@@ -8521,17 +8811,525 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
     x_dot[18] = beta_dot_4  # beta_4_dot
     x_dot[19] = beta_ddot_4  # beta_dot_4_dot
     x_dot[20] = Omega  # psi_R_dot
-    x_dot[21] = tmp398*(-C_T*(R_over_h*R_over_h)*tmp359/(16.0*tmp359 + 16.0*tmp360 + 16.0*tmp361 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp392*(tmp380 - 1.0) - lambda_1c*tmp392*tmp394 + lambda_1s*tmp392*tmp396)  # lambda_0_dot
-    x_dot[22] = -tmp405*(C_L_aero*s_Omega + tmp396*tmp402 + tmp401*(tmp384 + tmp385) + tmp403*tmp404)  # lambda_1s_dot
-    x_dot[23] = -tmp405*(C_M_aero - tmp394*tmp402 + tmp401*tmp404 + tmp403*(tmp381 + tmp386 + 4096.0))  # lambda_1c_dot
-    x_dot[24] = g_T*tmp398*(C_TT - lambda_0T*(tmp412*((1.0/2.0)*tmp413 + (1.0/49.0)*tmp414 + (1.0/2.0)*math.sqrt(((tmp413 - 2.0/49.0*tmp414)*(tmp413 - 2.0/49.0*tmp414)) + 1.0/2500.0))*abs(lambda_0T) + 2.0*(1.0 - tmp412)*math.sqrt(tmp406 + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0)))  # lambda_0T_dot
+    x_dot[21] = tmp53*(-C_T*(R_over_h*R_over_h)*tmp14/(16.0*tmp14 + 16.0*tmp15 + 16.0*tmp16 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp47*(tmp35 - 1.0) - lambda_1c*tmp47*tmp49 + lambda_1s*tmp47*tmp51)  # lambda_0_dot
+    x_dot[22] = -tmp60*(C_L_aero*s_Omega + tmp51*tmp57 + tmp56*(tmp39 + tmp40) + tmp58*tmp59)  # lambda_1s_dot
+    x_dot[23] = -tmp60*(C_M_aero - tmp49*tmp57 + tmp56*tmp59 + tmp58*(tmp36 + tmp41 + 4096.0))  # lambda_1c_dot
+    x_dot[24] = g_T*tmp53*(C_TT - lambda_0T*(tmp67*((1.0/2.0)*tmp68 + (1.0/49.0)*tmp69 + (1.0/2.0)*math.sqrt(((tmp68 - 2.0/49.0*tmp69)*(tmp68 - 2.0/49.0*tmp69)) + 1.0/2500.0))*abs(lambda_0T) + 2.0*(1.0 - tmp67)*math.sqrt(tmp61 + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0)))  # lambda_0T_dot
     x_dot[25] = (-Q_R - Q_T*g_T + Q_e)/I_R  # Omega_dot
-    x_dot[26] = (-Q_e + eta_e*(I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp415*zeta_gov))/tau_e  # Q_e_dot
-    x_dot[27] = tmp415  # x_gov_dot
-    x_dot[28] = tmp416*(-theta_0 + theta_0_d)  # theta_0_dot
-    x_dot[29] = tmp416*(-K_q_sas*q - K_theta_sas*(Theta_fb - Theta_sas) - theta_1s + theta_1s_d)  # theta_1s_dot
-    x_dot[30] = tmp416*(s_Omega*(K_p_sas*p + K_phi_sas*(Phi_fb - Phi_sas)) - theta_1c + theta_1c_d)  # theta_1c_dot
-    x_dot[31] = tmp416*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
+    x_dot[26] = (-Q_e + eta_e*(I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp70*zeta_gov))/tau_e  # Q_e_dot
+    x_dot[27] = tmp70  # x_gov_dot
+    x_dot[28] = tmp71*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[29] = tmp71*(-K_q_sas*q - K_theta_sas*(Theta_fb - Theta_sas) - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[30] = tmp71*(s_Omega*(K_p_sas*p + K_phi_sas*(Phi_fb - Phi_sas)) - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[31] = tmp71*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
+
+
+@njit(cache=True, fastmath=True)
+def aircraft_rhs_blade_element_small_angle(state, demand, params, x_dot):
+    """State derivative of the whole Level 1 aircraft: Level 1 limit of the blade-element rotor: small-angle sections and flap angles (derivation.blade_element.blade_loop(small_angle=True)), governed rotor speed.
+
+    Reference: Padfield Sec. 3.3 (assembled from Secs. 3.2.1-3.2.5 and 3A)
+
+    Args:
+        state: (32,) float64; aircraft state (layouts.AIRCRAFT_STATE_BLADE_ELEMENT). Elements read:
+            [0] u [m/s]: cg velocity along body x (forward)
+            [1] v [m/s]: cg velocity along body y (starboard)
+            [2] w [m/s]: cg velocity along body z (down)
+            [3] p [rad/s]: body angular velocity about x
+            [4] q [rad/s]: body angular velocity about y
+            [5] r [rad/s]: body angular velocity about z
+            [6] Phi [rad]: Euler roll angle (third rotation, about body x)
+            [7] Theta [rad]: Euler pitch angle (second rotation)
+            [8] Psi [rad]: Euler yaw angle (first rotation, about Earth z)
+            [11] z_E [m]: cg position along Earth z (down)
+            [12] beta_1 [rad]: flap angle of blade 1 about its hinge, up
+            [13] beta_dot_1 [rad/s]: d beta_1 / dt
+            [14] beta_2 [rad]: flap angle of blade 2 about its hinge, up
+            [15] beta_dot_2 [rad/s]: d beta_2 / dt
+            [16] beta_3 [rad]: flap angle of blade 3 about its hinge, up
+            [17] beta_dot_3 [rad/s]: d beta_3 / dt
+            [18] beta_4 [rad]: flap angle of blade 4 about its hinge, up
+            [19] beta_dot_4 [rad/s]: d beta_4 / dt
+            [20] psi_R [rad]: azimuth of blade 1 (zero over the tail), d/dt = Omega
+            [21] lambda_0 [1]: main-rotor uniform induced inflow over Omega R
+            [22] lambda_1s [1]: main-rotor sin(psi) inflow gradient over Omega R
+            [23] lambda_1c [1]: main-rotor cos(psi) inflow gradient
+            [24] lambda_0T [1]: tail-rotor uniform inflow over Omega_T R_T
+            [25] Omega [rad/s]: main-rotor angular speed
+            [26] Q_e [N*m]: engine torque referred to the main-rotor shaft
+            [27] x_gov [rad]: time integral of the rotor-speed error
+            [28] theta_0 [rad]: main-rotor collective blade pitch
+            [29] theta_1s [rad]: main-rotor sin(psi) cyclic pitch, hub axes
+            [30] theta_1c [rad]: main-rotor cos(psi) cyclic pitch, hub axes
+            [31] theta_0T [rad]: tail-rotor collective blade pitch
+        demand: (4,) float64; blade-pitch demands (layouts.CONTROL). Elements read:
+            [0] theta_0_d [rad]: main-rotor collective blade-pitch demand
+            [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
+            [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
+            [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
+        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
+            [0] M_a [kg]: aircraft mass
+            [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
+            [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
+            [3] I_zz [kg*m^2]: moment of inertia about body z through the cg
+            [4] I_xz [kg*m^2]: product of inertia: integral of x z dm
+            [5] g [m/s^2]: acceleration due to gravity
+            [6] h_G [m]: height of the ground above the datum, for ground effect (default: far below, none)
+            [7] R [m]: main-rotor radius
+            [8] Omega_0 [rad/s]: nominal (governed) main-rotor speed
+            [10] c [m]: main-rotor blade chord
+            [11] a_0 [1/rad]: main-rotor blade lift-curve slope
+            [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
+            [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
+            [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
+            [15] I_beta [kg*m^2]: blade flap moment of inertia about the hinge
+            [16] M_beta [kg*m]: first mass moment of a blade about the hinge
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
+            [19] h_R [m]: height of the hub above the cg, along body -z
+            [20] x_cg [m]: distance of the cg forward of the hub, along body x
+            [21] gamma_s [rad]: forward tilt of the shaft from body -z
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [23] V_ref_f [m/s]: airspeed of the fuselage data
+            [24] rho_ref_f [kg/m^3]: density of the fuselage data
+            [25] X_f0 [N]: c_0 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [26] X_f1 [N/rad]: c_1 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [27] X_f2 [N/rad^2]: c_2 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [28] X_f3 [N/rad^3]: c_3 of X_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [29] Z_f0 [N]: c_0 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [30] Z_f1 [N/rad]: c_1 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [31] Z_f2 [N/rad^2]: c_2 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [32] Z_f3 [N/rad^3]: c_3 of Z_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [33] M_f0 [N*m]: c_0 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [34] M_f1 [N*m/rad]: c_1 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [35] M_f2 [N*m/rad^2]: c_2 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [36] M_f3 [N*m/rad^3]: c_3 of M_f(alpha_f) = sum_k c_k alpha_f^k at V_ref, rho_ref (alpha_f in rad)
+            [37] Y_f0 [N]: c_0 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [38] Y_f1 [N/rad]: c_1 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [39] Y_f2 [N/rad^2]: c_2 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [40] Y_f3 [N/rad^3]: c_3 of Y_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [41] N_f0 [N*m]: c_0 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [42] N_f1 [N*m/rad]: c_1 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [43] N_f2 [N*m/rad^2]: c_2 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [44] N_f3 [N*m/rad^3]: c_3 of N_f(beta_f) = sum_k c_k beta_f^k at V_ref, rho_ref (beta_f in rad)
+            [45] Z_f90 [N]: plan-area cross-flow drag at 90 deg, V_ref
+            [46] Y_f90 [N]: side-area cross-flow drag at 90 deg, V_ref
+            [47] x_fp [m]: plan-area cross-flow force, x from cg
+            [48] x_fs [m]: side-area cross-flow force, x from cg
+            [49] k_f [1]: downwash at the fuselage / lambda_0 Omega R
+            [50] s_ft [1]: 0: Padfield's polynomials; 1: the tables (the assembly blends (1 - s) poly + s table)
+            [51] X_ftm20 [N]: X_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [52] X_ftm15 [N]: X_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [53] X_ftm10 [N]: X_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [54] X_ftm05 [N]: X_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [55] X_ftp00 [N]: X_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [56] X_ftp05 [N]: X_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [57] X_ftp10 [N]: X_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [58] X_ftp15 [N]: X_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [59] X_ftp20 [N]: X_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [60] Z_ftm20 [N]: Z_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [61] Z_ftm15 [N]: Z_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [62] Z_ftm10 [N]: Z_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [63] Z_ftm05 [N]: Z_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [64] Z_ftp00 [N]: Z_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [65] Z_ftp05 [N]: Z_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [66] Z_ftp10 [N]: Z_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [67] Z_ftp15 [N]: Z_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [68] Z_ftp20 [N]: Z_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [69] M_ftm20 [N*m]: M_f at alpha_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [70] M_ftm15 [N*m]: M_f at alpha_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [71] M_ftm10 [N*m]: M_f at alpha_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [72] M_ftm05 [N*m]: M_f at alpha_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [73] M_ftp00 [N*m]: M_f at alpha_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [74] M_ftp05 [N*m]: M_f at alpha_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [75] M_ftp10 [N*m]: M_f at alpha_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [76] M_ftp15 [N*m]: M_f at alpha_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [77] M_ftp20 [N*m]: M_f at alpha_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [78] Y_ftm20 [N]: Y_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [79] Y_ftm15 [N]: Y_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [80] Y_ftm10 [N]: Y_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [81] Y_ftm05 [N]: Y_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [82] Y_ftp00 [N]: Y_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [83] Y_ftp05 [N]: Y_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [84] Y_ftp10 [N]: Y_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [85] Y_ftp15 [N]: Y_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [86] Y_ftp20 [N]: Y_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [87] N_ftm20 [N*m]: N_f at beta_f = -20 deg, V_ref, rho_ref (tabulated form)
+            [88] N_ftm15 [N*m]: N_f at beta_f = -15 deg, V_ref, rho_ref (tabulated form)
+            [89] N_ftm10 [N*m]: N_f at beta_f = -10 deg, V_ref, rho_ref (tabulated form)
+            [90] N_ftm05 [N*m]: N_f at beta_f = -5 deg, V_ref, rho_ref (tabulated form)
+            [91] N_ftp00 [N*m]: N_f at beta_f = 0 deg, V_ref, rho_ref (tabulated form)
+            [92] N_ftp05 [N*m]: N_f at beta_f = 5 deg, V_ref, rho_ref (tabulated form)
+            [93] N_ftp10 [N*m]: N_f at beta_f = 10 deg, V_ref, rho_ref (tabulated form)
+            [94] N_ftp15 [N*m]: N_f at beta_f = 15 deg, V_ref, rho_ref (tabulated form)
+            [95] N_ftp20 [N*m]: N_f at beta_f = 20 deg, V_ref, rho_ref (tabulated form)
+            [96] S_tp [m^2]: horizontal tailplane area
+            [97] a_tp [1/rad]: tailplane lift-curve slope
+            [98] c_tp3 [1/rad^2]: C_L = a_tp (alpha + c_tp3 alpha^3)
+            [99] alpha_0tp [rad]: tailplane incidence to body x
+            [100] l_tp [m]: distance of the tailplane aft of the cg
+            [101] h_tp [m]: height of the tailplane above the cg
+            [102] C_Ntp [1]: tailplane normal force at 90 deg
+            [103] k_tp [1]: downwash at the tailplane / lambda_0 Omega R
+            [104] S_fn [m^2]: vertical fin area
+            [105] a_fn [1/rad]: fin lift-curve slope
+            [106] c_fn3 [1/rad^2]: C_L = a_fn (beta + c_fn3 beta^3)
+            [107] beta_0fn [rad]: fin incidence: the fin's sideslip at v = 0
+            [108] l_fn [m]: distance of the fin aft of the cg
+            [109] h_fn [m]: height of the fin's centre of pressure above the cg
+            [110] C_Nfn [1]: fin normal force at 90 deg
+            [113] R_T [m]: tail-rotor radius
+            [114] g_T [1]: tail-rotor speed over main-rotor speed
+            [115] N_bT [1]: number of tail-rotor blades
+            [116] c_T [m]: tail-rotor blade chord
+            [117] a_0T [1/rad]: tail-rotor blade lift-curve slope
+            [118] delta_0T [1]: tail-rotor profile-drag coefficient
+            [119] delta_2T [1]: delta_T = delta_0T + delta_2T C_T^2
+            [120] l_T [m]: distance of the tail-rotor hub aft of the cg
+            [121] h_T [m]: height of the tail-rotor hub above the cg
+            [122] k_fin [1]: fraction of tail-rotor thrust lost to fin blockage
+            [123] I_betaT [kg*m^2]: tail-rotor blade flap moment of inertia
+            [124] delta_3T [rad]: pitch-flap coupling angle, -tan(delta_3) per flap
+            [125] Gamma_T [rad]: tail-rotor shaft cant about body x: positive tilts the thrust from +y_body up
+            [126] I_R [kg*m^2]: rotors, transmission and engine about the shaft
+            [127] tau_e [s]: lag of engine torque behind its demand
+            [128] omega_gov [rad/s]: natural frequency of the speed loop
+            [129] zeta_gov [1]: damping ratio of the speed loop
+            [131] tau_act [s]: first-order blade-pitch actuator lag
+            [132] K_p_sas [s]: lateral cyclic per roll rate (0: off)
+            [133] K_q_sas [s]: longitudinal cyclic per pitch rate (0: off)
+            [134] K_r_sas [s]: tail-rotor collective per yaw rate (0: off)
+            [135] K_theta_sas [1]: longitudinal cyclic per pitch error
+            [136] K_phi_sas [1]: lateral cyclic per roll error
+            [137] Theta_sas [rad]: pitch attitude the feedback holds
+            [138] Phi_sas [rad]: roll attitude the feedback holds
+            [147] eta_e [1]: fraction of the engines' torque demand delivered (1: running, 0: failed)
+            [148] eta_T [1]: fraction of the tail rotor's thrust and torque (1: driven, 0: drive failed)
+            [149] x_c1 [m]: contact point 1: position forward of the cg, body x
+            [150] y_c1 [m]: contact point 1: position to starboard of the cg, body y
+            [151] z_c1 [m]: contact point 1: position below the cg, body z
+            [152] K_c1 [N/m]: contact point 1: spring coefficient along the ground normal
+            [153] C_c1 [N*s/m]: contact point 1: damping coefficient along the ground normal
+            [154] mu_c1 [1]: contact point 1: Coulomb friction coefficient
+            [155] x_c2 [m]: contact point 2: position forward of the cg, body x
+            [156] y_c2 [m]: contact point 2: position to starboard of the cg, body y
+            [157] z_c2 [m]: contact point 2: position below the cg, body z
+            [158] K_c2 [N/m]: contact point 2: spring coefficient along the ground normal
+            [159] C_c2 [N*s/m]: contact point 2: damping coefficient along the ground normal
+            [160] mu_c2 [1]: contact point 2: Coulomb friction coefficient
+            [161] x_c3 [m]: contact point 3: position forward of the cg, body x
+            [162] y_c3 [m]: contact point 3: position to starboard of the cg, body y
+            [163] z_c3 [m]: contact point 3: position below the cg, body z
+            [164] K_c3 [N/m]: contact point 3: spring coefficient along the ground normal
+            [165] C_c3 [N*s/m]: contact point 3: damping coefficient along the ground normal
+            [166] mu_c3 [1]: contact point 3: Coulomb friction coefficient
+            [167] x_c4 [m]: contact point 4: position forward of the cg, body x
+            [168] y_c4 [m]: contact point 4: position to starboard of the cg, body y
+            [169] z_c4 [m]: contact point 4: position below the cg, body z
+            [170] K_c4 [N/m]: contact point 4: spring coefficient along the ground normal
+            [171] C_c4 [N*s/m]: contact point 4: damping coefficient along the ground normal
+            [172] mu_c4 [1]: contact point 4: Coulomb friction coefficient
+            [173] V_c [m/s]: sliding speed below which the regularised Coulomb friction is linear
+            [174] u_wH [m/s]: air velocity north, main-rotor hub
+            [175] v_wH [m/s]: air velocity east, main-rotor hub
+            [176] w_wH [m/s]: air velocity down, main-rotor hub
+            [177] u_wT [m/s]: air velocity north, tail-rotor hub
+            [178] v_wT [m/s]: air velocity east, tail-rotor hub
+            [179] w_wT [m/s]: air velocity down, tail-rotor hub
+            [180] u_wF [m/s]: air velocity north, fuselage reference point (the cg)
+            [181] v_wF [m/s]: air velocity east, fuselage reference point (the cg)
+            [182] w_wF [m/s]: air velocity down, fuselage reference point (the cg)
+            [183] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
+            [184] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
+            [185] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+        x_dot: (32,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_BLADE_ELEMENT
+
+    Operations after cse: 14090
+    """
+    u = state[0]  # forward_velocity [m/s]
+    v = state[1]  # lateral_velocity [m/s]
+    w = state[2]  # vertical_velocity [m/s]
+    p = state[3]  # roll_rate [rad/s]
+    q = state[4]  # pitch_rate [rad/s]
+    r = state[5]  # yaw_rate [rad/s]
+    Phi = state[6]  # roll_attitude [rad]
+    Theta = state[7]  # pitch_attitude [rad]
+    Psi = state[8]  # heading [rad]
+    z_E = state[11]  # down_position [m]
+    beta_dot_1 = state[13]  # blade_flap_rate_1 [rad/s]
+    beta_dot_2 = state[15]  # blade_flap_rate_2 [rad/s]
+    beta_dot_3 = state[17]  # blade_flap_rate_3 [rad/s]
+    beta_dot_4 = state[19]  # blade_flap_rate_4 [rad/s]
+    lambda_0 = state[21]  # uniform_inflow [1]
+    lambda_1s = state[22]  # lateral_inflow [1]
+    lambda_1c = state[23]  # longitudinal_inflow [1]
+    lambda_0T = state[24]  # tail_rotor_inflow [1]
+    Omega = state[25]  # rotor_speed [rad/s]
+    Q_e = state[26]  # engine_torque [N*m]
+    x_gov = state[27]  # governor_integral [rad]
+    theta_0 = state[28]  # collective_pitch [rad]
+    theta_1s = state[29]  # longitudinal_cyclic [rad]
+    theta_1c = state[30]  # lateral_cyclic [rad]
+    theta_0T = state[31]  # tail_rotor_collective [rad]
+    theta_0_d = demand[0]  # collective_pitch [rad]
+    theta_1s_d = demand[1]  # longitudinal_cyclic [rad]
+    theta_1c_d = demand[2]  # lateral_cyclic [rad]
+    theta_0T_d = demand[3]  # tail_rotor_collective [rad]
+    Omega_0 = params[8]  # nominal_rotor_speed [rad/s]
+    s_Omega = params[22]  # rotation_sense [1]
+    g_T = params[114]  # tail_rotor_gear_ratio [1]
+    I_R = params[126]  # drivetrain_inertia [kg*m^2]
+    tau_e = params[127]  # engine_time_constant [s]
+    omega_gov = params[128]  # governor_bandwidth [rad/s]
+    zeta_gov = params[129]  # governor_damping_ratio [1]
+    tau_act = params[131]  # actuator_time_constant [s]
+    K_p_sas = params[132]  # roll_rate_feedback [s]
+    K_q_sas = params[133]  # pitch_rate_feedback [s]
+    K_r_sas = params[134]  # yaw_rate_feedback [s]
+    K_theta_sas = params[135]  # pitch_attitude_feedback [1]
+    K_phi_sas = params[136]  # roll_attitude_feedback [1]
+    Theta_sas = params[137]  # pitch_attitude_datum [rad]
+    Phi_sas = params[138]  # roll_attitude_datum [rad]
+    eta_e = params[147]  # engine_power_fraction [1]
+    # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
+    (
+        u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
+    ) = _stage_u_wbH(
+        params, Phi, Psi, Theta,
+    )
+    # --- stage: rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, ... (14 entries)
+    (
+        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
+        mu_xT, mu_yT, mu_zT,
+    ) = _stage_rho_2(
+        params, Omega, Phi, Theta, p, q, r, u, u_wbH, u_wbT, v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
+    )
+    # --- loop: blade_element_small_angle, 64 passes of _loop_blade_element_small_angle
+    F_x_h = 0.0
+    F_y_h = 0.0
+    F_z_h = 0.0
+    M_x_h = 0.0
+    M_y_h = 0.0
+    M_z_h = 0.0
+    M_aero_1 = 0.0
+    M_aero_2 = 0.0
+    M_aero_3 = 0.0
+    M_aero_4 = 0.0
+    for _pass in range(64):
+        (
+            F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
+        ) = _loop_blade_element_small_angle(
+            state, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3,
+            M_aero_4, _BLADE_ELEMENT_SMALL_ANGLE_DPSI_G[_pass],
+            _BLADE_ELEMENT_SMALL_ANGLE_XI_G[_pass], _BLADE_ELEMENT_SMALL_ANGLE_W_G[_pass],
+            _BLADE_ELEMENT_SMALL_ANGLE_SEL_1[_pass], _BLADE_ELEMENT_SMALL_ANGLE_SEL_2[_pass],
+            _BLADE_ELEMENT_SMALL_ANGLE_SEL_3[_pass], _BLADE_ELEMENT_SMALL_ANGLE_SEL_4[_pass], mu_x,
+            mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, rho,
+        )
+    # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
+    (
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
+    ) = _stage_K_T00(
+        params, mu_xT, mu_yT, rho,
+    )
+    # --- stage: f_T0, f_T1, f_T2
+    (
+        f_T0, f_T1, f_T2,
+    ) = _stage_f_T0(
+        params, lambda_0T, mu_xT, mu_yT, mu_zT, rho, theta_0T,
+    )
+    # --- stage: beta_0T, beta_1cT, beta_1sT
+    (
+        beta_0T, beta_1cT, beta_1sT,
+    ) = _stage_beta_0T(
+        K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22, f_T0, f_T1, f_T2,
+    )
+    # --- stage: C_T, C_TT
+    (
+        C_T, C_TT,
+    ) = _stage_C_T_2(
+        state, params, F_z_h, beta_0T, beta_1cT, beta_1sT, mu_xT, mu_yT, mu_zT, rho,
+    )
+    # --- stage: delta, delta_T
+    (
+        delta, delta_T,
+    ) = _stage_delta(
+        params, C_T, C_TT,
+    )
+    # --- stage: C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, ... (8 entries)
+    (
+        C_L_aero, C_M_aero, C_H, C_Y, C_Q, L_h, M_h, C_QT,
+    ) = _stage_C_L_aero_2(
+        state, params, F_x_h, F_y_h, M_x_h, M_y_h, M_z_h, beta_0T, beta_1cT, beta_1sT, delta_T,
+        mu_xT, mu_yT, mu_zT, rho,
+    )
+    # --- stage: Q_R, L_hb, M_hb, N_hb, Q_T
+    (
+        Q_R, L_hb, M_hb, N_hb, Q_T,
+    ) = _stage_Q_R(
+        params, C_Q, C_QT, L_h, M_h, Omega, rho,
+    )
+    # --- stage: X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, ... (18 entries)
+    (
+        X_fuselage, Y_fuselage, Z_fuselage, L_fuselage, M_fuselage, N_fuselage, X_tailplane,
+        Y_tailplane, Z_tailplane, L_tailplane, M_tailplane, N_tailplane, X_fin, Y_fin, Z_fin, L_fin,
+        M_fin, N_fin,
+    ) = _stage_X_fuselage(
+        params, Omega, lambda_0, mu_x, mu_y, mu_z, p, q, r, rho, u, u_wbE, u_wbF, v, v_wbE, v_wbF,
+        w, w_wbE, w_wbF,
+    )
+    # --- stage: C_11, C_12, C_13, C_21, C_22, C_23, ... (9 entries)
+    (
+        C_11, C_12, C_13, C_21, C_22, C_23, C_31, C_32, C_33,
+    ) = _stage_C_11(
+        Phi, Psi, Theta,
+    )
+    # --- stage: F_n1, F_n2, F_n3, F_n4
+    (
+        F_n1, F_n2, F_n3, F_n4,
+    ) = _stage_F_n1(
+        params, C_13, C_23, C_33, p, q, r, u, v, w, z_E,
+    )
+    # --- stage: Phi_fb, Theta_fb
+    (
+        Phi_fb, Theta_fb,
+    ) = _stage_Phi_fb(
+        Phi, Theta,
+    )
+    # --- stage: X, Y, Z, L, M, N
+    (
+        X, Y, Z, L, M, N,
+    ) = _stage_X(
+        params, C_11, C_12, C_13, C_21, C_22, C_23, C_31, C_32, C_33, C_H, C_T, C_TT, C_Y, F_n1,
+        F_n2, F_n3, F_n4, L_fin, L_fuselage, L_hb, L_tailplane, M_fin, M_fuselage, M_hb,
+        M_tailplane, N_fin, N_fuselage, N_hb, N_tailplane, Omega, Q_T, Q_e, X_fin, X_fuselage,
+        X_tailplane, Y_fin, Y_fuselage, Y_tailplane, Z_fin, Z_fuselage, Z_tailplane, p, q, r, rho,
+        u, v, w,
+    )
+    # --- stage: u_dot, v_dot, w_dot, p_dot, q_dot, r_dot
+    (
+        u_dot, v_dot, w_dot, p_dot, q_dot, r_dot,
+    ) = _stage_u_dot(
+        params, L, M, N, Phi, Theta, X, Y, Z, p, q, r, u, v, w,
+    )
+    # --- stage: Omega_dot
+    (
+        Omega_dot,
+    ) = _stage_Omega_dot(
+        state, params, Q_R, Q_T,
+    )
+    # --- stage: beta_ddot_1, beta_ddot_2, beta_ddot_3, beta_ddot_4
+    (
+        beta_ddot_1, beta_ddot_2, beta_ddot_3, beta_ddot_4,
+    ) = _stage_beta_ddot_1(
+        state, params, M_aero_1, M_aero_2, M_aero_3, M_aero_4, Omega_dot, p_dot, q_dot, r_dot,
+        u_dot, v_dot, w_dot,
+    )
+    # --- outputs
+    tmp0 = math.tan(Theta)
+    tmp1 = math.sin(Phi)
+    tmp2 = q*tmp1
+    tmp3 = math.cos(Phi)
+    tmp4 = r*tmp3
+    tmp5 = math.cos(Theta)
+    tmp6 = 1.0/(tmp5)
+    tmp7 = math.sin(Psi)
+    tmp8 = math.sin(Theta)
+    tmp9 = math.cos(Psi)
+    tmp10 = tmp1*tmp9
+    tmp11 = tmp1*tmp7
+    tmp12 = tmp3*tmp9
+    tmp13 = tmp5*u
+    tmp14 = (lambda_0*lambda_0)
+    tmp15 = (mu_x*mu_x)
+    tmp16 = (mu_y*mu_y)
+    tmp17 = (mu_z*mu_z) + 1.0/1000000000000000000000000.0
+    tmp18 = tmp15 + tmp16
+    tmp19 = tmp18/tmp17
+    tmp20 = 1.0 - ((0.0) if (tmp19 <= 0.0) else (1.0) if (tmp19 >= 9.0/16.0) else ((256.0/27.0)*(tmp18*tmp18)/(tmp17*tmp17) - 8192.0/729.0*(tmp18*tmp18*tmp18)/(tmp17*tmp17*tmp17)))
+    tmp21 = lambda_0*mu_z/(tmp14 + 1.0/1000000000000000000000000.0)
+    tmp22 = 2.0*tmp21 - 3.0
+    tmp23 = (tmp21 <= 3.0/20.0)
+    tmp24 = (tmp21 >= 7.0/20.0)
+    tmp25 = 5.0*tmp21 - 3.0/4.0
+    tmp26 = -2.0*(tmp25*tmp25*tmp25) + 3.0*(tmp25*tmp25)
+    tmp27 = ((lambda_0 - mu_z)*(lambda_0 - mu_z)) + 1.0/1000000000000000000000000.0
+    tmp28 = tmp14*(tmp20*tmp20)*((1.0 - ((0.0) if (tmp21 <= 3.0/2.0) else (1.0) if (tmp21 >= 2.0) else (-2.0*(tmp22*tmp22*tmp22) + 3.0*(tmp22*tmp22))))*(1.0 - ((0.0) if (tmp21 <= 3.0/2.0) else (1.0) if (tmp21 >= 2.0) else (-2.0*(tmp22*tmp22*tmp22) + 3.0*(tmp22*tmp22)))))*((0.0) if tmp23 else (1.0) if tmp24 else ((tmp26*tmp26))) + tmp27
+    tmp29 = math.sqrt(tmp28)
+    tmp30 = math.sqrt(tmp18 + tmp28)
+    tmp31 = tmp29 + tmp30
+    tmp32 = 1.0/(tmp31*tmp31)
+    tmp33 = tmp15*tmp32
+    tmp34 = tmp16*tmp32
+    tmp35 = tmp33 + tmp34
+    tmp36 = 4096.0*tmp33
+    tmp37 = (math.pi*math.pi)
+    tmp38 = 225.0*tmp37
+    tmp39 = tmp33*tmp38 - tmp36 + 4096.0
+    tmp40 = 4096.0*tmp34
+    tmp41 = tmp34*tmp38 - tmp40
+    tmp42 = 1.0/((tmp39 + tmp41))
+    tmp43 = tmp21 - 2.0
+    tmp44 = tmp20*(1.0 - ((0.0) if (tmp21 <= 2.0) else (1.0) if (tmp21 >= 3.0) else (-2.0*(tmp43*tmp43*tmp43) + 3.0*(tmp43*tmp43))))*((0.0) if tmp23 else (1.0) if tmp24 else (tmp26))
+    tmp45 = ((2.0*((tmp21 - 1.0)*(tmp21 - 1.0))) if (tmp21 < 1.0) else (0.0))
+    tmp46 = ((3.0*tmp21 + 1.0)*(3.0*tmp21 + 1.0))
+    tmp47 = tmp42*((1.0/2.0)*tmp44*((1.0/2.0)*tmp45 + (1.0/49.0)*tmp46 + (1.0/2.0)*math.sqrt(((tmp45 - 2.0/49.0*tmp46)*(tmp45 - 2.0/49.0*tmp46)) + 1.0/2500.0))*abs(lambda_0) + (1.0 - tmp44)*math.sqrt(tmp18 + tmp27))
+    tmp48 = 960.0*math.pi/tmp31
+    tmp49 = mu_x*tmp48
+    tmp50 = mu_y*s_Omega
+    tmp51 = tmp48*tmp50
+    tmp52 = math.pi*Omega
+    tmp53 = (3.0/8.0)*tmp52
+    tmp54 = tmp42*(lambda_0*tmp29/tmp30 + tmp30)
+    tmp55 = (1.0/2.0)*tmp54/(tmp35 + 1.0)
+    tmp56 = lambda_1s*tmp55
+    tmp57 = lambda_0*tmp54
+    tmp58 = lambda_1c*tmp55
+    tmp59 = mu_x*tmp32*tmp50*(225.0*tmp37 - 8192.0)
+    tmp60 = (45.0/16.0)*tmp52
+    tmp61 = (mu_xT*mu_xT) + (mu_yT*mu_yT)
+    tmp62 = (mu_zT*mu_zT) + 1.0/1000000000000000000000000.0
+    tmp63 = tmp61/tmp62
+    tmp64 = lambda_0T*mu_zT/((lambda_0T*lambda_0T) + 1.0/1000000000000000000000000.0)
+    tmp65 = tmp64 - 2.0
+    tmp66 = 5.0*tmp64 - 3.0/4.0
+    tmp67 = (1.0 - ((0.0) if (tmp63 <= 0.0) else (1.0) if (tmp63 >= 9.0/16.0) else (-8192.0/729.0*(tmp61*tmp61*tmp61)/(tmp62*tmp62*tmp62) + (256.0/27.0)*(tmp61*tmp61)/(tmp62*tmp62))))*(1.0 - ((0.0) if (tmp64 <= 2.0) else (1.0) if (tmp64 >= 3.0) else (-2.0*(tmp65*tmp65*tmp65) + 3.0*(tmp65*tmp65))))*((0.0) if (tmp64 <= 3.0/20.0) else (1.0) if (tmp64 >= 7.0/20.0) else (-2.0*(tmp66*tmp66*tmp66) + 3.0*(tmp66*tmp66)))
+    tmp68 = ((2.0*((tmp64 - 1.0)*(tmp64 - 1.0))) if (tmp64 < 1.0) else (0.0))
+    tmp69 = ((3.0*tmp64 + 1.0)*(3.0*tmp64 + 1.0))
+    tmp70 = -Omega + Omega_0
+    tmp71 = 1.0/(tau_act)
+    x_dot[0] = u_dot  # u_dot
+    x_dot[1] = v_dot  # v_dot
+    x_dot[2] = w_dot  # w_dot
+    x_dot[3] = p_dot  # p_dot
+    x_dot[4] = q_dot  # q_dot
+    x_dot[5] = r_dot  # r_dot
+    x_dot[6] = p + tmp0*tmp2 + tmp0*tmp4  # Phi_dot
+    x_dot[7] = q*tmp3 - r*tmp1  # Theta_dot
+    x_dot[8] = tmp2*tmp6 + tmp4*tmp6  # Psi_dot
+    x_dot[9] = tmp13*tmp9 + v*(tmp10*tmp8 - tmp3*tmp7) + w*(tmp11 + tmp12*tmp8)  # x_E_dot
+    x_dot[10] = tmp13*tmp7 + v*(tmp11*tmp8 + tmp12) + w*(-tmp10 + tmp3*tmp7*tmp8)  # y_E_dot
+    x_dot[11] = tmp1*tmp5*v + tmp3*tmp5*w - tmp8*u  # z_E_dot
+    x_dot[12] = beta_dot_1  # beta_1_dot
+    x_dot[13] = beta_ddot_1  # beta_dot_1_dot
+    x_dot[14] = beta_dot_2  # beta_2_dot
+    x_dot[15] = beta_ddot_2  # beta_dot_2_dot
+    x_dot[16] = beta_dot_3  # beta_3_dot
+    x_dot[17] = beta_ddot_3  # beta_dot_3_dot
+    x_dot[18] = beta_dot_4  # beta_4_dot
+    x_dot[19] = beta_ddot_4  # beta_dot_4_dot
+    x_dot[20] = Omega  # psi_R_dot
+    x_dot[21] = tmp53*(-C_T*(R_over_h*R_over_h)*tmp14/(16.0*tmp14 + 16.0*tmp15 + 16.0*tmp16 + 1.0/62500000000000000000000.0) + C_T + 8192.0*lambda_0*tmp47*(tmp35 - 1.0) - lambda_1c*tmp47*tmp49 + lambda_1s*tmp47*tmp51)  # lambda_0_dot
+    x_dot[22] = -tmp60*(C_L_aero*s_Omega + tmp51*tmp57 + tmp56*(tmp39 + tmp40) + tmp58*tmp59)  # lambda_1s_dot
+    x_dot[23] = -tmp60*(C_M_aero - tmp49*tmp57 + tmp56*tmp59 + tmp58*(tmp36 + tmp41 + 4096.0))  # lambda_1c_dot
+    x_dot[24] = g_T*tmp53*(C_TT - lambda_0T*(tmp67*((1.0/2.0)*tmp68 + (1.0/49.0)*tmp69 + (1.0/2.0)*math.sqrt(((tmp68 - 2.0/49.0*tmp69)*(tmp68 - 2.0/49.0*tmp69)) + 1.0/2500.0))*abs(lambda_0T) + 2.0*(1.0 - tmp67)*math.sqrt(tmp61 + ((lambda_0T - mu_zT)*(lambda_0T - mu_zT)) + 1.0/1000000000000000000000000.0)))  # lambda_0T_dot
+    x_dot[25] = (-Q_R - Q_T*g_T + Q_e)/I_R  # Omega_dot
+    x_dot[26] = (-Q_e + eta_e*(I_R*(omega_gov*omega_gov)*x_gov + 2.0*I_R*omega_gov*tmp70*zeta_gov))/tau_e  # Q_e_dot
+    x_dot[27] = tmp70  # x_gov_dot
+    x_dot[28] = tmp71*(-theta_0 + theta_0_d)  # theta_0_dot
+    x_dot[29] = tmp71*(-K_q_sas*q - K_theta_sas*(Theta_fb - Theta_sas) - theta_1s + theta_1s_d)  # theta_1s_dot
+    x_dot[30] = tmp71*(s_Omega*(K_p_sas*p + K_phi_sas*(Phi_fb - Phi_sas)) - theta_1c + theta_1c_d)  # theta_1c_dot
+    x_dot[31] = tmp71*(K_r_sas*r - theta_0T + theta_0T_d)  # theta_0T_dot
 
 
 @njit(cache=True, fastmath=True)

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module integrators)
-# Derivation sources sha256: 962c5c865949d42ff62a765612a9b30adbde987bfdbd549958ecf86d2d957d6c
+# Derivation sources sha256: 27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -30,10 +30,11 @@ from .aircraft import (
     aircraft_rhs_lag,
     aircraft_rhs_static_inflow,
     aircraft_rhs_blade_element,
+    aircraft_rhs_blade_element_small_angle,
     aircraft_rhs_quaternion,
 )
 
-DERIVATION_SHA256 = "962c5c865949d42ff62a765612a9b30adbde987bfdbd549958ecf86d2d957d6c"
+DERIVATION_SHA256 = "27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b"
 
 # Right-hand side -> its state layout (derivation.layouts).
 LAYOUTS = {
@@ -44,6 +45,7 @@ LAYOUTS = {
     'aircraft_rhs_lag': 'AIRCRAFT_STATE_LAG',
     'aircraft_rhs_static_inflow': 'AIRCRAFT_STATE_STATIC_INFLOW',
     'aircraft_rhs_blade_element': 'AIRCRAFT_STATE_BLADE_ELEMENT',
+    'aircraft_rhs_blade_element_small_angle': 'AIRCRAFT_STATE_BLADE_ELEMENT',
     'aircraft_rhs_quaternion': 'AIRCRAFT_STATE_QUATERNION',
 }
 
@@ -349,6 +351,46 @@ def rk4_aircraft_rhs_blade_element(
 
 
 @njit(cache=True)
+def rk4_aircraft_rhs_blade_element_small_angle(
+    x0, demands, params, winds, wind_first, dt, states, flap, omega_index, omega_low,
+    omega_high, flap_limit
+):
+    """Classical RK4 on aircraft_rhs_blade_element_small_angle (Level 1 limit of the blade-element rotor: small-angle sections and flap angles (derivation.blade_element.blade_loop(small_angle=True)), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
+    steps (step i: rows 3 i, 3 i + 1, 3 i + 2 at its start, middle and end; row 3 n the end),
+    winds the same rows of the wind (layouts.WIND), written into the parameters from index
+    wind_first at each stage; writes states (n + 1 rows). Returns (steps done, offending index
+    or -1)."""
+    n = states.shape[0] - 1
+    size = x0.shape[0]
+    k1, k2, k3, k4 = np.empty(size), np.empty(size), np.empty(size), np.empty(size)
+    stage = np.empty(size)
+    p = params.copy()
+    m = winds.shape[1]
+    states[0] = x0
+    for i in range(n):
+        x = states[i]
+        p[wind_first : wind_first + m] = winds[3 * i]
+        aircraft_rhs_blade_element_small_angle(x, demands[3 * i], p, k1)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k1[j]
+        p[wind_first : wind_first + m] = winds[3 * i + 1]
+        aircraft_rhs_blade_element_small_angle(stage, demands[3 * i + 1], p, k2)
+        for j in range(size):
+            stage[j] = x[j] + 0.5 * dt * k2[j]
+        aircraft_rhs_blade_element_small_angle(stage, demands[3 * i + 1], p, k3)
+        for j in range(size):
+            stage[j] = x[j] + dt * k3[j]
+        p[wind_first : wind_first + m] = winds[3 * i + 2]
+        aircraft_rhs_blade_element_small_angle(stage, demands[3 * i + 2], p, k4)
+        for j in range(size):
+            states[i + 1, j] = x[j] + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+        bad = check_state(states[i + 1], flap, omega_index, omega_low, omega_high, flap_limit)
+        if bad >= 0:
+            return i + 1, bad
+    return n, -1
+
+
+@njit(cache=True)
 def rk4_aircraft_rhs_quaternion(
     x0, demands, params, winds, wind_first, dt, states, flap, omega_index, omega_low,
     omega_high, flap_limit
@@ -396,5 +438,6 @@ RK4 = {
     'aircraft_rhs_lag': rk4_aircraft_rhs_lag,
     'aircraft_rhs_static_inflow': rk4_aircraft_rhs_static_inflow,
     'aircraft_rhs_blade_element': rk4_aircraft_rhs_blade_element,
+    'aircraft_rhs_blade_element_small_angle': rk4_aircraft_rhs_blade_element_small_angle,
     'aircraft_rhs_quaternion': rk4_aircraft_rhs_quaternion,
 }

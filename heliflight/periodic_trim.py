@@ -83,7 +83,7 @@ def periodic_model(model) -> PeriodicModel:
     def bind(aircraft):
         from heliflight import blade_element
 
-        if model == blade_element.MODEL:
+        if model.startswith(blade_element.MODEL):  # and its Level 1 limit
             blade_element.check_blades(aircraft)  # emitted for a fixed blade count
         params, n = aircraft.params, len(layout)
 
