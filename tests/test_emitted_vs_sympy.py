@@ -25,6 +25,14 @@ CASES = emitted_functions()  # collected without deriving; each module derived w
 ONCE_WITHOUT_JIT = {
     "aircraft_jacobian": "checked against sympy in the nojit pass; here against differences",
 }
+# Emitted functions made of parts checked here already, skipped in both passes (each blade
+# check takes minutes of sympy): the Level 1 limit aircraft differs from aircraft_rhs_blade_element
+# only in its blade loop, which is blade_element.blade_element_rotor_small_angle's (both checked
+# here); its trims are checked against Level 1's in tests/test_periodic_blade_element.py.
+COVERED_BY_ITS_PARTS = {
+    "aircraft_rhs_blade_element_small_angle": "aircraft_rhs_blade_element with the blade loop of "
+    "blade_element_rotor_small_angle, both checked here",
+}
 
 
 def _inputs(function, rng):
@@ -40,6 +48,8 @@ def _inputs(function, rng):
 def test_emitted_function_matches_sympy(module_name, name, rng):
     if name in ONCE_WITHOUT_JIT and not numba.config.DISABLE_JIT:
         pytest.skip(ONCE_WITHOUT_JIT[name])
+    if name in COVERED_BY_ITS_PARTS:
+        pytest.skip(COVERED_BY_ITS_PARTS[name])
     function = derived_module(module_name)[name]
     emitted = getattr(importlib.import_module("heliflight.generated." + module_name), name)
     mpmath.mp.dps = 30

@@ -184,11 +184,13 @@ def test_results_convert_to_pandas(trimmed):
 
 # --- Models (heliflight.simulate.MODELS): the full model and its emitted variants.
 MODEL_NAMES = (
-    "full", "fixed_speed", "quasi_steady_flap", "padfield", "static_inflow", "lag", "blade_element"
+    "full", "fixed_speed", "quasi_steady_flap", "padfield", "static_inflow", "lag", "blade_element",
+    "blade_element_small_angle",
 )  # fmt: skip
 # The variants whose steady state is the full model's (padfield's inflow and flap differ; the
-# blade_element model is periodic: tests/test_blade_element.py).
-AT_FULL_TRIM = tuple(m for m in MODEL_NAMES if m not in ("padfield", "blade_element"))
+# blade_element models are periodic: tests/test_blade_element.py, test_periodic_blade_element.py).
+PERIODIC_MODELS = ("blade_element", "blade_element_small_angle")
+AT_FULL_TRIM = tuple(m for m in MODEL_NAMES if m not in ("padfield", *PERIODIC_MODELS))
 
 
 def _emitted_rhs(model):
