@@ -37,12 +37,13 @@ def save(result: SimulationResult, path, attributes=None):
     for key in attributes:
         if key in _RESERVED or not str(key).isidentifier():
             raise ValueError(f"attribute {key!r}: reserved or not a name ({sorted(_RESERVED)})")
-    events = _events_text(result.events)
+    # A result-like object without the wind or events (schema 1's fields) saves without them.
+    wind, events = getattr(result, "wind", None), _events_text(getattr(result, "events", ()))
     checksum = _checksum(
         result.model,
         [result.state_names, result.control_names, result.output_names],
         [result.time, result.states, result.demands, result.outputs],
-        result.wind,
+        wind,
         events,
     )
 
@@ -69,12 +70,12 @@ def save(result: SimulationResult, path, attributes=None):
                 name_var[:] = np.array([list(n.ljust(width)) for n in labels], dtype="S1")
                 values = nc.createVariable(prefix, "d", ("time", prefix))
                 values[:] = getattr(result, field)
-            if result.wind is not None:
-                nc.createDimension("wind", result.wind.shape[1])
-                wind = nc.createVariable("wind", "d", ("time", "wind"))
-                wind[:] = result.wind
-                wind.units = "m/s"
-                wind.layout = "layouts.WIND: " + " ".join(_wind_names())
+            if wind is not None:
+                nc.createDimension("wind", wind.shape[1])
+                variable = nc.createVariable("wind", "d", ("time", "wind"))
+                variable[:] = wind
+                variable.units = "m/s"
+                variable.layout = "layouts.WIND: " + " ".join(_wind_names())
 
     return atomic_write(path, write)
 

@@ -468,6 +468,92 @@ def _uh60a_lines():
     return lines + [""]
 
 
+LEVEL2_NOTES = """\
+## Level 1 against Level 2: the Bo105 with the blade-element rotor
+
+`model="blade_element"` (derivation/blade_element.py): 4 individual blades, 16 Gauss-Legendre
+stations, exact section angles, linear lift continued over 360 deg, constant profile drag, the
+same Pitt-Peters inflow, tail rotor, airframe and drivetrain as Level 1. It is trimmed to its
+periodic solution and linearised averaged over a revolution in multiblade coordinates, its rotor
+eliminated quasi-statically (docs/periodic.md); the Level 1 column is the full model's "full"
+reduction, which eliminates its rotor the same way. Helisim is a third model, not a target.
+
+Why the two differ (each a modelling difference, none tuned):
+- Level 1 integrates its loads in closed form after truncating them in small quantities (flap
+  angle, inflow, blade pitch: first order in thrust, second in the in-plane forces and torque);
+  Level 2 keeps the exact inflow angle atan2(U_P, U_T), the flap angle's sine and cosine and
+  the yawed flow's chordwise speed, so the in-plane forces and torque differ most.
+- Level 1's profile drag grows with thrust (delta_0 + delta_2 C_T^2); Level 2's sections have
+  delta_0 only (a thrust-dependent section drag would depend on the thrust being summed), so
+  the torque, the tail-rotor collective and the yaw balance differ at high thrust.
+- Level 2's blades see the yaw rate in their rotational speed (Omega + r), Level 1's multiblade
+  loads do not: hence its Z_r.
+- Level 1 averages the loads over the disc; Level 2 sums 4 blades at their azimuths, whose
+  4/rev ripple the averaged linearisation drops.
+Not yet in Level 2 (issue 14, next): aerofoil tables (heliflight/aircraft/aerofoils, shipped and
+read but not yet wired into the element kernel), tip loss, root cut-out, compressibility.
+"""
+
+
+def _level2_lines():
+    """Level 1 (full reduction) against Level 2 (blade_element) for the Bo105 at Helisim's
+    speeds: trims, the key elements and the eigenvalues, beside Helisim's."""
+    from heliflight import load_aircraft
+    from heliflight.linearize import linearize
+    from heliflight.trim import trim
+
+    aircraft, helisim = load_aircraft("bo105"), load_helisim()
+    speeds = sorted(helisim)
+    level1 = bo105_models("full", speeds, aircraft)
+    level2 = {}
+    trims = {}
+    for speed in speeds:
+        trims[speed] = trim(aircraft, speed, model="blade_element")
+        level2[speed] = linearize(aircraft, trims[speed], reduction="blade_element")
+    lines = [LEVEL2_NOTES, "| model | key elements within 10% of Helisim | eigenvalues within 10% |"
+             " worst attitude error [deg] |", "|---|---|---|---|"]  # fmt: skip
+    lines += [_summary("Level 1 (full)", agreement(level1, helisim))]
+    lines += [_summary("Level 2 (blade_element)", agreement(level2, helisim)), ""]
+    angles = ("pitch_attitude", "roll_attitude")
+    controls = (
+        "collective_pitch",
+        "longitudinal_cyclic",
+        "lateral_cyclic",
+        "tail_rotor_collective",
+    )
+    lines += ["Trim, Level 2 minus Level 1 [deg]:", "",
+              "| speed [kt] | pitch | roll | theta_0 | theta_1s | theta_1c | theta_0T |",
+              "|---|---|---|---|---|---|---|"]  # fmt: skip
+    for speed in speeds:
+        two, one = trims[speed], trims[speed].level1
+        cells = [two.states[n] - one.states[n] for n in angles]
+        cells += [two.controls[n] - one.controls[n] for n in controls]
+        lines.append(f"| {speed} | " + " | ".join(f"{np.degrees(c):+.3f}" for c in cells) + " |")
+    lines += ["", "Key elements (SI, per rad): Level 1 / Level 2 / Helisim:", "",
+              "| element | " + " | ".join(f"{s} kt" for s in speeds) + " |",
+              "|---|" + "---|" * len(speeds)]  # fmt: skip
+    for name in KEY_ELEMENTS:
+        cells = []
+        for speed in speeds:
+            one = element(level1[speed].A, level1[speed].B, name)
+            two = element(level2[speed].A, level2[speed].B, name)
+            cells.append(f"{one:.4g} / {two:.4g} / {element(*helisim[speed], name):.4g}")
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    lines += ["", "Eigenvalues, Level 1 / Level 2 [1/s]:", ""]
+    for speed in speeds:
+        pairs = match_eigenvalues(level1[speed].eigenvalues, level2[speed].eigenvalues)
+        text = "; ".join(f"{_complex(a)} / {_complex(b)}" for a, b in pairs)
+        lines.append(f"- {speed} kt: {text}")
+    return lines + [""]
+
+
+def _complex(value) -> str:
+    value = complex(value)
+    if abs(value.imag) < 1e-9:
+        return f"{value.real:.3f}"
+    return f"{value.real:.3f} {'+' if value.imag >= 0 else '-'} {abs(value.imag):.3f}j"
+
+
 def main(argv=None) -> int:
     """``python -m heliflight.validation [--out docs]``: docs/validation.md and its figures."""
     import argparse
@@ -527,6 +613,7 @@ def main(argv=None) -> int:
     lines += tables_markdown(results["full"], "full reduction")
     lines += _other_aircraft_lines()
     lines += _uh60a_lines()
+    lines += _level2_lines()
     document = atomic_write_text(args.out / "validation.md", "\n".join(lines))
     for path in (*plots, document):
         print(f"wrote {path}")

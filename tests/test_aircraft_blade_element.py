@@ -6,7 +6,12 @@ import pytest
 from heliflight.aircraft import AIRCRAFT_DIR, available, load_aircraft
 from heliflight.errors import AircraftFileError
 
-EXPECTED = {"bo105": "naca23012.c81", "lynx": "naca0012.c81", "puma": "naca0012.c81"}
+EXPECTED = {
+    "bo105": "naca23012.c81",
+    "lynx": "naca0012.c81",
+    "puma": "naca0012.c81",
+    "uh60a": "naca0012.c81",
+}
 
 
 @pytest.mark.parametrize("name", available())

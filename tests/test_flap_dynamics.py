@@ -271,15 +271,18 @@ def test_differential_coning_is_the_collective_mode_in_the_average():
 
 def test_multiblade_equations_are_the_azimuth_mean_of_the_exact_four_blade_transform():
     """Symbolic: (2/N) sum_k w(psi_k) (blade equation k), averaged over psi, is rotor.py's disc
-    mean of the blade equation, for w = 1, cos, sin."""
+    mean of the blade equation, for w = 1, cos, sin. derivation/blades.py writes the individual
+    blades of the centre-spring rotor (its hinge at the shaft), so rotor.py's equations are
+    compared at e = 0 (their offset terms are checked in tests/test_rotor_offset.py)."""
     import sympy as sp
 
     from derivation import blades, rotor
 
+    centre_spring = {rotor.e_bar: 0, rotor.e_beta: 0}  # e = 0: no offset, no e M_beta / I_beta
     weights = (lambda k, c, s: 1, lambda k, c, s: 2 * c, lambda k, c, s: 2 * s)
     for weight, expected in zip(weights, rotor.flap_equations_mbc, strict=True):
-        averaged = blades.azimuth_mean(blades.multiblade_sum(weight))
-        assert sp.expand(averaged - expected) == 0
+        averaged = blades.azimuth_mean(blades.multiblade_sum(weight)).xreplace(centre_spring)
+        assert sp.expand(averaged - expected.xreplace(centre_spring)) == 0
 
 
 # --- Truncation order: the exact blade-element integrand from the emitted spine. --------------

@@ -344,8 +344,11 @@ def test_the_cache_key_follows_every_import_and_every_byte(tmp_path):
         for name, writers in generate.WRITERS.items()
     }
     before = keys()
-    assert len(set(before.values())) == len(before)
     cache = TextCache(tmp_path / "c", copy, "derivation/generate.py")
+    # Files made from the same sources share a key (blade_element.py and aircraft.py import each
+    # other); their cache entries are still distinct, being named by the file.
+    paths = {cache._path(f, writers) for f, writers in generate.WRITERS.items()}
+    assert len(paths) == len(generate.WRITERS)
     assert "axes" in cache.sources(("rotor", "emit")) and "rotor" in cache.sources(("aircraft",))
     assert "aircraft" not in cache.sources(("rotor", "emit"))
     for name, expect_changed in (("axes", "rotor.py"), ("turbulence", "turbulence.py")):

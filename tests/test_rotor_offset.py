@@ -3,6 +3,8 @@ the centre-spring closed forms, the offset's flap frequency and hub moment again
 offset-hinge forms, the new span integrals against quadrature, and the centrifugal stiffening
 against a finite difference of the physical moment."""
 
+import functools
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -19,6 +21,26 @@ from tests.test_rotor import _numeric_substitution, _random_rotor_input
 UH60A = load_aircraft("uh60a")
 _E_ZERO = {derived.e_bar: 0, derived.e_beta: 0, derived.e: 0}
 _GEN = (derived.r_bar, derived.cos_psi, derived.sin_psi)
+
+
+@functools.cache
+def _integrands():
+    """The loads' integrands (C_T, C_H, C_Y, C_Q) and the two hub moments' aerodynamic and
+    inertial densities at unit bookkeeping, derived once for every case."""
+    d, unit = derived, {derived.eps: 1}
+    loads = (
+        d.truncate(-d.force_hub[2], 1).subs(unit),
+        -d.force_hub[0].subs(unit),
+        d.force_hub[1].subs(unit),
+        -d.x_bar * d.chordwise.subs(unit),
+    )
+    aero = tuple(d._aero_density[k].subs(unit) for k in range(2))
+    inertial = tuple(d._inertial[k].subs(unit) for k in range(2))
+    return loads, aero, inertial
+
+
+def _numbers(values):
+    return {k: sp.Float(v) for k, v in values.items()}
 
 
 def _blade_quadrature(integrand, values, span):
@@ -135,7 +157,6 @@ def test_offset_loads_equal_quadrature_over_the_blade(rng, sense):
     params[PARAMETER.index["rotation_sense"]] = sense
     span = 1 - UH60A.parameter("hinge_offset") / UH60A.parameter("rotor_radius")
     d = derived
-    unit = {d.eps: 1}
     for _ in range(2):
         rotor_in = _uh60a_input(rng, roll_acceleration_ratio=0.0, pitch_acceleration_ratio=0.0)
         loads = np.empty(6)
@@ -143,14 +164,10 @@ def test_offset_loads_equal_quadrature_over_the_blade(rng, sense):
         values = _numeric_substitution(rotor_in, params)
         values[d.delta] = values[d.delta_0] + values[d.delta_2] * loads[0] ** 2
         per_disc = float((d.a_0 * d.s / 2).subs(values))
-        integrands = [
-            d.truncate(-d.force_hub[2], 1).subs(unit),
-            -d.force_hub[0].subs(unit),
-            d.force_hub[1].subs(unit),
-            -d.x_bar * d.chordwise.subs(unit),
-        ]
+        integrands, aero_densities, inertial_densities = _integrands()
+        numbers = _numbers(values)
         for k, integrand in enumerate(integrands):
-            expected = per_disc * _blade_quadrature(integrand.subs(values), values, span)
+            expected = per_disc * _blade_quadrature(integrand.xreplace(numbers), values, span)
             assert loads[k] == pytest.approx(expected, rel=1e-9, abs=1e-15)
         damping, stiffness, forcing = np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
         flap_equations(rotor_in, params, damping, stiffness, forcing)
@@ -165,8 +182,8 @@ def test_offset_loads_equal_quadrature_over_the_blade(rng, sense):
         )
         n_b = values[d.N_b]
         for k in range(2):
-            aero = _blade_quadrature(d._aero_density[k].subs(unit).subs(values), values, span)
-            inertial = d._inertial[k].subs(unit).subs(pp).subs(values)
+            aero = _blade_quadrature(aero_densities[k].xreplace(numbers), values, span)
+            inertial = inertial_densities[k].subs(pp).xreplace(numbers)
             spring = d._spring_moment[k].subs(values)
             expected = spring + n_b * (aero + _blade_quadrature(inertial, values, 1.0))
             assert loads[4 + k] == pytest.approx(float(expected), rel=1e-9)
