@@ -20,7 +20,6 @@ when |pitch| or |roll| exceeds heliflight.limits.ATTITUDE_LIMIT (85 deg: Euler a
 singular at 90 deg).
 """
 
-import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -492,7 +491,10 @@ def simulate(
     states = np.zeros((n + 1, len(run_layout)))
     omega = aircraft.parameter("nominal_rotor_speed")
     flap = [run_layout.index[n] for n in _FLAP_NAMES if n in run_layout.index]
-    flap += [k for k, n in enumerate(run_layout.names) if re.fullmatch(r"blade_flap_\d+", n)]
+    if model in PERIODIC:  # and each blade's own flap angle (the layout's rotor states)
+        from heliflight.periodic import RotorStates
+
+        flap += RotorStates.from_names(run_layout.names).flap
     checks = (np.array(flap, dtype=np.int64), run_layout.index.get("rotor_speed", -1))
     checks += (ROTOR_SPEED_RANGE[0] * omega, ROTOR_SPEED_RANGE[1] * omega, FLAP_LIMIT)
     segments = parameter_segments(aircraft, events, n, dt)
