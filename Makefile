@@ -23,7 +23,9 @@ demo: $(STAMP)
 # check-generated, not run twice). Three jobs share the two cores: the regeneration (from an
 # empty cache; its tests wait for it), the nojit tests with numba's JIT off so that coverage also
 # sees the generated code, and the whole suite over two pytest-xdist workers (which share the
-# numba cache); the coverage of the last two is combined into one report. TESTS narrows the main
+# numba cache); the coverage of the last two is combined into one report. The regeneration also
+# pickles each module's derivation, which the sympy checks of both passes read instead of deriving
+# again (HELIFLIGHT_REGENERATION names its folder; tests/generate_saving.py). TESTS narrows the main
 # suite (default: all; the regeneration then runs in the suite, only if a test needs it).
 COV := --cov=heliflight --cov=generated --cov-report=
 TESTS ?=
@@ -33,9 +35,9 @@ REGENERATION := $(CURDIR)/build/regeneration
 test: $(STAMP)
 	mkdir -p build && rm -rf build/.coverage.jit build/.coverage.nojit $(REGENERATION)
 	if [ -z "$(TESTS)" ]; then $(PY) -m tests.regenerate $(REGENERATION) >/dev/null 2>&1 & fi; \
+	if [ -z "$(TESTS)" ]; then export HELIFLIGHT_REGENERATION=$(REGENERATION); fi; \
 	NUMBA_DISABLE_JIT=1 COVERAGE_FILE=build/.coverage.nojit $(PY) -m pytest -m nojit -q \
 		-p no:cacheprovider $(COV) > build/nojit.log 2>&1 & nojit=$$!; \
-	if [ -z "$(TESTS)" ]; then export HELIFLIGHT_REGENERATION=$(REGENERATION); fi; \
 	COVERAGE_FILE=build/.coverage.jit $(PY) -m pytest -n $(WORKERS) --dist loadgroup \
 		--durations=12 $(COV) \
 		$(TESTS); main=$$?; \

@@ -113,11 +113,28 @@ def disc_mean(f, r_degree: int, trig_degree: int, **kwargs):
 @functools.cache
 def derived_module(name: str) -> dict:
     """{function name: function} of one derivation module's functions(), derived once per test
-    process (the aircraft's take most of half a minute)."""
-    import importlib
+    run: under `make test` read from the run's one regeneration (HELIFLIGHT_REGENERATION, which
+    pickled every module it derived: tests/generate_saving.py), waiting for it; otherwise
+    derived here (the aircraft's take about a minute)."""
+    saved = _saved_functions(name)
+    if saved is None:
+        import importlib
 
-    module = importlib.import_module("derivation." + name)
-    return {function.name: function for function in module.functions()}
+        saved = importlib.import_module("derivation." + name).functions()
+    return {function.name: function for function in saved}
+
+
+def _saved_functions(name: str):
+    """The regeneration's pickled functions() of one module, or None without a regeneration."""
+    given = os.environ.get("HELIFLIGHT_REGENERATION")
+    if not given:
+        return None
+    path = _wait_for(Path(given)).parent / "functions" / f"{name}.pickle"
+    if not path.exists():
+        return None
+    import pickle
+
+    return pickle.loads(path.read_bytes())
 
 
 def derived_functions() -> dict:
@@ -147,10 +164,12 @@ DERIVES = pytest.mark.xdist_group("derivation")
 
 
 def _regenerate(base: Path) -> None:
-    """generated/ into base/generated from an empty cache base/cache, under hash seed 1; the exit
-    status and stderr in base/rc and base/log (written last: its presence says done)."""
+    """generated/ into base/generated from an empty cache base/cache, under hash seed 1, by
+    derivation.generate's main (through tests/generate_saving.py, which also pickles each
+    module's derived functions into base/functions); the exit status and stderr in base/rc and
+    base/log (written last: its presence says done)."""
     env = dict(os.environ, PYTHONHASHSEED="1")
-    command = [sys.executable, "-m", "derivation.generate"]
+    command = [sys.executable, "-m", "tests.generate_saving", str(base / "functions")]
     command += ["--out", str(base / "generated"), "--cache", str(base / "cache")]
     result = subprocess.run(
         command, cwd=ROOT, env=env, capture_output=True, text=True, timeout=1800
@@ -219,10 +238,24 @@ def _jacobian_compiled_once(tmp_path_factory):
     yield
 
 
+def _derives(item) -> bool:
+    return any(mark.args == ("derivation",) for mark in item.iter_markers("xdist_group"))
+
+
 def pytest_collection_modifyitems(items):
     """The tests of the regeneration run last (it runs beside the suite under `make test`), in one
-    pytest-xdist group so that at most one worker waits for it."""
+    pytest-xdist group so that at most one worker waits for it. In a single process (the nojit
+    pass) the tests that derive (DERIVES: under `make test` they read the regeneration's
+    derivation, waiting for it) run just before them, so that the process does not wait early;
+    under pytest-xdist their group keeps its place (its worker waits while the other works)."""
+    serial = not os.environ.get("PYTEST_XDIST_WORKER")
     for item in items:
         if "regenerated" in getattr(item, "fixturenames", ()):
             item.add_marker(pytest.mark.xdist_group("regeneration"))
-    items.sort(key=lambda item: "regenerated" in getattr(item, "fixturenames", ()))
+
+    def order(item):
+        if "regenerated" in getattr(item, "fixturenames", ()):
+            return 2
+        return 1 if serial and _derives(item) else 0
+
+    items.sort(key=order)

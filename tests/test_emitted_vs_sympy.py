@@ -1,6 +1,11 @@
 """Every emitted function agrees with direct sympy evaluation (30-digit mpmath) at random points.
 
 Also run with NUMBA_DISABLE_JIT=1 (marker nojit) so that coverage sees the generated code.
+
+The sympy side is each module's derived functions(): under `make test` those the run's one
+regeneration derived (and pickled: tests/generate_saving.py, read by tests/conftest.py's
+derived_module once it is done), so that neither pass derives every module again; run alone
+(no HELIFLIGHT_REGENERATION) the test derives them itself. The checks are the same either way.
 """
 
 import importlib

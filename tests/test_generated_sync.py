@@ -322,6 +322,23 @@ def test_a_run_from_the_cache_gives_the_bytes_of_a_run_from_scratch(
     assert generate.render(cache)["axes.py"].count("# a stale entry") == 1
 
 
+@pytest.mark.slow
+def test_the_regeneration_saves_each_module_s_derivation_as_derived(regenerated):
+    """The regeneration (tests/generate_saving.py around derivation.generate's main) left every
+    emitted module's functions() pickled beside it, which tests/test_emitted_vs_sympy.py reads
+    under `make test` instead of deriving again; read back, the quick modules' equal a fresh
+    derivation here (names, arguments, stages and outputs: sympy's structural equality)."""
+    import importlib
+    import pickle
+
+    folder = regenerated.parent / "functions"
+    assert sorted(p.stem for p in folder.glob("*.pickle")) == sorted(generate.MODULES)
+    for name in ("axes", "atmosphere", "controls", "quaternion", "fuselage", "empennage"):
+        saved = pickle.loads((folder / f"{name}.pickle").read_bytes())
+        fresh = importlib.import_module("derivation." + name).functions()
+        assert saved == tuple(fresh), name
+
+
 def _derivation_copy(tmp_path):
     copy = tmp_path / "derivation"
     shutil.copytree(ROOT / "derivation", copy, ignore=shutil.ignore_patterns("__pycache__"))
