@@ -105,14 +105,51 @@ def reduce_sign(expr):
     )
 
 
+def _taylor(expr, order: int) -> list:
+    """[c_0 .. c_order], the Taylor coefficients of expr in eps, by differentiating."""
+    coefficients, derivative = [], expr
+    for k in range(order + 1):
+        coefficients.append(derivative.subs(eps, 0) / sp.factorial(k))
+        derivative = sp.diff(derivative, eps)
+    return coefficients
+
+
+def _series(expr, order: int) -> list:
+    """[c_0 .. c_order] of expr in eps by truncated power-series arithmetic on its tree (sums
+    add, products convolve, positive integer powers multiply), never forming terms beyond the
+    order; any other node that holds eps is Taylor-expanded by differentiating (_taylor)."""
+    if not expr.has(eps):
+        return [expr] + [sp.S.Zero] * order
+    if expr == eps:
+        return [sp.S.Zero, sp.S.One] + [sp.S.Zero] * (order - 1) if order else [sp.S.Zero]
+    if expr.is_Add:
+        terms = [_series(a, order) for a in expr.args]
+        return [sp.Add(*column) for column in zip(*terms, strict=True)]
+    if expr.is_Mul or (expr.is_Pow and expr.exp.is_Integer and expr.exp > 0):
+        factors = expr.args if expr.is_Mul else (expr.base,) * int(expr.exp)
+        product = _series(factors[0], order)
+        for factor in factors[1:]:
+            other = _series(factor, order)
+            product = [
+                sp.Add(
+                    *(
+                        product[i] * other[k - i]
+                        for i in range(k + 1)
+                        if product[i] is not sp.S.Zero and other[k - i] is not sp.S.Zero
+                    )
+                )
+                for k in range(order + 1)
+            ]
+        return product
+    return _taylor(expr, order)
+
+
 def truncate(expr, order: int):
     """Taylor polynomial of ``expr`` in the bookkeeping parameter eps, to ``order`` (with
-    s_Omega^2 = 1). Differentiating before expanding keeps the intermediate expressions small."""
-    kept, derivative = sp.S.Zero, expr
-    for k in range(order + 1):
-        kept += derivative.subs(eps, 0) * eps**k / sp.factorial(k)
-        derivative = sp.diff(derivative, eps)
-    return reduce_sign(kept)
+    s_Omega^2 = 1), by truncated series arithmetic (_series): the same polynomial as
+    differentiating order times (_taylor), without the derivatives' large intermediate trees."""
+    coefficients = _series(sp.sympify(expr), order)
+    return reduce_sign(sp.Add(*(c * eps**k for k, c in enumerate(coefficients))))
 
 
 def at_unit_order(expr):
@@ -127,13 +164,36 @@ def _azimuth_mean(j: int, k: int):
     return sp.factorial2(j - 1) * sp.factorial2(k - 1) / sp.factorial2(j + k)
 
 
+def _monomials(expr) -> dict:
+    """{(i, j, k): coefficient} of expr expanded as a polynomial in r_bar, cos psi, sin psi
+    (each term split by as_independent: linear in the number of terms, unlike sympy.Poly over
+    an expression domain)."""
+    generators = (r_bar, cos_psi, sin_psi)
+    grouped = {}
+    for term in sp.Add.make_args(sp.expand(expr)):
+        if term == 0:
+            continue
+        coefficient, monomial = term.as_independent(*generators, as_Add=False)
+        powers = monomial.as_powers_dict()
+        exponents = tuple(powers.get(g, sp.S.Zero) for g in generators)
+        if set(powers) - set(generators) - {sp.S.One} or not all(
+            n.is_Integer and n >= 0 for n in exponents
+        ):
+            raise ValueError(f"not a polynomial in r_bar, cos_psi, sin_psi: {monomial}")
+        exponents = tuple(int(n) for n in exponents)
+        grouped.setdefault(exponents, []).append(coefficient)
+    return {exponents: sp.Add(*terms) for exponents, terms in grouped.items()}
+
+
 def disc_integral(expr):
     """Integral over 0 <= r_bar <= 1 and mean over azimuth of a polynomial in r_bar, cos psi,
     sin psi."""
-    poly = sp.Poly(sp.expand(expr), r_bar, cos_psi, sin_psi)
     return sp.expand(
         sum(
-            (coeff * _azimuth_mean(j, k) / (i + 1) for (i, j, k), coeff in poly.terms()),
+            (
+                coeff * _azimuth_mean(j, k) / (i + 1)
+                for (i, j, k), coeff in _monomials(expr).items()
+            ),
             sp.S.Zero,
         )
     )
@@ -142,12 +202,11 @@ def disc_integral(expr):
 def blade_integral(expr):
     """Integral over the blade from its hinge, 0 <= r_bar <= 1 - e_bar, and mean over azimuth of
     a polynomial in r_bar, cos psi, sin psi (disc_integral for e_bar = 0)."""
-    poly = sp.Poly(sp.expand(expr), r_bar, cos_psi, sin_psi)
     return sp.expand(
         sum(
             (
                 coeff * _azimuth_mean(j, k) * (1 - e_bar) ** (i + 1) / (i + 1)
-                for (i, j, k), coeff in poly.terms()
+                for (i, j, k), coeff in _monomials(expr).items()
             ),
             sp.S.Zero,
         )
