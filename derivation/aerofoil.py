@@ -11,6 +11,11 @@ Emitted into generated/aerofoil.py:
   grid (no extrapolation). Binary search in both grids, no allocation; inlined by numba into
   its callers (measured A/B in one process on the loaded 2-core machine: 125-140 ns a call
   inlined against 145-156 ns called; a direct index on a uniform 1-deg grid was no faster).
+- ``packed_section(alpha, mach, data, start)`` (and its c_l, c_d: ``packed_lift``,
+  ``packed_drag``): section_coefficients of a table packed into a flat array after the
+  parameter vector (derivation.layouts.BLADE_ELEMENT_TABLE_START); the blade-element rotor's
+  emitted code calls these where derivation.blade_element writes ``section_lift(alpha, M)``,
+  ``section_drag(alpha, M)`` (sympy functions below, printed by derivation.emit as the calls).
 - ``tip_loss(r_e, N_b, phi_e)``: Prandtl's tip-loss factor in Glauert's form (Glauert, "Airplane
   propellers", in Durand, Aerodynamic Theory IV, 1935, div. L, ch. VII; Leishman, Principles of
   Helicopter Aerodynamics, 2nd ed., 2006, eq. 3.121 with sin phi ~ phi there):
@@ -34,7 +39,7 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from derivation.layouts import PARAMETER, TIP_LOSS_INPUT, var
+from derivation.layouts import BLADE_ELEMENT_TABLE_START, PARAMETER, TIP_LOSS_INPUT, var
 
 NUMERICS = '''
 @njit(cache=True, inline="always")
@@ -85,7 +90,66 @@ def section_coefficients(alpha, mach, alpha_grid, mach_grid, c_l, c_d, c_m):
     drag = w00 * c_d[i, j] + w01 * c_d[i, j1] + w10 * c_d[i1, j] + w11 * c_d[i1, j1]
     moment = w00 * c_m[i, j] + w01 * c_m[i, j1] + w10 * c_m[i1, j] + w11 * c_m[i1, j1]
     return lift, drag, moment
+
+
+@njit(cache=True, inline="always")
+def packed_section(alpha, mach, data, start):
+    """section_coefficients of the table packed into data[start:]: n_alpha, n_mach, alpha_grid
+    [rad], mach_grid, then c_l, c_d, c_m row-major (n_alpha, n_mach) (the layout of
+    derivation.layouts.BLADE_ELEMENT_TABLE_START; heliflight.blade_element.pack_table)."""
+    n_a = int(data[start])
+    n_m = int(data[start + 1])
+    a = start + 2
+    m = a + n_a
+    t = m + n_m
+    size = n_a * n_m
+    return section_coefficients(
+        alpha,
+        mach,
+        data[a:m],
+        data[m:t],
+        data[t : t + size].reshape((n_a, n_m)),
+        data[t + size : t + 2 * size].reshape((n_a, n_m)),
+        data[t + 2 * size : t + 3 * size].reshape((n_a, n_m)),
+    )
+
+
+@njit(cache=True, inline="always")
+def packed_lift(alpha, mach, data, start):
+    """c_l of packed_section."""
+    return packed_section(alpha, mach, data, start)[0]
+
+
+@njit(cache=True, inline="always")
+def packed_drag(alpha, mach, data, start):
+    """c_d of packed_section."""
+    return packed_section(alpha, mach, data, start)[1]
 '''
+
+
+class _PackedLookup(sp.Function):
+    """A section coefficient of the rotor's packed table at (alpha, M): printed by
+    derivation.emit as a call of the numba lookup ``numba_call(alpha, M, params, start)`` of
+    NUMERICS (imported from generated/aerofoil.py), evaluated in the sympy checks by a numeric
+    table lookup (tests/test_emitted_vs_sympy.py). Not differentiable symbolically."""
+
+    nargs = 2
+    is_real = True
+    numba_module = "aerofoil"
+    array = "params"
+    offset = BLADE_ELEMENT_TABLE_START
+
+
+class section_lift(_PackedLookup):  # noqa: N801 (printed as the function it stands for)
+    """c_l(alpha, M) of the main rotor's aerofoil table."""
+
+    numba_call = "packed_lift"
+
+
+class section_drag(_PackedLookup):  # noqa: N801
+    """c_d(alpha, M) of the main rotor's aerofoil table."""
+
+    numba_call = "packed_drag"
 
 
 def numerics() -> str:

@@ -591,8 +591,9 @@ def _variants():
         ),
         "aircraft_rhs_blade_element": Variant(
             "AIRCRAFT_STATE_BLADE_ELEMENT",
-            "Level 2 blade-element rotor: individual blades flapping about their hinges, loads "
-            "integrated over Gauss span stations and summed over the blades at their azimuths "
+            "Level 2 blade-element rotor: individual blades flapping about their hinges, section "
+            "loads from the aerofoil table with root cut-out and tip loss, integrated over Gauss "
+            "span stations and summed over the blades at their azimuths "
             "(derivation.blade_element), governed rotor speed",
             substitutions=blade_element.variant_parts()[2],
             stages=blade_element.variant_parts()[0],
@@ -604,7 +605,8 @@ def _variants():
         "aircraft_rhs_blade_element_small_angle": Variant(
             "AIRCRAFT_STATE_BLADE_ELEMENT",
             "Level 1 limit of the blade-element rotor: small-angle sections and flap angles "
-            "(derivation.blade_element.blade_loop(small_angle=True)), governed rotor speed",
+            "(derivation.blade_element.blade_loop(aerodynamics='small_angle')), governed rotor "
+            "speed",
             substitutions=blade_element.variant_parts(True)[2],
             stages=blade_element.variant_parts(True)[0],
             rows=blade_element.variant_parts(True)[1],
@@ -704,6 +706,17 @@ def wiring_markdown() -> str:
     return render([(consumer, sources) for consumer, _, sources in WIRING])
 
 
+def _params_of(name, params):
+    """The params argument of a variant: the table-driven blade-element rotor's carries its
+    section data after PARAMETER (derivation.blade_element.parameters_with_table)."""
+    from derivation import blade_element
+    from derivation.emit import Arg
+
+    if name == "aircraft_rhs_blade_element":
+        return blade_element.parameters_with_table(Arg)
+    return params
+
+
 def functions():
     """What generated/aircraft.py contains."""
     from derivation import axes, rotor
@@ -722,7 +735,11 @@ def functions():
                 name,
                 f"State derivative of the whole Level 1 aircraft: {summary}.",
                 "Padfield Sec. 3.3 (assembled from Secs. 3.2.1-3.2.5 and 3A)",
-                (Arg.array("state", layout, f"aircraft state (layouts.{layout_name})"), u, params),
+                (
+                    Arg.array("state", layout, f"aircraft state (layouts.{layout_name})"),
+                    u,
+                    _params_of(name, params),
+                ),
                 (
                     Out(
                         "x_dot",

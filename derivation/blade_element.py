@@ -16,24 +16,38 @@ Derivation (kinematics from derivation.blade_kinematics, inflow from derivation.
 3. Angles, exact: phi = atan2(U_P, U_T), theta = theta_0 + theta_tw r/R + theta_1c cos psi +
    theta_1s sin psi, alpha = theta + phi. No main-rotor pitch-flap coupling parameter exists in
    layouts.PARAMETER (only the tail rotor's delta_3T): none is applied. Mach number
-   M = U / a with a the ISA speed of sound at the flight altitude (derivation.atmosphere).
+   M = U / a, a the ISA troposphere's speed of sound at the temperature where its density is the
+   rotor's rho (derivation.atmosphere inverted: the rotor inputs carry rho, not the altitude).
 4. Section forces per unit span: lift L = rho c U^2 c_l / 2 normal to the (U_T, U_P) flow, drag
    D = rho c U^2 c_d / 2 along it; in blade axes F_y = rho c U (c_l U_P - c_d U_T) / 2,
-   F_z = rho c U (c_l U_T + c_d U_P) / 2. Aerodynamics "linear" (the Level 1 limit):
-   c_l = a_0 alpha, c_d = delta_0, c_m = 0, the lift continued over 360 deg as
-   a_0 sin(alpha) cos(alpha) (1 + 2/3 sin^2 alpha) (a_0 alpha to fifth order; pi-periodic like a
-   thin aerofoil's, so reversed flow lifts with the Level 1 sign; continuous through +-90 deg.
-   Departure, stated: the project's continuation, not a measured aerofoil). Level 1's
-   delta_2 C_T^2 is left out: the drag would depend on the thrust being summed. The Level 1
-   limit (phi = U_P / U_T, U = U_T, c_l = a_0 alpha, small flap angles: sin beta = beta,
-   cos beta = 1) is emitted too, for the checks. Aerofoil tables: not wired yet (issue 14).
-   No tip loss (B = 1) and no root cut-out: the aerodynamic span runs from the hinge to the tip.
+   F_z = rho c U (c_l U_T + c_d U_P) / 2. Three section models (element_entries):
+   - "table" (the Level 2 rotor, aircraft_rhs_blade_element): c_l = F c_l,table(alpha, M),
+     c_d = c_d,table(alpha, M), bilinear in the aircraft file's C81 table over 360 deg of alpha
+     (stall and reversed flow are the table's; generated/aerofoil.py packed_section, the table
+     packed after the parameter vector: layouts.BLADE_ELEMENT_DATA, BLADE_ELEMENT_TABLE_START).
+     F is Prandtl's tip-loss factor (derivation.aerofoil.tip_loss_expression, Glauert's form at
+     r/R and the element's phi), applied to the lift only (the drag has no tip loss), switched
+     by s_F (1 in flight; 0 for the checks); its |sin phi| is kept above 1e-9 (F = 1 to machine
+     precision there). The section pitching moment c_m is in the table but enters no load: the
+     blades are rigid in pitch with prescribed controls, so it would only load the pitch links,
+     which the model does not report (stated departure).
+   - "linear" (blade_element_rotor_linear, for the checks): c_l = a_0 alpha continued over
+     360 deg as a_0 sin(alpha) cos(alpha) (1 + 2/3 sin^2 alpha) (a_0 alpha to fifth order;
+     pi-periodic, continuous through +-90 deg: the project's continuation, not a measured
+     aerofoil), c_d = delta_0, no tip loss, span from the hinge.
+   - "small_angle" (the Level 1 limit, aircraft_rhs_blade_element_small_angle): phi = U_P / U_T,
+     U = U_T, c_l = a_0 alpha, c_d = delta_0, small flap angles (sin beta = beta, cos beta = 1),
+     no tip loss, span from the hinge: issue 14's check against Level 1's trim.
+   Level 1's delta_2 C_T^2 is left out: the drag would depend on the thrust being summed.
 5. Loads: element force blade_R_hub^T (0, F_y, F_z) in hub axes, its moment about the hub
    centre (e e_r + r_b x_b) x force; the aerodynamic flap moment about the hinge r_b F_z.
-   Summed over N_r Gauss-Legendre stations on 0 <= r_b <= R - e and the N_b blades (one
-   derivation.emit.Loop of N_b N_r passes: the element kernel emitted once). C_T, C_H, C_Y, C_Q
-   and the aerodynamic hub moments C_L_aero, C_M_aero (over rho (Omega R)^2 pi R^2 (R)) as the
-   Level 1 rotor defines them; they drive the same Pitt-Peters equations.
+   Summed over N_r Gauss-Legendre stations on the aerodynamic span and the N_b blades (one
+   derivation.emit.Loop of N_b N_r passes: the element kernel emitted once). The aerodynamic
+   span runs from the root cut-out r_cut (from the shaft; layouts.BLADE_ELEMENT_DATA, the
+   file's root_cutout, at least e) to the tip with the table, from the hinge otherwise. C_T,
+   C_H, C_Y, C_Q and the aerodynamic hub moments C_L_aero, C_M_aero (over
+   rho (Omega R)^2 pi R^2 (R)) as the Level 1 rotor defines them; they drive the same
+   Pitt-Peters equations.
 6. Flap equation of blade k about its hinge, from first principles: the inertial acceleration
    of the element along z_b (element_acceleration_blade: hub motion, body rates and
    accelerations, Omega_dot, beta_ddot) is linear in r_b, a_z = A_0 + A_1 r_b, so the inertial
@@ -48,7 +62,8 @@ Derivation (kinematics from derivation.blade_kinematics, inflow from derivation.
    the offset; Padfield's offset-hinge hub stiffness). The aerodynamic torque goes to the rotor
    speed (drivetrain), as in Level 1.
 Departure: the blade count and the number of span stations are fixed when the code is emitted
-(BLADES = 4, STATIONS = 16): derivation.emit.Loop has constant tables.
+(BLADES = 4, STATIONS = 16; the file's span_stations is not read yet): derivation.emit.Loop has
+constant tables and a constant count.
 """
 
 import functools
@@ -60,6 +75,7 @@ from derivation import blade_kinematics as bk
 from derivation import rotor
 from derivation.layouts import (
     BLADE_ELEMENT_BLADES,
+    BLADE_ELEMENT_DATA,
     BLADE_STATE,
     PARAMETER,
     ROTOR_AZIMUTH,
@@ -71,6 +87,8 @@ STATIONS = 16
 
 R, c, a_0, delta_0, theta_tw = (sym(PARAMETER, n) for n in ("R", "c", "a_0", "delta_0", "theta_tw"))
 e, I_beta, M_beta, K_beta = (sym(PARAMETER, n) for n in ("e", "I_beta", "M_beta", "K_beta"))
+N_b = sym(PARAMETER, "N_b")
+r_cut, s_F = (sym(BLADE_ELEMENT_DATA, n) for n in ("r_cut", "s_F"))
 s_Omega = bk.s_Omega
 Omega, rho = rotor.Omega, rotor.rho
 psi_R = ROTOR_AZIMUTH[0].sym
@@ -113,7 +131,27 @@ def mach_number(altitude_temperature):
     return speed / atmosphere.speed_of_sound.subs(atmosphere.temperature, altitude_temperature)
 
 
-# --- Step 4: section forces per unit span, blade axes (linear aerodynamics).
+def _speed_of_sound_at_density():
+    """a(rho): the ISA troposphere's speed of sound at the temperature where its density is rho,
+    T = T_0 (rho / rho_0)^(1 / n), n = g_0 / (R_air L) - 1 (derivation.atmosphere inverted)."""
+    from derivation import atmosphere as isa
+
+    n = isa.g_0 / (isa.R_AIR * isa.LAPSE_RATE) - 1
+    temperature = isa.T_0 * (rho / isa.rho_0) ** (1 / n)
+    check = {isa.z_E: -3000.0}  # the inversion, at one altitude
+    assert abs(temperature.subs(rho, isa.density.subs(check)) - isa.temperature.subs(check)) < 1e-9
+    speed_of_sound = sp.sqrt(sp.Float("1.4") * isa.R_AIR * temperature)
+    at_rho = speed_of_sound.subs(rho, isa.density.subs(check))
+    assert abs(at_rho - isa.speed_of_sound.subs(check)) < 1e-9
+    return speed_of_sound
+
+
+# Mach number of the element's normal flow: the rotor sees the density, not the altitude.
+M_e = sp.Symbol("M_e", real=True)
+mach_at_density = speed / _speed_of_sound_at_density()
+
+
+# --- Step 4: section forces per unit span, blade axes.
 c_l, c_d = sp.symbols("c_l c_d", real=True)
 F_y, F_z = sp.symbols("F_y F_z", real=True)
 section_force = {
@@ -140,15 +178,46 @@ moment_hub = position_hub.cross(force_hub)
 flap_moment = r_b * F_z
 
 
-def element_entries(small_angle=False):
-    """The entries of one element: speeds, angles, section force, hub-axis loads."""
+# Table-driven sections: c_l, c_d of the aircraft file's aerofoil table at (alpha, M_e)
+# (generated/aerofoil.py packed_section), the lift times Prandtl's tip-loss factor F (switched by
+# s_F; its |sin phi| kept above 1e-9, where F = 1 to machine precision: the lookup at phi = 0).
+F_tip = sp.Symbol("F_tip", real=True)
+
+
+def _tip_loss():
+    from derivation import aerofoil
+    from derivation.layouts import TIP_LOSS_INPUT
+
+    r_e, phi_e = (v.sym for v in TIP_LOSS_INPUT)
+    prandtl = aerofoil.tip_loss_expression()
+    prandtl = prandtl.xreplace({sp.Abs(sp.sin(phi_e)): sp.Max(sp.Abs(sp.sin(phi_e)), 1e-9)})
+    assert prandtl.has(sp.Max), "the tip-loss factor's |sin phi| is regularised"
+    return 1 + s_F * (prandtl.xreplace({r_e: r_station / R, phi_e: phi}) - 1)
+
+
+def _table_coefficients():
+    from derivation.aerofoil import section_drag, section_lift
+
+    return {c_l: F_tip * section_lift(alpha, M_e), c_d: section_drag(alpha, M_e)}
+
+
+AERODYNAMICS = ("table", "linear", "small_angle")
+
+
+def element_entries(aerodynamics="table"):
+    """The entries of one element: speeds, angles, section force, hub-axis loads; with the
+    aircraft's aerofoil table and tip loss ("table"), the linear lift continued over 360 deg
+    and constant drag ("linear", exact angles) or the Level 1 small-angle forces."""
     angles = ((theta, pitch),)
-    if small_angle:
-        forces = tuple(SMALL_ANGLE_FORCE.items())
-    else:
-        angles += ((phi, inflow_angle), (alpha, theta + phi), (U, speed))
+    if aerodynamics == "small_angle":
+        return (*speeds, *angles, *SMALL_ANGLE_FORCE.items())
+    angles += ((phi, inflow_angle), (alpha, theta + phi), (U, speed))
+    if aerodynamics == "linear":
         forces = tuple((s, f.xreplace(LINEAR)) for s, f in section_force.items())
-    return (*speeds, *angles, *forces)
+        return (*speeds, *angles, *forces)
+    sections = ((M_e, mach_at_density), (F_tip, _tip_loss()))
+    sections += tuple(_table_coefficients().items())
+    return (*speeds, *angles, *sections, *section_force.items())
 
 
 # --- The loop over blades x stations: one product table.
@@ -163,17 +232,23 @@ HUB_SUMS = (F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h)
 FLAP_MOMENT = sp.symbols(" ".join(f"M_aero_{k}" for k in range(1, BLADES + 1)), real=True)
 
 
-def blade_loop(name="blade_element", small_angle=False):
+def blade_loop(name="blade_element", aerodynamics="table"):
     """Loop over N_b blades x N_r Gauss stations accumulating the hub-axis aerodynamic force,
-    moment about the hub centre and each blade's aerodynamic flap moment."""
-    span = R - e
+    moment about the hub centre and each blade's aerodynamic flap moment. The aerodynamic span
+    runs from the root cut-out r_cut (>= e, from the shaft) to the tip with the aerofoil table
+    ("table"), from the hinge to the tip otherwise (element_entries)."""
+    if aerodynamics not in AERODYNAMICS:
+        raise ValueError(f"aerodynamics: got {aerodynamics!r}, expected one of {AERODYNAMICS}")
+    small_angle = aerodynamics == "small_angle"
+    inboard = r_cut - e if aerodynamics == "table" else 0  # hinge to the span's start
+    span = R - e - inboard
     f_h, m_h = sp.symbols("f_x f_y f_z", real=True), sp.symbols("m_x m_y m_z", real=True)
     body = (
         (psi, psi_R + dpsi_g),
         (beta, sum(s * b for s, b in zip(SELECT, FLAP, strict=True))),
         (beta_dot, sum(s * b for s, b in zip(SELECT, FLAP_RATE, strict=True))),
-        (r_b, span * xi_g),
-        *element_entries(small_angle),
+        (r_b, inboard + span * xi_g),
+        *element_entries(aerodynamics),
         *zip(f_h, force_hub, strict=True),
         *zip(m_h, moment_hub, strict=True),
     )
@@ -289,8 +364,10 @@ def variant_parts(small_angle=False):
     Omega_dot = bk.Omega_dot_
     omega_row = ac.aircraft().rows[Omega]
     stages = {
-        "blade_loads": blade_loop(
-            "blade_element_small_angle" if small_angle else "blade_element", small_angle
+        "blade_loads": (
+            blade_loop("blade_element_small_angle", "small_angle")
+            if small_angle
+            else blade_loop("blade_element", "table")
         ),
         "thrust": swap("thrust"),
         "coefficients": swap("coefficients"),
@@ -310,6 +387,21 @@ def variant_parts(small_angle=False):
     return stages, rows, substitutions
 
 
+def parameters_with_table(arg_class):
+    """The params argument of the table-driven functions: PARAMETER, then BLADE_ELEMENT_DATA
+    (the packed aerofoil table follows, derivation.layouts.BLADE_ELEMENT_TABLE_START)."""
+    from dataclasses import replace
+
+    base = arg_class.array("params", PARAMETER, "parameter vector (layouts.PARAMETER)")
+    extended = arg_class.array(
+        "params",
+        PARAMETER + BLADE_ELEMENT_DATA,
+        "parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA and the packed "
+        "aerofoil table (heliflight.blade_element.model_params)",
+    )
+    return replace(extended, base=base)
+
+
 def functions():
     """What generated/blade_element.py contains: the blade-element rotor loads (exact and Level 1
     small-angle) and the flap equation of one blade, for the checks."""
@@ -323,19 +415,24 @@ def functions():
 
     rotor_in = Arg.array("rotor_in", ROTOR_INPUT, "rotor inputs in hub axes")
     params = Arg.array("params", PARAMETER, "parameter vector (layouts.PARAMETER)")
+    params_table = parameters_with_table(Arg)
     blades = tuple(Arg.scalar(v) for v in (*ROTOR_AZIMUTH, *BLADE_STATE))
     labels = (*COEFFICIENTS, "L_h", "M_h", *(s.name for s in FLAP_MOMENT))
     out = sp.Matrix([*COEFFICIENTS.values(), hub_moment[0], hub_moment[1], *FLAP_MOMENT])
     ref = "Padfield Sec. 3.4 (Level 2), blade kinematics of Sec. 3A.4"
     loads = []
-    for name, small in (("blade_element_rotor", False), ("blade_element_rotor_small_angle", True)):
+    kinds = {
+        "blade_element_rotor": ("table", " (aerofoil table, root cut-out, tip loss)."),
+        "blade_element_rotor_linear": ("linear", " (linear lift over 360 deg, full span)."),
+        "blade_element_rotor_small_angle": ("small_angle", " (Level 1 small-angle sections)."),
+    }
+    for name, (kind, what) in kinds.items():
         loads.append(
             Function(
                 name,
-                "Blade-element rotor: coefficients, hub moments, flap moments of each blade"
-                + (" (Level 1 small-angle sections)." if small else "."),
+                "Blade-element rotor: coefficients, hub moments, flap moments of each blade" + what,
                 ref,
-                (rotor_in, *blades, params),
+                (rotor_in, *blades, params_table if kind == "table" else params),
                 (
                     Out(
                         "out",
@@ -345,7 +442,7 @@ def functions():
                         labels=labels,
                     ),
                 ),
-                stages=(blade_loop(name, small),),
+                stages=(blade_loop(name, kind),),
             )  # fmt: skip
         )
     state = Arg.array("state", STATE, "state vector (layouts.STATE)")

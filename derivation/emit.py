@@ -42,12 +42,15 @@ BANNER_RULE = "# " + "=" * 98
 
 @dataclass(frozen=True)
 class Arg:
-    """An input: one scalar Var, or an array whose elements are the given Vars."""
+    """An input: one scalar Var, or an array whose elements are the given Vars. ``base``: the
+    array this one extends (its Vars first, more after them, e.g. the parameter vector and the
+    blade-element rotor's section data): shared kernels read it as the base array."""
 
     name: str
     vars: tuple[Var, ...]
     doc: str
     is_array: bool = True
+    base: "Arg | None" = None
 
     @classmethod
     def scalar(cls, var: Var) -> "Arg":
@@ -199,6 +202,17 @@ class _Printer(PythonCodePrinter):
 
     def __init__(self):
         super().__init__({"standard": "python3", "fully_qualified_modules": True})
+        self.calls = set()  # (generated module, function) of the numba lookups printed
+
+    def _print_Function(self, expr):
+        """A numba lookup standing for a sympy function (e.g. derivation.aerofoil.section_lift):
+        ``numba_call(args..., array, offset)``, recorded in ``calls`` for the module's imports."""
+        call = getattr(expr.func, "numba_call", None)
+        if call is None:
+            return super()._print_Function(expr)
+        self.calls.add((expr.func.numba_module, call))
+        args = ", ".join(self._print(a) for a in expr.args)
+        return f"{call}({args}, {expr.func.array}, {expr.func.offset})"
 
     def _print_Rational(self, expr):
         return f"{expr.p}.0/{expr.q}.0" if expr.q != 1 else f"{expr.p}.0"
@@ -304,10 +318,17 @@ def _plain(stages):
     return [group for group in stages if not isinstance(group, Loop)]
 
 
+def _shared(arg: Arg) -> Arg:
+    """The array an argument is read as by shared kernels: its base if it extends one."""
+    return arg.base or arg
+
+
 def _common_arrays(those, free) -> tuple:
-    """The array arguments that every one of the functions has and that hold a free symbol."""
-    common = set.intersection(*({a for a in f.args if a.is_array} for f in those))
-    return tuple(a for a in those[0].args if a in common and free & {v.sym for v in a.vars})
+    """The array arguments that every one of the functions has (as themselves or as the base
+    they extend) and that hold a free symbol."""
+    common = set.intersection(*({_shared(a) for a in f.args if a.is_array} for f in those))
+    arrays = [_shared(a) for a in those[0].args if a.is_array]
+    return tuple(a for a in arrays if a in common and free & {v.sym for v in a.vars})
 
 
 def shared_kernels(functions) -> dict:
@@ -597,14 +618,18 @@ def banner(generator: str, module: str, source_sha256: str) -> str:
 def emit_module(module: str, doc: str, functions, generator: str, source_sha256: str) -> str:
     """The whole text of one generated module: the shared stage kernels, then the functions."""
     kernels, loops = shared_kernels(functions), loop_kernels(functions)
+    _PRINTER.calls = set()
     emitted = [emit_function(f, kernels, loops) for f in functions]
+    kernel_code = [emit_kernel(k)[0] for k in kernels.values()]
+    loop_code = [emit_loop_kernel(k)[0] for k in loops.values()]
+    imports = "".join(f"\nfrom .{source} import {name}" for source, name in sorted(_PRINTER.calls))
     counts = "".join(
         f"\n    {f.name!r}: {ops}," for f, (_, ops) in zip(functions, emitted, strict=True)
     )
     parts = [
         banner(generator, module, source_sha256),
         f'"""{doc.strip()}"""\n',
-        "import math  # noqa: F401\n\nfrom numba import njit\n",
+        f"import math  # noqa: F401\n\nfrom numba import njit\n{imports}",
         f'DERIVATION_SHA256 = "{source_sha256}"\nSYMPY_VERSION = "{sp.__version__}"\n',
         "# Operations per function after common-subexpression elimination (with the stage",
         "# kernels each calls).",
@@ -627,12 +652,12 @@ def emit_module(module: str, doc: str, functions, generator: str, source_sha256:
             "# Stage kernels: runs of stage entries that several functions below evaluate\n"
             "# identically, emitted once (derivation.emit.shared_kernels)."
         )
-        parts += [f"\n{emit_kernel(k)[0]}" for k in kernels.values()]
+        parts += [f"\n{code}" for code in kernel_code]
     if loops:
         parts.append(
             "# Loop kernels: one pass of each fixed-count loop (derivation.emit.Loop), called\n"
             "# once per pass by the functions below."
         )
-        parts += [f"\n{emit_loop_kernel(k)[0]}" for k in loops.values()]
+        parts += [f"\n{code}" for code in loop_code]
     parts += [f"\n{code}" for code, _ in emitted]
     return "\n".join(parts)

@@ -213,8 +213,14 @@ def blade_element_equations() -> dict:
             (be.phi, be.inflow_angle),
             (be.alpha, be.theta + be.phi),
             (be.U, be.speed),
+            (be.M_e, be.mach_at_density),
         ],
         "be_loads": [(s, e) for s, e in loads.items()] + [(s, e) for s, e in be.LINEAR.items()],
+        "be_table": [
+            *be._table_coefficients().items(),
+            (be.F_tip, be._tip_loss()),
+            (r"r_b", r"r_{cut} - e \ldots R - e"),
+        ],
         "be_flap": [
             (r"M_\beta A_0 + I_\beta A_1 + K_\beta \beta", r"\int_0^{R-e} r_b F_z\,dr_b"),
             ("A_1", tidy(linear(sp.expand(A_1.subs(special)), [bk.beta_, bk.beta_dot_]))),
@@ -722,8 +728,15 @@ Pitch, the exact inflow angle, angle of attack and the chordwise section speed (
 radial component is left out):
 @3.4 be_angles
 Section forces per unit span in blade axes (lift normal to the section flow, drag along it) and
-the linear aerodynamics of the Level 1 limit:
+the linear aerodynamics of the Level 1 limit (and of the linear check kernel):
 @3.4 be_loads
+The Level 2 rotor's sections: lift and drag coefficients from the aircraft file's aerofoil table
+(bilinear in $\alpha$ over $360^\circ$ and in the Mach number $M_e$, the speed of sound that of
+the ISA temperature at the rotor's density), Prandtl's tip-loss factor on the lift (Glauert's
+form, switched by $s_F$, $|\sin\phi|$ kept above $10^{-9}$), and the aerodynamic span from the
+root cut-out $r_{cut}$ (from the shaft) to the tip; the section pitching moment enters no load
+(blades rigid in pitch):
+@3.4 be_table
 Element loads in hub axes and their moment about the hub centre:
 @3.4 be_hub
 Flap equation of each blade about its hinge: the element acceleration along $z_b$ is

@@ -433,6 +433,15 @@ BLADE_STATE = tuple(
         Var(f"beta_dot_{k}", f"blade_flap_rate_{k}", "rad/s", f"d beta_{k} / dt"),
     )
 )
+# The Level 2 rotor's data appended to the parameter vector (derivation/blade_element.py): the
+# blade-element functions read params = PARAMETER, then BLADE_ELEMENT_DATA, then the packed
+# aerofoil table from BLADE_ELEMENT_TABLE_START (n_alpha, n_mach, the alpha [rad] and Mach grids,
+# c_l, c_d, c_m row-major (n_alpha, n_mach): generated/aerofoil.py packed_section), written by
+# heliflight.blade_element.model_params from the aircraft file's [blade_element] table.
+BLADE_ELEMENT_DATA = (
+    Var("r_cut", "root_cutout", "m", "start of the blades' aerodynamic span, from the shaft"),
+    Var("s_F", "tip_loss_switch", "1", "1: Prandtl's tip loss on the section lift, 0: none"),
+)
 ROTOR_AZIMUTH = (
     Var("psi_R", "rotor_azimuth", "rad", "azimuth of blade 1 (zero over the tail), d/dt = Omega"),
 )
@@ -478,6 +487,7 @@ LAYOUTS = {
     "WIND": WIND,
     "TURBULENCE_INPUT": TURBULENCE_INPUT,
     "ROTOR_INPUT": ROTOR_INPUT,
+    "BLADE_ELEMENT_DATA": BLADE_ELEMENT_DATA,
     "AIRCRAFT_STATE": AIRCRAFT_STATE,
     "AIRCRAFT_STATE_FIXED_SPEED": AIRCRAFT_STATE_FIXED_SPEED,
     "AIRCRAFT_STATE_QUASI_STEADY_FLAP": AIRCRAFT_STATE_QUASI_STEADY_FLAP,
@@ -530,3 +540,6 @@ TIP_LOSS_INPUT = (
         "element inflow angle: atan of the velocity normal to the disc over the in-plane one",
     ),
 )
+
+
+BLADE_ELEMENT_TABLE_START = len(PARAMETER) + len(BLADE_ELEMENT_DATA)

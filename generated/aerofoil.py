@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aerofoil)
-# Derivation sources sha256: 27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b
+# Derivation sources sha256: 232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b"
+DERIVATION_SHA256 = "232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -87,3 +87,37 @@ def section_coefficients(alpha, mach, alpha_grid, mach_grid, c_l, c_d, c_m):
     drag = w00 * c_d[i, j] + w01 * c_d[i, j1] + w10 * c_d[i1, j] + w11 * c_d[i1, j1]
     moment = w00 * c_m[i, j] + w01 * c_m[i, j1] + w10 * c_m[i1, j] + w11 * c_m[i1, j1]
     return lift, drag, moment
+
+
+@njit(cache=True, inline="always")
+def packed_section(alpha, mach, data, start):
+    """section_coefficients of the table packed into data[start:]: n_alpha, n_mach, alpha_grid
+    [rad], mach_grid, then c_l, c_d, c_m row-major (n_alpha, n_mach) (the layout of
+    derivation.layouts.BLADE_ELEMENT_TABLE_START; heliflight.blade_element.pack_table)."""
+    n_a = int(data[start])
+    n_m = int(data[start + 1])
+    a = start + 2
+    m = a + n_a
+    t = m + n_m
+    size = n_a * n_m
+    return section_coefficients(
+        alpha,
+        mach,
+        data[a:m],
+        data[m:t],
+        data[t : t + size].reshape((n_a, n_m)),
+        data[t + size : t + 2 * size].reshape((n_a, n_m)),
+        data[t + 2 * size : t + 3 * size].reshape((n_a, n_m)),
+    )
+
+
+@njit(cache=True, inline="always")
+def packed_lift(alpha, mach, data, start):
+    """c_l of packed_section."""
+    return packed_section(alpha, mach, data, start)[0]
+
+
+@njit(cache=True, inline="always")
+def packed_drag(alpha, mach, data, start):
+    """c_d of packed_section."""
+    return packed_section(alpha, mach, data, start)[1]

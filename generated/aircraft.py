@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: 27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b
+# Derivation sources sha256: 232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,9 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b"
+from .aerofoil import packed_drag
+from .aerofoil import packed_lift
+DERIVATION_SHA256 = "232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -24,7 +26,7 @@ OPERATION_COUNTS = {
     'aircraft_rhs_padfield': 6123,
     'aircraft_rhs_lag': 7703,
     'aircraft_rhs_static_inflow': 12536,
-    'aircraft_rhs_blade_element': 15306,
+    'aircraft_rhs_blade_element': 16458,
     'aircraft_rhs_blade_element_small_angle': 14090,
     'aircraft_rhs_quaternion': 6248,
     'aircraft_jacobian': 30560,
@@ -2797,13 +2799,14 @@ _BLADE_ELEMENT_SEL_4 = (
 @njit(cache=True, fastmath=True, inline="always")
 def _loop_blade_element(
     state, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
-    dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, rho,
+    dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h,
+    r_cut, rho, s_F,
 ):
     """One pass of the loop blade_element (64 passes, carrying F_x_h, F_y_h, F_z_h, M_x_h, M_y_h,
     M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by aircraft_rhs_blade_element: the carried
     values for the next pass.
 
-    Operations after cse: 181 per pass"""
+    Operations after cse: 199 per pass"""
     beta_1 = state[12]  # blade_flap_1 [rad]
     beta_dot_1 = state[13]  # blade_flap_rate_1 [rad/s]
     beta_2 = state[14]  # blade_flap_2 [rad]
@@ -2821,16 +2824,15 @@ def _loop_blade_element(
     theta_1s = state[29]  # longitudinal_cyclic [rad]
     theta_1c = state[30]  # lateral_cyclic [rad]
     R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
     c = params[10]  # blade_chord [m]
-    a_0 = params[11]  # lift_curve_slope [1/rad]
     theta_tw = params[12]  # blade_twist [rad]
-    delta_0 = params[13]  # profile_drag [1]
     e = params[18]  # hinge_offset [m]
     s_Omega = params[22]  # rotation_sense [1]
     psi = dpsi_g + psi_R
     beta = beta_1*sel_1 + beta_2*sel_2 + beta_3*sel_3 + beta_4*sel_4
     beta_dot = beta_dot_1*sel_1 + beta_dot_2*sel_2 + beta_dot_3*sel_3 + beta_dot_4*sel_4
-    r_b = xi_g*(R - e)
+    r_b = -e + r_cut + xi_g*(R - r_cut)
     tmp0 = math.sin(psi)
     tmp1 = e*tmp0
     tmp2 = math.cos(beta)
@@ -2856,13 +2858,17 @@ def _loop_blade_element(
     U_P = s_Omega*tmp0*tmp19*tmp9 - tmp10*tmp14 - tmp2*tmp5*(lambda_0 + tmp20*(lambda_1c*tmp8 + lambda_1s*tmp0)) + tmp2*(-beta_dot*tmp3 + mu_z*tmp5 - tmp12*tmp17 + tmp18*tmp6)
     theta = theta_0 + theta_1c*tmp8 + theta_1s*tmp0 + theta_tw*tmp20
     phi = math.atan2(U_P, U_T)
+    tmp21 = math.sqrt((U_P*U_P) + (U_T*U_T))
+    tmp22 = e + r_b
     alpha = phi + theta
-    U = math.sqrt((U_P*U_P) + (U_T*U_T))
-    tmp21 = math.sin(alpha)
-    tmp22 = a_0*tmp21*((2.0/3.0)*(tmp21*tmp21) + 1.0)*math.cos(alpha)
+    U = tmp21
+    M_e = 0.00300954159711926*rho**(-0.11748452071085)*tmp21
+    F_tip = s_F*(2.0*math.acos(math.exp(-1.0/2.0*N_b*R*(1.0 - tmp22/R)/(tmp22*max(1.0e-9, abs(math.sin(phi))))))/math.pi - 1.0) + 1.0
+    c_l = F_tip*packed_lift(alpha, M_e, params, 188)
+    c_d = packed_drag(alpha, M_e, params, 188)
     tmp23 = (1.0/2.0)*U*c*rho
-    F_y = tmp23*(U_P*tmp22 - U_T*delta_0)
-    F_z = tmp23*(U_P*delta_0 + U_T*tmp22)
+    F_y = tmp23*(U_P*c_l - U_T*c_d)
+    F_z = tmp23*(U_P*c_d + U_T*c_l)
     tmp24 = math.sin(psi)
     tmp25 = math.cos(psi)
     tmp26 = math.sin(beta)
@@ -2881,7 +2887,7 @@ def _loop_blade_element(
     m_x = r_b*tmp26*tmp30 - tmp32*tmp34
     m_y = -r_b*tmp26*tmp28 + tmp32*tmp35
     m_z = -tmp28*tmp34 + tmp30*tmp35
-    tmp36 = w_g*(R - e)
+    tmp36 = w_g*(R - r_cut)
     tmp37 = F_z*r_b*tmp36
     F_x_h_next = F_x_h + f_x*tmp36
     F_y_h_next = F_y_h + f_y*tmp36
@@ -8319,7 +8325,7 @@ def aircraft_rhs_static_inflow(state, demand, params, x_dot):
 
 @njit(cache=True, fastmath=True)
 def aircraft_rhs_blade_element(state, demand, params, x_dot):
-    """State derivative of the whole Level 1 aircraft: Level 2 blade-element rotor: individual blades flapping about their hinges, loads integrated over Gauss span stations and summed over the blades at their azimuths (derivation.blade_element), governed rotor speed.
+    """State derivative of the whole Level 1 aircraft: Level 2 blade-element rotor: individual blades flapping about their hinges, section loads from the aerofoil table with root cut-out and tip loss, integrated over Gauss span stations and summed over the blades at their azimuths (derivation.blade_element), governed rotor speed.
 
     Reference: Padfield Sec. 3.3 (assembled from Secs. 3.2.1-3.2.5 and 3A)
 
@@ -8360,7 +8366,7 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (188,) float64; parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA and the packed aerofoil table (heliflight.blade_element.model_params). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -8370,8 +8376,8 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
             [6] h_G [m]: height of the ground above the datum, for ground effect (default: far below, none)
             [7] R [m]: main-rotor radius
             [8] Omega_0 [rad/s]: nominal (governed) main-rotor speed
+            [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
-            [11] a_0 [1/rad]: main-rotor blade lift-curve slope
             [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
             [13] delta_0 [1]: blade profile-drag coefficient at zero thrust
             [14] delta_2 [1]: delta = delta_0 + delta_2 C_T^2
@@ -8535,9 +8541,11 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
             [183] u_wE [m/s]: air velocity north, empennage (tailplane position; the fin sees the same air)
             [184] v_wE [m/s]: air velocity east, empennage (tailplane position; the fin sees the same air)
             [185] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
+            [186] r_cut [m]: start of the blades' aerodynamic span, from the shaft
+            [187] s_F [1]: 1: Prandtl's tip loss on the section lift, 0: none
         x_dot: (32,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_BLADE_ELEMENT
 
-    Operations after cse: 15306
+    Operations after cse: 16458
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -8584,6 +8592,8 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
     Theta_sas = params[137]  # pitch_attitude_datum [rad]
     Phi_sas = params[138]  # roll_attitude_datum [rad]
     eta_e = params[147]  # engine_power_fraction [1]
+    r_cut = params[186]  # root_cutout [m]
+    s_F = params[187]  # tip_loss_switch [1]
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -8616,7 +8626,7 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
             M_aero_4, _BLADE_ELEMENT_DPSI_G[_pass], _BLADE_ELEMENT_XI_G[_pass],
             _BLADE_ELEMENT_W_G[_pass], _BLADE_ELEMENT_SEL_1[_pass], _BLADE_ELEMENT_SEL_2[_pass],
             _BLADE_ELEMENT_SEL_3[_pass], _BLADE_ELEMENT_SEL_4[_pass], mu_x, mu_y, mu_z, p_bar_h,
-            q_bar_h, r_bar_h, rho,
+            q_bar_h, r_bar_h, r_cut, rho, s_F,
         )
     # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
     (
@@ -8826,7 +8836,7 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
 
 @njit(cache=True, fastmath=True)
 def aircraft_rhs_blade_element_small_angle(state, demand, params, x_dot):
-    """State derivative of the whole Level 1 aircraft: Level 1 limit of the blade-element rotor: small-angle sections and flap angles (derivation.blade_element.blade_loop(small_angle=True)), governed rotor speed.
+    """State derivative of the whole Level 1 aircraft: Level 1 limit of the blade-element rotor: small-angle sections and flap angles (derivation.blade_element.blade_loop(aerodynamics='small_angle')), governed rotor speed.
 
     Reference: Padfield Sec. 3.3 (assembled from Secs. 3.2.1-3.2.5 and 3A)
 

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blade_element)
-# Derivation sources sha256: 27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b
+# Derivation sources sha256: 232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,13 +14,16 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b"
+from .aerofoil import packed_drag
+from .aerofoil import packed_lift
+DERIVATION_SHA256 = "232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
 # kernels each calls).
 OPERATION_COUNTS = {
-    'blade_element_rotor': 11635,
+    'blade_element_rotor': 12787,
+    'blade_element_rotor_linear': 11635,
     'blade_element_rotor_small_angle': 10419,
     'blade_element_start': 13,
     'blade_flap_acceleration': 476,
@@ -30,6 +33,7 @@ OPERATION_COUNTS = {
 # positions from here (never retyped).
 OUTPUT_LABELS = {
     'blade_element_rotor.out': ('C_T', 'C_H', 'C_Y', 'C_Q', 'C_L_aero', 'C_M_aero', 'L_h', 'M_h', 'M_aero_1', 'M_aero_2', 'M_aero_3', 'M_aero_4'),
+    'blade_element_rotor_linear.out': ('C_T', 'C_H', 'C_Y', 'C_Q', 'C_L_aero', 'C_M_aero', 'L_h', 'M_h', 'M_aero_1', 'M_aero_2', 'M_aero_3', 'M_aero_4'),
     'blade_element_rotor_small_angle.out': ('C_T', 'C_H', 'C_Y', 'C_Q', 'C_L_aero', 'C_M_aero', 'L_h', 'M_h', 'M_aero_1', 'M_aero_2', 'M_aero_3', 'M_aero_4'),
     'blade_element_start.out': ('forward_velocity', 'lateral_velocity', 'vertical_velocity', 'roll_rate', 'pitch_rate', 'yaw_rate', 'roll_attitude', 'pitch_attitude', 'heading', 'north_position', 'east_position', 'down_position', 'blade_flap_1', 'blade_flap_rate_1', 'blade_flap_2', 'blade_flap_rate_2', 'blade_flap_3', 'blade_flap_rate_3', 'blade_flap_4', 'blade_flap_rate_4', 'rotor_azimuth', 'uniform_inflow', 'lateral_inflow', 'longitudinal_inflow', 'tail_rotor_inflow', 'rotor_speed', 'engine_torque', 'governor_integral', 'collective_pitch', 'longitudinal_cyclic', 'lateral_cyclic', 'tail_rotor_collective'),
 }
@@ -116,11 +120,193 @@ _BLADE_ELEMENT_ROTOR_SEL_4 = (
 def _loop_blade_element_rotor(
     rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3,
     M_aero_4, dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, beta_1, beta_2, beta_3, beta_4,
-    beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R,
+    beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R, r_cut, s_F,
 ):
     """One pass of the loop blade_element_rotor (64 passes, carrying F_x_h, F_y_h, F_z_h, M_x_h, M_y_h,
     M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by blade_element_rotor: the carried values
     for the next pass.
+
+    Operations after cse: 199 per pass"""
+    mu_x = rotor_in[0]  # forward_velocity_ratio [1]
+    mu_y = rotor_in[1]  # lateral_velocity_ratio [1]
+    mu_z = rotor_in[2]  # normal_velocity_ratio [1]
+    lambda_0 = rotor_in[3]  # uniform_inflow [1]
+    lambda_1c = rotor_in[4]  # longitudinal_inflow [1]
+    lambda_1s = rotor_in[5]  # lateral_inflow [1]
+    p_bar_h = rotor_in[6]  # roll_rate_ratio [1]
+    q_bar_h = rotor_in[7]  # pitch_rate_ratio [1]
+    r_bar_h = rotor_in[8]  # yaw_rate_ratio [1]
+    theta_0 = rotor_in[11]  # collective_pitch [rad]
+    theta_1s = rotor_in[12]  # longitudinal_cyclic [rad]
+    theta_1c = rotor_in[13]  # lateral_cyclic [rad]
+    Omega = rotor_in[20]  # rotor_speed [rad/s]
+    rho = rotor_in[21]  # air_density [kg/m^3]
+    R = params[7]  # rotor_radius [m]
+    N_b = params[9]  # blade_count [1]
+    c = params[10]  # blade_chord [m]
+    theta_tw = params[12]  # blade_twist [rad]
+    e = params[18]  # hinge_offset [m]
+    s_Omega = params[22]  # rotation_sense [1]
+    psi = dpsi_g + psi_R
+    beta = beta_1*sel_1 + beta_2*sel_2 + beta_3*sel_3 + beta_4*sel_4
+    beta_dot = beta_dot_1*sel_1 + beta_dot_2*sel_2 + beta_dot_3*sel_3 + beta_dot_4*sel_4
+    r_b = -e + r_cut + xi_g*(R - r_cut)
+    tmp0 = math.sin(psi)
+    tmp1 = e*tmp0
+    tmp2 = math.cos(beta)
+    tmp3 = r_b*tmp2
+    tmp4 = tmp0*tmp3
+    tmp5 = Omega*R
+    tmp6 = s_Omega*tmp1 + s_Omega*tmp4
+    tmp7 = Omega*r_bar_h
+    tmp8 = math.cos(psi)
+    tmp9 = math.sin(beta)
+    tmp10 = tmp8*tmp9
+    tmp11 = beta_dot*r_b
+    tmp12 = Omega*q_bar_h
+    tmp13 = r_b*tmp9
+    tmp14 = Omega*(tmp1 + tmp4) + mu_x*tmp5 + tmp10*tmp11 - tmp12*tmp13 - tmp6*tmp7
+    tmp15 = e*tmp8
+    tmp16 = tmp3*tmp8
+    tmp17 = -tmp15 - tmp16
+    tmp18 = Omega*p_bar_h
+    tmp19 = Omega*(s_Omega*tmp15 + s_Omega*tmp16) + mu_y*tmp5 - s_Omega*tmp0*tmp11*tmp9 + tmp13*tmp18 + tmp17*tmp7
+    tmp20 = (e + r_b)/R
+    U_T = s_Omega*tmp19*tmp8 + tmp0*tmp14
+    U_P = s_Omega*tmp0*tmp19*tmp9 - tmp10*tmp14 - tmp2*tmp5*(lambda_0 + tmp20*(lambda_1c*tmp8 + lambda_1s*tmp0)) + tmp2*(-beta_dot*tmp3 + mu_z*tmp5 - tmp12*tmp17 + tmp18*tmp6)
+    theta = theta_0 + theta_1c*tmp8 + theta_1s*tmp0 + theta_tw*tmp20
+    phi = math.atan2(U_P, U_T)
+    tmp21 = math.sqrt((U_P*U_P) + (U_T*U_T))
+    tmp22 = e + r_b
+    alpha = phi + theta
+    U = tmp21
+    M_e = 0.00300954159711926*rho**(-0.11748452071085)*tmp21
+    F_tip = s_F*(2.0*math.acos(math.exp(-1.0/2.0*N_b*R*(1.0 - tmp22/R)/(tmp22*max(1.0e-9, abs(math.sin(phi))))))/math.pi - 1.0) + 1.0
+    c_l = F_tip*packed_lift(alpha, M_e, params, 188)
+    c_d = packed_drag(alpha, M_e, params, 188)
+    tmp23 = (1.0/2.0)*U*c*rho
+    F_y = tmp23*(U_P*c_l - U_T*c_d)
+    F_z = tmp23*(U_P*c_d + U_T*c_l)
+    tmp24 = math.sin(psi)
+    tmp25 = math.cos(psi)
+    tmp26 = math.sin(beta)
+    tmp27 = F_z*tmp26
+    tmp28 = F_y*tmp24 + tmp25*tmp27
+    tmp29 = s_Omega*tmp24
+    tmp30 = F_y*s_Omega*tmp25 - tmp27*tmp29
+    tmp31 = math.cos(beta)
+    tmp32 = F_z*tmp31
+    tmp33 = r_b*tmp31
+    tmp34 = e*tmp29 + tmp29*tmp33
+    tmp35 = -e*tmp25 - tmp25*tmp33
+    f_x = tmp28
+    f_y = tmp30
+    f_z = -tmp32
+    m_x = r_b*tmp26*tmp30 - tmp32*tmp34
+    m_y = -r_b*tmp26*tmp28 + tmp32*tmp35
+    m_z = -tmp28*tmp34 + tmp30*tmp35
+    tmp36 = w_g*(R - r_cut)
+    tmp37 = F_z*r_b*tmp36
+    F_x_h_next = F_x_h + f_x*tmp36
+    F_y_h_next = F_y_h + f_y*tmp36
+    F_z_h_next = F_z_h + f_z*tmp36
+    M_x_h_next = M_x_h + m_x*tmp36
+    M_y_h_next = M_y_h + m_y*tmp36
+    M_z_h_next = M_z_h + m_z*tmp36
+    M_aero_1_next = M_aero_1 + sel_1*tmp37
+    M_aero_2_next = M_aero_2 + sel_2*tmp37
+    M_aero_3_next = M_aero_3 + sel_3*tmp37
+    M_aero_4_next = M_aero_4 + sel_4*tmp37
+    return (
+        F_x_h_next, F_y_h_next, F_z_h_next, M_x_h_next, M_y_h_next, M_z_h_next, M_aero_1_next,
+        M_aero_2_next, M_aero_3_next, M_aero_4_next,
+    )
+
+
+_BLADE_ELEMENT_ROTOR_LINEAR_DPSI_G = (
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
+    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
+    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
+    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
+    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
+    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
+    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
+    3.141592653589793, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
+    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
+    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
+    4.71238898038469, 4.71238898038469,
+)
+_BLADE_ELEMENT_ROTOR_LINEAR_XI_G = (
+    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
+    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
+    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
+    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
+    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
+    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
+    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
+    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
+    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
+    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
+    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
+    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
+    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
+    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
+    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
+    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
+)
+_BLADE_ELEMENT_ROTOR_LINEAR_W_G = (
+    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
+    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
+    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
+    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
+    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
+    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
+    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
+    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
+    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
+    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
+    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
+    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
+    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+)
+_BLADE_ELEMENT_ROTOR_LINEAR_SEL_1 = (
+    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+)
+_BLADE_ELEMENT_ROTOR_LINEAR_SEL_2 = (
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0,
+    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+)
+_BLADE_ELEMENT_ROTOR_LINEAR_SEL_3 = (
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+)
+_BLADE_ELEMENT_ROTOR_LINEAR_SEL_4 = (
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+)
+
+@njit(cache=True, fastmath=True, inline="always")
+def _loop_blade_element_rotor_linear(
+    rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3,
+    M_aero_4, dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, beta_1, beta_2, beta_3, beta_4,
+    beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R,
+):
+    """One pass of the loop blade_element_rotor_linear (64 passes, carrying F_x_h, F_y_h, F_z_h, M_x_h,
+    M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by blade_element_rotor_linear: the
+    carried values for the next pass.
 
     Operations after cse: 181 per pass"""
     mu_x = rotor_in[0]  # forward_velocity_ratio [1]
@@ -386,7 +572,109 @@ def _loop_blade_element_rotor_small_angle(
 
 @njit(cache=True, fastmath=True)
 def blade_element_rotor(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta_dot_2, beta_3, beta_dot_3, beta_4, beta_dot_4, params, out):
-    """Blade-element rotor: coefficients, hub moments, flap moments of each blade.
+    """Blade-element rotor: coefficients, hub moments, flap moments of each blade (aerofoil table, root cut-out, tip loss).
+
+    Reference: Padfield Sec. 3.4 (Level 2), blade kinematics of Sec. 3A.4
+
+    Args:
+        rotor_in: (31,) float64; rotor inputs in hub axes. Elements read:
+            [0] mu_x [1]: hub velocity along hub x over Omega R
+            [1] mu_y [1]: hub velocity along hub y over Omega R
+            [2] mu_z [1]: hub velocity down the shaft over Omega R
+            [3] lambda_0 [1]: uniform induced inflow down the shaft over Omega R
+            [4] lambda_1c [1]: inflow cos(psi) gradient over Omega R
+            [5] lambda_1s [1]: inflow sin(psi) gradient over Omega R
+            [6] p_bar_h [1]: hub roll rate over Omega
+            [7] q_bar_h [1]: hub pitch rate over Omega
+            [8] r_bar_h [1]: hub yaw rate about the shaft over Omega
+            [11] theta_0 [rad]: collective blade pitch
+            [12] theta_1s [rad]: sin(psi) cyclic blade pitch
+            [13] theta_1c [rad]: cos(psi) cyclic blade pitch
+            [20] Omega [rad/s]: rotor angular speed
+            [21] rho [kg/m^3]: air density
+        psi_R [rad]: azimuth of blade 1 (zero over the tail), d/dt = Omega
+        beta_1 [rad]: flap angle of blade 1 about its hinge, up
+        beta_dot_1 [rad/s]: d beta_1 / dt
+        beta_2 [rad]: flap angle of blade 2 about its hinge, up
+        beta_dot_2 [rad/s]: d beta_2 / dt
+        beta_3 [rad]: flap angle of blade 3 about its hinge, up
+        beta_dot_3 [rad/s]: d beta_3 / dt
+        beta_4 [rad]: flap angle of blade 4 about its hinge, up
+        beta_dot_4 [rad/s]: d beta_4 / dt
+        params: (188,) float64; parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA and the packed aerofoil table (heliflight.blade_element.model_params). Elements read:
+            [7] R [m]: main-rotor radius
+            [9] N_b [1]: number of main-rotor blades
+            [10] c [m]: main-rotor blade chord
+            [12] theta_tw [rad]: linear twist, tip minus root pitch (root at r = 0)
+            [16] M_beta [kg*m]: first mass moment of a blade about the hinge
+            [17] K_beta [N*m/rad]: centre-spring flap stiffness per blade
+            [18] e [m]: flap-hinge offset from the shaft axis (0: centre spring)
+            [22] s_Omega [1]: +1: rotor turns anticlockwise seen from above; -1: clockwise
+            [186] r_cut [m]: start of the blades' aerodynamic span, from the shaft
+            [187] s_F [1]: 1: Prandtl's tip loss on the section lift, 0: none
+        out: (12,) float64, written: (C_T, C_H, C_Y, C_Q, C_L_aero, C_M_aero, L_h [N m], M_h [N m], M_aero_k [N m])
+
+    Operations after cse: 12787
+    """
+    Omega = rotor_in[20]  # rotor_speed [rad/s]
+    rho = rotor_in[21]  # air_density [kg/m^3]
+    R = params[7]  # rotor_radius [m]
+    M_beta = params[16]  # blade_mass_moment [kg*m]
+    K_beta = params[17]  # hub_stiffness [N*m/rad]
+    e = params[18]  # hinge_offset [m]
+    s_Omega = params[22]  # rotation_sense [1]
+    r_cut = params[186]  # root_cutout [m]
+    s_F = params[187]  # tip_loss_switch [1]
+    # --- loop: blade_element_rotor, 64 passes of _loop_blade_element_rotor
+    F_x_h = 0.0
+    F_y_h = 0.0
+    F_z_h = 0.0
+    M_x_h = 0.0
+    M_y_h = 0.0
+    M_z_h = 0.0
+    M_aero_1 = 0.0
+    M_aero_2 = 0.0
+    M_aero_3 = 0.0
+    M_aero_4 = 0.0
+    for _pass in range(64):
+        (
+            F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
+        ) = _loop_blade_element_rotor(
+            rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
+            M_aero_3, M_aero_4, _BLADE_ELEMENT_ROTOR_DPSI_G[_pass],
+            _BLADE_ELEMENT_ROTOR_XI_G[_pass], _BLADE_ELEMENT_ROTOR_W_G[_pass],
+            _BLADE_ELEMENT_ROTOR_SEL_1[_pass], _BLADE_ELEMENT_ROTOR_SEL_2[_pass],
+            _BLADE_ELEMENT_ROTOR_SEL_3[_pass], _BLADE_ELEMENT_ROTOR_SEL_4[_pass], beta_1, beta_2,
+            beta_3, beta_4, beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R, r_cut, s_F,
+        )
+    # --- outputs
+    tmp0 = (Omega*Omega)
+    tmp1 = 1.0/(math.pi*rho*tmp0)
+    tmp2 = tmp1/(R*R*R*R)
+    tmp3 = tmp1/R**5.0
+    tmp4 = math.sin(psi_R)
+    tmp5 = K_beta + M_beta*e*tmp0
+    tmp6 = s_Omega*tmp5
+    tmp7 = math.cos(psi_R)
+    tmp8 = (s_Omega*s_Omega)
+    tmp9 = tmp5*tmp8
+    out[0] = -F_z_h*tmp2  # C_T
+    out[1] = -F_x_h*tmp2  # C_H
+    out[2] = F_y_h*tmp2  # C_Y
+    out[3] = M_z_h*s_Omega*tmp3  # C_Q
+    out[4] = M_x_h*tmp3  # C_L_aero
+    out[5] = M_y_h*tmp3  # C_M_aero
+    out[6] = -beta_1*tmp4*tmp6 - beta_2*tmp6*tmp7 + beta_3*s_Omega*tmp4*tmp5 + beta_4*s_Omega*tmp5*tmp7  # L_h
+    out[7] = -beta_1*tmp7*tmp9 + beta_2*tmp4*tmp5*tmp8 + beta_3*tmp5*tmp7*tmp8 - beta_4*tmp4*tmp9  # M_h
+    out[8] = M_aero_1  # M_aero_1
+    out[9] = M_aero_2  # M_aero_2
+    out[10] = M_aero_3  # M_aero_3
+    out[11] = M_aero_4  # M_aero_4
+
+
+@njit(cache=True, fastmath=True)
+def blade_element_rotor_linear(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta_dot_2, beta_3, beta_dot_3, beta_4, beta_dot_4, params, out):
+    """Blade-element rotor: coefficients, hub moments, flap moments of each blade (linear lift over 360 deg, full span).
 
     Reference: Padfield Sec. 3.4 (Level 2), blade kinematics of Sec. 3A.4
 
@@ -436,7 +724,7 @@ def blade_element_rotor(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta_dot_2,
     K_beta = params[17]  # hub_stiffness [N*m/rad]
     e = params[18]  # hinge_offset [m]
     s_Omega = params[22]  # rotation_sense [1]
-    # --- loop: blade_element_rotor, 64 passes of _loop_blade_element_rotor
+    # --- loop: blade_element_rotor_linear, 64 passes of _loop_blade_element_rotor_linear
     F_x_h = 0.0
     F_y_h = 0.0
     F_z_h = 0.0
@@ -450,13 +738,13 @@ def blade_element_rotor(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta_dot_2,
     for _pass in range(64):
         (
             F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
-        ) = _loop_blade_element_rotor(
+        ) = _loop_blade_element_rotor_linear(
             rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
-            M_aero_3, M_aero_4, _BLADE_ELEMENT_ROTOR_DPSI_G[_pass],
-            _BLADE_ELEMENT_ROTOR_XI_G[_pass], _BLADE_ELEMENT_ROTOR_W_G[_pass],
-            _BLADE_ELEMENT_ROTOR_SEL_1[_pass], _BLADE_ELEMENT_ROTOR_SEL_2[_pass],
-            _BLADE_ELEMENT_ROTOR_SEL_3[_pass], _BLADE_ELEMENT_ROTOR_SEL_4[_pass], beta_1, beta_2,
-            beta_3, beta_4, beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R,
+            M_aero_3, M_aero_4, _BLADE_ELEMENT_ROTOR_LINEAR_DPSI_G[_pass],
+            _BLADE_ELEMENT_ROTOR_LINEAR_XI_G[_pass], _BLADE_ELEMENT_ROTOR_LINEAR_W_G[_pass],
+            _BLADE_ELEMENT_ROTOR_LINEAR_SEL_1[_pass], _BLADE_ELEMENT_ROTOR_LINEAR_SEL_2[_pass],
+            _BLADE_ELEMENT_ROTOR_LINEAR_SEL_3[_pass], _BLADE_ELEMENT_ROTOR_LINEAR_SEL_4[_pass],
+            beta_1, beta_2, beta_3, beta_4, beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R,
         )
     # --- outputs
     tmp0 = (Omega*Omega)

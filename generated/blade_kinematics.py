@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blade_kinematics)
-# Derivation sources sha256: 27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b
+# Derivation sources sha256: 232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b"
+DERIVATION_SHA256 = "232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage

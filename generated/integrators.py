@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module integrators)
-# Derivation sources sha256: 27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b
+# Derivation sources sha256: 232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -34,7 +34,7 @@ from .aircraft import (
     aircraft_rhs_quaternion,
 )
 
-DERIVATION_SHA256 = "27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b"
+DERIVATION_SHA256 = "232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c"
 
 # Right-hand side -> its state layout (derivation.layouts).
 LAYOUTS = {
@@ -315,7 +315,7 @@ def rk4_aircraft_rhs_blade_element(
     x0, demands, params, winds, wind_first, dt, states, flap, omega_index, omega_low,
     omega_high, flap_limit
 ):
-    """Classical RK4 on aircraft_rhs_blade_element (Level 2 blade-element rotor: individual blades flapping about their hinges, loads integrated over Gauss span stations and summed over the blades at their azimuths (derivation.blade_element), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
+    """Classical RK4 on aircraft_rhs_blade_element (Level 2 blade-element rotor: individual blades flapping about their hinges, section loads from the aerofoil table with root cut-out and tip loss, integrated over Gauss span stations and summed over the blades at their azimuths (derivation.blade_element), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
     steps (step i: rows 3 i, 3 i + 1, 3 i + 2 at its start, middle and end; row 3 n the end),
     winds the same rows of the wind (layouts.WIND), written into the parameters from index
     wind_first at each stage; writes states (n + 1 rows). Returns (steps done, offending index
@@ -355,7 +355,7 @@ def rk4_aircraft_rhs_blade_element_small_angle(
     x0, demands, params, winds, wind_first, dt, states, flap, omega_index, omega_low,
     omega_high, flap_limit
 ):
-    """Classical RK4 on aircraft_rhs_blade_element_small_angle (Level 1 limit of the blade-element rotor: small-angle sections and flap angles (derivation.blade_element.blade_loop(small_angle=True)), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
+    """Classical RK4 on aircraft_rhs_blade_element_small_angle (Level 1 limit of the blade-element rotor: small-angle sections and flap angles (derivation.blade_element.blade_loop(aerodynamics='small_angle')), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
     steps (step i: rows 3 i, 3 i + 1, 3 i + 2 at its start, middle and end; row 3 n the end),
     winds the same rows of the wind (layouts.WIND), written into the parameters from index
     wind_first at each stage; writes states (n + 1 rows). Returns (steps done, offending index

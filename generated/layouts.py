@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: 27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b
+# Derivation sources sha256: 232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "27e0eb1d9af7c2e6ae6b0afd8092538370f6a48b008de4f7be5f1b34f3c5382b"
+DERIVATION_SHA256 = "232ff2777e00b15f6737608cd138a8217054ce6d465538c8714d170a41df1f1c"
 
 # state layout
 N_STATE = 12
@@ -1590,6 +1590,31 @@ ROTOR_INPUT_DEFAULTS = (
     None,
     None,
     None,
+    None,
+    None,
+)
+
+# blade_element_data layout
+N_BLADE_ELEMENT_DATA = 2
+BLADE_ELEMENT_DATA_ROOT_CUTOUT = 0  # r_cut [m]: start of the blades' aerodynamic span, from the shaft
+BLADE_ELEMENT_DATA_TIP_LOSS_SWITCH = 1  # s_F [1]: 1: Prandtl's tip loss on the section lift, 0: none
+BLADE_ELEMENT_DATA_SYMBOLS = (
+    'r_cut',
+    's_F',
+)
+BLADE_ELEMENT_DATA_NAMES = (
+    'root_cutout',
+    'tip_loss_switch',
+)
+BLADE_ELEMENT_DATA_UNITS = (
+    'm',
+    '1',
+)
+BLADE_ELEMENT_DATA_MEANINGS = (
+    "start of the blades' aerodynamic span, from the shaft",
+    "1: Prandtl's tip loss on the section lift, 0: none",
+)
+BLADE_ELEMENT_DATA_DEFAULTS = (
     None,
     None,
 )

@@ -1,14 +1,31 @@
 """The Level 2 blade-element rotor at run time (derivation/blade_element.py): its start from a
-Level 1 state and a Python-callable right-hand side for trim and linearisation of the periodic
-model. No physics here: both are emitted functions."""
+Level 1 state, the parameter vector it reads (the aircraft's, then its section data) and a
+Python-callable right-hand side for trim and linearisation of the periodic model. No physics
+here: the functions are emitted.
+
+Parameters of the table-driven rotor (``model_params``): layouts.PARAMETER, then
+layouts.BLADE_ELEMENT_DATA (root cut-out [m], tip-loss switch), then the aircraft file's aerofoil
+table packed as generated/aerofoil.py ``packed_section`` reads it (``pack_table``: n_alpha,
+n_mach, the grids, c_l, c_d, c_m row-major), from derivation.layouts.BLADE_ELEMENT_TABLE_START.
+"""
+
+import functools
 
 import numpy as np
 
 from heliflight.errors import InputError
 from heliflight.generated import aircraft as _aircraft
 from heliflight.generated import blade_element as _emitted
-from heliflight.generated.layouts import N_AIRCRAFT_STATE_BLADE_ELEMENT
+from heliflight.generated.layouts import (
+    BLADE_ELEMENT_DATA_ROOT_CUTOUT,
+    BLADE_ELEMENT_DATA_TIP_LOSS_SWITCH,
+    N_AIRCRAFT_STATE_BLADE_ELEMENT,
+    N_BLADE_ELEMENT_DATA,
+    N_PARAMETER,
+)
 from heliflight.layout import PARAMETER
+
+TABLE_START = N_PARAMETER + N_BLADE_ELEMENT_DATA  # derivation.layouts.BLADE_ELEMENT_TABLE_START
 
 MODEL = "blade_element"
 BLADES = 4  # derivation.layouts.BLADE_ELEMENT_BLADES: the blade count emitted
@@ -38,6 +55,63 @@ def derivatives(aircraft, state, demand) -> np.ndarray:
     check_blades(aircraft)
     x_dot = np.empty(N_AIRCRAFT_STATE_BLADE_ELEMENT)
     _aircraft.aircraft_rhs_blade_element(
-        np.asarray(state, dtype=float), np.asarray(demand, dtype=float), aircraft.params, x_dot
+        np.asarray(state, dtype=float),
+        np.asarray(demand, dtype=float),
+        model_params(aircraft),
+        x_dot,
     )
     return x_dot
+
+
+def pack_table(table) -> np.ndarray:
+    """An AerofoilTable (heliflight.aerofoil) as packed_section reads it: n_alpha, n_mach, the
+    alpha [rad] and Mach grids, then c_l, c_d, c_m row-major (n_alpha, n_mach)."""
+    n_alpha, n_mach = len(table.alpha_grid), len(table.mach_grid)
+    for name in ("c_l", "c_d", "c_m"):
+        shape = np.shape(getattr(table, name))
+        if shape != (n_alpha, n_mach):
+            raise InputError(f"{name}: got shape {shape}, expected ({n_alpha}, {n_mach})")
+    parts = [[n_alpha, n_mach], table.alpha_grid, table.mach_grid]
+    parts += [np.ravel(table.c_l), np.ravel(table.c_d), np.ravel(table.c_m)]
+    return np.concatenate([np.asarray(p, dtype=float) for p in parts])
+
+
+@functools.lru_cache(maxsize=16)
+def _packed_file_table(data) -> np.ndarray:
+    return pack_table(data.aerofoil_table())
+
+
+def section_data(aircraft, tip_loss=None, table=None, root_cutout=None) -> np.ndarray:
+    """BLADE_ELEMENT_DATA and the packed table: from the aircraft's [blade_element] data, or
+    ``table`` (an AerofoilTable) and ``root_cutout`` [m] where given (for studies and checks);
+    ``tip_loss`` (default the data's, True from a file) switches Prandtl's factor."""
+    data = aircraft.blade_element
+    if data is None and (table is None or root_cutout is None):
+        raise InputError(
+            f"blade_element: aircraft {aircraft.name!r} has none, expected a [blade_element] "
+            "table (aerofoil, root cut-out) for the blade_element model"
+        )
+    cutout = data.root_cutout if root_cutout is None else float(root_cutout)
+    hinge = aircraft.parameter("hinge_offset")
+    radius = aircraft.parameter("rotor_radius")
+    if not hinge <= cutout < radius:
+        raise InputError(
+            f"blade_element.root_cutout: got {cutout!r} m, expected hinge_offset = {hinge} m "
+            f"<= root_cutout < rotor_radius = {radius} m (the span from the cut-out flaps)"
+        )
+    block = np.empty(N_BLADE_ELEMENT_DATA)
+    block[BLADE_ELEMENT_DATA_ROOT_CUTOUT] = cutout
+    if tip_loss is None:
+        tip_loss = True if data is None else data.tip_loss
+    block[BLADE_ELEMENT_DATA_TIP_LOSS_SWITCH] = 1.0 if tip_loss else 0.0
+    packed = _packed_file_table(data) if table is None else pack_table(table)
+    return np.concatenate([block, packed])
+
+
+def model_params(aircraft, params=None, **options) -> np.ndarray:
+    """The params argument of the table-driven rotor: ``params`` (default aircraft.params,
+    layouts.PARAMETER) followed by section_data(aircraft, **options)."""
+    params = aircraft.params if params is None else np.asarray(params, dtype=float)
+    if params.shape != (N_PARAMETER,):
+        raise InputError(f"params: got shape {params.shape}, expected ({N_PARAMETER},)")
+    return np.concatenate([params, section_data(aircraft, **options)])

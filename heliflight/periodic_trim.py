@@ -76,7 +76,7 @@ def periodic_model(model) -> PeriodicModel:
     right-hand side and layout), or ``model`` itself if it is one."""
     if isinstance(model, PeriodicModel):
         return model
-    from heliflight.variants import model_layout, model_rhs
+    from heliflight.variants import model_layout, model_params, model_rhs
 
     layout, emitted = model_layout(model), model_rhs(model)
 
@@ -85,7 +85,7 @@ def periodic_model(model) -> PeriodicModel:
 
         if model.startswith(blade_element.MODEL):  # and its Level 1 limit
             blade_element.check_blades(aircraft)  # emitted for a fixed blade count
-        params, n = aircraft.params, len(layout)
+        params, n = model_params(model, aircraft), len(layout)
 
         def rhs(x, u):
             out = np.empty(n)

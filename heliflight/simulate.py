@@ -49,6 +49,7 @@ from heliflight.variants import (
     MODELS,
     PERIODIC,
     model_layout,
+    model_params,
     model_rhs,
     quaternion_form,
     rhs_layout,
@@ -501,7 +502,7 @@ def simulate(
     x = x0
     for first, last, params in segments:  # split at the parameter events (failures)
         done, bad, bound = _run_in_chunks(
-            rhs_name, x, demands[3 * first : 3 * last + 1], params,
+            rhs_name, x, demands[3 * first : 3 * last + 1], model_params(model, aircraft, params),
             winds[3 * first : 3 * last + 1], dt, states[first : last + 1], checks, progress,
             _bounds(run_layout), first * dt,
         )  # fmt: skip

@@ -472,8 +472,11 @@ LEVEL2_NOTES = """\
 ## Level 1 against Level 2: the Bo105 with the blade-element rotor
 
 `model="blade_element"` (derivation/blade_element.py): 4 individual blades, 16 Gauss-Legendre
-stations, exact section angles, linear lift continued over 360 deg, constant profile drag, the
-same Pitt-Peters inflow, tail rotor, airframe and drivetrain as Level 1. It is trimmed to its
+stations, exact section angles, lift and drag from the aircraft file's aerofoil table in angle
+of attack and Mach number (the Bo105's NACA 23012 estimate, heliflight/aircraft/aerofoils),
+Prandtl's tip loss on the lift, the aerodynamic span from the root cut-out (0.98 m, an
+estimate), the same Pitt-Peters inflow, tail rotor, airframe and drivetrain as Level 1. It is
+trimmed to its
 periodic solution and linearised averaged over a revolution in multiblade coordinates, its rotor
 eliminated quasi-statically (docs/periodic.md); the Level 1 column is the full model's "full"
 reduction, which eliminates its rotor the same way. Helisim is a third model, not a target.
@@ -483,15 +486,21 @@ Why the two differ (each a modelling difference, none tuned):
   angle, inflow, blade pitch: first order in thrust, second in the in-plane forces and torque);
   Level 2 keeps the exact inflow angle atan2(U_P, U_T), the flap angle's sine and cosine and
   the yawed flow's chordwise speed, so the in-plane forces and torque differ most.
-- Level 1's profile drag grows with thrust (delta_0 + delta_2 C_T^2); Level 2's sections have
-  delta_0 only (a thrust-dependent section drag would depend on the thrust being summed), so
-  the torque, the tail-rotor collective and the yaw balance differ at high thrust.
+- Level 1's profile drag is delta_0 + delta_2 C_T^2 (the file's blade-averaged values); Level
+  2's is the table's section drag at each element's angle of attack and Mach number (its
+  quadratic rise, stall and compressibility drag), so the torque, the tail-rotor collective and
+  the yaw balance differ, most at high thrust and speed.
+- Level 2's lift is the table's (lift-curve slope 6.113 per rad at low Mach, rising with
+  Prandtl-Glauert's factor, 1.14 at 0.75 R in hover, M = 0.48; stall near 16 deg; reversed
+  flow), less the tip loss (Prandtl's factor) and the cut-out. The steeper slope outweighs the
+  lost span: Level 2 trims with 1.6-1.7 deg less collective than Level 1 (table below; the
+  split between the two effects is not measured here).
 - Level 2's blades see the yaw rate in their rotational speed (Omega + r), Level 1's multiblade
   loads do not: hence its Z_r.
 - Level 1 averages the loads over the disc; Level 2 sums 4 blades at their azimuths, whose
   4/rev ripple the averaged linearisation drops.
-Not yet in Level 2 (issue 14, next): aerofoil tables (heliflight/aircraft/aerofoils, shipped and
-read but not yet wired into the element kernel), tip loss, root cut-out, compressibility.
+Not yet in Level 2 (issue 14, next): the span-station count of the aircraft file (fixed at 16
+when emitted), the section pitching moment in any load (rigid blades in pitch).
 """
 
 

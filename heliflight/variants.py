@@ -32,6 +32,19 @@ def model_layout(model: str) -> Layout:
     return Layout(LAYOUTS[MODELS[model]])
 
 
+def model_params(model: str, aircraft, params=None) -> np.ndarray:
+    """The params argument of a model's right-hand side: ``params`` (default aircraft.params),
+    and for the table-driven blade-element rotor its section data after them
+    (heliflight.blade_element.model_params)."""
+    model_layout(model)  # a known model
+    params = aircraft.params if params is None else params
+    if MODELS[model] == "aircraft_rhs_blade_element":
+        from heliflight.blade_element import model_params as with_sections
+
+        return with_sections(aircraft, params)
+    return params
+
+
 def quaternion_form(model: str) -> str | None:
     """The emitted right-hand side that integrates ``model`` with a quaternion attitude, or
     None if the model has none (it is then simulated in Euler angles)."""
@@ -58,7 +71,7 @@ def jacobians(aircraft, model, state, demand, columns=None, relative_step=1e-6):
     rhs, n = model_rhs(model), len(layout)
     columns = range(n) if columns is None else columns
     plus, minus = np.empty(n), np.empty(n)
-    params = aircraft.params  # one copy, not two a column
+    params = model_params(model, aircraft)  # one copy, not two a column
 
     def column(vector, k, other):
         step = relative_step * max(1.0, abs(vector[k]))

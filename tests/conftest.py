@@ -24,6 +24,11 @@ RANGES = {
     "g": (9.7, 9.9),
     "R": (3.0, 8.0),
     "e": (0.0, 0.4),
+    "r_cut": (0.5, 2.0),  # root cut-out: outboard of e, inboard of R
+    "rho": (
+        0.3,
+        1.5,
+    ),  # air density: positive (the blade sections' speed of sound is a power of it)
     "r_b": (0.0, 7.0),
     "h_R": (0.5, 2.5),
     "x_cg": (-0.3, 0.3),
@@ -52,7 +57,7 @@ RANGES = {
     "phi_e": (-0.5, 0.5),
     "N_b": (2.0, 6.0),
 }
-CHOICES = {"s_Omega": (-1.0, 1.0)}
+CHOICES = {"s_Omega": (-1.0, 1.0), "s_F": (0.0, 1.0)}  # s_F: tip loss off or on
 
 
 def sample(symbol: str, rng: np.random.Generator) -> float:

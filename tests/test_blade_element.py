@@ -11,7 +11,7 @@ from heliflight import load_aircraft
 from heliflight.blade_element import derivatives, start_state
 from heliflight.errors import InputError
 from heliflight.generated.blade_element import (
-    blade_element_rotor,
+    blade_element_rotor_linear,
     blade_element_rotor_small_angle,
     blade_flap_acceleration,
 )
@@ -165,7 +165,7 @@ def test_exact_sections_stay_near_the_level1_limit(mu):
     params = _level1_limit_params()
     values, rotor_in = _rotor_input(mu, **STEADY)
     small = _revolution_mean(blade_element_rotor_small_angle, values, rotor_in, params)
-    exact = _revolution_mean(blade_element_rotor, values, rotor_in, params)
+    exact = _revolution_mean(blade_element_rotor_linear, values, rotor_in, params)
     assert abs(exact[0] - small[0]) < 0.03 * abs(small[0])
     assert abs(exact[3] - small[3]) < 0.05 * abs(small[3])
 
@@ -181,7 +181,7 @@ def _element_integrand(small_angle):
     subs = {v.sym: x for v, x in zip(RI, rotor_in, strict=True)}
     subs |= {v.sym: x for v, x in zip(P, _level1_limit_params(), strict=True)}
     subs |= {be.psi: 2.0, be.beta: 0.04, be.beta_dot: 0.3}
-    entries = dict(be.element_entries(small_angle))
+    entries = dict(be.element_entries("small_angle" if small_angle else "linear"))
     expr = [be.flap_moment, -be.force_hub[2]]
     for symbol in reversed(list(entries)):  # substitute the stage entries back
         expr = [sp.sympify(e).subs(symbol, entries[symbol]) for e in expr]
@@ -285,19 +285,25 @@ def test_simulate_bo105_one_second_from_a_level1_trim(trim80):
         assert np.max(np.abs(states[:, layout_names.index(f"blade_flap_{k}")])) < np.radians(15)
 
 
-def test_rk4_converges_with_the_time_step(trim80):
+@pytest.mark.parametrize("model", ["blade_element_small_angle", "blade_element"])
+def test_rk4_converges_with_the_time_step(trim80, model):
     """Halving the step shrinks the change of the final state about 16 times (RK4's order), in
-    the asymptotic range (measured: 93, 8.5, 17.6 for the step pairs from 1/200 s to 1/3200 s;
-    the coarser ones are not yet asymptotic)."""
+    the asymptotic range (measured with the linear sections: 93, 8.5, 17.6 for the step pairs
+    from 1/200 s to 1/3200 s; the coarser ones are not yet asymptotic). With the aerofoil table
+    the right-hand side is piecewise bilinear in alpha and M (its derivative jumps at the grid
+    lines), so RK4's fourth order is not expected: only convergence (measured 45 here)."""
     from heliflight.simulate import simulate
 
     def final(dt):
-        run = simulate(BO105, trim80, duration=0.2, dt=dt, model="blade_element")
+        run = simulate(BO105, trim80, duration=0.2, dt=dt, model=model)
         return run.states[-1]
 
     a, b, c = (final(1 / n) for n in (800, 1600, 3200))  # 3.2, 1.6, 0.8 deg of azimuth
     ratio = np.linalg.norm(a - b) / np.linalg.norm(b - c)
-    assert 10 < ratio < 24, ratio
+    if model == "blade_element":
+        assert ratio > 4, ratio
+    else:
+        assert 10 < ratio < 24, ratio
 
 
 def test_cli_simulates_the_blade_element_model(tmp_path):

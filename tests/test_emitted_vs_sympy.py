@@ -3,6 +3,7 @@
 Also run with NUMBA_DISABLE_JIT=1 (marker nojit) so that coverage sees the generated code.
 """
 
+import functools
 import importlib
 
 import mpmath
@@ -35,12 +36,44 @@ COVERED_BY_ITS_PARTS = {
 }
 
 
+@functools.cache
+def _section_table():
+    """The Bo105's aerofoil table: packed after the parameters of the table-driven rotor, and a
+    numpy bilinear interpolation of it (scipy, independent of the emitted lookup) evaluating
+    derivation.aerofoil's section_lift, section_drag (wrapped alpha, clamped Mach)."""
+    from scipy.interpolate import RegularGridInterpolator
+
+    from heliflight import load_aircraft
+    from heliflight.blade_element import pack_table
+
+    table = load_aircraft("bo105").blade_element.aerofoil_table()
+
+    def lookup(name):
+        f = RegularGridInterpolator((table.alpha_grid, table.mach_grid), getattr(table, name))
+
+        def value(alpha, mach):
+            a = float(alpha) - 2 * np.pi * np.floor((float(alpha) + np.pi) / (2 * np.pi))
+            a = min(max(a, table.alpha_grid[0]), table.alpha_grid[-1])
+            m = min(max(float(mach), table.mach_grid[0]), table.mach_grid[-1])
+            return mpmath.mpf(float(f((a, m))[()]))
+
+        return value
+
+    return pack_table(table), {"section_lift": lookup("c_l"), "section_drag": lookup("c_d")}
+
+
+def _has_table(function):
+    return any(arg.is_array and "r_cut" in {v.symbol for v in arg.vars} for arg in function.args)
+
+
 def _inputs(function, rng):
     values, arrays = {}, []
     for arg in function.args:
         entries = [sample(var.symbol, rng) for var in arg.vars]
         values.update({var.sym: x for var, x in zip(arg.vars, entries, strict=True)})
         arrays.append(np.array(entries) if arg.is_array else entries[0])
+        if arg.is_array and "r_cut" in {v.symbol for v in arg.vars}:  # the table follows
+            arrays[-1] = np.concatenate([arrays[-1], _section_table()[0]])
     return values, arrays
 
 
@@ -56,16 +89,17 @@ def test_emitted_function_matches_sympy(module_name, name, rng):
     # sympy functions built once per function (with common subexpressions), stage by stage.
     known_symbols = list(function.input_symbols())
     stage_fns, symbols_before = [], {}
+    modules = [_section_table()[1], "mpmath"] if _has_table(function) else "mpmath"
     for group in _independent_runs(function.stages):  # entries of a run do not use each other
         names = tuple(name for name, _ in group)
         symbols_before[names] = list(known_symbols)
         stage_fns.append(
-            (names, sp.lambdify(known_symbols, [e for _, e in group], modules="mpmath", cse=True))
+            (names, sp.lambdify(known_symbols, [e for _, e in group], modules=modules, cse=True))
         )
         known_symbols += names
     all_symbols = known_symbols
     exact_fns = [
-        sp.lambdify(all_symbols, out.expr, modules="mpmath", cse=True) for out in function.outs
+        sp.lambdify(all_symbols, out.expr, modules=modules, cse=True) for out in function.outs
     ]
     for _ in range(5):
         values, arrays = _inputs(function, rng)

@@ -35,6 +35,34 @@ def trims(bo105):
     return {speed: trim(bo105, speed, model="blade_element") for speed in SPEEDS}
 
 
+@pytest.fixture(scope="module")
+def linear_bo105(bo105, tmp_path_factory):
+    """The Bo105 with Level 1's section assumptions in the Level 2 rotor: a table of the
+    linear lift continued over 360 deg, a_0 sin a cos a (1 + 2/3 sin^2 a), c_d = delta_0, no
+    tip loss, the span from the hinge (e = 0): the exact-angle linear rotor that the 1-deg and
+    eigenvalue bounds below were stated for (a C81 file: 1 deg steps to +-29 deg, 10 deg
+    beyond)."""
+    from dataclasses import replace
+
+    from heliflight.aerofoil import AerofoilTable, write_c81
+
+    degrees = np.concatenate([np.arange(-180, -29, 10), np.arange(-29, 30), np.arange(30, 181, 10)])
+    alpha = np.radians(degrees.astype(float))
+    s = np.sin(alpha)
+    a_0, delta_0 = bo105.parameter("lift_curve_slope"), bo105.parameter("profile_drag")
+    c_l = (a_0 * s * np.cos(alpha) * (1 + 2 / 3 * s**2))[:, None]
+    table = AerofoilTable("linear", "test", alpha, np.zeros(1), c_l, 0 * c_l + delta_0, 0 * c_l)
+    path = write_c81(table, tmp_path_factory.mktemp("linear") / "linear.c81")
+    assert bo105.parameter("hinge_offset") == 0.0
+    data = replace(bo105.blade_element, aerofoil=path, root_cutout=0.0, tip_loss=False)
+    return replace(bo105, blade_element=data)
+
+
+@pytest.fixture(scope="module")
+def linear_trims(linear_bo105):
+    return {speed: trim(linear_bo105, speed, model="blade_element") for speed in SPEEDS}
+
+
 @pytest.mark.parametrize("speed", SPEEDS)
 def test_trims_and_every_blade_makes_the_same_motion(trims, speed):
     result = trims[speed]
@@ -45,8 +73,16 @@ def test_trims_and_every_blade_makes_the_same_motion(trims, speed):
             assert value == pytest.approx(first[key], abs=1e-7), (blade, key)
     for name, key in (("coning", "0"), ("longitudinal_flapping", "1c"), ("lateral_flapping", "1s")):
         assert result.multiblade[name] == pytest.approx(first[key], abs=1e-7)
-    # The Level 2 trim is near Level 1's (a different rotor model: exact inflow angles,
-    # blade-element loads): within 1 deg here; the Level 1 limit is the 0.1 deg check.
+
+
+@pytest.mark.parametrize("speed", SPEEDS)
+def test_linear_sections_trim_near_level1(linear_trims, speed):
+    """With Level 1's section assumptions (linear_bo105) the Level 2 trim is near Level 1's (a
+    different rotor model: exact inflow angles, blade-element loads): within 1 deg here; the
+    Level 1 limit is the 0.1 deg check. (With the aerofoil table, tip loss and cut-out the
+    trims differ by the physics added: docs/validation.md.)"""
+    result = linear_trims[speed]
+    assert result.converged and result.residual_norm < 1e-9
     level1 = result.level1
     np.testing.assert_allclose(result.demand, level1.demand, atol=np.radians(1.0))
     for name in ("roll_attitude", "pitch_attitude"):
@@ -72,12 +108,13 @@ def test_the_trim_state_is_on_the_periodic_orbit(bo105, trims):
 
 
 @pytest.mark.parametrize("speed", [0.0, 80.0])
-def test_averaged_linearization_near_level1(bo105, trims, speed):
+def test_averaged_linearization_near_level1(linear_bo105, linear_trims, speed):
     """The averaged 8-state model's eigenvalues near Level 1's (its 'full' reduction, here by
     central differences): a sanity bound, not an agreement target (the rotor models differ,
     e.g. Level 2's thrust changes with yaw rate, Level 1's does not): each within 10% of its
     size plus 0.05 rad/s. Measured (Bo105, 80 kt): roll subsidence -5.68 vs -5.84 1/s, pitch
     subsidence -0.69 vs -0.61, Dutch roll -0.58 +- 2.63j vs -0.56 +- 2.63j."""
+    bo105, trims = linear_bo105, linear_trims  # Level 1's section assumptions
     lin = linearize(bo105, trims[speed], reduction="blade_element")
     level1 = trims[speed].level1
     a, b = jacobians(bo105, "full", level1.state, level1.demand)  # central differences

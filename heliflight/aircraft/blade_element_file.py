@@ -32,6 +32,7 @@ class BladeElementData:
     root_cutout: float  # [m] from the shaft axis
     root_cutout_source: str
     span_stations: int
+    tip_loss: bool = True  # Prandtl's tip loss on the lift; not a file key (studies, checks)
 
     def aerofoil_table(self):
         """The main rotor's aerofoil table (heliflight.aerofoil.AerofoilTable)."""
