@@ -44,16 +44,17 @@ def _reference(aircraft, model, x0, demand_of, duration):
     multiple of SWITCH (demand_of(t) is constant between them)."""
     from scipy.integrate import solve_ivp
 
-    from heliflight.variants import model_rhs
+    from heliflight.variants import model_params, model_rhs
 
     rhs, out = model_rhs(model), np.empty(len(x0))
+    params = model_params(model, aircraft)
     times, states, x = [0.0], [x0.copy()], x0.copy()
     for k in range(round(duration / SWITCH)):
         a, b = k * SWITCH, (k + 1) * SWITCH
         demand = demand_of(0.5 * (a + b))
 
         def f(_t, y, demand=demand):
-            rhs(y, demand, aircraft.params, out)
+            rhs(y, demand, params, out)
             return out.copy()
 
         grid = np.linspace(a, b, round(SWITCH / min(DT_CANDIDATES)) + 1)

@@ -19,7 +19,13 @@ from heliflight.layout import CONTROL
 from heliflight.model import AIRCRAFT_STATE
 from heliflight.model import outputs as model_outputs
 from heliflight.trim import TOLERANCE, TRIM_CONDITION, TrimError, residual_scale
-from heliflight.variants import RIGID_BODY_STATES, jacobians, model_layout, model_rhs
+from heliflight.variants import (
+    RIGID_BODY_STATES,
+    jacobians,
+    model_layout,
+    model_params,
+    model_rhs,
+)
 
 _ATTITUDES = ("roll_attitude", "pitch_attitude")
 
@@ -58,7 +64,7 @@ def at_rest(aircraft, model, state, demand, tolerance=TOLERANCE) -> bool:
     layout = model_layout(model)
     equations, scales = _equations(aircraft, layout)
     x_dot = np.empty(len(layout))
-    model_rhs(model)(state, demand, aircraft.params, x_dot)
+    model_rhs(model)(state, demand, model_params(model, aircraft), x_dot)
     return bool(np.max(np.abs(x_dot[equations] / scales)) < tolerance)
 
 
@@ -67,6 +73,7 @@ def trim_variant(aircraft, model, full_trim, max_iterations=20) -> VariantTrim:
     starting from it. Raises TrimError if Newton's method does not converge."""
     layout = model_layout(model)
     rhs, n = model_rhs(model), len(layout)
+    params = model_params(model, aircraft)
     index = layout.index
     own = list(range(RIGID_BODY_STATES, n))
     unknowns = [index[a] for a in _ATTITUDES] + own
@@ -78,7 +85,7 @@ def trim_variant(aircraft, model, full_trim, max_iterations=20) -> VariantTrim:
 
     def residual(state, demand):
         _set_body(layout, state, condition)
-        rhs(state, demand, aircraft.params, x_dot)
+        rhs(state, demand, params, x_dot)
         return x_dot[equations] / scales
 
     r = residual(state, demand)

@@ -12,6 +12,7 @@ from heliflight.layout import CONTROL
 from heliflight.model import AIRCRAFT_STATE
 from heliflight.simulate import SimulationDiverged, simulate
 from heliflight.trim import trim
+from heliflight.variants import model_params
 
 BO105 = load_aircraft("bo105")
 
@@ -242,18 +243,23 @@ def test_the_padfield_model_starts_at_its_own_trim_and_rests_there(trimmed):
 @pytest.mark.parametrize("model", MODEL_NAMES)
 def test_every_model_integrates_like_solve_ivp_on_its_own_rhs(trimmed, model):
     """A 1 deg step of longitudinal cyclic from t = 0: RK4 at dt = 1 ms against DOP853 at
-    tight tolerance on the same emitted right-hand side (the oracle)."""
+    tight tolerance on the same emitted right-hand side (the oracle). The table-driven
+    blade_element rotor's right-hand side is piecewise bilinear in (alpha, M) (its derivative
+    jumps at the table's grid lines, where RK4 is locally of lower order): dt = 0.25 ms there
+    (measured at 1 ms: 1.1e-6)."""
     from heliflight.simulate import starting_point
 
     step = parse("step:longitudinal:1.0:2.0:0.0")
-    run = simulate(BO105, trimmed, [step], duration=0.5, dt=0.001, model=model)
+    dt = 0.00025 if model == "blade_element" else 0.001
+    run = simulate(BO105, trimmed, [step], duration=0.5, dt=dt, model=model)
     x0, start = starting_point(BO105, model, trimmed)
     demand = start + np.radians(1.0) * (np.array(CONTROL.names) == "longitudinal_cyclic")
     rhs = _emitted_rhs(model)
+    params = model_params(model, BO105)  # the blade-element rotor's sections after PARAMETER
 
     def f(_t, x):
         out = np.empty(len(x))
-        rhs(x, demand, BO105.params, out)
+        rhs(x, demand, params, out)
         return out
 
     oracle = solve_ivp(f, (0, 0.5), x0, method="DOP853", rtol=1e-11, atol=1e-11).y[:, -1]
