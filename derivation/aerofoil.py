@@ -11,6 +11,11 @@ Emitted into generated/aerofoil.py:
   grid (no extrapolation). Binary search in both grids, no allocation; inlined by numba into
   its callers (measured A/B in one process on the loaded 2-core machine: 125-140 ns a call
   inlined against 145-156 ns called; a direct index on a uniform 1-deg grid was no faster).
+- ``packed_section(alpha, mach, data, start)`` (and its c_l, c_d: ``packed_lift``,
+  ``packed_drag``): section_coefficients of a table packed into a flat array after the
+  parameter vector (derivation.layouts.BLADE_ELEMENT_TABLE_START); the blade-element rotor's
+  emitted code calls these where derivation.blade_element writes ``section_lift(alpha, M)``,
+  ``section_drag(alpha, M)`` (sympy functions below, printed by derivation.emit as the calls).
 - ``tip_loss(r_e, N_b, phi_e)``: Prandtl's tip-loss factor in Glauert's form (Glauert, "Airplane
   propellers", in Durand, Aerodynamic Theory IV, 1935, div. L, ch. VII; Leishman, Principles of
   Helicopter Aerodynamics, 2nd ed., 2006, eq. 3.121 with sin phi ~ phi there):
@@ -34,7 +39,7 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from derivation.layouts import PARAMETER, TIP_LOSS_INPUT, var
+from derivation.layouts import BLADE_ELEMENT_TABLE_START, PARAMETER, TIP_LOSS_INPUT, var
 
 NUMERICS = '''
 @njit(cache=True, inline="always")
@@ -85,7 +90,107 @@ def section_coefficients(alpha, mach, alpha_grid, mach_grid, c_l, c_d, c_m):
     drag = w00 * c_d[i, j] + w01 * c_d[i, j1] + w10 * c_d[i1, j] + w11 * c_d[i1, j1]
     moment = w00 * c_m[i, j] + w01 * c_m[i, j1] + w10 * c_m[i1, j] + w11 * c_m[i1, j1]
     return lift, drag, moment
+
+
+@njit(cache=True, inline="always")
+def _packed_cell(data, first, n, x):
+    """_cell on the grid data[first : first + n], read in place (no array view: a view per call
+    costs more than the search in the blade-element loop)."""
+    if n == 1:
+        return 0, 0.0
+    if x <= data[first]:
+        return 0, 0.0
+    if x >= data[first + n - 1]:
+        return n - 2, 1.0
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if data[first + mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    return lo, (x - data[first + lo]) / (data[first + lo + 1] - data[first + lo])
+
+
+@njit(cache=True, inline="always")
+def packed_section(alpha, mach, data, start):
+    """section_coefficients of the table packed into data[start:]: n_alpha, n_mach, alpha_grid
+    [rad], mach_grid, then c_l, c_d, c_m row-major (n_alpha, n_mach) (the layout of
+    derivation.layouts.BLADE_ELEMENT_TABLE_START; heliflight.blade_element.pack_table), read in
+    place with the same wrapping, clamping and bilinear weights."""
+    if not (math.isfinite(alpha) and math.isfinite(mach)):
+        return math.nan, math.nan, math.nan
+    n_a = int(data[start])
+    n_m = int(data[start + 1])
+    a = start + 2
+    m = a + n_a
+    t = m + n_m
+    size = n_a * n_m
+    two_pi = 2.0 * math.pi
+    wrapped = alpha - two_pi * math.floor((alpha + math.pi) / two_pi)
+    i, s = _packed_cell(data, a, n_a, wrapped)
+    j, u = _packed_cell(data, m, n_m, mach)
+    i1 = min(i + 1, n_a - 1)
+    j1 = min(j + 1, n_m - 1)
+    w00 = (1.0 - s) * (1.0 - u)
+    w01 = (1.0 - s) * u
+    w10 = s * (1.0 - u)
+    w11 = s * u
+    k00 = t + i * n_m + j
+    k01 = t + i * n_m + j1
+    k10 = t + i1 * n_m + j
+    k11 = t + i1 * n_m + j1
+    lift = w00 * data[k00] + w01 * data[k01] + w10 * data[k10] + w11 * data[k11]
+    k00 += size
+    k01 += size
+    k10 += size
+    k11 += size
+    drag = w00 * data[k00] + w01 * data[k01] + w10 * data[k10] + w11 * data[k11]
+    k00 += size
+    k01 += size
+    k10 += size
+    k11 += size
+    moment = w00 * data[k00] + w01 * data[k01] + w10 * data[k10] + w11 * data[k11]
+    return lift, drag, moment
+
+
+@njit(cache=True, inline="always")
+def packed_lift(alpha, mach, data, start):
+    """c_l of packed_section."""
+    return packed_section(alpha, mach, data, start)[0]
+
+
+@njit(cache=True, inline="always")
+def packed_drag(alpha, mach, data, start):
+    """c_d of packed_section."""
+    return packed_section(alpha, mach, data, start)[1]
 '''
+
+
+class _PackedLookup(sp.Function):
+    """A section coefficient of the rotor's packed table at (alpha, M): printed by
+    derivation.emit as a call of the numba lookup ``numba_call(alpha, M, params, start)`` of
+    NUMERICS (imported from generated/aerofoil.py), evaluated in the sympy checks by a numeric
+    table lookup (tests/test_emitted_vs_sympy.py). Not differentiable symbolically."""
+
+    nargs = 2
+    is_real = True
+    numba_module = "aerofoil"
+    array = "params"
+    offset = BLADE_ELEMENT_TABLE_START
+
+
+class section_lift(_PackedLookup):  # noqa: N801 (printed as the function it stands for)
+    """c_l(alpha, M) of the main rotor's aerofoil table."""
+
+    numba_call = "packed_lift"
+
+
+class section_drag(_PackedLookup):  # noqa: N801
+    """c_d(alpha, M) of the main rotor's aerofoil table."""
+
+    numba_call = "packed_drag"
 
 
 def numerics() -> str:

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aerofoil)
-# Derivation sources sha256: 5eb83bdf0a05bc2b660a5a4022236c43300f09acd69df118dc18af11952d55b6
+# Derivation sources sha256: ab313b2800130187c5571823285da85f1601dd94d4ea82bab2a81d69c42a4fa1
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -13,7 +13,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "5eb83bdf0a05bc2b660a5a4022236c43300f09acd69df118dc18af11952d55b6"
+DERIVATION_SHA256 = "ab313b2800130187c5571823285da85f1601dd94d4ea82bab2a81d69c42a4fa1"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -87,3 +87,78 @@ def section_coefficients(alpha, mach, alpha_grid, mach_grid, c_l, c_d, c_m):
     drag = w00 * c_d[i, j] + w01 * c_d[i, j1] + w10 * c_d[i1, j] + w11 * c_d[i1, j1]
     moment = w00 * c_m[i, j] + w01 * c_m[i, j1] + w10 * c_m[i1, j] + w11 * c_m[i1, j1]
     return lift, drag, moment
+
+
+@njit(cache=True, inline="always")
+def _packed_cell(data, first, n, x):
+    """_cell on the grid data[first : first + n], read in place (no array view: a view per call
+    costs more than the search in the blade-element loop)."""
+    if n == 1:
+        return 0, 0.0
+    if x <= data[first]:
+        return 0, 0.0
+    if x >= data[first + n - 1]:
+        return n - 2, 1.0
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if data[first + mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    return lo, (x - data[first + lo]) / (data[first + lo + 1] - data[first + lo])
+
+
+@njit(cache=True, inline="always")
+def packed_section(alpha, mach, data, start):
+    """section_coefficients of the table packed into data[start:]: n_alpha, n_mach, alpha_grid
+    [rad], mach_grid, then c_l, c_d, c_m row-major (n_alpha, n_mach) (the layout of
+    derivation.layouts.BLADE_ELEMENT_TABLE_START; heliflight.blade_element.pack_table), read in
+    place with the same wrapping, clamping and bilinear weights."""
+    if not (math.isfinite(alpha) and math.isfinite(mach)):
+        return math.nan, math.nan, math.nan
+    n_a = int(data[start])
+    n_m = int(data[start + 1])
+    a = start + 2
+    m = a + n_a
+    t = m + n_m
+    size = n_a * n_m
+    two_pi = 2.0 * math.pi
+    wrapped = alpha - two_pi * math.floor((alpha + math.pi) / two_pi)
+    i, s = _packed_cell(data, a, n_a, wrapped)
+    j, u = _packed_cell(data, m, n_m, mach)
+    i1 = min(i + 1, n_a - 1)
+    j1 = min(j + 1, n_m - 1)
+    w00 = (1.0 - s) * (1.0 - u)
+    w01 = (1.0 - s) * u
+    w10 = s * (1.0 - u)
+    w11 = s * u
+    k00 = t + i * n_m + j
+    k01 = t + i * n_m + j1
+    k10 = t + i1 * n_m + j
+    k11 = t + i1 * n_m + j1
+    lift = w00 * data[k00] + w01 * data[k01] + w10 * data[k10] + w11 * data[k11]
+    k00 += size
+    k01 += size
+    k10 += size
+    k11 += size
+    drag = w00 * data[k00] + w01 * data[k01] + w10 * data[k10] + w11 * data[k11]
+    k00 += size
+    k01 += size
+    k10 += size
+    k11 += size
+    moment = w00 * data[k00] + w01 * data[k01] + w10 * data[k10] + w11 * data[k11]
+    return lift, drag, moment
+
+
+@njit(cache=True, inline="always")
+def packed_lift(alpha, mach, data, start):
+    """c_l of packed_section."""
+    return packed_section(alpha, mach, data, start)[0]
+
+
+@njit(cache=True, inline="always")
+def packed_drag(alpha, mach, data, start):
+    """c_d of packed_section."""
+    return packed_section(alpha, mach, data, start)[1]

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module fuselage)
-# Derivation sources sha256: 5eb83bdf0a05bc2b660a5a4022236c43300f09acd69df118dc18af11952d55b6
+# Derivation sources sha256: ab313b2800130187c5571823285da85f1601dd94d4ea82bab2a81d69c42a4fa1
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "5eb83bdf0a05bc2b660a5a4022236c43300f09acd69df118dc18af11952d55b6"
+DERIVATION_SHA256 = "ab313b2800130187c5571823285da85f1601dd94d4ea82bab2a81d69c42a4fa1"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module integrators)
-# Derivation sources sha256: 5eb83bdf0a05bc2b660a5a4022236c43300f09acd69df118dc18af11952d55b6
+# Derivation sources sha256: ab313b2800130187c5571823285da85f1601dd94d4ea82bab2a81d69c42a4fa1
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -34,7 +34,7 @@ from .aircraft import (
     aircraft_rhs_quaternion,
 )
 
-DERIVATION_SHA256 = "5eb83bdf0a05bc2b660a5a4022236c43300f09acd69df118dc18af11952d55b6"
+DERIVATION_SHA256 = "ab313b2800130187c5571823285da85f1601dd94d4ea82bab2a81d69c42a4fa1"
 
 # Right-hand side -> its state layout (derivation.layouts).
 LAYOUTS = {
@@ -315,7 +315,7 @@ def rk4_aircraft_rhs_blade_element(
     x0, demands, params, winds, wind_first, dt, states, flap, omega_index, omega_low,
     omega_high, flap_limit
 ):
-    """Classical RK4 on aircraft_rhs_blade_element (Level 2 blade-element rotor: individual blades flapping about their hinges, loads integrated over Gauss span stations and summed over the blades at their azimuths (derivation.blade_element), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
+    """Classical RK4 on aircraft_rhs_blade_element (Level 2 blade-element rotor: individual blades flapping about their hinges, section loads from the aerofoil table with root cut-out and tip loss, integrated over Gauss span stations and summed over the blades at their azimuths (derivation.blade_element), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
     steps (step i: rows 3 i, 3 i + 1, 3 i + 2 at its start, middle and end; row 3 n the end),
     winds the same rows of the wind (layouts.WIND), written into the parameters from index
     wind_first at each stage; writes states (n + 1 rows). Returns (steps done, offending index
@@ -355,7 +355,7 @@ def rk4_aircraft_rhs_blade_element_small_angle(
     x0, demands, params, winds, wind_first, dt, states, flap, omega_index, omega_low,
     omega_high, flap_limit
 ):
-    """Classical RK4 on aircraft_rhs_blade_element_small_angle (Level 1 limit of the blade-element rotor: small-angle sections and flap angles (derivation.blade_element.blade_loop(small_angle=True)), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
+    """Classical RK4 on aircraft_rhs_blade_element_small_angle (Level 1 limit of the blade-element rotor: small-angle sections and flap angles (derivation.blade_element.blade_loop(aerodynamics='small_angle')), governed rotor speed), layouts.AIRCRAFT_STATE_BLADE_ELEMENT; demands has 3 n + 1 rows for n
     steps (step i: rows 3 i, 3 i + 1, 3 i + 2 at its start, middle and end; row 3 n the end),
     winds the same rows of the wind (layouts.WIND), written into the parameters from index
     wind_first at each stage; writes states (n + 1 rows). Returns (steps done, offending index

@@ -213,3 +213,37 @@ def test_tip_loss_closed_form():
     assert out[0] == 0.0
     tip_loss(0.3, 4.0, 0.05, out)
     assert out[0] == pytest.approx(1.0, abs=1e-12)
+
+
+def test_packed_lookup_matches_scipy_in_place():
+    """packed_section (the blade-element loop's lookup, reading the packed table in place at an
+    offset) against scipy's interpolation, with wrapped angles and clamped Mach numbers; NaN
+    in, NaN out; a one-point Mach grid."""
+    from heliflight.blade_element import pack_table
+    from heliflight.generated.aerofoil import packed_section
+
+    rng = np.random.default_rng(15)
+    for n_mach in (7, 1):
+        table = _random_table(rng, n_mach=max(n_mach, 2))
+        if n_mach == 1:
+            table = AerofoilTable(
+                "ONE", "test", table.alpha_grid, table.mach_grid[:1],
+                table.c_l[:, :1], table.c_d[:, :1], table.c_m[:, :1],
+            )  # fmt: skip
+        start = 5
+        data = np.r_[np.full(start, 99.0), pack_table(table), np.full(3, 99.0)]
+        for _ in range(300):
+            alpha, mach = rng.uniform(-5, 5) * 2 * math.pi, rng.uniform(-0.3, 1.3)
+            wrapped = (alpha + math.pi) % (2 * math.pi) - math.pi
+            mach_clamped = min(max(mach, table.mach_grid[0]), table.mach_grid[-1])
+            expected = []
+            for c in (table.c_l, table.c_d, table.c_m):
+                if n_mach == 1:
+                    expected.append(np.interp(wrapped, table.alpha_grid, c[:, 0]))
+                else:
+                    grid = (table.alpha_grid, table.mach_grid)
+                    expected.append(
+                        RegularGridInterpolator(grid, c)((wrapped, mach_clamped)).item()
+                    )
+            assert packed_section(alpha, mach, data, start) == pytest.approx(expected, abs=1e-12)
+        assert all(math.isnan(c) for c in packed_section(math.nan, 0.3, data, start))
