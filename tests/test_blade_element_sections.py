@@ -211,7 +211,8 @@ def test_hover_figure_of_merit_with_the_bo105_table():
     stall; real rotors' induced power is kappa ~ 1.15 times the ideal (modified momentum
     theory, same source), which this uniform inflow does not have (the tip loss acts on the
     lift only): with that kappa applied to the induced part the peak lies in 0.7-0.8; without
-    it (as modelled) it is higher (measured 0.85 at C_T/sigma = 0.17)."""
+    it (as modelled) it is higher (measured 0.85 at C_T/sigma = 0.17; not asserted: a value of
+    this model, not an independent one)."""
     sigma = 4 * _p("blade_chord") / (math.pi * _p("rotor_radius"))
     cut = BO105.blade_element.root_cutout / _p("rotor_radius")
     params = model_params(BO105)
@@ -230,7 +231,6 @@ def test_hover_figure_of_merit_with_the_bo105_table():
     assert loading[-1] < np.max(loading), loading  # and the thrust with it
     with_kappa = ideal / (1.15 * ideal + profile)
     assert 0.7 <= np.max(with_kappa) <= 0.8, with_kappa
-    assert 0.8 < fm[best] < 0.9, fm
 
 
 def test_bad_section_data_fail_in_one_line():
