@@ -27,6 +27,7 @@ from heliflight.files import (
 )
 from heliflight.limits import describe_flags
 from heliflight.linearize import COLUMN_NAMES, CONTROL_NAMES, ROW_NAMES, linearize
+from heliflight.modes import format_eigenvalue
 from heliflight.trim import trim, trim_sweep
 from heliflight.units import KNOT
 
@@ -172,7 +173,7 @@ def linearize_command(args) -> int:
     print("A =\n", model.A, "\nB =\n", model.B)
     for mode in model.modes:
         print(
-            f"  {mode.name:24s} {mode.eigenvalue.real:9.4f} {mode.eigenvalue.imag:+9.4f}j"
+            f"  {mode.name:24s} {format_eigenvalue(mode.eigenvalue, 4, width=9)}"
             f"  damping {mode.damping:7.3f}  frequency {mode.frequency:7.3f} rad/s"
         )
     return 0

@@ -13,6 +13,7 @@ from heliflight.commands import branch_flag, trim_summary, write_derivative_file
 from heliflight.files import atomic_write, atomic_write_text
 from heliflight.inputs import parse
 from heliflight.linearize import linearize
+from heliflight.modes import format_eigenvalue
 from heliflight.reductions import DEFAULT_REDUCTION
 from heliflight.simulate import simulate
 from heliflight.trim import trim_sweep
@@ -133,9 +134,7 @@ def run_demo(
         lines.append(f"| {speed:g} | {cells} | {s['power_kw']:.0f} |")
     lines += ["", "![trim](trim.png)", "", f"## Modes (8-state model, {reduction} reduction)", ""]
     for speed, model in zip(speeds, models, strict=True):
-        modes = "; ".join(
-            f"{m.name} {m.eigenvalue.real:.3f}{m.eigenvalue.imag:+.3f}j" for m in model.modes
-        )
+        modes = "; ".join(f"{m.name} {format_eigenvalue(m.eigenvalue)}" for m in model.modes)
         lines.append(f"- {speed:g} kt: {modes}")
     lines += [
         "",

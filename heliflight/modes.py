@@ -45,6 +45,20 @@ class Mode:
     content: dict = None  # share of each state in the scaled eigenvector (velocities / 10 m/s)
 
 
+def format_eigenvalue(value, digits=3, width=0, spaced=False) -> str:
+    """An eigenvalue [1/s] as text, the one form every listing uses: "-0.400+1.596j" (compact),
+    with ``width`` padding each part ("  -0.4000   +1.5960j"), or ``spaced`` ("-0.400 + 1.596j",
+    a real root as its real part alone)."""
+    value = complex(value)
+    if spaced:
+        if abs(value.imag) < 1e-9:
+            return f"{value.real:.{digits}f}"
+        sign = "+" if value.imag >= 0 else "-"
+        return f"{value.real:.{digits}f} {sign} {abs(value.imag):.{digits}f}j"
+    gap = " " if width else ""
+    return f"{value.real:{width}.{digits}f}{gap}{value.imag:+{width}.{digits}f}j"
+
+
 def mode(eigenvalue, vector) -> Mode:
     """A Mode (unnamed: "") from an eigenvalue and its eigenvector over STATES."""
     scale = np.array([1 / VELOCITY_SCALE if "velocity" in n else 1.0 for n in STATES])

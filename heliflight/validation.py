@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from heliflight.linearize import COLUMN_NAMES, CONTROL_NAMES, ROW_NAMES
+from heliflight.modes import format_eigenvalue
 
 REFERENCE = Path(__file__).resolve().parent / "reference" / "helisim_bo105_AB.csv"
 KEY_ELEMENTS = (
@@ -427,9 +428,7 @@ def _other_aircraft_lines():
         aircraft = load_aircraft(name)
         for result in trim_sweep(aircraft, (0, 60, 120), model="padfield"):
             model = linearize(aircraft, result)
-            modes = ", ".join(
-                f"{m.name} {m.eigenvalue.real:.2f}{m.eigenvalue.imag:+.2f}j" for m in model.modes
-            )
+            modes = ", ".join(f"{m.name} {format_eigenvalue(m.eigenvalue, 2)}" for m in model.modes)
             lines.append(
                 f"| {aircraft.name} | {result.condition['airspeed'] / KNOT:.0f} | "
                 f"{np.degrees(result.states['pitch_attitude']):.2f} | "
@@ -551,16 +550,12 @@ def _level2_lines():
     lines += ["", "Eigenvalues, Level 1 / Level 2 [1/s]:", ""]
     for speed in speeds:
         pairs = match_eigenvalues(level1[speed].eigenvalues, level2[speed].eigenvalues)
-        text = "; ".join(f"{_complex(a)} / {_complex(b)}" for a, b in pairs)
+        text = "; ".join(
+            f"{format_eigenvalue(a, spaced=True)} / {format_eigenvalue(b, spaced=True)}"
+            for a, b in pairs
+        )
         lines.append(f"- {speed} kt: {text}")
     return lines + [""]
-
-
-def _complex(value) -> str:
-    value = complex(value)
-    if abs(value.imag) < 1e-9:
-        return f"{value.real:.3f}"
-    return f"{value.real:.3f} {'+' if value.imag >= 0 else '-'} {abs(value.imag):.3f}j"
 
 
 def main(argv=None) -> int:

@@ -7,6 +7,7 @@ import pytest
 
 from heliflight import load_aircraft
 from heliflight.linearize import RIGID_BODY, linearize
+from heliflight.modes import format_eigenvalue
 from heliflight.trim import trim_sweep
 
 SPEEDS = (0, 40, 80, 120, 140)
@@ -112,3 +113,18 @@ def test_every_variant_trims_and_linearises_near_the_full_model(model):
     if model == "lag":
         assert np.max(np.abs(variant.A - full.A)) < 0.02 * scale[0]
         assert np.max(np.abs(variant.B - full.B)) < 0.05 * scale[1]
+
+
+@pytest.mark.parametrize(
+    ("value", "options", "text"),
+    [
+        (-0.4 + 1.596j, {}, "-0.400+1.596j"),
+        (-0.4 - 1.596j, {"digits": 2}, "-0.40-1.60j"),
+        (-13.947, {"digits": 4, "width": 9}, " -13.9470   +0.0000j"),
+        (0.01 - 0.355j, {"spaced": True}, "0.010 - 0.355j"),
+        (-3.937 + 1e-12j, {"spaced": True}, "-3.937"),
+    ],
+)
+def test_one_eigenvalue_form(value, options, text):
+    """The listings' eigenvalue text (command line, demo, validation), written out by hand."""
+    assert format_eigenvalue(value, **options) == text
