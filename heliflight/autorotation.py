@@ -110,16 +110,12 @@ def trim_autorotation(
     s, d, c = unpack(z)
     outputs = model_outputs(plane, s, d)
     outputs["climb_rate"] = float(speed * np.sin(c[_PATH]))
-    return TrimResult(
-        condition=TRIM_CONDITION.as_dict(c),
-        state=s,
-        demand=d,
-        states=AIRCRAFT_STATE.as_dict(s),
-        controls=CONTROL.as_dict(d),
-        outputs=outputs,
-        converged=True,
-        iterations=0,
-        residual_norm=float(norm),
-        model_state=s,
+    return TrimResult.converged_at(
+        c,
+        s,
+        d,
+        outputs,
+        0,
+        norm,
         flags={"power_state": "autorotation", "engine_power_fraction": 0.0},
     )

@@ -118,16 +118,12 @@ def on_ground(
     state[index] = z[: index.size]
     aircraft_rhs(state, demand, params, x_dot)
     unbalanced = {n: float(x_dot[AIRCRAFT_STATE.index[n]]) for n in UNBALANCED}
-    return TrimResult(
-        condition=TRIM_CONDITION.as_dict(np.zeros(len(TRIM_CONDITION))),
-        state=state,
-        demand=demand,
-        states=AIRCRAFT_STATE.as_dict(state),
-        controls=CONTROL.as_dict(demand),
-        outputs=model_outputs(aircraft, state, demand),
-        converged=True,
-        iterations=0,
-        residual_norm=float(norm),
-        model_state=state,
+    return TrimResult.converged_at(
+        np.zeros(len(TRIM_CONDITION)),
+        state,
+        demand,
+        model_outputs(aircraft, state, demand),
+        0,
+        norm,
         flags={"on_ground": True, "unbalanced": unbalanced},
     )

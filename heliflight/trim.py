@@ -75,6 +75,24 @@ class TrimResult:
     wind_parameters: dict = field(default_factory=dict)
     ground_velocity: dict = field(default_factory=dict)
 
+    @classmethod
+    def converged_at(cls, condition, state, demand, outputs, iterations, residual_norm, **extra):
+        """A converged trim of the full model: ``condition`` (TRIM_CONDITION vector), ``state``
+        (AIRCRAFT_STATE) and ``demand`` (CONTROL) with their named dicts; ``extra`` fields."""
+        return cls(
+            condition=TRIM_CONDITION.as_dict(condition),
+            state=state,
+            demand=demand,
+            states=AIRCRAFT_STATE.as_dict(state),
+            controls=CONTROL.as_dict(demand),
+            outputs=outputs,
+            converged=True,
+            iterations=iterations,
+            residual_norm=float(residual_norm),
+            model_state=state,
+            **extra,
+        )
+
 
 def residual_scale(aircraft, name) -> float:
     """The characteristic rate that makes the trim equation d/dt ``name`` dimensionless: g for
@@ -387,17 +405,13 @@ def trim(
             {},
             AIRCRAFT_STATE.as_dict(state),
         )
-    result = TrimResult(
-        condition=TRIM_CONDITION.as_dict(condition),
-        state=state,
-        demand=demand,
-        states=AIRCRAFT_STATE.as_dict(state),
-        controls=CONTROL.as_dict(demand),
-        outputs=outputs,
-        converged=True,
-        iterations=iterations,
-        residual_norm=float(norm),
-        model_state=state,
+    result = TrimResult.converged_at(
+        condition,
+        state,
+        demand,
+        outputs,
+        iterations,
+        norm,
         wind=wind,
         wind_parameters=as_parameters(wind_values) if wind is not None else {},
         ground_velocity=_ground_velocity(aircraft, state, demand),
