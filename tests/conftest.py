@@ -97,6 +97,8 @@ def polynomial_degrees(expr, r, cos_psi, sin_psi) -> tuple[int, int]:
     import sympy as sp
 
     poly = sp.Poly(sp.expand(expr), r, cos_psi, sin_psi)
+    if poly.is_zero:  # an integrand that vanishes (e.g. the hinge shear's moment at e = 0)
+        return 0, 0
     return poly.degree(r), max(j + k for _, j, k in poly.monoms())
 
 

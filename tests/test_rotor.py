@@ -5,15 +5,13 @@ import json
 
 import numpy as np
 import pytest
-import sympy as sp
 
 from derivation import rotor as derived
 from heliflight import load_aircraft
 from heliflight.cli import main
-from heliflight.generated.rotor import flap_equations, rotor_groups, rotor_loads
-from heliflight.layout import PARAMETER
+from heliflight.generated.rotor import rotor_groups, rotor_loads
 from heliflight.rotor import ROTOR_INPUT, RotorInputError, solve_rotor
-from tests.conftest import disc_mean, polynomial_degrees
+from tests.conftest import disc_mean
 
 BO105 = load_aircraft("bo105")
 
@@ -57,15 +55,6 @@ def _numeric_substitution(rotor_in, params):
     return values | groups
 
 
-def _disc_quadrature(integrand, values):
-    """Mean over azimuth of the integral over 0 <= r_bar <= 1, by a fixed Gauss-Legendre and
-    periodic trapezoid rule of an order that integrates this polynomial integrand exactly."""
-    gens = (derived.r_bar, derived.cos_psi, derived.sin_psi)
-    numeric = integrand.xreplace({k: sp.Float(v) for k, v in values.items()})  # fast subs
-    f = sp.lambdify(gens, numeric, "math")
-    return disc_mean(f, *polynomial_degrees(numeric, *gens))
-
-
 def test_the_fixed_disc_rule_is_exact_to_its_degrees_and_not_beyond():
     """The rule of tests.conftest.disc_mean against closed forms: the integral of r^5 over [0, 1]
     is 1/6, the azimuth means of cos^4 and cos^2 sin^2 are 3/8 and 1/8."""
@@ -75,48 +64,8 @@ def test_the_fixed_disc_rule_is_exact_to_its_degrees_and_not_beyond():
     assert disc_mean(lambda r, c, s: c**4, 0, 3) != pytest.approx(3 / 8, rel=1e-6)
 
 
-@pytest.mark.parametrize("sense", [1.0, -1.0])
-def test_closed_form_loads_equal_quadrature_of_the_blade_element_integrand(rng, sense):
-    params = BO105.params.copy()
-    params[PARAMETER.index["rotation_sense"]] = sense
-    for _ in range(3):
-        rotor_in = _random_rotor_input(rng)
-        loads = np.empty(6)
-        rotor_loads(rotor_in, params, loads)
-        values = _numeric_substitution(rotor_in, params)
-        values[derived.delta] = values[derived.delta_0] + values[derived.delta_2] * loads[0] ** 2
-        per_disc = float((derived.a_0 * derived.s / 2).subs(values))
-        unit = {derived.eps: 1}
-        integrands = [
-            -derived.force_hub[2].subs(unit),
-            -derived.force_hub[0].subs(unit),
-            derived.force_hub[1].subs(unit),
-            -derived.r_bar * derived.chordwise.subs(unit),
-        ]
-        # Thrust is kept to first order in the small quantities: compare with the first-order lift.
-        integrands[0] = derived.truncate(-derived.force_hub[2], 1).subs(unit)
-        for k, integrand in enumerate(integrands):
-            quad = per_disc * _disc_quadrature(integrand, values)
-            assert loads[k] == pytest.approx(quad, rel=1e-9, abs=1e-15)
-
-
-def test_flap_equations_equal_quadrature_of_the_blade_equation(rng):
-    params = BO105.params
-    for _ in range(2):
-        rotor_in = _random_rotor_input(rng)
-        damping, stiffness, forcing = np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
-        flap_equations(rotor_in, params, damping, stiffness, forcing)
-        values = _numeric_substitution(rotor_in, params)
-        x = np.array([values[s] for s in derived.FLAP_STATES])
-        xp = np.array([values[s] for s in derived.FLAP_RATES])
-        pp = {derived.beta_0_pp: 0, derived.beta_1c_pp: 0, derived.beta_1s_pp: 0}
-        # e = 0 (Bo105): the blade from the hinge is 0 <= r_bar <= 1, the inertia and spring terms
-        # do not depend on r_bar (tests/test_rotor_offset.py for e > 0).
-        equation = derived.flap_inertia_spring_blade - derived.flap_moment_density
-        blade = equation.subs(derived.eps, 1).subs(pp)
-        for k, weight in enumerate((1, 2 * derived.cos_psi, 2 * derived.sin_psi)):
-            quad = _disc_quadrature(blade * weight, values)
-            assert damping[k] @ xp + stiffness[k] @ x - forcing[k] == pytest.approx(quad, abs=1e-12)
+# The loads and flap equations against quadrature over the blade: tests/test_rotor_offset.py,
+# for this centre-spring rotor (e = 0) and an offset-hinge one.
 
 
 def test_thrust_equals_the_printed_closed_form(rng):

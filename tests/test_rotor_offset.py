@@ -53,8 +53,17 @@ def _blade_quadrature(integrand, values, span):
 
 
 def _uh60a_input(rng, **fixed):
-    fixed.setdefault("rotor_speed", UH60A.parameter("nominal_rotor_speed"))
+    return _rotor_input(UH60A, rng, **fixed)
+
+
+def _rotor_input(aircraft, rng, **fixed):
+    fixed.setdefault("rotor_speed", aircraft.parameter("nominal_rotor_speed"))
     return _random_rotor_input(rng, **fixed)
+
+
+# The span checks below run on a hingeless rotor with e = 0 (the Bo105's centre spring: the
+# blade from the hinge is the whole radius) and on an articulated one with e > 0 (the UH-60A's).
+ROTORS = pytest.mark.parametrize("name", ["bo105", "uh60a"])
 
 
 def test_the_e_zero_limit_is_the_centre_spring_closed_forms():
@@ -148,17 +157,21 @@ def test_hub_moment_has_the_published_offset_form():
         assert sp.simplify(total.subs(flap, 0)) == 0
 
 
+@ROTORS
 @pytest.mark.parametrize("sense", [1.0, -1.0])
-def test_offset_loads_equal_quadrature_over_the_blade(rng, sense):
+def test_loads_equal_quadrature_over_the_blade(rng, name, sense):
     """Forces and torque over the blade from its hinge (0 <= r_bar <= 1 - e_bar) and the hub
     moments (springs, and the hinge shear's moment e e_r x (aerodynamic force - M_beta a_1), with
-    the flap accelerations of the emitted flap equations) against quadrature."""
-    params = UH60A.params.copy()
+    the flap accelerations of the emitted flap equations) against quadrature. Thrust is kept to
+    first order in the small quantities: it is compared with the first-order lift."""
+    aircraft = load_aircraft(name)
+    params = aircraft.params.copy()
     params[PARAMETER.index["rotation_sense"]] = sense
-    span = 1 - UH60A.parameter("hinge_offset") / UH60A.parameter("rotor_radius")
+    span = 1 - aircraft.parameter("hinge_offset") / aircraft.parameter("rotor_radius")
     d = derived
     for _ in range(2):
-        rotor_in = _uh60a_input(rng, roll_acceleration_ratio=0.0, pitch_acceleration_ratio=0.0)
+        fixed = {"roll_acceleration_ratio": 0.0, "pitch_acceleration_ratio": 0.0}
+        rotor_in = _rotor_input(aircraft, rng, **fixed)
         loads = np.empty(6)
         rotor_loads(rotor_in, params, loads)
         values = _numeric_substitution(rotor_in, params)
@@ -189,14 +202,16 @@ def test_offset_loads_equal_quadrature_over_the_blade(rng, sense):
             assert loads[4 + k] == pytest.approx(float(expected), rel=1e-9)
 
 
-def test_flap_equations_equal_quadrature_of_the_offset_blade_equation(rng):
+@ROTORS
+def test_flap_equations_equal_quadrature_of_the_blade_equation(rng, name):
     """The multiblade flap equations: the inertia and spring terms averaged over azimuth, the
     aerodynamic moment about the hinge integrated over the blade from the hinge."""
     d = derived
-    span = 1 - UH60A.parameter("hinge_offset") / UH60A.parameter("rotor_radius")
-    params = UH60A.params
+    aircraft = load_aircraft(name)
+    span = 1 - aircraft.parameter("hinge_offset") / aircraft.parameter("rotor_radius")
+    params = aircraft.params
     for _ in range(2):
-        rotor_in = _uh60a_input(rng)
+        rotor_in = _rotor_input(aircraft, rng)
         damping, stiffness, forcing = np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
         flap_equations(rotor_in, params, damping, stiffness, forcing)
         values = _numeric_substitution(rotor_in, params)
