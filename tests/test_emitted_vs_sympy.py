@@ -15,10 +15,9 @@ import mpmath
 import numba
 import numpy as np
 import pytest
-import sympy as sp
 
-from derivation.emit import _independent_runs
 from tests.conftest import DERIVES, derived_module, emitted_functions, sample
+from tests.sympy_stages import StageEvaluator
 
 pytestmark = [pytest.mark.nojit, DERIVES]
 
@@ -30,14 +29,6 @@ CASES = emitted_functions()  # collected without deriving; each module derived w
 # (itself checked against sympy here): tests/test_trim.py, tests/test_aircraft_jacobian.py.
 ONCE_WITHOUT_JIT = {
     "aircraft_jacobian": "checked against sympy in the nojit pass; here against differences",
-}
-# Emitted functions made of parts checked here already, skipped in both passes (each blade
-# check takes minutes of sympy): the Level 1 limit aircraft differs from aircraft_rhs_blade_element
-# only in its blade loop, which is blade_element.blade_element_rotor_small_angle's (both checked
-# here); its trims are checked against Level 1's in tests/test_periodic_blade_element.py.
-COVERED_BY_ITS_PARTS = {
-    "aircraft_rhs_blade_element_small_angle": "aircraft_rhs_blade_element with the blade loop of "
-    "blade_element_rotor_small_angle, both checked here",
 }
 
 
@@ -86,37 +77,20 @@ def _inputs(function, rng):
 def test_emitted_function_matches_sympy(module_name, name, rng):
     if name in ONCE_WITHOUT_JIT and not numba.config.DISABLE_JIT:
         pytest.skip(ONCE_WITHOUT_JIT[name])
-    if name in COVERED_BY_ITS_PARTS:
-        pytest.skip(COVERED_BY_ITS_PARTS[name])
     function = derived_module(module_name)[name]
     emitted = getattr(importlib.import_module("heliflight.generated." + module_name), name)
     mpmath.mp.dps = 30
-    # sympy functions built once per function (with common subexpressions), stage by stage.
-    known_symbols = list(function.input_symbols())
-    stage_fns, symbols_before = [], {}
+    # sympy functions built once per function (with common subexpressions), stage by stage; a
+    # Loop's one pass built once and evaluated pass after pass (tests/sympy_stages.py).
     modules = [_section_table()[1], "mpmath"] if _has_table(function) else "mpmath"
-    for group in _independent_runs(function.stages):  # entries of a run do not use each other
-        names = tuple(name for name, _ in group)
-        symbols_before[names] = list(known_symbols)
-        stage_fns.append(
-            (names, sp.lambdify(known_symbols, [e for _, e in group], modules=modules, cse=True))
-        )
-        known_symbols += names
-    all_symbols = known_symbols
-    exact_fns = [
-        sp.lambdify(all_symbols, out.expr, modules=modules, cse=True) for out in function.outs
-    ]
+    sympy_side = StageEvaluator(function, modules)
     for _ in range(5):
         values, arrays = _inputs(function, rng)
         outs = [np.full(out.array_shape, np.nan) for out in function.outs]
         emitted(*arrays, *outs)
-        known = {s: mpmath.mpf(x) for s, x in values.items()}
-        for names, stage_fn in stage_fns:  # named intermediate quantities, in evaluation order
-            known.update(
-                zip(names, stage_fn(*[known[s] for s in symbols_before[names]]), strict=True)
-            )
-        for out, got, exact_fn in zip(function.outs, outs, exact_fns, strict=True):
-            exact = np.array(exact_fn(*[known[s] for s in all_symbols]).tolist(), dtype=float)
+        exacts = sympy_side.outputs({s: mpmath.mpf(x) for s, x in values.items()})
+        for out, got, exact in zip(function.outs, outs, exacts, strict=True):
+            exact = np.array(exact.tolist(), dtype=float)
             if out.is_vector:
                 exact = exact.reshape(-1)
                 got = got[list(out.indices)] if out.indices else got
