@@ -45,24 +45,32 @@ class _Runs:
 
 
 class _LoopPasses:
-    """A Loop: its start expressions, then ``count`` passes of its body and update."""
+    """A Loop: its start expressions, then ``count`` passes of its body and update (each of
+    them the inner passes of a run-time count, at the count its tuple is unrolled at)."""
 
     def __init__(self, loop: Loop, defined, modules):
         self.loop = loop
         self.start = _Runs(loop.carried, defined, modules)
-        inside = set(defined) | set(loop.symbols) | {t for t, _ in loop.tables}
+        inner = getattr(loop, "inner", None)  # inner passes of a run-time count: as unrolled
+        inner_tables = inner.unrolled if inner is not None else ()
+        self.inner_count = inner.unrolled_count if inner is not None else 1
+        tables = (*loop.tables, *inner_tables)
+        inside = set(defined) | set(loop.symbols) | {t for t, _ in tables}
         self.one_pass = _Runs(loop.pass_entries(), inside, modules)
         self.tables = [(t, [mpmath.mpf(float(v)) for v in values]) for t, values in loop.tables]
+        self.inner_tables = [(t, [mpmath.mpf(float(v)) for v in vs]) for t, vs in inner_tables]
 
     def evaluate(self, known: dict) -> None:
         carried = self.loop.symbols
         start = dict(known)
         self.start.evaluate(start)
         state = {c: start[c] for c in carried}
-        for k in range(self.loop.count):
+        for k in range(self.loop.count * self.inner_count):
+            outer, station = divmod(k, self.inner_count)
             local = dict(known)
             local.update(state)
-            local.update((t, values[k]) for t, values in self.tables)
+            local.update((t, values[outer]) for t, values in self.tables)
+            local.update((t, values[station]) for t, values in self.inner_tables)
             self.one_pass.evaluate(local)
             state = {c: local[_next(c)] for c in carried}
         known.update(state)  # only the carried symbols are visible after the loop
