@@ -707,12 +707,12 @@ def wiring_markdown() -> str:
 
 
 def _params_of(name, params):
-    """The params argument of a variant: the table-driven blade-element rotor's carries its
-    section data after PARAMETER (derivation.blade_element.parameters_with_table)."""
+    """The params argument of a variant: the blade-element rotors' carry their section data and
+    span stations after PARAMETER (derivation.blade_element.parameters_with_table)."""
     from derivation import blade_element
     from derivation.emit import Arg
 
-    if name == "aircraft_rhs_blade_element":
+    if name.startswith("aircraft_rhs_blade_element"):
         return blade_element.parameters_with_table(Arg)
     return params
 

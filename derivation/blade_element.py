@@ -41,8 +41,12 @@ Derivation (kinematics from derivation.blade_kinematics, inflow from derivation.
    Level 1's delta_2 C_T^2 is left out: the drag would depend on the thrust being summed.
 5. Loads: element force blade_R_hub^T (0, F_y, F_z) in hub axes, its moment about the hub
    centre (e e_r + r_b x_b) x force; the aerodynamic flap moment about the hinge r_b F_z.
-   Summed over N_r Gauss-Legendre stations on the aerodynamic span and the N_b blades (one
-   derivation.emit.Loop of N_b N_r passes: the element kernel emitted once). The aerodynamic
+   Summed over N_r Gauss-Legendre stations on the aerodynamic span and the N_b blades: a
+   derivation.emit.Loop of N_b passes (tables: the azimuth offset and blade selectors), each an
+   inner loop over the stations whose count N_r and nodes/weights on [0, 1] are read at run
+   time from params (a RunTimeCount at layouts.BLADE_ELEMENT_STATIONS_START: the aircraft file's
+   span_stations, 1..SPAN_STATIONS_MAX, default 16); the element kernel emitted once. The
+   symbolic (unrolled) form, which the sympy checks sample, is at the default 16. The aerodynamic
    span runs from the root cut-out r_cut (from the shaft; layouts.BLADE_ELEMENT_DATA, the
    file's root_cutout, at least e) to the tip with the table, from the hinge otherwise. C_T,
    C_H, C_Y, C_Q and the aerodynamic hub moments C_L_aero, C_M_aero (over
@@ -61,9 +65,8 @@ Derivation (kinematics from derivation.blade_kinematics, inflow from derivation.
    spring, and for e > 0 the normal component of the centrifugal tension Omega^2 M_beta acting at
    the offset; Padfield's offset-hinge hub stiffness). The aerodynamic torque goes to the rotor
    speed (drivetrain), as in Level 1.
-Departure: the blade count and the number of span stations are fixed when the code is emitted
-(BLADES = 4, STATIONS = 16; the file's span_stations is not read yet): derivation.emit.Loop has
-constant tables and a constant count.
+Departure: the blade count is fixed when the code is emitted (BLADES = 4); the span stations are
+chosen at run time (step 5).
 """
 
 import functools
@@ -76,14 +79,19 @@ from derivation import rotor
 from derivation.layouts import (
     BLADE_ELEMENT_BLADES,
     BLADE_ELEMENT_DATA,
+    BLADE_ELEMENT_NODES_START,
+    BLADE_ELEMENT_STATIONS_START,
+    BLADE_ELEMENT_WEIGHTS_START,
     BLADE_STATE,
     PARAMETER,
     ROTOR_AZIMUTH,
+    SPAN_STATIONS_DEFAULT,
+    SPAN_STATIONS_MAX,
     sym,
 )
 
 BLADES = BLADE_ELEMENT_BLADES
-STATIONS = 16
+STATIONS = SPAN_STATIONS_DEFAULT  # the unrolled (symbolic) count; the emitted code reads N_r
 
 R, c, a_0, delta_0, theta_tw = (sym(PARAMETER, n) for n in ("R", "c", "a_0", "delta_0", "theta_tw"))
 e, I_beta, M_beta, K_beta = (sym(PARAMETER, n) for n in ("e", "I_beta", "M_beta", "K_beta"))
@@ -220,7 +228,7 @@ def element_entries(aerodynamics="table"):
     return (*speeds, *angles, *sections, *section_force.items())
 
 
-# --- The loop over blades x stations: one product table.
+# --- The loop over the blades, each over the span stations read at run time (step 5).
 _x, _w = np.polynomial.legendre.leggauss(STATIONS)
 NODES, WEIGHTS = tuple((1 + x) / 2 for x in _x), tuple(w / 2 for w in _w)  # on [0, 1]
 xi_g, w_g, dpsi_g = sp.symbols("xi_g w_g dpsi_g", real=True)
@@ -233,7 +241,8 @@ FLAP_MOMENT = sp.symbols(" ".join(f"M_aero_{k}" for k in range(1, BLADES + 1)), 
 
 
 def blade_loop(name="blade_element", aerodynamics="table"):
-    """Loop over N_b blades x N_r Gauss stations accumulating the hub-axis aerodynamic force,
+    """Loop over N_b blades, each over N_r Gauss stations (count, nodes and weights read from
+    params at run time; unrolled at STATIONS), accumulating the hub-axis aerodynamic force,
     moment about the hub centre and each blade's aerodynamic flap moment. The aerodynamic span
     runs from the root cut-out r_cut (>= e, from the shaft) to the tip with the aerofoil table
     ("table"), from the hinge to the tip otherwise (element_entries)."""
@@ -258,22 +267,27 @@ def blade_loop(name="blade_element", aerodynamics="table"):
     dr = span * w_g
     update = {s: s + dr * f for s, f in zip(HUB_SUMS, (*f_h, *m_h), strict=True)}
     update |= {m: m + dr * sel * flap_moment for m, sel in zip(FLAP_MOMENT, SELECT, strict=True)}
-    passes = [(k, j) for k in range(BLADES) for j in range(STATIONS)]
     tables = (
-        (dpsi_g, tuple(2 * np.pi * k / BLADES for k, _ in passes)),
-        (xi_g, tuple(NODES[j] for _, j in passes)),
-        (w_g, tuple(WEIGHTS[j] for _, j in passes)),
-        *((sel, tuple(float(k == b) for k, _ in passes)) for b, sel in enumerate(SELECT)),
+        (dpsi_g, tuple(2 * np.pi * k / BLADES for k in range(BLADES))),
+        *((sel, tuple(float(k == b) for k in range(BLADES))) for b, sel in enumerate(SELECT)),
     )
-    from derivation.emit import Loop
+    from derivation.emit import Loop, RunTimeCount
 
+    stations = RunTimeCount(
+        "params",
+        BLADE_ELEMENT_STATIONS_START,
+        SPAN_STATIONS_MAX,
+        tables=((xi_g, BLADE_ELEMENT_NODES_START), (w_g, BLADE_ELEMENT_WEIGHTS_START)),
+        unrolled=((xi_g, NODES), (w_g, WEIGHTS)),
+    )
     return Loop(
         name,
-        len(passes),
+        BLADES,
         carried=tuple((s, sp.S.Zero) for s in (*HUB_SUMS, *FLAP_MOMENT)),
         body=body,
         update=update,
         tables=tables,
+        inner=stations,
     )
 
 
@@ -388,16 +402,17 @@ def variant_parts(small_angle=False):
 
 
 def parameters_with_table(arg_class):
-    """The params argument of the table-driven functions: PARAMETER, then BLADE_ELEMENT_DATA
-    (the packed aerofoil table follows, derivation.layouts.BLADE_ELEMENT_TABLE_START)."""
+    """The params argument of the blade-element loads: PARAMETER, then BLADE_ELEMENT_DATA (the
+    span stations follow, derivation.layouts.BLADE_ELEMENT_STATIONS_START, then the packed
+    aerofoil table, BLADE_ELEMENT_TABLE_START)."""
     from dataclasses import replace
 
     base = arg_class.array("params", PARAMETER, "parameter vector (layouts.PARAMETER)")
     extended = arg_class.array(
         "params",
         PARAMETER + BLADE_ELEMENT_DATA,
-        "parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA and the packed "
-        "aerofoil table (heliflight.blade_element.model_params)",
+        "parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA, the span "
+        "stations and the packed aerofoil table (heliflight.blade_element.model_params)",
     )
     return replace(extended, base=base)
 
@@ -432,7 +447,7 @@ def functions():
                 name,
                 "Blade-element rotor: coefficients, hub moments, flap moments of each blade" + what,
                 ref,
-                (rotor_in, *blades, params_table if kind == "table" else params),
+                (rotor_in, *blades, params_table),
                 (
                     Out(
                         "out",

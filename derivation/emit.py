@@ -25,7 +25,10 @@ Loops (Loop): a stage group may be a fixed number of passes of one kernel carryi
 accumulating sums, with the nodes and weights as tables indexed by the pass). One pass is
 emitted once per module as ``_loop_<name>`` and called in ``for _pass in range(count)``; as a
 tuple the Loop is its unrolled entries, so the stage order, the needed stages and the sympy
-checks read it unchanged (tests/test_emit_loops.py).
+checks read it unchanged (tests/test_emit_loops.py). A loop may also have an inner loop whose
+pass count and tables are read from an array argument at run time (RunTimeCount: the blade-element
+rotor's Gauss span stations from the aircraft file, in params), nested in the fixed passes; its
+tuple is unrolled at one chosen inner count.
 """
 
 import textwrap
@@ -117,6 +120,40 @@ def _renamed(symbol, k):
     return sp.Symbol(f"{symbol.name}_it{k}", real=True)
 
 
+@dataclass(frozen=True)
+class RunTimeCount:
+    """The inner passes of a Loop, read at run time from the array argument ``array``: element
+    ``count_at`` holds their count (a float holding an integer; the emitted code clamps it to
+    at most ``max_count``, so that it never reads past the tables, and a count below 1 gives no
+    inner pass), and the inner table of symbol t holds its values at elements ``offset`` +
+    0, 1, ... (``tables``: (t, offset)). ``unrolled``: (t, values) at the one inner count,
+    len(values), at which the loop's tuple is unrolled (the sympy checks, which must put the
+    same count and values in the array)."""
+
+    array: str
+    count_at: int
+    max_count: int
+    tables: tuple  # ((symbol, offset), ...)
+    unrolled: tuple  # ((symbol, values), ...), the values at the unrolled count
+
+    def __post_init__(self):
+        symbols = [t for t, _ in self.tables]
+        if symbols != [t for t, _ in self.unrolled] or not symbols:
+            raise ValueError("run-time loop: expected unrolled values for every inner table")
+        counts = {len(values) for _, values in self.unrolled}
+        if len(counts) != 1 or not 1 <= counts.pop() <= self.max_count:
+            raise ValueError(
+                f"run-time loop: expected 1-{self.max_count} unrolled values in every table"
+            )
+
+    @property
+    def unrolled_count(self) -> int:
+        return len(self.unrolled[0][1])
+
+    def offset(self, symbol) -> int:
+        return dict(self.tables)[symbol]
+
+
 class Loop(tuple):
     """A stage group evaluated as a fixed number of passes of one emitted kernel, carrying its
     state from pass to pass: a Newton iteration (the carried unknowns updated), a quadrature
@@ -126,7 +163,10 @@ class Loop(tuple):
     ``carried``: (symbol, start expression) of each carried quantity; ``body``: the entries of
     one pass, in terms of the carried symbols, the tables' symbols and anything defined before
     the loop; ``update``: (carried symbol, its value for the next pass), all updated at once;
-    ``tables``: (symbol, one value per pass) constants indexed by the pass.
+    ``tables``: (symbol, one value per pass) constants indexed by the pass. ``inner``: a
+    RunTimeCount or None; with one, each of the ``count`` passes is an inner loop over the
+    run-time passes (the fixed tables indexed by the outer pass, the inner tables read from the
+    array by the inner pass): count x n passes in all, n read at run time.
 
     As a tuple a Loop is its unrolled entries, the meaning every other reader of stages uses
     (stage order, needed stages, the sympy checks): c_it0 = start; pass k evaluates the tables
@@ -135,7 +175,7 @@ class Loop(tuple):
     writes the start, then ``for`` over the passes calling the kernel ``_loop_<name>``.
     """
 
-    def __new__(cls, name, count, carried, body, update, tables=()):
+    def __new__(cls, name, count, carried, body, update, tables=(), inner=None):
         carried, body, tables = tuple(carried), tuple(body), tuple(tables)
         update = dict(update)
         if count < 1 or [c for c, _ in carried] != list(update):
@@ -146,20 +186,32 @@ class Loop(tuple):
         early = sorted(str(c) for c, e in carried if sp.sympify(e).free_symbols & symbols)
         if early:
             raise ValueError(f"loop {name}: the start of {early} reads a carried symbol")
+        inner_tables = inner.unrolled if inner is not None else ()
+        n_inner = inner.unrolled_count if inner is not None else 1
         entries = [(_renamed(c, 0), start) for c, start in carried]
-        for k in range(count):
-            now = {s: _renamed(s, k) for s, _ in (*carried, *body, *tables)}
-            entries += [(now[t], sp.Float(values[k])) for t, values in tables]
+        for k in range(count * n_inner):
+            outer, station = divmod(k, n_inner)
+            now = {s: _renamed(s, k) for s, _ in (*carried, *body, *tables, *inner_tables)}
+            entries += [(now[t], sp.Float(values[outer])) for t, values in tables]
+            entries += [(now[t], sp.Float(values[station])) for t, values in inner_tables]
             entries += [(now[b], e.xreplace(now)) for b, e in body]
             entries += [(_renamed(c, k + 1), e.xreplace(now)) for c, e in update.items()]
-        entries += [(c, _renamed(c, count)) for c, _ in carried]
+        entries += [(c, _renamed(c, count * n_inner)) for c, _ in carried]
         self = super().__new__(cls, entries)
         self.name, self.count, self.carried, self.body = name, count, carried, body
-        self.update, self.tables = tuple(update.items()), tables
+        self.update, self.tables, self.inner = tuple(update.items()), tables, inner
         return self
 
     def __reduce__(self):
-        return Loop, (self.name, self.count, self.carried, self.body, self.update, self.tables)
+        return Loop, (
+            self.name,
+            self.count,
+            self.carried,
+            self.body,
+            self.update,
+            self.tables,
+            self.inner,
+        )
 
     def xreplace(self, substitutions) -> "Loop":
         def each(entries):
@@ -172,6 +224,7 @@ class Loop(tuple):
             each(self.body),
             each(self.update),
             self.tables,
+            self.inner,
         )
 
     @property
@@ -182,6 +235,17 @@ class Loop(tuple):
         """The unrolled names that are not visible after the loop."""
         return {name for name, _ in self} - set(self.symbols)
 
+    @property
+    def inner_tables(self) -> tuple:
+        """(symbol, offset) of the tables read from the array at run time (none: fixed count)."""
+        return self.inner.tables if self.inner is not None else ()
+
+    def passes_text(self) -> str:
+        """The pass count as the emitted code's comments state it."""
+        if self.inner is None:
+            return f"{self.count} passes"
+        return f"{self.count} x {self.inner.array}[{self.inner.count_at}] passes"
+
     def pass_entries(self) -> tuple:
         """One pass as entries: the body, then each carried symbol's next value as <c>_next."""
         return self.body + tuple((_next(c), e) for c, e in self.update)
@@ -189,6 +253,7 @@ class Loop(tuple):
     def outer_symbols(self) -> set:
         """What one pass reads from outside it (besides the carried and the tables' symbols)."""
         inside = {s for s, _ in (*self.body, *self.tables)} | set(self.symbols)
+        inside |= {t for t, _ in self.inner_tables}
         used = set().union(*(sp.sympify(e).free_symbols for _, e in self.pass_entries()))
         return used - inside
 
@@ -377,7 +442,7 @@ class LoopKernel:
 
     @property
     def params(self) -> list[str]:
-        tables = [str(t) for t, _ in self.loop.tables]
+        tables = [str(t) for t, _ in (*self.loop.tables, *self.loop.inner_tables)]
         return (
             [a.name for a in self.arrays]
             + list(map(str, self.loop.symbols))
@@ -419,7 +484,7 @@ def emit_loop_kernel(kernel: LoopKernel) -> tuple[str, int]:
     assignments, ops = _pass_assignments(loop)
     carried = ", ".join(map(str, loop.symbols))
     doc = textwrap.wrap(
-        f"One pass of the loop {loop.name} ({loop.count} passes, carrying {carried}), "
+        f"One pass of the loop {loop.name} ({loop.passes_text()}, carrying {carried}), "
         f"used by {', '.join(kernel.users)}: the carried values for the next pass.",
         96,
     )
@@ -513,6 +578,18 @@ def _check_defined(function: Function) -> None:
     if undefined:
         raise ValueError(f"{function.name}: symbols neither inputs nor stages: {undefined}")
     loops = [g for g in function.stages if isinstance(g, Loop)]
+    arrays = {a.name: a for a in function.args if a.is_array}
+    for loop in loops:
+        inner = loop.inner
+        if inner is None:
+            continue
+        array = arrays.get(inner.array)
+        last = max(inner.count_at, *(o + inner.max_count - 1 for _, o in inner.tables))
+        if array is None or min(inner.count_at, *(o for _, o in inner.tables)) < len(array.vars):
+            raise ValueError(
+                f"{function.name}: loop {loop.name} reads its count and tables from "
+                f"{inner.array!r}, expected an array argument, after its Vars (elements to {last})"
+            )
     outside = [*function.output_exprs(), *(e for g in _plain(function.stages) for _, e in g)]
     outside += [e for loop in loops for _, e in (*loop.carried, *loop.pass_entries())]
     hidden = set().union(*(loop.internal() for loop in loops))
@@ -525,7 +602,7 @@ def _check_defined(function: Function) -> None:
 
 def _emit_loop(loop: Loop, kernel: LoopKernel, tmp) -> tuple[list[str], set, int]:
     """(lines, symbols read, op count: the start and every pass) of a loop inside a function."""
-    lines = [f"    # --- loop: {loop.name}, {loop.count} passes of {kernel.name}"]
+    lines = [f"    # --- loop: {loop.name}, {loop.passes_text()} of {kernel.name}"]
     read, ops = set(kernel.scalars), 0
     for run in _independent_runs((loop.carried,)):
         assignments, run_ops = _run_cse(run, tmp)
@@ -533,14 +610,25 @@ def _emit_loop(loop: Loop, kernel: LoopKernel, tmp) -> tuple[list[str], set, int
         read |= set().union(*(sp.sympify(e).free_symbols for _, e in run))
         ops += run_ops
     tables = [f"{kernel.table_name(t)}[_pass]" for t, _ in loop.tables]
+    inner, indent = loop.inner, " " * 8
+    if inner is not None:
+        tables += [f"{inner.array}[{offset} + _inner]" for _, offset in inner.tables]
+        indent = " " * 12
     called = [a.name for a in kernel.arrays] + list(map(str, loop.symbols)) + tables
     called += list(map(str, kernel.scalars))
-    lines += [
-        f"    for _pass in range({loop.count}):",
-        f"        ({_wrapped(loop.symbols, ' ' * 12)}\n        ) = {kernel.name}("
-        f"{_wrapped(called, ' ' * 12)}\n        )",
-    ]
-    return lines, read, ops + loop.count * _pass_assignments(loop)[1]
+    lines.append(f"    for _pass in range({loop.count}):")
+    if inner is not None:
+        lines[-1:] = [
+            f"    _inner_count = min(int({inner.array}[{inner.count_at}]), {inner.max_count})",
+            *lines[-1:],
+            "        for _inner in range(_inner_count):",
+        ]
+    lines.append(
+        f"{indent}({_wrapped(loop.symbols, indent + '    ')}\n{indent}) = {kernel.name}("
+        f"{_wrapped(called, indent + '    ')}\n{indent})"
+    )
+    passes = loop.count * (1 if inner is None else inner.unrolled_count)
+    return lines, read, ops + passes * _pass_assignments(loop)[1]
 
 
 def _emit_runs(group, kernels, tmp, body, read, ops):
@@ -655,8 +743,8 @@ def emit_module(module: str, doc: str, functions, generator: str, source_sha256:
         parts += [f"\n{code}" for code in kernel_code]
     if loops:
         parts.append(
-            "# Loop kernels: one pass of each fixed-count loop (derivation.emit.Loop), called\n"
-            "# once per pass by the functions below."
+            "# Loop kernels: one pass of each loop (derivation.emit.Loop), called once per pass\n"
+            "# by the functions below."
         )
         parts += [f"\n{code}" for code in loop_code]
     parts += [f"\n{code}" for code, _ in emitted]

@@ -434,8 +434,9 @@ BLADE_STATE = tuple(
     )
 )
 # The Level 2 rotor's data appended to the parameter vector (derivation/blade_element.py): the
-# blade-element functions read params = PARAMETER, then BLADE_ELEMENT_DATA, then the packed
-# aerofoil table from BLADE_ELEMENT_TABLE_START (n_alpha, n_mach, the alpha [rad] and Mach grids,
+# blade-element functions read params = PARAMETER, then BLADE_ELEMENT_DATA, then the span stations
+# (BLADE_ELEMENT_STATIONS_START, below), then the packed aerofoil table from
+# BLADE_ELEMENT_TABLE_START (n_alpha, n_mach, the alpha [rad] and Mach grids,
 # c_l, c_d, c_m row-major (n_alpha, n_mach): generated/aerofoil.py packed_section), written by
 # heliflight.blade_element.model_params from the aircraft file's [blade_element] table.
 BLADE_ELEMENT_DATA = (
@@ -542,4 +543,23 @@ TIP_LOSS_INPUT = (
 )
 
 
-BLADE_ELEMENT_TABLE_START = len(PARAMETER) + len(BLADE_ELEMENT_DATA)
+# The Level 2 rotor's Gauss-Legendre span stations, read at run time (derivation/blade_element.py
+# step 5, a derivation.emit.RunTimeCount): at BLADE_ELEMENT_STATIONS_START their count N_r (the
+# aircraft file's blade_element.span_stations, 1..SPAN_STATIONS_MAX, default
+# SPAN_STATIONS_DEFAULT), then SPAN_STATIONS_MAX nodes on [0, 1] of the aerodynamic span and as
+# many weights, the first N_r of each used (heliflight.blade_element.section_data fills them).
+SPAN_STATIONS_DEFAULT = 16
+SPAN_STATIONS_MAX = 64
+BLADE_ELEMENT_STATIONS_START = len(PARAMETER) + len(BLADE_ELEMENT_DATA)
+BLADE_ELEMENT_NODES_START = BLADE_ELEMENT_STATIONS_START + 1
+BLADE_ELEMENT_WEIGHTS_START = BLADE_ELEMENT_NODES_START + SPAN_STATIONS_MAX
+BLADE_ELEMENT_TABLE_START = BLADE_ELEMENT_WEIGHTS_START + SPAN_STATIONS_MAX
+# Integer constants emitted into generated/layouts.py (the runtime reads them from there).
+CONSTANTS = {
+    "SPAN_STATIONS_DEFAULT": SPAN_STATIONS_DEFAULT,
+    "SPAN_STATIONS_MAX": SPAN_STATIONS_MAX,
+    "BLADE_ELEMENT_STATIONS_START": BLADE_ELEMENT_STATIONS_START,
+    "BLADE_ELEMENT_NODES_START": BLADE_ELEMENT_NODES_START,
+    "BLADE_ELEMENT_WEIGHTS_START": BLADE_ELEMENT_WEIGHTS_START,
+    "BLADE_ELEMENT_TABLE_START": BLADE_ELEMENT_TABLE_START,
+}

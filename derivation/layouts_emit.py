@@ -3,7 +3,7 @@ tables of the assembled aircraft that the runtime reads (derivation.aircraft.tab
 sub-models, the rows and columns of aircraft_loads)."""
 
 from derivation.emit import banner
-from derivation.layouts import LAYOUTS
+from derivation.layouts import CONSTANTS, LAYOUTS
 
 
 def emit_layouts(generator: str, digest: str, tables: dict | None = None) -> str:
@@ -26,6 +26,8 @@ def emit_layouts(generator: str, digest: str, tables: dict | None = None) -> str
         for field in ("symbol", "name", "unit", "meaning", "default"):
             values = "".join(f"\n    {getattr(var, field)!r}," for var in layout)
             lines.append(f"{kind}_{field.upper()}S = ({values}\n)")
+    lines += ["", "# constants (derivation.layouts.CONSTANTS)"]
+    lines += [f"{name} = {value!r}" for name, value in CONSTANTS.items()]
     if tables:
         lines += ["", "# tables of the assembled aircraft (derivation.aircraft.tables)"]
         for name, values in tables.items():

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: 44e06535a80cbc346ea51b7536101e347b6c6d35c2be19e22c833df2e9bf2f39
+# Derivation sources sha256: b1ad86583fbe8b7e9802cb16929448233de058a67e30641f67ce346fb3cbcee7
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ from numba import njit
 
 from .aerofoil import packed_drag
 from .aerofoil import packed_lift
-DERIVATION_SHA256 = "44e06535a80cbc346ea51b7536101e347b6c6d35c2be19e22c833df2e9bf2f39"
+DERIVATION_SHA256 = "b1ad86583fbe8b7e9802cb16929448233de058a67e30641f67ce346fb3cbcee7"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -2481,8 +2481,8 @@ def _stage_beta_ddot_1(
         beta_ddot_1, beta_ddot_2, beta_ddot_3, beta_ddot_4,
     )
 
-# Loop kernels: one pass of each fixed-count loop (derivation.emit.Loop), called
-# once per pass by the functions below.
+# Loop kernels: one pass of each loop (derivation.emit.Loop), called once per pass
+# by the functions below.
 
 @njit(cache=True, fastmath=True)
 def _loop_static_inflow(
@@ -2722,89 +2722,30 @@ def _loop_static_inflow(
 
 
 _BLADE_ELEMENT_DPSI_G = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469,
-)
-_BLADE_ELEMENT_XI_G = (
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-)
-_BLADE_ELEMENT_W_G = (
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.0, 1.5707963267948966, 3.141592653589793, 4.71238898038469,
 )
 _BLADE_ELEMENT_SEL_1 = (
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    1.0, 0.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_SEL_2 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 1.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_SEL_3 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 1.0, 0.0,
 )
 _BLADE_ELEMENT_SEL_4 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    0.0, 0.0, 0.0, 1.0,
 )
 
 @njit(cache=True, fastmath=True, inline="always")
 def _loop_blade_element(
     state, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
-    dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h,
+    dpsi_g, sel_1, sel_2, sel_3, sel_4, xi_g, w_g, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h,
     r_cut, rho, s_F,
 ):
-    """One pass of the loop blade_element (64 passes, carrying F_x_h, F_y_h, F_z_h, M_x_h, M_y_h,
-    M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by aircraft_rhs_blade_element: the carried
-    values for the next pass.
+    """One pass of the loop blade_element (4 x params[188] passes, carrying F_x_h, F_y_h, F_z_h, M_x_h,
+    M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by aircraft_rhs_blade_element: the
+    carried values for the next pass.
 
     Operations after cse: 199 per pass"""
     beta_1 = state[12]  # blade_flap_1 [rad]
@@ -2864,8 +2805,8 @@ def _loop_blade_element(
     U = tmp21
     M_e = 0.00300954159711926*rho**(-0.11748452071085)*tmp21
     F_tip = s_F*(2.0*math.acos(math.exp(-1.0/2.0*N_b*R*(1.0 - tmp22/R)/(tmp22*max(1.0e-9, abs(math.sin(phi))))))/math.pi - 1.0) + 1.0
-    c_l = F_tip*packed_lift(alpha, M_e, params, 188)
-    c_d = packed_drag(alpha, M_e, params, 188)
+    c_l = F_tip*packed_lift(alpha, M_e, params, 317)
+    c_d = packed_drag(alpha, M_e, params, 317)
     tmp23 = (1.0/2.0)*U*c*rho
     F_y = tmp23*(U_P*c_l - U_T*c_d)
     F_z = tmp23*(U_P*c_d + U_T*c_l)
@@ -2906,87 +2847,28 @@ def _loop_blade_element(
 
 
 _BLADE_ELEMENT_SMALL_ANGLE_DPSI_G = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469,
-)
-_BLADE_ELEMENT_SMALL_ANGLE_XI_G = (
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-)
-_BLADE_ELEMENT_SMALL_ANGLE_W_G = (
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.0, 1.5707963267948966, 3.141592653589793, 4.71238898038469,
 )
 _BLADE_ELEMENT_SMALL_ANGLE_SEL_1 = (
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    1.0, 0.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_SMALL_ANGLE_SEL_2 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 1.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_SMALL_ANGLE_SEL_3 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 1.0, 0.0,
 )
 _BLADE_ELEMENT_SMALL_ANGLE_SEL_4 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    0.0, 0.0, 0.0, 1.0,
 )
 
 @njit(cache=True, fastmath=True, inline="always")
 def _loop_blade_element_small_angle(
     state, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
-    dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, rho,
+    dpsi_g, sel_1, sel_2, sel_3, sel_4, xi_g, w_g, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, rho,
 ):
-    """One pass of the loop blade_element_small_angle (64 passes, carrying F_x_h, F_y_h, F_z_h, M_x_h,
-    M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by
+    """One pass of the loop blade_element_small_angle (4 x params[188] passes, carrying F_x_h, F_y_h,
+    F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by
     aircraft_rhs_blade_element_small_angle: the carried values for the next pass.
 
     Operations after cse: 162 per pass"""
@@ -8366,7 +8248,7 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (188,) float64; parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA and the packed aerofoil table (heliflight.blade_element.model_params). Elements read:
+        params: (188,) float64; parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA, the span stations and the packed aerofoil table (heliflight.blade_element.model_params). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -8607,7 +8489,7 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
     ) = _stage_rho_2(
         params, Omega, Phi, Theta, p, q, r, u, u_wbH, u_wbT, v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
     )
-    # --- loop: blade_element, 64 passes of _loop_blade_element
+    # --- loop: blade_element, 4 x params[188] passes of _loop_blade_element
     F_x_h = 0.0
     F_y_h = 0.0
     F_z_h = 0.0
@@ -8618,16 +8500,18 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
     M_aero_2 = 0.0
     M_aero_3 = 0.0
     M_aero_4 = 0.0
-    for _pass in range(64):
-        (
-            F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
-        ) = _loop_blade_element(
-            state, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3,
-            M_aero_4, _BLADE_ELEMENT_DPSI_G[_pass], _BLADE_ELEMENT_XI_G[_pass],
-            _BLADE_ELEMENT_W_G[_pass], _BLADE_ELEMENT_SEL_1[_pass], _BLADE_ELEMENT_SEL_2[_pass],
-            _BLADE_ELEMENT_SEL_3[_pass], _BLADE_ELEMENT_SEL_4[_pass], mu_x, mu_y, mu_z, p_bar_h,
-            q_bar_h, r_bar_h, r_cut, rho, s_F,
-        )
+    _inner_count = min(int(params[188]), 64)
+    for _pass in range(4):
+        for _inner in range(_inner_count):
+            (
+                F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
+            ) = _loop_blade_element(
+                state, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
+                M_aero_3, M_aero_4, _BLADE_ELEMENT_DPSI_G[_pass], _BLADE_ELEMENT_SEL_1[_pass],
+                _BLADE_ELEMENT_SEL_2[_pass], _BLADE_ELEMENT_SEL_3[_pass],
+                _BLADE_ELEMENT_SEL_4[_pass], params[189 + _inner], params[253 + _inner], mu_x, mu_y,
+                mu_z, p_bar_h, q_bar_h, r_bar_h, r_cut, rho, s_F,
+            )
     # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
     (
         K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,
@@ -8877,7 +8761,7 @@ def aircraft_rhs_blade_element_small_angle(state, demand, params, x_dot):
             [1] theta_1s_d [rad]: main-rotor sin(psi) cyclic-pitch demand
             [2] theta_1c_d [rad]: main-rotor cos(psi) cyclic-pitch demand
             [3] theta_0T_d [rad]: tail-rotor collective blade-pitch demand
-        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (188,) float64; parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA, the span stations and the packed aerofoil table (heliflight.blade_element.model_params). Elements read:
             [0] M_a [kg]: aircraft mass
             [1] I_xx [kg*m^2]: moment of inertia about body x through the cg
             [2] I_yy [kg*m^2]: moment of inertia about body y through the cg
@@ -9114,7 +8998,7 @@ def aircraft_rhs_blade_element_small_angle(state, demand, params, x_dot):
     ) = _stage_rho_2(
         params, Omega, Phi, Theta, p, q, r, u, u_wbH, u_wbT, v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
     )
-    # --- loop: blade_element_small_angle, 64 passes of _loop_blade_element_small_angle
+    # --- loop: blade_element_small_angle, 4 x params[188] passes of _loop_blade_element_small_angle
     F_x_h = 0.0
     F_y_h = 0.0
     F_z_h = 0.0
@@ -9125,17 +9009,19 @@ def aircraft_rhs_blade_element_small_angle(state, demand, params, x_dot):
     M_aero_2 = 0.0
     M_aero_3 = 0.0
     M_aero_4 = 0.0
-    for _pass in range(64):
-        (
-            F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
-        ) = _loop_blade_element_small_angle(
-            state, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3,
-            M_aero_4, _BLADE_ELEMENT_SMALL_ANGLE_DPSI_G[_pass],
-            _BLADE_ELEMENT_SMALL_ANGLE_XI_G[_pass], _BLADE_ELEMENT_SMALL_ANGLE_W_G[_pass],
-            _BLADE_ELEMENT_SMALL_ANGLE_SEL_1[_pass], _BLADE_ELEMENT_SMALL_ANGLE_SEL_2[_pass],
-            _BLADE_ELEMENT_SMALL_ANGLE_SEL_3[_pass], _BLADE_ELEMENT_SMALL_ANGLE_SEL_4[_pass], mu_x,
-            mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, rho,
-        )
+    _inner_count = min(int(params[188]), 64)
+    for _pass in range(4):
+        for _inner in range(_inner_count):
+            (
+                F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
+            ) = _loop_blade_element_small_angle(
+                state, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
+                M_aero_3, M_aero_4, _BLADE_ELEMENT_SMALL_ANGLE_DPSI_G[_pass],
+                _BLADE_ELEMENT_SMALL_ANGLE_SEL_1[_pass], _BLADE_ELEMENT_SMALL_ANGLE_SEL_2[_pass],
+                _BLADE_ELEMENT_SMALL_ANGLE_SEL_3[_pass], _BLADE_ELEMENT_SMALL_ANGLE_SEL_4[_pass],
+                params[189 + _inner], params[253 + _inner], mu_x, mu_y, mu_z, p_bar_h, q_bar_h,
+                r_bar_h, rho,
+            )
     # --- stage: K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, ... (9 entries)
     (
         K_T00, K_T01, K_T02, K_T10, K_T11, K_T12, K_T20, K_T21, K_T22,

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module axes)
-# Derivation sources sha256: 44e06535a80cbc346ea51b7536101e347b6c6d35c2be19e22c833df2e9bf2f39
+# Derivation sources sha256: b1ad86583fbe8b7e9802cb16929448233de058a67e30641f67ce346fb3cbcee7
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -12,7 +12,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "44e06535a80cbc346ea51b7536101e347b6c6d35c2be19e22c833df2e9bf2f39"
+DERIVATION_SHA256 = "b1ad86583fbe8b7e9802cb16929448233de058a67e30641f67ce346fb3cbcee7"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module blade_element)
-# Derivation sources sha256: 44e06535a80cbc346ea51b7536101e347b6c6d35c2be19e22c833df2e9bf2f39
+# Derivation sources sha256: b1ad86583fbe8b7e9802cb16929448233de058a67e30641f67ce346fb3cbcee7
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -16,7 +16,7 @@ from numba import njit
 
 from .aerofoil import packed_drag
 from .aerofoil import packed_lift
-DERIVATION_SHA256 = "44e06535a80cbc346ea51b7536101e347b6c6d35c2be19e22c833df2e9bf2f39"
+DERIVATION_SHA256 = "b1ad86583fbe8b7e9802cb16929448233de058a67e30641f67ce346fb3cbcee7"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -38,93 +38,34 @@ OUTPUT_LABELS = {
     'blade_element_start.out': ('forward_velocity', 'lateral_velocity', 'vertical_velocity', 'roll_rate', 'pitch_rate', 'yaw_rate', 'roll_attitude', 'pitch_attitude', 'heading', 'north_position', 'east_position', 'down_position', 'blade_flap_1', 'blade_flap_rate_1', 'blade_flap_2', 'blade_flap_rate_2', 'blade_flap_3', 'blade_flap_rate_3', 'blade_flap_4', 'blade_flap_rate_4', 'rotor_azimuth', 'uniform_inflow', 'lateral_inflow', 'longitudinal_inflow', 'tail_rotor_inflow', 'rotor_speed', 'engine_torque', 'governor_integral', 'collective_pitch', 'longitudinal_cyclic', 'lateral_cyclic', 'tail_rotor_collective'),
 }
 
-# Loop kernels: one pass of each fixed-count loop (derivation.emit.Loop), called
-# once per pass by the functions below.
+# Loop kernels: one pass of each loop (derivation.emit.Loop), called once per pass
+# by the functions below.
 
 _BLADE_ELEMENT_ROTOR_DPSI_G = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469,
-)
-_BLADE_ELEMENT_ROTOR_XI_G = (
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-)
-_BLADE_ELEMENT_ROTOR_W_G = (
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.0, 1.5707963267948966, 3.141592653589793, 4.71238898038469,
 )
 _BLADE_ELEMENT_ROTOR_SEL_1 = (
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    1.0, 0.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_ROTOR_SEL_2 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 1.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_ROTOR_SEL_3 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 1.0, 0.0,
 )
 _BLADE_ELEMENT_ROTOR_SEL_4 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    0.0, 0.0, 0.0, 1.0,
 )
 
 @njit(cache=True, fastmath=True, inline="always")
 def _loop_blade_element_rotor(
     rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3,
-    M_aero_4, dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, beta_1, beta_2, beta_3, beta_4,
+    M_aero_4, dpsi_g, sel_1, sel_2, sel_3, sel_4, xi_g, w_g, beta_1, beta_2, beta_3, beta_4,
     beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R, r_cut, s_F,
 ):
-    """One pass of the loop blade_element_rotor (64 passes, carrying F_x_h, F_y_h, F_z_h, M_x_h, M_y_h,
-    M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by blade_element_rotor: the carried values
-    for the next pass.
+    """One pass of the loop blade_element_rotor (4 x params[188] passes, carrying F_x_h, F_y_h, F_z_h,
+    M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by blade_element_rotor: the
+    carried values for the next pass.
 
     Operations after cse: 199 per pass"""
     mu_x = rotor_in[0]  # forward_velocity_ratio [1]
@@ -182,8 +123,8 @@ def _loop_blade_element_rotor(
     U = tmp21
     M_e = 0.00300954159711926*rho**(-0.11748452071085)*tmp21
     F_tip = s_F*(2.0*math.acos(math.exp(-1.0/2.0*N_b*R*(1.0 - tmp22/R)/(tmp22*max(1.0e-9, abs(math.sin(phi))))))/math.pi - 1.0) + 1.0
-    c_l = F_tip*packed_lift(alpha, M_e, params, 188)
-    c_d = packed_drag(alpha, M_e, params, 188)
+    c_l = F_tip*packed_lift(alpha, M_e, params, 317)
+    c_d = packed_drag(alpha, M_e, params, 317)
     tmp23 = (1.0/2.0)*U*c*rho
     F_y = tmp23*(U_P*c_l - U_T*c_d)
     F_z = tmp23*(U_P*c_d + U_T*c_l)
@@ -224,89 +165,30 @@ def _loop_blade_element_rotor(
 
 
 _BLADE_ELEMENT_ROTOR_LINEAR_DPSI_G = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469,
-)
-_BLADE_ELEMENT_ROTOR_LINEAR_XI_G = (
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-)
-_BLADE_ELEMENT_ROTOR_LINEAR_W_G = (
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.0, 1.5707963267948966, 3.141592653589793, 4.71238898038469,
 )
 _BLADE_ELEMENT_ROTOR_LINEAR_SEL_1 = (
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    1.0, 0.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_ROTOR_LINEAR_SEL_2 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 1.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_ROTOR_LINEAR_SEL_3 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 1.0, 0.0,
 )
 _BLADE_ELEMENT_ROTOR_LINEAR_SEL_4 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    0.0, 0.0, 0.0, 1.0,
 )
 
 @njit(cache=True, fastmath=True, inline="always")
 def _loop_blade_element_rotor_linear(
     rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3,
-    M_aero_4, dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, beta_1, beta_2, beta_3, beta_4,
+    M_aero_4, dpsi_g, sel_1, sel_2, sel_3, sel_4, xi_g, w_g, beta_1, beta_2, beta_3, beta_4,
     beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R,
 ):
-    """One pass of the loop blade_element_rotor_linear (64 passes, carrying F_x_h, F_y_h, F_z_h, M_x_h,
-    M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by blade_element_rotor_linear: the
-    carried values for the next pass.
+    """One pass of the loop blade_element_rotor_linear (4 x params[188] passes, carrying F_x_h, F_y_h,
+    F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by
+    blade_element_rotor_linear: the carried values for the next pass.
 
     Operations after cse: 181 per pass"""
     mu_x = rotor_in[0]  # forward_velocity_ratio [1]
@@ -403,88 +285,29 @@ def _loop_blade_element_rotor_linear(
 
 
 _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_DPSI_G = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    1.5707963267948966, 1.5707963267948966, 1.5707963267948966, 1.5707963267948966,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793,
-    3.141592653589793, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469, 4.71238898038469,
-    4.71238898038469, 4.71238898038469,
-)
-_BLADE_ELEMENT_ROTOR_SMALL_ANGLE_XI_G = (
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-    0.005299532504175031, 0.0277124884633837, 0.06718439880608412, 0.1222977958224985,
-    0.19106187779867811, 0.2709916111713863, 0.35919822461037054, 0.4524937450811813,
-    0.5475062549188188, 0.6408017753896295, 0.7290083888286136, 0.8089381222013219,
-    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.994700467495825,
-)
-_BLADE_ELEMENT_ROTOR_SMALL_ANGLE_W_G = (
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
-    0.013576229705877088, 0.031126761969323728, 0.0475792558412463, 0.062314485627767036,
-    0.07479799440828835, 0.08457825969750132, 0.09130170752246182, 0.09472530522753432,
-    0.09472530522753432, 0.09130170752246182, 0.08457825969750132, 0.07479799440828835,
-    0.062314485627767036, 0.0475792558412463, 0.031126761969323728, 0.013576229705877088,
+    0.0, 1.5707963267948966, 3.141592653589793, 4.71238898038469,
 )
 _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_1 = (
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    1.0, 0.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_2 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 1.0, 0.0, 0.0,
 )
 _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_3 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    0.0, 0.0, 1.0, 0.0,
 )
 _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_4 = (
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-    0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-    1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    0.0, 0.0, 0.0, 1.0,
 )
 
 @njit(cache=True, fastmath=True, inline="always")
 def _loop_blade_element_rotor_small_angle(
     rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3,
-    M_aero_4, dpsi_g, xi_g, w_g, sel_1, sel_2, sel_3, sel_4, beta_1, beta_2, beta_3, beta_4,
+    M_aero_4, dpsi_g, sel_1, sel_2, sel_3, sel_4, xi_g, w_g, beta_1, beta_2, beta_3, beta_4,
     beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R,
 ):
-    """One pass of the loop blade_element_rotor_small_angle (64 passes, carrying F_x_h, F_y_h, F_z_h,
-    M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by
+    """One pass of the loop blade_element_rotor_small_angle (4 x params[188] passes, carrying F_x_h,
+    F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4), used by
     blade_element_rotor_small_angle: the carried values for the next pass.
 
     Operations after cse: 162 per pass"""
@@ -601,7 +424,7 @@ def blade_element_rotor(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta_dot_2,
         beta_dot_3 [rad/s]: d beta_3 / dt
         beta_4 [rad]: flap angle of blade 4 about its hinge, up
         beta_dot_4 [rad/s]: d beta_4 / dt
-        params: (188,) float64; parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA and the packed aerofoil table (heliflight.blade_element.model_params). Elements read:
+        params: (188,) float64; parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA, the span stations and the packed aerofoil table (heliflight.blade_element.model_params). Elements read:
             [7] R [m]: main-rotor radius
             [9] N_b [1]: number of main-rotor blades
             [10] c [m]: main-rotor blade chord
@@ -625,7 +448,7 @@ def blade_element_rotor(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta_dot_2,
     s_Omega = params[22]  # rotation_sense [1]
     r_cut = params[186]  # root_cutout [m]
     s_F = params[187]  # tip_loss_switch [1]
-    # --- loop: blade_element_rotor, 64 passes of _loop_blade_element_rotor
+    # --- loop: blade_element_rotor, 4 x params[188] passes of _loop_blade_element_rotor
     F_x_h = 0.0
     F_y_h = 0.0
     F_z_h = 0.0
@@ -636,17 +459,19 @@ def blade_element_rotor(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta_dot_2,
     M_aero_2 = 0.0
     M_aero_3 = 0.0
     M_aero_4 = 0.0
-    for _pass in range(64):
-        (
-            F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
-        ) = _loop_blade_element_rotor(
-            rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
-            M_aero_3, M_aero_4, _BLADE_ELEMENT_ROTOR_DPSI_G[_pass],
-            _BLADE_ELEMENT_ROTOR_XI_G[_pass], _BLADE_ELEMENT_ROTOR_W_G[_pass],
-            _BLADE_ELEMENT_ROTOR_SEL_1[_pass], _BLADE_ELEMENT_ROTOR_SEL_2[_pass],
-            _BLADE_ELEMENT_ROTOR_SEL_3[_pass], _BLADE_ELEMENT_ROTOR_SEL_4[_pass], beta_1, beta_2,
-            beta_3, beta_4, beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R, r_cut, s_F,
-        )
+    _inner_count = min(int(params[188]), 64)
+    for _pass in range(4):
+        for _inner in range(_inner_count):
+            (
+                F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
+            ) = _loop_blade_element_rotor(
+                rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
+                M_aero_3, M_aero_4, _BLADE_ELEMENT_ROTOR_DPSI_G[_pass],
+                _BLADE_ELEMENT_ROTOR_SEL_1[_pass], _BLADE_ELEMENT_ROTOR_SEL_2[_pass],
+                _BLADE_ELEMENT_ROTOR_SEL_3[_pass], _BLADE_ELEMENT_ROTOR_SEL_4[_pass], params[189 +
+                _inner], params[253 + _inner], beta_1, beta_2, beta_3, beta_4, beta_dot_1,
+                beta_dot_2, beta_dot_3, beta_dot_4, psi_R, r_cut, s_F,
+            )
     # --- outputs
     tmp0 = (Omega*Omega)
     tmp1 = 1.0/(math.pi*rho*tmp0)
@@ -703,7 +528,7 @@ def blade_element_rotor_linear(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta
         beta_dot_3 [rad/s]: d beta_3 / dt
         beta_4 [rad]: flap angle of blade 4 about its hinge, up
         beta_dot_4 [rad/s]: d beta_4 / dt
-        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (188,) float64; parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA, the span stations and the packed aerofoil table (heliflight.blade_element.model_params). Elements read:
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
@@ -724,7 +549,7 @@ def blade_element_rotor_linear(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta
     K_beta = params[17]  # hub_stiffness [N*m/rad]
     e = params[18]  # hinge_offset [m]
     s_Omega = params[22]  # rotation_sense [1]
-    # --- loop: blade_element_rotor_linear, 64 passes of _loop_blade_element_rotor_linear
+    # --- loop: blade_element_rotor_linear, 4 x params[188] passes of _loop_blade_element_rotor_linear
     F_x_h = 0.0
     F_y_h = 0.0
     F_z_h = 0.0
@@ -735,17 +560,19 @@ def blade_element_rotor_linear(rotor_in, psi_R, beta_1, beta_dot_1, beta_2, beta
     M_aero_2 = 0.0
     M_aero_3 = 0.0
     M_aero_4 = 0.0
-    for _pass in range(64):
-        (
-            F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
-        ) = _loop_blade_element_rotor_linear(
-            rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
-            M_aero_3, M_aero_4, _BLADE_ELEMENT_ROTOR_LINEAR_DPSI_G[_pass],
-            _BLADE_ELEMENT_ROTOR_LINEAR_XI_G[_pass], _BLADE_ELEMENT_ROTOR_LINEAR_W_G[_pass],
-            _BLADE_ELEMENT_ROTOR_LINEAR_SEL_1[_pass], _BLADE_ELEMENT_ROTOR_LINEAR_SEL_2[_pass],
-            _BLADE_ELEMENT_ROTOR_LINEAR_SEL_3[_pass], _BLADE_ELEMENT_ROTOR_LINEAR_SEL_4[_pass],
-            beta_1, beta_2, beta_3, beta_4, beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R,
-        )
+    _inner_count = min(int(params[188]), 64)
+    for _pass in range(4):
+        for _inner in range(_inner_count):
+            (
+                F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
+            ) = _loop_blade_element_rotor_linear(
+                rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
+                M_aero_3, M_aero_4, _BLADE_ELEMENT_ROTOR_LINEAR_DPSI_G[_pass],
+                _BLADE_ELEMENT_ROTOR_LINEAR_SEL_1[_pass], _BLADE_ELEMENT_ROTOR_LINEAR_SEL_2[_pass],
+                _BLADE_ELEMENT_ROTOR_LINEAR_SEL_3[_pass], _BLADE_ELEMENT_ROTOR_LINEAR_SEL_4[_pass],
+                params[189 + _inner], params[253 + _inner], beta_1, beta_2, beta_3, beta_4,
+                beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R,
+            )
     # --- outputs
     tmp0 = (Omega*Omega)
     tmp1 = 1.0/(math.pi*rho*tmp0)
@@ -802,7 +629,7 @@ def blade_element_rotor_small_angle(rotor_in, psi_R, beta_1, beta_dot_1, beta_2,
         beta_dot_3 [rad/s]: d beta_3 / dt
         beta_4 [rad]: flap angle of blade 4 about its hinge, up
         beta_dot_4 [rad/s]: d beta_4 / dt
-        params: (186,) float64; parameter vector (layouts.PARAMETER). Elements read:
+        params: (188,) float64; parameter vector (layouts.PARAMETER), then layouts.BLADE_ELEMENT_DATA, the span stations and the packed aerofoil table (heliflight.blade_element.model_params). Elements read:
             [7] R [m]: main-rotor radius
             [10] c [m]: main-rotor blade chord
             [11] a_0 [1/rad]: main-rotor blade lift-curve slope
@@ -823,7 +650,7 @@ def blade_element_rotor_small_angle(rotor_in, psi_R, beta_1, beta_dot_1, beta_2,
     K_beta = params[17]  # hub_stiffness [N*m/rad]
     e = params[18]  # hinge_offset [m]
     s_Omega = params[22]  # rotation_sense [1]
-    # --- loop: blade_element_rotor_small_angle, 64 passes of _loop_blade_element_rotor_small_angle
+    # --- loop: blade_element_rotor_small_angle, 4 x params[188] passes of _loop_blade_element_rotor_small_angle
     F_x_h = 0.0
     F_y_h = 0.0
     F_z_h = 0.0
@@ -834,20 +661,21 @@ def blade_element_rotor_small_angle(rotor_in, psi_R, beta_1, beta_dot_1, beta_2,
     M_aero_2 = 0.0
     M_aero_3 = 0.0
     M_aero_4 = 0.0
-    for _pass in range(64):
-        (
-            F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
-        ) = _loop_blade_element_rotor_small_angle(
-            rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
-            M_aero_3, M_aero_4, _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_DPSI_G[_pass],
-            _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_XI_G[_pass],
-            _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_W_G[_pass],
-            _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_1[_pass],
-            _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_2[_pass],
-            _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_3[_pass],
-            _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_4[_pass], beta_1, beta_2, beta_3, beta_4,
-            beta_dot_1, beta_dot_2, beta_dot_3, beta_dot_4, psi_R,
-        )
+    _inner_count = min(int(params[188]), 64)
+    for _pass in range(4):
+        for _inner in range(_inner_count):
+            (
+                F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2, M_aero_3, M_aero_4,
+            ) = _loop_blade_element_rotor_small_angle(
+                rotor_in, params, F_x_h, F_y_h, F_z_h, M_x_h, M_y_h, M_z_h, M_aero_1, M_aero_2,
+                M_aero_3, M_aero_4, _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_DPSI_G[_pass],
+                _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_1[_pass],
+                _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_2[_pass],
+                _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_3[_pass],
+                _BLADE_ELEMENT_ROTOR_SMALL_ANGLE_SEL_4[_pass], params[189 + _inner], params[253 +
+                _inner], beta_1, beta_2, beta_3, beta_4, beta_dot_1, beta_dot_2, beta_dot_3,
+                beta_dot_4, psi_R,
+            )
     # --- outputs
     tmp0 = (Omega*Omega)
     tmp1 = 1.0/(math.pi*rho*tmp0)

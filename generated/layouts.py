@@ -2,13 +2,13 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module layouts)
-# Derivation sources sha256: 44e06535a80cbc346ea51b7536101e347b6c6d35c2be19e22c833df2e9bf2f39
+# Derivation sources sha256: b1ad86583fbe8b7e9802cb16929448233de058a67e30641f67ce346fb3cbcee7
 # sympy 1.14.0
 # ==================================================================================================
 
 """State, control and parameter layouts: index constants, symbols, names, units."""
 
-DERIVATION_SHA256 = "44e06535a80cbc346ea51b7536101e347b6c6d35c2be19e22c833df2e9bf2f39"
+DERIVATION_SHA256 = "b1ad86583fbe8b7e9802cb16929448233de058a67e30641f67ce346fb3cbcee7"
 
 # state layout
 N_STATE = 12
@@ -3553,6 +3553,14 @@ TRIM_EQUATION_DEFAULTS = (
     None,
     None,
 )
+
+# constants (derivation.layouts.CONSTANTS)
+SPAN_STATIONS_DEFAULT = 16
+SPAN_STATIONS_MAX = 64
+BLADE_ELEMENT_STATIONS_START = 188
+BLADE_ELEMENT_NODES_START = 189
+BLADE_ELEMENT_WEIGHTS_START = 253
+BLADE_ELEMENT_TABLE_START = 317
 
 # tables of the assembled aircraft (derivation.aircraft.tables)
 SUB_MODELS = (

@@ -3,8 +3,10 @@ Level 1 state, the parameter vector it reads (the aircraft's, then its section d
 Python-callable right-hand side for trim and linearisation of the periodic model. No physics
 here: the functions are emitted.
 
-Parameters of the table-driven rotor (``model_params``): layouts.PARAMETER, then
-layouts.BLADE_ELEMENT_DATA (root cut-out [m], tip-loss switch), then the aircraft file's aerofoil
+Parameters of the blade-element rotors (``model_params``): layouts.PARAMETER, then
+layouts.BLADE_ELEMENT_DATA (root cut-out [m], tip-loss switch), then the span stations
+(``station_block``: their count, SPAN_STATIONS_MAX Gauss-Legendre nodes on [0, 1] and as many
+weights, from derivation.layouts.BLADE_ELEMENT_STATIONS_START), then the aircraft file's aerofoil
 table packed as generated/aerofoil.py ``packed_section`` reads it (``pack_table``: n_alpha,
 n_mach, the grids, c_l, c_d, c_m row-major), from derivation.layouts.BLADE_ELEMENT_TABLE_START.
 """
@@ -19,13 +21,19 @@ from heliflight.generated import blade_element as _emitted
 from heliflight.generated.layouts import (
     BLADE_ELEMENT_DATA_ROOT_CUTOUT,
     BLADE_ELEMENT_DATA_TIP_LOSS_SWITCH,
+    BLADE_ELEMENT_NODES_START,
+    BLADE_ELEMENT_STATIONS_START,
+    BLADE_ELEMENT_TABLE_START,
+    BLADE_ELEMENT_WEIGHTS_START,
     N_AIRCRAFT_STATE_BLADE_ELEMENT,
     N_BLADE_ELEMENT_DATA,
     N_PARAMETER,
+    SPAN_STATIONS_DEFAULT,
+    SPAN_STATIONS_MAX,
 )
 from heliflight.layout import PARAMETER
 
-TABLE_START = N_PARAMETER + N_BLADE_ELEMENT_DATA  # derivation.layouts.BLADE_ELEMENT_TABLE_START
+TABLE_START = BLADE_ELEMENT_TABLE_START
 
 MODEL = "blade_element"
 BLADES = 4  # derivation.layouts.BLADE_ELEMENT_BLADES: the blade count emitted
@@ -81,10 +89,33 @@ def _packed_file_table(data) -> np.ndarray:
     return pack_table(data.aerofoil_table())
 
 
-def section_data(aircraft, tip_loss=None, table=None, root_cutout=None) -> np.ndarray:
-    """BLADE_ELEMENT_DATA and the packed table: from the aircraft's [blade_element] data, or
-    ``table`` (an AerofoilTable) and ``root_cutout`` [m] where given (for studies and checks);
-    ``tip_loss`` (default the data's, True from a file) switches Prandtl's factor."""
+def station_block(count) -> np.ndarray:
+    """The span stations as the emitted loop reads them (derivation.layouts
+    BLADE_ELEMENT_STATIONS_START on): the count, then the Gauss-Legendre nodes on [0, 1] and the
+    weights of a ``count``-point rule (numpy leggauss mapped from [-1, 1]), each padded with
+    zeros to SPAN_STATIONS_MAX."""
+    if isinstance(count, bool) or not isinstance(count, int | np.integer):
+        raise InputError(f"span_stations: got {count!r}, expected an integer")
+    if not 1 <= count <= SPAN_STATIONS_MAX:
+        raise InputError(f"span_stations: got {count}, expected 1-{SPAN_STATIONS_MAX}")
+    x, w = np.polynomial.legendre.leggauss(int(count))
+    block = np.zeros(BLADE_ELEMENT_TABLE_START - BLADE_ELEMENT_STATIONS_START)
+    block[0] = count
+    nodes = BLADE_ELEMENT_NODES_START - BLADE_ELEMENT_STATIONS_START
+    weights = BLADE_ELEMENT_WEIGHTS_START - BLADE_ELEMENT_STATIONS_START
+    block[nodes : nodes + count] = (1 + x) / 2
+    block[weights : weights + count] = w / 2
+    return block
+
+
+def section_data(
+    aircraft, tip_loss=None, table=None, root_cutout=None, span_stations=None
+) -> np.ndarray:
+    """BLADE_ELEMENT_DATA, the span stations and the packed table: from the aircraft's
+    [blade_element] data, or ``table`` (an AerofoilTable), ``root_cutout`` [m] and
+    ``span_stations`` where given (for studies and checks; the stations default to the data's,
+    else SPAN_STATIONS_DEFAULT); ``tip_loss`` (default the data's, True from a file) switches
+    Prandtl's factor."""
     data = aircraft.blade_element
     if data is None and (table is None or root_cutout is None):
         raise InputError(
@@ -104,12 +135,14 @@ def section_data(aircraft, tip_loss=None, table=None, root_cutout=None) -> np.nd
     if tip_loss is None:
         tip_loss = True if data is None else data.tip_loss
     block[BLADE_ELEMENT_DATA_TIP_LOSS_SWITCH] = 1.0 if tip_loss else 0.0
+    if span_stations is None:
+        span_stations = SPAN_STATIONS_DEFAULT if data is None else data.span_stations
     packed = _packed_file_table(data) if table is None else pack_table(table)
-    return np.concatenate([block, packed])
+    return np.concatenate([block, station_block(span_stations), packed])
 
 
 def model_params(aircraft, params=None, **options) -> np.ndarray:
-    """The params argument of the table-driven rotor: ``params`` (default aircraft.params,
+    """The params argument of the blade-element rotors: ``params`` (default aircraft.params,
     layouts.PARAMETER) followed by section_data(aircraft, **options)."""
     params = aircraft.params if params is None else np.asarray(params, dtype=float)
     if params.shape != (N_PARAMETER,):

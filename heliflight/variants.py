@@ -34,11 +34,11 @@ def model_layout(model: str) -> Layout:
 
 def model_params(model: str, aircraft, params=None) -> np.ndarray:
     """The params argument of a model's right-hand side: ``params`` (default aircraft.params),
-    and for the table-driven blade-element rotor its section data after them
+    and for the blade-element rotors their section data and span stations after them
     (heliflight.blade_element.model_params)."""
     model_layout(model)  # a known model
     params = aircraft.params if params is None else params
-    if MODELS[model] == "aircraft_rhs_blade_element":
+    if MODELS[model].startswith("aircraft_rhs_blade_element"):
         from heliflight.blade_element import model_params as with_sections
 
         return with_sections(aircraft, params)

@@ -35,10 +35,10 @@ def _bo105_with(tmp_path, old, new):
 
 
 BAD = {
-    "missing key": ("span_stations = 16\n", "", r"blade_element.span_stations: missing$"),
+    "missing key": ("root_cutout = {", "# root_cutout = {", r"blade_element.root_cutout: missing$"),
     "unknown key": (
-        "span_stations = 16\n",
-        "span_stations = 16\nstations = 3\n",
+        "span_stations = 16",
+        "stations = 3\nspan_stations = 16",
         r"blade_element.stations: unknown key; expected aerofoil, aerofoil_source",
     ),
     "bad file name": (
@@ -66,6 +66,11 @@ BAD = {
         "span_stations = 0",
         r"blade_element.span_stations: got 0, expected 1-64",
     ),
+    "stations above the maximum": (
+        "span_stations = 16",
+        "span_stations = 65",
+        r"blade_element.span_stations: got 65, expected 1-64",
+    ),
     "stations type": (
         "span_stations = 16",
         "span_stations = 16.5",
@@ -80,6 +85,15 @@ def test_bad_blade_element_table_rejected_in_one_line(tmp_path, case):
     with pytest.raises(AircraftFileError, match=message) as error:
         load_aircraft(_bo105_with(tmp_path, old, new))
     assert "\n" not in str(error.value)
+
+
+def test_span_stations_are_optional_and_read(tmp_path):
+    """Without the key the default count (16, generated/layouts.py SPAN_STATIONS_DEFAULT); with
+    it, the file's count."""
+    path = _bo105_with(tmp_path, "span_stations = 16", "# span_stations = 16")
+    assert load_aircraft(path).blade_element.span_stations == 16
+    path = _bo105_with(tmp_path, "span_stations = 16", "span_stations = 5")
+    assert load_aircraft(path).blade_element.span_stations == 5
 
 
 def test_feet_are_converted(tmp_path):

@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 from heliflight import load_aircraft
-from heliflight.blade_element import derivatives, start_state
+from heliflight.blade_element import derivatives, model_params, start_state
 from heliflight.errors import InputError
 from heliflight.generated.blade_element import (
     blade_element_rotor_linear,
@@ -75,8 +75,10 @@ def _blades_on(values, psi_r, omega=OMEGA):
 
 def _revolution_mean(function, values, rotor_in, params, n=60, omega=OMEGA):
     """Hub loads averaged over azimuth (blades at their own azimuths); 4 blades repeat every
-    quarter revolution."""
+    quarter revolution. ``params``: layouts.PARAMETER, passed on with the section data and the
+    file's span stations after them (model_params)."""
     total, out = np.zeros(12), np.empty(12)
+    params = model_params(BO105, params)
     for psi_r in np.linspace(0.0, np.pi / 2, n, endpoint=False):
         function(rotor_in, psi_r, *_blades_on(values, psi_r, omega), params, out)
         total += out
@@ -231,7 +233,7 @@ def test_blade_flap_equations_match_the_multiblade_equations_in_hover():
     xpp = f - C @ xp - K @ x  # d^2/dpsi^2 of the multiblade coordinates
     psi_r, out = 0.3, np.empty(12)
     blades = _blades_on(values, psi_r)
-    blade_element_rotor_small_angle(rotor_in, psi_r, *blades, params, out)
+    blade_element_rotor_small_angle(rotor_in, psi_r, *blades, model_params(BO105, params), out)
     zero, got = np.zeros(12), np.empty(1)
     scale = 0.01 * OMEGA**2 * np.max(np.abs(x))  # 1% of the flap angles times Omega^2
     for k in range(4):

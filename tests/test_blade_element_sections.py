@@ -89,7 +89,7 @@ def test_linear_table_gives_the_linear_kernel_to_interpolation_error(mu):
     assert _p("hinge_offset") == 0.0
     rotor_in = _rotor_input(mu)
     params = BO105.params
-    linear = _mean(blade_element_rotor_linear, rotor_in, params)
+    linear = _mean(blade_element_rotor_linear, rotor_in, model_params(BO105, params))
     errors = []
     for step in (1.0, 0.5, 0.25):
         table_params = model_params(

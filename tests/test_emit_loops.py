@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derivation.emit import Arg, Function, Loop, Out, emit_module
+from derivation.emit import Arg, Function, Loop, Out, RunTimeCount, emit_module
 from derivation.layouts import Var
 
 
@@ -158,3 +158,107 @@ def test_a_loop_hides_its_passes_and_checks_its_tables():
         Loop("bad", 3, ((x, a),), (), {residual: x})
     with pytest.raises(ValueError, match="reads a carried symbol"):
         Loop("bad", 3, ((x, a), (residual, x)), (), {x: x, residual: residual})
+
+
+def _run_time_function(max_count=6, outer=2):
+    """sum_k s_k * integral of a0 + a1 x + ... + a5 x^5 over [lo, hi], the inner integral by a
+    Gauss rule whose count, nodes and weights the emitted code reads from ``data`` after its
+    Vars (a RunTimeCount): data = (a0..a5, lo, hi), count, max_count nodes, max_count weights.
+    Outer passes k = 0, 1 with table s_k = (1, -2). Unrolled at 3 stations."""
+    coefficients = _symbols(" ".join(f"a{i}" for i in range(6)))
+    lo, hi, xi, w, s, x, f, total = _symbols("lo hi xi_g w_g s_g x_g f_g S")
+    layout = tuple(Var(str(v), str(v), "1", f"input {v}") for v in (*coefficients, lo, hi))
+    n = len(layout)
+    nodes, weights = np.polynomial.legendre.leggauss(3)
+    inner = RunTimeCount(
+        "data",
+        n,
+        max_count,
+        tables=((xi, n + 1), (w, n + 1 + max_count)),
+        unrolled=((xi, tuple((1 + nodes) / 2)), (w, tuple(weights / 2))),
+    )
+    loop = Loop(
+        "run_time_stations",
+        outer,
+        carried=((total, sp.S.Zero),),
+        body=(
+            (x, lo + (hi - lo) * xi),
+            (f, sum(a * x**i for i, a in enumerate(coefficients))),
+        ),
+        update={total: total + s * (hi - lo) * w * f},
+        tables=((s, (1.0, -2.0)),),
+        inner=inner,
+    )
+    data = Arg.array("data", layout, "coefficients and limits, then the stations")
+    out = Out("out", sp.Matrix([total]), "the weighted integrals")
+    function = Function(
+        "run_time_integral", "Run-time Gauss rule.", "test", (data,), (out,), (loop,)
+    )
+    return function, n
+
+
+def _stations(values, count, max_count, rule=None):
+    """The data array: values, then the count and a ``rule``-point Gauss rule on [0, 1] (default
+    ``count``), padded with NaN (a read past the rule poisons the result)."""
+    x, w = np.polynomial.legendre.leggauss(rule or count)
+    nodes, weights = np.full(max_count, np.nan), np.full(max_count, np.nan)
+    nodes[: len(x)], weights[: len(w)] = (1 + x) / 2, w / 2
+    return np.concatenate([values, [count], nodes, weights, np.full(4, np.nan)])
+
+
+def _numpy_sum(values, count):
+    """The same quantity from numpy alone: (1 - 2) * (hi - lo) * sum_j w_j f(x_j)."""
+    x, w = np.polynomial.legendre.leggauss(count)
+    lo, hi = values[6], values[7]
+    r = lo + (hi - lo) * (1 + x) / 2
+    return (1.0 - 2.0) * (hi - lo) * np.sum(w / 2 * np.polynomial.polynomial.polyval(r, values[:6]))
+
+
+def test_run_time_inner_loop_equals_the_unrolled_sum(tmp_path):
+    """The inner loop's count and tables read from the array at run time: for several counts
+    the emitted sum equals numpy's Gauss rule of that count (a 1- or 2-point rule does not
+    integrate the quintic exactly: the count matters); a count above max_count is clamped to
+    it (the NaN past the tables never read), a count of 0 gives no inner pass; at the unrolled
+    count the loop's tuple (the sympy checks' meaning) gives the same value."""
+    max_count = 6
+    function, n = _run_time_function(max_count)
+    module, text = _compiled(tmp_path, [function], "emitted_run_time")
+    assert text.count("for _inner in range(_inner_count):") == 1
+    assert f"min(int(data[{n}]), {max_count})" in text
+    rng = np.random.default_rng(11)
+    values = np.concatenate([rng.uniform(-2.0, 2.0, 6), [0.3, 1.7]])
+    out = np.full(1, np.nan)
+    results = {}
+    for count in (1, 2, 3, 5, max_count):
+        module.run_time_integral(_stations(values, count, max_count), out)
+        results[count] = out[0]
+        assert out[0] == pytest.approx(_numpy_sum(values, count), rel=1e-13, abs=1e-13)
+    assert abs(results[1] - results[max_count]) > 1e-3 * abs(results[max_count])
+    module.run_time_integral(_stations(values, max_count + 3, max_count, max_count), out)
+    assert out[0] == pytest.approx(results[max_count], rel=1e-14)
+    module.run_time_integral(_stations(values, 0, max_count, 1), out)
+    assert out[0] == 0.0
+    (loop,) = function.stages
+    known = dict(zip(function.input_symbols(), values, strict=True))
+    for name, expr in loop:
+        known[name] = float(sp.sympify(expr).subs(known))
+    assert known[sp.Symbol("S", real=True)] == pytest.approx(results[3], rel=1e-13)
+
+
+def test_a_run_time_loop_reads_after_the_array_vars():
+    """Its count and tables must lie after the named elements of an array argument: bad
+    placements and inconsistent unrolled values are refused."""
+    function, n = _run_time_function()
+    (loop,) = function.stages
+    xi, w = (t for t, _ in loop.inner.tables)
+    inside = RunTimeCount("data", n - 1, 6, loop.inner.tables, loop.inner.unrolled)
+    moved = loop.__class__(
+        loop.name, loop.count, loop.carried, loop.body, loop.update, loop.tables, inside
+    )
+    bad = Function(function.name, "Bad.", "test", function.args, function.outs, (moved,))
+    with pytest.raises(ValueError, match="after its Vars"):
+        emit_module("m", "m.", [bad], "tests", "0" * 64)
+    with pytest.raises(ValueError, match="unrolled values for every inner table"):
+        RunTimeCount("data", n, 6, ((xi, n + 1),), loop.inner.unrolled)
+    with pytest.raises(ValueError, match="1-2 unrolled values"):
+        RunTimeCount("data", n, 2, loop.inner.tables, loop.inner.unrolled)

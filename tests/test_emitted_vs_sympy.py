@@ -71,14 +71,34 @@ def _has_table(function):
     return any(arg.is_array and "r_cut" in {v.symbol for v in arg.vars} for arg in function.args)
 
 
+def _span_stations(function, arg):
+    """The elements between the blade-element params' Vars and the packed table: the span
+    stations that the loops read at run time (derivation.emit.RunTimeCount), filled with the
+    count and the node and weight values at which each loop's tuple is unrolled, so that the
+    emitted code and the unrolled sympy form evaluate the same rule."""
+    from derivation.emit import Loop
+    from derivation.layouts import BLADE_ELEMENT_TABLE_START
+
+    n = len(arg.vars)
+    block = np.full(BLADE_ELEMENT_TABLE_START - n, np.nan)  # NaN: an element read but not set
+    for loop in (g for g in function.stages if isinstance(g, Loop) and g.inner is not None):
+        inner = loop.inner
+        assert inner.array == arg.name
+        block[inner.count_at - n] = inner.unrolled_count
+        for (_, offset), (_, values) in zip(inner.tables, inner.unrolled, strict=True):
+            block[offset - n : offset - n + len(values)] = values
+    return block
+
+
 def _inputs(function, rng):
     values, arrays = {}, []
     for arg in function.args:
         entries = [sample(var.symbol, rng) for var in arg.vars]
         values.update({var.sym: x for var, x in zip(arg.vars, entries, strict=True)})
         arrays.append(np.array(entries) if arg.is_array else entries[0])
-        if arg.is_array and "r_cut" in {v.symbol for v in arg.vars}:  # the table follows
-            arrays[-1] = np.concatenate([arrays[-1], _section_table()[0]])
+        if arg.is_array and "r_cut" in {v.symbol for v in arg.vars}:  # stations, table follow
+            extra = [_span_stations(function, arg), _section_table()[0]]
+            arrays[-1] = np.concatenate([arrays[-1], *extra])
     return values, arrays
 
 

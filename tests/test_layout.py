@@ -18,6 +18,17 @@ def test_emitted_layout_matches_its_definition(kind):
         assert getattr(emitted, f"{kind}_{var.name.upper()}") == i
 
 
+def test_emitted_constants_match_their_definition():
+    """derivation.layouts.CONSTANTS (the span-station block of the blade-element params)."""
+    for name, value in source.CONSTANTS.items():
+        assert getattr(emitted, name) == value, name
+    assert (
+        emitted.BLADE_ELEMENT_STATIONS_START == emitted.N_PARAMETER + emitted.N_BLADE_ELEMENT_DATA
+    )
+    span = emitted.SPAN_STATIONS_MAX
+    assert emitted.BLADE_ELEMENT_TABLE_START == emitted.BLADE_ELEMENT_STATIONS_START + 1 + 2 * span
+
+
 def test_vectors_by_name_round_trip():
     state = STATE.vector(roll_rate=0.3, heading=1.0)
     assert state[emitted.STATE_ROLL_RATE] == 0.3 and state[emitted.STATE_HEADING] == 1.0

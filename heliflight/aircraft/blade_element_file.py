@@ -5,11 +5,13 @@ beyond the parameter vector (issue 14).
     aerofoil = "naca23012.c81"          # a file in heliflight/aircraft/aerofoils/ or beside the
     aerofoil_source = "..."             # aircraft file; a full-range (-180..180 deg) C81 table
     root_cutout = { value = 0.98, unit = "m", source = "..." }   # from the shaft, 0 <= . < R
-    span_stations = 16                  # Gauss-Legendre stations along the span, 1-64
+    span_stations = 16                  # optional: Gauss-Legendre stations along the span, 1-64
 
-The table is optional (the Level 1 model does not read it); when present every key is required
-and validated on load, the aerofoil file included (heliflight.aerofoil.load_aerofoil), with
-one-line AircraftFileError messages naming the file, the key, the value and what was expected.
+The table is optional (the Level 1 model does not read it); when present every key but
+span_stations (default SPAN_STATIONS_DEFAULT, 16: derivation.layouts, emitted to
+generated/layouts.py with its maximum) is required; all are validated on load, the aerofoil file
+included (heliflight.aerofoil.load_aerofoil), with one-line AircraftFileError messages naming the
+file, the key, the value and what was expected.
 """
 
 import math
@@ -18,9 +20,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from heliflight.errors import AircraftFileError, InputError
+from heliflight.generated.layouts import SPAN_STATIONS_DEFAULT, SPAN_STATIONS_MAX
 
 KEYS = ("aerofoil", "aerofoil_source", "root_cutout", "span_stations")
-MAX_SPAN_STATIONS = 64
+OPTIONAL = {"span_stations": SPAN_STATIONS_DEFAULT}
+MAX_SPAN_STATIONS = SPAN_STATIONS_MAX
 _SHORT = reprlib.Repr()
 _SHORT.maxstring, _SHORT.maxother, _SHORT.maxdict, _SHORT.maxlevel = 60, 60, 4, 2
 
@@ -56,7 +60,7 @@ def read_blade_element(path: Path, table, rotor_radius: float) -> BladeElementDa
     for key in sorted(set(table) - set(KEYS)):
         _fail(path, _SHORT.repr(key)[1:-1], f"unknown key; expected {', '.join(KEYS)}")
     for key in KEYS:
-        if key not in table:
+        if key not in table and key not in OPTIONAL:
             _fail(path, key, "missing")
     name, source = table["aerofoil"], table["aerofoil_source"]
     if (
@@ -106,7 +110,7 @@ def read_blade_element(path: Path, table, rotor_radius: float) -> BladeElementDa
             "root_cutout.source",
             f"got {_SHORT.repr(cut_source)}, expected a non-empty string",
         )
-    stations = table["span_stations"]
+    stations = table.get("span_stations", OPTIONAL["span_stations"])
     if isinstance(stations, bool) or not isinstance(stations, int):
         _fail(path, "span_stations", f"got {_SHORT.repr(stations)}, expected an integer")
     if not 1 <= stations <= MAX_SPAN_STATIONS:
