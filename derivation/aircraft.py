@@ -647,13 +647,80 @@ def _substituted(entries, substitutions):
     return tuple((s, sp.sympify(e).xreplace(substitutions)) for s, e in entries)
 
 
-def _variant_stages(spec) -> dict:
-    """The base stages with the variant's added (first among equals) or replacing theirs, in
-    the order of their dependencies, substituted."""
+def _split_substitutions(spec, merged) -> tuple:
+    """(alias stages, overridden entries, the substitutions left) of a variant, so that the
+    stages it shares with the base model stay the base model's entries (and their code the base
+    model's stage kernels, derivation.emit.shared_kernels) instead of substituted copies:
+    - a symbol that no stage defines and that is no input (a dropped state: the rotor speed
+      held at Omega_0, the engine torque; not a demand or a parameter, which the shared kernels
+      would still read from their arrays) is set by an alias stage ``variant_<symbol>`` of one
+      entry, evaluated before the stages that read it, unless its value is a constant (the
+      quasi-steady flap's rates at 0: a shared kernel of constants would take no arguments);
+    - a symbol that a stage entry defines (outside a loop) has that entry's expression replaced
+      (Padfield's reduction: C_H, C_Y, the hub moments, p_bar_h), where every later use reads it;
+    - anything else (a constant dropped state, an input, a symbol of a loop, or an override
+      that its stage could not evaluate where the entry stands) is substituted into every stage
+      and row, as before.
+    Equal to substituting everywhere: every key is a symbol and no value contains one (checked;
+    otherwise everything is substituted, as for the quaternion's expression keys), and an
+    override reads nothing defined at or after its entry in its stage."""
+    from derivation import layouts
+    from derivation.emit import Loop
+
+    keys = set(spec.substitutions)
+    values = [sp.sympify(value) for value in spec.substitutions.values()]
+    if any(v.free_symbols & keys for v in values) or not all(k.is_Symbol for k in keys):
+        # Substituting is simultaneous: a value holding a key (or an expression key inside a
+        # value) is not substituted again, an alias or an override would be.
+        return {}, {}, dict(spec.substitutions)
+    held = {v.sym for v in (*getattr(layouts, spec.layout), *CONTROL, *PARAMETER)}
+    place = {}  # symbol -> (stage, position) of its defining entry in a plain stage
+    defined = set()
+    for name, entries in merged.items():
+        for k, (symbol, _) in enumerate(entries):
+            defined.add(symbol)
+            if not isinstance(entries, Loop):
+                place[symbol] = (name, k)
+    aliases, overrides, left = {}, {}, {}
+    for key, value in spec.substitutions.items():
+        value = sp.sympify(value)
+        if key not in defined and key not in held and value.free_symbols:
+            aliases[f"variant_{key.name}"] = ((key, value),)
+        elif key in place:
+            name, k = place[key]
+            later = {s for s, _ in merged[name][k:]}
+            if value.free_symbols & later:
+                left[key] = value
+            else:
+                overrides[key] = value
+        else:
+            left[key] = value
+    return aliases, overrides, left
+
+
+def _variant_parts(spec) -> tuple:
+    """(stages in the order of their dependencies, substitutions left for the rows): the base
+    stages with the variant's added (first among equals) or replacing theirs, its substituted
+    symbols as alias stages or overridden entries where that equals substituting them
+    (_split_substitutions), the rest substituted."""
     base = aircraft().stages
     merged = {**spec.stages, **{n: e for n, e in base.items() if n not in spec.stages}}
-    merged = {name: _substituted(entries, spec.substitutions) for name, entries in merged.items()}
-    return {name: merged[name] for name in stage_order(merged)}
+    aliases, overrides, left = _split_substitutions(spec, merged)
+    merged = {**aliases, **{n: _overridden(e, overrides) for n, e in merged.items()}}
+    merged = {name: _substituted(entries, left) for name, entries in merged.items()}
+    return {name: merged[name] for name in stage_order(merged)}, left
+
+
+def _overridden(entries, overrides):
+    """A stage's entries with the overridden symbols' expressions replaced (a Loop unchanged)."""
+    if hasattr(entries, "xreplace"):
+        return entries
+    return tuple((s, overrides.get(s, e)) for s, e in entries)
+
+
+def _variant_stages(spec) -> dict:
+    """The variant's stages, in the order of their dependencies (_variant_parts)."""
+    return _variant_parts(spec)[0]
 
 
 @functools.cache
@@ -666,8 +733,8 @@ def variant(name):
     spec = _variants()[name]
     layout = getattr(layouts, spec.layout)
     rows = {**aircraft().rows, **spec.rows}
-    x_dot = sp.Matrix([rows[v.sym].xreplace(spec.substitutions) for v in layout])
-    stages = _variant_stages(spec)
+    stages, left = _variant_parts(spec)
+    x_dot = sp.Matrix([rows[v.sym].xreplace(left) for v in layout])
     kept = needed_stages(stages, tuple(stages), list(x_dot))
     return layout, tuple(stages[n] for n in kept), x_dot
 
