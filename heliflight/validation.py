@@ -471,12 +471,12 @@ LEVEL2_NOTES = """\
 ## Level 1 against Level 2: the Bo105 with the blade-element rotor
 
 `model="blade_element"` (derivation/blade_element.py): 4 individual blades, 16 Gauss-Legendre
-stations, exact section angles, lift and drag from the aircraft file's aerofoil table in angle
-of attack and Mach number (the Bo105's NACA 23012 estimate, heliflight/aircraft/aerofoils),
-Prandtl's tip loss on the lift, the aerodynamic span from the root cut-out (0.98 m, an
-estimate), the same Pitt-Peters inflow, tail rotor, airframe and drivetrain as Level 1. It is
-trimmed to its
-periodic solution and linearised averaged over a revolution in multiblade coordinates, its rotor
+stations (the aircraft file's `span_stations`), exact section angles, lift and drag from the
+aircraft file's aerofoil table in angle of attack and Mach number (the Bo105's NACA 23012
+estimate, heliflight/aircraft/aerofoils), Prandtl's tip loss on the lift, the aerodynamic span
+from the root cut-out (0.98 m, an estimate), the same Pitt-Peters inflow, tail rotor, airframe
+and drivetrain as Level 1. It is trimmed to its periodic solution and linearised averaged over
+a revolution in multiblade coordinates, its rotor
 eliminated quasi-statically (docs/periodic.md); the Level 1 column is the full model's "full"
 reduction, which eliminates its rotor the same way. Helisim is a third model, not a target.
 
