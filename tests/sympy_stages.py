@@ -51,7 +51,7 @@ class _LoopPasses:
     def __init__(self, loop: Loop, defined, modules):
         self.loop = loop
         self.start = _Runs(loop.carried, defined, modules)
-        inner = getattr(loop, "inner", None)  # inner passes of a run-time count: as unrolled
+        inner = loop.inner  # the inner passes of a run-time count: at its unrolled count
         inner_tables = inner.unrolled if inner is not None else ()
         self.inner_count = inner.unrolled_count if inner is not None else 1
         tables = (*loop.tables, *inner_tables)

@@ -24,7 +24,6 @@ from heliflight.generated.layouts import SPAN_STATIONS_DEFAULT, SPAN_STATIONS_MA
 
 KEYS = ("aerofoil", "aerofoil_source", "root_cutout", "span_stations")
 OPTIONAL = {"span_stations": SPAN_STATIONS_DEFAULT}
-MAX_SPAN_STATIONS = SPAN_STATIONS_MAX
 _SHORT = reprlib.Repr()
 _SHORT.maxstring, _SHORT.maxother, _SHORT.maxdict, _SHORT.maxlevel = 60, 60, 4, 2
 
@@ -113,6 +112,6 @@ def read_blade_element(path: Path, table, rotor_radius: float) -> BladeElementDa
     stations = table.get("span_stations", OPTIONAL["span_stations"])
     if isinstance(stations, bool) or not isinstance(stations, int):
         _fail(path, "span_stations", f"got {_SHORT.repr(stations)}, expected an integer")
-    if not 1 <= stations <= MAX_SPAN_STATIONS:
-        _fail(path, "span_stations", f"got {stations}, expected 1-{MAX_SPAN_STATIONS}")
+    if not 1 <= stations <= SPAN_STATIONS_MAX:
+        _fail(path, "span_stations", f"got {stations}, expected 1-{SPAN_STATIONS_MAX}")
     return BladeElementData(found, source, float(value), cut_source, stations)
