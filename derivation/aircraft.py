@@ -136,6 +136,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from derivation import sub_models as sm
+from derivation.dag import xreplace
 from derivation.layouts import (
     AIRCRAFT_OUTPUT,
     AIRCRAFT_STATE,
@@ -288,15 +289,16 @@ def assemble(table=WIRING, sinks=None) -> Assembly:
     stages, state_rows, loads = {}, {}, {}
     for name, model in models.items():
         feed = {s: e for s, e in connections[name].items() if s != e}
+        memo = {}  # derivation.dag.xreplace's, for this feed
         for stage, entries in model.stages.items():
-            wired = tuple((s, sp.sympify(e).xreplace(feed)) for s, e in entries)
+            wired = tuple((s, xreplace(e, feed, memo)) for s, e in entries)
             stages[stage] = stages.get(stage, ()) + wired
         for state, row in model.states.items():
             if state in state_rows:
                 raise WiringError(f"{name}: state {state} has a row in two sub-models")
-            state_rows[state] = sp.sympify(row).xreplace(feed)
+            state_rows[state] = xreplace(row, feed, memo)
         for load, (force, moment) in model.loads.items():
-            loads[load] = (force.xreplace(feed), moment.xreplace(feed))
+            loads[load] = (xreplace(force, feed, memo), xreplace(moment, feed, memo))
     missing = [v.symbol for v in AIRCRAFT_STATE if v.sym not in state_rows]
     if missing:
         raise WiringError(f"state {missing[0]!r}: no sub-model has its row, expected one")
@@ -640,11 +642,15 @@ def __getattr__(name):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def _substituted(entries, substitutions):
-    """A stage's entries (or a derivation.emit.Loop, kept a loop) with the substitutions made."""
+def _substituted(entries, substitutions, memo=None):
+    """A stage's entries (or a derivation.emit.Loop, kept a loop) with the substitutions made
+    (``memo``: derivation.dag.xreplace's, shared by calls with the same substitutions)."""
+    if not substitutions:
+        return entries
     if hasattr(entries, "xreplace"):
         return entries.xreplace(substitutions)
-    return tuple((s, sp.sympify(e).xreplace(substitutions)) for s, e in entries)
+    memo = {} if memo is None else memo
+    return tuple((s, xreplace(e, substitutions, memo)) for s, e in entries)
 
 
 def _split_substitutions(spec, merged) -> tuple:
@@ -707,8 +713,15 @@ def _variant_parts(spec) -> tuple:
     merged = {**spec.stages, **{n: e for n, e in base.items() if n not in spec.stages}}
     aliases, overrides, left = _split_substitutions(spec, merged)
     merged = {**aliases, **{n: _overridden(e, overrides) for n, e in merged.items()}}
-    merged = {name: _substituted(entries, left) for name, entries in merged.items()}
+    memo = {}
+    merged = {name: _substituted(entries, left, memo) for name, entries in merged.items()}
     return {name: merged[name] for name in stage_order(merged)}, left
+
+
+@functools.cache
+def _variant_parts_named(name) -> tuple:
+    """_variant_parts of the variant of that name, derived once."""
+    return _variant_parts(_variants()[name])
 
 
 def _overridden(entries, overrides):
@@ -716,11 +729,6 @@ def _overridden(entries, overrides):
     if hasattr(entries, "xreplace"):
         return entries
     return tuple((s, overrides.get(s, e)) for s, e in entries)
-
-
-def _variant_stages(spec) -> dict:
-    """The variant's stages, in the order of their dependencies (_variant_parts)."""
-    return _variant_parts(spec)[0]
 
 
 @functools.cache
@@ -733,15 +741,16 @@ def variant(name):
     spec = _variants()[name]
     layout = getattr(layouts, spec.layout)
     rows = {**aircraft().rows, **spec.rows}
-    stages, left = _variant_parts(spec)
-    x_dot = sp.Matrix([rows[v.sym].xreplace(left) for v in layout])
+    stages, left = _variant_parts_named(name)
+    memo = {}
+    x_dot = sp.Matrix([xreplace(rows[v.sym], left, memo) for v in layout])
     kept = needed_stages(stages, tuple(stages), list(x_dot))
     return layout, tuple(stages[n] for n in kept), x_dot
 
 
 def stages_for(exprs, variant_name="aircraft_rhs") -> tuple:
     """The stages (entries, in evaluation order) that expressions need in one variant."""
-    stages = _variant_stages(_variants()[variant_name])
+    stages = _variant_parts_named(variant_name)[0]
     return tuple(stages[n] for n in needed_stages(stages, tuple(stages), list(exprs)))
 
 

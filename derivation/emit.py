@@ -38,6 +38,7 @@ import sympy as sp
 from sympy.printing.precedence import PRECEDENCE
 from sympy.printing.pycode import PythonCodePrinter
 
+from derivation.dag import free_symbols, xreplace
 from derivation.layouts import Var
 
 BANNER_RULE = "# " + "=" * 98
@@ -113,7 +114,7 @@ class Function:
         return [e for group in self.stages for _, e in group]
 
     def used_symbols(self) -> set:
-        return set().union(*(e.free_symbols for e in self.output_exprs() + self.stage_exprs()))
+        return free_symbols(*self.output_exprs(), *self.stage_exprs())
 
 
 def _renamed(symbol, k):
@@ -183,7 +184,7 @@ class Loop(tuple):
         if any(len(values) != count for _, values in tables):
             raise ValueError(f"loop {name}: expected {count} values in every table")
         symbols = {c for c, _ in carried}
-        early = sorted(str(c) for c, e in carried if sp.sympify(e).free_symbols & symbols)
+        early = sorted(str(c) for c, e in carried if free_symbols(e) & symbols)
         if early:
             raise ValueError(f"loop {name}: the start of {early} reads a carried symbol")
         inner_tables = inner.unrolled if inner is not None else ()
@@ -194,8 +195,9 @@ class Loop(tuple):
             now = {s: _renamed(s, k) for s, _ in (*carried, *body, *tables, *inner_tables)}
             entries += [(now[t], sp.Float(values[outer])) for t, values in tables]
             entries += [(now[t], sp.Float(values[station])) for t, values in inner_tables]
-            entries += [(now[b], e.xreplace(now)) for b, e in body]
-            entries += [(_renamed(c, k + 1), e.xreplace(now)) for c, e in update.items()]
+            memo = {}  # one per pass: its renaming
+            entries += [(now[b], xreplace(e, now, memo)) for b, e in body]
+            entries += [(_renamed(c, k + 1), xreplace(e, now, memo)) for c, e in update.items()]
         entries += [(c, _renamed(c, count * n_inner)) for c, _ in carried]
         self = super().__new__(cls, entries)
         self.name, self.count, self.carried, self.body = name, count, carried, body
@@ -214,8 +216,10 @@ class Loop(tuple):
         )
 
     def xreplace(self, substitutions) -> "Loop":
+        memo = {}
+
         def each(entries):
-            return tuple((s, sp.sympify(e).xreplace(substitutions)) for s, e in entries)
+            return tuple((s, xreplace(e, substitutions, memo)) for s, e in entries)
 
         return Loop(
             self.name,
@@ -254,7 +258,7 @@ class Loop(tuple):
         """What one pass reads from outside it (besides the carried and the tables' symbols)."""
         inside = {s for s, _ in (*self.body, *self.tables)} | set(self.symbols)
         inside |= {t for t, _ in self.inner_tables}
-        used = set().union(*(sp.sympify(e).free_symbols for _, e in self.pass_entries()))
+        used = free_symbols(*(e for _, e in self.pass_entries()))
         return used - inside
 
 
@@ -310,7 +314,7 @@ def _independent_runs(stages):
     for group in stages:
         run, names = [], set()
         for name, expr in group:
-            if expr.free_symbols & names:
+            if free_symbols(expr) & names:
                 runs.append(run)
                 run, names = [], set()
             run.append((name, expr))
@@ -363,7 +367,7 @@ class Kernel:
     arrays: tuple[Arg, ...] = ()
 
     def free_symbols(self) -> set:
-        return set().union(*(e.free_symbols for _, e in self.run))
+        return free_symbols(*(e for _, e in self.run))
 
     @property
     def scalars(self) -> list[sp.Symbol]:
@@ -412,7 +416,7 @@ def shared_kernels(functions) -> dict:
         while name in taken:
             name, k = f"{base}_{k}", k + 1
         taken.add(name)
-        free = set().union(*(e.free_symbols for _, e in run))
+        free = free_symbols(*(e for _, e in run))
         arrays = _common_arrays(those, free)
         kernels[run] = Kernel(name, run, tuple(f.name for f in those), arrays)
     return kernels
@@ -593,7 +597,7 @@ def _check_defined(function: Function) -> None:
     outside = [*function.output_exprs(), *(e for g in _plain(function.stages) for _, e in g)]
     outside += [e for loop in loops for _, e in (*loop.carried, *loop.pass_entries())]
     hidden = set().union(*(loop.internal() for loop in loops))
-    read = sorted(map(str, set().union(*(sp.sympify(e).free_symbols for e in outside)) & hidden))
+    read = sorted(map(str, free_symbols(*outside) & hidden))
     if read:
         raise ValueError(
             f"{function.name}: reads {read} inside a loop, expected its carried symbols"
@@ -607,7 +611,7 @@ def _emit_loop(loop: Loop, kernel: LoopKernel, tmp) -> tuple[list[str], set, int
     for run in _independent_runs((loop.carried,)):
         assignments, run_ops = _run_cse(run, tmp)
         lines += [f"    {name} = {_PRINTER.doprint(expr)}" for name, expr in assignments]
-        read |= set().union(*(sp.sympify(e).free_symbols for _, e in run))
+        read |= free_symbols(*(e for _, e in run))
         ops += run_ops
     tables = [f"{kernel.table_name(t)}[_pass]" for t, _ in loop.tables]
     inner, indent = loop.inner, " " * 8
@@ -640,7 +644,7 @@ def _emit_runs(group, kernels, tmp, body, read, ops):
         ops += run_ops
         if kernel is None:
             body += [f"    {name} = {_PRINTER.doprint(expr)}" for name, expr in assignments]
-            read |= set().union(*(e.free_symbols for _, e in run))
+            read |= free_symbols(*(e for _, e in run))
             continue
         read |= set(kernel.scalars)
         returned, called = _wrapped(kernel.outputs), _wrapped(kernel.params)
@@ -657,7 +661,7 @@ def emit_function(function: Function, kernels=None, loops=None) -> tuple[str, in
     loops = loop_kernels([function]) if loops is None else loops
     tmp = sp.numbered_symbols("tmp", real=True)
     body, ops = [], 0
-    read = set().union(*(e.free_symbols for e in function.output_exprs()))  # here, not in kernels
+    read = free_symbols(*function.output_exprs())  # here, not in kernels
     for group in function.stages:
         if isinstance(group, Loop):
             lines, loop_read, loop_ops = _emit_loop(group, loops[group], tmp)

@@ -21,6 +21,7 @@ import functools
 
 import sympy as sp
 
+from derivation.dag import free_symbols
 from derivation.layouts import (
     ACTUATOR_STATE,
     CONTROL,
@@ -64,7 +65,7 @@ def _inputs(names):
 
 def _parameters(*exprs):
     """The layouts.PARAMETER symbols that the expressions use, in layout order."""
-    used = set().union(*(sp.sympify(e).free_symbols for e in exprs))
+    used = free_symbols(*exprs)
     return tuple(v.symbol for v in PARAMETER if v.sym in used)
 
 

@@ -30,6 +30,8 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from derivation.dag import free_symbols
+
 
 class WiringError(ValueError):
     """A wiring table that does not fit the sub-models' declarations; the message names them."""
@@ -145,7 +147,7 @@ def check_wiring(models: dict, table, parameters, sinks=(), built=("demand", "lo
             continue
         allowed = set(model.inputs.values()) | model.defined()
         allowed |= {s for s in parameter_symbols if s.name in model.parameters}
-        used = set().union(*(e.free_symbols for e in model.expressions()))
+        used = free_symbols(*model.expressions())
         undeclared = sorted(s.name for s in used - allowed)
         if undeclared:
             raise WiringError(
@@ -177,8 +179,7 @@ def stage_order(stages: dict) -> tuple:
     needs = {
         name: {
             defined_by[s]
-            for _, e in entries
-            for s in sp.sympify(e).free_symbols
+            for s in free_symbols(*(e for _, e in entries))
             if s in defined_by and defined_by[s] != name
         }
         for name, entries in stages.items()
@@ -199,14 +200,14 @@ def needed_stages(stages: dict, order, exprs) -> tuple:
     other stages)."""
     defined_by = {s: name for name, entries in stages.items() for s, _ in entries}
     wanted = set()
-    pending = set().union(*(sp.sympify(e).free_symbols for e in exprs))
+    pending = free_symbols(*exprs)
     while pending:
         symbol = pending.pop()
         name = defined_by.get(symbol)
         if name is None or name in wanted:
             continue
         wanted.add(name)
-        pending |= set().union(*(sp.sympify(e).free_symbols for _, e in stages[name]))
+        pending |= free_symbols(*(e for _, e in stages[name]))
     return tuple(n for n in order if n in wanted)
 
 

@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module rotor)
-# Derivation sources sha256: fa5aee794cec2078aae9659b9d105d46f8e26d1a748e40ee8f8d63cf4f2ef146
+# Derivation sources sha256: 43a2217e79e61b6e47edae3ea0cf875d03a3b8c58236deade7739d0e8ea72a1a
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ import math  # noqa: F401
 
 from numba import njit
 
-DERIVATION_SHA256 = "fa5aee794cec2078aae9659b9d105d46f8e26d1a748e40ee8f8d63cf4f2ef146"
+DERIVATION_SHA256 = "43a2217e79e61b6e47edae3ea0cf875d03a3b8c58236deade7739d0e8ea72a1a"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage

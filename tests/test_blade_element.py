@@ -186,8 +186,8 @@ def _element_integrand(small_angle):
     entries = dict(be.element_entries("small_angle" if small_angle else "linear"))
     expr = [be.flap_moment, -be.force_hub[2]]
     for symbol in reversed(list(entries)):  # substitute the stage entries back
-        expr = [sp.sympify(e).subs(symbol, entries[symbol]) for e in expr]
-    expr = [e.subs(subs) for e in expr]
+        expr = [sp.sympify(e).xreplace({symbol: sp.sympify(entries[symbol])}) for e in expr]
+    expr = [e.xreplace({k: sp.Float(v) for k, v in subs.items()}) for e in expr]
     span = subs[be.R] - subs[be.e]
     return sp.lambdify(be.r_b, expr, "numpy"), float(span)
 

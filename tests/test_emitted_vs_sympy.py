@@ -23,13 +23,13 @@ pytestmark = [pytest.mark.nojit, DERIVES]
 
 CASES = emitted_functions()  # collected without deriving; each module derived when first tested
 
-# Checked against sympy once per `make test`, in the NUMBA_DISABLE_JIT=1 pass (same emitted
-# source, and there its lines count for coverage): each check takes minutes of sympy. With the JIT
-# the compiled function is checked against central differences of the compiled right-hand side
-# (itself checked against sympy here): tests/test_trim.py, tests/test_aircraft_jacobian.py.
-ONCE_WITHOUT_JIT = {
-    "aircraft_jacobian": "checked against sympy in the nojit pass; here against differences",
-}
+# Checked against sympy once per `make test`, in its NUMBA_DISABLE_JIT=1 pass: there the emitted
+# Python source runs as written (and its lines count for coverage); each check takes seconds to
+# minutes of sympy. With the JIT the compiled function is checked against that same source
+# (the dispatcher's py_func) at the same points, which together make the chain
+# sympy == source == compiled without running sympy twice.
+WITHOUT_JIT = "checked against sympy in make test's NUMBA_DISABLE_JIT=1 pass"
+WITH_JIT = "checked against its compiled form in the pass with the JIT"
 
 
 @functools.cache
@@ -93,10 +93,17 @@ def _inputs(function, rng):
     return values, arrays
 
 
+def _agrees(got, exact, what):
+    scale = np.max(np.abs(exact))
+    error = np.max(np.abs(got - exact))
+    assert np.all(np.isfinite(got)), f"{what} not written everywhere"
+    assert error <= 1e-12 * scale or error == 0.0, f"{what}: error {error:.3e} vs scale {scale:.3e}"
+
+
 @pytest.mark.parametrize(("module_name", "name"), CASES, ids=[f"{m}.{f}" for m, f in CASES])
 def test_emitted_function_matches_sympy(module_name, name, rng):
-    if name in ONCE_WITHOUT_JIT and not numba.config.DISABLE_JIT:
-        pytest.skip(ONCE_WITHOUT_JIT[name])
+    if not numba.config.DISABLE_JIT:
+        pytest.skip(WITHOUT_JIT)
     function = derived_module(module_name)[name]
     emitted = getattr(importlib.import_module("heliflight.generated." + module_name), name)
     mpmath.mp.dps = 30
@@ -114,9 +121,24 @@ def test_emitted_function_matches_sympy(module_name, name, rng):
             if out.is_vector:
                 exact = exact.reshape(-1)
                 got = got[list(out.indices)] if out.indices else got
-            scale = np.max(np.abs(exact))
-            error = np.max(np.abs(got - exact))
-            assert np.all(np.isfinite(got)), f"{function.name}.{out.name} not written everywhere"
-            assert error <= 1e-12 * scale or error == 0.0, (
-                f"{function.name}.{out.name}: error {error:.3e} vs scale {scale:.3e}"
-            )
+            _agrees(got, exact, f"{function.name}.{out.name}")
+
+
+@pytest.mark.parametrize(("module_name", "name"), CASES, ids=[f"{m}.{f}" for m, f in CASES])
+def test_compiled_function_matches_its_python_source(module_name, name, rng):
+    """numba's compiled function (fastmath) against the Python it was compiled from, at the
+    points the sympy check samples: the sympy check itself runs on that Python source."""
+    if numba.config.DISABLE_JIT:
+        pytest.skip(WITH_JIT)
+    function = derived_module(module_name)[name]
+    emitted = getattr(importlib.import_module("heliflight.generated." + module_name), name)
+    for _ in range(5):
+        _, arrays = _inputs(function, rng)
+        compiled = [np.full(out.array_shape, np.nan) for out in function.outs]
+        source = [np.full(out.array_shape, np.nan) for out in function.outs]
+        emitted(*arrays, *compiled)
+        emitted.py_func(*arrays, *source)
+        for out, got, exact in zip(function.outs, compiled, source, strict=True):
+            if out.is_vector and out.indices:
+                got, exact = got[list(out.indices)], exact[list(out.indices)]
+            _agrees(got, exact, f"{function.name}.{out.name}")

@@ -130,7 +130,7 @@ def test_aerodynamic_moments_equal_quadrature_of_the_lift_moment(rng, sense):
         values |= {v.sym: x for v, x in zip(derived.PARAMETER, params, strict=True)}
         values[derived.e_bar] = float(derived.GROUPS[derived.e_bar].subs(values))
         assert values[derived.e_bar] == 0  # the lever arm r_bar e_r below is the e = 0 one
-        numeric = lift.subs(values)
+        numeric = lift.xreplace({k: sp.Float(v) for k, v in values.items()})
         f = sp.lambdify(gens, numeric)
         r_degree, trig_degree = polynomial_degrees(numeric, *gens)
 

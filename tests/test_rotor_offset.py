@@ -196,8 +196,9 @@ def test_loads_equal_quadrature_over_the_blade(rng, name, sense):
         n_b = values[d.N_b]
         for k in range(2):
             aero = _blade_quadrature(aero_densities[k].xreplace(numbers), values, span)
-            inertial = inertial_densities[k].subs(pp).xreplace(numbers)
-            spring = d._spring_moment[k].subs(values)
+            accelerations = {k: sp.Float(v) for k, v in pp.items()}
+            inertial = inertial_densities[k].xreplace(accelerations).xreplace(numbers)
+            spring = d._spring_moment[k].xreplace(numbers)
             expected = spring + n_b * (aero + _blade_quadrature(inertial, values, 1.0))
             assert loads[4 + k] == pytest.approx(float(expected), rel=1e-9)
 
@@ -218,8 +219,9 @@ def test_flap_equations_equal_quadrature_of_the_blade_equation(rng, name):
         x = np.array([values[s] for s in d.FLAP_STATES])
         xp = np.array([values[s] for s in d.FLAP_RATES])
         pp = {d.beta_0_pp: 0, d.beta_1c_pp: 0, d.beta_1s_pp: 0, d.eps: 1}
-        inertia = d.flap_inertia_spring_blade.subs(pp).subs(values)
-        aero = d.flap_moment_density.subs(pp).subs(values)
+        numbers = {k: sp.Float(v) for k, v in values.items()}
+        inertia = d.flap_inertia_spring_blade.xreplace(pp).xreplace(numbers)
+        aero = d.flap_moment_density.xreplace(pp).xreplace(numbers)
         for k, weight in enumerate((1, 2 * d.cos_psi, 2 * d.sin_psi)):
             quadrature = _blade_quadrature(inertia * weight, values, 1.0) - _blade_quadrature(
                 aero * weight, values, span
