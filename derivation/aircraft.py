@@ -658,13 +658,13 @@ def _split_substitutions(spec, merged) -> tuple:
     stages it shares with the base model stay the base model's entries (and their code the base
     model's stage kernels, derivation.emit.shared_kernels) instead of substituted copies:
     - a symbol that no stage defines and that is no input (a dropped state: the rotor speed
-      held at Omega_0, the engine torque; not a demand or a parameter, which the shared kernels
-      would still read from their arrays) is set by an alias stage ``variant_<symbol>`` of one
-      entry, evaluated before the stages that read it, unless its value is a constant (the
-      quasi-steady flap's rates at 0: a shared kernel of constants would take no arguments);
+      held at Omega_0, the engine torque, the quasi-steady flap's rates at 0; not a demand or a
+      parameter, which the shared kernels would still read from their arrays) is set by an
+      alias stage ``variant_<symbol>`` of one entry, evaluated before the stages that read it
+      (a constant one written inline: derivation.emit.shared_kernels);
     - a symbol that a stage entry defines (outside a loop) has that entry's expression replaced
       (Padfield's reduction: C_H, C_Y, the hub moments, p_bar_h), where every later use reads it;
-    - anything else (a constant dropped state, an input, a symbol of a loop, or an override
+    - anything else (an input, a symbol of a loop, or an override
       that its stage could not evaluate where the entry stands) is substituted into every stage
       and row, as before.
     Equal to substituting everywhere: every key is a symbol and no value contains one (checked;
@@ -690,7 +690,7 @@ def _split_substitutions(spec, merged) -> tuple:
     aliases, overrides, left = {}, {}, {}
     for key, value in spec.substitutions.items():
         value = sp.sympify(value)
-        if key not in defined and key not in held and value.free_symbols:
+        if key not in defined and key not in held:
             aliases[f"variant_{key.name}"] = ((key, value),)
         elif key in place:
             name, k = place[key]

@@ -21,8 +21,8 @@ Every stage in the output starts with a ``# --- stage:`` comment naming its entr
 arithmetic is that of the inlined form (the same cse of the same run).
 
 Loops (Loop): a stage group may be a fixed number of passes of one kernel carrying its state
-(the static inflow's Newton steps; next, a Level 2 rotor's blades x Gauss span stations
-accumulating sums, with the nodes and weights as tables indexed by the pass). One pass is
+(the static inflow's Newton steps; the Level 2 rotor's blades, accumulating sums, with
+per-pass values as tables indexed by the pass). One pass is
 emitted once per module as ``_loop_<name>`` and called in ``for _pass in range(count)``; as a
 tuple the Loop is its unrolled entries, so the stage order, the needed stages and the sympy
 checks read it unchanged (tests/test_emit_loops.py). A loop may also have an inner loop whose
@@ -402,21 +402,23 @@ def _common_arrays(those, free) -> tuple:
 
 def shared_kernels(functions) -> dict:
     """{run: Kernel} for every run of stage entries (derivation.emit._independent_runs) that
-    occurs in two or more of the functions, named after its first entry, in order of first use."""
+    occurs in two or more of the functions and reads something (a run of constants, such as a
+    variant's zero flap rates, is written inline: a kernel of it would take no arguments),
+    named after its first entry, in order of first use."""
     users = {}
     for function in functions:
         for run in dict.fromkeys(tuple(r) for r in _independent_runs(_plain(function.stages))):
             users.setdefault(run, []).append(function)
     kernels, taken = {}, set()
     for run, those in users.items():
-        if len(those) < 2:
+        free = free_symbols(*(e for _, e in run))
+        if len(those) < 2 or not free:
             continue
         base = f"_stage_{run[0][0]}"
         name, k = base, 2
         while name in taken:
             name, k = f"{base}_{k}", k + 1
         taken.add(name)
-        free = free_symbols(*(e for _, e in run))
         arrays = _common_arrays(those, free)
         kernels[run] = Kernel(name, run, tuple(f.name for f in those), arrays)
     return kernels

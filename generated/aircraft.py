@@ -2,7 +2,7 @@
 # GENERATED FILE: DO NOT EDIT. Edit derivation/ and run `make generate`;
 # `make check-generated` fails when this file and its derivation differ.
 # Generator: derivation/generate.py (derivation module aircraft)
-# Derivation sources sha256: 43a2217e79e61b6e47edae3ea0cf875d03a3b8c58236deade7739d0e8ea72a1a
+# Derivation sources sha256: 9a4890787998e208b5af5207b1378620b570f4f8a5e7afc0f457b7030c75de90
 # sympy 1.14.0
 # ==================================================================================================
 
@@ -14,7 +14,7 @@ from numba import njit
 
 from .aerofoil import packed_drag
 from .aerofoil import packed_lift
-DERIVATION_SHA256 = "43a2217e79e61b6e47edae3ea0cf875d03a3b8c58236deade7739d0e8ea72a1a"
+DERIVATION_SHA256 = "9a4890787998e208b5af5207b1378620b570f4f8a5e7afc0f457b7030c75de90"
 SYMPY_VERSION = "1.14.0"
 
 # Operations per function after common-subexpression elimination (with the stage
@@ -22,16 +22,16 @@ SYMPY_VERSION = "1.14.0"
 OPERATION_COUNTS = {
     'aircraft_rhs': 6098,
     'aircraft_rhs_fixed_speed': 6084,
-    'aircraft_rhs_quasi_steady_flap': 6095,
-    'aircraft_rhs_padfield': 4110,
+    'aircraft_rhs_quasi_steady_flap': 6098,
+    'aircraft_rhs_padfield': 4113,
     'aircraft_rhs_lag': 7703,
     'aircraft_rhs_static_inflow': 12536,
-    'aircraft_rhs_blade_element': 16458,
-    'aircraft_rhs_blade_element_small_angle': 14090,
+    'aircraft_rhs_blade_element': 16461,
+    'aircraft_rhs_blade_element_small_angle': 14093,
     'aircraft_rhs_quaternion': 6248,
     'aircraft_jacobian': 30560,
     'aircraft_static_inflow': 7235,
-    'aircraft_quasi_steady_flap': 592,
+    'aircraft_quasi_steady_flap': 595,
     'aircraft_outputs': 5255,
     'aircraft_loads': 5541,
 }
@@ -122,8 +122,9 @@ def _stage_rho(
 ):
     """Stage entries rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p,
     beta_1s_p, mu_xT, mu_yT, mu_zT, shared by aircraft_rhs, aircraft_rhs_fixed_speed,
-    aircraft_rhs_lag, aircraft_rhs_static_inflow, aircraft_static_inflow, aircraft_outputs,
-    aircraft_loads.
+    aircraft_rhs_quasi_steady_flap, aircraft_rhs_lag, aircraft_rhs_static_inflow,
+    aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle, aircraft_static_inflow,
+    aircraft_quasi_steady_flap, aircraft_outputs, aircraft_loads.
 
     Operations after cse: 93"""
     h_G = params[6]  # ground_elevation [m]
@@ -1613,60 +1614,6 @@ def _stage_p_bar_h_p(
     q_bar_h_p = q_dot*tmp0
     return (
         p_bar_h_p, q_bar_h_p,
-    )
-
-
-@njit(cache=True, fastmath=True, inline="always")
-def _stage_rho_2(
-    params, Omega, Phi, Theta, p, q, r, u, u_wbH, u_wbT, v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
-):
-    """Stage entries rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p,
-    beta_1s_p, mu_xT, mu_yT, mu_zT, shared by aircraft_rhs_quasi_steady_flap,
-    aircraft_rhs_blade_element, aircraft_rhs_blade_element_small_angle, aircraft_quasi_steady_flap.
-
-    Operations after cse: 90"""
-    h_G = params[6]  # ground_elevation [m]
-    R = params[7]  # rotor_radius [m]
-    h_R = params[19]  # hub_height [m]
-    x_cg = params[20]  # cg_forward_of_hub [m]
-    gamma_s = params[21]  # shaft_tilt [rad]
-    R_T = params[113]  # tail_rotor_radius [m]
-    g_T = params[114]  # tail_rotor_gear_ratio [1]
-    l_T = params[120]  # tail_rotor_arm [m]
-    h_T = params[121]  # tail_rotor_height [m]
-    Gamma_T = params[125]  # tail_rotor_cant [rad]
-    tmp0 = x_cg*math.sin(Theta)
-    tmp1 = math.cos(Phi)
-    tmp2 = math.cos(Theta)
-    tmp3 = math.cos(gamma_s)
-    tmp4 = math.sin(gamma_s)
-    tmp5 = -u
-    tmp6 = -h_R*q - tmp5
-    tmp7 = q*x_cg + w
-    tmp8 = 1.0/(Omega)
-    tmp9 = tmp8/R
-    tmp10 = tmp8/(R_T*g_T)
-    tmp11 = l_T*q + w - w_wbT
-    tmp12 = math.cos(Gamma_T)
-    tmp13 = h_T*p - l_T*r + v - v_wbT
-    tmp14 = math.sin(Gamma_T)
-    rho = 1.22500001812429*(2.25576956446295e-5*z_E + 1.0)**4.25587981271668
-    R_over_h = ((2.0) if (R > -2.0*h_G + 2.0*h_R*tmp1*tmp2 - 2.0*tmp0 - 2.0*z_E) else (R/(-h_G + h_R*tmp1*tmp2 - tmp0 - z_E)))
-    mu_x = tmp9*(tmp3*tmp6 - tmp3*u_wbH + tmp4*tmp7 - tmp4*w_wbH)
-    mu_y = tmp9*(h_R*p - r*x_cg + v - v_wbH)
-    mu_z = tmp9*(tmp3*tmp7 - tmp3*w_wbH - tmp4*tmp6 + tmp4*u_wbH)
-    p_bar_h = tmp8*(p*tmp3 + r*tmp4)
-    q_bar_h = q*tmp8
-    r_bar_h = tmp8*(-p*tmp4 + r*tmp3)
-    beta_0_p = 0.0
-    beta_1c_p = 0.0
-    beta_1s_p = 0.0
-    mu_xT = tmp10*(-h_T*q - tmp5 - u_wbT)
-    mu_yT = tmp10*(tmp11*tmp12 + tmp13*tmp14)
-    mu_zT = tmp10*(tmp11*tmp14 - tmp12*tmp13)
-    return (
-        rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
-        mu_xT, mu_yT, mu_zT,
     )
 
 
@@ -4307,7 +4254,7 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
             [185] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (23,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP
 
-    Operations after cse: 6095
+    Operations after cse: 6098
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -4350,6 +4297,12 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     Theta_sas = params[137]  # pitch_attitude_datum [rad]
     Phi_sas = params[138]  # roll_attitude_datum [rad]
     eta_e = params[147]  # engine_power_fraction [1]
+    # --- stage: beta_0_dot
+    beta_0_dot = 0.0
+    # --- stage: beta_1c_dot
+    beta_1c_dot = 0.0
+    # --- stage: beta_1s_dot
+    beta_1s_dot = 0.0
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -4360,8 +4313,9 @@ def aircraft_rhs_quasi_steady_flap(state, demand, params, x_dot):
     (
         rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
         mu_xT, mu_yT, mu_zT,
-    ) = _stage_rho_2(
-        params, Omega, Phi, Theta, p, q, r, u, u_wbH, u_wbT, v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, u_wbH, u_wbT,
+        v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
     )
     # --- stage: K_00, K_01, K_02, K_10, K_11, K_12, ... (12 entries)
     (
@@ -4774,7 +4728,7 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
             [185] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (23,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_QUASI_STEADY_FLAP
 
-    Operations after cse: 4110
+    Operations after cse: 4113
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -4839,6 +4793,12 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
     Phi_sas = params[138]  # roll_attitude_datum [rad]
     eta_e = params[147]  # engine_power_fraction [1]
     eta_T = params[148]  # tail_rotor_drive_fraction [1]
+    # --- stage: beta_0_dot
+    beta_0_dot = 0.0
+    # --- stage: beta_1c_dot
+    beta_1c_dot = 0.0
+    # --- stage: beta_1s_dot
+    beta_1s_dot = 0.0
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -4869,9 +4829,9 @@ def aircraft_rhs_padfield(state, demand, params, x_dot):
     p_bar_h = p*tmp3*tmp8
     q_bar_h = q*tmp8
     r_bar_h = tmp8*(-p*tmp4 + r*tmp3)
-    beta_0_p = 0.0
-    beta_1c_p = 0.0
-    beta_1s_p = 0.0
+    beta_0_p = beta_0_dot*tmp8
+    beta_1c_p = beta_1c_dot*tmp8
+    beta_1s_p = beta_1s_dot*tmp8
     mu_xT = tmp10*(-h_T*q - tmp5 - u_wbT)
     mu_yT = tmp10*(tmp11*tmp12 + tmp13*tmp14)
     mu_zT = tmp10*(tmp11*tmp14 - tmp12*tmp13)
@@ -7016,7 +6976,7 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
             [187] s_F [1]: 1: Prandtl's tip loss on the section lift, 0: none
         x_dot: (32,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_BLADE_ELEMENT
 
-    Operations after cse: 16458
+    Operations after cse: 16461
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -7065,6 +7025,12 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
     eta_e = params[147]  # engine_power_fraction [1]
     r_cut = params[186]  # root_cutout [m]
     s_F = params[187]  # tip_loss_switch [1]
+    # --- stage: beta_0_dot
+    beta_0_dot = 0.0
+    # --- stage: beta_1c_dot
+    beta_1c_dot = 0.0
+    # --- stage: beta_1s_dot
+    beta_1s_dot = 0.0
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -7075,8 +7041,9 @@ def aircraft_rhs_blade_element(state, demand, params, x_dot):
     (
         rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
         mu_xT, mu_yT, mu_zT,
-    ) = _stage_rho_2(
-        params, Omega, Phi, Theta, p, q, r, u, u_wbH, u_wbT, v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, u_wbH, u_wbT,
+        v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
     )
     # --- loop: blade_element, 4 x params[188] passes of _loop_blade_element
     F_x_h = 0.0
@@ -7527,7 +7494,7 @@ def aircraft_rhs_blade_element_small_angle(state, demand, params, x_dot):
             [185] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         x_dot: (32,) float64, written: d x / dt, layouts.AIRCRAFT_STATE_BLADE_ELEMENT
 
-    Operations after cse: 14090
+    Operations after cse: 14093
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -7574,6 +7541,12 @@ def aircraft_rhs_blade_element_small_angle(state, demand, params, x_dot):
     Theta_sas = params[137]  # pitch_attitude_datum [rad]
     Phi_sas = params[138]  # roll_attitude_datum [rad]
     eta_e = params[147]  # engine_power_fraction [1]
+    # --- stage: beta_0_dot
+    beta_0_dot = 0.0
+    # --- stage: beta_1c_dot
+    beta_1c_dot = 0.0
+    # --- stage: beta_1s_dot
+    beta_1s_dot = 0.0
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -7584,8 +7557,9 @@ def aircraft_rhs_blade_element_small_angle(state, demand, params, x_dot):
     (
         rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
         mu_xT, mu_yT, mu_zT,
-    ) = _stage_rho_2(
-        params, Omega, Phi, Theta, p, q, r, u, u_wbH, u_wbT, v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, u_wbH, u_wbT,
+        v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
     )
     # --- loop: blade_element_small_angle, 4 x params[188] passes of _loop_blade_element_small_angle
     F_x_h = 0.0
@@ -19164,7 +19138,7 @@ def aircraft_quasi_steady_flap(state, demand, params, out):
             [185] w_wE [m/s]: air velocity down, empennage (tailplane position; the fin sees the same air)
         out: (3,) float64, written: (beta_0, beta_1c, beta_1s) [rad], hub axes
 
-    Operations after cse: 592
+    Operations after cse: 595
     """
     u = state[0]  # forward_velocity [m/s]
     v = state[1]  # lateral_velocity [m/s]
@@ -19177,6 +19151,12 @@ def aircraft_quasi_steady_flap(state, demand, params, out):
     Psi = state[8]  # heading [rad]
     z_E = state[11]  # down_position [m]
     Omega = state[16]  # rotor_speed [rad/s]
+    # --- stage: beta_0_dot
+    beta_0_dot = 0.0
+    # --- stage: beta_1c_dot
+    beta_1c_dot = 0.0
+    # --- stage: beta_1s_dot
+    beta_1s_dot = 0.0
     # --- stage: u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, ... (12 entries)
     (
         u_wbH, v_wbH, w_wbH, u_wbT, v_wbT, w_wbT, u_wbF, v_wbF, w_wbF, u_wbE, v_wbE, w_wbE,
@@ -19187,8 +19167,9 @@ def aircraft_quasi_steady_flap(state, demand, params, out):
     (
         rho, R_over_h, mu_x, mu_y, mu_z, p_bar_h, q_bar_h, r_bar_h, beta_0_p, beta_1c_p, beta_1s_p,
         mu_xT, mu_yT, mu_zT,
-    ) = _stage_rho_2(
-        params, Omega, Phi, Theta, p, q, r, u, u_wbH, u_wbT, v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
+    ) = _stage_rho(
+        params, Omega, Phi, Theta, beta_0_dot, beta_1c_dot, beta_1s_dot, p, q, r, u, u_wbH, u_wbT,
+        v, v_wbH, v_wbT, w, w_wbH, w_wbT, z_E,
     )
     # --- stage: K_00, K_01, K_02, K_10, K_11, K_12, ... (12 entries)
     (

@@ -56,9 +56,9 @@ def test_dropped_states_become_alias_stages():
     aliases, overrides, left = _check({Omega: Omega_0, Q_e: 3 * u})
     assert aliases == {"variant_Omega": ((Omega, Omega_0),), "variant_Q_e": ((Q_e, 3 * u),)}
     assert overrides == {} and left == {}
-    # A constant is substituted: a shared kernel of constants would take no arguments.
+    # A constant too (written inline, not as a kernel: derivation.emit.shared_kernels).
     aliases, overrides, left = _check({Omega: Omega_0, Q_e: 0})
-    assert list(aliases) == ["variant_Omega"] and overrides == {} and left == {Q_e: 0}
+    assert list(aliases) == ["variant_Omega", "variant_Q_e"] and overrides == {} and left == {}
 
 
 def test_a_stage_entry_is_overridden_where_its_stage_can_evaluate_it():
