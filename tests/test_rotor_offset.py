@@ -46,7 +46,7 @@ def _numbers(values):
 def _blade_quadrature(integrand, values, span):
     """Mean over azimuth of the integral over the blade, 0 <= r_bar <= span, by a Gauss-Legendre
     and periodic trapezoid rule exact for this polynomial integrand (r_bar = span t)."""
-    numeric = integrand.xreplace({k: sp.Float(v) for k, v in values.items()})
+    numeric = integrand.xreplace(_numbers(values))
     f = sp.lambdify(_GEN, numeric, "math")
     degrees = polynomial_degrees(numeric, *_GEN)
     return span * disc_mean(lambda t, c, s: f(span * t, c, s), *degrees)
@@ -194,9 +194,9 @@ def test_loads_equal_quadrature_over_the_blade(rng, name, sense):
             )
         )
         n_b = values[d.N_b]
+        accelerations = _numbers(pp)
         for k in range(2):
             aero = _blade_quadrature(aero_densities[k].xreplace(numbers), values, span)
-            accelerations = {k: sp.Float(v) for k, v in pp.items()}
             inertial = inertial_densities[k].xreplace(accelerations).xreplace(numbers)
             spring = d._spring_moment[k].xreplace(numbers)
             expected = spring + n_b * (aero + _blade_quadrature(inertial, values, 1.0))
@@ -219,7 +219,7 @@ def test_flap_equations_equal_quadrature_of_the_blade_equation(rng, name):
         x = np.array([values[s] for s in d.FLAP_STATES])
         xp = np.array([values[s] for s in d.FLAP_RATES])
         pp = {d.beta_0_pp: 0, d.beta_1c_pp: 0, d.beta_1s_pp: 0, d.eps: 1}
-        numbers = {k: sp.Float(v) for k, v in values.items()}
+        numbers = _numbers(values)
         inertia = d.flap_inertia_spring_blade.xreplace(pp).xreplace(numbers)
         aero = d.flap_moment_density.xreplace(pp).xreplace(numbers)
         for k, weight in enumerate((1, 2 * d.cos_psi, 2 * d.sin_psi)):
