@@ -498,8 +498,8 @@ Why the two differ (each a modelling difference, none tuned):
   loads do not: hence its Z_r.
 - Level 1 averages the loads over the disc; Level 2 sums 4 blades at their azimuths, whose
   4/rev ripple the averaged linearisation drops.
-Not yet in Level 2 (issue 14, next): the span-station count of the aircraft file (fixed at 16
-when emitted), the section pitching moment in any load (rigid blades in pitch).
+Not in Level 2 (a stated departure): the section pitching moment in any load (the blades are
+rigid in pitch with prescribed controls; it would load only the pitch links).
 """
 
 
@@ -509,6 +509,7 @@ def _level2_lines():
     from heliflight import load_aircraft
     from heliflight.linearize import linearize
     from heliflight.trim import trim
+    from heliflight.validation_limit import level1_limit_lines
 
     aircraft, helisim = load_aircraft("bo105"), load_helisim()
     speeds = sorted(helisim)
@@ -555,7 +556,7 @@ def _level2_lines():
             for a, b in pairs
         )
         lines.append(f"- {speed} kt: {text}")
-    return lines + [""]
+    return lines + ["", *level1_limit_lines(aircraft)]
 
 
 def main(argv=None) -> int:

@@ -165,32 +165,92 @@ def test_a_run_from_the_periodic_trim_stays_trimmed(bo105, trims):
 # limit is an emitted aircraft model (derivation.aircraft: aircraft_rhs_blade_element_small_angle).
 LEVEL1_LIMIT = "blade_element_small_angle"
 
-# At mu = 0.35 the pitch attitudes differ by 0.125 deg (measured): the Level 1 closed forms
-# drop the products of small quantities beyond their order (second in the in-plane forces),
-# which the blades' numerically integrated loads keep, and those grow with mu. Stated, not
-# tolerated: the case stays a strict xfail until the two agree there (docs/validation.md).
-BEYOND_THE_TRUNCATION = pytest.mark.xfail(
-    strict=True, reason="Level 1's truncation at mu = 0.35: 0.125 deg in pitch attitude"
+# At mu = 0.35 the free blades' pitch attitude differs from Level 1's by 0.125 deg (measured).
+# The cause, shown below by harmonic balance: the blades' 2/rev flapping (0.31 deg there), which
+# Level 1's first-harmonic multiblade flapping leaves out; the truncation of Level 1's closed
+# forms is worth 0.012 deg. Stated, not tolerated: the free-blade case stays a strict xfail.
+BEYOND_THE_FIRST_HARMONIC = pytest.mark.xfail(
+    strict=True, reason="the blades' 2/rev flapping at mu = 0.35: 0.125 deg in pitch attitude"
 )
+
+
+def _limit_aircraft(bo105):
+    """The Level 1 limit's Bo105: constant profile drag on Level 1's side too (delta_2 = 0)."""
+    return bo105.with_parameters(profile_drag_thrust_factor=0.0)
+
+
+def _speed(aircraft, advance_ratio):
+    from heliflight.units import KNOT
+
+    tip_speed = aircraft.parameter("nominal_rotor_speed") * aircraft.parameter("rotor_radius")
+    return advance_ratio * tip_speed / KNOT
+
+
+def _assert_within(demand, attitudes, other_demand, other_attitudes, degrees):
+    tolerance = np.radians(degrees)
+    np.testing.assert_allclose(demand, other_demand, rtol=0, atol=tolerance)
+    for name in ("roll_attitude", "pitch_attitude"):
+        assert attitudes[name] == pytest.approx(other_attitudes[name], abs=tolerance), name
 
 
 @pytest.mark.parametrize(
-    "advance_ratio", [0.0, 0.1, 0.2, 0.3, pytest.param(0.35, marks=BEYOND_THE_TRUNCATION)]
+    "advance_ratio", [0.0, 0.1, 0.2, 0.3, pytest.param(0.35, marks=BEYOND_THE_FIRST_HARMONIC)]
 )
 def test_level1_limit_trims_within_a_tenth_of_a_degree(bo105, advance_ratio):
-    """The limit's profile drag is constant (issue 14), so Level 1's is made so too:
-    delta_2 = 0 (its delta_0 + delta_2 C_T^2 would add ~13% to the Bo105's hover profile drag
-    and move the tail-rotor collective by ~0.14 deg, a difference of the drag models)."""
-    from heliflight.units import KNOT
-
-    bo105 = bo105.with_parameters(profile_drag_thrust_factor=0.0)
-    tip_speed = bo105.parameter("nominal_rotor_speed") * bo105.parameter("rotor_radius")
-    result = trim(bo105, advance_ratio * tip_speed / KNOT, model=LEVEL1_LIMIT)
+    """The free blades' periodic trim. The limit's profile drag is constant (issue 14), so
+    Level 1's is made so too: delta_2 = 0 (its delta_0 + delta_2 C_T^2 would add ~13% to the
+    Bo105's hover profile drag and move the tail-rotor collective by ~0.14 deg, a difference of
+    the drag models)."""
+    bo105 = _limit_aircraft(bo105)
+    result = trim(bo105, _speed(bo105, advance_ratio), model=LEVEL1_LIMIT)
     level1 = result.level1
-    tolerance = np.radians(0.1)
-    np.testing.assert_allclose(result.demand, level1.demand, rtol=0, atol=tolerance)
-    for name in ("roll_attitude", "pitch_attitude"):
-        assert result.states[name] == pytest.approx(level1.states[name], abs=tolerance)
+    _assert_within(result.demand, result.states, level1.demand, level1.states, 0.1)
+
+
+@pytest.mark.parametrize("advance_ratio", [0.0, 0.1, 0.2, 0.3, 0.35])
+def test_level1_limit_on_level1_flapping_trims_within_a_tenth_of_a_degree(bo105, advance_ratio):
+    """Issue 14's check with Level 1's flap representation too: the Level 1 limit trimmed by
+    harmonic balance with first-harmonic flapping (Level 1's method) agrees with Level 1's trim
+    within 0.1 deg at hover and mu = 0.1-0.35. What is compared is the rotor's loads: the
+    blades' numerically integrated, untruncated loads at their azimuths against Level 1's closed
+    forms (which differ by Level 1's truncation: 0.012 deg at most, measured)."""
+    from heliflight.harmonic_balance import trim_harmonic_balance
+
+    bo105 = _limit_aircraft(bo105)
+    found = trim_harmonic_balance(bo105, _speed(bo105, advance_ratio), model=LEVEL1_LIMIT)
+    level1 = found.level1
+    assert found.residual_norm < 1e-10 and set(found.harmonics) == {"0", "1c", "1s"}
+    _assert_within(found.demand, found.attitudes, level1.demand, level1.states, 0.1)
+    for name, key in (("coning", "0"), ("longitudinal_flapping", "1c"), ("lateral_flapping", "1s")):
+        assert found.harmonics[key] == pytest.approx(level1.states[name], abs=np.radians(0.1))
+
+
+@pytest.mark.parametrize("advance_ratio", [0.2, 0.35])
+def test_the_higher_flap_harmonics_make_the_rest_of_the_difference(bo105, advance_ratio):
+    """Two methods on the same model: the periodic trim (shooting, RK4 over a revolution) and
+    the harmonic balance with three flap harmonics (Galerkin's, its other states constant)
+    agree within 0.01 deg and in the blades' first two harmonics within 0.005 deg, while the
+    free blades differ from Level 1 by up to 0.125 deg (mu = 0.35): the higher harmonics, not
+    the loads' truncation, are the rest of the difference."""
+    from heliflight.harmonic_balance import trim_harmonic_balance
+
+    bo105 = _limit_aircraft(bo105)
+    speed = _speed(bo105, advance_ratio)
+    free = trim(bo105, speed, model=LEVEL1_LIMIT)
+    found = trim_harmonic_balance(bo105, speed, model=LEVEL1_LIMIT, harmonics=3)
+    _assert_within(free.demand, free.states, found.demand, found.attitudes, 0.01)
+    for key in ("0", "1c", "1s", "2c", "2s"):
+        assert free.harmonics[1][key] == pytest.approx(found.harmonics[key], abs=np.radians(5e-3))
+    assert abs(found.harmonics["2c"]) > np.radians(0.05)  # the 2/rev flapping is there
+
+
+def test_harmonic_balance_refuses_bad_arguments(bo105):
+    from heliflight.harmonic_balance import trim_harmonic_balance
+
+    with pytest.raises(ValueError, match="harmonics: got 0, expected an integer >= 1"):
+        trim_harmonic_balance(bo105, 80.0, model=LEVEL1_LIMIT, harmonics=0)
+    with pytest.raises(ValueError, match="azimuths: got 8, expected an integer > 4 x harmonics"):
+        trim_harmonic_balance(bo105, 80.0, model=LEVEL1_LIMIT, harmonics=2, azimuths=8)
 
 
 def test_the_uh60a_trims_linearises_and_simulates_with_the_level2_rotor(capsys):
