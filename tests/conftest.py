@@ -220,28 +220,14 @@ def regenerated(tmp_path_factory):
 
 
 @pytest.fixture(scope="session", autouse=True)
-def _jacobian_compiled_once(tmp_path_factory):
-    """Under pytest-xdist: the emitted Jacobian (minutes of numba compile, the largest function)
-    compiled by one worker, the others waiting for it and then loading it from the shared numba
-    cache, instead of every worker compiling it. Without xdist, or with the JIT off: nothing."""
-    if not os.environ.get("PYTEST_XDIST_WORKER") or os.environ.get("NUMBA_DISABLE_JIT") == "1":
-        yield
-        return
-    import fcntl
+def _compiled_once(tmp_path_factory):
+    """With the JIT on, numba compiles untraced and, under pytest-xdist, each function by one
+    worker at a time, the locks in the workers' shared temporary folder (tests/compile_once.py)."""
+    if os.environ.get("NUMBA_DISABLE_JIT") != "1":
+        from tests import compile_once
 
-    from heliflight.generated.aircraft import aircraft_jacobian
-    from heliflight.layout import CONTROL, PARAMETER
-    from heliflight.model import AIRCRAFT_STATE
-
-    n, m = len(AIRCRAFT_STATE), len(CONTROL)
-    arrays = (np.ones(n), np.ones(m), np.ones(len(PARAMETER)), np.empty(n))
-    lock = tmp_path_factory.getbasetemp().parent / "aircraft_jacobian.lock"
-    with open(lock, "w") as handle:
-        fcntl.flock(handle, fcntl.LOCK_EX)  # released when closed
-        try:  # compiled for the tests' argument types before it runs (on values of no meaning)
-            aircraft_jacobian(*arrays, np.empty((n, n)), np.empty((n, m)))
-        except ArithmeticError:
-            pass
+        worker = os.environ.get("PYTEST_XDIST_WORKER")
+        compile_once.install(tmp_path_factory.getbasetemp().parent if worker else None)
     yield
 
 
