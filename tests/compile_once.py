@@ -7,8 +7,8 @@
   never is; what is lost is the rest of the calling frame's lines on the call that compiles
   (coverage restarts on new frames), which later calls of the same code record.
 - Under pytest-xdist, a file lock per function in the workers' shared temporary folder: a
-  worker that needs a function another worker is compiling waits,
-  then loads it from the shared numba cache, instead of compiling it a second time beside it.
+  worker that needs a function another worker is compiling waits, then loads it from the
+  shared numba cache, instead of compiling it a second time beside it.
 """
 
 import contextlib
