@@ -26,12 +26,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from heliflight import mbc
-from heliflight.generated.trim import trim_kinematics
 from heliflight.layout import CONTROL
 from heliflight.newton import newton
 from heliflight.periodic import RotorStates
-from heliflight.periodic_trim import _scales, _start, periodic_model
-from heliflight.trim import _BODY, TRIM_CONDITION, TrimError
+from heliflight.periodic_trim import _scales, _start, periodic_model, state_at_attitudes
+from heliflight.trim import TRIM_CONDITION, TrimError
 from heliflight.variants import RIGID_BODY_STATES
 
 TOLERANCE = 1e-10  # on the scaled equations, as Level 1's trim
@@ -88,21 +87,18 @@ def trim_harmonic_balance(
     order = np.arange(1, harmonics + 1)
     n_beta = 1 + 2 * harmonics
     omega_0 = aircraft.parameter("nominal_rotor_speed")
+    averaged = [*range(6), *constant]  # the body accelerations, the constant states' rates
     scales = np.concatenate(
-        [_scales(aircraft, [names[i] for i in (*range(6), *constant)]), np.full(n_beta, omega_0**2)]
+        [_scales(aircraft, [names[i] for i in averaged]), np.full(n_beta, omega_0**2)]
     )
     psi_r = 2 * np.pi * np.arange(azimuths) / azimuths
 
     def residual(z):
-        x = template.copy()
-        x[roll], x[pitch] = z[0], z[1]
-        body, jacobian = np.empty(6), np.empty((6, 2))
-        trim_kinematics(z[0], z[1], condition, body, jacobian)
-        x[_BODY] = body
+        x = state_at_attitudes(template, (roll, pitch), condition, z[:2])
         demand, beta = z[2:6], z[6 : 6 + n_beta]
         x[constant] = z[6 + n_beta :]
         omega, cosine, sine = x[speed], beta[1::2], beta[2::2]
-        means, projection = np.zeros(6 + len(constant)), np.zeros(n_beta)
+        means, projection = np.zeros(len(averaged)), np.zeros(n_beta)
         for psi in psi_r:
             angle = np.outer(mbc.blade_azimuths(rotor.n_blades, psi), order)  # (N_b, H)
             c, s = np.cos(angle), np.sin(angle)
@@ -110,7 +106,7 @@ def trim_harmonic_balance(
             x[list(rotor.flap)] = beta[0] + c @ cosine + s @ sine
             x[list(rotor.flap_rate)] = omega * (s @ (-order * cosine) + c @ (order * sine))
             derivative = rhs(x, demand)
-            means += derivative[[*range(6), *constant]]
+            means += derivative[averaged]
             required = -(omega**2) * (c @ (order**2 * cosine) + s @ (order**2 * sine))
             error = derivative[list(rotor.flap_rate)] - required  # each blade's flap equation
             projection[0] += np.mean(error)
@@ -126,7 +122,7 @@ def trim_harmonic_balance(
     z, r, norm = newton(residual, z0, TOLERANCE)
     beta_names = _harmonic_names(harmonics)
     if not norm < TOLERANCE:
-        equations = [f"d/dt {names[i]}" for i in (*range(6), *constant)]
+        equations = [f"d/dt {names[i]}" for i in averaged]
         equations += [f"flap equation {h}" for h in beta_names]
         unknowns = ["roll_attitude", "pitch_attitude", *CONTROL.names]
         unknowns += [f"beta_{h}" for h in beta_names] + [names[i] for i in constant]

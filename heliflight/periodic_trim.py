@@ -150,6 +150,18 @@ def _start(names, rotor, level1_states, omega):
     return x
 
 
+def state_at_attitudes(template, where, condition, attitudes):
+    """``template`` with the roll and pitch attitudes at its indices ``where`` and the body
+    velocities and rates they give at the trim ``condition`` (the emitted trim_kinematics; the
+    rigid-body states lead every layout, heliflight.variants)."""
+    x = template.copy()
+    x[list(where)] = attitudes
+    body, jacobian = np.empty(6), np.empty((6, 2))
+    trim_kinematics(attitudes[0], attitudes[1], condition, body, jacobian)
+    x[_BODY] = body
+    return x
+
+
 def trim_periodic(
     aircraft,
     speed_kt=0.0,
@@ -191,12 +203,7 @@ def trim_periodic(
     roll, pitch = index["roll_attitude"], index["pitch_attitude"]
 
     def build(p):
-        x = template.copy()
-        x[roll], x[pitch] = p[0], p[1]
-        body, jacobian = np.empty(6), np.empty((6, 2))
-        trim_kinematics(p[0], p[1], condition, body, jacobian)
-        x[_BODY] = body  # the rigid-body states lead every layout (heliflight.variants)
-        return x, p[2:]
+        return state_at_attitudes(template, (roll, pitch), condition, p[:2]), p[2:]
 
     integrated = [i for i in range(RIGID_BODY_STATES, len(names)) if i != rotor.azimuth]
     equations = list(range(6)) + integrated
